@@ -1,0 +1,38 @@
+// Playwright: a real Chromium against the production build served by `vite preview` on loopback.
+import { defineConfig } from '@playwright/test';
+import { findChromium } from './scripts/browser-path.mjs';
+
+const browser = findChromium();
+// A system Chromium is launched by path; Playwright's own browser needs no path.
+const executablePath = browser !== null && browser.source !== 'playwright' ? browser.path : undefined;
+
+export default defineConfig({
+  testDir: 'e2e',
+  fullyParallel: true,
+  workers: 2,
+  retries: process.env.CI ? 1 : 0,
+  reporter: [['list']],
+  timeout: 30_000,
+  use: {
+    baseURL: 'http://127.0.0.1:4173/',
+    trace: 'off',
+    launchOptions: {
+      executablePath,
+      args: [
+        '--no-sandbox',
+        '--disable-gpu',
+        '--disable-quic',
+        '--no-first-run',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+      ],
+    },
+  },
+  webServer: {
+    command: 'npm run preview',
+    url: 'http://127.0.0.1:4173/',
+    reuseExistingServer: false,
+    timeout: 60_000,
+  },
+});

@@ -1,0 +1,1 @@
+export function findChromium(): { path: string; source: string } | null;
