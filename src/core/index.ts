@@ -1,2 +1,4 @@
 // The core API (../shared/CORE_API.md): pure TypeScript, no DOM, no canvas, no globals.
 export { requireFinite, requireInt, requireFiniteVec } from './errors';
+export { pixelAddress, pixelAtByte } from './image';
+export type { PixelAddress } from './image';

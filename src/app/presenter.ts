@@ -1,0 +1,70 @@
+// Presenter mode: the key map (a pure function, so it can be tested without a DOM) and the switch itself.
+import { storage } from './storage';
+
+export type PresenterCommand = 'toggle' | 'leave' | 'fullscreen' | 'forward' | 'back' | 'reset';
+
+/** Where the key was pressed: in a text-like field, on a button-like control, or elsewhere. */
+export type KeyTarget = 'field' | 'control' | 'other';
+
+/**
+ * What a key does. P toggles presenter mode anywhere outside a field; in presenter mode → / Space / PageDown
+ * step forward, ← / PageUp step back, Home resets, F toggles fullscreen, Esc leaves. Keys a focused control
+ * needs for itself (arrows and Home in fields, Space on buttons) are left to it.
+ */
+export function presenterCommand(key: string, on: boolean, target: KeyTarget, mods: { ctrl: boolean; alt: boolean; meta: boolean }): PresenterCommand | null {
+  if (mods.ctrl || mods.alt || mods.meta || target === 'field') return null;
+  if (key === 'p' || key === 'P') return 'toggle';
+  if (!on) return null;
+  switch (key) {
+    case 'Escape':
+      return 'leave';
+    case 'f':
+    case 'F':
+      return 'fullscreen';
+    case 'ArrowRight':
+    case 'PageDown':
+      return 'forward';
+    case ' ':
+      return target === 'control' ? null : 'forward';
+    case 'ArrowLeft':
+    case 'PageUp':
+      return 'back';
+    case 'Home':
+      return 'reset';
+    default:
+      return null;
+  }
+}
+
+export function keyTarget(el: EventTarget | null): KeyTarget {
+  if (!(el instanceof HTMLElement)) return 'other';
+  if (el.isContentEditable) return 'field';
+  const tag = el.tagName;
+  if (tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT') return 'field';
+  if (tag === 'BUTTON' || tag === 'A' || el.getAttribute('role') === 'button') return 'control';
+  return 'other';
+}
+
+let on = false;
+
+export function isPresenter(): boolean {
+  return on;
+}
+
+/** Switches presenter mode: a class on <html> that scales the UI, hides the chrome and uses the projection theme. */
+export function setPresenter(value: boolean): void {
+  on = value;
+  document.documentElement.classList.toggle('presenter', value);
+  storage.set('presenter', value);
+  if (!value && document.fullscreenElement !== null) void document.exitFullscreen().catch(() => undefined);
+  // Canvases read their colours and line widths from CSS: tell them to redraw.
+  window.dispatchEvent(new Event('cgc-theme'));
+}
+
+export function toggleFullscreen(): void {
+  if (document.fullscreenElement !== null) {
+    void document.exitFullscreen().catch(() => undefined);
+  } else {
+    void document.documentElement.requestFullscreen?.().catch(() => undefined);
+  }
+}

@@ -1,0 +1,308 @@
+// The app shell: header (language, theme, presenter mode, copy link), notices, and the routed page.
+import { CHAPTERS, catalogMsg, findRoute, type ChapterEntry, type WidgetEntry } from '../chapters/catalog';
+import { h, replace } from '../widgets/kit/dom';
+import type { WidgetInstance } from '../widgets/types';
+import { getLang, LANGS, onLangChange, setLang } from './i18n';
+import { shellMsg as m } from './messages';
+import { decodeParams, encodeParams, type ParamNotice } from './params';
+import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscreen } from './presenter';
+import { formatHash, parseHash, type Location } from './router';
+import { oneOf, storage } from './storage';
+
+const THEMES = ['auto', 'light', 'dark'] as const;
+type Theme = (typeof THEMES)[number];
+
+interface Mounted {
+  key: string;
+  instance: WidgetInstance;
+}
+
+export class Shell {
+  private readonly header: HTMLElement;
+  private readonly notices: HTMLElement;
+  private readonly main: HTMLElement;
+  private readonly announcer: HTMLElement;
+  private mounted: Mounted | null = null;
+  private renderedKey = '';
+  private navCount = 0;
+
+  constructor(root: HTMLElement) {
+    this.header = h('header', { class: 'app-header' });
+    this.notices = h('section', { class: 'notices', 'aria-label': m.t('notices') });
+    this.main = h('main', { id: 'content', tabindex: -1 });
+    this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
+    replace(root, this.header, this.notices, this.main, this.announcer);
+    this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
+    document.documentElement.lang = getLang();
+    if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) setPresenter(true);
+    window.addEventListener('hashchange', () => this.route(false));
+    window.addEventListener('keydown', (e) => this.onKey(e));
+    onLangChange(() => this.relabel());
+    this.buildHeader();
+    this.route(true);
+  }
+
+  private buildHeader(): void {
+    const langSel = h(
+      'select',
+      { id: 'lang-select' },
+      ...LANGS.map((l) => h('option', { value: l, selected: l === getLang(), lang: l }, l === 'de' ? 'Deutsch' : 'English')),
+    );
+    langSel.addEventListener('change', () => setLang(langSel.value === 'en' ? 'en' : 'de'));
+    const theme = storage.get<Theme>('theme', oneOf(THEMES), 'auto');
+    const themeSel = h(
+      'select',
+      { id: 'theme-select' },
+      ...THEMES.map((t) =>
+        h('option', { value: t, selected: t === theme }, m.t(t === 'auto' ? 'themeAuto' : t === 'light' ? 'themeLight' : 'themeDark')),
+      ),
+    );
+    themeSel.addEventListener('change', () => {
+      const t = oneOf(THEMES)(themeSel.value) ?? 'auto';
+      storage.set('theme', t);
+      this.applyTheme(t);
+    });
+    const presenterBtn = h('button', { type: 'button', id: 'presenter-toggle', 'aria-pressed': String(isPresenter()), 'aria-keyshortcuts': 'P' }, m.t('presenter'));
+    presenterBtn.addEventListener('click', () => this.presenter(!isPresenter()));
+    const copyBtn = h('button', { type: 'button', id: 'copy-link' }, m.t('copyLink'));
+    copyBtn.addEventListener('click', () => void this.copyLink());
+    const leave = h('button', { type: 'button', class: 'leave-presenter', id: 'leave-presenter' }, m.t('leavePresenter'));
+    leave.addEventListener('click', () => this.presenter(false));
+    replace(
+      this.header,
+      h('a', { class: 'skip-link', href: '#content' }, m.t('skipToContent')),
+      h('a', { class: 'brand', href: '#/' }, h('span', { class: 'brand-title' }, m.t('appTitle')), h('span', { class: 'brand-sub' }, m.t('appSubtitle'))),
+      h(
+        'div',
+        { class: 'header-tools' },
+        h('label', { for: 'lang-select' }, m.t('language')),
+        langSel,
+        h('label', { for: 'theme-select' }, m.t('theme')),
+        themeSel,
+        copyBtn,
+        presenterBtn,
+      ),
+      leave,
+    );
+    // The skip link must not change the route: move focus instead.
+    this.header.querySelector('.skip-link')?.addEventListener('click', (e) => {
+      e.preventDefault();
+      this.main.focus();
+    });
+  }
+
+  private applyTheme(t: Theme): void {
+    if (t === 'auto') delete document.documentElement.dataset.theme;
+    else document.documentElement.dataset.theme = t;
+    window.dispatchEvent(new Event('cgc-theme'));
+  }
+
+  private presenter(on: boolean): void {
+    setPresenter(on);
+    document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
+    this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    if (e.defaultPrevented) return;
+    const cmd = presenterCommand(e.key, isPresenter(), keyTarget(e.target), { ctrl: e.ctrlKey, alt: e.altKey, meta: e.metaKey });
+    if (cmd === null) return;
+    e.preventDefault();
+    const w = this.mounted?.instance;
+    switch (cmd) {
+      case 'toggle':
+        return this.presenter(!isPresenter());
+      case 'leave':
+        return this.presenter(false);
+      case 'fullscreen':
+        return toggleFullscreen();
+      case 'forward':
+        return w?.step?.(1);
+      case 'back':
+        return w?.step?.(-1);
+      case 'reset':
+        return w?.reset?.();
+    }
+  }
+
+  private async copyLink(): Promise<void> {
+    const url = location.href;
+    try {
+      await navigator.clipboard.writeText(url);
+      this.notice(m.t('linkCopied', { url }), 'info');
+    } catch {
+      this.notice(m.t('linkCopyFailed', { url }), 'info');
+    }
+  }
+
+  /** A visible, dismissible notice. */
+  notice(text: string, kind: 'info' | 'warn'): void {
+    const close = h('button', { type: 'button', class: 'notice-close', 'aria-label': m.t('dismiss') }, '×');
+    const n = h('div', { class: `notice ${kind}`, role: kind === 'warn' ? 'alert' : 'status' }, h('span', {}, text), close);
+    close.addEventListener('click', () => n.remove());
+    this.notices.append(n);
+  }
+
+  private paramNotice(n: ParamNotice): string {
+    switch (n.kind) {
+      case 'bad':
+        return m.t('paramBad', { key: n.key, reason: n.reason });
+      case 'clamped':
+        return m.t('paramClamped', { key: n.key, value: n.value });
+      case 'tooLong':
+        return m.t('paramTooLong');
+    }
+  }
+
+  private unmount(): unknown {
+    const saved = this.mounted?.instance.save?.();
+    try {
+      this.mounted?.instance.destroy();
+    } catch {
+      // A widget that fails to clean up must not block the next page.
+    }
+    this.mounted = null;
+    return saved;
+  }
+
+  /** Renders the page of the current hash (unless it is the one already shown). */
+  private route(first: boolean): void {
+    const loc = parseHash(location.hash);
+    const key = `${getLang()}|${loc.path}?${loc.query}`;
+    if (key === this.renderedKey) return;
+    this.renderedKey = key;
+    this.unmount();
+    this.notices.replaceChildren();
+    this.render(loc, first, undefined);
+  }
+
+  private render(loc: Location, first: boolean, restored: unknown): void {
+    const nav = ++this.navCount;
+    const found = loc.path === '/' ? null : findRoute(loc.path);
+    if (loc.path === '/') {
+      this.home();
+    } else if (found === null) {
+      this.notice(m.t('notFound', { path: loc.path === '/?' ? '…' : loc.path }), 'warn');
+      this.home();
+    } else if (found.widget === undefined) {
+      this.chapterPage(found.chapter);
+    } else {
+      void this.widgetPage(found.chapter, found.widget, loc, nav, restored);
+    }
+    if (!first) this.main.querySelector('h1')?.focus();
+  }
+
+  /** After a language switch: the header and the page again, the widget with its transient state. */
+  private relabel(): void {
+    document.documentElement.lang = getLang();
+    this.buildHeader();
+    this.notices.setAttribute('aria-label', m.t('notices'));
+    const loc = parseHash(location.hash);
+    this.renderedKey = `${getLang()}|${loc.path}?${loc.query}`;
+    const saved = this.unmount();
+    this.notices.replaceChildren();
+    this.render(loc, true, saved);
+  }
+
+  private title(...parts: string[]): void {
+    document.title = [...parts, m.t('appTitle')].join(' – ');
+  }
+
+  private home(): void {
+    this.title();
+    replace(
+      this.main,
+      h('h1', { tabindex: -1 }, m.t('appTitle')),
+      h('p', { class: 'lead' }, m.t('homeIntro')),
+      h('h2', { class: 'visually-hidden' }, m.t('chapters')),
+      h('ol', { class: 'chapter-list' }, ...CHAPTERS.map((c) => h('li', {}, this.chapterCard(c)))),
+    );
+  }
+
+  private chapterCard(c: ChapterEntry): HTMLElement {
+    return h(
+      'section',
+      { class: 'chapter-card', 'aria-labelledby': `ch-${c.id}` },
+      h('h3', { id: `ch-${c.id}` }, h('a', { href: `#/${c.id}` }, catalogMsg.t(c.title))),
+      h('p', {}, catalogMsg.t(c.intro)),
+      h('ul', { class: 'widget-list' }, ...c.widgets.map((w) => this.widgetLink(c, w))),
+    );
+  }
+
+  private widgetLink(c: ChapterEntry, w: WidgetEntry): HTMLElement {
+    return h(
+      'li',
+      {},
+      h('a', { href: `#/${c.id}/${w.id}` }, catalogMsg.t(w.title)),
+      h('span', { class: 'widget-summary' }, ` – ${catalogMsg.t(w.summary)}`),
+    );
+  }
+
+  private breadcrumb(c: ChapterEntry): HTMLElement {
+    return h(
+      'nav',
+      { class: 'breadcrumb', 'aria-label': 'Breadcrumb' },
+      h('a', { href: '#/' }, m.t('home')),
+      ' › ',
+      h('a', { href: `#/${c.id}` }, catalogMsg.t(c.title)),
+    );
+  }
+
+  private chapterPage(c: ChapterEntry): void {
+    this.title(catalogMsg.t(c.title));
+    replace(
+      this.main,
+      h('nav', { class: 'breadcrumb', 'aria-label': 'Breadcrumb' }, h('a', { href: '#/' }, m.t('home'))),
+      h('h1', { tabindex: -1 }, catalogMsg.t(c.title)),
+      h('p', { class: 'lead' }, catalogMsg.t(c.intro)),
+      h('h2', {}, m.t('widgetsOf', { chapter: catalogMsg.t(c.title) })),
+      h('ul', { class: 'widget-list' }, ...c.widgets.map((w) => this.widgetLink(c, w))),
+    );
+  }
+
+  private async widgetPage(c: ChapterEntry, w: WidgetEntry, loc: Location, nav: number, restored: unknown): Promise<void> {
+    this.title(catalogMsg.t(w.title), catalogMsg.t(c.title));
+    const host = h('section', { class: 'widget', 'aria-labelledby': 'widget-title', 'data-widget': `${c.id}/${w.id}` }, h('p', {}, m.t('loading')));
+    replace(
+      this.main,
+      this.breadcrumb(c),
+      h('h1', { id: 'widget-title', tabindex: -1 }, catalogMsg.t(w.title)),
+      h('p', { class: 'lead' }, catalogMsg.t(w.summary)),
+      host,
+    );
+    let mod: Awaited<ReturnType<ChapterEntry['load']>>;
+    try {
+      mod = await c.load();
+    } catch (e) {
+      if (nav === this.navCount) replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: String(e) })));
+      return;
+    }
+    if (nav !== this.navCount) return; // the user went elsewhere meanwhile
+    const def = Object.hasOwn(mod.widgets, w.id) ? mod.widgets[w.id] : undefined;
+    if (def === undefined) {
+      replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: w.id })));
+      return;
+    }
+    const { values, notices } = decodeParams(def.params, loc.query);
+    for (const n of notices) this.notice(this.paramNotice(n), 'warn');
+    const mountWith = (saved: unknown): void => {
+      host.replaceChildren();
+      try {
+        const instance = def.mount(host, {
+          values,
+          restored: saved,
+          setParams: (v) => {
+            const query = encodeParams(def.params, v);
+            const hash = formatHash(`/${c.id}/${w.id}`, query);
+            history.replaceState(history.state, '', hash);
+            this.renderedKey = `${getLang()}|/${c.id}/${w.id}?${query}`;
+          },
+        });
+        this.mounted = { key: `${c.id}/${w.id}`, instance };
+      } catch (e) {
+        replace(host, h('p', { class: 'message', role: 'alert' }, m.t('widgetFailed', { reason: e instanceof Error ? e.message : String(e) })));
+      }
+    };
+    mountWith(restored);
+  }
+}

@@ -1,0 +1,61 @@
+// The lecture's chapters in order, with the widgets that exist: titles live here (small, in the first bundle),
+// the widgets themselves load lazily per chapter.
+import { defineMessages } from '../app/i18n';
+import type { WidgetDef } from '../widgets/types';
+
+export const catalogMsg = defineMessages(
+  {
+    'raster.title': 'Rasterisierung',
+    'raster.intro':
+      'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
+    'raster.images.title': 'Rasterbilder',
+    'raster.images.summary':
+      'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+  },
+  {
+    'raster.title': 'Rasterisation',
+    'raster.intro':
+      'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
+    'raster.images.title': 'Raster images',
+    'raster.images.summary':
+      'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+  },
+);
+
+type CatalogKey = Parameters<typeof catalogMsg.t>[0];
+
+export interface WidgetEntry {
+  id: string;
+  title: CatalogKey;
+  summary: CatalogKey;
+}
+
+export interface ChapterEntry {
+  id: string;
+  title: CatalogKey;
+  intro: CatalogKey;
+  widgets: readonly WidgetEntry[];
+  load: () => Promise<{ widgets: Readonly<Record<string, WidgetDef>> }>;
+}
+
+/** The chapters that have widgets, in the lecture's order (colour, transformations, rasterisation, …). */
+export const CHAPTERS: readonly ChapterEntry[] = [
+  {
+    id: 'raster',
+    title: 'raster.title',
+    intro: 'raster.intro',
+    widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
+    load: () => import('./raster'),
+  },
+];
+
+/** The chapter and widget a path names, looked up in the lists above only. */
+export function findRoute(path: string): { chapter: ChapterEntry; widget?: WidgetEntry } | null {
+  const parts = path.split('/').filter((p) => p !== '');
+  if (parts.length < 1 || parts.length > 2) return null;
+  const chapter = CHAPTERS.find((c) => c.id === parts[0]);
+  if (chapter === undefined) return null;
+  if (parts.length === 1) return { chapter };
+  const widget = chapter.widgets.find((w) => w.id === parts[1]);
+  return widget === undefined ? null : { chapter, widget };
+}

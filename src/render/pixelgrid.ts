@@ -1,0 +1,500 @@
+// The pixel grid: a small framebuffer drawn enlarged, y up as in the lecture's figures, with cell borders, axis
+// labels, highlighted cells, vector overlays and draggable handles (mouse, touch, pen, and arrow keys).
+import { Framebuffer } from './framebuffer';
+import { fitToDevice, present } from './present';
+
+export type Pt = readonly [number, number];
+export type OverlayStyle = 'ideal' | 'edge' | 'accent' | 'muted' | 'scan' | 'good' | 'bad';
+export type Overlay =
+  | { kind: 'segment'; a: Pt; b: Pt; style?: OverlayStyle; dashed?: boolean }
+  | { kind: 'polygon'; points: readonly Pt[]; style?: OverlayStyle; closed?: boolean }
+  | { kind: 'point'; p: Pt; style?: OverlayStyle; label?: string }
+  | { kind: 'arrow'; from: Pt; to: Pt; style?: OverlayStyle; label?: string }
+  | { kind: 'label'; at: Pt; text: string; style?: OverlayStyle }
+  | { kind: 'hline'; y: number; style?: OverlayStyle };
+export type HighlightKind = 'current' | 'mark' | 'diff' | 'cursor';
+export interface Highlight {
+  x: number;
+  y: number;
+  kind: HighlightKind;
+}
+export interface Handle {
+  id: string;
+  x: number;
+  y: number;
+  label: string;
+  /** Grid step the handle snaps to (1 = cell centres). */
+  step?: number;
+}
+
+export interface GridOptions {
+  cols: number;
+  rows: number;
+  /** Lecture coordinates of the lower-left cell. */
+  x0?: number;
+  y0?: number;
+  /** What the canvas shows, for screen readers (the live region says the details). */
+  label: string;
+  /** Largest cell size in CSS pixels. */
+  maxCell?: number;
+  /** Help text for handles (keyboard use). */
+  handleHelp?: string;
+}
+
+export type CellPointer = (x: number, y: number, phase: 'down' | 'move' | 'up') => void;
+
+const MARGIN_LEFT = 34;
+const MARGIN_BOTTOM = 26;
+const MARGIN_TOP = 8;
+const MARGIN_RIGHT = 8;
+
+interface Palette {
+  bg: string;
+  line: string;
+  lineWidth: number;
+  axis: string;
+  fg: string;
+  accent: string;
+  accent2: string;
+  muted: string;
+  good: string;
+  bad: string;
+}
+
+function cssVar(style: CSSStyleDeclaration, name: string, fallback: string): string {
+  const v = style.getPropertyValue(name).trim();
+  return v === '' ? fallback : v;
+}
+
+export class PixelGrid {
+  readonly el: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  /** Cell colours: column x − x0, row (y0 + rows − 1 − y): row 0 is the top row, as in ImageData. */
+  fb: Framebuffer;
+  cols: number;
+  rows: number;
+  x0: number;
+  y0: number;
+  highlights: Highlight[] = [];
+  overlays: Overlay[] = [];
+  onHandleMove: ((id: string, x: number, y: number) => void) | null = null;
+  onCellPointer: CellPointer | null = null;
+
+  private handles: Handle[] = [];
+  private readonly handleEls = new Map<string, HTMLButtonElement>();
+  private readonly small: HTMLCanvasElement;
+  private readonly helpId: string;
+  private cell = 20;
+  private cssW = 0;
+  private cssH = 0;
+  private readonly resize: ResizeObserver | null;
+  private readonly onTheme = (): void => this.render();
+  private painting = false;
+
+  constructor(private readonly opts: GridOptions) {
+    this.cols = opts.cols;
+    this.rows = opts.rows;
+    this.x0 = opts.x0 ?? 0;
+    this.y0 = opts.y0 ?? 0;
+    this.fb = new Framebuffer(this.cols, this.rows);
+    this.small = document.createElement('canvas');
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'grid-canvas';
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', opts.label);
+    this.helpId = `grid-help-${Math.random().toString(36).slice(2, 9)}`;
+    const help = document.createElement('p');
+    help.id = this.helpId;
+    help.className = 'visually-hidden';
+    help.textContent = opts.handleHelp ?? '';
+    this.el = document.createElement('div');
+    this.el.className = 'pixel-grid';
+    this.el.append(this.canvas, help);
+    this.canvas.addEventListener('pointerdown', (e) => this.cellPointer(e, 'down'));
+    this.canvas.addEventListener('pointermove', (e) => this.cellPointer(e, 'move'));
+    this.canvas.addEventListener('pointerup', (e) => this.cellPointer(e, 'up'));
+    this.canvas.addEventListener('pointercancel', (e) => this.cellPointer(e, 'up'));
+    this.resize =
+      typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.render());
+    this.resize?.observe(this.el);
+    window.addEventListener('cgc-theme', this.onTheme);
+  }
+
+  /** Changes the grid's size or origin (the cell framebuffer is remade only when the size changes). */
+  setSize(cols: number, rows: number, x0 = this.x0, y0 = this.y0): void {
+    if (cols !== this.cols || rows !== this.rows) {
+      this.cols = cols;
+      this.rows = rows;
+      this.fb = new Framebuffer(cols, rows);
+    }
+    this.x0 = x0;
+    this.y0 = y0;
+  }
+
+  /** The framebuffer row of lecture y. */
+  rowOf(y: number): number {
+    return this.y0 + this.rows - 1 - y;
+  }
+
+  /** Sets the colour of cell (x, y) in lecture coordinates. */
+  setCell(x: number, y: number, rgba: number): void {
+    this.fb.set(x - this.x0, this.rowOf(y), rgba);
+  }
+
+  getCell(x: number, y: number): number {
+    return this.fb.get(x - this.x0, this.rowOf(y));
+  }
+
+  /** CSS-pixel position (relative to the canvas) of the lecture point (x, y). */
+  toCss(x: number, y: number): [number, number] {
+    return [
+      MARGIN_LEFT + (x - this.x0 + 0.5) * this.cell,
+      MARGIN_TOP + (this.y0 + this.rows - 1 - y + 0.5) * this.cell,
+    ];
+  }
+
+  /** Lecture coordinates (unrounded) of a CSS-pixel position relative to the canvas. */
+  fromCss(px: number, py: number): [number, number] {
+    return [
+      (px - MARGIN_LEFT) / this.cell - 0.5 + this.x0,
+      this.y0 + this.rows - 1 - ((py - MARGIN_TOP) / this.cell - 0.5),
+    ];
+  }
+
+  /** The cell under a client position, or null outside the grid. */
+  cellAt(clientX: number, clientY: number): [number, number] | null {
+    const r = this.canvas.getBoundingClientRect();
+    const [fx, fy] = this.fromCss(clientX - r.left, clientY - r.top);
+    const x = Math.round(fx);
+    const y = Math.round(fy);
+    return this.inGrid(x, y) ? [x, y] : null;
+  }
+
+  inGrid(x: number, y: number): boolean {
+    return x >= this.x0 && x < this.x0 + this.cols && y >= this.y0 && y < this.y0 + this.rows;
+  }
+
+  private cellPointer(e: PointerEvent, phase: 'down' | 'move' | 'up'): void {
+    if (this.onCellPointer === null) return;
+    if (phase === 'down') {
+      this.painting = true;
+      this.canvas.setPointerCapture(e.pointerId);
+    } else if (!this.painting) {
+      return;
+    }
+    if (phase === 'up') this.painting = false;
+    const c = this.cellAt(e.clientX, e.clientY);
+    if (c !== null) this.onCellPointer(c[0], c[1], phase);
+    e.preventDefault();
+  }
+
+  /** Replaces the handles; their focusable buttons are kept by id so focus survives a drag or key move. */
+  setHandles(handles: Handle[]): void {
+    this.handles = handles;
+    const keep = new Set(handles.map((h) => h.id));
+    for (const [id, el] of this.handleEls) {
+      if (!keep.has(id)) {
+        el.remove();
+        this.handleEls.delete(id);
+      }
+    }
+    for (const hd of handles) {
+      let b = this.handleEls.get(hd.id);
+      if (b === undefined) {
+        b = this.makeHandle(hd.id);
+        this.handleEls.set(hd.id, b);
+        this.el.append(b);
+      }
+      b.setAttribute('aria-label', hd.label);
+    }
+    this.placeHandles();
+  }
+
+  private makeHandle(id: string): HTMLButtonElement {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'grid-handle';
+    b.dataset.handle = id;
+    b.setAttribute('aria-describedby', this.helpId);
+    const find = (): Handle | undefined => this.handles.find((h) => h.id === id);
+    b.addEventListener('keydown', (e) => {
+      const hd = find();
+      if (hd === undefined) return;
+      const s = (hd.step ?? 1) * (e.shiftKey ? 5 : 1);
+      const d: Record<string, [number, number]> = {
+        ArrowLeft: [-s, 0],
+        ArrowRight: [s, 0],
+        ArrowUp: [0, s],
+        ArrowDown: [0, -s],
+      };
+      const m = Object.hasOwn(d, e.key) ? d[e.key] : undefined;
+      if (m === undefined) return;
+      e.preventDefault();
+      e.stopPropagation();
+      this.moveHandle(hd, hd.x + m[0], hd.y + m[1]);
+    });
+    let dragging = false;
+    b.addEventListener('pointerdown', (e) => {
+      dragging = true;
+      b.setPointerCapture(e.pointerId);
+      b.focus();
+      e.preventDefault();
+    });
+    b.addEventListener('pointermove', (e) => {
+      const hd = find();
+      if (!dragging || hd === undefined) return;
+      const r = this.canvas.getBoundingClientRect();
+      const [fx, fy] = this.fromCss(e.clientX - r.left, e.clientY - r.top);
+      this.moveHandle(hd, fx, fy);
+    });
+    const end = (): void => {
+      dragging = false;
+    };
+    b.addEventListener('pointerup', end);
+    b.addEventListener('pointercancel', end);
+    return b;
+  }
+
+  private moveHandle(hd: Handle, fx: number, fy: number): void {
+    const step = hd.step ?? 1;
+    const snap = (v: number): number => Number((Math.round(v / step) * step).toFixed(6));
+    const x = Math.min(this.x0 + this.cols - 1, Math.max(this.x0, snap(fx)));
+    const y = Math.min(this.y0 + this.rows - 1, Math.max(this.y0, snap(fy)));
+    if (x === hd.x && y === hd.y) return;
+    this.onHandleMove?.(hd.id, x, y);
+  }
+
+  private placeHandles(): void {
+    for (const hd of this.handles) {
+      const b = this.handleEls.get(hd.id);
+      if (b === undefined) continue;
+      const [px, py] = this.toCss(hd.x, hd.y);
+      b.style.left = `${px}px`;
+      b.style.top = `${py}px`;
+    }
+  }
+
+  private palette(): Palette {
+    const s = getComputedStyle(this.el);
+    return {
+      bg: cssVar(s, '--grid-bg', '#ffffff'),
+      line: cssVar(s, '--grid-line', '#b8b8b8'),
+      lineWidth: Number(cssVar(s, '--grid-line-width', '1')) || 1,
+      axis: cssVar(s, '--fg-muted', '#444444'),
+      fg: cssVar(s, '--fg', '#111111'),
+      accent: cssVar(s, '--accent', '#0b57d0'),
+      accent2: cssVar(s, '--accent-2', '#b3261e'),
+      muted: cssVar(s, '--fg-muted', '#666666'),
+      good: cssVar(s, '--good', '#146c2e'),
+      bad: cssVar(s, '--bad', '#b3261e'),
+    };
+  }
+
+  /** Draws cells, grid, labels, highlights and overlays. Cheap enough to call on every input event. */
+  render(): void {
+    const avail = this.el.clientWidth || 480;
+    const maxCell = this.opts.maxCell ?? 48;
+    const cell = Math.max(8, Math.min(maxCell, Math.floor((avail - MARGIN_LEFT - MARGIN_RIGHT) / this.cols)));
+    this.cell = cell;
+    this.cssW = MARGIN_LEFT + MARGIN_RIGHT + cell * this.cols;
+    this.cssH = MARGIN_TOP + MARGIN_BOTTOM + cell * this.rows;
+    const dpr = fitToDevice(this.canvas, this.cssW, this.cssH);
+    this.canvas.dataset.cell = String(cell);
+    this.canvas.dataset.left = String(MARGIN_LEFT);
+    this.canvas.dataset.top = String(MARGIN_TOP);
+    this.canvas.dataset.x0 = String(this.x0);
+    this.canvas.dataset.y0 = String(this.y0);
+    this.canvas.dataset.rows = String(this.rows);
+    const ctx = this.canvas.getContext('2d');
+    if (ctx === null) return;
+    const p = this.palette();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, this.cssW, this.cssH);
+    ctx.fillStyle = p.bg;
+    ctx.fillRect(MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
+
+    // Cells: the framebuffer 1:1 into a small canvas, then enlarged without smoothing.
+    if (this.small.width !== this.cols) this.small.width = this.cols;
+    if (this.small.height !== this.rows) this.small.height = this.rows;
+    const sctx = this.small.getContext('2d');
+    if (sctx !== null) {
+      present(sctx, this.fb);
+      ctx.imageSmoothingEnabled = false;
+      ctx.drawImage(this.small, MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
+    }
+
+    // Cell borders.
+    ctx.strokeStyle = p.line;
+    ctx.lineWidth = p.lineWidth;
+    ctx.beginPath();
+    for (let i = 0; i <= this.cols; i++) {
+      const x = MARGIN_LEFT + i * cell;
+      ctx.moveTo(x, MARGIN_TOP);
+      ctx.lineTo(x, MARGIN_TOP + this.rows * cell);
+    }
+    for (let j = 0; j <= this.rows; j++) {
+      const y = MARGIN_TOP + j * cell;
+      ctx.moveTo(MARGIN_LEFT, y);
+      ctx.lineTo(MARGIN_LEFT + this.cols * cell, y);
+    }
+    ctx.stroke();
+
+    // Integer axis labels at the cell centres (y up).
+    ctx.fillStyle = p.axis;
+    const fontPx = Math.max(10, Math.min(14, cell * 0.5));
+    ctx.font = `${fontPx}px system-ui, sans-serif`;
+    const every = cell < 16 ? 5 : cell < 22 ? 2 : 1;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    for (let x = this.x0; x < this.x0 + this.cols; x++) {
+      if (x % every !== 0) continue;
+      const [px] = this.toCss(x, this.y0);
+      ctx.fillText(String(x), px, MARGIN_TOP + this.rows * cell + 4);
+    }
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    for (let y = this.y0; y < this.y0 + this.rows; y++) {
+      if (y % every !== 0) continue;
+      const [, py] = this.toCss(this.x0, y);
+      ctx.fillText(String(y), MARGIN_LEFT - 5, py);
+    }
+
+    for (const hl of this.highlights) this.drawHighlight(ctx, hl, p);
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
+    ctx.clip();
+    for (const o of this.overlays) this.drawOverlay(ctx, o, p);
+    ctx.restore();
+    this.placeHandles();
+  }
+
+  private colorOf(style: OverlayStyle | undefined, p: Palette): string {
+    switch (style) {
+      case 'accent':
+        return p.accent2;
+      case 'muted':
+        return p.muted;
+      case 'good':
+        return p.good;
+      case 'bad':
+        return p.bad;
+      case 'scan':
+        return p.accent2;
+      case 'edge':
+        return p.fg;
+      default:
+        return p.accent;
+    }
+  }
+
+  private drawHighlight(ctx: CanvasRenderingContext2D, hl: Highlight, p: Palette): void {
+    if (!this.inGrid(hl.x, hl.y)) return;
+    const [cx, cy] = this.toCss(hl.x, hl.y);
+    const c = this.cell;
+    ctx.save();
+    ctx.lineWidth = Math.max(2, c * 0.12);
+    ctx.strokeStyle = hl.kind === 'diff' ? p.bad : hl.kind === 'mark' ? p.good : hl.kind === 'cursor' ? p.fg : p.accent2;
+    if (hl.kind === 'cursor') ctx.setLineDash([c * 0.2, c * 0.12]);
+    const inset = ctx.lineWidth / 2 + 1;
+    ctx.strokeRect(cx - c / 2 + inset, cy - c / 2 + inset, c - 2 * inset, c - 2 * inset);
+    if (hl.kind === 'diff') {
+      ctx.beginPath();
+      ctx.moveTo(cx - c / 3, cy - c / 3);
+      ctx.lineTo(cx + c / 3, cy + c / 3);
+      ctx.moveTo(cx + c / 3, cy - c / 3);
+      ctx.lineTo(cx - c / 3, cy + c / 3);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  private drawOverlay(ctx: CanvasRenderingContext2D, o: Overlay, p: Palette): void {
+    const col = this.colorOf(o.style, p);
+    ctx.strokeStyle = col;
+    ctx.fillStyle = col;
+    ctx.lineWidth = Math.max(1.5, this.cell * 0.08) * (p.lineWidth > 1 ? 1.5 : 1);
+    ctx.setLineDash([]);
+    switch (o.kind) {
+      case 'segment': {
+        if (o.dashed === true) ctx.setLineDash([6, 4]);
+        const [ax, ay] = this.toCss(o.a[0], o.a[1]);
+        const [bx, by] = this.toCss(o.b[0], o.b[1]);
+        ctx.beginPath();
+        ctx.moveTo(ax, ay);
+        ctx.lineTo(bx, by);
+        ctx.stroke();
+        break;
+      }
+      case 'polygon': {
+        ctx.beginPath();
+        o.points.forEach((q, i) => {
+          const [x, y] = this.toCss(q[0], q[1]);
+          if (i === 0) ctx.moveTo(x, y);
+          else ctx.lineTo(x, y);
+        });
+        if (o.closed !== false) ctx.closePath();
+        ctx.stroke();
+        break;
+      }
+      case 'point': {
+        const [x, y] = this.toCss(o.p[0], o.p[1]);
+        ctx.beginPath();
+        ctx.arc(x, y, Math.max(3, this.cell * 0.14), 0, Math.PI * 2);
+        ctx.fill();
+        if (o.label !== undefined) this.text(ctx, o.label, x + 6, y - 6, p);
+        break;
+      }
+      case 'arrow': {
+        const [ax, ay] = this.toCss(o.from[0], o.from[1]);
+        const [bx, by] = this.toCss(o.to[0], o.to[1]);
+        ctx.beginPath();
+        ctx.moveTo(ax, ay);
+        ctx.lineTo(bx, by);
+        ctx.stroke();
+        const ang = Math.atan2(by - ay, bx - ax);
+        const len = Math.max(8, this.cell * 0.35);
+        ctx.beginPath();
+        ctx.moveTo(bx, by);
+        ctx.lineTo(bx - len * Math.cos(ang - 0.4), by - len * Math.sin(ang - 0.4));
+        ctx.lineTo(bx - len * Math.cos(ang + 0.4), by - len * Math.sin(ang + 0.4));
+        ctx.closePath();
+        ctx.fill();
+        if (o.label !== undefined) this.text(ctx, o.label, bx + 6, by - 6, p);
+        break;
+      }
+      case 'label': {
+        const [x, y] = this.toCss(o.at[0], o.at[1]);
+        this.text(ctx, o.text, x, y, p);
+        break;
+      }
+      case 'hline': {
+        const [, y] = this.toCss(this.x0, o.y);
+        ctx.setLineDash([8, 5]);
+        ctx.beginPath();
+        ctx.moveTo(MARGIN_LEFT, y);
+        ctx.lineTo(MARGIN_LEFT + this.cols * this.cell, y);
+        ctx.stroke();
+        break;
+      }
+    }
+  }
+
+  private text(ctx: CanvasRenderingContext2D, s: string, x: number, y: number, p: Palette): void {
+    ctx.save();
+    ctx.font = `600 ${Math.max(12, Math.min(16, this.cell * 0.5))}px system-ui, sans-serif`;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'bottom';
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = p.bg;
+    ctx.strokeText(s, x, y);
+    ctx.fillStyle = p.fg;
+    ctx.fillText(s, x, y);
+    ctx.restore();
+  }
+
+  destroy(): void {
+    this.resize?.disconnect();
+    window.removeEventListener('cgc-theme', this.onTheme);
+  }
+}

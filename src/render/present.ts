@@ -1,0 +1,34 @@
+// Presenting a framebuffer into a canvas: the app's only putImageData, one ImageData per size, reused every frame.
+import type { Framebuffer } from './framebuffer';
+
+const cache = new WeakMap<Framebuffer, ImageData>();
+
+/** The ImageData that shares the framebuffer's memory (made once per framebuffer, i.e. once per size). */
+export function imageDataOf(fb: Framebuffer): ImageData {
+  let img = cache.get(fb);
+  if (img === undefined) {
+    img = new ImageData(fb.bytes, fb.width, fb.height);
+    cache.set(fb, img);
+  }
+  return img;
+}
+
+/** Copies the framebuffer 1:1 into a 2D context at (dx, dy). */
+export function present(ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D, fb: Framebuffer, dx = 0, dy = 0): void {
+  ctx.putImageData(imageDataOf(fb), dx, dy);
+}
+
+/**
+ * Sizes a canvas' backing store to its CSS size times devicePixelRatio, so that it is crisp on a projector
+ * and a phone; returns the scale from CSS pixels to device pixels. Only resizes when the size changed.
+ */
+export function fitToDevice(canvas: HTMLCanvasElement, cssWidth: number, cssHeight: number): number {
+  const dpr = typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? Math.min(devicePixelRatio, 4) : 1;
+  const w = Math.max(1, Math.round(cssWidth * dpr));
+  const hgt = Math.max(1, Math.round(cssHeight * dpr));
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== hgt) canvas.height = hgt;
+  canvas.style.width = `${cssWidth}px`;
+  canvas.style.height = `${cssHeight}px`;
+  return dpr;
+}

@@ -1,0 +1,115 @@
+// Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
+import { h, uid } from './dom';
+import { shellMsg } from '../../app/messages';
+import { fmt } from '../../app/i18n';
+import type { ParamTable, ParamValues, Spec } from '../../app/params';
+
+/** A slider and a number field for one value; a bad typed value is marked and not passed on. */
+export class SliderField {
+  readonly el: HTMLElement;
+  private readonly range: HTMLInputElement;
+  private readonly field: HTMLInputElement;
+  private readonly error: HTMLElement;
+  private readonly labelEl: HTMLElement;
+
+  constructor(
+    label: string,
+    private readonly min: number,
+    private readonly max: number,
+    step: number,
+    value: number,
+    private readonly onChange: (v: number) => void,
+  ) {
+    const id = uid('f');
+    this.labelEl = h('label', { for: id }, label);
+    this.range = h('input', { type: 'range', min, max, step, value, 'aria-label': label, tabindex: -1 });
+    this.field = h('input', { type: 'number', id, min, max, step, value, inputmode: 'decimal' });
+    this.error = h('span', { class: 'field-error', id: `${id}-err`, 'aria-live': 'polite' });
+    this.field.setAttribute('aria-describedby', `${id}-err`);
+    this.el = h('div', { class: 'slider-field' }, this.labelEl, this.range, this.field, this.error);
+    this.range.addEventListener('input', () => {
+      const v = Number(this.range.value);
+      this.field.value = String(v);
+      this.clearError();
+      this.onChange(v);
+    });
+    this.field.addEventListener('input', () => this.fromField());
+  }
+
+  private fromField(): void {
+    const text = this.field.value.trim();
+    const v = text === '' ? NaN : Number(text);
+    if (!Number.isFinite(v)) return this.setError(shellMsg.t('invalidNumber'));
+    if (v < this.min || v > this.max) {
+      return this.setError(shellMsg.t('outOfRange', { min: fmt(this.min), max: fmt(this.max) }));
+    }
+    this.clearError();
+    this.range.value = String(v);
+    this.onChange(v);
+  }
+
+  private setError(text: string): void {
+    this.error.textContent = text;
+    this.field.setAttribute('aria-invalid', 'true');
+  }
+
+  private clearError(): void {
+    this.error.textContent = '';
+    this.field.removeAttribute('aria-invalid');
+  }
+
+  set(v: number): void {
+    if (document.activeElement !== this.field) this.field.value = String(v);
+    this.range.value = String(v);
+    this.clearError();
+  }
+}
+
+/** Controls for every non-custom parameter of a table; `labelOf` resolves a label key in the widget's catalogue. */
+export class ParamControls<T extends ParamTable> {
+  readonly el: HTMLElement;
+  private readonly setters = new Map<string, (v: unknown) => void>();
+
+  constructor(
+    table: T,
+    labelOf: (key: string) => string,
+    values: ParamValues<T>,
+    onChange: (key: keyof T & string, value: unknown) => void,
+    choiceLabel: (key: string, choice: string) => string = (_k, c) => c,
+  ) {
+    this.el = h('div', { class: 'controls' });
+    const vals = values as Record<string, unknown>;
+    for (const key of Object.keys(table)) {
+      const spec: Spec<unknown> | undefined = table[key];
+      if (spec === undefined || spec.kind === 'custom') continue;
+      const label = labelOf(spec.label);
+      const emit = (v: unknown): void => onChange(key, v);
+      if (spec.kind === 'int' || spec.kind === 'number') {
+        const f = new SliderField(label, spec.min ?? 0, spec.max ?? 1, spec.step ?? 1, Number(vals[key]), emit);
+        this.setters.set(key, (v) => f.set(Number(v)));
+        this.el.append(f.el);
+      } else if (spec.kind === 'bool') {
+        const box = h('input', { type: 'checkbox', checked: vals[key] === true });
+        box.addEventListener('change', () => emit(box.checked));
+        this.setters.set(key, (v) => (box.checked = v === true));
+        this.el.append(h('label', { class: 'check' }, box, ` ${label}`));
+      } else {
+        const id = uid('c');
+        const sel = h(
+          'select',
+          { id },
+          ...(spec.choices ?? []).map((c) => h('option', { value: c, selected: c === vals[key] }, choiceLabel(key, c))),
+        );
+        sel.addEventListener('change', () => emit(sel.value));
+        this.setters.set(key, (v) => (sel.value = String(v)));
+        this.el.append(h('div', { class: 'select-field' }, h('label', { for: id }, label), sel));
+      }
+    }
+  }
+
+  /** Shows new values (after a model change that did not come from these controls). */
+  set(values: ParamValues<T>): void {
+    const vals = values as Record<string, unknown>;
+    for (const [key, set] of this.setters) set(vals[key]);
+  }
+}

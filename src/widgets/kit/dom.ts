@@ -1,0 +1,40 @@
+// A tiny element builder: attributes through setAttribute, text through textContent, never HTML strings.
+
+export type Child = Node | string | null | undefined | false;
+export type Attrs = Record<string, string | number | boolean | undefined | null>;
+
+/** Creates `<tag>` with the given attributes (false/null/undefined are left out) and children. */
+export function h<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Attrs = {},
+  ...children: Child[]
+): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [name, value] of Object.entries(attrs)) {
+    if (value === undefined || value === null || value === false) continue;
+    if (name === 'style') throw new Error('inline style attributes break the CSP; use classes or el.style');
+    el.setAttribute(name, value === true ? '' : String(value));
+  }
+  append(el, ...children);
+  return el;
+}
+
+export function append(el: Element, ...children: Child[]): void {
+  for (const c of children) {
+    if (c === null || c === undefined || c === false) continue;
+    el.append(typeof c === 'string' ? document.createTextNode(c) : c);
+  }
+}
+
+/** Replaces all children of `el`. */
+export function replace(el: Element, ...children: Child[]): void {
+  el.replaceChildren();
+  append(el, ...children);
+}
+
+let nextId = 0;
+/** A document-unique id for label/aria wiring. */
+export function uid(prefix = 'id'): string {
+  nextId += 1;
+  return `${prefix}-${nextId}`;
+}

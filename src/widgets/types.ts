@@ -1,0 +1,31 @@
+// What a widget is to the shell: a parameter table, a mount function, and optional step/reset hooks.
+import type { ParamTable, ParamValues } from '../app/params';
+
+export interface WidgetContext<T extends ParamTable> {
+  /** The parameters decoded from the link (defaults where absent or invalid). */
+  values: ParamValues<T>;
+  /** Call after every change of a parameter: the shell rewrites the link (without a history entry). */
+  setParams(values: ParamValues<T>): void;
+  /** What `save()` returned before a language switch remounted the widget. */
+  restored: unknown;
+}
+
+export interface WidgetInstance {
+  /** Presenter keys and remotes: one step forward (+1) or back (−1). */
+  step?(delta: 1 | -1): void;
+  /** Presenter Home key: back to the first step. */
+  reset?(): void;
+  /** Transient state (cursor, selection) kept across a remount. */
+  save?(): unknown;
+  destroy(): void;
+}
+
+export interface WidgetDef<T extends ParamTable = ParamTable> {
+  params: T;
+  mount(host: HTMLElement, ctx: WidgetContext<T>): WidgetInstance;
+}
+
+/** Keeps the parameter table's type while erasing it for the chapter's list. */
+export function defineWidget<T extends ParamTable>(def: WidgetDef<T>): WidgetDef {
+  return def;
+}
