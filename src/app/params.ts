@@ -24,7 +24,7 @@ export type ParamTable = Readonly<Record<string, Spec<any>>>;
 export type ParamValues<T extends ParamTable> = { -readonly [P in keyof T]: T[P] extends Spec<infer V> ? V : never };
 
 const INT = /^-?\d{1,9}$/;
-const NUM = /^-?(\d{1,15}(\.\d{0,15})?|\.\d{1,15})([eE][-+]?\d{1,3})?$/;
+const NUM = /^-?(\d{1,20}(\.\d{0,30})?|\.\d{1,30})([eE][-+]?\d{1,3})?$/;
 
 function clampNum(v: number, min: number, max: number): number {
   return v < min ? min : v > max ? max : v;

@@ -1,5 +1,5 @@
 // The "Raster images" model: the parameter table, the painted cells, and pure actions on them.
-import { choice, custom, int, type ParamValues } from '../../app/params';
+import { choice, custom, defaults, int, type ParamValues } from '../../app/params';
 
 /** The paint palette; index 0 is "empty" (transparent black). Letters a…i encode the cells in a link. */
 export const PALETTE = [
@@ -140,4 +140,10 @@ export function reduce(s: State, a: Action): State {
       return { p: { ...s.p, x: k - row * w, y: h - 1 - row } };
     }
   }
+}
+
+/** The state of a fresh widget (the table's defaults, cells fitted to the size). */
+export function defaultsState(): State {
+  const p = defaults(params);
+  return { p: { ...p, cells: fitCells(p.cells, p.w, p.h).cells } };
 }

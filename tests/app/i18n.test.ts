@@ -1,0 +1,46 @@
+import { describe, expect, it } from 'vitest';
+import { fmt, type Messages } from '../../src/app/i18n';
+
+// Every catalogue is a module named messages.ts (or the chapter catalogue); each exports Messages objects.
+const modules = import.meta.glob<Record<string, unknown>>(['../../src/**/messages.ts', '../../src/chapters/catalog.ts'], { eager: true });
+
+function catalogues(): Array<[string, Messages<string>]> {
+  const out: Array<[string, Messages<string>]> = [];
+  for (const [file, mod] of Object.entries(modules)) {
+    for (const [name, value] of Object.entries(mod)) {
+      if (typeof value === 'object' && value !== null && 'de' in value && 'en' in value && 't' in value) {
+        out.push([`${file}:${name}`, value as Messages<string>]);
+      }
+    }
+  }
+  return out;
+}
+
+describe('message catalogues', () => {
+  it('are found (the glob is not empty)', () => {
+    expect(catalogues().length).toBeGreaterThanOrEqual(3);
+  });
+
+  it.each(catalogues())('%s: German and English have the same keys, none empty', (_name, m) => {
+    expect(Object.keys(m.en).sort()).toEqual(Object.keys(m.de).sort());
+    for (const lang of ['de', 'en'] as const) {
+      for (const [k, v] of Object.entries(m[lang])) expect(v.trim(), `${lang}.${k}`).not.toBe('');
+    }
+  });
+
+  it.each(catalogues())('%s: both languages use the same placeholders', (_name, m) => {
+    const holes = (s: string): string[] => [...s.matchAll(/\{(\w+)\}/g)].map((x) => x[1] ?? '').sort();
+    for (const k of Object.keys(m.de)) expect(holes(m.en[k] ?? ''), k).toEqual(holes(m.de[k] ?? ''));
+  });
+});
+
+describe('number formatting', () => {
+  it('trims zeros, uses a real minus, and names non-finite values', () => {
+    expect(fmt(1.5)).toBe('1.5');
+    expect(fmt(2)).toBe('2');
+    expect(fmt(-0.0001)).toBe('0');
+    expect(fmt(-3.25)).toBe('−3.25');
+    expect(fmt(NaN)).toBe('NaN');
+    expect(fmt(-Infinity)).toBe('−∞');
+  });
+});
