@@ -1,3 +1,4 @@
 // The core API (../shared/CORE_API.md): pure TypeScript, no DOM, no canvas, no globals.
 export { requireFinite, requireInt, requireFiniteVec } from './errors';
 export * from './colour';
+export * from './transform';
