@@ -43,12 +43,13 @@ export function readMat4(name: string, m: ReadonlyMat4): number[] {
 
 /**
  * Builds a mat3 from its entries written row by row, as the lecture prints matrices; stored column-major.
- * Float64Array keeps the values the UI shows free of float32 rounding (cos 90° stays 6e-17, not -4e-8).
+ * Float64Array keeps the values the UI shows free of float32 rounding (cos 90° stays 6e-17, not -4e-8), and
+ * -0 becomes 0 so a table never prints "-0".
  */
 export function mat3FromRows(rows: readonly (readonly number[])[]): mat3 {
   const out = new Float64Array(9);
   for (let r = 0; r < 3; r++) {
-    for (let c = 0; c < 3; c++) out[c * 3 + r] = rows[r]?.[c] ?? 0;
+    for (let c = 0; c < 3; c++) out[c * 3 + r] = (rows[r]?.[c] ?? 0) + 0;
   }
   return out;
 }
@@ -57,7 +58,7 @@ export function mat3FromRows(rows: readonly (readonly number[])[]): mat3 {
 export function mat4FromRows(rows: readonly (readonly number[])[]): mat4 {
   const out = new Float64Array(16);
   for (let r = 0; r < 4; r++) {
-    for (let c = 0; c < 4; c++) out[c * 4 + r] = rows[r]?.[c] ?? 0;
+    for (let c = 0; c < 4; c++) out[c * 4 + r] = (rows[r]?.[c] ?? 0) + 0;
   }
   return out;
 }
@@ -101,7 +102,7 @@ export function normalize3(name: string, a: Vec3Tuple): Vec3Tuple {
   return [a[0] / len, a[1] / len, a[2] / len];
 }
 
-/** A fresh gl-matrix vec3 (Float64Array) holding `a`. */
+/** A fresh gl-matrix vec3 (Float64Array) holding `a`, with -0 turned into 0 (-0 + 0 is +0). */
 export function toVec3(a: Vec3Tuple): vec3 {
-  return Float64Array.from(a);
+  return Float64Array.from(a, (x) => x + 0);
 }

@@ -409,6 +409,11 @@ describe('composition', () => {
     expect(mat4Rows(translate3(3, 0, -2))[2]).toEqual([0, 0, 1, -2]);
   });
 
+  it('stores no -0, so a printed rotation by 0 shows 0 where -sin sits', () => {
+    expect(Object.is(rotate2(0)[3], 0)).toBe(true);
+    expect(Object.is(rotate3('x', 0)[9], 0)).toBe(true);
+  });
+
   it('rejects a matrix with the wrong length or a NaN entry', () => {
     expect(() => compose2(new Float64Array(16) as unknown as ReadonlyMat3)).toThrow(/exactly 9/);
     const bad = m4();
