@@ -3,3 +3,4 @@ export { requireFinite, requireInt, requireFiniteVec } from './errors';
 export * from './colour';
 export * from './transform';
 export * from './viewing';
+export * from './shading';
