@@ -4,3 +4,4 @@ export * from './colour';
 export * from './transform';
 export * from './viewing';
 export * from './shading';
+export * from './texture';
