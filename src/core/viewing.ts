@@ -67,7 +67,8 @@ function requireNearFar(n: number, f: number): void {
 /**
  * Orthographic projection of the box [l, r] x [b, t] x [-n, -f] onto NDC [-1, 1]^3 (the same numbers as
  * gl-matrix's mat4.ortho). The last row is 0 0 0 1 (the summary's ± belongs to the perspective matrix).
- * n and f may be any distinct values here (a negative near puts the plane behind the camera, as in glOrtho).
+ * n and f are distances in front of the camera, 0 <= n < f (n = 0 is allowed here: no division by z);
+ * glOrtho would also take a negative near, the app does not, so depth always grows away from the camera.
  */
 export function ortho(l: number, r: number, b: number, t: number, n: number, f: number): mat4 {
   for (const [name, v] of [
@@ -81,7 +82,8 @@ export function ortho(l: number, r: number, b: number, t: number, n: number, f: 
     requireFinite(name, v);
   requireDistinct('l', l, 'r', r);
   requireDistinct('b', b, 't', t);
-  requireDistinct('n', n, 'f', f);
+  if (!(n >= 0)) throw new RangeError(`near must be a distance >= 0 in front of the camera, got ${n}`);
+  if (!(f > n)) throw new RangeError(`far must be greater than near (${n}), got ${f}`);
   return mat4FromRows([
     [2 / (r - l), 0, 0, -(r + l) / (r - l)],
     [0, 2 / (t - b), 0, -(t + b) / (t - b)],

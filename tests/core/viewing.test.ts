@@ -215,6 +215,8 @@ describe('projection matrices', () => {
   it('reject degenerate parameters with a RangeError', () => {
     expect(() => ortho(1, 1, 0, 1, 0, 1)).toThrow(/l and r must differ/);
     expect(() => ortho(0, 1, 0, 1, 2, 2)).toThrow(RangeError);
+    expect(() => ortho(0, 1, 0, 1, -1, 2)).toThrow(/near must be a distance >= 0/);
+    expect(() => ortho(0, 1, 0, 1, 0, 2)).not.toThrow();
     expect(() => frustum(-1, 1, -1, 1, 0, 10)).toThrow(/near must be a positive distance/);
     expect(() => frustum(-1, 1, -1, 1, 2, 1)).toThrow(/far must be greater than near/);
     expect(() => perspective(0, 1, 1, 10)).toThrow(/fovY/);
