@@ -409,6 +409,17 @@ describe('composition', () => {
     expect(mat4Rows(translate3(3, 0, -2))[2]).toEqual([0, 0, 1, -2]);
   });
 
+  it('leaves its factors unchanged and returns a fresh matrix each call', () => {
+    const a = rotate2(0.3);
+    const b = translate2(1, 2);
+    const before = [Array.from(a), Array.from(b)];
+    const c1 = compose2(a, b);
+    const c2 = compose2(a, b);
+    expect([Array.from(a), Array.from(b)]).toEqual(before);
+    expect(c1).not.toBe(c2);
+    expect(compose3()).not.toBe(compose3());
+  });
+
   it('stores no -0, so a printed rotation by 0 shows 0 where -sin sits', () => {
     expect(Object.is(rotate2(0)[3], 0)).toBe(true);
     expect(Object.is(rotate3('x', 0)[9], 0)).toBe(true);
