@@ -2,3 +2,8 @@
 export { requireFinite, requireInt, requireFiniteVec } from './errors';
 export { pixelAddress, pixelAtByte } from './image';
 export type { PixelAddress } from './image';
+export * from './colour';
+export * from './transform';
+export * from './viewing';
+export * from './shading';
+export * from './texture';
