@@ -3,6 +3,8 @@ import { defineConfig } from '@playwright/test';
 import { findChromium } from './scripts/browser-path.mjs';
 
 const browser = findChromium();
+// E2E_PORT lets several checkouts run their browser tests at once without sharing a server.
+const port = Number(process.env.E2E_PORT ?? 4173);
 // A system Chromium is launched by path; Playwright's own browser needs no path.
 const executablePath = browser !== null && browser.source !== 'playwright' ? browser.path : undefined;
 
@@ -14,7 +16,7 @@ export default defineConfig({
   reporter: [['list']],
   timeout: 30_000,
   use: {
-    baseURL: 'http://127.0.0.1:4173/',
+    baseURL: `http://127.0.0.1:${port}/`,
     trace: 'off',
     launchOptions: {
       executablePath,
@@ -30,8 +32,8 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: 'npm run preview',
-    url: 'http://127.0.0.1:4173/',
+    command: `npx vite preview --host 127.0.0.1 --port ${port} --strictPort`,
+    url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: false,
     timeout: 60_000,
   },

@@ -83,7 +83,7 @@ test('a copied link reproduces the setup in a new page', async ({ page, context 
   await cell.click({ position: { x: 60, y: 30 } });
   await page.getByRole('button', { name: /Link kopieren|Copy link/ }).click();
   const notice = page.locator('.notice.info');
-  await expect(notice).toContainText('http://127.0.0.1:4173/');
+  await expect(notice).toContainText('http://127.0.0.1:');
   const url = (await notice.locator('span').textContent())?.match(/http:\/\/\S+/)?.[0] ?? '';
   expect(url).toContain('w=20');
   expect(url).toContain('ink=blue');
