@@ -165,3 +165,19 @@ test('presenter mode thickens the grid lines (read from the canvas)', async ({ p
   expect(dark.slice(0, 3)).toEqual([0, 0, 0]);
   expect(grey.slice(0, 3)).not.toEqual([0, 0, 0]);
 });
+
+test('after one visit the app works offline (service worker precache)', async ({ page, context }) => {
+  await page.goto('/#/');
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+  });
+  // Caching finishes before the worker activates; reload so the worker controls the page.
+  await page.reload();
+  await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+  await context.setOffline(true);
+  await page.goto('/#/raster/images');
+  await page.reload();
+  await expect(page.locator('.grid-canvas')).toBeVisible();
+  await expect(page.locator('.katex').first()).toBeVisible();
+  await context.setOffline(false);
+});
