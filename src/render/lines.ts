@@ -1,0 +1,88 @@
+// Fast path for lines: the lecture's all-octant Bresenham written straight into a framebuffer, clipped, no allocation.
+import type { Framebuffer } from './framebuffer';
+
+/** drawLine's coordinate limit: with |v| <= 2^20 every quantity in the clipping jump stays an exact integer. */
+export const DRAW_LINE_LIMIT = 2 ** 20;
+
+function requireLineCoord(name: string, v: number): void {
+  if (!Number.isInteger(v) || Math.abs(v) > DRAW_LINE_LIMIT) {
+    throw new RangeError(`${name} must be an integer framebuffer coordinate with |${name}| <= 2^20, got ${String(v)}`);
+  }
+}
+
+/**
+ * Sets the pixels of the line (x0, row0)–(x1, row1) to the packed colour `rgba`. The coordinates are the
+ * framebuffer's own (x to the right, row down, row 0 at the top), and the pixels are exactly
+ * bresenhamLine(x0, row0, x1, row1) with those numbers, the part outside the framebuffer left out. A
+ * y-up teaching grid should call bresenhamLine and plot its pixels: mirroring a steep line can move a
+ * D == 0 tie to the other pixel, so drawLine(x0, H-1-y0, …) is not always the mirror image.
+ */
+export function drawLine(fb: Framebuffer, x0: number, row0: number, x1: number, row1: number, rgba: number): void {
+  requireLineCoord('x0', x0);
+  requireLineCoord('row0', row0);
+  requireLineCoord('x1', x1);
+  requireLineCoord('row1', row1);
+  const w = fb.width;
+  const h = fb.height;
+  const color = fb.color;
+  // The lecture's normalisation: major axis a (swap x/y when |m| > 1), ends swapped so that a increases.
+  const steep = Math.abs(row1 - row0) > Math.abs(x1 - x0);
+  let a0 = steep ? row0 : x0;
+  let b0 = steep ? x0 : row0;
+  let a1 = steep ? row1 : x1;
+  let b1 = steep ? x1 : row1;
+  if (a0 > a1) {
+    let t = a0;
+    a0 = a1;
+    a1 = t;
+    t = b0;
+    b0 = b1;
+    b1 = t;
+  }
+  const yStep = b1 < b0 ? -1 : 1;
+  const dx = a1 - a0;
+  const dy = Math.abs(b1 - b0);
+  const dDE = -2 * dy;
+  const dDNE = 2 * (dx - dy);
+  const majorLimit = steep ? h : w;
+  const minorLimit = steep ? w : h;
+  // Clip the major axis: jump straight to the first visible step k0 (pixels k0..k1 have 0 <= a < majorLimit).
+  const k0 = a0 < 0 ? -a0 : 0;
+  const k1 = Math.min(dx, majorLimit - 1 - a0);
+  if (k0 > k1) return;
+  // After k steps the minor offset is k·dy/dx rounded to nearest, a half rounded down (the 'E' at D == 0),
+  // and D = dx·(2j + 1) - 2·dy·(k + 1): the loop's invariant, so the jump lands on the loop's own state.
+  const j = dx === 0 ? 0 : Math.floor((2 * k0 * dy + dx - 1) / (2 * dx));
+  let D = dx * (2 * j + 1) - 2 * dy * (k0 + 1);
+  let b = b0 + yStep * j;
+  const majorInc = steep ? w : 1;
+  const minorInc = steep ? yStep : yStep * w;
+  let i = steep ? (a0 + k0) * w + b : b * w + a0 + k0;
+  let n = k1 - k0 + 1;
+  const bEnd = b0 + yStep * (dy === 0 ? 0 : Math.floor((2 * k1 * dy + dx - 1) / (2 * dx)));
+  if (b >= 0 && b < minorLimit && bEnd >= 0 && bEnd < minorLimit) {
+    // Both ends of the visible part are inside, so every pixel between is: no test per pixel.
+    for (; n > 0; n--) {
+      color[i] = rgba;
+      if (D < 0) {
+        i += majorInc + minorInc;
+        D += dDNE;
+      } else {
+        i += majorInc;
+        D += dDE;
+      }
+    }
+    return;
+  }
+  for (; n > 0; n--) {
+    if (b >= 0 && b < minorLimit) color[i] = rgba;
+    if (D < 0) {
+      i += majorInc + minorInc;
+      b += yStep;
+      D += dDNE;
+    } else {
+      i += majorInc;
+      D += dDE;
+    }
+  }
+}

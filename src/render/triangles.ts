@@ -1,0 +1,168 @@
+// Fast path for triangles: edge functions in fixed point, depth test and Gouraud colour, straight into a framebuffer.
+import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
+
+/** Floats per vertex in fillTriangle's vertex array: x, y (framebuffer pixels, row down), z, r, g, b. */
+export const TRIANGLE_VERTEX_STRIDE = 6;
+
+/**
+ * Vertices snap to 1/256 pixel, as hardware rasterisers snap to a subpixel grid: the edge functions are
+ * then integers, exact in a double, so the fill rule never depends on rounding.
+ */
+export const SUBPIXEL = 256;
+
+/** The guard band: |x|, |y| <= 2^14 pixels keeps every edge-function value below 2^48 (exact, see below). */
+export const TRIANGLE_COORD_LIMIT = 2 ** 14;
+
+const ALPHA = LITTLE_ENDIAN ? 0xff000000 : 0xff;
+const R_SHIFT = LITTLE_ENDIAN ? 0 : 24;
+const G_SHIFT = LITTLE_ENDIAN ? 8 : 16;
+const B_SHIFT = LITTLE_ENDIAN ? 16 : 8;
+
+function coord(v: number | undefined, what: string): number {
+  if (v === undefined || !(Math.abs(v) <= TRIANGLE_COORD_LIMIT)) {
+    throw new RangeError(`fillTriangle: vertex ${what} must be a finite number with |${what}| <= 2^14, got ${String(v)}`);
+  }
+  return Math.round(v * SUBPIXEL);
+}
+
+/** A colour channel in [0, 1] (NaN gives 0), scaled to 0..255 plus 0.5 so that `| 0` rounds. */
+function channel(v: number | undefined): number {
+  const c = v !== undefined && v > 0 ? (v < 1 ? v : 1) : 0;
+  return c * 255 + 0.5;
+}
+
+/**
+ * Rasterises the screen-space triangle of vertices ia, ib, ic of `verts` (TRIANGLE_VERTEX_STRIDE floats
+ * each: x, y in framebuffer pixels with pixel centres at integers and y = row, z, and r, g, b in [0, 1])
+ * into `fb`: a pixel is written where its centre is covered (the CORE_API fill rule on the snapped
+ * vertices, either winding; in these y-down coordinates the Direct3D top-left rule) and z < fb.depth
+ * (smaller is nearer). Colour and z are interpolated linearly in screen space (Gouraud). The covered
+ * set equals rasterizeTriangle on the same (x, row) numbers, clipped to the framebuffer. Returns the
+ * number of covered pixels (before the depth test). Allocates nothing.
+ */
+export function fillTriangle(fb: Framebuffer, verts: ArrayLike<number>, ia: number, ib: number, ic: number): number {
+  const oa = ia * TRIANGLE_VERTEX_STRIDE;
+  let ob = ib * TRIANGLE_VERTEX_STRIDE;
+  let oc = ic * TRIANGLE_VERTEX_STRIDE;
+  const xa = coord(verts[oa], 'x');
+  const ya = coord(verts[oa + 1], 'y');
+  let xb = coord(verts[ob], 'x');
+  let yb = coord(verts[ob + 1], 'y');
+  let xc = coord(verts[oc], 'x');
+  let yc = coord(verts[oc + 1], 'y');
+  let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
+  if (area2 === 0) return 0;
+  if (area2 < 0) {
+    // Make the order counter-clockwise (in the numbers, y taken as up) so that the interior is positive.
+    let t = xb;
+    xb = xc;
+    xc = t;
+    t = yb;
+    yb = yc;
+    yc = t;
+    t = ob;
+    ob = oc;
+    oc = t;
+    area2 = -area2;
+  }
+  const w = fb.width;
+  const h = fb.height;
+  // Pixel centres at integers, min-inclusive and max-exclusive: candidates are ceil(min)..ceil(max) - 1.
+  const x0 = Math.max(0, Math.ceil(Math.min(xa, xb, xc) / SUBPIXEL));
+  const x1 = Math.min(w - 1, Math.ceil(Math.max(xa, xb, xc) / SUBPIXEL) - 1);
+  const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
+  const y1 = Math.min(h - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
+  if (x0 > x1 || y0 > y1) return 0;
+
+  // E(P) = A·Px + B·Py + C per edge, interior positive; A, B in subpixel units, P in subpixels.
+  const A0 = yb - yc; // edge b→c (weight of a)
+  const B0 = xc - xb;
+  const C0 = xb * yc - yb * xc;
+  const A1 = yc - ya; // edge c→a (weight of b)
+  const B1 = xa - xc;
+  const C1 = xc * ya - yc * xa;
+  const A2 = ya - yb; // edge a→b (weight of c)
+  const B2 = xb - xa;
+  const C2 = xa * yb - ya * xb;
+  // The fill rule as a bias on integers: E + bias >= 0 means E > 0, or E == 0 on an owned edge (interior
+  // towards +x, or a horizontal edge with interior towards +y).
+  const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
+  const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
+  const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
+  const step0 = A0 * SUBPIXEL;
+  const step1 = A1 * SUBPIXEL;
+  const step2 = A2 * SUBPIXEL;
+
+  // Attributes as planes over the pixel grid: q = (E0·qa + E1·qb + E2·qc) / area2.
+  const inv = 1 / area2;
+  const za = verts[oa + 2] ?? 0;
+  const zb = verts[ob + 2] ?? 0;
+  const zc = verts[oc + 2] ?? 0;
+  const ra = channel(verts[oa + 3]);
+  const ga = channel(verts[oa + 4]);
+  const ba = channel(verts[oa + 5]);
+  const rb = channel(verts[ob + 3]);
+  const gb = channel(verts[ob + 4]);
+  const bb = channel(verts[ob + 5]);
+  const rc = channel(verts[oc + 3]);
+  const gc = channel(verts[oc + 4]);
+  const bc = channel(verts[oc + 5]);
+  const s0 = step0 * inv;
+  const s1 = step1 * inv;
+  const s2 = step2 * inv;
+  const dz = s0 * za + s1 * zb + s2 * zc;
+  const dr = s0 * ra + s1 * rb + s2 * rc;
+  const dg = s0 * ga + s1 * gb + s2 * gc;
+  const db = s0 * ba + s1 * bb + s2 * bc;
+
+  const color = fb.color;
+  const depth = fb.depth;
+  let covered = 0;
+  for (let y = y0; y <= y1; y++) {
+    const py = y * SUBPIXEL;
+    const px = x0 * SUBPIXEL;
+    // Edge values at the row's first candidate (< 2^48 in magnitude: integers, exact).
+    const e0 = A0 * px + B0 * py + C0;
+    const e1 = A1 * px + B1 * py + C1;
+    const e2 = A2 * px + B2 * py + C2;
+    // The row's span from each edge: e + bias + k·step >= 0. The quotient's ceil/floor is exact because
+    // a non-integer quotient lies at least 1/|step| from an integer, far more than its rounding error.
+    let lo = 0;
+    let hi = x1 - x0;
+    const f0 = e0 + bias0;
+    const f1 = e1 + bias1;
+    const f2 = e2 + bias2;
+    if (step0 > 0) lo = Math.max(lo, Math.ceil(-f0 / step0));
+    else if (step0 < 0) hi = Math.min(hi, Math.floor(f0 / -step0));
+    else if (f0 < 0) continue;
+    if (step1 > 0) lo = Math.max(lo, Math.ceil(-f1 / step1));
+    else if (step1 < 0) hi = Math.min(hi, Math.floor(f1 / -step1));
+    else if (f1 < 0) continue;
+    if (step2 > 0) lo = Math.max(lo, Math.ceil(-f2 / step2));
+    else if (step2 < 0) hi = Math.min(hi, Math.floor(f2 / -step2));
+    else if (f2 < 0) continue;
+    if (lo > hi) continue;
+    covered += hi - lo + 1;
+    // Attribute values at the span's first pixel, from the exact edge values (no drift across rows).
+    const l0 = (e0 + lo * step0) * inv;
+    const l1 = (e1 + lo * step1) * inv;
+    const l2 = (e2 + lo * step2) * inv;
+    let z = l0 * za + l1 * zb + l2 * zc;
+    let r = l0 * ra + l1 * rb + l2 * rc;
+    let g = l0 * ga + l1 * gb + l2 * gc;
+    let b = l0 * ba + l1 * bb + l2 * bc;
+    const base = y * w + x0;
+    const end = base + hi;
+    for (let i = base + lo; i <= end; i++) {
+      if (z < (depth[i] ?? 0)) {
+        depth[i] = z;
+        color[i] = ALPHA | ((r | 0) << R_SHIFT) | ((g | 0) << G_SHIFT) | ((b | 0) << B_SHIFT);
+      }
+      z += dz;
+      r += dr;
+      g += dg;
+      b += db;
+    }
+  }
+  return covered;
+}
