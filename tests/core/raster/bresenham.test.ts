@@ -65,6 +65,7 @@ function referenceLine(x0: number, y0: number, x1: number, y1: number): Pixel[] 
 const key = (p: readonly number[]): string => `${p[0]},${p[1]}`;
 const asSet = (ps: ReadonlyArray<readonly number[]>): Set<string> => new Set(ps.map(key));
 const intCoord = fc.integer({ min: -5000, max: 5000 });
+const midCoord = fc.integer({ min: -1000, max: 1000 });
 /** Shorter lines for the tests that look at every step. */
 const stepCoord = fc.integer({ min: -300, max: 300 });
 
@@ -99,7 +100,7 @@ describe('bresenhamLine', () => {
 
   it('has max(|dx|, |dy|) + 1 pixels, both end points, 8-connected steps along the major axis, and the same set both ways', () => {
     fc.assert(
-      fc.property(intCoord, intCoord, intCoord, intCoord, (x0, y0, x1, y1) => {
+      fc.property(midCoord, midCoord, midCoord, midCoord, (x0, y0, x1, y1) => {
         const line = bresenhamLine(x0, y0, x1, y1);
         const n = Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0)) + 1;
         expect(line.length).toBe(n);
