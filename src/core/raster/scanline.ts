@@ -153,7 +153,8 @@ function ceilCrossing(xl: number, yl: number, xu: number, yu: number, y: number,
   let c = Math.ceil(estimate);
   while (orientSign(xl, yl, xu, yu, c - 1, y) <= 0) c--;
   while (orientSign(xl, yl, xu, yu, c, y) > 0) c++;
-  return c;
+  // + 0: no -0 in pixel coordinates (Math.ceil(-0.5) is -0).
+  return c + 0;
 }
 
 /** The intersection from the lower end point (t in [0, 1) along the edge; no accumulation). */
@@ -188,7 +189,7 @@ export function scanlineEdgeTable(polygon: Polygon): EdgeTable {
     const y_lower = lowerIsA ? ya : yb;
     const x_upper = lowerIsA ? xb : xa;
     const y_upper = lowerIsA ? yb : ya;
-    const firstScanline = Math.ceil(y_lower);
+    const firstScanline = Math.ceil(y_lower) + 0;
     const lastScanline = Math.ceil(y_upper) - 1;
     edges.push({
       id: i,
@@ -214,7 +215,7 @@ export function scanlineEdgeTable(polygon: Polygon): EdgeTable {
     const f = crossing[k + 1];
     if (e !== undefined && f !== undefined && e.firstScanline === f.firstScanline) e.next = f.id;
   }
-  return { vertexCount: n, integerVertices, edges, horizontal, yStart: Math.ceil(yMin), yEnd: Math.ceil(yMax) - 1 };
+  return { vertexCount: n, integerVertices, edges, horizontal, yStart: Math.ceil(yMin) + 0, yEnd: Math.ceil(yMax) - 1 };
 }
 
 function isExactInt(v: number): boolean {
