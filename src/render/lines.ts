@@ -61,16 +61,21 @@ export function drawLine(fb: Framebuffer, x0: number, row0: number, x1: number, 
   let n = k1 - k0 + 1;
   const bEnd = b0 + yStep * (dy === 0 ? 0 : Math.floor((2 * k1 * dy + dx - 1) / (2 * dx)));
   if (b >= 0 && b < minorLimit && bEnd >= 0 && bEnd < minorLimit) {
-    // Both ends of the visible part are inside, so every pixel between is: no test per pixel.
-    for (; n > 0; n--) {
-      color[i] = rgba;
-      if (D < 0) {
-        i += majorInc + minorInc;
-        D += dDNE;
-      } else {
-        i += majorInc;
-        D += dDE;
-      }
+    // Both ends of the visible part are inside, so every pixel between is: no test per pixel. The
+    // decision D < 0 is taken without a branch (its sign as a mask), since for most slopes it
+    // alternates unpredictably. |D| <= 2(dx + dy) < 2^23, so D stays an int32 and >> 31 is its sign.
+    // Everything as int32 (| 0), so that the loop runs on integer registers.
+    const dE = dDE | 0;
+    const dNE = (dDNE - dDE) | 0;
+    const incE = majorInc | 0;
+    const incNE = minorInc | 0;
+    let d = D | 0;
+    let k = i | 0;
+    for (let left = n | 0; left > 0; left--) {
+      color[k] = rgba;
+      const ne = d >> 31;
+      k = (k + incE + (incNE & ne)) | 0;
+      d = (d + dE + (dNE & ne)) | 0;
     }
     return;
   }
