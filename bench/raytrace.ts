@@ -104,8 +104,8 @@ function traceThree(bvh: MeshBVH, rays: Rays, tOut: Float64Array): number {
   let hits = 0;
   for (let r = 0; r < rays.count; r++) {
     const k = r * 3;
-    ray.origin.set(o[k]!, o[k + 1]!, o[k + 2]!);
-    ray.direction.set(d[k]!, d[k + 1]!, d[k + 2]!);
+    ray.origin.set(o[k]!, o[k + 1]!, o[k + 2]);
+    ray.direction.set(d[k]!, d[k + 1]!, d[k + 2]);
     const res = bvh.raycastFirst(ray, DoubleSide, 0, Infinity);
     if (res !== null) {
       hits++;

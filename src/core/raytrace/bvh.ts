@@ -104,31 +104,22 @@ function writeNodeLink(u32: Uint32Array, node: number, link: number, count: numb
 const BOX_PAD = 2 ** -16;
 
 // ------------------------------------------------------------------------------- the triangle test
-// One triangle is 10 doubles: vertex A, the edges E1 = B - A and E2 = C - A, and the parallel threshold
-// PARALLEL_EPS·|E1|·|E2| (times |d| per ray). The BVH and the brute force both fill this with
-// prepareTriangle and test it with hitTriangle, so they compute bit-identical t for every triangle.
+// One triangle is 10 floats: the vertices A, B, C as given (float32, so the copy is exact) and the parallel
+// threshold PARALLEL_EPS·|B-A|·|C-A| (times |d| per ray). 40 bytes instead of 80 for precomputed edges in
+// double: the test is memory-bound, and B - A of two floats is computed in double the same way every time.
+// The BVH and the brute force both fill this with prepareTriangle and test it with hitTriangle, so they
+// compute bit-identical t for every triangle.
 const TRI_WORDS = 10;
 
-function prepareTriangle(positions: Float32Array, i: number, out: Float64Array, o: number): void {
+function prepareTriangle(positions: Float32Array, i: number, out: Float32Array, o: number): void {
   const p = i * 9;
-  const ax = positions[p]!; // typed-array reads inside the length checked by the caller
-  const ay = positions[p + 1]!;
-  const az = positions[p + 2]!;
-  const e1x = positions[p + 3]! - ax;
-  const e1y = positions[p + 4]! - ay;
-  const e1z = positions[p + 5]! - az;
-  const e2x = positions[p + 6]! - ax;
-  const e2y = positions[p + 7]! - ay;
-  const e2z = positions[p + 8]! - az;
-  out[o] = ax;
-  out[o + 1] = ay;
-  out[o + 2] = az;
-  out[o + 3] = e1x;
-  out[o + 4] = e1y;
-  out[o + 5] = e1z;
-  out[o + 6] = e2x;
-  out[o + 7] = e2y;
-  out[o + 8] = e2z;
+  for (let k = 0; k < 9; k++) out[o + k] = positions[p + k]!; // typed-array reads inside the checked length
+  const e1x = positions[p + 3]! - positions[p]!;
+  const e1y = positions[p + 4]! - positions[p + 1]!;
+  const e1z = positions[p + 5]! - positions[p + 2]!;
+  const e2x = positions[p + 6]! - positions[p]!;
+  const e2y = positions[p + 7]! - positions[p + 1]!;
+  const e2z = positions[p + 8]! - positions[p + 2]!;
   out[o + 9] =
     PARALLEL_EPS *
     Math.sqrt(e1x * e1x + e1y * e1y + e1z * e1z) *
@@ -137,11 +128,11 @@ function prepareTriangle(positions: Float32Array, i: number, out: Float64Array, 
 
 /**
  * Möller-Trumbore: the same system as Cramer's rule on [d, A-B, A-C] (beta = u, gamma = v), solved with
- * the edges precomputed. Both windings hit. Returns t > 0, or NaN for no hit (NaN fails every comparison,
- * so the caller needs no extra branch). dLen = |d|.
+ * the edges E1 = B - A, E2 = C - A. Both windings hit. Returns t > 0, or NaN for no hit (NaN fails every
+ * comparison, so the caller needs no extra branch). dLen = |d|.
  */
 function hitTriangle(
-  tri: Float64Array,
+  tri: Float32Array,
   o: number,
   ox: number,
   oy: number,
@@ -151,12 +142,15 @@ function hitTriangle(
   dz: number,
   dLen: number,
 ): number {
-  const e1x = tri[o + 3]!;
-  const e1y = tri[o + 4]!;
-  const e1z = tri[o + 5]!;
-  const e2x = tri[o + 6]!;
-  const e2y = tri[o + 7]!;
-  const e2z = tri[o + 8]!;
+  const ax = tri[o]!;
+  const ay = tri[o + 1]!;
+  const az = tri[o + 2]!;
+  const e1x = tri[o + 3]! - ax;
+  const e1y = tri[o + 4]! - ay;
+  const e1z = tri[o + 5]! - az;
+  const e2x = tri[o + 6]! - ax;
+  const e2y = tri[o + 7]! - ay;
+  const e2z = tri[o + 8]! - az;
   const px = dy * e2z - dz * e2y;
   const py = dz * e2x - dx * e2z;
   const pz = dx * e2y - dy * e2x;
@@ -164,9 +158,9 @@ function hitTriangle(
   const thr = tri[o + 9]! * dLen;
   if (det < thr && det > -thr) return NaN; // parallel, or a degenerate triangle
   const inv = 1 / det;
-  const tx = ox - tri[o]!;
-  const ty = oy - tri[o + 1]!;
-  const tz = oz - tri[o + 2]!;
+  const tx = ox - ax;
+  const ty = oy - ay;
+  const tz = oz - az;
   const u = (tx * px + ty * py + tz * pz) * inv;
   if (u < 0 || u > 1) return NaN;
   const qx = ty * e1z - tz * e1y;
@@ -206,7 +200,7 @@ function checkPositions(positions: Float32Array): void {
   }
 }
 
-const bruteTri = new Float64Array(TRI_WORDS);
+const bruteTri = new Float32Array(TRI_WORDS);
 
 /**
  * The nearest hit with 0 < t < tMax by testing every triangle: the reference the BVH must equal (same
@@ -254,8 +248,8 @@ class FlatBVH implements BVH {
   constructor(
     private readonly f32: Float32Array,
     private readonly u32: Uint32Array,
-    /** Reordered triangles, TRI_WORDS doubles each, leaf ranges contiguous. */
-    private readonly tris: Float64Array,
+    /** Reordered triangles, TRI_WORDS floats each, leaf ranges contiguous. */
+    private readonly tris: Float32Array,
     /** The soup index of each reordered triangle. */
     private readonly triIndex: Uint32Array,
     private readonly level: Uint8Array,
@@ -400,20 +394,19 @@ class FlatBVH implements BVH {
 
 /** SAH buckets per axis (pbrt uses 12). */
 const BUCKETS = 12;
-/** SAH cost of visiting a node, relative to one triangle test. */
-const TRAVERSAL_COST = 1;
 
-// Build scratch at module scope: bucket counts and boxes per axis, and the sweep's accumulated costs.
-const bucketCount = new Int32Array(3 * BUCKETS);
-const bucketBox = new Float64Array(3 * BUCKETS * 6);
-const sweepCost = new Float64Array(BUCKETS);
-const sweepBox = new Float64Array(6);
+// Build scratch at module scope: per bucket a triangle count and a box (min x y z, max x y z),
+// and the forward sweep's left-side costs.
+const bucketCount = new Int32Array(BUCKETS);
+const bucketMin = new Float64Array(BUCKETS * 3);
+const bucketMax = new Float64Array(BUCKETS * 3);
+const leftCost = new Float64Array(BUCKETS);
 
 interface BuildState {
-  /** Per triangle: box (6 floats) and centroid (3). */
-  box: Float64Array;
-  cen: Float64Array;
-  idx: Uint32Array;
+  /** Per triangle its box (min x y z, max x y z), reordered in place with ids, so scans stay sequential. */
+  box: Float32Array;
+  /** The soup index of the triangle at each position of box. */
+  ids: Uint32Array;
   f32: Float32Array;
   u32: Uint32Array;
   level: Uint8Array;
@@ -421,50 +414,39 @@ interface BuildState {
   depth: number;
   sah: boolean;
   maxLeaf: number;
+  /** Scratch: the current node's box (0..5) and its centroids' box (6..11), centroids doubled. */
   nodeBox: Float64Array;
 }
 
-const area = (b: Float64Array, o: number): number => {
-  const x = b[o + 3]! - b[o]!;
-  const y = b[o + 4]! - b[o + 1]!;
-  const z = b[o + 5]! - b[o + 2]!;
-  return x < 0 ? 0 : 2 * (x * y + y * z + z * x);
-};
-
-function emptyBox(b: Float64Array, o: number): void {
-  b[o] = b[o + 1] = b[o + 2] = Infinity;
-  b[o + 3] = b[o + 4] = b[o + 5] = -Infinity;
-}
-
-function growBox(b: Float64Array, o: number, src: Float64Array, s: number): void {
-  for (let k = 0; k < 3; k++) {
-    if (src[s + k]! < b[o + k]!) b[o + k] = src[s + k]!;
-    if (src[s + k + 3]! > b[o + k + 3]!) b[o + k + 3] = src[s + k + 3]!;
+function swapTriangles(box: Float32Array, ids: Uint32Array, i: number, j: number): void {
+  for (let k = 0; k < 6; k++) {
+    const tmp = box[i * 6 + k]!;
+    box[i * 6 + k] = box[j * 6 + k]!;
+    box[j * 6 + k] = tmp;
   }
+  const tmp = ids[i]!;
+  ids[i] = ids[j]!;
+  ids[j] = tmp;
 }
 
-/** Rearranges idx[lo, hi) so that idx[k] holds the k-th smallest centroid on `axis` (Hoare's quickselect). */
-function selectNth(
-  idx: Uint32Array,
-  cen: Float64Array,
-  axis: number,
-  lo: number,
-  hi: number,
-  k: number,
-): void {
+/** Doubled centroid (min + max) of triangle i on an axis: the factor 2 changes no comparison. */
+const centroid2 = (box: Float32Array, i: number, axis: number): number =>
+  box[i * 6 + axis]! + box[i * 6 + 3 + axis]!;
+
+/** Rearranges [lo, hi) so that position k holds the k-th smallest centroid on `axis` (Hoare's quickselect). */
+function selectNth(s: BuildState, axis: number, lo: number, hi: number, k: number): void {
+  const { box, ids } = s;
   let l = lo;
   let r = hi - 1;
   while (r > l) {
-    const pivot = cen[idx[(l + r) >>> 1]! * 3 + axis]!;
+    const pivot = centroid2(box, (l + r) >>> 1, axis);
     let i = l;
     let j = r;
     while (i <= j) {
-      while (cen[idx[i]! * 3 + axis]! < pivot) i++;
-      while (cen[idx[j]! * 3 + axis]! > pivot) j--;
+      while (centroid2(box, i, axis) < pivot) i++;
+      while (centroid2(box, j, axis) > pivot) j--;
       if (i <= j) {
-        const tmp = idx[i]!;
-        idx[i] = idx[j]!;
-        idx[j] = tmp;
+        swapTriangles(box, ids, i, j);
         i++;
         j--;
       }
@@ -475,125 +457,188 @@ function selectNth(
   }
 }
 
-/** Builds the subtree over idx[start, end) at node index s.nodes (depth-first) and returns that index. */
+/**
+ * Binned SAH over [start, end) on the axis where the centroids spread widest (as pbrt-v4 does: binning all
+ * three axes finds a slightly better tree for three times the build work). Counts and boxes per bucket,
+ * then a forward and a backward sweep give every split's cost in O(buckets). Partitions the range and
+ * returns the split position, or -1 when no split separates the centroids.
+ */
+function sahSplit(s: BuildState, start: number, end: number, axis: number): number {
+  const { box, ids } = s;
+  const nb = s.nodeBox;
+  const n = end - start;
+  const c0 = nb[6 + axis]!;
+  const extent = nb[9 + axis]! - c0;
+  if (!(extent > 0)) return -1;
+  const sc = BUCKETS / extent;
+  bucketCount.fill(0);
+  bucketMin.fill(Infinity);
+  bucketMax.fill(-Infinity);
+  for (let i = start; i < end; i++) {
+    const o = i * 6;
+    const lx = box[o]!;
+    const ly = box[o + 1]!;
+    const lz = box[o + 2]!;
+    const hx = box[o + 3]!;
+    const hy = box[o + 4]!;
+    const hz = box[o + 5]!;
+    const q = Math.min(BUCKETS - 1, ((box[o + axis]! + box[o + 3 + axis]! - c0) * sc) | 0);
+    bucketCount[q]!++;
+    const m = q * 3;
+    if (lx < bucketMin[m]!) bucketMin[m] = lx;
+    if (ly < bucketMin[m + 1]!) bucketMin[m + 1] = ly;
+    if (lz < bucketMin[m + 2]!) bucketMin[m + 2] = lz;
+    if (hx > bucketMax[m]!) bucketMax[m] = hx;
+    if (hy > bucketMax[m + 1]!) bucketMax[m + 1] = hy;
+    if (hz > bucketMax[m + 2]!) bucketMax[m + 2] = hz;
+  }
+  // Forward sweep: the cost share count · area of buckets [0, i], the left side of split i.
+  let mnx = Infinity;
+  let mny = Infinity;
+  let mnz = Infinity;
+  let mxx = -Infinity;
+  let mxy = -Infinity;
+  let mxz = -Infinity;
+  let cnt = 0;
+  for (let i = 0; i < BUCKETS - 1; i++) {
+    const m = i * 3;
+    mnx = Math.min(mnx, bucketMin[m]!);
+    mny = Math.min(mny, bucketMin[m + 1]!);
+    mnz = Math.min(mnz, bucketMin[m + 2]!);
+    mxx = Math.max(mxx, bucketMax[m]!);
+    mxy = Math.max(mxy, bucketMax[m + 1]!);
+    mxz = Math.max(mxz, bucketMax[m + 2]!);
+    cnt += bucketCount[i]!;
+    const x = mxx - mnx;
+    const y = mxy - mny;
+    const z = mxz - mnz;
+    leftCost[i] = cnt === 0 ? 0 : cnt * (x * y + y * z + z * x);
+  }
+  // Backward sweep: add the right side [i + 1, BUCKETS); keep the cheapest split with both sides filled.
+  // (Costs are left unscaled by 2 / parent area: only their order matters here.)
+  mnx = mny = mnz = Infinity;
+  mxx = mxy = mxz = -Infinity;
+  cnt = 0;
+  let bestCost = Infinity;
+  let bestSplit = -1;
+  for (let i = BUCKETS - 1; i >= 1; i--) {
+    const m = i * 3;
+    mnx = Math.min(mnx, bucketMin[m]!);
+    mny = Math.min(mny, bucketMin[m + 1]!);
+    mnz = Math.min(mnz, bucketMin[m + 2]!);
+    mxx = Math.max(mxx, bucketMax[m]!);
+    mxy = Math.max(mxy, bucketMax[m + 1]!);
+    mxz = Math.max(mxz, bucketMax[m + 2]!);
+    cnt += bucketCount[i]!;
+    if (cnt === 0 || cnt === n) continue;
+    const x = mxx - mnx;
+    const y = mxy - mny;
+    const z = mxz - mnz;
+    const cost = leftCost[i - 1]! + cnt * (x * y + y * z + z * x);
+    if (cost < bestCost) {
+      bestCost = cost;
+      bestSplit = i - 1;
+    }
+  }
+  if (bestSplit < 0) return -1;
+  // Partition: buckets <= bestSplit to the left, with the same arithmetic as the binning above.
+  let i = start;
+  let j = end - 1;
+  while (i <= j) {
+    if (Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= bestSplit) {
+      i++;
+    } else {
+      swapTriangles(box, ids, i, j);
+      j--;
+    }
+  }
+  return i;
+}
+
+/** Builds the subtree over [start, end) at node index s.nodes (depth-first) and returns that index. */
 function buildNode(s: BuildState, start: number, end: number, lvl: number): number {
   const node = s.nodes++;
   s.level[node] = lvl;
   if (lvl > s.depth) s.depth = lvl;
-  const { box, cen, idx } = s;
+  const box = s.box;
   const n = end - start;
-  // The node's box and its centroids' box.
+  // The node's box and its (doubled) centroids' box, in one sequential pass.
   const nb = s.nodeBox;
-  emptyBox(nb, 0);
-  emptyBox(nb, 6);
+  let mnx = Infinity,
+    mny = Infinity,
+    mnz = Infinity,
+    mxx = -Infinity,
+    mxy = -Infinity,
+    mxz = -Infinity;
+  let cnx = Infinity,
+    cny = Infinity,
+    cnz = Infinity,
+    cxx = -Infinity,
+    cxy = -Infinity,
+    cxz = -Infinity;
   for (let i = start; i < end; i++) {
-    const t = idx[i]!;
-    growBox(nb, 0, box, t * 6);
-    for (let k = 0; k < 3; k++) {
-      const c = cen[t * 3 + k]!;
-      if (c < nb[6 + k]!) nb[6 + k] = c;
-      if (c > nb[9 + k]!) nb[9 + k] = c;
-    }
+    const o = i * 6;
+    const lx = box[o]!;
+    const ly = box[o + 1]!;
+    const lz = box[o + 2]!;
+    const hx = box[o + 3]!;
+    const hy = box[o + 4]!;
+    const hz = box[o + 5]!;
+    if (lx < mnx) mnx = lx;
+    if (ly < mny) mny = ly;
+    if (lz < mnz) mnz = lz;
+    if (hx > mxx) mxx = hx;
+    if (hy > mxy) mxy = hy;
+    if (hz > mxz) mxz = hz;
+    const cx = lx + hx;
+    const cy = ly + hy;
+    const cz = lz + hz;
+    if (cx < cnx) cnx = cx;
+    if (cy < cny) cny = cy;
+    if (cz < cnz) cnz = cz;
+    if (cx > cxx) cxx = cx;
+    if (cy > cxy) cxy = cy;
+    if (cz > cxz) cxz = cz;
   }
-  const ex = nb[9]! - nb[6]!;
-  const ey = nb[10]! - nb[7]!;
-  const ez = nb[11]! - nb[8]!;
-  const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
-  const extent = axis === 0 ? ex : axis === 1 ? ey : ez;
-  // Its box, written now, since the children reuse the scratch.
+  nb[0] = mnx;
+  nb[1] = mny;
+  nb[2] = mnz;
+  nb[3] = mxx;
+  nb[4] = mxy;
+  nb[5] = mxz;
+  nb[6] = cnx;
+  nb[7] = cny;
+  nb[8] = cnz;
+  nb[9] = cxx;
+  nb[10] = cxy;
+  nb[11] = cxz;
   writeNodeBox(s.f32, node, nb);
-  const parentArea = area(nb, 0);
-
-  let mid = -1;
-  let splitAxis = axis;
   // A depth cap far beyond any sensible tree keeps the stack bounded whatever the input.
-  const mustLeaf = n <= 1 || lvl >= 250;
-  if (!mustLeaf && s.sah && extent > 0) {
-    // Binned SAH on all three axes: count triangles and grow boxes per bucket, then sweep from the left and
-    // from the right so every split position's cost comes out in O(buckets).
-    bucketCount.fill(0);
-    for (let q = 0; q < 3 * BUCKETS; q++) emptyBox(bucketBox, q * 6);
-    const c0x = nb[6]!;
-    const c0y = nb[7]!;
-    const c0z = nb[8]!;
-    const sx = ex > 0 ? BUCKETS / ex : 0;
-    const sy = ey > 0 ? BUCKETS / ey : 0;
-    const sz = ez > 0 ? BUCKETS / ez : 0;
-    for (let i = start; i < end; i++) {
-      const t = idx[i]!;
-      const bx = Math.min(BUCKETS - 1, ((cen[t * 3]! - c0x) * sx) | 0);
-      const by = BUCKETS + Math.min(BUCKETS - 1, ((cen[t * 3 + 1]! - c0y) * sy) | 0);
-      const bz = 2 * BUCKETS + Math.min(BUCKETS - 1, ((cen[t * 3 + 2]! - c0z) * sz) | 0);
-      bucketCount[bx]!++;
-      bucketCount[by]!++;
-      bucketCount[bz]!++;
-      growBox(bucketBox, bx * 6, box, t * 6);
-      growBox(bucketBox, by * 6, box, t * 6);
-      growBox(bucketBox, bz * 6, box, t * 6);
-    }
-    let bestCost = Infinity;
-    let bestAxis = -1;
-    let bestSplit = -1;
-    const acc = sweepBox;
-    for (let a = 0; a < 3; a++) {
-      if ((a === 0 ? ex : a === 1 ? ey : ez) <= 0) continue;
-      const base = a * BUCKETS;
-      // Forward sweep: cost share of buckets [0, i] on the left of split i.
-      emptyBox(acc, 0);
-      let cnt = 0;
-      for (let i = 0; i < BUCKETS - 1; i++) {
-        growBox(acc, 0, bucketBox, (base + i) * 6);
-        cnt += bucketCount[base + i]!;
-        sweepCost[i] = cnt * area(acc, 0);
-      }
-      // Backward sweep: add the right side [i + 1, BUCKETS) and keep the cheapest split with both sides full.
-      emptyBox(acc, 0);
-      cnt = 0;
-      for (let i = BUCKETS - 1; i >= 1; i--) {
-        growBox(acc, 0, bucketBox, (base + i) * 6);
-        cnt += bucketCount[base + i]!;
-        const cost = sweepCost[i - 1]! + cnt * area(acc, 0);
-        if (cnt > 0 && cnt < n && cost < bestCost) {
-          bestCost = cost;
-          bestAxis = a;
-          bestSplit = i - 1;
-        }
-      }
-    }
-    const splitCost = TRAVERSAL_COST + (parentArea > 0 ? bestCost / parentArea : 0);
-    if (bestAxis >= 0 && (n > s.maxLeaf || splitCost < n)) {
-      // Partition by the chosen bucket: left holds buckets <= bestSplit (the same arithmetic as binning).
-      const c0 = bestAxis === 0 ? c0x : bestAxis === 1 ? c0y : c0z;
-      const sc = bestAxis === 0 ? sx : bestAxis === 1 ? sy : sz;
-      let i = start;
-      let j = end - 1;
-      while (i <= j) {
-        const t = idx[i]!;
-        if (Math.min(BUCKETS - 1, ((cen[t * 3 + bestAxis]! - c0) * sc) | 0) <= bestSplit) {
-          i++;
-        } else {
-          idx[i] = idx[j]!;
-          idx[j] = t;
-          j--;
-        }
-      }
-      mid = i;
-      splitAxis = bestAxis;
-    }
-  }
-  if (!mustLeaf && mid < 0 && n > s.maxLeaf) {
-    // The median split (and the fallback when all centroids coincide): halves by count on the widest axis.
-    mid = (start + end) >>> 1;
-    selectNth(idx, cen, axis, start, end, mid);
-  }
-  if (mid < 0) {
+  if (n <= s.maxLeaf || lvl >= 250) {
     writeNodeLink(s.u32, node, start, n, 0);
     return node;
   }
+  // Split on the axis where the centroids spread widest.
+  const ex = cxx - cnx;
+  const ey = cxy - cny;
+  const ez = cxz - cnz;
+  const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
+  let mid = s.sah ? sahSplit(s, start, end, axis) : -1;
+  if (mid < 0) {
+    // The median split (and SAH's fallback when all centroids coincide): halves by count.
+    mid = (start + end) >>> 1;
+    selectNth(s, axis, start, end, mid);
+  }
   buildNode(s, start, mid, lvl + 1);
   const second = buildNode(s, mid, end, lvl + 1);
-  writeNodeLink(s.u32, node, second, 0, splitAxis);
+  writeNodeLink(s.u32, node, second, 0, axis);
   return node;
+}
+
+function nonFinite(positions: Float32Array, t: number): RangeError {
+  let i = t * 9;
+  while (i < t * 9 + 8 && Number.isFinite(positions[i])) i++;
+  return new RangeError(`positions[${i}] (triangle ${t}) must be finite, got ${positions[i]}`);
 }
 
 /**
@@ -611,44 +656,40 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
     throw new RangeError(`maxLeafSize must be an integer in [1, 2^20], got ${maxLeaf}`);
   }
   const n = positions.length / 9;
-  for (let i = 0; i < positions.length; i++) {
-    if (!Number.isFinite(positions[i])) {
-      throw new RangeError(
-        `positions[${i}] (triangle ${Math.floor(i / 9)}) must be finite, got ${positions[i]}`,
-      );
-    }
-  }
   if (n === 0) {
     return new FlatBVH(
       new Float32Array(0),
       new Uint32Array(0),
-      new Float64Array(0),
+      new Float32Array(0),
       new Uint32Array(0),
       new Uint8Array(0),
       0,
       0,
     );
   }
-  const box = new Float64Array(n * 6);
-  const cen = new Float64Array(n * 3);
+  const box = new Float32Array(n * 6);
   for (let t = 0; t < n; t++) {
     for (let k = 0; k < 3; k++) {
       const a = positions[t * 9 + k]!;
       const b = positions[t * 9 + 3 + k]!;
       const c = positions[t * 9 + 6 + k]!;
-      const lo = Math.min(a, b, c);
-      const hi = Math.max(a, b, c);
+      let lo = a < b ? a : b;
+      let hi = a < b ? b : a;
+      if (c < lo) lo = c;
+      if (c > hi) hi = c;
+      // hi - lo is NaN or infinite exactly when one of a, b, c is: one check covers all three.
+      if (!(hi - lo < Infinity)) throw nonFinite(positions, t);
       box[t * 6 + k] = lo;
       box[t * 6 + 3 + k] = hi;
-      cen[t * 3 + k] = 0.5 * (lo + hi);
     }
   }
+  const ids = new Uint32Array(n);
+  for (let t = 0; t < n; t++) ids[t] = t;
   const maxNodes = 2 * n - 1;
   const buffer = new ArrayBuffer(maxNodes * NODE_WORDS * 4);
   const s: BuildState = {
     box,
-    cen,
-    idx: new Uint32Array(n).map((_, i) => i),
+    ids,
     f32: new Float32Array(buffer),
     u32: new Uint32Array(buffer),
     level: new Uint8Array(maxNodes),
@@ -660,8 +701,8 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
   };
   buildNode(s, 0, n, 0);
   // Copy the triangles in leaf order, so that one leaf's triangles are neighbours in memory.
-  const tris = new Float64Array(n * TRI_WORDS);
-  for (let k = 0; k < n; k++) prepareTriangle(positions, s.idx[k]!, tris, k * TRI_WORDS);
+  const tris = new Float32Array(n * TRI_WORDS);
+  for (let k = 0; k < n; k++) prepareTriangle(positions, ids[k]!, tris, k * TRI_WORDS);
   if (stack.length < s.depth + 1) stack = new Int32Array(s.depth + 1);
   const used = new ArrayBuffer(s.nodes * NODE_WORDS * 4);
   new Uint32Array(used).set(s.u32.subarray(0, s.nodes * NODE_WORDS));
@@ -669,7 +710,7 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
     new Float32Array(used),
     new Uint32Array(used),
     tris,
-    s.idx,
+    ids,
     s.level.slice(0, s.nodes),
     s.nodes,
     s.depth,
