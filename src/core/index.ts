@@ -1,7 +1,12 @@
 // The core API (../shared/CORE_API.md): pure TypeScript, no DOM, no canvas, no globals.
 export { requireFinite, requireInt, requireFiniteVec } from './errors';
 export * from './raytrace/intersect';
-export * from './raytrace/bvh';
+export { buildBVH } from './raytrace/bvh';
+export type { BVH, BVHNodeInfo, BVHOptions } from './raytrace/bvh';
+export { intersectBruteForce } from './raytrace/soup';
+export type { Hit, TraversalStats } from './raytrace/soup';
+export { buildKdTree } from './raytrace/kdtree';
+export type { KdTree, KdTreeOptions } from './raytrace/kdtree';
 export * from './raytrace/optics';
 export { mulberry32 } from './raytrace/prng';
 export type { Vec3 } from './raytrace/vec';

@@ -1,21 +1,16 @@
 // Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays, and the brute force it must agree with.
-import { PARALLEL_EPS } from './vec';
 import type { Vec3 } from './vec';
+import {
+  type Hit,
+  type TraversalStats,
+  TRI_WORDS,
+  checkPositions,
+  checkRay,
+  hitTriangle,
+  prepareTriangle,
+} from './soup';
 
-/** The nearest hit of a ray: its parameter t and the index of the triangle in the soup. */
-export interface Hit {
-  t: number;
-  triangle: number;
-}
-
-/** Work counters for the widget: what a BVH saves over brute force (n triangle tests per ray). */
-export interface TraversalStats {
-  rays: number;
-  /** Nodes whose box was tested against a ray. */
-  nodeVisits: number;
-  /** Ray-triangle tests done in leaves. */
-  triangleTests: number;
-}
+export type { Hit, TraversalStats } from './soup';
 
 /** One node as the widget draws it. */
 export interface BVHNodeInfo {
@@ -103,140 +98,6 @@ function writeNodeLink(u32: Uint32Array, node: number, link: number, count: numb
 /** Relative box padding: far above float32 rounding (6e-8) and the triangle test's error at PARALLEL_EPS. */
 const BOX_PAD = 2 ** -16;
 
-// ------------------------------------------------------------------------------- the triangle test
-// One triangle is 10 floats: the vertices A, B, C as given (float32, so the copy is exact) and the parallel
-// threshold PARALLEL_EPS·|B-A|·|C-A| (times |d| per ray). 40 bytes instead of 80 for precomputed edges in
-// double: the test is memory-bound, and B - A of two floats is computed in double the same way every time.
-// The BVH and the brute force both fill this with prepareTriangle and test it with hitTriangle, so they
-// compute bit-identical t for every triangle.
-const TRI_WORDS = 10;
-
-function prepareTriangle(positions: Float32Array, i: number, out: Float32Array, o: number): void {
-  const p = i * 9;
-  for (let k = 0; k < 9; k++) out[o + k] = positions[p + k]!; // typed-array reads inside the checked length
-  const e1x = positions[p + 3]! - positions[p]!;
-  const e1y = positions[p + 4]! - positions[p + 1]!;
-  const e1z = positions[p + 5]! - positions[p + 2]!;
-  const e2x = positions[p + 6]! - positions[p]!;
-  const e2y = positions[p + 7]! - positions[p + 1]!;
-  const e2z = positions[p + 8]! - positions[p + 2]!;
-  out[o + 9] =
-    PARALLEL_EPS *
-    Math.sqrt(e1x * e1x + e1y * e1y + e1z * e1z) *
-    Math.sqrt(e2x * e2x + e2y * e2y + e2z * e2z);
-}
-
-/**
- * Möller-Trumbore: the same system as Cramer's rule on [d, A-B, A-C] (beta = u, gamma = v), solved with
- * the edges E1 = B - A, E2 = C - A. Both windings hit. Returns t > 0, or NaN for no hit (NaN fails every
- * comparison, so the caller needs no extra branch). dLen = |d|.
- */
-function hitTriangle(
-  tri: Float32Array,
-  o: number,
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  dLen: number,
-): number {
-  const ax = tri[o]!;
-  const ay = tri[o + 1]!;
-  const az = tri[o + 2]!;
-  const e1x = tri[o + 3]! - ax;
-  const e1y = tri[o + 4]! - ay;
-  const e1z = tri[o + 5]! - az;
-  const e2x = tri[o + 6]! - ax;
-  const e2y = tri[o + 7]! - ay;
-  const e2z = tri[o + 8]! - az;
-  const px = dy * e2z - dz * e2y;
-  const py = dz * e2x - dx * e2z;
-  const pz = dx * e2y - dy * e2x;
-  const det = e1x * px + e1y * py + e1z * pz;
-  const thr = tri[o + 9]! * dLen;
-  if (det < thr && det > -thr) return NaN; // parallel, or a degenerate triangle
-  const inv = 1 / det;
-  const tx = ox - ax;
-  const ty = oy - ay;
-  const tz = oz - az;
-  const u = (tx * px + ty * py + tz * pz) * inv;
-  if (u < 0 || u > 1) return NaN;
-  const qx = ty * e1z - tz * e1y;
-  const qy = tz * e1x - tx * e1z;
-  const qz = tx * e1y - ty * e1x;
-  const v = (dx * qx + dy * qy + dz * qz) * inv;
-  if (v < 0 || u + v > 1) return NaN;
-  const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
-  return t > 0 ? t : NaN;
-}
-
-function checkRay(
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  tMax: number,
-): void {
-  // x - x is 0 exactly for finite x and NaN for NaN and ±Infinity: six cheap checks per ray.
-  if (ox - ox !== 0 || oy - oy !== 0 || oz - oz !== 0 || dx - dx !== 0 || dy - dy !== 0 || dz - dz !== 0) {
-    throw new RangeError(
-      `the ray needs a finite origin and direction, got (${ox}, ${oy}, ${oz}) + t (${dx}, ${dy}, ${dz})`,
-    );
-  }
-  if (dx === 0 && dy === 0 && dz === 0) throw new RangeError('the ray direction must not be the zero vector');
-  if (Number.isNaN(tMax)) throw new RangeError('tMax must be a number (Infinity for no limit), got NaN');
-}
-
-function checkPositions(positions: Float32Array): void {
-  if (!(positions instanceof Float32Array)) throw new RangeError('positions must be a Float32Array');
-  if (positions.length % 9 !== 0) {
-    throw new RangeError(
-      `positions needs 9 floats per triangle (ax ay az bx by bz cx cy cz), got length ${positions.length}`,
-    );
-  }
-}
-
-const bruteTri = new Float32Array(TRI_WORDS);
-
-/**
- * The nearest hit with 0 < t < tMax by testing every triangle: the reference the BVH must equal (same
- * triangle test; on equal t the lower triangle index wins, in both). Writes hit only when it returns true.
- */
-export function intersectBruteForce(
-  positions: Float32Array,
-  ox: number,
-  oy: number,
-  oz: number,
-  dx: number,
-  dy: number,
-  dz: number,
-  tMax: number,
-  hit: Hit,
-): boolean {
-  checkPositions(positions);
-  checkRay(ox, oy, oz, dx, dy, dz, tMax);
-  const n = positions.length / 9;
-  const dLen = Math.sqrt(dx * dx + dy * dy + dz * dz);
-  let best = tMax;
-  let bestTri = -1;
-  for (let i = 0; i < n; i++) {
-    prepareTriangle(positions, i, bruteTri, 0);
-    const t = hitTriangle(bruteTri, 0, ox, oy, oz, dx, dy, dz, dLen);
-    if (t < best) {
-      best = t;
-      bestTri = i;
-    }
-  }
-  if (bestTri < 0) return false;
-  hit.t = best;
-  hit.triangle = bestTri;
-  return true;
-}
-
 // ------------------------------------------------------------------------------------------ traversal
 
 /** The traversal stack: one entry per level at most, shared (single-threaded), grown by a deeper build. */
@@ -298,6 +159,8 @@ class FlatBVH implements BVH {
     const fx = NODE_MAX + NODE_MIN - nx;
     const fy = NODE_MAX + NODE_MIN + 2 - ny;
     const fz = NODE_MAX + NODE_MIN + 4 - nz;
+    // Bit a set when the ray runs towards -a: picks the near child with one shift by the split axis.
+    const negMask = (ix < 0 ? 1 : 0) | (iy < 0 ? 2 : 0) | (iz < 0 ? 4 : 0);
     let best = tMax;
     let bestTri = -1;
     let visits = 0;
@@ -341,9 +204,7 @@ class FlatBVH implements BVH {
           node = st[--sp]!;
         } else {
           // Near child first: the ray runs towards -axis, so the second (upper) child comes first.
-          const axis = meta & 3;
-          const neg = axis === 0 ? ix < 0 : axis === 1 ? iy < 0 : iz < 0;
-          if (neg) {
+          if ((negMask >>> (meta & 3)) & 1) {
             st[sp++] = node + 1;
             node = u32[b + NODE_LINK]!;
           } else {

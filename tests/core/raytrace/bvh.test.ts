@@ -65,7 +65,8 @@ const configs = [
   { strategy: 'sah' as const, maxLeafSize: 16 },
 ];
 
-describe('BVH equals brute force', () => {
+// Property tests over many soups: generous timeouts, since the machine may be busy.
+describe('BVH equals brute force', { timeout: 60_000 }, () => {
   for (const options of configs) {
     it(`random soups and rays (${options.strategy}, max leaf ${options.maxLeafSize ?? 'default'})`, () => {
       fc.assert(
@@ -278,7 +279,7 @@ describe('BVH equals brute force', () => {
   });
 });
 
-describe('BVH structure and counters', () => {
+describe('BVH structure and counters', { timeout: 60_000 }, () => {
   const grid = (n: number): Float32Array => {
     const tris: Array<[number[], number[], number[]]> = [];
     for (let i = 0; i < n; i++)

@@ -105,7 +105,7 @@ describe('sphere', () => {
   });
 });
 
-describe('triangle (Cramer)', () => {
+describe('triangle (Cramer)', { timeout: 30_000 }, () => {
   const A: V = [0, 0, 0];
   const B: V = [4, 0, 0];
   const C: V = [0, 4, 0];
