@@ -1,9 +1,13 @@
 // The list of benchmark suites `npm run bench` runs (name them to run one: `npm run bench -- raster`).
 import { run as raster } from './raster';
+import { runRaytrace } from './raytrace';
 
 export interface Suite {
   name: string;
   run: () => void | Promise<void>;
 }
 
-export const suites: Suite[] = [{ name: 'raster', run: raster }];
+export const suites: Suite[] = [
+  { name: 'raster', run: raster },
+  { name: 'raytrace', run: runRaytrace },
+];

@@ -1,0 +1,579 @@
+// Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays, and the brute force it must agree with.
+import type { Vec3 } from './vec';
+import {
+  type Hit,
+  type TraversalStats,
+  TRI_WORDS,
+  checkPositions,
+  checkRay,
+  hitTriangle,
+  prepareTriangle,
+} from './soup';
+
+export type { Hit, TraversalStats } from './soup';
+
+/** One node as the widget draws it. */
+export interface BVHNodeInfo {
+  /** Index in the depth-first order (the root is 0, a node's first child is the next index). */
+  node: number;
+  /** 0 for the root. */
+  level: number;
+  min: Vec3;
+  max: Vec3;
+  leaf: boolean;
+  /** Triangles in this node's subtree. */
+  triangleCount: number;
+}
+
+export interface BVHOptions {
+  /** 'sah' (surface area heuristic, the default) or 'median' (the lecture's: split the objects in halves). */
+  strategy?: 'sah' | 'median';
+  /** Nodes with more triangles are always split (where the triangles can be told apart); default 4. */
+  maxLeafSize?: number;
+}
+
+export interface BVH {
+  /** Nearest hit with 0 < t < tMax, written into hit (left alone on a miss); no allocation. */
+  intersect(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMax: number,
+    hit: Hit,
+  ): boolean;
+  /** 0 for an empty soup. */
+  readonly nodeCount: number;
+  /** The deepest node's level (the root is level 0). */
+  readonly depth: number;
+  readonly triangleCount: number;
+  /** Accumulated by every intersect call until resetStats(). */
+  readonly stats: TraversalStats;
+  resetStats(): void;
+  /** The boxes of all nodes on one level (0 = the root), in depth-first order. */
+  nodeBounds(level: number): BVHNodeInfo[];
+}
+
+// ------------------------------------------------------------------------------------ the node layout
+// One node is 8 32-bit words (32 bytes, two nodes per cache line), read through a Float32Array and a
+// Uint32Array view of the same buffer, as pbrt's LinearBVHNode:
+//   f32[0..2] box min x, y, z        f32[3..5] box max x, y, z
+//   u32[6]    leaf: first triangle (into the reordered triangle arrays); interior: the second child's
+//             index (the first child is always the next node: depth-first order)
+//   u32[7]    triangle count << 2 | split axis; count 0 means an interior node
+// The traversal loop inlines these reads for speed; it uses the constants below, and nothing else
+// knows the layout.
+const NODE_WORDS = 8;
+const NODE_MIN = 0;
+const NODE_MAX = 3;
+const NODE_LINK = 6;
+const NODE_META = 7;
+
+const nodeCountOf = (u32: Uint32Array, node: number): number =>
+  (u32[node * NODE_WORDS + NODE_META] ?? 0) >>> 2;
+const nodeLinkOf = (u32: Uint32Array, node: number): number => u32[node * NODE_WORDS + NODE_LINK] ?? 0;
+const nodeIsLeaf = (u32: Uint32Array, node: number): boolean => nodeCountOf(u32, node) > 0;
+
+function writeNodeBox(f32: Float32Array, node: number, box: Float64Array): void {
+  const b = node * NODE_WORDS;
+  for (let k = 0; k < 3; k++) {
+    // Pad outwards, so that rounding in the slab test or in a grazing triangle test never lets a hit fall
+    // just outside its box (the BVH would then miss what the brute force finds).
+    const lo = box[k] as number;
+    const hi = box[k + 3] as number;
+    const pad = (hi - lo + Math.abs(lo) + Math.abs(hi)) * BOX_PAD;
+    f32[b + NODE_MIN + k] = lo - pad;
+    f32[b + NODE_MAX + k] = hi + pad;
+  }
+}
+
+function writeNodeLink(u32: Uint32Array, node: number, link: number, count: number, axis: number): void {
+  const b = node * NODE_WORDS;
+  u32[b + NODE_LINK] = link;
+  u32[b + NODE_META] = (count << 2) | axis;
+}
+
+/** Relative box padding: far above float32 rounding (6e-8) and the triangle test's error at PARALLEL_EPS. */
+const BOX_PAD = 2 ** -16;
+
+// ------------------------------------------------------------------------------------------ traversal
+
+/** The traversal stack: one entry per level at most, shared (single-threaded), grown by a deeper build. */
+let stack = new Int32Array(64);
+
+class FlatBVH implements BVH {
+  readonly stats: TraversalStats = { rays: 0, nodeVisits: 0, triangleTests: 0 };
+
+  constructor(
+    private readonly f32: Float32Array,
+    private readonly u32: Uint32Array,
+    /** Reordered triangles, TRI_WORDS floats each, leaf ranges contiguous. */
+    private readonly tris: Float32Array,
+    /** The soup index of each reordered triangle. */
+    private readonly triIndex: Uint32Array,
+    private readonly level: Uint8Array,
+    readonly nodeCount: number,
+    readonly depth: number,
+  ) {}
+
+  get triangleCount(): number {
+    return this.triIndex.length;
+  }
+
+  resetStats(): void {
+    this.stats.rays = 0;
+    this.stats.nodeVisits = 0;
+    this.stats.triangleTests = 0;
+  }
+
+  intersect(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMax: number,
+    hit: Hit,
+  ): boolean {
+    checkRay(ox, oy, oz, dx, dy, dz, tMax);
+    this.stats.rays++;
+    if (this.nodeCount === 0) return false;
+    const f32 = this.f32;
+    const u32 = this.u32;
+    const tris = this.tris;
+    const triIndex = this.triIndex;
+    const st = stack;
+    const dLen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    // 1/0 = ±Infinity: an axis-parallel ray's slab is then all or nothing; the NaN of 0·Infinity (origin
+    // exactly on a box plane) fails the comparisons below and so leaves the interval alone.
+    const ix = 1 / dx;
+    const iy = 1 / dy;
+    const iz = 1 / dz;
+    // Which box corner is entered first per axis: the near plane's offset within the node.
+    const nx = ix < 0 ? NODE_MAX : NODE_MIN;
+    const ny = (iy < 0 ? NODE_MAX : NODE_MIN) + 1;
+    const nz = (iz < 0 ? NODE_MAX : NODE_MIN) + 2;
+    const fx = NODE_MAX + NODE_MIN - nx;
+    const fy = NODE_MAX + NODE_MIN + 2 - ny;
+    const fz = NODE_MAX + NODE_MIN + 4 - nz;
+    // Bit a set when the ray runs towards -a: picks the near child with one shift by the split axis.
+    const negMask = (ix < 0 ? 1 : 0) | (iy < 0 ? 2 : 0) | (iz < 0 ? 4 : 0);
+    let best = tMax;
+    let bestTri = -1;
+    let visits = 0;
+    let tests = 0;
+    let sp = 0;
+    let node = 0;
+    for (;;) {
+      visits++;
+      const b = node * NODE_WORDS;
+      // Slab test clipped to (0, best): a box behind the ray or beyond the nearest hit so far is skipped.
+      let tn = 0;
+      let tf = best;
+      let s = (f32[b + nx]! - ox) * ix;
+      if (s > tn) tn = s;
+      s = (f32[b + fx]! - ox) * ix;
+      if (s < tf) tf = s;
+      s = (f32[b + ny]! - oy) * iy;
+      if (s > tn) tn = s;
+      s = (f32[b + fy]! - oy) * iy;
+      if (s < tf) tf = s;
+      s = (f32[b + nz]! - oz) * iz;
+      if (s > tn) tn = s;
+      s = (f32[b + fz]! - oz) * iz;
+      if (s < tf) tf = s;
+      if (tn <= tf) {
+        const meta = u32[b + NODE_META]!;
+        const count = meta >>> 2;
+        if (count > 0) {
+          const first = u32[b + NODE_LINK]!;
+          const end = first + count;
+          tests += count;
+          for (let k = first; k < end; k++) {
+            const t = hitTriangle(tris, k * TRI_WORDS, ox, oy, oz, dx, dy, dz, dLen);
+            // Equal t: the lower soup index wins, as in the brute force (which sees them in index order).
+            if (t < best || (t === best && triIndex[k]! < bestTri)) {
+              best = t;
+              bestTri = triIndex[k]!;
+            }
+          }
+          if (sp === 0) break;
+          node = st[--sp]!;
+        } else {
+          // Near child first: the ray runs towards -axis, so the second (upper) child comes first.
+          if ((negMask >>> (meta & 3)) & 1) {
+            st[sp++] = node + 1;
+            node = u32[b + NODE_LINK]!;
+          } else {
+            st[sp++] = u32[b + NODE_LINK]!;
+            node = node + 1;
+          }
+        }
+      } else {
+        if (sp === 0) break;
+        node = st[--sp]!;
+      }
+    }
+    this.stats.nodeVisits += visits;
+    this.stats.triangleTests += tests;
+    if (bestTri < 0) return false;
+    hit.t = best;
+    hit.triangle = bestTri;
+    return true;
+  }
+
+  nodeBounds(level: number): BVHNodeInfo[] {
+    if (!Number.isInteger(level) || level < 0)
+      throw new RangeError(`level must be an integer >= 0, got ${level}`);
+    const out: BVHNodeInfo[] = [];
+    for (let node = 0; node < this.nodeCount; node++) {
+      if (this.level[node] !== level) continue;
+      const b = node * NODE_WORDS;
+      const f = this.f32;
+      out.push({
+        node,
+        level,
+        min: [f[b + NODE_MIN] ?? 0, f[b + NODE_MIN + 1] ?? 0, f[b + NODE_MIN + 2] ?? 0],
+        max: [f[b + NODE_MAX] ?? 0, f[b + NODE_MAX + 1] ?? 0, f[b + NODE_MAX + 2] ?? 0],
+        leaf: nodeIsLeaf(this.u32, node),
+        triangleCount: this.subtreeCount(node),
+      });
+    }
+    return out;
+  }
+
+  private subtreeCount(node: number): number {
+    if (nodeIsLeaf(this.u32, node)) return nodeCountOf(this.u32, node);
+    return this.subtreeCount(node + 1) + this.subtreeCount(nodeLinkOf(this.u32, node));
+  }
+}
+
+// ------------------------------------------------------------------------------------------------ build
+
+/** SAH buckets per axis (pbrt uses 12). */
+const BUCKETS = 12;
+
+// Build scratch at module scope: per bucket a triangle count and a box (min x y z, max x y z),
+// and the forward sweep's left-side costs.
+const bucketCount = new Int32Array(BUCKETS);
+const bucketMin = new Float64Array(BUCKETS * 3);
+const bucketMax = new Float64Array(BUCKETS * 3);
+const leftCost = new Float64Array(BUCKETS);
+
+interface BuildState {
+  /** Per triangle its box (min x y z, max x y z), reordered in place with ids, so scans stay sequential. */
+  box: Float32Array;
+  /** The soup index of the triangle at each position of box. */
+  ids: Uint32Array;
+  f32: Float32Array;
+  u32: Uint32Array;
+  level: Uint8Array;
+  nodes: number;
+  depth: number;
+  sah: boolean;
+  maxLeaf: number;
+  /** Scratch: the current node's box (0..5) and its centroids' box (6..11), centroids doubled. */
+  nodeBox: Float64Array;
+}
+
+function swapTriangles(box: Float32Array, ids: Uint32Array, i: number, j: number): void {
+  for (let k = 0; k < 6; k++) {
+    const tmp = box[i * 6 + k]!;
+    box[i * 6 + k] = box[j * 6 + k]!;
+    box[j * 6 + k] = tmp;
+  }
+  const tmp = ids[i]!;
+  ids[i] = ids[j]!;
+  ids[j] = tmp;
+}
+
+/** Doubled centroid (min + max) of triangle i on an axis: the factor 2 changes no comparison. */
+const centroid2 = (box: Float32Array, i: number, axis: number): number =>
+  box[i * 6 + axis]! + box[i * 6 + 3 + axis]!;
+
+/** Rearranges [lo, hi) so that position k holds the k-th smallest centroid on `axis` (Hoare's quickselect). */
+function selectNth(s: BuildState, axis: number, lo: number, hi: number, k: number): void {
+  const { box, ids } = s;
+  let l = lo;
+  let r = hi - 1;
+  while (r > l) {
+    const pivot = centroid2(box, (l + r) >>> 1, axis);
+    let i = l;
+    let j = r;
+    while (i <= j) {
+      while (centroid2(box, i, axis) < pivot) i++;
+      while (centroid2(box, j, axis) > pivot) j--;
+      if (i <= j) {
+        swapTriangles(box, ids, i, j);
+        i++;
+        j--;
+      }
+    }
+    if (k <= j) r = j;
+    else if (k >= i) l = i;
+    else return;
+  }
+}
+
+/**
+ * Binned SAH over [start, end) on the axis where the centroids spread widest (as pbrt-v4 does: binning all
+ * three axes finds a slightly better tree for three times the build work). Counts and boxes per bucket,
+ * then a forward and a backward sweep give every split's cost in O(buckets). Partitions the range and
+ * returns the split position, or -1 when no split separates the centroids.
+ */
+function sahSplit(s: BuildState, start: number, end: number, axis: number): number {
+  const { box, ids } = s;
+  const nb = s.nodeBox;
+  const n = end - start;
+  const c0 = nb[6 + axis]!;
+  const extent = nb[9 + axis]! - c0;
+  if (!(extent > 0)) return -1;
+  const sc = BUCKETS / extent;
+  bucketCount.fill(0);
+  bucketMin.fill(Infinity);
+  bucketMax.fill(-Infinity);
+  for (let i = start; i < end; i++) {
+    const o = i * 6;
+    const lx = box[o]!;
+    const ly = box[o + 1]!;
+    const lz = box[o + 2]!;
+    const hx = box[o + 3]!;
+    const hy = box[o + 4]!;
+    const hz = box[o + 5]!;
+    const q = Math.min(BUCKETS - 1, ((box[o + axis]! + box[o + 3 + axis]! - c0) * sc) | 0);
+    bucketCount[q]!++;
+    const m = q * 3;
+    if (lx < bucketMin[m]!) bucketMin[m] = lx;
+    if (ly < bucketMin[m + 1]!) bucketMin[m + 1] = ly;
+    if (lz < bucketMin[m + 2]!) bucketMin[m + 2] = lz;
+    if (hx > bucketMax[m]!) bucketMax[m] = hx;
+    if (hy > bucketMax[m + 1]!) bucketMax[m + 1] = hy;
+    if (hz > bucketMax[m + 2]!) bucketMax[m + 2] = hz;
+  }
+  // Forward sweep: the cost share count · area of buckets [0, i], the left side of split i.
+  let mnx = Infinity;
+  let mny = Infinity;
+  let mnz = Infinity;
+  let mxx = -Infinity;
+  let mxy = -Infinity;
+  let mxz = -Infinity;
+  let cnt = 0;
+  for (let i = 0; i < BUCKETS - 1; i++) {
+    const m = i * 3;
+    mnx = Math.min(mnx, bucketMin[m]!);
+    mny = Math.min(mny, bucketMin[m + 1]!);
+    mnz = Math.min(mnz, bucketMin[m + 2]!);
+    mxx = Math.max(mxx, bucketMax[m]!);
+    mxy = Math.max(mxy, bucketMax[m + 1]!);
+    mxz = Math.max(mxz, bucketMax[m + 2]!);
+    cnt += bucketCount[i]!;
+    const x = mxx - mnx;
+    const y = mxy - mny;
+    const z = mxz - mnz;
+    leftCost[i] = cnt === 0 ? 0 : cnt * (x * y + y * z + z * x);
+  }
+  // Backward sweep: add the right side [i + 1, BUCKETS); keep the cheapest split with both sides filled.
+  // (Costs are left unscaled by 2 / parent area: only their order matters here.)
+  mnx = mny = mnz = Infinity;
+  mxx = mxy = mxz = -Infinity;
+  cnt = 0;
+  let bestCost = Infinity;
+  let bestSplit = -1;
+  for (let i = BUCKETS - 1; i >= 1; i--) {
+    const m = i * 3;
+    mnx = Math.min(mnx, bucketMin[m]!);
+    mny = Math.min(mny, bucketMin[m + 1]!);
+    mnz = Math.min(mnz, bucketMin[m + 2]!);
+    mxx = Math.max(mxx, bucketMax[m]!);
+    mxy = Math.max(mxy, bucketMax[m + 1]!);
+    mxz = Math.max(mxz, bucketMax[m + 2]!);
+    cnt += bucketCount[i]!;
+    if (cnt === 0 || cnt === n) continue;
+    const x = mxx - mnx;
+    const y = mxy - mny;
+    const z = mxz - mnz;
+    const cost = leftCost[i - 1]! + cnt * (x * y + y * z + z * x);
+    if (cost < bestCost) {
+      bestCost = cost;
+      bestSplit = i - 1;
+    }
+  }
+  if (bestSplit < 0) return -1;
+  // Partition: buckets <= bestSplit to the left, with the same arithmetic as the binning above.
+  let i = start;
+  let j = end - 1;
+  while (i <= j) {
+    if (Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= bestSplit) {
+      i++;
+    } else {
+      swapTriangles(box, ids, i, j);
+      j--;
+    }
+  }
+  return i;
+}
+
+/** Builds the subtree over [start, end) at node index s.nodes (depth-first) and returns that index. */
+function buildNode(s: BuildState, start: number, end: number, lvl: number): number {
+  const node = s.nodes++;
+  s.level[node] = lvl;
+  if (lvl > s.depth) s.depth = lvl;
+  const box = s.box;
+  const n = end - start;
+  // The node's box and its (doubled) centroids' box, in one sequential pass.
+  const nb = s.nodeBox;
+  let mnx = Infinity,
+    mny = Infinity,
+    mnz = Infinity,
+    mxx = -Infinity,
+    mxy = -Infinity,
+    mxz = -Infinity;
+  let cnx = Infinity,
+    cny = Infinity,
+    cnz = Infinity,
+    cxx = -Infinity,
+    cxy = -Infinity,
+    cxz = -Infinity;
+  for (let i = start; i < end; i++) {
+    const o = i * 6;
+    const lx = box[o]!;
+    const ly = box[o + 1]!;
+    const lz = box[o + 2]!;
+    const hx = box[o + 3]!;
+    const hy = box[o + 4]!;
+    const hz = box[o + 5]!;
+    if (lx < mnx) mnx = lx;
+    if (ly < mny) mny = ly;
+    if (lz < mnz) mnz = lz;
+    if (hx > mxx) mxx = hx;
+    if (hy > mxy) mxy = hy;
+    if (hz > mxz) mxz = hz;
+    const cx = lx + hx;
+    const cy = ly + hy;
+    const cz = lz + hz;
+    if (cx < cnx) cnx = cx;
+    if (cy < cny) cny = cy;
+    if (cz < cnz) cnz = cz;
+    if (cx > cxx) cxx = cx;
+    if (cy > cxy) cxy = cy;
+    if (cz > cxz) cxz = cz;
+  }
+  nb[0] = mnx;
+  nb[1] = mny;
+  nb[2] = mnz;
+  nb[3] = mxx;
+  nb[4] = mxy;
+  nb[5] = mxz;
+  nb[6] = cnx;
+  nb[7] = cny;
+  nb[8] = cnz;
+  nb[9] = cxx;
+  nb[10] = cxy;
+  nb[11] = cxz;
+  writeNodeBox(s.f32, node, nb);
+  // A depth cap far beyond any sensible tree keeps the stack bounded whatever the input.
+  if (n <= s.maxLeaf || lvl >= 250) {
+    writeNodeLink(s.u32, node, start, n, 0);
+    return node;
+  }
+  // Split on the axis where the centroids spread widest.
+  const ex = cxx - cnx;
+  const ey = cxy - cny;
+  const ez = cxz - cnz;
+  const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
+  let mid = s.sah ? sahSplit(s, start, end, axis) : -1;
+  if (mid < 0) {
+    // The median split (and SAH's fallback when all centroids coincide): halves by count.
+    mid = (start + end) >>> 1;
+    selectNth(s, axis, start, end, mid);
+  }
+  buildNode(s, start, mid, lvl + 1);
+  const second = buildNode(s, mid, end, lvl + 1);
+  writeNodeLink(s.u32, node, second, 0, axis);
+  return node;
+}
+
+function nonFinite(positions: Float32Array, t: number): RangeError {
+  let i = t * 9;
+  while (i < t * 9 + 8 && Number.isFinite(positions[i])) i++;
+  return new RangeError(`positions[${i}] (triangle ${t}) must be finite, got ${positions[i]}`);
+}
+
+/**
+ * Builds a BVH over a triangle soup (9 floats per triangle: ax ay az bx by bz cx cy cz). The soup is
+ * copied: changing positions later does not change the BVH.
+ */
+export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH {
+  checkPositions(positions);
+  const strategy = options.strategy ?? 'sah';
+  if (strategy !== 'sah' && strategy !== 'median') {
+    throw new RangeError(`strategy must be 'sah' or 'median', got ${String(strategy)}`);
+  }
+  const maxLeaf = options.maxLeafSize ?? 4;
+  if (!Number.isInteger(maxLeaf) || maxLeaf < 1 || maxLeaf > 1 << 20) {
+    throw new RangeError(`maxLeafSize must be an integer in [1, 2^20], got ${maxLeaf}`);
+  }
+  const n = positions.length / 9;
+  if (n === 0) {
+    return new FlatBVH(
+      new Float32Array(0),
+      new Uint32Array(0),
+      new Float32Array(0),
+      new Uint32Array(0),
+      new Uint8Array(0),
+      0,
+      0,
+    );
+  }
+  const box = new Float32Array(n * 6);
+  for (let t = 0; t < n; t++) {
+    for (let k = 0; k < 3; k++) {
+      const a = positions[t * 9 + k]!;
+      const b = positions[t * 9 + 3 + k]!;
+      const c = positions[t * 9 + 6 + k]!;
+      let lo = a < b ? a : b;
+      let hi = a < b ? b : a;
+      if (c < lo) lo = c;
+      if (c > hi) hi = c;
+      // hi - lo is NaN or infinite exactly when one of a, b, c is: one check covers all three.
+      if (!(hi - lo < Infinity)) throw nonFinite(positions, t);
+      box[t * 6 + k] = lo;
+      box[t * 6 + 3 + k] = hi;
+    }
+  }
+  const ids = new Uint32Array(n);
+  for (let t = 0; t < n; t++) ids[t] = t;
+  const maxNodes = 2 * n - 1;
+  const buffer = new ArrayBuffer(maxNodes * NODE_WORDS * 4);
+  const s: BuildState = {
+    box,
+    ids,
+    f32: new Float32Array(buffer),
+    u32: new Uint32Array(buffer),
+    level: new Uint8Array(maxNodes),
+    nodes: 0,
+    depth: 0,
+    sah: strategy === 'sah',
+    maxLeaf,
+    nodeBox: new Float64Array(12),
+  };
+  buildNode(s, 0, n, 0);
+  // Copy the triangles in leaf order, so that one leaf's triangles are neighbours in memory.
+  const tris = new Float32Array(n * TRI_WORDS);
+  for (let k = 0; k < n; k++) prepareTriangle(positions, ids[k]!, tris, k * TRI_WORDS);
+  if (stack.length < s.depth + 1) stack = new Int32Array(s.depth + 1);
+  const used = new ArrayBuffer(s.nodes * NODE_WORDS * 4);
+  new Uint32Array(used).set(s.u32.subarray(0, s.nodes * NODE_WORDS));
+  return new FlatBVH(
+    new Float32Array(used),
+    new Uint32Array(used),
+    tris,
+    ids,
+    s.level.slice(0, s.nodes),
+    s.nodes,
+    s.depth,
+  );
+}
