@@ -1,0 +1,48 @@
+// The exercise engine's data: an exercise is made from a seed by a generator, with its expected answer as
+// fields to check and a worked solution built from the same core trace the widgets show.
+
+export interface Bi {
+  de: string;
+  en: string;
+}
+
+/** One answer blank. `step` is the index of the solution step that produces it (for "first wrong step"). */
+export type Field =
+  | { id: string; label: Bi; kind: 'number'; expected: number; tol: number; step: number; fraction?: boolean }
+  | { id: string; label: Bi; kind: 'choice'; options: Bi[]; expected: number; step: number }
+  | { id: string; label: Bi; kind: 'pixels'; expected: Array<[number, number]>; steps: number[] };
+
+/** How the blanks are laid out: a list, a matrix (row-major field ids) or a table with column heads. */
+export type Layout =
+  | { kind: 'list' }
+  | { kind: 'matrix'; rows: number; cols: number }
+  | { kind: 'table'; columns: Bi[]; rows: string[][] };
+
+export interface SolutionStep {
+  text: Bi;
+  /** Optional TeX shown with the step. */
+  tex?: string;
+}
+
+export interface Exercise {
+  type: string;
+  seed: number;
+  level: Level;
+  title: Bi;
+  question: Bi;
+  /** Optional TeX for the givens. */
+  givensTex?: string;
+  fields: Field[];
+  layout: Layout;
+  solution: SolutionStep[];
+}
+
+export type Level = 1 | 2 | 3;
+
+export interface ExerciseType {
+  id: string;
+  /** The chapter (skill group) it practises. */
+  chapter: 'colour' | 'transform' | 'raster' | 'viewing' | 'textures' | 'shading' | 'raytrace';
+  title: Bi;
+  generate(seed: number, level: Level): Exercise;
+}
