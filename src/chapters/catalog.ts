@@ -11,6 +11,13 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'practice.title': 'Üben',
+    'practice.intro':
+      'Aufgaben wie in der Klausur, aus einer Nummer erzeugt: dieselbe Nummer gibt dieselbe Aufgabe, ein Link teilt sie. Die Prüfung markiert falsche Felder und zeigt den ersten falschen Schritt der Musterlösung.',
+    'practice.exercise.title': 'Aufgaben',
+    'practice.exercise.summary': 'Eine Aufgabe je Thema und Schwierigkeit, mit Prüfung, Teilpunkten und Musterlösung Schritt für Schritt.',
+    'practice.overview.title': 'Mein Fortschritt',
+    'practice.overview.summary': 'Was geübt ist, was noch schwach ist, der Vorschlag für die nächste Aufgabe; Export und Import.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -19,6 +26,13 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'practice.title': 'Practice',
+    'practice.intro':
+      'Exam-style exercises made from a number: the same number gives the same exercise, a link shares it. Checking marks the wrong fields and points at the first wrong step of the worked solution.',
+    'practice.exercise.title': 'Exercises',
+    'practice.exercise.summary': 'One exercise per topic and difficulty, with checking, partial credit and a step-by-step worked solution.',
+    'practice.overview.title': 'My progress',
+    'practice.overview.summary': 'What is practised, what is still weak, the suggested next exercise; export and import.',
   },
 );
 
@@ -46,6 +60,17 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raster.intro',
     widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
     load: () => import('./raster'),
+  },
+  // Not a lecture chapter: self-study across all of them, always last.
+  {
+    id: 'practice',
+    title: 'practice.title',
+    intro: 'practice.intro',
+    widgets: [
+      { id: 'exercise', title: 'practice.exercise.title', summary: 'practice.exercise.summary' },
+      { id: 'overview', title: 'practice.overview.title', summary: 'practice.overview.summary' },
+    ],
+    load: () => import('./practice'),
   },
 ];
 

@@ -1,0 +1,102 @@
+// The self-study overview: what is practised, what is weak, the suggested next exercise, export and import.
+import { getLang } from '../../app/i18n';
+import { EXERCISE_IDS, exerciseType } from '../../quiz';
+import { emptyProgress, suggest, summarise, validateProgress } from '../../quiz/progress';
+import { safeParse } from '../../app/storage';
+import { h, replace } from '../kit/dom';
+import { LiveRegion } from '../kit/live';
+import { MessageArea } from '../kit/message';
+import { defineWidget, type WidgetInstance } from '../types';
+import { exerciseHash } from './exercise';
+import { msg } from './messages';
+import { loadProgress, saveProgress } from './store';
+
+const STATUS = { new: 's_new', weak: 's_weak', practising: 's_practising', strong: 's_strong' } as const;
+
+function title(id: string): string {
+  const t = exerciseType(id);
+  return t === undefined ? id : getLang() === 'de' ? t.title.de : t.title.en;
+}
+
+function mount(host: HTMLElement): WidgetInstance {
+  const message = new MessageArea();
+  const live = new LiveRegion(msg.t('progressCaption'));
+  const info = h('p', { role: 'status' });
+  const table = h('table', { class: 'data progress-table' });
+  const suggestion = h('p', { class: 'suggestion' });
+  const exportBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('exportProgress'));
+  const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetProgress'));
+  const file = h('input', { type: 'file', accept: 'application/json,.json', id: 'progress-import' });
+  host.append(
+    suggestion,
+    h('div', { class: 'table-wrap' }, table),
+    h('div', { class: 'button-row' }, exportBtn, resetBtn),
+    h('p', {}, h('label', { for: 'progress-import' }, msg.t('importProgress')), ' ', file),
+    info,
+    message.el,
+    live.el,
+  );
+
+  function render(): void {
+    const p = loadProgress();
+    const rows = summarise(p, EXERCISE_IDS);
+    replace(
+      table,
+      h('caption', {}, msg.t('progressCaption')),
+      h('thead', {}, h('tr', {}, ...[msg.t('skill'), msg.t('attempts'), msg.t('rate'), msg.t('status')].map((t) => h('th', { scope: 'col' }, t)))),
+      h(
+        'tbody',
+        {},
+        ...rows.map((r) =>
+          h(
+            'tr',
+            { 'data-skill': r.id },
+            h('th', { scope: 'row' }, h('a', { href: exerciseHash(r.id) }, title(r.id))),
+            h('td', { class: 'num' }, String(r.attempts)),
+            h('td', { class: 'num' }, r.rate === null ? '–' : `${Math.round(r.rate * 100)} %`),
+            h('td', { class: `status-${r.status}` }, msg.t(STATUS[r.status])),
+          ),
+        ),
+      ),
+    );
+    const next = suggest(p, EXERCISE_IDS);
+    replace(suggestion, msg.t('suggestion'), ' ', next === undefined ? '–' : h('a', { href: exerciseHash(next) }, title(next)));
+    const practised = rows.filter((r) => r.attempts > 0).length;
+    live.say(msg.t('overviewSay', { n: practised, strong: rows.filter((r) => r.status === 'strong').length, weak: rows.filter((r) => r.status === 'weak').length }));
+  }
+
+  exportBtn.addEventListener('click', () => {
+    const blob = new Blob([JSON.stringify(loadProgress(), null, 2)], { type: 'application/json' });
+    const url = URL.createObjectURL(blob);
+    const a = h('a', { href: url, download: 'cg-progress.json' });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  });
+  resetBtn.addEventListener('click', () => {
+    saveProgress(emptyProgress());
+    render();
+  });
+  file.addEventListener('change', () => {
+    const f = file.files?.[0];
+    if (f === undefined) return;
+    void f.text().then((text) => {
+      const p = text.length > 1_000_000 ? undefined : validateProgress(safeParse(text), EXERCISE_IDS);
+      if (p === undefined) {
+        message.show(msg.t('importFailed'));
+      } else {
+        message.show(null);
+        saveProgress(p);
+        info.textContent = msg.t('imported', { n: Object.keys(p.skills).length });
+        render();
+      }
+      file.value = '';
+    });
+  });
+
+  render();
+  return { destroy: () => live.destroy() };
+}
+
+export const overviewWidget = defineWidget({ params: {}, mount });
