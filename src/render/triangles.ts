@@ -111,23 +111,45 @@ export function fillTriangle(fb: Framebuffer, verts: ArrayLike<number>, ia: numb
   const dg = s0 * ga + s1 * gb + s2 * gc;
   const db = s0 * ba + s1 * bb + s2 * bc;
 
+  // The planes at the first candidate pixel (x0, y0), and their change per row.
+  const px0 = x0 * SUBPIXEL;
+  const py0 = y0 * SUBPIXEL;
+  const rowStep0 = B0 * SUBPIXEL;
+  const rowStep1 = B1 * SUBPIXEL;
+  const rowStep2 = B2 * SUBPIXEL;
+  const l0 = (A0 * px0 + B0 * py0 + C0) * inv;
+  const l1 = (A1 * px0 + B1 * py0 + C1) * inv;
+  const l2 = (A2 * px0 + B2 * py0 + C2) * inv;
+  const t0 = rowStep0 * inv;
+  const t1 = rowStep1 * inv;
+  const t2 = rowStep2 * inv;
+  const z00 = l0 * za + l1 * zb + l2 * zc;
+  const r00 = l0 * ra + l1 * rb + l2 * rc;
+  const g00 = l0 * ga + l1 * gb + l2 * gc;
+  const b00 = l0 * ba + l1 * bb + l2 * bc;
+  const dzRow = t0 * za + t1 * zb + t2 * zc;
+  const drRow = t0 * ra + t1 * rb + t2 * rc;
+  const dgRow = t0 * ga + t1 * gb + t2 * gc;
+  const dbRow = t0 * ba + t1 * bb + t2 * bc;
+
   const color = fb.color;
   const depth = fb.depth;
+  const last = x1 - x0;
   let covered = 0;
+  // f = E + bias at the row's first candidate: integers below 2^48, so exact. Each row computes them
+  // afresh from y (a loop-carried double here made V8 box it in some runs, three times slower).
+  const f00 = A0 * px0 + B0 * py0 + C0 + bias0;
+  const f10 = A1 * px0 + B1 * py0 + C1 + bias1;
+  const f20 = A2 * px0 + B2 * py0 + C2 + bias2;
   for (let y = y0; y <= y1; y++) {
-    const py = y * SUBPIXEL;
-    const px = x0 * SUBPIXEL;
-    // Edge values at the row's first candidate (< 2^48 in magnitude: integers, exact).
-    const e0 = A0 * px + B0 * py + C0;
-    const e1 = A1 * px + B1 * py + C1;
-    const e2 = A2 * px + B2 * py + C2;
-    // The row's span from each edge: e + bias + k·step >= 0. The quotient's ceil/floor is exact because
-    // a non-integer quotient lies at least 1/|step| from an integer, far more than its rounding error.
+    const dy = y - y0;
+    const f0 = f00 + dy * rowStep0;
+    const f1 = f10 + dy * rowStep1;
+    const f2 = f20 + dy * rowStep2;
+    // The row's span from each edge: f + k·step >= 0. The quotient's ceil/floor is exact because a
+    // non-integer quotient lies at least 1/|step| from an integer, far more than its rounding error.
     let lo = 0;
-    let hi = x1 - x0;
-    const f0 = e0 + bias0;
-    const f1 = e1 + bias1;
-    const f2 = e2 + bias2;
+    let hi = last;
     if (step0 > 0) lo = Math.max(lo, Math.ceil(-f0 / step0));
     else if (step0 < 0) hi = Math.min(hi, Math.floor(f0 / -step0));
     else if (f0 < 0) continue;
@@ -139,14 +161,11 @@ export function fillTriangle(fb: Framebuffer, verts: ArrayLike<number>, ia: numb
     else if (f2 < 0) continue;
     if (lo > hi) continue;
     covered += hi - lo + 1;
-    // Attribute values at the span's first pixel, from the exact edge values (no drift across rows).
-    const l0 = (e0 + lo * step0) * inv;
-    const l1 = (e1 + lo * step1) * inv;
-    const l2 = (e2 + lo * step2) * inv;
-    let z = l0 * za + l1 * zb + l2 * zc;
-    let r = l0 * ra + l1 * rb + l2 * rc;
-    let g = l0 * ga + l1 * gb + l2 * gc;
-    let b = l0 * ba + l1 * bb + l2 * bc;
+    // Attributes at the span's first pixel from the planes (a product per row, no drift across rows).
+    let z = z00 + dy * dzRow + lo * dz;
+    let r = r00 + dy * drRow + lo * dr;
+    let g = g00 + dy * dgRow + lo * dg;
+    let b = b00 + dy * dbRow + lo * db;
     const base = y * w + x0;
     const end = base + hi;
     // Two copies of the pixel loop with the byte order as literals: shift amounts read from module
