@@ -94,6 +94,14 @@ describe('scanlineFill', () => {
     agreesWithReference(poly);
   });
 
+  it('never reports -0 as a pixel coordinate (pinned: Math.ceil(-0.5) is -0)', () => {
+    const spans = scanlineFill([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]);
+    expect(spans).toEqual([{ y: 0, x0: 0, x1: 0 }]);
+    expect(Object.is(spans[0]?.y, 0) && Object.is(spans[0]?.x0, 0)).toBe(true);
+    const step = [...scanlineSteps([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])][0];
+    expect(Object.is(step?.y, 0) && Object.is(step?.aet[0]?.xCeil, 0)).toBe(true);
+  });
+
   it('gives nothing for a polygon without area, and rejects bad input with a RangeError', () => {
     expect(scanlineFill([[0, 0], [2, 2], [4, 4]])).toEqual([]);
     expect(scanlineFill([[0, 0], [5, 0], [2, 0]])).toEqual([]);
