@@ -13,7 +13,6 @@ export const SUBPIXEL = 256;
 /** The guard band: |x|, |y| <= 2^14 pixels keeps every edge-function value below 2^48 (exact, see below). */
 export const TRIANGLE_COORD_LIMIT = 2 ** 14;
 
-
 function coord(v: number | undefined, what: string): number {
   if (v === undefined || !(Math.abs(v) <= TRIANGLE_COORD_LIMIT)) {
     throw new RangeError(`fillTriangle: vertex ${what} must be a finite number with |${what}| <= 2^14, got ${String(v)}`);
