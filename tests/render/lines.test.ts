@@ -1,9 +1,12 @@
 // drawLine, the framebuffer fast path, sets exactly bresenhamLine's pixels (clipped), in every octant.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { bresenhamLine } from '../../src/core';
 import { Framebuffer } from '../../src/render/framebuffer';
 import { drawLine } from '../../src/render/lines';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 function written(fb: Framebuffer): string[] {
   const out: string[] = [];

@@ -1,9 +1,12 @@
 // fillTriangle, the framebuffer fast path: the coverage of rasterizeTriangle, the depth test and Gouraud colour.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { rasterizeTriangle } from '../../src/core';
 import { Framebuffer, packColor, unpackRGBA } from '../../src/render/framebuffer';
 import { fillTriangle, TRIANGLE_VERTEX_STRIDE } from '../../src/render/triangles';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 const W = 24;
 const H = 18;

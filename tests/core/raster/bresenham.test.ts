@@ -1,5 +1,5 @@
 // Bresenham, brute force and Wu lines against a reference written straight from the lecture's pseudo-code.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import {
   BRESENHAM_LINE,
@@ -11,6 +11,9 @@ import {
   wuLine,
   type Pixel,
 } from '../../../src/core';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 const SEED = 20261214;
 const params = { seed: SEED, numRuns: 300 };

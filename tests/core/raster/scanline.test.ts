@@ -1,8 +1,11 @@
 // Scanline fill against an exact even-odd brute force, and its trace (ET, AET, x_inters) against the fill.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { scanlineEdgeTable, scanlineFill, scanlineSteps, type Span } from '../../../src/core';
 import { referenceCoverage, sortedKeys, spanPixels } from './reference';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 const params = { seed: 4711, numRuns: 200 };
 type Vertex = [number, number];

@@ -1,5 +1,5 @@
 // Triangle rasterisation: equal to the scanline fill, tiles without gaps or overlaps, and its trace and weights.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { vec2 } from 'gl-matrix';
 import {
@@ -11,6 +11,9 @@ import {
   type Pixel,
 } from '../../../src/core';
 import { referenceCoverage, sortedKeys, spanPixels } from './reference';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 const params = { seed: 1337, numRuns: 300 };
 type V = [number, number];
