@@ -69,8 +69,14 @@ function benchLines(): void {
   const [ours, plain] = timeInterleaved(fns, 31);
   const [oursCpu, plainCpu] = cpuInterleaved(fns, 31);
   if (ours === undefined || plain === undefined || oursCpu === undefined || plainCpu === undefined) return;
-  report(`drawLine, ${n} lines, ${(pixels / 1e6).toFixed(2)} Mpx`, rate(pixels, ours.medianMs, 'px'));
-  report('plain Bresenham loop (reference)', rate(pixels, plain.medianMs, 'px'));
+  report(
+    `drawLine, ${n} lines, ${(pixels / 1e6).toFixed(2)} Mpx`,
+    `${rate(pixels, ours.medianMs, 'px')} median, ${rate(pixels, ours.bestMs, 'px')} best`,
+  );
+  report(
+    'plain Bresenham loop (reference)',
+    `${rate(pixels, plain.medianMs, 'px')} median, ${rate(pixels, plain.bestMs, 'px')} best`,
+  );
   const ratio = plain.medianMs / ours.medianMs;
   report('drawLine / reference (wall clock)', `${ratio.toFixed(2)}x`, { ok: ratio >= 1, text: '>= 1.0x' });
   const ratioCpu = plainCpu / oursCpu;
@@ -190,10 +196,10 @@ function benchTriangles(label: string, v: Float32Array, n: number): void {
   const mpxCpu = (pixels / triCpu) * 1e-3;
   report(
     `fillTriangle, ${label}`,
-    `${rate(pixels, tri.medianMs, 'px')} (${(pixels / 1e6).toFixed(2)} Mpx, ${(n / tri.medianMs).toFixed(0)} k tris/s)`,
+    `${rate(pixels, tri.medianMs, 'px')} median, ${rate(pixels, tri.bestMs, 'px')} best (${(pixels / 1e6).toFixed(2)} Mpx, ${(n / tri.medianMs).toFixed(0)} k tris/s)`,
     { ok: mpx >= 100, text: '>= 100 Mpx/s' },
   );
-  report('  per-pixel store loop (ceiling)', rate(pixels, ceil.medianMs, 'px'));
+  report('  per-pixel store loop (ceiling)', `${rate(pixels, ceil.medianMs, 'px')} median, ${rate(pixels, ceil.bestMs, 'px')} best`);
   report('  fillTriangle / ceiling', `${((ceil.medianMs / tri.medianMs) * 100).toFixed(0)}%`);
   report('  fillTriangle by CPU time', `${rate(pixels, triCpu, 'px')}, ceiling ${rate(pixels, ceilCpu, 'px')}`, {
     ok: mpxCpu >= 100,

@@ -136,7 +136,7 @@ export function fillTriangle(fb: Framebuffer, verts: ArrayLike<number>, ia: numb
   const last = x1 - x0;
   let covered = 0;
   // f = E + bias at the row's first candidate: integers below 2^48, so exact. Each row computes them
-  // afresh from y (a loop-carried double here made V8 box it in some runs, three times slower).
+  // afresh from y: exact products, and no loop-carried state across the `continue`s.
   const f00 = A0 * px0 + B0 * py0 + C0 + bias0;
   const f10 = A1 * px0 + B1 * py0 + C1 + bias1;
   const f20 = A2 * px0 + B2 * py0 + C2 + bias2;
@@ -159,6 +159,10 @@ export function fillTriangle(fb: Framebuffer, verts: ArrayLike<number>, ia: numb
     else if (step2 < 0) hi = Math.min(hi, Math.floor(f2 / -step2));
     else if (f2 < 0) continue;
     if (lo > hi) continue;
+    // Now 0 <= lo <= hi <= last: plain int32s (| 0 also turns a -0 from Math.ceil into 0), so that the
+    // pixel loop below indexes with integers.
+    lo |= 0;
+    hi |= 0;
     covered += hi - lo + 1;
     // Attributes at the span's first pixel from the planes (a product per row, no drift across rows).
     let z = z00 + dy * dzRow + lo * dz;
