@@ -1,8 +1,11 @@
 // Scanline fill against an exact even-odd brute force, and its trace (ET, AET, x_inters) against the fill.
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import fc from 'fast-check';
 import { scanlineEdgeTable, scanlineFill, scanlineSteps, type Span } from '../../../src/core';
 import { referenceCoverage, sortedKeys, spanPixels } from './reference';
+
+// Exhaustive boxes and property runs: generous on a machine shared with other jobs.
+vi.setConfig({ testTimeout: 60_000 });
 
 const params = { seed: 4711, numRuns: 200 };
 type Vertex = [number, number];
@@ -92,6 +95,14 @@ describe('scanlineFill', () => {
     expect(row?.xCeil).toBe(11);
     expect(scanlineFill(poly).find((s) => s.y === 33)).toEqual({ y: 33, x0: 11, x1: 39 });
     agreesWithReference(poly);
+  });
+
+  it('never reports -0 as a pixel coordinate (pinned: Math.ceil(-0.5) is -0)', () => {
+    const spans = scanlineFill([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]);
+    expect(spans).toEqual([{ y: 0, x0: 0, x1: 0 }]);
+    expect(Object.is(spans[0]?.y, 0) && Object.is(spans[0]?.x0, 0)).toBe(true);
+    const step = [...scanlineSteps([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])][0];
+    expect(Object.is(step?.y, 0) && Object.is(step?.aet[0]?.xCeil, 0)).toBe(true);
   });
 
   it('gives nothing for a polygon without area, and rejects bad input with a RangeError', () => {
