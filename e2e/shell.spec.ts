@@ -10,6 +10,7 @@ test.describe('every route', () => {
       await page.emulateMedia({ colorScheme: 'light' });
       await page.goto(`/${route}`);
       await expect(page.locator('h1')).toBeVisible();
+      if (route.split('/').length === 3) await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       await page.waitForLoadState('networkidle');
       expect(await axeViolations(page)).toEqual([]);
       await page.emulateMedia({ colorScheme: 'dark' });
@@ -21,7 +22,7 @@ test.describe('every route', () => {
   test('every widget route also passes axe in presenter mode', async ({ page }) => {
     for (const route of ROUTES.filter((r) => r.split('/').length === 3)) {
       await page.goto(`/${route}`);
-      await expect(page.locator('.widget canvas').first()).toBeVisible();
+      await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       if (!(await page.locator('html.presenter').count())) await page.keyboard.press('p');
       await expect(page.locator('html')).toHaveClass(/presenter/);
       expect(await axeViolations(page)).toEqual([]);

@@ -299,6 +299,7 @@ export class Shell {
           },
         });
         this.mounted = { key: `${c.id}/${w.id}`, instance };
+        host.dataset.ready = 'true';
       } catch (e) {
         replace(host, h('p', { class: 'message', role: 'alert' }, m.t('widgetFailed', { reason: e instanceof Error ? e.message : String(e) })));
       }

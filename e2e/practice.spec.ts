@@ -1,0 +1,92 @@
+// Practice as a student: answer an exercise right and wrong, see the marking, progress survives reloads.
+import { expect, test } from './fixtures';
+
+test.beforeEach(async ({ page }) => {
+  await page.goto('/#/');
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+});
+
+test('a wrong answer is marked and the first wrong step is named; a right one scores 100 %', async ({ page }) => {
+  // Bresenham, first octant: the line in the question is known, so the right pixels can be computed here.
+  await page.goto('/#/practice/exercise?type=bresenham-d&level=1&seed=17');
+  const question = await page.locator('.question').innerText();
+  const m = /from \((-?\d+), (-?\d+)\) to \((-?\d+), (-?\d+)\)/.exec(question);
+  const k = Number(/after (\d+) step/.exec(question)?.[1]);
+  expect(m).not.toBeNull();
+  const [x0, y0, x1, y1] = (m ?? []).slice(1).map(Number) as [number, number, number, number];
+  // An independent first-octant Bresenham as in the lecture: D = dx − 2dy, D < 0 steps y.
+  const dx = x1 - x0;
+  const dy = y1 - y0;
+  let D = dx - 2 * dy;
+  for (let i = 0; i < k; i++) D += D < 0 ? 2 * (dx - dy) : -2 * dy;
+
+  const field = page.getByRole('textbox', { name: 'D' });
+  await field.fill(String(D + 1));
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(page.locator('.result')).toContainText('Result: 0 % right.');
+  await expect(page.locator('.result')).toContainText('The first wrong step is step');
+  await expect(field).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('.mark.bad')).toContainText('wrong');
+
+  await field.fill(String(D));
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(page.locator('.result')).toContainText('All right! Result: 100 % right.');
+  await expect(field).toHaveAttribute('aria-invalid', 'false');
+});
+
+test('the worked solution opens step by step with the presenter keys and all at once with the button', async ({ page }) => {
+  await page.goto('/#/practice/exercise?type=colour-rgb-hsv&seed=3');
+  await expect(page.locator('.solution-box')).toBeHidden();
+  await page.locator('body').press('p');
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator('.solution li:visible')).toHaveCount(1);
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator('.solution li:visible')).toHaveCount(2);
+  await page.keyboard.press('Home');
+  await expect(page.locator('.solution-box')).toBeHidden();
+  await page.keyboard.press('Escape');
+  await page.getByRole('button', { name: 'Show solution' }).click();
+  await expect(page.locator('.solution li:visible')).toHaveCount(3);
+});
+
+test('the same number gives the same exercise; "next" gives another and updates the link', async ({ page, context }) => {
+  await page.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=42');
+  const q1 = await page.locator('.question').innerText();
+  const other = await context.newPage();
+  await other.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=42');
+  await expect(other.locator('.question')).toHaveText(q1);
+  await page.getByRole('button', { name: 'Next exercise' }).click();
+  await expect(page.locator('.question')).not.toHaveText(q1);
+  await expect(page).toHaveURL(/seed=(?!42\b)\d+/);
+});
+
+test('progress survives a reload and a corrupted storage entry', async ({ page }) => {
+  await page.goto('/#/practice/exercise?type=colour-cmy-cmyk&seed=5');
+  await page.getByRole('textbox', { name: 'K' }).fill('0');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await page.goto('/#/practice/overview');
+  const row = page.locator('tr[data-skill="colour-cmy-cmyk"]');
+  await expect(row).toContainText('1');
+  await page.reload();
+  await expect(row.locator('td').first()).toHaveText('1');
+  await page.evaluate(() => localStorage.setItem('cgc:progress', '{"version":1,"skills":{"colour-cmy-cmyk":{"attempts":"x"}}'));
+  await page.reload();
+  await expect(row.locator('td').first()).toHaveText('0');
+  await page.evaluate(() => localStorage.setItem('cgc:progress', 'not json at all'));
+  await page.reload();
+  await expect(page.locator('.progress-table')).toBeVisible();
+  await expect(page.locator('.suggestion a')).toBeVisible();
+});
+
+test('importing a broken progress file says so and changes nothing', async ({ page }) => {
+  await page.goto('/#/practice/overview');
+  await page.getByLabel('Import progress (JSON file)').setInputFiles({ name: 'p.json', mimeType: 'application/json', buffer: Buffer.from('{"__proto__":{"x":1}}') });
+  await expect(page.getByRole('alert')).toContainText('not a valid progress file');
+  await page.getByLabel('Import progress (JSON file)').setInputFiles({
+    name: 'p.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ version: 1, skills: { 'bresenham-pixels': { attempts: 4, correct: 4, last: 1, bestLevel: 2 } } })),
+  });
+  await expect(page.getByText('Progress imported: 1 exercise types.')).toBeVisible();
+  await expect(page.locator('tr[data-skill="bresenham-pixels"]')).toContainText('confident');
+});
