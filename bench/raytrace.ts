@@ -1,7 +1,15 @@
 // Ray-tracing benchmark: our BVH against three-mesh-bvh on a 100k-triangle torus knot (build time, camera and random rays, agreement).
 import { BufferGeometry, DoubleSide, Ray, TorusKnotGeometry } from 'three';
 import { MeshBVH, SAH } from 'three-mesh-bvh';
-import { buildBVH, intersectBruteForce, mulberry32, type BVH, type Hit } from '../src/core';
+import {
+  buildBVH,
+  buildKdTree,
+  intersectBruteForce,
+  mulberry32,
+  type BVH,
+  type Hit,
+  type KdTree,
+} from '../src/core';
 import { rate, report, time, timeInterleaved } from './harness';
 
 /** Rays as flat arrays: origin and direction, 3 floats each, generated before any timing. */
@@ -81,7 +89,7 @@ function randomRays(count: number, lo: number[], hi: number[], seed: number): Ra
   return { count, o, d };
 }
 
-function traceOurs(bvh: BVH, rays: Rays, tOut: Float64Array): number {
+function traceOurs(bvh: BVH | KdTree, rays: Rays, tOut: Float64Array): number {
   const hit: Hit = { t: 0, triangle: -1 };
   const { o, d } = rays;
   let hits = 0;
@@ -157,9 +165,10 @@ function compareRays(label: string, ours: BVH, theirs: MeshBVH, rays: Rays, targ
     `${label}: our work per ray`,
     `${(st.nodeVisits / st.rays).toFixed(1)} node visits, ${(st.triangleTests / st.rays).toFixed(1)} triangle tests`,
   );
+  // Best of 5 interleaved runs: on a shared machine the best run is the least disturbed one.
   const [a, b] = timeInterleaved(
     [() => traceOurs(ours, rays, tOurs), () => traceThree(theirs, rays, tThree)],
-    3,
+    5,
   );
   const msOurs = a?.bestMs ?? NaN;
   const msThree = b?.bestMs ?? NaN;
@@ -236,6 +245,27 @@ export function runRaytrace(): void {
     12345,
   );
   compareRays('random rays 1M', ours, theirs, rnd, 1.5);
+
+  // Our k-d tree (not tuned for speed: the lecture's median split) on every tenth camera ray.
+  const kdStart = performance.now();
+  const kd = buildKdTree(positions);
+  const kdBuild = performance.now() - kdStart;
+  const every10th = (a: Float32Array): Float32Array => a.filter((_, i) => Math.floor(i / 3) % 10 === 0);
+  const camSample: Rays = { count: cam.count / 10, o: every10th(cam.o), d: every10th(cam.d) };
+  const tKd = new Float64Array(camSample.count);
+  const tBvh = new Float64Array(camSample.count);
+  const kdRun = time(() => traceOurs(kd, camSample, tKd), 2);
+  traceOurs(ours, camSample, tBvh);
+  let kdSame = 0;
+  for (let r = 0; r < camSample.count; r++) if (tKd[r] === tBvh[r]) kdSame++;
+  report(
+    'k-d tree: build',
+    `${kdBuild.toFixed(0)} ms (nodeCount ${kd.nodeCount}, depth ${kd.depth}, ${kd.referenceCount} triangle references)`,
+  );
+  report(
+    'k-d tree: camera rays (every 10th)',
+    `${rate(camSample.count, kdRun.bestMs, 'rays')}, same t as our BVH on ${kdSame}/${camSample.count}`,
+  );
 
   // Brute force on a small sample, which also checks our BVH against it.
   const sample = randomRays(2000, lo, hi, 777);

@@ -53,6 +53,9 @@ const KD_LEAF = 3;
  */
 const SLACK = 1e-9;
 
+/** A split may at most copy this share of a cell's triangles into both children. */
+const DUPLICATION_LIMIT = 1.5;
+
 let kdNodes = new Int32Array(64);
 let kdTMin = new Float64Array(64);
 let kdTMax = new Float64Array(64);
@@ -275,7 +278,10 @@ function buildKd(s: KdBuild, tris: number[], cell: number[], lvl: number): numbe
   // A triangle goes to every side its box touches (inclusive), so a hit on the plane is in both cells.
   const below = tris.filter((t) => s.box[t * 6 + axis]! <= plane);
   const above = tris.filter((t) => s.box[t * 6 + 3 + axis]! >= plane);
-  if (below.length === tris.length && above.length === tris.length) return leaf(); // the split separates nothing
+  // Stop where splitting stops paying: one side keeps every triangle, or straddlers would be copied so
+  // often that the references grow faster than the cells shrink (long thin triangles in small cells).
+  if (below.length === tris.length || above.length === tris.length) return leaf();
+  if (below.length + above.length > DUPLICATION_LIMIT * tris.length) return leaf();
   const cellBelow = cell.slice();
   cellBelow[axis + 3] = plane;
   const cellAbove = cell.slice();
