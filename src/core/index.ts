@@ -9,4 +9,3 @@ export { buildKdTree } from './raytrace/kdtree';
 export type { KdTree, KdTreeOptions } from './raytrace/kdtree';
 export * from './raytrace/optics';
 export { mulberry32 } from './raytrace/prng';
-export type { Vec3 } from './raytrace/vec';

@@ -28,7 +28,7 @@ export interface BVHNodeInfo {
 export interface BVHOptions {
   /** 'sah' (surface area heuristic, the default) or 'median' (the lecture's: split the objects in halves). */
   strategy?: 'sah' | 'median';
-  /** Nodes with more triangles are always split (where the triangles can be told apart); default 4. */
+  /** Nodes with at most this many triangles become leaves, larger ones are always split; default 4. */
   maxLeafSize?: number;
 }
 
@@ -52,7 +52,7 @@ export interface BVH {
   /** Accumulated by every intersect call until resetStats(). */
   readonly stats: TraversalStats;
   resetStats(): void;
-  /** The boxes of all nodes on one level (0 = the root), in depth-first order. */
+  /** The boxes of all nodes on one level (0 = the root), in depth-first order (padded outwards by 2^-16). */
   nodeBounds(level: number): BVHNodeInfo[];
 }
 
