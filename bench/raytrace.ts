@@ -165,20 +165,49 @@ function compareRays(label: string, ours: BVH, theirs: MeshBVH, rays: Rays, targ
     `${label}: our work per ray`,
     `${(st.nodeVisits / st.rays).toFixed(1)} node visits, ${(st.triangleTests / st.rays).toFixed(1)} triangle tests`,
   );
-  // Best of 5 interleaved runs: on a shared machine the best run is the least disturbed one.
+  // Three interleaved runs each, timed by the wall clock (the harness) and by this process's CPU time:
+  // on a shared machine other processes stretch the wall time, the CPU time much less.
+  const cpuOurs: number[] = [];
+  const cpuThree: number[] = [];
   const [a, b] = timeInterleaved(
-    [() => traceOurs(ours, rays, tOurs), () => traceThree(theirs, rays, tThree)],
-    5,
+    [
+      cpuTimed(() => traceOurs(ours, rays, tOurs), cpuOurs),
+      cpuTimed(() => traceThree(theirs, rays, tThree), cpuThree),
+    ],
+    3,
   );
   const msOurs = a?.bestMs ?? NaN;
   const msThree = b?.bestMs ?? NaN;
-  report(`${label}: ours`, rate(rays.count, msOurs, 'rays'));
-  report(`${label}: three-mesh-bvh`, rate(rays.count, msThree, 'rays'));
+  const cOurs = Math.min(...cpuOurs);
+  const cThree = Math.min(...cpuThree);
+  report(
+    `${label}: ours`,
+    `${rate(rays.count, msOurs, 'rays')} (CPU time: ${rate(rays.count, cOurs, 'rays')})`,
+  );
+  report(
+    `${label}: three-mesh-bvh`,
+    `${rate(rays.count, msThree, 'rays')} (CPU time: ${rate(rays.count, cThree, 'rays')})`,
+  );
   const ratio = msThree / msOurs;
-  report(`${label}: ours / three-mesh-bvh`, `${ratio.toFixed(2)}x`, {
+  report(`${label}: ours / three-mesh-bvh, wall`, `${ratio.toFixed(2)}x`, {
     ok: ratio >= targetRatio,
     text: `>= ${targetRatio}x`,
   });
+  const cpuRatio = cThree / cOurs;
+  report(`${label}: ours / three-mesh-bvh, CPU`, `${cpuRatio.toFixed(2)}x`, {
+    ok: cpuRatio >= targetRatio,
+    text: `>= ${targetRatio}x`,
+  });
+}
+
+/** Wraps fn so that each call also records this process's CPU time (user + system) in ms into `out`. */
+function cpuTimed(fn: () => void, out: number[]): () => void {
+  return () => {
+    const c0 = process.cpuUsage();
+    fn();
+    const c = process.cpuUsage(c0);
+    out.push((c.user + c.system) / 1000);
+  };
 }
 
 export function runRaytrace(): void {
@@ -192,25 +221,36 @@ export function runRaytrace(): void {
   // build reorders the index in place.
   let ours = buildBVH(positions);
   const copies: BufferGeometry[] = [];
-  for (let i = 0; i < 4; i++) copies.push(knot.clone());
+  for (let i = 0; i < 6; i++) copies.push(knot.clone());
   let theirs = new MeshBVH(knot.clone(), { strategy: SAH });
+  const cpuBuildOurs: number[] = [];
+  const cpuBuildThree: number[] = [];
   const tb = timeInterleaved(
     [
-      () => {
+      cpuTimed(() => {
         ours = buildBVH(positions);
-      },
-      () => {
+      }, cpuBuildOurs),
+      cpuTimed(() => {
         theirs = new MeshBVH(copies.pop() ?? knot.clone(), { strategy: SAH });
-      },
+      }, cpuBuildThree),
     ],
-    3,
+    5,
   );
   const buildOurs = tb[0]?.bestMs ?? NaN;
   const buildThree = tb[1]?.bestMs ?? NaN;
-  report('SAH build: ours', `${buildOurs.toFixed(1)} ms (nodeCount ${ours.nodeCount}, depth ${ours.depth})`);
-  report('SAH build: three-mesh-bvh', `${buildThree.toFixed(1)} ms`);
-  report('SAH build: three-mesh-bvh / ours', `${(buildThree / buildOurs).toFixed(2)}x`, {
+  const cpuOurs = Math.min(...cpuBuildOurs);
+  const cpuThree = Math.min(...cpuBuildThree);
+  report(
+    'SAH build: ours',
+    `${buildOurs.toFixed(1)} ms, CPU ${cpuOurs.toFixed(1)} ms (nodeCount ${ours.nodeCount}, depth ${ours.depth})`,
+  );
+  report('SAH build: three-mesh-bvh', `${buildThree.toFixed(1)} ms, CPU ${cpuThree.toFixed(1)} ms`);
+  report('SAH build: three-mesh-bvh / ours, wall', `${(buildThree / buildOurs).toFixed(2)}x`, {
     ok: buildOurs <= buildThree,
+    text: 'no slower',
+  });
+  report('SAH build: three-mesh-bvh / ours, CPU', `${(cpuThree / cpuOurs).toFixed(2)}x`, {
+    ok: cpuOurs <= cpuThree,
     text: 'no slower',
   });
   const tMedian = time(() => {
@@ -267,37 +307,16 @@ export function runRaytrace(): void {
     `${rate(camSample.count, kdRun.bestMs, 'rays')}, same t as our BVH on ${kdSame}/${camSample.count}`,
   );
 
-  // Brute force on a small sample, which also checks our BVH against it.
+  // Brute force on a small sample, once (100k triangle tests per ray), and our BVH checked against it.
   const sample = randomRays(2000, lo, hi, 777);
-  const tBrute = new Float64Array(sample.count);
+  const bruteT = new Float64Array(sample.count);
+  const bruteTri = new Int32Array(sample.count);
   const hit: Hit = { t: 0, triangle: -1 };
-  let sameTriangle = 0;
-  const brute = (): void => {
-    for (let r = 0; r < sample.count; r++) {
-      const k = r * 3;
-      const { o, d } = sample;
-      const ok = intersectBruteForce(
-        positions,
-        o[k]!,
-        o[k + 1]!,
-        o[k + 2]!,
-        d[k]!,
-        d[k + 1]!,
-        d[k + 2]!,
-        Infinity,
-        hit,
-      );
-      tBrute[r] = ok ? hit.t : -1;
-    }
-  };
-  const tBruteRun = time(brute, 1);
+  const { o, d } = sample;
+  const t0 = performance.now();
   for (let r = 0; r < sample.count; r++) {
     const k = r * 3;
-    const { o, d } = sample;
-    const a: Hit = { t: 0, triangle: -1 };
-    const b: Hit = { t: 0, triangle: -1 };
-    const ha = ours.intersect(o[k]!, o[k + 1]!, o[k + 2]!, d[k]!, d[k + 1]!, d[k + 2]!, Infinity, a);
-    const hb = intersectBruteForce(
+    const ok = intersectBruteForce(
       positions,
       o[k]!,
       o[k + 1]!,
@@ -306,11 +325,19 @@ export function runRaytrace(): void {
       d[k + 1]!,
       d[k + 2]!,
       Infinity,
-      b,
+      hit,
     );
-    if (ha === hb && (!ha || (a.t === b.t && a.triangle === b.triangle))) sameTriangle++;
+    bruteT[r] = ok ? hit.t : -1;
+    bruteTri[r] = ok ? hit.triangle : -1;
   }
-  report('brute force (2000 random rays)', rate(sample.count, tBruteRun.bestMs, 'rays'));
+  const bruteMs = performance.now() - t0;
+  let sameTriangle = 0;
+  for (let r = 0; r < sample.count; r++) {
+    const k = r * 3;
+    const ok = ours.intersect(o[k]!, o[k + 1]!, o[k + 2]!, d[k]!, d[k + 1]!, d[k + 2]!, Infinity, hit);
+    if (ok ? hit.t === bruteT[r] && hit.triangle === bruteTri[r] : bruteTri[r] === -1) sameTriangle++;
+  }
+  report(`brute force (${sample.count} random rays, one run)`, rate(sample.count, bruteMs, 'rays'));
   report('ours vs brute force (same triangle, same t)', `${sameTriangle}/${sample.count}`, {
     ok: sameTriangle === sample.count,
     text: 'all equal',

@@ -94,14 +94,26 @@ export function checkRay(
   dz: number,
   tMax: number,
 ): void {
-  // x - x is 0 exactly for finite x and NaN for NaN and ±Infinity: six cheap checks per ray.
-  if (ox - ox !== 0 || oy - oy !== 0 || oz - oz !== 0 || dx - dx !== 0 || dy - dy !== 0 || dz - dz !== 0) {
+  // One test for the common case: a sum of finite numbers is finite (x - x is 0), NaN or ±Infinity in
+  // any term makes it NaN. Only then (or on an overflowing sum) are the components looked at one by one.
+  const sum = ox + oy + oz + dx + dy + dz;
+  if (
+    sum - sum !== 0 &&
+    !(
+      Number.isFinite(ox) &&
+      Number.isFinite(oy) &&
+      Number.isFinite(oz) &&
+      Number.isFinite(dx) &&
+      Number.isFinite(dy) &&
+      Number.isFinite(dz)
+    )
+  ) {
     throw new RangeError(
       `the ray needs a finite origin and direction, got (${ox}, ${oy}, ${oz}) + t (${dx}, ${dy}, ${dz})`,
     );
   }
   if (dx === 0 && dy === 0 && dz === 0) throw new RangeError('the ray direction must not be the zero vector');
-  if (Number.isNaN(tMax)) throw new RangeError('tMax must be a number (Infinity for no limit), got NaN');
+  if (tMax !== tMax) throw new RangeError('tMax must be a number (Infinity for no limit), got NaN');
 }
 
 export function checkPositions(positions: Float32Array): void {
