@@ -1,4 +1,4 @@
-// Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays, and the brute force it must agree with.
+// Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays (pbrt LinearBVHNode style), traversed near child first.
 import type { Vec3 } from './vec';
 import {
   type Hit,
