@@ -90,3 +90,35 @@ test('importing a broken progress file says so and changes nothing', async ({ pa
   await expect(page.getByText('Progress imported: 1 exercise types.')).toBeVisible();
   await expect(page.locator('tr[data-skill="bresenham-pixels"]')).toContainText('confident');
 });
+
+test('exam mode hides the solutions until handing in, then marks every exercise', async ({ page }) => {
+  await page.goto('/#/practice/exam?count=2&minutes=5&types=colour-cmy-cmyk,viewing-ndc');
+  await page.getByRole('button', { name: 'Start the exam' }).click();
+  await expect(page.locator('.exam-clock')).toContainText(/Time left: [45]:\d\d/);
+  await expect(page.locator('.exercise')).toHaveCount(2);
+  await expect(page.locator('.solution-box:visible')).toHaveCount(0);
+  await expect(page.getByRole('button', { name: 'Check' })).toHaveCount(0);
+  await page.getByRole('button', { name: 'Hand in' }).click();
+  await expect(page.locator('.exam-summary')).toHaveText('Handed in: 0 of 2 points (0 %).');
+  await expect(page.locator('.solution-box:visible')).toHaveCount(2);
+  await expect(page.locator('.exercise input').first()).toBeDisabled();
+});
+
+test('lecturer sets: Moodle XML download and a worksheet in print layout', async ({ page }) => {
+  await page.goto('/#/practice/sets?types=bresenham-pixels,raytrace-sphere&variants=2');
+  await expect(page.locator('.worksheet .sheet-list > li')).toHaveCount(4);
+  await expect(page.locator('.solution-sheet .sheet-list > li')).toHaveCount(4);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download Moodle XML' }).click()]);
+  const stream = await download.createReadStream();
+  let xml = '';
+  for await (const chunk of stream) xml += String(chunk);
+  expect(xml.startsWith('<?xml version="1.0" encoding="UTF-8"?>')).toBe(true);
+  expect(xml.match(/<question type="cloze">/g)?.length).toBe(4);
+  expect(xml).toContain('{1:SHORTANSWER:=');
+  expect(xml).toContain('{1:NUMERICAL:=');
+  await page.emulateMedia({ media: 'print' });
+  await expect(page.locator('.app-header')).toBeHidden();
+  await expect(page.locator('.sets-controls')).toBeHidden();
+  await expect(page.locator('.worksheet')).toBeVisible();
+  expect(await page.locator('.solution-sheet').evaluate((el) => getComputedStyle(el).breakBefore)).toBe('page');
+});

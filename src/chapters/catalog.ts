@@ -18,6 +18,10 @@ export const catalogMsg = defineMessages(
     'practice.exercise.summary': 'Eine Aufgabe je Thema und Schwierigkeit, mit Prüfung, Teilpunkten und Musterlösung Schritt für Schritt.',
     'practice.overview.title': 'Mein Fortschritt',
     'practice.overview.summary': 'Was geübt ist, was noch schwach ist, der Vorschlag für die nächste Aufgabe; Export und Import.',
+    'practice.exam.title': 'Prüfungsmodus',
+    'practice.exam.summary': 'Eine Reihe gemischter Aufgaben auf Zeit; die Lösungen erscheinen erst nach der Abgabe.',
+    'practice.sets.title': 'Aufgabensätze für Lehrende',
+    'practice.sets.summary': 'N Varianten gewählter Aufgabentypen als Moodle-XML (Cloze-Fragen mit Feedback) oder als druckbares Arbeitsblatt mit Lösungsblatt.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -33,6 +37,10 @@ export const catalogMsg = defineMessages(
     'practice.exercise.summary': 'One exercise per topic and difficulty, with checking, partial credit and a step-by-step worked solution.',
     'practice.overview.title': 'My progress',
     'practice.overview.summary': 'What is practised, what is still weak, the suggested next exercise; export and import.',
+    'practice.exam.title': 'Exam mode',
+    'practice.exam.summary': 'A timed set of mixed exercises; the solutions appear only after handing in.',
+    'practice.sets.title': 'Exercise sets for lecturers',
+    'practice.sets.summary': 'N variants of chosen exercise types as Moodle XML (Cloze questions with feedback) or as a printable worksheet with a solution sheet.',
   },
 );
 
@@ -69,6 +77,8 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'exercise', title: 'practice.exercise.title', summary: 'practice.exercise.summary' },
       { id: 'overview', title: 'practice.overview.title', summary: 'practice.overview.summary' },
+      { id: 'exam', title: 'practice.exam.title', summary: 'practice.exam.summary' },
+      { id: 'sets', title: 'practice.sets.title', summary: 'practice.sets.summary' },
     ],
     load: () => import('./practice'),
   },

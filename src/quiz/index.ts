@@ -11,6 +11,7 @@ import {
   rayTriangleEx,
   rgbToHsvEx,
 } from './exercises/maths';
+import { scanlineEt, transformOrder, viewingNdc } from './exercises/more';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -19,10 +20,13 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   hsvToRgbEx,
   cmyToCmykEx,
   composeMatrixEx,
+  transformOrder,
   bresenhamPixels,
   bresenhamD,
+  scanlineEt,
   scanlineAet,
   cameraBasisEx,
+  viewingNdc,
   perspectiveEx,
   phongEx,
   raySphereEx,
