@@ -1,4 +1,5 @@
 // The list of benchmark suites `npm run bench` runs (name them to run one: `npm run bench -- raster`).
+import { run as pipeline } from './pipeline';
 import { run as raster } from './raster';
 
 export interface Suite {
@@ -6,4 +7,7 @@ export interface Suite {
   run: () => void | Promise<void>;
 }
 
-export const suites: Suite[] = [{ name: 'raster', run: raster }];
+export const suites: Suite[] = [
+  { name: 'raster', run: raster },
+  { name: 'pipeline', run: pipeline },
+];

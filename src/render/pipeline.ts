@@ -1,0 +1,522 @@
+// The app's 3D software pipeline: model → world → camera → clip → clipping → NDC → viewport → rasterisation with a depth buffer.
+//
+// API (small on purpose; the shading, colour-solid and transformation chapters use it):
+//
+//   interface Mesh { positions: Float32Array; normals?: Float32Array; colors?: Float32Array; indices: Uint32Array }
+//       3 floats per vertex each (colours r, g, b in [0, 1]); 3 indices per triangle, counter-clockwise seen
+//       from the front. src/render/meshes.ts makes cubes, spheres, tori, planes and parses a small format.
+//   interface Camera { view: ReadonlyMat4; projection: ReadonlyMat4 }
+//       view from core lookAt(...).view, projection from core perspective/frustum/ortho (OpenGL: the camera
+//       looks down −z, NDC [−1, 1]³); makeCamera(eye, target, up, projection) builds one.
+//   render(fb, mesh, model, camera, options?) → RenderStats
+//       options.cull: 'none' | 'back' | 'front' (default 'back'; front faces are counter-clockwise in NDC)
+//       options.color: [r, g, b] for meshes without colours (default light grey)
+//       options.shade(position, normal, color): per-vertex hook (Gouraud). position and normal are in world
+//           space (the normal transformed by the inverse transpose of the model matrix, unit length), color
+//           holds the vertex colour: overwrite it with the lit colour. Called once per vertex per render.
+//       options.shadePixel(position, normal, color): per-pixel hook (Phong shading): the same arguments,
+//           interpolated perspective-correctly for each covered pixel (normal re-normalised).
+//           Without shadePixel, colours are interpolated linearly in screen space (the fast path).
+//   The depth test always runs against fb.depth (smaller is nearer; clear it to +Infinity per frame).
+//   The Float32Arrays handed to the hooks are scratch: read them, write color, keep no reference.
+//
+// Clipping: every triangle that is not trivially inside is clipped (Sutherland-Hodgman in homogeneous clip
+// space, core clipPolygonPlane) against the near and far planes and a guard band in x and y, so nothing
+// behind the camera is ever divided by its w. Depth is NDC z mapped to [0, 1] (ndcToViewport's convention:
+// pixel centres at integers, NDC (−1, 1) the top-left corner of pixel (0, 0), y down).
+// Allocation-free per frame: all scratch lives at module scope and grows when a larger mesh comes.
+import type { ReadonlyMat4, ReadonlyVec3 } from 'gl-matrix';
+import { clipPolygonPlane, NEAR_PLANE } from '../core/clip';
+import { lookAt } from '../core/viewing';
+import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
+import { fillTriangle, SUBPIXEL, TRIANGLE_COORD_LIMIT, TRIANGLE_VERTEX_STRIDE } from './triangles';
+
+export interface Mesh {
+  positions: Float32Array;
+  normals?: Float32Array;
+  colors?: Float32Array;
+  indices: Uint32Array;
+}
+
+export interface Camera {
+  view: ReadonlyMat4;
+  projection: ReadonlyMat4;
+}
+
+/** A shading hook: world position, world unit normal, and the colour to overwrite (all scratch arrays). */
+export type ShadeHook = (position: Float32Array, normal: Float32Array, color: Float32Array) => void;
+
+export interface RenderOptions {
+  cull?: 'none' | 'back' | 'front';
+  color?: readonly [number, number, number];
+  shade?: ShadeHook;
+  shadePixel?: ShadeHook;
+}
+
+/** What one render call did (one object reused by every call: copy what you keep). */
+export interface RenderStats {
+  triangles: number;
+  culled: number;
+  /** Triangles entirely outside one clip plane. */
+  rejected: number;
+  /** Triangles that crossed a clip plane and were cut. */
+  clipped: number;
+  /** Triangles handed to the rasteriser (a clipped polygon counts its fan). */
+  rasterized: number;
+  /** Pixels covered (before the depth test). */
+  pixels: number;
+}
+
+/** The camera of lookAt(eye, target, up) with a projection matrix (throws lookAt's RangeError when degenerate). */
+export function makeCamera(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3, projection: ReadonlyMat4): Camera {
+  return { view: lookAt(eye, target, up).view, projection };
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Module-scope scratch
+
+const stats: RenderStats = { triangles: 0, culled: 0, rejected: 0, clipped: 0, rasterized: 0, pixels: 0 };
+const PV = new Float64Array(16);
+const NM = new Float64Array(9);
+const hookPos = new Float32Array(3);
+const hookNrm = new Float32Array(3);
+const hookCol = new Float32Array(3);
+
+/** Per vertex: clip x, y, z, w. */
+let vClip = new Float32Array(0);
+/** Per vertex: colour r, g, b, world position x, y, z, world normal x, y, z. */
+const ATTR = 9;
+let vAttr = new Float32Array(0);
+/** Per vertex: screen x, y, depth, r, g, b (fillTriangle's layout), valid where the outcode is 0. */
+let vScreen = new Float32Array(0);
+let vCode = new Uint8Array(0);
+
+function grow(n: number): void {
+  if (vCode.length >= n) return;
+  const m = Math.max(n, vCode.length * 2);
+  vClip = new Float32Array(m * 4);
+  vAttr = new Float32Array(m * ATTR);
+  vScreen = new Float32Array(m * TRIANGLE_VERTEX_STRIDE);
+  vCode = new Uint8Array(m);
+}
+
+// Clip polygons: x, y, z, w + ATTR floats per vertex; a triangle cut by 6 planes has at most 9 vertices.
+const CSTRIDE = 4 + ATTR;
+const polyA = new Float64Array(16 * CSTRIDE);
+const polyB = new Float64Array(16 * CSTRIDE);
+const polyScreen = new Float32Array(16 * TRIANGLE_VERTEX_STRIDE);
+/** Per-pixel path: x, y, depth, 1/w, then ATTR varyings divided by w. */
+const PSTRIDE = 4 + ATTR;
+const pixVerts = new Float32Array(16 * PSTRIDE);
+
+type Plane = [number, number, number, number];
+const guardL: Plane = [1, 0, 0, 1]; // guard band, G set per render: x >= -G w
+const guardR: Plane = [-1, 0, 0, 1];
+const guardB: Plane = [0, 1, 0, 1];
+const guardT: Plane = [0, -1, 0, 1];
+const planes: readonly Plane[] = [[0, 0, 1, 1] /* near: z >= -w */, [0, 0, -1, 1] /* far: z <= w */, guardL, guardR, guardB, guardT];
+const NEAR = 1;
+const FAR = 2;
+
+/** Outcode bits: near, far, then the four guard-band planes. */
+function code(x: number, y: number, z: number, w: number, g: number): number {
+  let c = 0;
+  if (z + w < 0) c |= NEAR;
+  if (w - z < 0) c |= FAR;
+  const gw = g * w;
+  if (x < -gw) c |= 4;
+  if (x > gw) c |= 8;
+  if (y < -gw) c |= 16;
+  if (y > gw) c |= 32;
+  return c;
+}
+
+function mul4(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): void {
+  for (let c = 0; c < 4; c++) {
+    for (let r = 0; r < 4; r++) {
+      let s = 0;
+      for (let k = 0; k < 4; k++) s += (a[k * 4 + r] ?? 0) * (b[c * 4 + k] ?? 0);
+      out[c * 4 + r] = s;
+    }
+  }
+}
+
+/** The inverse transpose of the model's upper 3×3 (the cofactor matrix; its scale does not matter). */
+function normalMatrix(out: Float64Array, m: ArrayLike<number>): void {
+  const a = m[0] ?? 0, b = m[4] ?? 0, c = m[8] ?? 0; // row 0
+  const d = m[1] ?? 0, e = m[5] ?? 0, f = m[9] ?? 0; // row 1
+  const g = m[2] ?? 0, h = m[6] ?? 0, i = m[10] ?? 0; // row 2
+  // Cofactor matrix C (C = det · M^-T), stored column-major like the rest.
+  out[0] = e * i - f * h;
+  out[3] = -(d * i - f * g);
+  out[6] = d * h - e * g;
+  out[1] = -(b * i - c * h);
+  out[4] = a * i - c * g;
+  out[7] = -(a * h - b * g);
+  out[2] = b * f - c * e;
+  out[5] = -(a * f - c * d);
+  out[8] = a * e - b * d;
+  const det = a * out[0] + b * out[3] + c * out[6];
+  if (det < 0) for (let k = 0; k < 9; k++) out[k] = -(out[k] ?? 0);
+}
+
+function requireMat(name: string, m: ArrayLike<number>): void {
+  if (m.length !== 16) throw new RangeError(`${name} must be a 4×4 matrix (16 numbers)`);
+  for (let k = 0; k < 16; k++) {
+    if (!Number.isFinite(m[k])) throw new RangeError(`${name} must hold finite numbers`);
+  }
+}
+
+function checkMesh(mesh: Mesh): number {
+  const n = mesh.positions.length / 3;
+  if (!Number.isInteger(n)) throw new RangeError('mesh.positions must hold 3 floats per vertex');
+  if (mesh.normals !== undefined && mesh.normals.length !== mesh.positions.length)
+    throw new RangeError('mesh.normals must hold 3 floats per vertex, as many as positions');
+  if (mesh.colors !== undefined && mesh.colors.length !== mesh.positions.length)
+    throw new RangeError('mesh.colors must hold 3 floats per vertex, as many as positions');
+  if (mesh.indices.length % 3 !== 0) throw new RangeError('mesh.indices must hold 3 indices per triangle');
+  return n;
+}
+
+/**
+ * Renders `mesh`, placed in the world by `model`, as seen by `camera`, into `fb`. Returns the (shared)
+ * statistics object. Throws a RangeError for a malformed mesh, an index out of range or a non-finite matrix;
+ * a vertex whose transformed position is not finite is dropped with its triangles (nothing NaN is drawn).
+ */
+export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera: Camera, options: RenderOptions = {}): RenderStats {
+  const nv = checkMesh(mesh);
+  requireMat('model', model);
+  requireMat('view', camera.view);
+  requireMat('projection', camera.projection);
+  grow(nv);
+  const cull = options.cull ?? 'back';
+  const base = options.color ?? [0.8, 0.8, 0.8];
+  const shade = options.shade;
+  const shadePixel = options.shadePixel;
+  stats.triangles = mesh.indices.length / 3;
+  stats.culled = stats.rejected = stats.clipped = stats.rasterized = stats.pixels = 0;
+
+  const W = fb.width;
+  const H = fb.height;
+  // Guard band: screen coordinates stay well inside fillTriangle's limit of 2^14 pixels.
+  const G = Math.max(1, Math.min(64, (TRIANGLE_COORD_LIMIT / Math.max(W, H)) * 0.9 - 1));
+  guardL[3] = guardR[3] = guardB[3] = guardT[3] = G;
+  const sx = W / 2;
+  const sy = H / 2;
+
+  // Vertex stage: model → world (positions, normals, shading hook), world → clip with P·V.
+  mul4(PV, camera.projection, camera.view);
+  normalMatrix(NM, model);
+  const P = mesh.positions;
+  const Nn = mesh.normals;
+  const Cc = mesh.colors;
+  const m = model;
+  const m0 = m[0] ?? 0, m1 = m[1] ?? 0, m2 = m[2] ?? 0, m4 = m[4] ?? 0, m5 = m[5] ?? 0, m6 = m[6] ?? 0;
+  const m8 = m[8] ?? 0, m9 = m[9] ?? 0, m10 = m[10] ?? 0, m12 = m[12] ?? 0, m13 = m[13] ?? 0, m14 = m[14] ?? 0;
+  const p0 = PV[0] ?? 0, p1 = PV[1] ?? 0, p2 = PV[2] ?? 0, p3 = PV[3] ?? 0;
+  const p4 = PV[4] ?? 0, p5 = PV[5] ?? 0, p6 = PV[6] ?? 0, p7 = PV[7] ?? 0;
+  const p8 = PV[8] ?? 0, p9 = PV[9] ?? 0, p10 = PV[10] ?? 0, p11 = PV[11] ?? 0;
+  const p12 = PV[12] ?? 0, p13 = PV[13] ?? 0, p14 = PV[14] ?? 0, p15 = PV[15] ?? 0;
+  for (let i = 0; i < nv; i++) {
+    const o = i * 3;
+    const x = P[o] ?? 0;
+    const y = P[o + 1] ?? 0;
+    const z = P[o + 2] ?? 0;
+    const wx = m0 * x + m4 * y + m8 * z + m12;
+    const wy = m1 * x + m5 * y + m9 * z + m13;
+    const wz = m2 * x + m6 * y + m10 * z + m14;
+    const cx = p0 * wx + p4 * wy + p8 * wz + p12;
+    const cy = p1 * wx + p5 * wy + p9 * wz + p13;
+    const cz = p2 * wx + p6 * wy + p10 * wz + p14;
+    const cw = p3 * wx + p7 * wy + p11 * wz + p15;
+    const q = i * 4;
+    vClip[q] = cx;
+    vClip[q + 1] = cy;
+    vClip[q + 2] = cz;
+    vClip[q + 3] = cw;
+    const a = i * ATTR;
+    let r = Cc !== undefined ? (Cc[o] ?? 0) : base[0];
+    let g = Cc !== undefined ? (Cc[o + 1] ?? 0) : base[1];
+    let b = Cc !== undefined ? (Cc[o + 2] ?? 0) : base[2];
+    let nx = 0, ny = 0, nz = 0;
+    if (Nn !== undefined) {
+      const ax = Nn[o] ?? 0, ay = Nn[o + 1] ?? 0, az = Nn[o + 2] ?? 0;
+      nx = (NM[0] ?? 0) * ax + (NM[3] ?? 0) * ay + (NM[6] ?? 0) * az;
+      ny = (NM[1] ?? 0) * ax + (NM[4] ?? 0) * ay + (NM[7] ?? 0) * az;
+      nz = (NM[2] ?? 0) * ax + (NM[5] ?? 0) * ay + (NM[8] ?? 0) * az;
+      const l = Math.sqrt(nx * nx + ny * ny + nz * nz);
+      if (l > 0) {
+        nx /= l;
+        ny /= l;
+        nz /= l;
+      }
+    }
+    if (shade !== undefined) {
+      hookPos[0] = wx;
+      hookPos[1] = wy;
+      hookPos[2] = wz;
+      hookNrm[0] = nx;
+      hookNrm[1] = ny;
+      hookNrm[2] = nz;
+      hookCol[0] = r;
+      hookCol[1] = g;
+      hookCol[2] = b;
+      shade(hookPos, hookNrm, hookCol);
+      r = hookCol[0] ?? 0;
+      g = hookCol[1] ?? 0;
+      b = hookCol[2] ?? 0;
+    }
+    vAttr[a] = r;
+    vAttr[a + 1] = g;
+    vAttr[a + 2] = b;
+    vAttr[a + 3] = wx;
+    vAttr[a + 4] = wy;
+    vAttr[a + 5] = wz;
+    vAttr[a + 6] = nx;
+    vAttr[a + 7] = ny;
+    vAttr[a + 8] = nz;
+    // A non-finite vertex gets every bit: its triangles are rejected, never divided or drawn.
+    const finite = Number.isFinite(cx + cy + cz + cw);
+    const c = finite ? code(cx, cy, cz, cw, G) : 63;
+    vCode[i] = c;
+    if (c === 0) {
+      // Perspective divide and viewport (core ndcToViewport's mapping), once per vertex.
+      const s = i * TRIANGLE_VERTEX_STRIDE;
+      vScreen[s] = (cx / cw + 1) * sx - 0.5;
+      vScreen[s + 1] = (1 - cy / cw) * sy - 0.5;
+      vScreen[s + 2] = (cz / cw + 1) * 0.5;
+      vScreen[s + 3] = r;
+      vScreen[s + 4] = g;
+      vScreen[s + 5] = b;
+    }
+  }
+
+  // Triangle stage.
+  const I = mesh.indices;
+  const nt = I.length / 3;
+  for (let t = 0; t < nt; t++) {
+    const ia = I[t * 3] ?? 0;
+    const ib = I[t * 3 + 1] ?? 0;
+    const ic = I[t * 3 + 2] ?? 0;
+    if (ia >= nv || ib >= nv || ic >= nv) throw new RangeError(`mesh.indices: triangle ${t} names a vertex beyond ${nv - 1}`);
+    const ca = vCode[ia] ?? 63;
+    const cb = vCode[ib] ?? 63;
+    const cc = vCode[ic] ?? 63;
+    if ((ca & cb & cc) !== 0) {
+      stats.rejected++;
+      continue;
+    }
+    if ((ca | cb | cc) === 0) {
+      const oa = ia * TRIANGLE_VERTEX_STRIDE;
+      const ob = ib * TRIANGLE_VERTEX_STRIDE;
+      const oc = ic * TRIANGLE_VERTEX_STRIDE;
+      if (cull !== 'none') {
+        const xa = vScreen[oa] ?? 0, ya = vScreen[oa + 1] ?? 0;
+        const area = ((vScreen[ob] ?? 0) - xa) * ((vScreen[oc + 1] ?? 0) - ya) - ((vScreen[ob + 1] ?? 0) - ya) * ((vScreen[oc] ?? 0) - xa);
+        // Counter-clockwise in NDC (y up) is clockwise, negative area, in these y-down pixels.
+        if (cull === 'back' ? area >= 0 : area <= 0) {
+          stats.culled++;
+          continue;
+        }
+      }
+      stats.rasterized++;
+      if (shadePixel === undefined) stats.pixels += fillTriangle(fb, vScreen, ia, ib, ic);
+      else {
+        writePixVertex(0, ia * 4, vClip, ia * ATTR, vAttr, sx, sy);
+        writePixVertex(1, ib * 4, vClip, ib * ATTR, vAttr, sx, sy);
+        writePixVertex(2, ic * 4, vClip, ic * ATTR, vAttr, sx, sy);
+        stats.pixels += fillPerspective(fb, 0, 1, 2, shadePixel);
+      }
+      continue;
+    }
+    // Clipping: Sutherland-Hodgman against every plane that one of the vertices is outside of.
+    stats.clipped++;
+    loadClipVertex(0, ia);
+    loadClipVertex(1, ib);
+    loadClipVertex(2, ic);
+    let n = 3;
+    let src = polyA;
+    let dst = polyB;
+    const mask = ca | cb | cc;
+    for (let k = 0; k < 6 && n > 0; k++) {
+      if ((mask & (1 << k)) === 0) continue;
+      n = clipPolygonPlane(src, n, CSTRIDE, planes[k] ?? NEAR_PLANE, dst);
+      const tmp = src;
+      src = dst;
+      dst = tmp;
+    }
+    if (n < 3) continue;
+    // Divide and map to the viewport (w >= a positive bound now: the near plane is z >= -w with w = -z_eye).
+    let area = 0;
+    for (let k = 0; k < n; k++) {
+      const o = k * CSTRIDE;
+      const w = src[o + 3] ?? 1;
+      const s = k * TRIANGLE_VERTEX_STRIDE;
+      polyScreen[s] = ((src[o] ?? 0) / w + 1) * sx - 0.5;
+      polyScreen[s + 1] = (1 - (src[o + 1] ?? 0) / w) * sy - 0.5;
+      polyScreen[s + 2] = ((src[o + 2] ?? 0) / w + 1) * 0.5;
+      polyScreen[s + 3] = src[o + 4] ?? 0;
+      polyScreen[s + 4] = src[o + 5] ?? 0;
+      polyScreen[s + 5] = src[o + 6] ?? 0;
+      if (shadePixel !== undefined) writePixVertex(k, o, src, o + 4, src, sx, sy);
+    }
+    if (cull !== 'none') {
+      for (let k = 1; k + 1 < n; k++) {
+        const s0 = 0, s1 = k * TRIANGLE_VERTEX_STRIDE, s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
+        const x0 = polyScreen[s0] ?? 0, y0 = polyScreen[s0 + 1] ?? 0;
+        area += ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) - ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
+      }
+      if (cull === 'back' ? area >= 0 : area <= 0) {
+        stats.culled++;
+        continue;
+      }
+    }
+    for (let k = 1; k + 1 < n; k++) {
+      stats.rasterized++;
+      if (shadePixel === undefined) stats.pixels += fillTriangle(fb, polyScreen, 0, k, k + 1);
+      else stats.pixels += fillPerspective(fb, 0, k, k + 1, shadePixel);
+    }
+  }
+  return stats;
+}
+
+function loadClipVertex(slot: number, i: number): void {
+  const o = slot * CSTRIDE;
+  polyA[o] = vClip[i * 4] ?? 0;
+  polyA[o + 1] = vClip[i * 4 + 1] ?? 0;
+  polyA[o + 2] = vClip[i * 4 + 2] ?? 0;
+  polyA[o + 3] = vClip[i * 4 + 3] ?? 0;
+  for (let k = 0; k < ATTR; k++) polyA[o + 4 + k] = vAttr[i * ATTR + k] ?? 0;
+}
+
+/** Fills slot `slot` of pixVerts from a clip position (at clip[co]) and ATTR attributes (at attr[ao]). */
+function writePixVertex(slot: number, co: number, clip: ArrayLike<number>, ao: number, attr: ArrayLike<number>, sx: number, sy: number): void {
+  const w = clip[co + 3] ?? 1;
+  const iw = 1 / w;
+  const o = slot * PSTRIDE;
+  pixVerts[o] = ((clip[co] ?? 0) * iw + 1) * sx - 0.5;
+  pixVerts[o + 1] = (1 - (clip[co + 1] ?? 0) * iw) * sy - 0.5;
+  pixVerts[o + 2] = ((clip[co + 2] ?? 0) * iw + 1) * 0.5;
+  pixVerts[o + 3] = iw;
+  for (let k = 0; k < ATTR; k++) pixVerts[o + 4 + k] = (attr[ao + k] ?? 0) * iw;
+}
+
+const pixOut = new Float32Array(3);
+
+/**
+ * The per-pixel rasteriser: the same snapped edge functions and fill rule as fillTriangle, depth linear in
+ * screen space, and the varyings (colour, world position, normal) interpolated perspective-correctly:
+ * each vertex carries a/w and 1/w, both linear in screen space, and the pixel's value is their quotient
+ * (core perspectiveCorrect). Calls `hook` per covered pixel that passes the depth test.
+ */
+function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, hook: ShadeHook): number {
+  const oa = ia * PSTRIDE;
+  let ob = ib * PSTRIDE;
+  let oc = ic * PSTRIDE;
+  const snap = (v: number): number => Math.round(v * SUBPIXEL);
+  const xa = snap(pixVerts[oa] ?? 0), ya = snap(pixVerts[oa + 1] ?? 0);
+  let xb = snap(pixVerts[ob] ?? 0), yb = snap(pixVerts[ob + 1] ?? 0);
+  let xc = snap(pixVerts[oc] ?? 0), yc = snap(pixVerts[oc + 1] ?? 0);
+  let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
+  if (area2 === 0 || !Number.isFinite(area2)) return 0;
+  if (area2 < 0) {
+    let t = xb; xb = xc; xc = t;
+    t = yb; yb = yc; yc = t;
+    t = ob; ob = oc; oc = t;
+    area2 = -area2;
+  }
+  const W = fb.width;
+  const H = fb.height;
+  const x0 = Math.max(0, Math.ceil(Math.min(xa, xb, xc) / SUBPIXEL));
+  const x1 = Math.min(W - 1, Math.ceil(Math.max(xa, xb, xc) / SUBPIXEL) - 1);
+  const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
+  const y1 = Math.min(H - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
+  if (x0 > x1 || y0 > y1) return 0;
+  const A0 = yb - yc, B0 = xc - xb, C0 = xb * yc - yb * xc;
+  const A1 = yc - ya, B1 = xa - xc, C1 = xc * ya - yc * xa;
+  const A2 = ya - yb, B2 = xb - xa, C2 = xa * yb - ya * xb;
+  const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
+  const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
+  const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
+  const inv = 1 / area2;
+  const color = fb.color;
+  const depth = fb.depth;
+  let covered = 0;
+  for (let y = y0; y <= y1; y++) {
+    const py = y * SUBPIXEL;
+    for (let x = x0; x <= x1; x++) {
+      const px = x * SUBPIXEL;
+      const e0 = A0 * px + B0 * py + C0;
+      const e1 = A1 * px + B1 * py + C1;
+      const e2 = A2 * px + B2 * py + C2;
+      if (e0 + bias0 < 0 || e1 + bias1 < 0 || e2 + bias2 < 0) continue;
+      covered++;
+      const l0 = e0 * inv, l1 = e1 * inv, l2 = e2 * inv;
+      const z = l0 * (pixVerts[oa + 2] ?? 0) + l1 * (pixVerts[ob + 2] ?? 0) + l2 * (pixVerts[oc + 2] ?? 0);
+      const i = y * W + x;
+      if (!(z < (depth[i] ?? 0))) continue;
+      const iw = l0 * (pixVerts[oa + 3] ?? 0) + l1 * (pixVerts[ob + 3] ?? 0) + l2 * (pixVerts[oc + 3] ?? 0);
+      const q = 1 / iw;
+      for (let k = 0; k < 3; k++) {
+        const c = 4 + k;
+        pixOut[k] = (l0 * (pixVerts[oa + c] ?? 0) + l1 * (pixVerts[ob + c] ?? 0) + l2 * (pixVerts[oc + c] ?? 0)) * q;
+        hookPos[k] = (l0 * (pixVerts[oa + c + 3] ?? 0) + l1 * (pixVerts[ob + c + 3] ?? 0) + l2 * (pixVerts[oc + c + 3] ?? 0)) * q;
+        hookNrm[k] = (l0 * (pixVerts[oa + c + 6] ?? 0) + l1 * (pixVerts[ob + c + 6] ?? 0) + l2 * (pixVerts[oc + c + 6] ?? 0)) * q;
+      }
+      const nl = Math.hypot(hookNrm[0] ?? 0, hookNrm[1] ?? 0, hookNrm[2] ?? 0);
+      if (nl > 0) for (let k = 0; k < 3; k++) hookNrm[k] = (hookNrm[k] ?? 0) / nl;
+      hook(hookPos, hookNrm, pixOut);
+      depth[i] = z;
+      const r = to8(pixOut[0] ?? 0), g = to8(pixOut[1] ?? 0), b = to8(pixOut[2] ?? 0);
+      color[i] = LITTLE_ENDIAN ? 0xff000000 | r | (g << 8) | (b << 16) : (r << 24) | (g << 16) | (b << 8) | 0xff;
+    }
+  }
+  return covered;
+}
+
+function to8(v: number): number {
+  return v > 0 ? (v < 1 ? (v * 255 + 0.5) | 0 : 255) : 0;
+}
+
+/** Where a world point lands on a W×H screen: [x, y (pixels, y down), depth in [0, 1]], or null behind the near plane. */
+export function projectPoint(camera: Camera, p: ReadonlyVec3, W: number, H: number): [number, number, number] | null {
+  mul4(PV, camera.projection, camera.view);
+  const x = p[0] ?? 0, y = p[1] ?? 0, z = p[2] ?? 0;
+  const cx = (PV[0] ?? 0) * x + (PV[4] ?? 0) * y + (PV[8] ?? 0) * z + (PV[12] ?? 0);
+  const cy = (PV[1] ?? 0) * x + (PV[5] ?? 0) * y + (PV[9] ?? 0) * z + (PV[13] ?? 0);
+  const cz = (PV[2] ?? 0) * x + (PV[6] ?? 0) * y + (PV[10] ?? 0) * z + (PV[14] ?? 0);
+  const cw = (PV[3] ?? 0) * x + (PV[7] ?? 0) * y + (PV[11] ?? 0) * z + (PV[15] ?? 0);
+  if (!(cz + cw >= 0) || !(cw > 0)) return null;
+  return [(cx / cw + 1) * (W / 2) - 0.5, (1 - cy / cw) * (H / 2) - 0.5, (cz / cw + 1) / 2];
+}
+
+/**
+ * A world segment as seen by the camera, clipped to the near plane first (so a segment reaching behind the
+ * camera still draws its visible part): screen end points [x0, y0, x1, y1], or null when all of it is behind.
+ */
+export function projectSegment(camera: Camera, a: ReadonlyVec3, b: ReadonlyVec3, W: number, H: number): [number, number, number, number] | null {
+  mul4(PV, camera.projection, camera.view);
+  const clip = (p: ReadonlyVec3): [number, number, number, number] => {
+    const x = p[0] ?? 0, y = p[1] ?? 0, z = p[2] ?? 0;
+    return [0, 1, 2, 3].map((r) => (PV[r] ?? 0) * x + (PV[4 + r] ?? 0) * y + (PV[8 + r] ?? 0) * z + (PV[12 + r] ?? 0)) as [number, number, number, number];
+  };
+  let ca = clip(a);
+  let cb = clip(b);
+  // Clip against z >= -w, and w >= a tiny epsilon (an orthographic camera has w = 1 throughout).
+  const da = ca[2] + ca[3];
+  const db = cb[2] + cb[3];
+  if (da < 0 && db < 0) return null;
+  if (da < 0 || db < 0) {
+    const t = da / (da - db);
+    const q = ca.map((v, k) => v + t * ((cb[k] ?? 0) - v)) as [number, number, number, number];
+    if (da < 0) ca = q;
+    else cb = q;
+  }
+  if (!(ca[3] > 0) || !(cb[3] > 0)) return null;
+  return [
+    (ca[0] / ca[3] + 1) * (W / 2) - 0.5,
+    (1 - ca[1] / ca[3]) * (H / 2) - 0.5,
+    (cb[0] / cb[3] + 1) * (W / 2) - 0.5,
+    (1 - cb[1] / cb[3]) * (H / 2) - 0.5,
+  ];
+}
