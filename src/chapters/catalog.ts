@@ -11,6 +11,17 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'viewing.title': 'Kamera und Projektion',
+    'viewing.intro':
+      'Von der Welt auf den Bildschirm: die Kamera (e, g, t → u, v, w), orthografische und perspektivische Projektion, Clipping und die Viewing-Pipeline Stufe für Stufe. Die Kamera blickt entlang −z (OpenGL), NDC ist [−1, 1]³.',
+    'viewing.camera.title': 'Die Kamera',
+    'viewing.camera.summary': 'Auge, Ziel und Oben-Vektor ziehen; die Basis u, v, w, die Viewing-Matrix mit Zahlen und das Bild der Kamera.',
+    'viewing.projection.title': 'Projektionen',
+    'viewing.projection.summary': 'Orthografisch und perspektivisch: Sichtvolumen, Matrizen mit Zahlen und ein Punkt durch Clip-, NDC- und Bildschirmkoordinaten.',
+    'viewing.clipping.title': 'Clipping',
+    'viewing.clipping.summary': 'Cohen-Sutherland für Linien, Sutherland-Hodgman für Polygone Schritt für Schritt, dann an der Near-Ebene in 3D.',
+    'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
+    'viewing.pipeline.summary': 'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -19,6 +30,17 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'viewing.title': 'Camera and projection',
+    'viewing.intro':
+      'From the world to the screen: the camera (e, g, t → u, v, w), orthographic and perspective projection, clipping and the viewing pipeline stage by stage. The camera looks down −z (OpenGL), NDC is [−1, 1]³.',
+    'viewing.camera.title': 'The camera',
+    'viewing.camera.summary': 'Drag eye, target and up; the basis u, v, w, the viewing matrix with numbers and the camera’s image.',
+    'viewing.projection.title': 'Projections',
+    'viewing.projection.summary': 'Orthographic and perspective: the view volume, the matrices with numbers and a point through clip, NDC and screen coordinates.',
+    'viewing.clipping.title': 'Clipping',
+    'viewing.clipping.summary': 'Cohen-Sutherland for lines and Sutherland-Hodgman for polygons step by step, then against the near plane in 3D.',
+    'viewing.pipeline.title': 'The pipeline stage by stage',
+    'viewing.pipeline.summary': 'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
   },
 );
 
@@ -46,6 +68,16 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raster.intro',
     widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
     load: () => import('./raster'),
+  },
+  {
+    id: 'viewing',
+    title: 'viewing.title',
+    intro: 'viewing.intro',
+    widgets: [
+      { id: 'camera', title: 'viewing.camera.title', summary: 'viewing.camera.summary' },
+      { id: 'projection', title: 'viewing.projection.title', summary: 'viewing.projection.summary' },
+    ],
+    load: () => import('./viewing'),
   },
 ];
 
