@@ -76,6 +76,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'camera', title: 'viewing.camera.title', summary: 'viewing.camera.summary' },
       { id: 'projection', title: 'viewing.projection.title', summary: 'viewing.projection.summary' },
+      { id: 'clipping', title: 'viewing.clipping.title', summary: 'viewing.clipping.summary' },
     ],
     load: () => import('./viewing'),
   },

@@ -1,6 +1,7 @@
 // The viewing chapter's widgets (loaded lazily): camera, projections, clipping, the pipeline stage by stage.
 import { viewingCamera } from '../widgets/viewing-camera/view';
 import { viewingProjection } from '../widgets/viewing-projection/view';
+import { viewingClipping } from '../widgets/viewing-clipping/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { camera: viewingCamera, projection: viewingProjection };
+export const widgets: Readonly<Record<string, WidgetDef>> = { camera: viewingCamera, projection: viewingProjection, clipping: viewingClipping };

@@ -291,3 +291,47 @@ export function clipPolygonNear(polygon: ReadonlyArray<readonly [number, number,
   for (let i = 0; i < n; i++) out.push([dst[i * 4] ?? 0, dst[i * 4 + 1] ?? 0, dst[i * 4 + 2] ?? 0, dst[i * 4 + 3] ?? 0]);
   return out;
 }
+
+/** One polygon edge s → p against the near plane, with the signed distances d = z + w of its ends. */
+export interface NearCase {
+  s: [number, number, number, number];
+  p: [number, number, number, number];
+  ds: number;
+  dp: number;
+  kind: HodgmanCase['kind'];
+  emitted: [number, number, number, number][];
+}
+
+/**
+ * Sutherland-Hodgman against the near plane z >= -w in clip space, one case per polygon edge (the same
+ * arithmetic as clipPolygonPlane: crossings interpolated from the inside end). The emitted vertices, in
+ * order, are clipPolygonNear's result.
+ */
+export function* nearClipSteps(polygon: ReadonlyArray<readonly [number, number, number, number]>): Generator<NearCase> {
+  const q = polygon.map((p, i) => p.map((c, k) => requireFinite(`polygon[${i}][${k}]`, c)) as [number, number, number, number]);
+  const d = (v: readonly number[]): number => (v[2] ?? 0) + (v[3] ?? 0);
+  for (let i = 0; i < q.length; i++) {
+    const s = q[(i + q.length - 1) % q.length] ?? [0, 0, 0, 0];
+    const p = q[i] ?? [0, 0, 0, 0];
+    const ds = d(s);
+    const dp = d(p);
+    const emitted: [number, number, number, number][] = [];
+    let kind: HodgmanCase['kind'];
+    const cross = (): [number, number, number, number] => {
+      const [inV, outV, di, dout] = ds >= 0 ? [s, p, ds, dp] : [p, s, dp, ds];
+      const t = di / (di - dout);
+      return inV.map((v, k) => v + t * ((outV[k] ?? 0) - v)) as [number, number, number, number];
+    };
+    if (ds >= 0 && dp >= 0) {
+      kind = 'in-in';
+      emitted.push([...p]);
+    } else if (ds >= 0) {
+      kind = 'in-out';
+      emitted.push(cross());
+    } else if (dp >= 0) {
+      kind = 'out-in';
+      emitted.push(cross(), [...p]);
+    } else kind = 'out-out';
+    yield { s: [...s], p: [...p], ds, dp, kind, emitted };
+  }
+}

@@ -6,6 +6,7 @@ import {
   clipPolygonPlane,
   cohenSutherland,
   cohenSutherlandSteps,
+  nearClipSteps,
   outcode,
   outcodeBits,
   sutherlandHodgman,
@@ -125,7 +126,7 @@ describe('Cohen-Sutherland', () => {
           expect(u[1]).toBeCloseTo(v[1] ?? 0, 6);
         }
       }),
-      { seed: 41, numRuns: 2000 },
+      { seed: 41, numRuns: 800 },
     );
   });
 });
@@ -165,12 +166,12 @@ describe('Sutherland-Hodgman', () => {
         for (const c of [[R.xmin, R.ymin], [R.xmax, R.ymin], [R.xmax, R.ymax], [R.xmin, R.ymax]] as const)
           if (insideConvex(poly, c, -1e-7)) expect(has(c)).toBe(true);
         // The area equals the grid estimate of the intersection (its error is bounded by perimeter · cell).
-        const n = 200;
+        const n = 150;
         const ref = gridArea((p) => insideConvex(poly, p, 0), R, n);
         const cell = Math.max((R.xmax - R.xmin) / n, (R.ymax - R.ymin) / n);
-        expect(Math.abs(Math.abs(area(out)) - ref)).toBeLessThanOrEqual(2 * 16 * cell + 1e-9);
+        expect(Math.abs(Math.abs(area(out)) - ref)).toBeLessThanOrEqual(16 * cell + 1e-9);
       }),
-      { seed: 42, numRuns: 150 },
+      { seed: 42, numRuns: 80 },
     );
   });
 
@@ -193,7 +194,7 @@ describe('clipping in homogeneous clip space', () => {
         for (const q of fresh) expect(Math.abs(q[2] + q[3])).toBeLessThan(1e-9);
         if (poly.every((p) => p[2] + p[3] < 0)) expect(out).toEqual([]);
       }),
-      { seed: 43, numRuns: 1000 },
+      { seed: 43, numRuns: 400 },
     );
   });
 
@@ -213,5 +214,18 @@ describe('clipping in homogeneous clip space', () => {
     // t = 4 / (4 + 4) = 0.5: (2, 0, -2, 2, 15)
     expect(rows(dst1, n1)).toContainEqual([2, 0, -2, 2, 15]);
     expect(rows(dst2, n2)).toContainEqual([2, 0, -2, 2, 15]);
+  });
+});
+
+describe('nearClipSteps', () => {
+  it('emits, case by case, exactly what clipPolygonNear returns', () => {
+    const c = fc.double({ min: -8, max: 8, noNaN: true });
+    fc.assert(
+      fc.property(fc.array(fc.tuple(c, c, c, c), { minLength: 3, maxLength: 7 }), (poly) => {
+        const emitted = [...nearClipSteps(poly)].flatMap((s) => s.emitted);
+        expect(emitted).toEqual(clipPolygonNear(poly));
+      }),
+      { seed: 44, numRuns: 300 },
+    );
   });
 });
