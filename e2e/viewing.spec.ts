@@ -1,0 +1,98 @@
+// The viewing chapter as a user: move the camera, switch projections, drag the point, step through the clippers.
+import { expect, test } from './fixtures';
+import type { Locator } from '@playwright/test';
+
+/** A cheap fingerprint of a canvas' pixels (sum of every 7th byte, weighted by position). */
+async function fingerprint(canvas: Locator): Promise<number> {
+  return canvas.evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+    let s = 0;
+    if (d !== undefined) for (let i = 0; i < d.length; i += 7) s = (s + (d[i] ?? 0) * ((i % 9973) + 1)) % 1_000_000_007;
+    return s;
+  });
+}
+
+async function english(page: import('@playwright/test').Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+}
+
+test('camera: moving the eye changes u, v, w, the matrix and the image', async ({ page }) => {
+  await english(page, '/#/viewing/camera');
+  const image = page.getByRole('img', { name: 'The camera’s image' });
+  await expect(image).toBeVisible();
+  const u0 = await page.locator('[data-vec="u"]').textContent();
+  const w0 = await page.locator('[data-vec="w"]').textContent();
+  expect(u0).toBe('(0.781, 0, −0.625)');
+  const img0 = await fingerprint(image);
+  const eye = page.getByRole('button', { name: /^Eye e/ });
+  await eye.focus();
+  await page.keyboard.press('Shift+ArrowLeft');
+  await page.keyboard.press('Shift+ArrowLeft');
+  await page.keyboard.press('Shift+PageUp');
+  await expect(eye).toHaveAccessibleName(/Eye e \(2, 3\.5, 5\)/);
+  await expect(page.locator('[data-vec="u"]')).not.toHaveText(u0 ?? '');
+  await expect(page.locator('[data-vec="w"]')).not.toHaveText(w0 ?? '');
+  await expect(page).toHaveURL(/ex=2/);
+  expect(await fingerprint(image)).not.toBe(img0);
+  await expect(page.locator('.live')).toContainText('Eye (2, 3.5, 5)');
+});
+
+test('camera: the eye dragged with the mouse moves; a degenerate up vector shows a clear message', async ({ page }) => {
+  await english(page, '/#/viewing/camera');
+  const eye = page.getByRole('button', { name: /^Eye e/ });
+  const box = await eye.boundingBox();
+  if (box === null) throw new Error('no eye handle');
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 60, box.y + 30, { steps: 5 });
+  await page.mouse.up();
+  await expect(eye).not.toHaveAccessibleName(/Eye e \(4, 2\.5, 5\)/);
+  // Up parallel to g: t = (0, 0, 0).
+  await page.getByRole('spinbutton', { name: 'Up t, y' }).fill('0');
+  await expect(page.getByRole('alert')).toContainText('No camera possible');
+  await expect(page.getByRole('alert')).toContainText('up vector t is zero or parallel to g');
+  await page.getByRole('spinbutton', { name: 'Up t, y' }).fill('1');
+  await expect(page.getByRole('alert')).toBeHidden();
+});
+
+test('projections: switching the projection changes the picture; the point shows clip, NDC and screen', async ({ page }) => {
+  await english(page, '/#/viewing/projection');
+  const world = page.getByRole('img', { name: /^World view: the view volume/ });
+  await expect(world).toBeVisible();
+  const rows = page.getByRole('table').locator('tbody tr');
+  await expect(rows.nth(1)).toContainText('1.612, 1.072');
+  await expect(page.locator('[data-status]')).toHaveAttribute('data-status', 'inside');
+  const before = await fingerprint(world);
+  await page.getByLabel('Projection in the world view').selectOption('orthographic');
+  await expect(page).toHaveURL(/proj=orthographic/);
+  expect(await fingerprint(world)).not.toBe(before);
+  await expect(page.locator('.formula').first()).toContainText('ortho');
+  // A point behind the camera (z > 0) is never divided.
+  await page.getByLabel('Projection in the world view').selectOption('perspective');
+  await page.getByRole('spinbutton', { name: 'Point, z (camera)' }).fill('2');
+  await expect(page.locator('[data-status]')).toHaveAttribute('data-status', 'behind');
+  await expect(rows.nth(2)).toContainText('—');
+  // The perspective image and the orthographic image differ.
+  const pers = await fingerprint(page.getByRole('img', { name: 'The image of the perspective projection' }));
+  const orth = await fingerprint(page.getByRole('img', { name: 'The image of the orthographic projection' }));
+  expect(pers).not.toBe(orth);
+});
+
+test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Hodgman walks the clip edges', async ({ page }) => {
+  await english(page, '/#/viewing/clipping');
+  const table = page.getByRole('table').first();
+  await expect(table.locator('tbody tr')).toHaveCount(3);
+  await page.getByRole('button', { name: 'Reset' }).click();
+  await expect(table.locator('tr[aria-current="step"]')).toContainText('0001');
+  await page.getByRole('button', { name: 'Step forward' }).click();
+  await expect(table.locator('tr[aria-current="step"]')).toContainText('2');
+  await page.getByLabel('Algorithm').selectOption('polygon');
+  const sh = page.getByRole('table', { name: 'Polygon: Sutherland-Hodgman' });
+  await expect(sh).toContainText('left');
+  await page.getByRole('button', { name: 'Step forward' }).click();
+  await expect(sh).toContainText('right');
+  await page.getByLabel('Algorithm').selectOption('near');
+  await expect(page.getByRole('table', { name: '3D: near plane in clip space' })).toContainText('outside → inside');
+});
