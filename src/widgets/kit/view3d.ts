@@ -3,7 +3,7 @@ import type { ReadonlyVec3 } from 'gl-matrix';
 import { lookAt, perspective } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { projectPoint, projectSegment, type Camera } from '../../render/pipeline';
-import { fitToDevice, present } from '../../render/present';
+import { present } from '../../render/present';
 import { h } from './dom';
 
 export type V3 = [number, number, number];
@@ -56,6 +56,12 @@ export function backgroundPacked(): number {
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(s);
   if (m === null) return packColor(0.95, 0.95, 0.96);
   return packColor(parseInt(m[1] ?? '0', 16) / 255, parseInt(m[2] ?? '0', 16) / 255, parseInt(m[3] ?? '0', 16) / 255);
+}
+
+/** Device pixels per CSS pixel for a canvas this wide: the screen's ratio, capped so a frame stays cheap. */
+export function backingScale(cssW: number): number {
+  const dpr = typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1;
+  return Math.max(0.25, Math.min(dpr, 2, 1600 / cssW));
 }
 
 export interface View3DOptions {
@@ -115,7 +121,11 @@ export class View3D {
     this.canvas.addEventListener('pointerup', () => (this.drag = null));
     this.canvas.addEventListener('pointercancel', () => (this.drag = null));
     window.addEventListener('cgc-theme', this.onTheme);
-    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.redraw()) : null;
+    // Redraw only when the width changed: the canvas keeps its aspect through CSS (width 100%, height auto),
+    // so a redraw never changes the layout and cannot feed back into the observer.
+    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
+      if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
+    }) : null;
     this.ro?.observe(this.el);
   }
 
@@ -235,12 +245,13 @@ export class View3D {
   }
 
   redraw(): void {
-    const width = Math.max(160, Math.min(this.el.clientWidth || 480, 900));
-    this.cssW = width;
-    this.cssH = Math.round(width / this.aspect);
-    const dpr = fitToDevice(this.canvas, this.cssW, this.cssH);
-    const W = this.canvas.width;
-    const H = this.canvas.height;
+    this.cssW = Math.max(120, this.el.clientWidth || 480);
+    this.cssH = this.cssW / this.aspect;
+    const dpr = backingScale(this.cssW);
+    const W = Math.max(1, Math.round(this.cssW * dpr));
+    const H = Math.max(1, Math.round(this.cssH * dpr));
+    if (this.canvas.width !== W) this.canvas.width = W;
+    if (this.canvas.height !== H) this.canvas.height = H;
     if (this.fb === null || this.fb.width !== W || this.fb.height !== H) this.fb = new Framebuffer(W, H);
     const fb = this.fb;
     fb.clear(backgroundPacked());
@@ -313,7 +324,7 @@ export class View3D {
     if (ctx === null) return;
     present(ctx, fb);
     ctx.save();
-    ctx.scale(dpr, dpr);
+    ctx.scale(W / this.cssW, H / this.cssH);
     for (const f of overlayCalls) f(ctx);
     ctx.restore();
     for (const hd of this.handles) {

@@ -1,7 +1,6 @@
 // A small 2D plot for the clipping widget: a world rectangle mapped onto a canvas, drawing helpers, draggable and keyboard-movable handles.
-import { fitToDevice } from '../../render/present';
 import { h } from '../kit/dom';
-import { inkColor, type Ink } from '../kit/view3d';
+import { backingScale, inkColor, type Ink } from '../kit/view3d';
 
 export interface Handle2 {
   id: string;
@@ -38,7 +37,11 @@ export class Plot2D {
     this.layer = h('div', { class: 'view3d-handles' });
     this.el = h('div', { class: 'view3d clip2d' }, this.canvas, this.layer);
     window.addEventListener('cgc-theme', this.onTheme);
-    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => this.redraw()) : null;
+    // Redraw only when the width changed: the canvas keeps its aspect through CSS (width 100%, height auto),
+    // so a redraw never changes the layout and cannot feed back into the observer.
+    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
+      if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
+    }) : null;
     this.ro?.observe(this.el);
   }
 
@@ -104,13 +107,17 @@ export class Plot2D {
   }
 
   redraw(): void {
-    this.cssW = Math.max(200, Math.min(this.el.clientWidth || 480, 760));
-    this.cssH = Math.round((this.cssW * (this.y1 - this.y0)) / (this.x1 - this.x0));
-    const dpr = fitToDevice(this.canvas, this.cssW, this.cssH);
+    this.cssW = Math.max(120, this.el.clientWidth || 480);
+    this.cssH = (this.cssW * (this.y1 - this.y0)) / (this.x1 - this.x0);
+    const dpr = backingScale(this.cssW);
+    const W = Math.max(1, Math.round(this.cssW * dpr));
+    const H = Math.max(1, Math.round(this.cssH * dpr));
+    if (this.canvas.width !== W) this.canvas.width = W;
+    if (this.canvas.height !== H) this.canvas.height = H;
     const c = this.canvas.getContext('2d');
     this.ctx = c;
     if (c === null) return;
-    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    c.setTransform(W / this.cssW, 0, 0, H / this.cssH, 0, 0);
     c.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--bg').trim() || '#ffffff';
     c.fillRect(0, 0, this.cssW, this.cssH);
     // Axes and unit grid.
