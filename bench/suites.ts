@@ -1,4 +1,5 @@
 // The list of benchmark suites `npm run bench` runs (name them to run one: `npm run bench -- raster`).
+import { run as pipeline } from './pipeline';
 import { run as raster } from './raster';
 import { runRaytrace } from './raytrace';
 
@@ -10,4 +11,5 @@ export interface Suite {
 export const suites: Suite[] = [
   { name: 'raster', run: raster },
   { name: 'raytrace', run: runRaytrace },
+  { name: 'pipeline', run: pipeline },
 ];

@@ -17,3 +17,4 @@ export { buildKdTree } from './raytrace/kdtree';
 export type { KdTree, KdTreeOptions } from './raytrace/kdtree';
 export * from './raytrace/optics';
 export { mulberry32 } from './raytrace/prng';
+export * from './clip';
