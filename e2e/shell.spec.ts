@@ -19,15 +19,15 @@ test.describe('every route', () => {
     });
   }
 
-  test('every widget route also passes axe in presenter mode', async ({ page }) => {
-    for (const route of ROUTES.filter((r) => r.split('/').length === 3)) {
+  for (const route of ROUTES.filter((r) => r.split('/').length === 3)) {
+    test(`${route} passes axe in presenter mode`, async ({ page }) => {
       await page.goto(`/${route}`);
       await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
-      if (!(await page.locator('html.presenter').count())) await page.keyboard.press('p');
+      await page.locator('body').press('p');
       await expect(page.locator('html')).toHaveClass(/presenter/);
       expect(await axeViolations(page)).toEqual([]);
-    }
-  });
+    });
+  }
 });
 
 test('the page is cross-origin isolated and carries a strict CSP', async ({ page }) => {
