@@ -5,6 +5,12 @@ import type { WidgetDef } from '../widgets/types';
 
 export const catalogMsg = defineMessages(
   {
+    'colour.title': 'Farbmodelle',
+    'colour.intro':
+      'RGB (additiv, Monitore), CMY und CMYK (subtraktiv, Drucker) und HSV (Farbton, Sättigung, Hellwert; für die Farbauswahl): Umrechnungen, Mischen, die Farbkörper und warum Interpolation vom Farbmodell abhängt. Der Farbton steht in Grad.',
+    'colour.pickers.title': 'Verknüpfte Farbwähler',
+    'colour.pickers.summary':
+      'Eine Farbe gleichzeitig als RGB, CMY, CMYK (Vorlesungs- und Druckform) und HSV: jede Änderung aktualisiert alle anderen, mit den Umrechnungsformeln und den aktuellen Zahlen.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -13,6 +19,12 @@ export const catalogMsg = defineMessages(
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
   },
   {
+    'colour.title': 'Colour models',
+    'colour.intro':
+      'RGB (additive, screens), CMY and CMYK (subtractive, printers) and HSV (hue, saturation, value; for picking colours): conversions, mixing, the colour solids and why interpolation depends on the colour model. Hue is in degrees.',
+    'colour.pickers.title': 'Linked colour pickers',
+    'colour.pickers.summary':
+      'One colour at once as RGB, CMY, CMYK (the lecture’s and the print form) and HSV: every change updates all the others, with the conversion formulas and the current numbers.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -40,6 +52,13 @@ export interface ChapterEntry {
 
 /** The chapters that have widgets, in the lecture's order (colour, transformations, rasterisation, …). */
 export const CHAPTERS: readonly ChapterEntry[] = [
+  {
+    id: 'colour',
+    title: 'colour.title',
+    intro: 'colour.intro',
+    widgets: [{ id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' }],
+    load: () => import('./colour'),
+  },
   {
     id: 'raster',
     title: 'raster.title',

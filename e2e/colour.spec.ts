@@ -1,0 +1,100 @@
+// The colour chapter as a user: type a hex value, drag on the hue wheel, read the pictures' pixels back.
+import type { Page } from '@playwright/test';
+import { expect, test } from './fixtures';
+
+async function english(page: Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  await expect(page.locator('.widget canvas').first()).toBeVisible();
+}
+
+/** RGBA of canvas pixel (x, row) in backing-store pixels. */
+async function pixel(page: Page, selector: string, x: number, row: number): Promise<number[]> {
+  return page.locator(selector).first().evaluate(
+    (el: Element, [px, py]: readonly [number, number]) => Array.from((el as HTMLCanvasElement).getContext('2d')?.getImageData(px, py, 1, 1).data ?? []),
+    [x, row] as const,
+  );
+}
+
+test.describe('linked pickers', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/colour/pickers'));
+
+  test('typing a hex value updates every picker', async ({ page }) => {
+    await page.getByRole('textbox', { name: 'Hex (#rrggbb)' }).fill('#336699');
+    await expect(page.getByRole('spinbutton', { name: 'R (0–255)' })).toHaveValue('51');
+    await expect(page.getByRole('spinbutton', { name: 'G (0–255)' })).toHaveValue('102');
+    await expect(page.getByRole('spinbutton', { name: 'B (0–255)' })).toHaveValue('153');
+    await expect(page.getByRole('spinbutton', { name: 'g (0–1)' })).toHaveValue('0.4');
+    // C = 1 − 0.2, K = min(0.8, 0.6, 0.4) = 0.4; h = 210°, s = 66.7 %, v = 60 %.
+    await expect(page.getByRole('spinbutton', { name: 'C', exact: true })).toHaveValue('0.8');
+    await expect(page.getByRole('spinbutton', { name: 'K = min(C, M, Y)' })).toHaveValue('0.4');
+    await expect(page.getByRole('spinbutton', { name: 'C − K' })).toHaveValue('0.4');
+    await expect(page.getByRole('spinbutton', { name: 'H (degrees)' })).toHaveValue('210');
+    await expect(page.getByRole('spinbutton', { name: 'S (%)' })).toHaveValue('66.7');
+    await expect(page.getByRole('spinbutton', { name: 'V (%)' })).toHaveValue('60');
+    await expect(page.locator('.facts')).toContainText('0.667');
+    await expect(page).toHaveURL(/c=336699/);
+    await expect(page.locator('.live')).toContainText('Colour #336699: RGB (51, 102, 153), HSV (210°');
+  });
+
+  test('a bad hex value is marked and changes nothing', async ({ page }) => {
+    const hex = page.getByRole('textbox', { name: 'Hex (#rrggbb)' });
+    await hex.fill('#12zz');
+    await hex.press('Enter');
+    await expect(hex).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByText('Please enter #rrggbb')).toBeVisible();
+    await expect(page.getByRole('spinbutton', { name: 'R (0–255)' })).toHaveValue('255');
+  });
+
+  test('dragging on the hue wheel changes the hue only', async ({ page }) => {
+    await page.getByRole('textbox', { name: 'Hex (#rrggbb)' }).fill('#cc6666');
+    await expect(page.getByRole('spinbutton', { name: 'S (%)' })).toHaveValue('50');
+    const box = await page.locator('.wheel-canvas').boundingBox();
+    if (box === null) throw new Error('no wheel');
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    const r = box.width * 0.44;
+    // From the right (hue 0) up to the top (90°) and on to the left (180°), along the ring.
+    await page.mouse.move(cx + r, cy);
+    await page.mouse.down();
+    for (let k = 1; k <= 12; k++) {
+      const a = (k / 12) * Math.PI;
+      await page.mouse.move(cx + r * Math.cos(a), cy - r * Math.sin(a));
+    }
+    await page.mouse.up();
+    const hue = Number(await page.getByRole('spinbutton', { name: 'H (degrees)' }).inputValue());
+    expect(Math.abs(hue - 180)).toBeLessThan(1.5);
+    await expect(page.getByRole('spinbutton', { name: 'S (%)' })).toHaveValue('50');
+    await expect(page.getByRole('spinbutton', { name: 'V (%)' })).toHaveValue('80');
+    // Hue 180 with s = 0.5, v = 0.8 is (0.4, 0.8, 0.8): cyan-ish, the swatch hex says so.
+    await expect(page.getByRole('spinbutton', { name: 'R (0–255)' })).toHaveValue('102');
+    await expect(page.getByRole('spinbutton', { name: 'G (0–255)' })).toHaveValue('204');
+  });
+
+  test('the hue handle turns with the arrow keys; the lecture examples are one click away', async ({ page }) => {
+    const handle = page.getByRole('button', { name: /^Hue 0°/ });
+    await handle.focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await expect(page.getByRole('spinbutton', { name: 'H (degrees)' })).toHaveValue('10');
+    await page.getByRole('button', { name: 'Green 120°' }).click();
+    await expect(page.getByRole('textbox', { name: 'Hex (#rrggbb)' })).toHaveValue('#00ff00');
+    await page.getByRole('button', { name: 'Black (x, 0 %, 0 %)' }).click();
+    await expect(page.getByRole('textbox', { name: 'Hex (#rrggbb)' })).toHaveValue('#000000');
+    // Hue undefined for greys: explained, and the wheel keeps 120°.
+    await expect(page.locator('.grey-note')).toContainText('the hue is undefined');
+    await expect(page.locator('.grey-note')).toContainText('120°');
+    await expect(page.getByRole('spinbutton', { name: 'H (degrees)' })).toHaveValue('120');
+    // The ring pixel at 120° is pure green in the picture.
+    const px = await page.locator('.wheel-canvas').evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const r = (c.width / 2 - 2) * 0.89;
+      const x = Math.floor(c.width / 2 + r * Math.cos((2 * Math.PI) / 3));
+      const y = Math.floor(c.height / 2 - r * Math.sin((2 * Math.PI) / 3));
+      return Array.from(c.getContext('2d')?.getImageData(x, y, 1, 1).data ?? []);
+    });
+    expect(px[1]).toBe(255);
+    expect(Math.max(px[0] ?? 0, px[2] ?? 0)).toBeLessThan(15);
+  });
+});
+
+export { pixel };
