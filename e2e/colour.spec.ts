@@ -97,4 +97,37 @@ test.describe('linked pickers', () => {
   });
 });
 
-export { pixel };
+test.describe('interpolation', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/colour/interpolation'));
+
+  test('the gradients’ midpoint pixels read from the canvas match the core’s numbers in the table', async ({ page }) => {
+    await page.getByRole('textbox', { name: 'Start colour a', exact: true }).fill('#ff0000');
+    await page.getByRole('textbox', { name: 'End colour b', exact: true }).fill('#0000ff');
+    const rows = page.locator('table.data tbody tr');
+    await expect(rows).toHaveCount(3);
+    for (const [i, space] of (['rgb', 'cmy', 'hsv'] as const).entries()) {
+      const text = (await rows.nth(i).locator('td').nth(2).textContent()) ?? '';
+      const expected = text.replace(/[()]/g, '').split(',').map((v) => Number(v.trim()));
+      // Column 200 of 401 is t = 0.5 exactly; row 20 is clear of the probe notches.
+      const px = await pixel(page, `canvas[data-space="${space}"]`, 200, 20);
+      expect(px).toEqual([...expected, 255]);
+    }
+    // The lecture's warning: RGB (and CMY) give dark purple, HSV full magenta.
+    expect(await pixel(page, 'canvas[data-space="rgb"]', 200, 20)).toEqual([128, 0, 128, 255]);
+    expect(await pixel(page, 'canvas[data-space="hsv"]', 200, 20)).toEqual([255, 0, 255, 255]);
+  });
+
+  test('new end colours and a new position redraw the strips and the link', async ({ page }) => {
+    await page.getByRole('button', { name: 'Blue → yellow' }).click();
+    await page.getByRole('spinbutton', { name: 'Position t' }).fill('0.25');
+    await expect(page).toHaveURL(/a=0000ff/);
+    await expect(page).toHaveURL(/t=0.25/);
+    const rgbText = (await page.locator('table.data tbody tr').first().locator('td').nth(2).textContent()) ?? '';
+    expect(rgbText).toBe('(64, 64, 191)');
+    // Column 100 of 401 is t = 0.25.
+    expect(await pixel(page, 'canvas[data-space="rgb"]', 100, 20)).toEqual([64, 64, 191, 255]);
+    expect(await pixel(page, 'canvas[data-space="cmy"]', 100, 20)).toEqual([64, 64, 191, 255]);
+    await page.getByRole('button', { name: 'Step forward' }).click();
+    await expect(page.locator('table.data caption')).toHaveText(/t = 0.3/);
+  });
+});

@@ -11,6 +11,9 @@ export const catalogMsg = defineMessages(
     'colour.pickers.title': 'Verknüpfte Farbwähler',
     'colour.pickers.summary':
       'Eine Farbe gleichzeitig als RGB, CMY, CMYK (Vorlesungs- und Druckform) und HSV: jede Änderung aktualisiert alle anderen, mit den Umrechnungsformeln und den aktuellen Zahlen.',
+    'colour.interpolation.title': 'Interpolation hängt vom Farbmodell ab',
+    'colour.interpolation.summary':
+      'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Kegel und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -25,6 +28,9 @@ export const catalogMsg = defineMessages(
     'colour.pickers.title': 'Linked colour pickers',
     'colour.pickers.summary':
       'One colour at once as RGB, CMY, CMYK (the lecture’s and the print form) and HSV: every change updates all the others, with the conversion formulas and the current numbers.',
+    'colour.interpolation.title': 'Interpolation depends on the colour model',
+    'colour.interpolation.summary':
+      'Two end colours, the gradient between them in RGB, CMY and HSV one under the other, the paths through cube and cone and the values in the middle: the lecture’s warning made visible.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -56,7 +62,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'colour',
     title: 'colour.title',
     intro: 'colour.intro',
-    widgets: [{ id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' }],
+    widgets: [
+      { id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' },
+      { id: 'interpolation', title: 'colour.interpolation.title', summary: 'colour.interpolation.summary' },
+    ],
     load: () => import('./colour'),
   },
   {

@@ -1,5 +1,9 @@
 // The colour chapter's widgets (loaded lazily).
+import { colourInterpolation } from '../widgets/colour-interpolation/view';
 import { colourPickers } from '../widgets/colour-pickers/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { pickers: colourPickers };
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  pickers: colourPickers,
+  interpolation: colourInterpolation,
+};
