@@ -131,3 +131,41 @@ test.describe('interpolation', () => {
     await expect(page.locator('table.data caption')).toHaveText(/t = 0.3/);
   });
 });
+
+test.describe('mixing', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/colour/mixing'));
+
+  /** The pixel at the point the widget publishes for region `mask` (data-p<mask> = "x,y"). */
+  async function region(page: Page, mode: string, mask: number): Promise<number[]> {
+    const sel = `canvas[data-mode="${mode}"]`;
+    const at = (await page.locator(sel).getAttribute(`data-p${mask}`)) ?? '0,0';
+    const [x, y] = at.split(',').map(Number);
+    return pixel(page, sel, x ?? 0, y ?? 0);
+  }
+
+  test('every overlap region in the pictures has the colour the table reads out', async ({ page }) => {
+    const tables = page.locator('table.data');
+    for (const [t, mode] of (['additive', 'subtractive'] as const).entries()) {
+      const rows = tables.nth(t).locator('tbody tr');
+      await expect(rows).toHaveCount(7);
+      const masks = [1, 2, 4, 3, 5, 6, 7];
+      for (const [i, mask] of masks.entries()) {
+        const text = (await rows.nth(i).locator('td').nth(1).textContent()) ?? '';
+        const expected = text.replace(/[()]/g, '').split(',').map((v) => Number(v.trim()));
+        expect(await region(page, mode, mask)).toEqual([...expected, 255]);
+      }
+    }
+    expect(await region(page, 'additive', 7)).toEqual([255, 255, 255, 255]);
+    expect(await region(page, 'subtractive', 7)).toEqual([0, 0, 0, 255]);
+    expect(await region(page, 'subtractive', 3)).toEqual([0, 0, 255, 255]);
+  });
+
+  test('half-strength ink: the triple overlap is mid grey and the table says so', async ({ page }) => {
+    await page.getByRole('spinbutton', { name: 'Ink cyan' }).fill('0.5');
+    await page.getByRole('spinbutton', { name: 'Ink magenta' }).fill('0.5');
+    await page.getByRole('spinbutton', { name: 'Ink yellow' }).fill('0.5');
+    await expect(page).toHaveURL(/ic=0.5/);
+    expect(await region(page, 'subtractive', 7)).toEqual([128, 128, 128, 255]);
+    await expect(page.locator('table.data').nth(1).locator('tbody tr').last()).toContainText('(128, 128, 128)');
+  });
+});

@@ -11,6 +11,9 @@ export const catalogMsg = defineMessages(
     'colour.pickers.title': 'Verknüpfte Farbwähler',
     'colour.pickers.summary':
       'Eine Farbe gleichzeitig als RGB, CMY, CMYK (Vorlesungs- und Druckform) und HSV: jede Änderung aktualisiert alle anderen, mit den Umrechnungsformeln und den aktuellen Zahlen.',
+    'colour.mixing.title': 'Additiv und subtraktiv mischen',
+    'colour.mixing.summary':
+      'Drei Lichtscheiben (RGB, additiv) neben drei Tintenscheiben (CMY, subtraktiv), mit der Farbe jedes Überlappungsbereichs.',
     'colour.interpolation.title': 'Interpolation hängt vom Farbmodell ab',
     'colour.interpolation.summary':
       'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Kegel und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
@@ -28,6 +31,9 @@ export const catalogMsg = defineMessages(
     'colour.pickers.title': 'Linked colour pickers',
     'colour.pickers.summary':
       'One colour at once as RGB, CMY, CMYK (the lecture’s and the print form) and HSV: every change updates all the others, with the conversion formulas and the current numbers.',
+    'colour.mixing.title': 'Additive and subtractive mixing',
+    'colour.mixing.summary':
+      'Three light discs (RGB, additive) beside three ink discs (CMY, subtractive), with the colour of every overlap region read out.',
     'colour.interpolation.title': 'Interpolation depends on the colour model',
     'colour.interpolation.summary':
       'Two end colours, the gradient between them in RGB, CMY and HSV one under the other, the paths through cube and cone and the values in the middle: the lecture’s warning made visible.',
@@ -64,6 +70,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'colour.intro',
     widgets: [
       { id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' },
+      { id: 'mixing', title: 'colour.mixing.title', summary: 'colour.mixing.summary' },
       { id: 'interpolation', title: 'colour.interpolation.title', summary: 'colour.interpolation.summary' },
     ],
     load: () => import('./colour'),
