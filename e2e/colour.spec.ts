@@ -169,3 +169,48 @@ test.describe('mixing', () => {
     await expect(page.locator('table.data').nth(1).locator('tbody tr').last()).toContainText('(128, 128, 128)');
   });
 });
+
+test.describe('solids', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/colour/solids'));
+
+  /** The surface pixel at the centre of the mark (the ring leaves its middle untouched), and whether it is in front. */
+  async function markPixel(page: Page, solid: string): Promise<{ px: number[]; visible: boolean }> {
+    const sel = `canvas[data-solid="${solid}"]`;
+    await expect(page.locator(sel)).toHaveAttribute('data-mark', /,/);
+    const [x, y, vis] = ((await page.locator(sel).getAttribute('data-mark')) ?? '0,0,0').split(',').map(Number);
+    return { px: await pixel(page, sel, x ?? 0, y ?? 0), visible: vis === 1 };
+  }
+
+  test('cut open at its value, the colour is on the surface of both solids: the marked pixel is that colour', async ({ page }) => {
+    await page.getByRole('textbox', { name: 'Colour', exact: true }).fill('#3366cc');
+    await page.getByRole('button', { name: 'From above', exact: true }).click();
+    await expect(page).toHaveURL(/c=3366cc/);
+    for (const solid of ['cube', 'cone']) {
+      const { px, visible } = await markPixel(page, solid);
+      expect(visible).toBe(true);
+      // Pixel-centre sampling moves the surface point by under a pixel: allow a few units per channel.
+      for (const [i, want] of [0x33, 0x66, 0xcc].entries()) expect(Math.abs((px[i] ?? 0) - want)).toBeLessThanOrEqual(6);
+    }
+  });
+
+  test('dragging turns both solids; the arrow keys do too; without the cut the colour is inside', async ({ page }) => {
+    const yaw = page.getByRole('spinbutton', { name: 'Turn about the vertical axis (degrees)' });
+    await expect(yaw).toHaveValue('35');
+    const box = await page.locator('canvas[data-solid="cone"]').boundingBox();
+    if (box === null) throw new Error('no cone');
+    const before = await page.locator('canvas[data-solid="cube"]').evaluate((el) => (el as HTMLCanvasElement).toDataURL());
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let k = 1; k <= 5; k++) await page.mouse.move(box.x + box.width / 2 - 10 * k, box.y + box.height / 2);
+    await page.mouse.up();
+    await expect(yaw).toHaveValue('65');
+    await expect.poll(() => page.locator('canvas[data-solid="cube"]').evaluate((el) => (el as HTMLCanvasElement).toDataURL())).not.toBe(before);
+    await page.locator('canvas[data-solid="cube"]').focus();
+    await page.keyboard.press('Shift+ArrowLeft');
+    await expect(yaw).toHaveValue('80');
+    await page.getByRole('checkbox', { name: 'Cut open at the colour’s value' }).uncheck();
+    await expect(page).toHaveURL(/cut=0/);
+    expect((await markPixel(page, 'cube')).visible).toBe(false);
+    await expect(page.locator('canvas[data-solid="cube"]')).toHaveAttribute('aria-label', /far side/);
+  });
+});

@@ -14,6 +14,9 @@ export const catalogMsg = defineMessages(
     'colour.mixing.title': 'Additiv und subtraktiv mischen',
     'colour.mixing.summary':
       'Drei Lichtscheiben (RGB, additiv) neben drei Tintenscheiben (CMY, subtraktiv), mit der Farbe jedes Überlappungsbereichs.',
+    'colour.solids.title': 'RGB-Würfel und HSV-Kegel',
+    'colour.solids.summary':
+      'Beide Farbkörper in 3D, in Software per Strahlverfolgung gezeichnet und drehbar, mit der gewählten Farbe in jedem markiert.',
     'colour.interpolation.title': 'Interpolation hängt vom Farbmodell ab',
     'colour.interpolation.summary':
       'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Kegel und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
@@ -34,6 +37,9 @@ export const catalogMsg = defineMessages(
     'colour.mixing.title': 'Additive and subtractive mixing',
     'colour.mixing.summary':
       'Three light discs (RGB, additive) beside three ink discs (CMY, subtractive), with the colour of every overlap region read out.',
+    'colour.solids.title': 'The RGB cube and the HSV cone',
+    'colour.solids.summary':
+      'Both colour solids in 3D, ray-cast in software and rotatable, with the chosen colour marked in each.',
     'colour.interpolation.title': 'Interpolation depends on the colour model',
     'colour.interpolation.summary':
       'Two end colours, the gradient between them in RGB, CMY and HSV one under the other, the paths through cube and cone and the values in the middle: the lecture’s warning made visible.',
@@ -71,6 +77,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' },
       { id: 'mixing', title: 'colour.mixing.title', summary: 'colour.mixing.summary' },
+      { id: 'solids', title: 'colour.solids.title', summary: 'colour.solids.summary' },
       { id: 'interpolation', title: 'colour.interpolation.title', summary: 'colour.interpolation.summary' },
     ],
     load: () => import('./colour'),

@@ -228,7 +228,8 @@ export function renderCone(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
       if (a < 0) a += 360;
       const s = pz > 1e-9 ? Math.min(1, rad / pz) : 0;
       // Edges: the rim of the top face, and the six slanted edges where two sides meet.
-      const rim = face === 6 ? pz * 1 - rad < edgeW * 1.2 : pz - rad < edgeW * 1.2 && pz > top - edgeW;
+      // Seen at a grazing angle the top face is squeezed by |dz|: widen its rim so the line stays solid.
+      const rim = face === 6 ? top - rad < (edgeW * 1.2) / Math.max(0.35, Math.abs(dz)) : pz - rad < edgeW * 1.2 && pz > top - edgeW;
       let slant = false;
       if (face < 6 && rad > 1e-9) {
         const frac = (a / 60) % 1;
