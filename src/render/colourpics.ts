@@ -173,9 +173,11 @@ export function rect(fb: Framebuffer, x0: number, y0: number, x1: number, y1: nu
 export function cssPixel(name: string, fallback: number): number {
   if (typeof getComputedStyle !== 'function') return fallback;
   const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  let m = /^#([0-9a-f]{6})$/i.exec(v);
+  // The production build minifies '#000000' to '#000': read both forms.
+  let m = /^#([0-9a-f]{3}|[0-9a-f]{6})$/i.exec(v);
   if (m?.[1] !== undefined) {
-    const n = parseInt(m[1], 16);
+    const d = m[1].length === 3 ? m[1].replace(/./g, (c) => c + c) : m[1];
+    const n = parseInt(d, 16);
     return packColor(((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255);
   }
   m = /^rgba?\((\d+),\s*(\d+),\s*(\d+)/.exec(v);

@@ -6,17 +6,20 @@ import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import { drawWheel, hsvInto, hueAtPoint, huePoint, svAtPoint, svPoint, wheelLayout, wheelPart } from '../../src/render/colourpics';
 
 describe('hsvInto', () => {
-  it('gives exactly the core hsvToRgb on a dense lattice (h every 0.5°, s and v in 1/32 steps)', () => {
+  it('gives exactly the core hsvToRgb on a dense lattice (h every 0.5° from −360° to 720°, s and v in eighths)', () => {
     const out = new Float64Array(3);
+    // One expect at the end: thousands of expect calls would dominate the run time.
+    const bad: string[] = [];
     for (let h = -360; h <= 720; h += 0.5) {
       for (let si = 0; si <= 32; si += 4) {
         for (let vi = 0; vi <= 32; vi += 4) {
           const ref = hsvToRgb({ h, s: si / 32, v: vi / 32 });
           hsvInto(out, h, si / 32, vi / 32);
-          expect([out[0], out[1], out[2]]).toEqual([ref.r, ref.g, ref.b]);
+          if (out[0] !== ref.r || out[1] !== ref.g || out[2] !== ref.b) bad.push(`${h},${si},${vi}`);
         }
       }
     }
+    expect(bad).toEqual([]);
   });
 
   it('equals the core for random hues, saturations and values', () => {
@@ -68,5 +71,25 @@ describe('wheel geometry', () => {
     const [cr, cg, cb] = unpackRGBA(fb.get(Math.floor(sx) - 1, Math.floor(sy)));
     expect(cb).toBeGreaterThanOrEqual(250);
     expect(Math.max(cr, cg)).toBeLessThanOrEqual(5);
+  });
+});
+
+describe('cssPixel', () => {
+  it('reads #rgb (what the minified build leaves) and #rrggbb custom properties', async () => {
+    const { cssPixel } = await import('../../src/render/colourpics');
+    const { packRGBA } = await import('../../src/render/framebuffer');
+    const g = globalThis as unknown as { getComputedStyle?: unknown; document?: unknown };
+    const saved = [g.getComputedStyle, g.document];
+    const values: Record<string, string> = { '--a': ' #000', '--b': '#12ab3c', '--c': 'rgb(1, 2, 3)', '--d': 'bogus' };
+    g.document = { documentElement: {} };
+    g.getComputedStyle = () => ({ getPropertyValue: (n: string) => values[n] ?? '' });
+    try {
+      expect(cssPixel('--a', 7)).toBe(packRGBA(0, 0, 0));
+      expect(cssPixel('--b', 7)).toBe(packRGBA(0x12, 0xab, 0x3c));
+      expect(cssPixel('--c', 7)).toBe(packRGBA(1, 2, 3));
+      expect(cssPixel('--d', 7)).toBe(7);
+    } finally {
+      [g.getComputedStyle, g.document] = saved;
+    }
   });
 });
