@@ -274,8 +274,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const n = (v: number): string => texNum(v, 3);
     const rgb = rows[0];
     fRgb.set(
-      `\\begin{gathered}c(t)=(1-t)\\,a+t\\,b=(1-${n(t)})\\begin{pmatrix}${n(p.a.r)}\\\\${n(p.a.g)}\\\\${n(p.a.b)}\\end{pmatrix}+${n(t)}\\begin{pmatrix}${n(p.b.r)}\\\\${n(p.b.g)}\\\\${n(p.b.b)}\\end{pmatrix}=\\begin{pmatrix}${n(rgb?.rgb.r ?? 0)}\\\\${n(rgb?.rgb.g ?? 0)}\\\\${n(rgb?.rgb.b ?? 0)}\\end{pmatrix}` +
-        `\\\\[0.4em]\\text{CMY: }\\;(1-t)(1-a)+t\\,(1-b)=1-\\big((1-t)\\,a+t\\,b\\big)=1-c(t)\\end{gathered}`,
+      `\\begin{gathered}c(t)=(1-t)\\,a+t\\,b\\\\=(1-${n(t)})\\begin{pmatrix}${n(p.a.r)}\\\\${n(p.a.g)}\\\\${n(p.a.b)}\\end{pmatrix}+${n(t)}\\begin{pmatrix}${n(p.b.r)}\\\\${n(p.b.g)}\\\\${n(p.b.b)}\\end{pmatrix}=\\begin{pmatrix}${n(rgb?.rgb.r ?? 0)}\\\\${n(rgb?.rgb.g ?? 0)}\\\\${n(rgb?.rgb.b ?? 0)}\\end{pmatrix}` +
+        `\\\\[0.4em]\\text{CMY: }\\;(1-t)(1-a)+t\\,(1-b)\\\\=1-\\big((1-t)\\,a+t\\,b\\big)=1-c(t)\\end{gathered}`,
     );
     const arc = hueArc(p.a, p.b);
     const ha = rgbToHsv(p.a);
