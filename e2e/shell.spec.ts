@@ -10,6 +10,7 @@ test.describe('every route', () => {
       await page.emulateMedia({ colorScheme: 'light' });
       await page.goto(`/${route}`);
       await expect(page.locator('h1')).toBeVisible();
+      if (route.split('/').length === 3) await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       await page.waitForLoadState('networkidle');
       expect(await axeViolations(page)).toEqual([]);
       await page.emulateMedia({ colorScheme: 'dark' });
@@ -21,7 +22,7 @@ test.describe('every route', () => {
   test('every widget route also passes axe in presenter mode', async ({ page }) => {
     for (const route of ROUTES.filter((r) => r.split('/').length === 3)) {
       await page.goto(`/${route}`);
-      await expect(page.locator('.widget canvas').first()).toBeVisible();
+      await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       if (!(await page.locator('html.presenter').count())) await page.keyboard.press('p');
       await expect(page.locator('html')).toHaveClass(/presenter/);
       expect(await axeViolations(page)).toEqual([]);
@@ -164,4 +165,20 @@ test('presenter mode thickens the grid lines (read from the canvas)', async ({ p
   // The projection theme's grid background is black.
   expect(dark.slice(0, 3)).toEqual([0, 0, 0]);
   expect(grey.slice(0, 3)).not.toEqual([0, 0, 0]);
+});
+
+test('after one visit the app works offline (service worker precache)', async ({ page, context }) => {
+  await page.goto('/#/');
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+  });
+  // Caching finishes before the worker activates; reload so the worker controls the page.
+  await page.reload();
+  await expect.poll(() => page.evaluate(() => navigator.serviceWorker.controller !== null)).toBe(true);
+  await context.setOffline(true);
+  await page.goto('/#/raster/images');
+  await page.reload();
+  await expect(page.locator('.grid-canvas')).toBeVisible();
+  await expect(page.locator('.katex').first()).toBeVisible();
+  await context.setOffline(false);
 });
