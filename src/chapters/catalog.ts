@@ -5,6 +5,21 @@ import type { WidgetDef } from '../widgets/types';
 
 export const catalogMsg = defineMessages(
   {
+    'colour.title': 'Farbmodelle',
+    'colour.intro':
+      'RGB (additiv, Monitore), CMY und CMYK (subtraktiv, Drucker) und HSV (Farbton, Sättigung, Hellwert; für die Farbauswahl): Umrechnungen, Mischen, die Farbkörper und warum Interpolation vom Farbmodell abhängt. Der Farbton steht in Grad.',
+    'colour.pickers.title': 'Verknüpfte Farbwähler',
+    'colour.pickers.summary':
+      'Eine Farbe gleichzeitig als RGB, CMY, CMYK (Vorlesungs- und Druckform) und HSV: jede Änderung aktualisiert alle anderen, mit den Umrechnungsformeln und den aktuellen Zahlen.',
+    'colour.mixing.title': 'Additiv und subtraktiv mischen',
+    'colour.mixing.summary':
+      'Drei Lichtscheiben (RGB, additiv) neben drei Tintenscheiben (CMY, subtraktiv), mit der Farbe jedes Überlappungsbereichs.',
+    'colour.solids.title': 'RGB-Würfel und HSV-Kegel',
+    'colour.solids.summary':
+      'Beide Farbkörper in 3D, in Software per Strahlverfolgung gezeichnet und drehbar, mit der gewählten Farbe in jedem markiert.',
+    'colour.interpolation.title': 'Interpolation hängt vom Farbmodell ab',
+    'colour.interpolation.summary':
+      'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Kegel und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -35,6 +50,21 @@ export const catalogMsg = defineMessages(
     'viewing.pipeline.summary': 'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
   },
   {
+    'colour.title': 'Colour models',
+    'colour.intro':
+      'RGB (additive, screens), CMY and CMYK (subtractive, printers) and HSV (hue, saturation, value; for picking colours): conversions, mixing, the colour solids and why interpolation depends on the colour model. Hue is in degrees.',
+    'colour.pickers.title': 'Linked colour pickers',
+    'colour.pickers.summary':
+      'One colour at once as RGB, CMY, CMYK (the lecture’s and the print form) and HSV: every change updates all the others, with the conversion formulas and the current numbers.',
+    'colour.mixing.title': 'Additive and subtractive mixing',
+    'colour.mixing.summary':
+      'Three light discs (RGB, additive) beside three ink discs (CMY, subtractive), with the colour of every overlap region read out.',
+    'colour.solids.title': 'The RGB cube and the HSV cone',
+    'colour.solids.summary':
+      'Both colour solids in 3D, ray-cast in software and rotatable, with the chosen colour marked in each.',
+    'colour.interpolation.title': 'Interpolation depends on the colour model',
+    'colour.interpolation.summary':
+      'Two end colours, the gradient between them in RGB, CMY and HSV one under the other, the paths through cube and cone and the values in the middle: the lecture’s warning made visible.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -84,6 +114,18 @@ export interface ChapterEntry {
 
 /** The chapters that have widgets, in the lecture's order (colour, transformations, rasterisation, …). */
 export const CHAPTERS: readonly ChapterEntry[] = [
+  {
+    id: 'colour',
+    title: 'colour.title',
+    intro: 'colour.intro',
+    widgets: [
+      { id: 'pickers', title: 'colour.pickers.title', summary: 'colour.pickers.summary' },
+      { id: 'mixing', title: 'colour.mixing.title', summary: 'colour.mixing.summary' },
+      { id: 'solids', title: 'colour.solids.title', summary: 'colour.solids.summary' },
+      { id: 'interpolation', title: 'colour.interpolation.title', summary: 'colour.interpolation.summary' },
+    ],
+    load: () => import('./colour'),
+  },
   {
     id: 'raster',
     title: 'raster.title',
