@@ -5,6 +5,12 @@ import type { WidgetDef } from '../widgets/types';
 
 export const catalogMsg = defineMessages(
   {
+    'transform.title': 'Transformationen',
+    'transform.intro':
+      'Affine Abbildungen in homogenen Koordinaten: Translation, Skalierung, Spiegelung, Rotation und Scherung in 2D und 3D, ihre Verkettung, die Transformationshierarchie und drei Arten, eine Drehung zu beschreiben. Überall gilt: Spaltenvektoren, p′ = M·p, im Produkt wirkt der letzte Faktor zuerst.',
+    'transform.compose2d.title': 'Verkettung in 2D',
+    'transform.compose2d.summary':
+      'Ein Stapel von Operationen, ihre Matrizen, das laufende Produkt und das F nach jedem Teilprodukt, Schritt für Schritt von rechts nach links, als bewegtes Objekt oder als bewegte Achsen gelesen.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -13,6 +19,12 @@ export const catalogMsg = defineMessages(
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
   },
   {
+    'transform.title': 'Transformations',
+    'transform.intro':
+      'Affine maps in homogeneous coordinates: translation, scaling, reflection, rotation and shear in 2D and 3D, their composition, the transformation hierarchy and three ways to describe a rotation. Everywhere: column vectors, p′ = M·p, the last factor of a product acts first.',
+    'transform.compose2d.title': 'Composition in 2D',
+    'transform.compose2d.summary':
+      'A stack of operations, their matrices, the running product and the F after every partial product, step by step right to left, read as a moving object or as moving axes.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -40,6 +52,13 @@ export interface ChapterEntry {
 
 /** The chapters that have widgets, in the lecture's order (colour, transformations, rasterisation, …). */
 export const CHAPTERS: readonly ChapterEntry[] = [
+  {
+    id: 'transform',
+    title: 'transform.title',
+    intro: 'transform.intro',
+    widgets: [{ id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' }],
+    load: () => import('./transform'),
+  },
   {
     id: 'raster',
     title: 'raster.title',

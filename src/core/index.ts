@@ -7,3 +7,4 @@ export * from './transform';
 export * from './viewing';
 export * from './shading';
 export * from './texture';
+export * from './compose';

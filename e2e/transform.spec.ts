@@ -1,0 +1,152 @@
+// The transformations chapter as a user: build and reorder a stack, read the product's cells and the drawn F.
+import type { Page } from '@playwright/test';
+import { expect, test } from './fixtures';
+
+/** The RGBA at world point (x, y) of the first scene canvas (its data attributes give the world-to-pixel map). */
+async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
+  return page.locator('canvas.scene-canvas').nth(nth).evaluate(
+    (el, [wx, wy]) => {
+      const c = el as HTMLCanvasElement;
+      const d = c.dataset;
+      const px = Math.round(Number(d.ox) + wx * Number(d.scale));
+      const py = Math.round(Number(d.oy) - wy * Number(d.scale));
+      return Array.from(c.getContext('2d')?.getImageData(px, py, 1, 1).data ?? []);
+    },
+    [x, y] as const,
+  );
+}
+
+/** A CSS colour variable as [r, g, b, 255]. */
+async function cssRGBA(page: Page, name: string): Promise<number[]> {
+  const hex = await page.evaluate((n) => getComputedStyle(document.documentElement).getPropertyValue(n).trim(), name);
+  const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(hex);
+  if (m === null) throw new Error(`unexpected colour ${hex}`);
+  return [parseInt(m[1] ?? '0', 16), parseInt(m[2] ?? '0', 16), parseInt(m[3] ?? '0', 16), 255];
+}
+
+async function cells(page: Page): Promise<string[][]> {
+  return page.getByTestId('product-cells').locator('tr').evaluateAll((trs) =>
+    trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
+  );
+}
+
+async function english(page: Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  await expect(page.locator('canvas.scene-canvas').first()).toBeVisible();
+}
+
+// Waits out the step animation (320 ms) before reading pixels.
+async function settle(page: Page): Promise<void> {
+  await page.waitForTimeout(450);
+}
+
+test.describe('composition in 2D', () => {
+  test('build a stack, reorder it: the product cells and the drawn F follow the maths', async ({ page }) => {
+    await english(page, '/#/transform/compose2d?stack=');
+    await expect(page.getByText('No operations: M is the identity.')).toBeVisible();
+    const accent = await cssRGBA(page, '--accent');
+
+    await page.getByLabel('New operation').selectOption({ label: 'Translation' });
+    await page.getByRole('button', { name: 'Add', exact: true }).click();
+    await page.getByRole('spinbutton', { name: 'tx of M1' }).fill('3');
+    await page.getByRole('spinbutton', { name: 'ty of M1' }).fill('0');
+    await page.getByLabel('New operation').selectOption({ label: 'Rotation' });
+    await page.getByRole('button', { name: 'Add', exact: true }).click();
+    // The rotation went on the left: M = R(φ)·T(3, 0).
+    await page.getByRole('spinbutton', { name: 'Angle φ (degrees) of M1' }).fill('90');
+    await expect(page).toHaveURL(/stack=R%2890%29%3BT%283%2C0%29/);
+    // R(90°)·T(3, 0): translate first, then rotate.
+    expect(await cells(page)).toEqual([
+      ['0', '−1', '0'],
+      ['1', '0', '3'],
+      ['0', '0', '1'],
+    ]);
+    await settle(page);
+    // A point of the F's stem, (0.2, 1), goes to (3.2, 1) and then to (−1, 3.2).
+    expect(await worldRGBA(page, -1, 3.2)).toEqual(accent);
+    expect(await worldRGBA(page, 2, 0.2)).not.toEqual(accent);
+
+    // Reorder with the button: T(3, 0)·R(90°) rotates first: (0.2, 1) → (−1, 0.2) → (2, 0.2).
+    await page.getByRole('button', { name: 'Move M2 left in the product' }).click();
+    expect(await cells(page)).toEqual([
+      ['0', '−1', '3'],
+      ['1', '0', '0'],
+      ['0', '0', '1'],
+    ]);
+    await settle(page);
+    expect(await worldRGBA(page, 2, 0.2)).toEqual(accent);
+    expect(await worldRGBA(page, -1, 3.2)).not.toEqual(accent);
+    await expect(page.locator('.live')).toContainText('top (0, 2) at (1, 0)');
+
+    // Reorder with the keyboard: Alt+Arrow down on M1 swaps back.
+    await page.getByRole('listitem', { name: /^M1 = Translation/ }).focus();
+    await page.keyboard.press('Alt+ArrowDown');
+    await expect(page.getByRole('listitem', { name: /^M2 = Translation/ })).toBeFocused();
+    expect((await cells(page))[1]).toEqual(['1', '0', '3']);
+
+    // Reorder by dragging the grip of M2 above M1.
+    const grip = page.locator('.op-item').nth(1).locator('.op-grip');
+    const target = await page.locator('.op-item').nth(0).boundingBox();
+    const g = await grip.boundingBox();
+    if (target === null || g === null) throw new Error('no layout');
+    await page.mouse.move(g.x + g.width / 2, g.y + g.height / 2);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
+    await page.mouse.up();
+    expect((await cells(page))[0]).toEqual(['0', '−1', '3']);
+
+    // The link reproduces the stack in a fresh page.
+    const url = page.url();
+    expect(url).toContain('stack=T%283%2C0%29%3BR%2890%29');
+    const other = await page.context().newPage();
+    await other.goto(url);
+    await expect(other.getByTestId('product-cells')).toBeVisible();
+    expect(await cells(other)).toEqual([
+      ['0', '−1', '3'],
+      ['1', '0', '0'],
+      ['0', '0', '1'],
+    ]);
+    await other.close();
+  });
+
+  test('stepping applies the factors right to left; the axes reading ends in the same picture', async ({ page }) => {
+    await english(page, '/#/transform/compose2d?stack=T(3,0);R(90)');
+    const accent = await cssRGBA(page, '--accent');
+    await page.getByRole('button', { name: 'Reset', exact: true }).click();
+    await settle(page);
+    expect(await worldRGBA(page, 0.2, 1)).toEqual(accent);
+    await expect(page.locator('.step-text')).toHaveText(/^No factor yet/);
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    // R(90°) acts first: (0.2, 1) → (−1, 0.2).
+    await expect(page.locator('.step-text')).toContainText('M2 = Rotation 90° acts');
+    await settle(page);
+    expect(await worldRGBA(page, -1, 0.2)).toEqual(accent);
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await settle(page);
+    expect(await worldRGBA(page, 2, 0.2)).toEqual(accent);
+
+    await page.getByLabel('Reading of the product').selectOption('axes');
+    await expect(page).toHaveURL(/read=axes/);
+    await settle(page);
+    expect(await worldRGBA(page, 2, 0.2)).toEqual(accent);
+    await page.getByRole('button', { name: 'Reset', exact: true }).click();
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    // Moving axes: T(3, 0) moves the frame first, the F sits at (3.2, 1) in it.
+    await expect(page.locator('.step-text')).toContainText('M1 = Translation (3, 0) moves the axes');
+    await settle(page);
+    expect(await worldRGBA(page, 3.2, 1)).toEqual(accent);
+  });
+
+  test('a preset loads a product, and a hostile stack falls back with a notice', async ({ page }) => {
+    await english(page, '/#/transform/compose2d');
+    await page.getByLabel('Preset').selectOption('pivot');
+    await page.getByRole('button', { name: 'Load preset' }).click();
+    await expect(page).toHaveURL(/stack=T%282%2C1%29%3BR%2860%29%3BT%28-2%2C-1%29/);
+    await expect(page.locator('.op-item')).toHaveCount(3);
+    await page.goto('/#/transform/compose2d?stack=T(1,1);alert(1)');
+    await expect(page.getByText(/stack/).first()).toBeVisible();
+    await expect(page.locator('.op-item')).toHaveCount(3);
+    await expect(page.getByRole('listitem', { name: /^M1 = Translation \(3, 1\)/ })).toBeVisible();
+  });
+});
