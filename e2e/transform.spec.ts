@@ -42,6 +42,8 @@ async function settle(page: Page): Promise<void> {
 }
 
 test.describe('composition in 2D', () => {
+  // Many steps on a shared, loaded machine: give the long walk-through room.
+  test.describe.configure({ timeout: 60_000 });
   test('build a stack, reorder it: the product cells and the drawn F follow the maths', async ({ page }) => {
     await english(page, '/#/transform/compose2d?stack=');
     await expect(page.getByText('No operations: M is the identity.')).toBeVisible();
@@ -148,5 +150,33 @@ test.describe('composition in 2D', () => {
     await expect(page.getByText(/stack/).first()).toBeVisible();
     await expect(page.locator('.op-item')).toHaveCount(3);
     await expect(page.getByRole('listitem', { name: /^M1 = Translation \(3, 1\)/ })).toBeVisible();
+  });
+});
+
+test.describe('homogeneous coordinates', () => {
+  test('the matrix acts on (x, y, 1): editing t moves the image, the keyboard moves p', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous');
+    const good = await cssRGBA(page, '--good');
+    await expect(page.locator('.live')).toHaveText('p = (1.5, 1) goes to p′ = (4, 2); the origin goes to t = (2, 1).');
+    expect(await worldRGBA(page, 4, 2)).toEqual(good);
+    await page.getByRole('spinbutton', { name: 'M row 1, column 3' }).fill('-1');
+    await expect(page.locator('.live')).toContainText('p′ = (1, 2)');
+    await expect(page).toHaveURL(/t1=-1/);
+    expect(await worldRGBA(page, 1, 2)).toEqual(good);
+    const handle = page.getByRole('button', { name: /^Point p at/ });
+    await handle.focus();
+    await page.keyboard.press('Shift+ArrowUp');
+    await expect(handle).toHaveAccessibleName(/Point p at \(1\.5, 2\)/);
+    // (1.5, 2) → (1.5 + 0.5·2 − 1, 2 + 1) = (1.5, 3).
+    await expect(page.locator('.live')).toContainText('p′ = (1.5, 3)');
+  });
+
+  test('(x², y²) fails: the only candidate matrix is the identity and misses f(p)', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous?px=2&py=1.5');
+    await page.getByLabel('Map', { exact: true }).selectOption('square');
+    await expect(page.locator('.live')).toHaveText('f(p) = (4, 2.25), the only fitting matrix would give (2, 1.5): (x², y²) is no matrix.');
+    await expect(page.getByText('Linearity fails: f(2p) = (16, 9), but 2·f(p) = (8, 4.5).')).toBeVisible();
+    expect(await worldRGBA(page, 4, 2.25)).toEqual(await cssRGBA(page, '--good'));
+    await expect(page.getByRole('group', { name: 'Matrix M (the last row stays 0 0 1)' })).toBeHidden();
   });
 });

@@ -8,6 +8,9 @@ export const catalogMsg = defineMessages(
     'transform.title': 'Transformationen',
     'transform.intro':
       'Affine Abbildungen in homogenen Koordinaten: Translation, Skalierung, Spiegelung, Rotation und Scherung in 2D und 3D, ihre Verkettung, die Transformationshierarchie und drei Arten, eine Drehung zu beschreiben. Überall gilt: Spaltenvektoren, p′ = M·p, im Produkt wirkt der letzte Faktor zuerst.',
+    'transform.homogeneous.title': 'Homogene Koordinaten',
+    'transform.homogeneous.summary':
+      'Der Punkt (x, y) als (x, y, 1), eine 3×3-Matrix darauf und x ↦ A·x + t aus ihr abgelesen; warum eine Verschiebung die dritte Koordinate braucht und warum (x², y²) keine Matrix ist.',
     'transform.compose2d.title': 'Verkettung in 2D',
     'transform.compose2d.summary':
       'Ein Stapel von Operationen, ihre Matrizen, das laufende Produkt und das F nach jedem Teilprodukt, Schritt für Schritt von rechts nach links, als bewegtes Objekt oder als bewegte Achsen gelesen.',
@@ -22,6 +25,9 @@ export const catalogMsg = defineMessages(
     'transform.title': 'Transformations',
     'transform.intro':
       'Affine maps in homogeneous coordinates: translation, scaling, reflection, rotation and shear in 2D and 3D, their composition, the transformation hierarchy and three ways to describe a rotation. Everywhere: column vectors, p′ = M·p, the last factor of a product acts first.',
+    'transform.homogeneous.title': 'Homogeneous coordinates',
+    'transform.homogeneous.summary':
+      'The point (x, y) as (x, y, 1), a 3×3 matrix acting on it and x ↦ A·x + t read off it; why a translation needs the third coordinate, and why (x², y²) is no matrix.',
     'transform.compose2d.title': 'Composition in 2D',
     'transform.compose2d.summary':
       'A stack of operations, their matrices, the running product and the F after every partial product, step by step right to left, read as a moving object or as moving axes.',
@@ -56,7 +62,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'transform',
     title: 'transform.title',
     intro: 'transform.intro',
-    widgets: [{ id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' }],
+    widgets: [
+      { id: 'homogeneous', title: 'transform.homogeneous.title', summary: 'transform.homogeneous.summary' },
+      { id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' },
+    ],
     load: () => import('./transform'),
   },
   {

@@ -1,7 +1,9 @@
 // The transformations chapter's widgets (loaded lazily).
+import { transformHomogeneous } from '../widgets/transform-homogeneous/view';
 import { transformCompose } from '../widgets/transform-compose/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
+  homogeneous: transformHomogeneous,
   compose2d: transformCompose,
 };

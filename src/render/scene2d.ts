@@ -203,6 +203,36 @@ export class View2D {
     this.fillDevice(3, c);
   }
 
+  /** A filled disc of radius r device pixels at a world point. */
+  dot(x: number, y: number, r: number, c: RGBA): void {
+    const cx = this.px(x);
+    const cy = this.py(y);
+    const n = 20;
+    for (let i = 0; i < n; i++) {
+      const a = (2 * Math.PI * i) / n;
+      devX[i] = cx + r * Math.cos(a);
+      devY[i] = cy + r * Math.sin(a);
+    }
+    this.fillDevice(n, c);
+  }
+
+  /** An open polyline through n world points. */
+  polyline(xs: ArrayLike<number>, ys: ArrayLike<number>, n: number, c: RGBA, width = 2): void {
+    for (let i = 1; i < n; i++) this.line(xs[i - 1] ?? NaN, ys[i - 1] ?? NaN, xs[i] ?? NaN, ys[i] ?? NaN, c, width);
+  }
+
+  /** A dashed line: dashes and gaps of `dash` device pixels. */
+  dashed(x0: number, y0: number, x1: number, y1: number, c: RGBA, width = 2, dash = 6): void {
+    const len = Math.hypot(this.px(x1) - this.px(x0), this.py(y1) - this.py(y0));
+    if (!(len > 0) || !Number.isFinite(len)) return;
+    const n = Math.min(400, Math.ceil(len / (2 * dash)));
+    for (let i = 0; i < n; i++) {
+      const a = (2 * i * dash) / len;
+      const b = Math.min(1, ((2 * i + 1) * dash) / len);
+      this.line(x0 + (x1 - x0) * a, y0 + (y1 - y0) * a, x0 + (x1 - x0) * b, y0 + (y1 - y0) * b, c, width);
+    }
+  }
+
   /** Grid lines every `step` world units over the visible box, and the two axes on top. */
   grid(step: number, line: RGBA, axis: RGBA, width = 1): void {
     const v = this.visible();

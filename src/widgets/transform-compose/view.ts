@@ -196,7 +196,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   host.append(
     h(
       'div',
-      { class: 'widget-body' },
+      { class: 'widget-body tf-widget' },
       h(
         'div',
         { class: 'widget-figure' },
@@ -390,7 +390,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     if (ops.length === 0 || final === undefined) return `M = I = ${texMatrix(mat3Rows(final ?? new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])))}`;
     const names = ops.map((_, i) => `M_{${i + 1}}`).join('\\,');
     const sym = ops.map(opTex).join('\\cdot ');
-    return `\\begin{aligned} M &= ${names} = ${sym} \\\\ &= ${texMatrix(mat3Rows(final))} \\end{aligned}`;
+    return `\\begin{aligned} M &= ${names} \\\\ &= ${sym} \\\\ &= ${texMatrix(mat3Rows(final))} \\end{aligned}`;
   }
 
   function refreshProduct(): void {
@@ -528,13 +528,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     c.font = `bold ${Math.round(13 * dpr)}px system-ui, sans-serif`;
     c.textAlign = 'center';
     c.textBaseline = 'middle';
-    for (let i = 0; i <= stepper.cursor; i++) {
+    const placed: Array<[number, number]> = [];
+    // The current state first, so a ghost at the same place gives way to it.
+    for (let i = stepper.cursor; i >= 0; i--) {
       const s = steps[i];
       if (s === undefined) continue;
       const [x, y] = apply(s.product, -0.25, 2.25);
-      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      const px = view.px(x);
+      const py = view.py(y);
+      if (!Number.isFinite(px) || !Number.isFinite(py)) continue;
+      if (placed.some(([qx, qy]) => Math.hypot(qx - px, qy - py) < 16 * dpr)) continue;
+      placed.push([px, py]);
       c.fillStyle = i === stepper.cursor ? pal.css.accent : pal.css.muted;
-      c.fillText(String(s.count), view.px(x), view.py(y));
+      c.fillText(String(s.count), px, py);
     }
     c.restore();
   }
