@@ -14,6 +14,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Verkettung in 2D',
     'transform.compose2d.summary':
       'Ein Stapel von Operationen, ihre Matrizen, das laufende Produkt und das F nach jedem Teilprodukt, Schritt für Schritt von rechts nach links, als bewegtes Objekt oder als bewegte Achsen gelesen.',
+    'transform.rotations.title': 'Drehungen im Vergleich',
+    'transform.rotations.summary':
+      'Euler-Winkel R = Rx(α)·Ry(β)·Rz(γ) mit Kardanringen und Gimbal Lock; Achse und Winkel mit P, I − P und Q nach Rodrigues; dieselbe Drehung als Quaternion, mit dem Skalar zuerst wie in der Vorlesung und als [x, y, z, w] wie in gl-matrix.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -31,6 +34,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Composition in 2D',
     'transform.compose2d.summary':
       'A stack of operations, their matrices, the running product and the F after every partial product, step by step right to left, read as a moving object or as moving axes.',
+    'transform.rotations.title': 'Rotations compared',
+    'transform.rotations.summary':
+      'Euler angles R = Rx(α)·Ry(β)·Rz(γ) with gimbal rings and gimbal lock; axis and angle with Rodrigues’ P, I − P and Q; the same turn as a quaternion, scalar first as in the lecture and as [x, y, z, w] as in gl-matrix.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -65,6 +71,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'homogeneous', title: 'transform.homogeneous.title', summary: 'transform.homogeneous.summary' },
       { id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' },
+      { id: 'rotations', title: 'transform.rotations.title', summary: 'transform.rotations.summary' },
     ],
     load: () => import('./transform'),
   },

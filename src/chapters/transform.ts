@@ -1,9 +1,11 @@
 // The transformations chapter's widgets (loaded lazily).
 import { transformHomogeneous } from '../widgets/transform-homogeneous/view';
+import { transformRotations } from '../widgets/transform-rotations/view';
 import { transformCompose } from '../widgets/transform-compose/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   homogeneous: transformHomogeneous,
   compose2d: transformCompose,
+  rotations: transformRotations,
 };

@@ -9,3 +9,4 @@ export * from './shading';
 export * from './texture';
 export * from './compose';
 export * from './homogeneous';
+export * from './rotations';

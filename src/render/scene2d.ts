@@ -152,6 +152,21 @@ export class View2D {
     }
   }
 
+  /** Fills a polygon given in device pixels (x right, row down), e.g. a projected 3D face. */
+  fillDev(xs: ArrayLike<number>, ys: ArrayLike<number>, n: number, c: RGBA): void {
+    const m = Math.min(n, MAX_POINTS);
+    for (let i = 0; i < m; i++) {
+      devX[i] = xs[i] ?? NaN;
+      devY[i] = ys[i] ?? NaN;
+    }
+    this.fillDevice(m, c);
+  }
+
+  /** A line between two device-pixel points. */
+  lineDev(ax: number, ay: number, bx: number, by: number, c: RGBA, width = 2): void {
+    this.lineDevice(ax, ay, bx, by, c, width);
+  }
+
   /** A line of `width` device pixels between two world points (drawn as a filled quad). */
   line(x0: number, y0: number, x1: number, y1: number, c: RGBA, width = 2): void {
     this.lineDevice(this.px(x0), this.py(y0), this.px(x1), this.py(y1), c, width);

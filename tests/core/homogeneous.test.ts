@@ -34,7 +34,7 @@ describe('homogeneous coordinates', () => {
     fc.assert(
       fc.property(small, small, small, small, small, (tx, ty, phi, sx, n) => {
         const m = compose2(translate2(tx, ty), rotate2(phi), scale2(sx, 1), shear2('y', n));
-        const img = (x: number, y: number): Float64Array => applyMat3ToPoint(m, [x, y]);
+        const img = (x: number, y: number) => applyMat3ToPoint(m, [x, y]);
         const back = affineThrough(img(0, 0), img(1, 0), img(0, 1));
         for (let i = 0; i < 9; i++) expect(Math.abs((back[i] ?? 0) - (m[i] ?? 0))).toBeLessThan(1e-9);
       }),
