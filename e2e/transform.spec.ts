@@ -180,3 +180,54 @@ test.describe('homogeneous coordinates', () => {
     await expect(page.getByRole('group', { name: 'Matrix M (the last row stays 0 0 1)' })).toBeHidden();
   });
 });
+
+test.describe('rotations', () => {
+  test('gimbal lock: β = 90° lines the rings up and α, γ only count as α + γ', async ({ page }) => {
+    await english(page, '/#/transform/rotations');
+    await expect(page.locator('.gimbal-state')).toHaveText(/^No gimbal lock/);
+    const before = await page.locator('canvas.scene-canvas').first().evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+    await page.getByRole('button', { name: 'Show gimbal lock (β = 90°)' }).click();
+    await expect(page.locator('.gimbal-state')).toContainText('Only α + γ = 40° counts');
+    await expect(page).toHaveURL(/be=90/);
+    const after = await page.locator('canvas.scene-canvas').first().evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+    expect(after).not.toEqual(before);
+    // Turning α up and γ down by the same amount changes nothing in the picture.
+    await page.getByRole('spinbutton', { name: 'α about x (degrees)' }).fill('50');
+    await page.getByRole('spinbutton', { name: 'γ about z (degrees)' }).fill('-10');
+    await expect(page.locator('.gimbal-state')).toContainText('Only α + γ = 40° counts');
+    // R = Rx(40°)·Ry(90°) by hand: rows (0, 0, 1), (sin 40°, cos 40°, 0), (−cos 40°, sin 40°, 0).
+    const formula = page.getByRole('group', { name: 'Euler angles' });
+    await expect(formula).toContainText('0.643');
+    await expect(formula).toContainText('0.766');
+  });
+
+  test('axis and angle: the quaternion in the lecture’s and in gl-matrix’s order', async ({ page }) => {
+    await english(page, '/#/transform/rotations?nx=0&ny=0&nz=1&th=90');
+    await expect(page.getByTestId('quat-lecture')).toHaveText('(0.7071; 0, 0, 0.7071)');
+    await expect(page.getByTestId('quat-glm')).toHaveText('[0, 0, 0.7071, 0.7071]');
+    await page.getByRole('spinbutton', { name: 'Angle α (degrees)' }).fill('180');
+    await expect(page.getByTestId('quat-lecture')).toHaveText('(0; 0, 0, 1)');
+    await expect(page.getByText(/R from Rodrigues and R from the quaternion agree/)).toBeVisible();
+    // A zero axis is caught and explained, nothing throws.
+    await page.getByRole('spinbutton', { name: 'Axis n_z' }).fill('0');
+    await expect(page.locator('.message')).toContainText('axis');
+  });
+});
+
+test.describe('interpolating rotations', () => {
+  test('stepping t: slerp turns evenly, lerp of the Euler angles does not', async ({ page }) => {
+    await english(page, '/#/transform/interpolate');
+    await page.getByRole('button', { name: 'Reset', exact: true }).click();
+    await expect(page.getByTestId('turned-slerp')).toHaveText('Turned from the start orientation: 0°');
+    for (let k = 0; k < 5; k++) await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await expect(page).toHaveURL(/t=0\.25/);
+    await expect(page.locator('.live')).toContainText('t = 0.25');
+    const slerpText = await page.getByTestId('turned-slerp').textContent();
+    const lerpText = await page.getByTestId('turned-lerp').textContent();
+    const total = Number(/of ([\d.]+)°/.exec((await page.locator('.live').textContent()) ?? '')?.[1]);
+    const s = Number(/([\d.]+)°/.exec(slerpText ?? '')?.[1]);
+    const l = Number(/([\d.]+)°/.exec(lerpText ?? '')?.[1]);
+    expect(Math.abs(s - total / 4)).toBeLessThan(0.1);
+    expect(Math.abs(l - total / 4)).toBeGreaterThan(5);
+  });
+});

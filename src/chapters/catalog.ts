@@ -17,6 +17,9 @@ export const catalogMsg = defineMessages(
     'transform.rotations.title': 'Drehungen im Vergleich',
     'transform.rotations.summary':
       'Euler-Winkel R = Rx(α)·Ry(β)·Rz(γ) mit Kardanringen und Gimbal Lock; Achse und Winkel mit P, I − P und Q nach Rodrigues; dieselbe Drehung als Quaternion, mit dem Skalar zuerst wie in der Vorlesung und als [x, y, z, w] wie in gl-matrix.',
+    'transform.interpolate.title': 'Drehungen interpolieren',
+    'transform.interpolate.summary':
+      'Zwischen zwei Orientierungen: lineare Interpolation der Euler-Winkel neben Slerp der Quaternionen, mit dem Weg der Körperachse und dem gedrehten Winkel.',
     'raster.title': 'Rasterisierung',
     'raster.intro':
       'Wie aus Geometrie Pixel werden: das Rasterbild im Speicher, Linien, Polygone und Dreiecke. Pixel (x, y) ist die Zelle um den ganzzahligen Punkt (x, y); die Gitter zeichnen y nach oben wie die Abbildungen der Vorlesung.',
@@ -37,6 +40,9 @@ export const catalogMsg = defineMessages(
     'transform.rotations.title': 'Rotations compared',
     'transform.rotations.summary':
       'Euler angles R = Rx(α)·Ry(β)·Rz(γ) with gimbal rings and gimbal lock; axis and angle with Rodrigues’ P, I − P and Q; the same turn as a quaternion, scalar first as in the lecture and as [x, y, z, w] as in gl-matrix.',
+    'transform.interpolate.title': 'Interpolating rotations',
+    'transform.interpolate.summary':
+      'Between two orientations: linear interpolation of the Euler angles beside slerp of the quaternions, with the path of the body axis and the angle turned.',
     'raster.title': 'Rasterisation',
     'raster.intro':
       'How geometry becomes pixels: the raster image in memory, lines, polygons and triangles. Pixel (x, y) is the cell around the integer point (x, y); the grids draw y pointing up as the lecture’s figures do.',
@@ -72,6 +78,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'homogeneous', title: 'transform.homogeneous.title', summary: 'transform.homogeneous.summary' },
       { id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' },
       { id: 'rotations', title: 'transform.rotations.title', summary: 'transform.rotations.summary' },
+      { id: 'interpolate', title: 'transform.interpolate.title', summary: 'transform.interpolate.summary' },
     ],
     load: () => import('./transform'),
   },

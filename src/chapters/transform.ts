@@ -1,6 +1,7 @@
 // The transformations chapter's widgets (loaded lazily).
 import { transformHomogeneous } from '../widgets/transform-homogeneous/view';
 import { transformRotations } from '../widgets/transform-rotations/view';
+import { transformInterpolate } from '../widgets/transform-interpolate/view';
 import { transformCompose } from '../widgets/transform-compose/view';
 import type { WidgetDef } from '../widgets/types';
 
@@ -8,4 +9,5 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   homogeneous: transformHomogeneous,
   compose2d: transformCompose,
   rotations: transformRotations,
+  interpolate: transformInterpolate,
 };

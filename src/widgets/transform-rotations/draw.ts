@@ -87,8 +87,9 @@ export function drawOrientation(view: View2D, pal: ScenePalette, R: ReadonlyMat4
   camera.arrow(view, R, 0, 1.7, 0, pal.good, 3);
   camera.arrow(view, R, 0, 0, 1.7, pal.accent, 3);
   for (const p of extras.paths ?? []) {
-    const c = p.style === 'accent' ? pal.fg : p.style === 'accent2' ? pal.accent2 : pal.muted;
-    camera.polyline(view, IDENTITY, p.xyz, p.n, c, 2.5);
+    // The method's own path strong, the other one faint: both must stay readable where they cross.
+    const c = p.style === 'accent' ? pal.fg : p.style === 'accent2' ? pal.accent2 : withAlpha(pal.muted, 0.35);
+    camera.polyline(view, IDENTITY, p.xyz, p.n, c, p.style === 'muted' ? 2 : 3.5);
   }
 }
 
