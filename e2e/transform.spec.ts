@@ -231,3 +231,22 @@ test.describe('interpolating rotations', () => {
     expect(Math.abs(l - total / 4)).toBeGreaterThan(5);
   });
 });
+
+test.describe('transformation hierarchy', () => {
+  test('select a node to see its chain; turning the parent moves the children', async ({ page }) => {
+    await english(page, '/#/transform/hierarchy?bx=0&th1=0&th2=0&th3=0');
+    await page.getByRole('button', { name: 'Hand', exact: true }).click();
+    await expect(page.getByRole('button', { name: 'Hand', exact: true })).toHaveAttribute('aria-pressed', 'true');
+    await expect(page).toHaveURL(/sel=hand/);
+    // Straight arm: the wrist at (3 + 2.4, 0.6).
+    await expect(page.locator('.live')).toContainText('Hand: its origin is at (5.4, 0.6) in world coordinates. W = M_Base·M_Upper arm·M_Forearm·M_Hand. Moves with it: Left finger, Right finger.');
+    const accent = await cssRGBA(page, '--accent');
+    expect(await worldRGBA(page, 5.7, 0.85)).toEqual(accent);
+    await page.getByRole('spinbutton', { name: 'Shoulder θ₁ (degrees)' }).fill('90');
+    await expect(page.locator('.live')).toContainText('at (0, 6) in world coordinates');
+    await page.waitForTimeout(100);
+    // The palm now points up: its local point (0.3, 0.25) is at (−0.25, 6.3).
+    expect(await worldRGBA(page, -0.25, 6.3)).toEqual(accent);
+    expect(await worldRGBA(page, 5.7, 0.85)).not.toEqual(accent);
+  });
+});

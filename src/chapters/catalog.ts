@@ -14,6 +14,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Verkettung in 2D',
     'transform.compose2d.summary':
       'Ein Stapel von Operationen, ihre Matrizen, das laufende Produkt und das F nach jedem Teilprodukt, Schritt für Schritt von rechts nach links, als bewegtes Objekt oder als bewegte Achsen gelesen.',
+    'transform.hierarchy.title': 'Transformationshierarchie',
+    'transform.hierarchy.summary':
+      'Ein Roboterarm als Szenengraph: lokale Matrix jedes Knotens, die Kette der Produkte bis zur Weltmatrix; wer den Elternknoten dreht, nimmt die Kinder mit.',
     'transform.rotations.title': 'Drehungen im Vergleich',
     'transform.rotations.summary':
       'Euler-Winkel R = Rx(α)·Ry(β)·Rz(γ) mit Kardanringen und Gimbal Lock; Achse und Winkel mit P, I − P und Q nach Rodrigues; dieselbe Drehung als Quaternion, mit dem Skalar zuerst wie in der Vorlesung und als [x, y, z, w] wie in gl-matrix.',
@@ -37,6 +40,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Composition in 2D',
     'transform.compose2d.summary':
       'A stack of operations, their matrices, the running product and the F after every partial product, step by step right to left, read as a moving object or as moving axes.',
+    'transform.hierarchy.title': 'Transformation hierarchy',
+    'transform.hierarchy.summary':
+      'A robot arm as a scene graph: each node’s local matrix, the chain of products up to the world matrix; turning a parent carries its children along.',
     'transform.rotations.title': 'Rotations compared',
     'transform.rotations.summary':
       'Euler angles R = Rx(α)·Ry(β)·Rz(γ) with gimbal rings and gimbal lock; axis and angle with Rodrigues’ P, I − P and Q; the same turn as a quaternion, scalar first as in the lecture and as [x, y, z, w] as in gl-matrix.',
@@ -77,6 +83,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'homogeneous', title: 'transform.homogeneous.title', summary: 'transform.homogeneous.summary' },
       { id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' },
+      { id: 'hierarchy', title: 'transform.hierarchy.title', summary: 'transform.hierarchy.summary' },
       { id: 'rotations', title: 'transform.rotations.title', summary: 'transform.rotations.summary' },
       { id: 'interpolate', title: 'transform.interpolate.title', summary: 'transform.interpolate.summary' },
     ],

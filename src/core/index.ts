@@ -10,3 +10,4 @@ export * from './texture';
 export * from './compose';
 export * from './homogeneous';
 export * from './rotations';
+export * from './hierarchy';

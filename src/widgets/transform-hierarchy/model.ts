@@ -1,0 +1,97 @@
+// The "Transformation hierarchy" model: a robot arm as a scene graph (base → upper arm → forearm → hand → two
+// fingers), each node's local matrix from the parameters, the chain to the selected node and its world matrix.
+import type { mat3 } from 'gl-matrix';
+import { chainOf, compose2, rotate2, translate2, worldMatrices, type SceneNode } from '../../core';
+import { choice, defaults, num, type ParamValues } from '../../app/params';
+
+export const NODE_IDS = ['base', 'upper', 'fore', 'hand', 'fingerL', 'fingerR'] as const;
+export type NodeId = (typeof NODE_IDS)[number];
+
+export const params = {
+  bx: num(-2, -4, 4, 'bx', 0.1),
+  th1: num(50, -180, 180, 'th1', 1),
+  th2: num(-70, -180, 180, 'th2', 1),
+  th3: num(-20, -180, 180, 'th3', 1),
+  grip: num(25, 0, 60, 'grip', 1),
+  sel: choice(NODE_IDS, 'fore', 'sel'),
+} as const;
+
+export type Params = ParamValues<typeof params>;
+export type NumKey = Exclude<keyof Params, 'sel'>;
+export interface State {
+  p: Params;
+}
+export type Action = { type: 'set'; key: NumKey; value: number } | { type: 'select'; id: NodeId };
+
+export const LENGTHS = { upper: 3, fore: 2.4, palm: 0.7 } as const;
+const RAD = Math.PI / 180;
+
+/** Each node's parent and local transform as the lecture writes it: factors as TeX beside the matrix. */
+export interface ArmNode {
+  id: NodeId;
+  parent: number;
+  local: mat3;
+  /** The local matrix as a product of elementary ones, e.g. "T(3, 0)·R(−70°)". */
+  factors: Array<{ k: 'T'; x: number; y: number } | { k: 'R'; deg: number }>;
+}
+
+export function armNodes(p: Params): ArmNode[] {
+  const make = (id: NodeId, parent: number, factors: ArmNode['factors']): ArmNode => ({
+    id,
+    parent,
+    factors,
+    local: compose2(...factors.map((f) => (f.k === 'T' ? translate2(f.x, f.y) : rotate2(f.deg * RAD)))),
+  });
+  return [
+    make('base', -1, [{ k: 'T', x: p.bx, y: 0 }]),
+    make('upper', 0, [{ k: 'T', x: 0, y: 0.6 }, { k: 'R', deg: p.th1 }]),
+    make('fore', 1, [{ k: 'T', x: LENGTHS.upper, y: 0 }, { k: 'R', deg: p.th2 }]),
+    make('hand', 2, [{ k: 'T', x: LENGTHS.fore, y: 0 }, { k: 'R', deg: p.th3 }]),
+    make('fingerL', 3, [{ k: 'T', x: LENGTHS.palm, y: 0.25 }, { k: 'R', deg: p.grip }]),
+    make('fingerR', 3, [{ k: 'T', x: LENGTHS.palm, y: -0.25 }, { k: 'R', deg: -p.grip }]),
+  ];
+}
+
+export function sceneOf(nodes: readonly ArmNode[]): SceneNode[] {
+  return nodes.map((n) => ({ parent: n.parent, local: n.local }));
+}
+
+export function world(p: Params): mat3[] {
+  return worldMatrices(sceneOf(armNodes(p)));
+}
+
+export function chainTo(p: Params, id: NodeId): number[] {
+  return chainOf(sceneOf(armNodes(p)), NODE_IDS.indexOf(id));
+}
+
+/** Node i and everything below it (what moves when node i's matrix changes). */
+export function subtree(nodes: readonly ArmNode[], i: number): Set<number> {
+  const out = new Set<number>([i]);
+  nodes.forEach((n, k) => {
+    if (out.has(n.parent)) out.add(k);
+  });
+  return out;
+}
+
+export function reduce(s: State, a: Action): State {
+  switch (a.type) {
+    case 'set':
+      return { p: { ...s.p, [a.key]: params[a.key].coerce(a.value) } };
+    case 'select':
+      return { p: { ...s.p, sel: params.sel.coerce(a.id) } };
+  }
+}
+
+export function defaultsState(): State {
+  return { p: defaults(params) };
+}
+
+/** Outline of each node's part in its own frame (x along the link). */
+export const SHAPES: Readonly<Record<NodeId, ReadonlyArray<readonly [number, number]>>> = {
+  base: [[-1, -0.1], [1, -0.1], [0.7, 0.6], [-0.7, 0.6]],
+  upper: [[-0.25, -0.25], [LENGTHS.upper + 0.2, -0.22], [LENGTHS.upper + 0.2, 0.22], [-0.25, 0.25]],
+  fore: [[-0.2, -0.2], [LENGTHS.fore + 0.15, -0.17], [LENGTHS.fore + 0.15, 0.17], [-0.2, 0.2]],
+  hand: [[-0.15, -0.38], [LENGTHS.palm, -0.38], [LENGTHS.palm, 0.38], [-0.15, 0.38]],
+  fingerL: [[0, -0.07], [0.75, -0.05], [0.75, 0.05], [0, 0.07]],
+  fingerR: [[0, -0.07], [0.75, -0.05], [0.75, 0.05], [0, 0.07]],
+};
