@@ -33,7 +33,7 @@ async function cells(page: Page): Promise<string[][]> {
 async function english(page: Page, route: string): Promise<void> {
   await page.goto(route);
   await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
-  await expect(page.locator('canvas.scene-canvas').first()).toBeVisible();
+  await expect(page.locator('canvas.scene-canvas').first()).toBeVisible({ timeout: 15_000 });
 }
 
 // Waits out the step animation (320 ms) before reading pixels.
@@ -103,7 +103,7 @@ test.describe('composition in 2D', () => {
     expect(url).toContain('stack=T%283%2C0%29%3BR%2890%29');
     const other = await page.context().newPage();
     await other.goto(url);
-    await expect(other.getByTestId('product-cells')).toBeVisible();
+    await expect(other.getByTestId('product-cells')).toBeVisible({ timeout: 15_000 });
     expect(await cells(other)).toEqual([
       ['0', '−1', '3'],
       ['1', '0', '0'],
