@@ -18,3 +18,7 @@ export type { KdTree, KdTreeOptions } from './raytrace/kdtree';
 export * from './raytrace/optics';
 export { mulberry32 } from './raytrace/prng';
 export * from './clip';
+export * from './compose';
+export * from './homogeneous';
+export * from './rotations';
+export * from './hierarchy';
