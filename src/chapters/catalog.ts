@@ -11,6 +11,12 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'shading.title': 'Beleuchtung und Schattierung',
+    'shading.intro':
+      'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
+    'shading.phong.title': 'Das Phong-Modell an einem Punkt',
+    'shading.phong.summary':
+      'n, l, r und v an einem Oberflächenpunkt ziehen: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur der Glanzpunkt vom Betrachter abhängt.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -19,6 +25,12 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'shading.title': 'Lighting and shading',
+    'shading.intro':
+      'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
+    'shading.phong.title': 'The Phong model at one point',
+    'shading.phong.summary':
+      'Drag n, l, r and v at a surface point: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
   },
 );
 
@@ -46,6 +58,13 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raster.intro',
     widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
     load: () => import('./raster'),
+  },
+  {
+    id: 'shading',
+    title: 'shading.title',
+    intro: 'shading.intro',
+    widgets: [{ id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' }],
+    load: () => import('./shading'),
   },
 ];
 

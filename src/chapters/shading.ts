@@ -1,0 +1,5 @@
+// The lighting and shading chapter's widgets (loaded lazily).
+import { phongPoint } from '../widgets/phong-point/view';
+import type { WidgetDef } from '../widgets/types';
+
+export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint };
