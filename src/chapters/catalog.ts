@@ -16,7 +16,10 @@ export const catalogMsg = defineMessages(
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
     'shading.phong.title': 'Das Phong-Modell an einem Punkt',
     'shading.phong.summary':
-      'n, l, r und v an einem Oberflächenpunkt ziehen: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur der Glanzpunkt vom Betrachter abhängt.',
+      'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur der Glanzpunkt vom Betrachter abhängt.',
+    'shading.terms.title': 'Die drei Terme auf einer Kugel',
+    'shading.terms.summary':
+      'Nur ambient, nur diffus, nur spekular und die Summe nebeneinander; gerichtetes Licht oder Punktlicht, das Licht zum Ziehen.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -30,7 +33,10 @@ export const catalogMsg = defineMessages(
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
     'shading.phong.title': 'The Phong model at one point',
     'shading.phong.summary':
-      'Drag n, l, r and v at a surface point: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
+      'Drag l and v at a surface point with normal n, r follows: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
+    'shading.terms.title': 'The three terms on a sphere',
+    'shading.terms.summary':
+      'Ambient only, diffuse only, specular only and the sum side by side; a directional or a point light, the light draggable.',
   },
 );
 
@@ -63,7 +69,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'shading',
     title: 'shading.title',
     intro: 'shading.intro',
-    widgets: [{ id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' }],
+    widgets: [
+      { id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' },
+      { id: 'terms', title: 'shading.terms.title', summary: 'shading.terms.summary' },
+    ],
     load: () => import('./shading'),
   },
 ];

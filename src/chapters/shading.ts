@@ -1,5 +1,6 @@
 // The lighting and shading chapter's widgets (loaded lazily).
 import { phongPoint } from '../widgets/phong-point/view';
+import { phongSphere } from '../widgets/phong-sphere/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint };
+export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere };
