@@ -20,6 +20,9 @@ export const catalogMsg = defineMessages(
     'shading.terms.title': 'Die drei Terme auf einer Kugel',
     'shading.terms.summary':
       'Nur ambient, nur diffus, nur spekular und die Summe nebeneinander; gerichtetes Licht oder Punktlicht, das Licht zum Ziehen.',
+    'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
+    'shading.torrance.summary':
+      'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzpunkt.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -37,6 +40,9 @@ export const catalogMsg = defineMessages(
     'shading.terms.title': 'The three terms on a sphere',
     'shading.terms.summary':
       'Ambient only, diffuse only, specular only and the sum side by side; a directional or a point light, the light draggable.',
+    'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
+    'shading.torrance.summary':
+      'The microfacet model with its three factors: the slope distribution D (roughness), the Fresnel term F and the geometric attenuation G, each over the angle, and a sphere beside Phong with a matched highlight.',
   },
 );
 
@@ -72,6 +78,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' },
       { id: 'terms', title: 'shading.terms.title', summary: 'shading.terms.summary' },
+      { id: 'torrance', title: 'shading.torrance.title', summary: 'shading.torrance.summary' },
     ],
     load: () => import('./shading'),
   },

@@ -1,6 +1,7 @@
 // The lighting and shading chapter's widgets (loaded lazily).
 import { phongPoint } from '../widgets/phong-point/view';
 import { phongSphere } from '../widgets/phong-sphere/view';
+import { torrance } from '../widgets/torrance/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere };
+export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere, torrance };
