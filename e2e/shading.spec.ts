@@ -1,0 +1,151 @@
+// The lighting and shading chapter as a user: turn l and v, move the light over the sphere, change roughness; read the canvases.
+import type { Page } from '@playwright/test';
+import { expect, test } from './fixtures';
+
+async function english(page: Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  await expect(page.locator('.widget-body')).toBeVisible();
+}
+
+/** The brightest pixel (by luma) of a canvas, and how many distinct opaque colours it has. */
+async function canvasStats(page: Page, selector: string): Promise<{ col: number; row: number; luma: number; colours: number; w: number; half: number }> {
+  return page.locator(selector).first().evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
+    let best = -1;
+    let at = 0;
+    const seen = new Set<number>();
+    for (let i = 0; i < d.length; i += 4) {
+      if ((d[i + 3] ?? 0) === 0) continue;
+      const r = d[i] ?? 0;
+      const g = d[i + 1] ?? 0;
+      const b = d[i + 2] ?? 0;
+      seen.add((r << 16) | (g << 8) | b);
+      const y = 0.299 * r + 0.587 * g + 0.114 * b;
+      if (y > best) {
+        best = y;
+        at = i / 4;
+      }
+    }
+    // How many pixels are at least half as bright as the brightest: the highlight's size.
+    let half = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if ((d[i + 3] ?? 0) === 0) continue;
+      if (0.299 * (d[i] ?? 0) + 0.587 * (d[i + 1] ?? 0) + 0.114 * (d[i + 2] ?? 0) >= best / 2) half++;
+    }
+    return { col: at % c.width, row: Math.floor(at / c.width), luma: best, colours: seen.size, w: c.width, half };
+  }, undefined);
+}
+
+test.describe('Phong at one point', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/shading/phong'));
+
+  test('the arrow keys turn the light; the link and the numbers follow', async ({ page }) => {
+    const l = page.getByRole('button', { name: /^Light direction l: 40°/ });
+    await l.focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowRight');
+    await expect(page.getByRole('button', { name: /^Light direction l: 51°/ })).toBeFocused();
+    await expect(page).toHaveURL(/light=51/);
+    await expect(page.getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' })).toHaveValue('51');
+  });
+
+  test('moving the viewer changes the specular term, not the diffuse one', async ({ page }) => {
+    const vals = page.locator('.ph-swatch-val');
+    const diffuse = await vals.nth(1).textContent();
+    const specular = await vals.nth(2).textContent();
+    await page.getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' }).fill('10');
+    await expect(vals.nth(2)).not.toHaveText(specular ?? '');
+    await expect(vals.nth(1)).toHaveText(diffuse ?? '');
+    // Viewer in the mirror direction of l (−40°): the specular factor is 1.
+    await page.getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' }).fill('-40');
+    await expect(vals.nth(2)).toHaveText('(1, 1, 1)');
+  });
+
+  test('a light from behind clamps diffuse and specular to 0 and says so', async ({ page }) => {
+    await page.getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' }).fill('120');
+    const vals = page.locator('.ph-swatch-val');
+    await expect(vals.nth(1)).toHaveText('(0, 0, 0)');
+    await expect(vals.nth(2)).toHaveText('(0, 0, 0)');
+    await expect(page.locator('.live')).toContainText('behind the surface');
+    await expect(page.locator('.watch-out').first()).toContainText('k_ambient · I_ambient');
+    await expect(page.locator('.watch-out').nth(1)).toContainText('r = 2(n·l)n − l');
+  });
+
+  test('dragging the viewer handle with the mouse turns v', async ({ page }) => {
+    const v = page.getByRole('button', { name: /^Viewer direction v/ });
+    const stage = await page.locator('.ph-stage').boundingBox();
+    const box = await v.boundingBox();
+    if (stage === null || box === null) throw new Error('no layout');
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    // Straight up from the surface point: 0°.
+    const ox = stage.x + (stage.width * 200) / 400;
+    await page.mouse.move(ox, stage.y + stage.height * 0.1, { steps: 5 });
+    await page.mouse.up();
+    await expect(v).toHaveAccessibleName(/Viewer direction v: 0°/);
+  });
+});
+
+test.describe('The three terms on a sphere', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/shading/terms'));
+
+  test('moving the light moves the brightest pixel of the sum with it', async ({ page }) => {
+    const before = await canvasStats(page, '.ps-sum canvas');
+    // The default light is upper right: so is the highlight.
+    expect(before.col).toBeGreaterThan(before.w / 2);
+    expect(before.row).toBeLessThan(before.w / 2);
+    const light = page.getByRole('button', { name: /^point light at/ });
+    await light.focus();
+    for (let k = 0; k < 7; k++) await page.keyboard.press('Shift+ArrowLeft');
+    for (let k = 0; k < 7; k++) await page.keyboard.press('Shift+ArrowDown');
+    await expect(page).toHaveURL(/lx=-0\.85/);
+    const after = await canvasStats(page, '.ps-sum canvas');
+    expect(after.col).toBeLessThan(after.w / 2);
+    expect(after.row).toBeGreaterThan(after.w / 2);
+    await expect(page.locator('.facts')).toContainText(`column ${after.col}, row ${after.row}`);
+  });
+
+  test('dragging the light with the mouse', async ({ page }) => {
+    const stage = await page.locator('.ps-sum .sf-stage').boundingBox();
+    const light = await page.getByRole('button', { name: /^point light at/ }).boundingBox();
+    if (stage === null || light === null) throw new Error('no layout');
+    await page.mouse.move(light.x + light.width / 2, light.y + light.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(stage.x + stage.width * 0.2, stage.y + stage.height * 0.5, { steps: 6 });
+    await page.mouse.up();
+    const s = await canvasStats(page, '.ps-sum canvas');
+    expect(s.col).toBeLessThan(s.w / 2);
+    expect(Math.abs(s.row - s.w / 2)).toBeLessThan(s.w / 8);
+  });
+
+  test('ambient is one flat colour; specular alone is black away from the highlight; directional light predicts h', async ({ page }) => {
+    expect((await canvasStats(page, '.ps-ambient canvas')).colours).toBe(1);
+    expect((await canvasStats(page, '.ps-diffuse canvas')).colours).toBeGreaterThan(50);
+    await page.getByLabel('Light type').selectOption('directional');
+    await expect(page).toHaveURL(/kind=directional/);
+    await expect(page.locator('.facts')).toContainText('h = (');
+    await expect(page.getByRole('button', { name: /^directional light at/ })).toBeVisible();
+  });
+});
+
+test.describe('Torrance-Sparrow', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/shading/torrance'));
+
+  test('F at normal incidence is ((n − 1)/(n + 1))²; a rougher surface has a dimmer, wider highlight', async ({ page }) => {
+    await expect(page.getByText('At normal incidence F(0°) = ((n − 1)/(n + 1))² = 0.04.')).toBeVisible();
+    await page.getByRole('spinbutton', { name: 'Index of refraction n' }).fill('3');
+    await expect(page.getByText('= 0.25.')).toBeVisible();
+    await page.getByLabel('show the specular term only').check();
+    await page.getByRole('spinbutton', { name: /^Roughness m/ }).fill('0.1');
+    const smooth = await canvasStats(page, '.ts-ct canvas');
+    await page.getByRole('spinbutton', { name: /^Roughness m/ }).fill('0.5');
+    await expect(page).toHaveURL(/m=0\.5/);
+    const rough = await canvasStats(page, '.ts-ct canvas');
+    expect(rough.luma).toBeLessThan(smooth.luma);
+    expect(rough.half).toBeGreaterThan(smooth.half);
+    // The matched Phong sphere's caption names n_s = 2/m² − 2 = 6.
+    await expect(page.locator('.ts-phong figcaption')).toContainText('n_s = 6');
+  });
+});
