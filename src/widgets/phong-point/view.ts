@@ -1,6 +1,8 @@
 // The "Phong at one point" widget: drag l and v around a surface point, read each term with its live numbers.
 import { fmt } from '../../app/i18n';
 import type { RGB } from '../../core';
+import { Framebuffer, packColor } from '../../render/framebuffer';
+import { present } from '../../render/present';
 import { ColourField, hexToRgb } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h, uid } from '../kit/dom';
@@ -22,10 +24,6 @@ const R = 130;
 
 const texRgb = (c: RGB): string => `(${texNum(c.r, 2)},\\,${texNum(c.g, 2)},\\,${texNum(c.b, 2)})`;
 const textRgb = (c: RGB): string => `(${fmt(c.r, 2)}, ${fmt(c.g, 2)}, ${fmt(c.b, 2)})`;
-const cssRgb = (c: RGB): string => {
-  const b = (v: number): number => Math.round(Math.max(0, Math.min(1, v)) * 255);
-  return `rgb(${b(c.r)}, ${b(c.g)}, ${b(c.b)})`;
-};
 
 /** An arrow from the surface point along (x, y) (diagram units, y up): its shaft and head. */
 function arrow(cls: string, label: string): { g: SVGGElement; set: (x: number, y: number, len?: number) => void } {
@@ -129,10 +127,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const fD = new Formula('', true, msg.t('diffuse'));
   const fS = new Formula('', true, msg.t('specular'));
   const fSum = new Formula('', true, msg.t('sum'));
+  // The four colours as one small framebuffer (one pixel per term), shown enlarged.
+  const swatchFb = new Framebuffer(4, 1);
+  const swatchCanvas = h('canvas', { width: 4, height: 1, class: 'ph-swatch-canvas', role: 'img', 'aria-label': msg.t('terms') });
   const swatchEls = (['ambient', 'diffuse', 'specular', 'sum'] as const).map((k) => {
-    const box = h('span', { class: 'ph-swatch', 'aria-hidden': 'true' });
     const val = h('span', { class: 'ph-swatch-val' });
-    return { box, val, el: h('div', { class: 'ph-swatch-item' }, box, h('span', {}, msg.t(k)), val) };
+    return { val, el: h('div', { class: 'ph-swatch-item' }, h('span', {}, msg.t(k)), val) };
   });
 
   const colourFields = (['ka', 'kd', 'ks'] as const).map((k) => ({
@@ -165,6 +165,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           'section',
           { class: 'panel', 'aria-label': msg.t('terms') },
           h('h3', {}, msg.t('terms')),
+          swatchCanvas,
           h('div', { class: 'ph-swatches' }, ...swatchEls.map((s) => s.el)),
           fDots.el,
           fA.el,
@@ -235,9 +236,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const vals = [t.ambient, t.diffuse, t.specular, t.color];
     swatchEls.forEach((s, i) => {
       const c = vals[i] ?? { r: 0, g: 0, b: 0 };
-      s.box.style.backgroundColor = cssRgb(c);
+      swatchFb.set(i, 0, packColor(c.r, c.g, c.b));
       s.val.textContent = textRgb(c);
     });
+    const sctx = swatchCanvas.getContext('2d');
+    if (sctx !== null) present(sctx, swatchFb);
+    swatchCanvas.setAttribute('aria-label', `${msg.t('terms')}: ${vals.map(textRgb).join(', ')}`);
 
     // The plot: diffuse is flat in the viewer angle, specular peaks at v = r.
     for (let k = 0; k <= 180; k++) {
