@@ -149,3 +149,51 @@ test.describe('Torrance-Sparrow', () => {
     await expect(page.locator('.ts-phong figcaption')).toContainText('n_s = 6');
   });
 });
+
+test.describe('Flat vs Gouraud vs Phong shading', () => {
+  test.beforeEach(async ({ page }) => english(page, '/#/shading/interp'));
+
+  test('flat has one colour per visible face; Gouraud smooths; Phong keeps the lost highlight', async ({ page }) => {
+    const flat = await canvasStats(page, '.is-flat canvas');
+    const gouraud = await canvasStats(page, '.is-gouraud canvas');
+    const label = (await page.locator('.is-flat canvas').getAttribute('aria-label')) ?? '';
+    const faces = Number(/(\d+) visible triangles/.exec(label)?.[1] ?? '0');
+    expect(faces).toBeGreaterThan(20);
+    expect(flat.colours).toBeLessThanOrEqual(faces);
+    expect(gouraud.colours).toBeGreaterThan(faces);
+
+    await page.getByRole('button', { name: 'Example: the lost highlight' }).click();
+    await expect(page).toHaveURL(/mesh=ico/);
+    await expect(page).toHaveURL(/diff=gouraud-phong/);
+    const g = await canvasStats(page, '.is-gouraud canvas');
+    const p = await canvasStats(page, '.is-phong canvas');
+    expect(p.luma).toBeGreaterThan(240);
+    expect(g.luma).toBeLessThan(p.luma - 60);
+    // The highlight sits in the middle of the view, on the face that looks at the camera.
+    expect(Math.abs(p.col - p.w / 2)).toBeLessThan(p.w / 10);
+    expect(Math.abs(p.row - p.w / 2)).toBeLessThan(p.w / 10);
+    // The difference image is shown and is brightest where the highlight was lost.
+    await expect(page.locator('.is-diff canvas')).toBeVisible();
+    const d = await canvasStats(page, '.is-diff canvas');
+    expect(Math.abs(d.col - p.col)).toBeLessThan(6);
+    expect(Math.abs(d.row - p.row)).toBeLessThan(6);
+    await expect(page.locator('.live')).toContainText('Difference Gouraud − Phong');
+  });
+
+  test('more tessellation brings Gouraud close to Phong; dragging orbits the camera', async ({ page }) => {
+    await page.getByLabel('Difference image').selectOption('gouraud-phong');
+    const stats = page.locator('.is-figure > p.hint').first();
+    const coarse = Number(/difference (\d+)/.exec((await stats.textContent()) ?? '')?.[1] ?? '0');
+    await page.getByRole('spinbutton', { name: /^Tessellation/ }).fill('40');
+    await expect(page).toHaveURL(/tess=40/);
+    const fine = Number(/difference (\d+)/.exec((await stats.textContent()) ?? '')?.[1] ?? '0');
+    expect(fine).toBeLessThan(coarse);
+    const box = await page.locator('.is-phong .sf-stage').boundingBox();
+    if (box === null) throw new Error('no layout');
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 50, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await expect(page.getByRole('spinbutton', { name: /^Camera: turn/ })).not.toHaveValue('25');
+  });
+});

@@ -20,6 +20,9 @@ export const catalogMsg = defineMessages(
     'shading.terms.title': 'Die drei Terme auf einer Kugel',
     'shading.terms.summary':
       'Nur ambient, nur diffus, nur spekular und die Summe nebeneinander; gerichtetes Licht oder Punktlicht, das Licht zum Ziehen.',
+    'shading.interp.title': 'Flat-, Gouraud- und Phong-Shading',
+    'shading.interp.summary':
+      'Dasselbe Netz (Kugel, Torus, Ikosaeder) dreimal nebeneinander: eine Farbe je Fläche, interpolierte Farben, interpolierte Normalen; Normalen sichtbar, der verlorene Glanzpunkt und ein Differenzbild.',
     'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
     'shading.torrance.summary':
       'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzpunkt.',
@@ -40,6 +43,9 @@ export const catalogMsg = defineMessages(
     'shading.terms.title': 'The three terms on a sphere',
     'shading.terms.summary':
       'Ambient only, diffuse only, specular only and the sum side by side; a directional or a point light, the light draggable.',
+    'shading.interp.title': 'Flat, Gouraud and Phong shading',
+    'shading.interp.summary':
+      'The same mesh (sphere, torus, icosahedron) three times side by side: one colour per face, interpolated colours, interpolated normals; the normals shown, the lost highlight, and a difference image.',
     'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
     'shading.torrance.summary':
       'The microfacet model with its three factors: the slope distribution D (roughness), the Fresnel term F and the geometric attenuation G, each over the angle, and a sphere beside Phong with a matched highlight.',
@@ -78,6 +84,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' },
       { id: 'terms', title: 'shading.terms.title', summary: 'shading.terms.summary' },
+      { id: 'interp', title: 'shading.interp.title', summary: 'shading.interp.summary' },
       { id: 'torrance', title: 'shading.torrance.title', summary: 'shading.torrance.summary' },
     ],
     load: () => import('./shading'),

@@ -2,6 +2,7 @@
 import { phongPoint } from '../widgets/phong-point/view';
 import { phongSphere } from '../widgets/phong-sphere/view';
 import { torrance } from '../widgets/torrance/view';
+import { interp } from '../widgets/interp/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere, torrance };
+export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere, interp, torrance };
