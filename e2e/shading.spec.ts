@@ -181,7 +181,7 @@ test.describe('Flat vs Gouraud vs Phong shading', () => {
   });
 
   test('more tessellation brings Gouraud close to Phong; dragging orbits the camera', async ({ page }) => {
-    await page.getByLabel('Difference image').selectOption('gouraud-phong');
+    await page.getByRole('combobox', { name: 'Difference image' }).selectOption('gouraud-phong');
     const stats = page.locator('.is-figure > p.hint').first();
     const coarse = Number(/difference (\d+)/.exec((await stats.textContent()) ?? '')?.[1] ?? '0');
     await page.getByRole('spinbutton', { name: /^Tessellation/ }).fill('40');
