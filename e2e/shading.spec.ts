@@ -145,8 +145,8 @@ test.describe('Torrance-Sparrow', () => {
     const rough = await canvasStats(page, '.ts-ct canvas');
     expect(rough.luma).toBeLessThan(smooth.luma);
     expect(rough.half).toBeGreaterThan(smooth.half);
-    // The matched Phong sphere's caption names n_s = 2/m² − 2 = 6.
-    await expect(page.locator('.ts-phong figcaption')).toContainText('n_s = 6');
+    // The matched Phong sphere's caption names n_s = (2/m² − 2)/4 = 1.5.
+    await expect(page.locator('.ts-phong figcaption')).toContainText('n_s = 1.5');
   });
 });
 

@@ -225,9 +225,13 @@ export function cookTorranceRadiance(
   return (Math.PI * D * F * G) / (4 * nv);
 }
 
-/** Phong's exponent whose lobe matches Beckmann roughness m near the peak: n_s = 2/m² − 2 (at least 1). */
+/**
+ * Phong's exponent whose lobe matches Beckmann roughness m near the peak. Blinn's (n·h)^k matches Beckmann with
+ * k = 2/m² − 2; Phong's r·v measures twice the angle that n·h does (near the peak (r·v)^n ≈ exp(−2nα²) with α
+ * the angle between n and h), so n_s = (2/m² − 2)/4, at least 1.
+ */
 export function matchedShininess(roughness: number): number {
-  return Math.max(1, 2 / (roughness * roughness) - 2);
+  return Math.max(1, (2 / (roughness * roughness) - 2) / 4);
 }
 
 /** Phong's ks that gives the Cook-Torrance highlight's peak at normal incidence: π·D(1)·F(0°)/4 = F0/(4m²). */

@@ -145,7 +145,7 @@ describe('Cook-Torrance on the sphere', () => {
       // ((1.5 − 1)/(1.5 + 1))² / (4 · 0.04) = 0.04 / 0.16 = 0.25.
       if (m === 0.2) expect(ct).toBeCloseTo(0.25, 12);
     }
-    expect(matchedShininess(0.2)).toBeCloseTo(48, 12);
+    expect(matchedShininess(0.2)).toBeCloseTo(12, 12);
     expect(matchedShininess(2)).toBe(1);
   });
 

@@ -24,7 +24,7 @@ export const msg = defineMessages(
     probe: 'Messpunkt',
     factors: 'Die drei Faktoren am Messpunkt',
     matched:
-      'Die Phong-Kugel hat dieselbe Glanzpunktgröße (n_s = 2/m² − 2) und dieselbe Spitze bei senkrechtem Einfall (k_s = F(0°)/(4m²)). Unterschiede zeigen sich bei flachem Licht: F wächst zum Rand hin, G schattet ab, der Glanzpunkt von Torrance-Sparrow wird länglich.',
+      'Die Phong-Kugel hat dieselbe Glanzpunktgröße (n_s = (2/m² − 2)/4: r·v misst den doppelten Winkel wie n·h) und dieselbe Spitze bei senkrechtem Einfall (k_s = F(0°)/(4m²)). Unterschiede zeigen sich bei flachem Licht: F wächst zum Rand hin, G schattet ab, der Glanzpunkt von Torrance-Sparrow wird länglich.',
     f0Note: 'Bei senkrechtem Einfall gilt F(0°) = ((n − 1)/(n + 1))² = {f0}.',
     say: 'Rauheit {m}, Brechungsindex {ior}, Licht bei {light}°. Am Messpunkt: D = {D}, F = {F}, G = {G}; Torrance-Sparrow {ct}, Phong {ph}.',
     presenter: 'Präsentationsmodus: → / ← ändern den Lichtwinkel um 5°, Pos1 setzt zurück.',
@@ -52,7 +52,7 @@ export const msg = defineMessages(
     probe: 'probe',
     factors: 'The three factors at the probe point',
     matched:
-      'The Phong sphere has the same highlight size (n_s = 2/m² − 2) and the same peak at normal incidence (k_s = F(0°)/(4m²)). The differences show with grazing light: F grows towards the rim, G shadows, and the Torrance-Sparrow highlight stretches.',
+      'The Phong sphere has the same highlight size (n_s = (2/m² − 2)/4: r·v measures twice the angle n·h does) and the same peak at normal incidence (k_s = F(0°)/(4m²)). The differences show with grazing light: F grows towards the rim, G shadows, and the Torrance-Sparrow highlight stretches.',
     f0Note: 'At normal incidence F(0°) = ((n − 1)/(n + 1))² = {f0}.',
     say: 'Roughness {m}, index of refraction {ior}, light at {light}°. At the probe: D = {D}, F = {F}, G = {G}; Torrance-Sparrow {ct}, Phong {ph}.',
     presenter: 'Presenter mode: → / ← change the light angle by 5°, Home resets.',
