@@ -120,7 +120,7 @@ test.describe('The three terms on a sphere', () => {
     expect(Math.abs(s.row - s.w / 2)).toBeLessThan(s.w / 8);
   });
 
-  test('ambient is one flat colour; specular alone is black away from the highlight; directional light predicts h', async ({ page }) => {
+  test('ambient is one flat colour, diffuse is shaded; a directional light predicts the highlight at h', async ({ page }) => {
     expect((await canvasStats(page, '.ps-ambient canvas')).colours).toBe(1);
     expect((await canvasStats(page, '.ps-diffuse canvas')).colours).toBeGreaterThan(50);
     await page.getByLabel('Light type').selectOption('directional');
