@@ -66,6 +66,21 @@ export const catalogMsg = defineMessages(
     'viewing.clipping.summary': 'Cohen-Sutherland für Linien, Sutherland-Hodgman für Polygone Schritt für Schritt, dann an der Near-Ebene in 3D.',
     'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
     'viewing.pipeline.summary': 'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
+    'shading.title': 'Beleuchtung und Schattierung',
+    'shading.intro':
+      'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
+    'shading.phong.title': 'Das Phong-Modell an einem Punkt',
+    'shading.phong.summary':
+      'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur der Glanzpunkt vom Betrachter abhängt.',
+    'shading.terms.title': 'Die drei Terme auf einer Kugel',
+    'shading.terms.summary':
+      'Nur ambient, nur diffus, nur spekular und die Summe nebeneinander; gerichtetes Licht oder Punktlicht, das Licht zum Ziehen.',
+    'shading.interp.title': 'Flat-, Gouraud- und Phong-Shading',
+    'shading.interp.summary':
+      'Dasselbe Netz (Kugel, Torus, Ikosaeder) dreimal nebeneinander: eine Farbe je Fläche, interpolierte Farben, interpolierte Normalen; Normalen sichtbar, der verlorene Glanzpunkt und ein Differenzbild.',
+    'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
+    'shading.torrance.summary':
+      'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzpunkt.',
   },
   {
     'colour.title': 'Colour models',
@@ -129,6 +144,21 @@ export const catalogMsg = defineMessages(
     'viewing.clipping.summary': 'Cohen-Sutherland for lines and Sutherland-Hodgman for polygons step by step, then against the near plane in 3D.',
     'viewing.pipeline.title': 'The pipeline stage by stage',
     'viewing.pipeline.summary': 'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
+    'shading.title': 'Lighting and shading',
+    'shading.intro':
+      'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
+    'shading.phong.title': 'The Phong model at one point',
+    'shading.phong.summary':
+      'Drag l and v at a surface point with normal n, r follows: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
+    'shading.terms.title': 'The three terms on a sphere',
+    'shading.terms.summary':
+      'Ambient only, diffuse only, specular only and the sum side by side; a directional or a point light, the light draggable.',
+    'shading.interp.title': 'Flat, Gouraud and Phong shading',
+    'shading.interp.summary':
+      'The same mesh (sphere, torus, icosahedron) three times side by side: one colour per face, interpolated colours, interpolated normals; the normals shown, the lost highlight, and a difference image.',
+    'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
+    'shading.torrance.summary':
+      'The microfacet model with its three factors: the slope distribution D (roughness), the Fresnel term F and the geometric attenuation G, each over the angle, and a sphere beside Phong with a matched highlight.',
   },
 );
 
@@ -192,6 +222,18 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'clipping', title: 'viewing.clipping.title', summary: 'viewing.clipping.summary' },
     ],
     load: () => import('./viewing'),
+  },
+  {
+    id: 'shading',
+    title: 'shading.title',
+    intro: 'shading.intro',
+    widgets: [
+      { id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' },
+      { id: 'terms', title: 'shading.terms.title', summary: 'shading.terms.summary' },
+      { id: 'interp', title: 'shading.interp.title', summary: 'shading.interp.summary' },
+      { id: 'torrance', title: 'shading.torrance.title', summary: 'shading.torrance.summary' },
+    ],
+    load: () => import('./shading'),
   },
   // Not a lecture chapter: self-study across all of them, always last.
   {
