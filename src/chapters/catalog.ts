@@ -11,6 +11,9 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'raster.bresenham.title': 'Bresenham Schritt für Schritt',
+    'raster.bresenham.summary':
+      'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -19,6 +22,9 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'raster.bresenham.title': 'Bresenham step by step',
+    'raster.bresenham.summary':
+      'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
   },
 );
 
@@ -44,7 +50,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'raster',
     title: 'raster.title',
     intro: 'raster.intro',
-    widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
+    widgets: [
+      { id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' },
+      { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
+    ],
     load: () => import('./raster'),
   },
 ];

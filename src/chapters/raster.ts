@@ -1,5 +1,6 @@
 // The rasterisation chapter's widgets (loaded lazily).
 import { rasterImages } from '../widgets/raster-images/view';
+import { rasterBresenham } from '../widgets/raster-bresenham/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { images: rasterImages };
+export const widgets: Readonly<Record<string, WidgetDef>> = { images: rasterImages, bresenham: rasterBresenham };
