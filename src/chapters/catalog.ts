@@ -14,6 +14,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham Schritt für Schritt',
     'raster.bresenham.summary':
       'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
+    'raster.scanline.title': 'Scanline-Füllung mit ET und AET',
+    'raster.scanline.summary':
+      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Pixelregel.',
   },
   {
     'raster.title': 'Rasterisation',
@@ -25,6 +28,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham step by step',
     'raster.bresenham.summary':
       'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
+    'raster.scanline.title': 'Scanline fill with ET and AET',
+    'raster.scanline.summary':
+      'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_inters += 1/m and the pixel rule.',
   },
 );
 
@@ -53,6 +59,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' },
       { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
+      { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
     ],
     load: () => import('./raster'),
   },

@@ -1,6 +1,7 @@
 // The rasterisation chapter's widgets (loaded lazily).
 import { rasterImages } from '../widgets/raster-images/view';
 import { rasterBresenham } from '../widgets/raster-bresenham/view';
+import { rasterScanline } from '../widgets/raster-scanline/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { images: rasterImages, bresenham: rasterBresenham };
+export const widgets: Readonly<Record<string, WidgetDef>> = { images: rasterImages, bresenham: rasterBresenham, scanline: rasterScanline };

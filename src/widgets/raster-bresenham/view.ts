@@ -3,7 +3,7 @@ import { bresenhamPseudoCode, type LineStep } from '../../core';
 import { fmt } from '../../app/i18n';
 import { shellMsg } from '../../app/messages';
 import { packRGBA } from '../../render/framebuffer';
-import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
+import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
@@ -38,6 +38,60 @@ export function choiceLabel(t: LineTrace, s: LineStep): string {
   return s.last ? msg.t('choiceLast', { c }) : c;
 }
 
+/** The eight octants around a point, the current one filled, with the line's direction as an arrow (y up). */
+function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: number): void {
+  const size = 132;
+  const dpr = window.devicePixelRatio || 1;
+  c.width = Math.round(size * dpr);
+  c.height = Math.round(size * dpr);
+  c.style.width = `${size}px`;
+  c.style.height = `${size}px`;
+  const g = c.getContext('2d');
+  if (g === null) return;
+  const css = getComputedStyle(c);
+  const col = (name: string, fb: string): string => css.getPropertyValue(name).trim() || fb;
+  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  g.clearRect(0, 0, size, size);
+  const cx = size / 2;
+  const cy = size / 2;
+  const r = size / 2 - 4;
+  for (let k = 1; k <= 8; k++) {
+    // Canvas angles run clockwise (y down): negate the lecture's counter-clockwise angles.
+    const a0 = (-(k - 1) * Math.PI) / 4;
+    const a1 = (-k * Math.PI) / 4;
+    g.beginPath();
+    g.moveTo(cx, cy);
+    g.arc(cx, cy, r, a0, a1, true);
+    g.closePath();
+    g.fillStyle = k === octant ? col('--accent', '#0b57d0') : col('--bg-2', '#f3f4f6');
+    g.fill();
+    g.strokeStyle = col('--border', '#71717a');
+    g.lineWidth = 1;
+    g.stroke();
+    const am = (-(k - 0.5) * Math.PI) / 4;
+    g.fillStyle = k === octant ? col('--bg', '#ffffff') : col('--fg', '#111111');
+    g.font = '600 14px system-ui, sans-serif';
+    g.textAlign = 'center';
+    g.textBaseline = 'middle';
+    g.fillText(String(k), cx + Math.cos(am) * r * 0.68, cy + Math.sin(am) * r * 0.68);
+  }
+  const len = Math.hypot(dx, dy);
+  if (len > 0) {
+    const ux = dx / len;
+    const uy = -dy / len;
+    g.strokeStyle = col('--accent-2', '#b3261e');
+    g.fillStyle = g.strokeStyle;
+    g.lineWidth = 3;
+    g.beginPath();
+    g.moveTo(cx, cy);
+    g.lineTo(cx + ux * r * 0.95, cy + uy * r * 0.95);
+    g.stroke();
+    g.beginPath();
+    g.arc(cx, cy, 3.5, 0, Math.PI * 2);
+    g.fill();
+  }
+}
+
 function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
   let p: Params = { ...ctx.values };
   let trace: LineTrace | null = null;
@@ -64,6 +118,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   const octantTitle = h('h3', {});
   const octantText = h('p', {});
+  const compass = h('canvas', { class: 'octant-compass', role: 'img', 'aria-label': msg.t('octant', { k: 1 }) });
   const normList = h('ol', { class: 'norm-list' });
   const afterNorm = h('p', {});
   const countText = h('p', { class: 'pixel-count' });
@@ -106,7 +161,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         'div',
         { class: 'widget-side' },
         controls.el,
-        h('section', { class: 'panel', 'aria-labelledby': 'bres-oct' }, octantTitle, octantText),
+        h('section', { class: 'panel octant-panel', 'aria-labelledby': 'bres-oct' }, octantTitle, h('div', { class: 'octant-row' }, compass, octantText)),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('normalisation') },
@@ -158,31 +213,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     );
   }
 
-  function octantOverlays(t: LineTrace): Overlay[] {
-    const o: Overlay[] = [];
-    const sx = t.setup.x0;
-    const sy = t.setup.y0;
-    const L = 2 * R + 2;
-    const [a, b] = octantRange(t.setup.octant);
-    for (let k = 0; k < 4; k++) {
-      const ang = (k * Math.PI) / 4;
-      const dx = Math.cos(ang) * L;
-      const dy = Math.sin(ang) * L;
-      o.push({ kind: 'segment', a: [sx - dx, sy - dy], b: [sx + dx, sy + dy], style: 'muted', dashed: true });
-    }
-    // The current octant's two bounding rays, solid.
-    for (const deg of [a, b]) {
-      const ang = (deg * Math.PI) / 180;
-      o.push({ kind: 'segment', a: [sx, sy], b: [sx + Math.cos(ang) * L, sy + Math.sin(ang) * L], style: 'good' });
-    }
-    for (let k = 1; k <= 8; k++) {
-      const ang = ((45 * k - 22.5) * Math.PI) / 180;
-      const text = k === t.setup.octant ? `[${k}]` : String(k);
-      o.push({ kind: 'label', at: [sx + Math.cos(ang) * 3.2 - 0.3, sy + Math.sin(ang) * 3.2 - 0.3], text });
-    }
-    return o;
-  }
-
   function draw(): void {
     grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { x0: p.x0, y0: p.y0, x1: p.x1, y1: p.y1 }));
     grid.fb.clear(0);
@@ -201,7 +231,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const frame = clampFrame(t, p.s);
     // Pixels already set are solid, the ones still to come faint.
     t.steps.forEach((s, i) => grid.setCell(s.x, s.y, i < frame ? SET : TODO));
-    grid.overlays = [...octantOverlays(t), { kind: 'segment', a: [S.x0, S.y0], b: [S.x1, S.y1], style: 'ideal' }];
+    grid.overlays = [{ kind: 'segment', a: [S.x0, S.y0], b: [S.x1, S.y1], style: 'ideal' }];
     const highlights: Highlight[] = [];
     const step = frame >= 1 ? t.steps[frame - 1] : undefined;
     if (step !== undefined) {
@@ -218,6 +248,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const [a, b] = octantRange(S.octant);
     octantTitle.textContent = msg.t('octant', { k: S.octant });
     octantText.textContent = msg.t('octantRange', { k: S.octant, a, b });
+    compass.setAttribute('aria-label', msg.t('octantRange', { k: S.octant, a, b }));
+    drawCompass(compass, S.octant, S.x1 - S.x0, S.y1 - S.y0);
     const rawDx = S.x1 - S.x0;
     const rawDy = S.y1 - S.y0;
     replace(
@@ -288,6 +320,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     live.say(current.textContent);
   }
 
+  const onTheme = (): void => draw();
+  window.addEventListener('cgc-theme', onTheme);
   rebuild();
   draw();
   return {
@@ -297,6 +331,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       stepper.destroy();
       grid.destroy();
       live.destroy();
+      window.removeEventListener('cgc-theme', onTheme);
     },
   };
 }

@@ -1,0 +1,220 @@
+// The rasterisation widgets as a user meets them: drag and key the handles, step the traces, read tables and canvas pixels.
+import type { Page } from '@playwright/test';
+import { bresenhamLine, scanlineFill } from '../src/core';
+import { expect, gridCellPoint, test } from './fixtures';
+
+const SET = [37, 99, 235, 255];
+
+/**
+ * The colour of every cell of a grid canvas, as the majority of five sample points inside the cell (thin
+ * overlay lines and frames can cover one or two of them, never three). Keyed "x,y" in lecture coordinates.
+ */
+async function cellColours(page: Page, selector = '.grid-canvas'): Promise<Map<string, number[]>> {
+  const list = await page.locator(selector).first().evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.dataset;
+    const cell = Number(d.cell);
+    const left = Number(d.left);
+    const top = Number(d.top);
+    const x0 = Number(d.x0);
+    const y0 = Number(d.y0);
+    const rows = Number(d.rows);
+    const cols = Math.round((c.clientWidth - left - 8) / cell);
+    const dpr = c.width / c.clientWidth;
+    const ctx = c.getContext('2d');
+    const out: [string, number[]][] = [];
+    if (ctx === null) return out;
+    const img = ctx.getImageData(0, 0, c.width, c.height).data;
+    const offs = [
+      [0.3, 0.1],
+      [-0.1, 0.3],
+      [-0.3, -0.1],
+      [0.1, -0.3],
+      [0.2, -0.2],
+    ];
+    for (let y = y0; y < y0 + rows; y++) {
+      for (let x = x0; x < x0 + cols; x++) {
+        const counts = new Map<string, number>();
+        for (const [ox, oy] of offs) {
+          const px = Math.round((left + (x - x0 + 0.5 + (ox ?? 0)) * cell) * dpr);
+          const py = Math.round((top + (y0 + rows - 1 - y + 0.5 + (oy ?? 0)) * cell) * dpr);
+          const i = 4 * (py * c.width + px);
+          const k = `${img[i]},${img[i + 1]},${img[i + 2]},${img[i + 3]}`;
+          counts.set(k, (counts.get(k) ?? 0) + 1);
+        }
+        let best = '';
+        let n = 0;
+        for (const [k, v] of counts) if (v > n) [best, n] = [k, v];
+        out.push([`${x},${y}`, best.split(',').map(Number)]);
+      }
+    }
+    return out;
+  }, undefined);
+  return new Map(list);
+}
+
+async function english(page: Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  await expect(page.locator('.grid-canvas').first()).toBeVisible();
+}
+
+test.describe('Bresenham step by step', () => {
+  test('dragging the end point with the mouse changes the line, its octant and the link', async ({ page }) => {
+    await english(page, '/#/raster/bresenham');
+    const end = page.getByRole('button', { name: /^End point/ });
+    const box = await end.boundingBox();
+    if (box === null) throw new Error('no end handle');
+    const to = await gridCellPoint(page, 2, 7);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) {
+      await page.mouse.move(box.x + box.width / 2 + ((to.x - box.x - box.width / 2) * k) / 8, box.y + box.height / 2 + ((to.y - box.y - box.height / 2) * k) / 8);
+    }
+    await page.mouse.up();
+    await expect(end).toHaveAccessibleName('End point (2, 7)');
+    await expect(page).toHaveURL(/x1=2&y1=7/);
+    await expect(page.locator('#bres-oct')).toHaveText('Octant 2');
+    await expect(page.locator('.norm-list li.applied').filter({ hasText: '|m| > 1' })).toHaveCount(1);
+    await expect(page.locator('.pixel-count')).toContainText('max(5, 9) + 1 = 10');
+  });
+
+  test('the keyboard moves the start point into another octant', async ({ page }) => {
+    await english(page, '/#/raster/bresenham?x0=0&y0=0&x1=5&y1=2');
+    const start = page.getByRole('button', { name: /^Start point/ });
+    await start.focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('ArrowUp');
+    await expect(start).toHaveAccessibleName('Start point (9, 1)');
+    await expect(start).toBeFocused();
+    // From (9, 1) to (5, 2): direction (−4, 1), octant 4, end points swapped.
+    await expect(page.locator('#bres-oct')).toHaveText('Octant 4');
+    await expect(page.locator('.norm-list li.applied').filter({ hasText: 'x0 > x1' })).toHaveCount(1);
+  });
+
+  test('stepping fills the table row by row and highlights the current pixel', async ({ page }) => {
+    await english(page, '/#/raster/bresenham?x0=-3&y0=-2&x1=6&y1=2');
+    const line = bresenhamLine(-3, -2, 6, 2);
+    const fwd = page.getByRole('button', { name: 'Step forward' });
+    for (let k = 0; k < 3; k++) await fwd.click();
+    await expect(page).toHaveURL(/s=3/);
+    const row = page.locator('table.data tr[aria-current="step"]');
+    const [px, py] = line[2] ?? [0, 0];
+    await expect(row.locator('td').nth(0)).toHaveText('3');
+    await expect(row.locator('td').nth(1)).toHaveText(String(px).replace('-', '−'));
+    await expect(row.locator('td').nth(2)).toHaveText(String(py).replace('-', '−'));
+    await expect(page.locator('.current-pixel')).toContainText(`pixel (${px}, ${py})`.replace(/-/g, '−'));
+    await expect(page.locator('.code-listing li.current')).toHaveCount(1);
+    // The red frame of the current pixel, read where its stroke runs (left edge, half-way up).
+    const frame = await page.locator('.grid-canvas').evaluate(
+      (el, [cx, cy]) => {
+        const c = el as HTMLCanvasElement;
+        const d = c.dataset;
+        const cell = Number(d.cell);
+        const lw = Math.max(2, cell * 0.12);
+        const dpr = c.width / c.clientWidth;
+        const x = (Number(d.left) + (cx - Number(d.x0)) * cell + lw / 2 + 1) * dpr;
+        const y = (Number(d.top) + (Number(d.y0) + Number(d.rows) - 1 - cy + 0.35) * cell) * dpr;
+        return Array.from(c.getContext('2d')?.getImageData(Math.round(x), Math.round(y), 1, 1).data ?? []);
+      },
+      [px, py] as const,
+    );
+    expect(frame).toEqual([179, 38, 30, 255]);
+    // Three pixels are set (solid), the rest of the line is faint, nothing else is painted.
+    const cells = await cellColours(page);
+    const onLine = new Set(line.map(([x, y]) => `${x},${y}`));
+    for (const [i, [x, y]] of line.entries()) {
+      const c = cells.get(`${x},${y}`);
+      if (i < 3) expect(c, `set pixel ${x},${y}`).toEqual(SET);
+      else expect(c, `future pixel ${x},${y}`).not.toEqual(SET);
+    }
+    const bg = cells.get('9,-9');
+    for (const [k, c] of cells) if (!onLine.has(k)) expect(c, `cell ${k}`).toEqual(bg);
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await expect(page.locator('.current-pixel')).toContainText('Normalisation: octant 1');
+  });
+
+  test('a zero-length line is one pixel and says so', async ({ page }) => {
+    await english(page, '/#/raster/bresenham?x0=2&y0=2&x1=2&y1=2');
+    await expect(page.getByText('a line of length 0 is exactly one pixel')).toBeVisible();
+    await expect(page.locator('.pixel-count')).toContainText('= 1');
+  });
+
+  test('NaN typed into a field is refused with a message', async ({ page }) => {
+    await english(page, '/#/raster/bresenham');
+    const f = page.getByRole('spinbutton', { name: 'End x1' });
+    await f.fill('');
+    await expect(page.getByText('Please enter a number.')).toBeVisible();
+    await expect(f).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator('.pixel-count')).toContainText('= 10');
+  });
+});
+
+test.describe('Scanline fill with ET and AET', () => {
+  test("the lecture's polygon at y = 3: AET rows DA and BC, pixels 1 … 5", async ({ page }) => {
+    await english(page, '/#/raster/scanline');
+    const fwd = page.getByRole('button', { name: 'Step forward' });
+    await fwd.click();
+    await fwd.click();
+    await expect(page.getByRole('region', { name: /AET\) at y = 3/ })).toBeVisible();
+    const rows = page.getByRole('region', { name: /AET\) at y = 3/ }).locator('tbody tr');
+    await expect(rows).toHaveCount(2);
+    await expect(rows.nth(0).locator('td')).toHaveText(['DA', '1', '5', '−0.5', 'BC']);
+    await expect(rows.nth(1).locator('td')).toHaveText(['BC', '5.5', '6', '−0.5', 'NULL']);
+    await expect(page.locator('.scan-spans')).toContainText('pixels ⌈1⌉ … ⌈5.5⌉ − 1 = 1 … 5');
+    const et = page.getByRole('region', { name: /Edge table/ }).locator('tbody tr');
+    await expect(et.filter({ hasText: 'AB' }).locator('td')).toHaveText(['AB', '5', '0', '6', '4', 'NULL', 'still in the ET']);
+  });
+
+  test('build a polygon: type it, add a vertex on an edge, delete one, and the canvas matches the core', async ({ page }) => {
+    await english(page, '/#/raster/scanline');
+    await page.getByRole('textbox', { name: /Vertices/ }).fill('1,1;12,1;12,9;1,9');
+    await page.getByRole('button', { name: 'Apply' }).click();
+    await expect(page).toHaveURL(/poly=1%2C1%3B12%2C1%3B12%2C9%3B1%2C9/);
+    await expect(page.getByText(/Horizontal edges .*AB \(y = 1\)/)).toBeVisible();
+    // Click on edge CD (the top, y = 9) at x = 6: a new vertex D there; then drag it down to (6, 4).
+    const p = await gridCellPoint(page, 6, 9);
+    await page.mouse.click(p.x, p.y);
+    const d = page.getByRole('button', { name: 'Vertex D (6, 9)' });
+    await expect(d).toBeFocused();
+    for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowDown');
+    await expect(page.getByRole('button', { name: 'Vertex D (6, 4)' })).toBeFocused();
+    await expect(page).toHaveURL(/poly=1%2C1%3B12%2C1%3B12%2C9%3B6%2C4%3B1%2C9/);
+    // Step to y = 6 (index 5): four intersections, two spans.
+    const scrub = page.getByRole('slider', { name: 'Step' });
+    await scrub.fill('5');
+    const aet = page.getByRole('region', { name: /AET\) at y = 6/ }).locator('tbody tr');
+    await expect(aet).toHaveCount(4);
+    await expect(aet.locator('td:first-child')).toHaveText(['EA', 'DE', 'CD', 'BC']);
+    // Every cell: solid where the core fills at or below y = 6, faint above, empty outside.
+    const poly: [number, number][] = [[1, 1], [12, 1], [12, 9], [6, 4], [1, 9]];
+    const filled = new Map(scanlineFill(poly).flatMap((s) => Array.from({ length: s.x1 - s.x0 + 1 }, (_v, i) => [`${s.x0 + i},${s.y}`, s.y] as const)));
+    const cells = await cellColours(page);
+    const bg = cells.get('15,11');
+    for (const [k, c] of cells) {
+      const y = filled.get(k);
+      if (y === undefined) expect(c, `cell ${k}`).toEqual(bg);
+      else if (y <= 6) expect(c, `cell ${k}`).toEqual(SET);
+      else expect(c, `cell ${k}`).not.toEqual(bg);
+    }
+    // Delete the new vertex with the key: the rectangle again.
+    await page.getByRole('button', { name: 'Vertex D (6, 4)' }).focus();
+    await page.keyboard.press('Delete');
+    await expect(page).toHaveURL(/poly=1%2C1%3B12%2C1%3B12%2C9%3B1%2C9/);
+  });
+
+  test('bad input: a malformed list is refused, a collapsed polygon says so', async ({ page }) => {
+    await english(page, '/#/raster/scanline');
+    const field = page.getByRole('textbox', { name: /Vertices/ });
+    await field.fill('1,1;NaN,2;3,3');
+    await field.press('Enter');
+    await expect(field).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.getByText('"NaN,2" is not a vertex')).toBeVisible();
+    await field.fill('1,1;3,3;5,5');
+    await field.press('Enter');
+    await expect(page.locator('.message')).toContainText('collapsed');
+    await page.goto('/#/raster/scanline?poly=1,1;2');
+    await expect(page.getByText(/link parameter “poly” is invalid/)).toBeVisible();
+  });
+});
