@@ -189,7 +189,7 @@ test.describe('Scanline fill with ET and AET', () => {
     await expect(aet.locator('td:first-child')).toHaveText(['EA', 'DE', 'CD', 'BC']);
     // Every cell: solid where the core fills at or below y = 6, faint above, empty outside.
     const poly: [number, number][] = [[1, 1], [12, 1], [12, 9], [6, 4], [1, 9]];
-    const filled = new Map(scanlineFill(poly).flatMap((s) => Array.from({ length: s.x1 - s.x0 + 1 }, (_v, i) => [`${s.x0 + i},${s.y}`, s.y] as const)));
+    const filled = new Map<string, number>(scanlineFill(poly).flatMap((s) => Array.from({ length: s.x1 - s.x0 + 1 }, (_v, i) => [`${s.x0 + i},${s.y}`, s.y] as [string, number])));
     const cells = await cellColours(page);
     const bg = cells.get('15,11');
     for (const [k, c] of cells) {

@@ -33,7 +33,6 @@ import {
   vertexName,
   W,
   type Params,
-  type PresetName,
   type ScanTrace,
   type Vertex,
 } from './model';
@@ -206,7 +205,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   presetSel.addEventListener('change', () => {
     const v = presetSel.value;
     const name = PRESET_NAMES.find((n) => n === v);
-    if (name !== undefined) setPoly(presetPolygon(name as PresetName));
+    if (name !== undefined) setPoly(presetPolygon(name));
   });
   const applyText = (): void => {
     const r = parsePolygon(polyField.value.trim());
