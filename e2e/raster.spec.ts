@@ -218,3 +218,31 @@ test.describe('Scanline fill with ET and AET', () => {
     await expect(page.getByText(/link parameter “poly” is invalid/)).toBeVisible();
   });
 });
+
+test.describe('Lines: brute force and Bresenham', () => {
+  test('both grids show the core pixels; ties rounded up differ exactly at the ties and are marked', async ({ page }) => {
+    await english(page, '/#/raster/lines');
+    await expect(page.locator('.current-pixel')).toHaveText('Both lines set the same 13 pixels.');
+    const line = new Set(bresenhamLine(-6, -3, 6, 3).map(([x, y]) => `${x},${y}`));
+    for (const sel of ['.pixel-grid >> nth=0 >> .grid-canvas', '.pixel-grid >> nth=1 >> .grid-canvas']) {
+      const cells = await cellColours(page, sel);
+      for (const [k, c] of cells) {
+        if (line.has(k)) expect(c, `${sel} ${k}`).toEqual(SET);
+        else expect(c, `${sel} ${k}`).not.toEqual(SET);
+      }
+    }
+    await page.getByLabel(/Rounding of a tie/).selectOption('halfUp');
+    await expect(page).toHaveURL(/rounding=halfUp/);
+    await expect(page.locator('.current-pixel')).toContainText('6 pixels differ');
+    await expect(page.locator('table.data tbody tr').filter({ hasText: 'tie' })).toHaveCount(6);
+  });
+
+  test('the keyboard moves an end point in either grid and both follow', async ({ page }) => {
+    await english(page, '/#/raster/lines');
+    const end = page.getByRole('button', { name: /^End point .* Bresenham grid$/ });
+    await end.focus();
+    await page.keyboard.press('ArrowUp');
+    await expect(page.getByRole('button', { name: 'End point (6, 4) in the Brute force grid' })).toBeVisible();
+    await expect(page).toHaveURL(/y1=4/);
+  });
+});

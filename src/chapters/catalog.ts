@@ -11,6 +11,9 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'raster.lines.title': 'Linien: Brute Force und Bresenham',
+    'raster.lines.summary':
+      'Beide Endpunkte ziehen: die Brute-Force-Linie (pro Spalte der nächste Pixel, Rundung genannt) neben Bresenham, Unterschiede markiert, und warum es keine gibt.',
     'raster.bresenham.title': 'Bresenham Schritt für Schritt',
     'raster.bresenham.summary':
       'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
@@ -25,6 +28,9 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'raster.lines.title': 'Lines: brute force and Bresenham',
+    'raster.lines.summary':
+      'Drag both end points: the brute-force line (per column the nearest pixel, rounding stated) beside Bresenham, differences marked, and why there are none.',
     'raster.bresenham.title': 'Bresenham step by step',
     'raster.bresenham.summary':
       'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
@@ -58,6 +64,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raster.intro',
     widgets: [
       { id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' },
+      { id: 'lines', title: 'raster.lines.title', summary: 'raster.lines.summary' },
       { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
       { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
     ],

@@ -2,6 +2,12 @@
 import { rasterImages } from '../widgets/raster-images/view';
 import { rasterBresenham } from '../widgets/raster-bresenham/view';
 import { rasterScanline } from '../widgets/raster-scanline/view';
+import { rasterLines } from '../widgets/raster-lines/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { images: rasterImages, bresenham: rasterBresenham, scanline: rasterScanline };
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  images: rasterImages,
+  lines: rasterLines,
+  bresenham: rasterBresenham,
+  scanline: rasterScanline,
+};

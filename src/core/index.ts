@@ -8,3 +8,4 @@ export * from './viewing';
 export * from './shading';
 export * from './texture';
 export * from './raster';
+export * from './raster/columns';
