@@ -1,6 +1,6 @@
 // The rasterisation widgets as a user meets them: drag and key the handles, step the traces, read tables and canvas pixels.
 import type { Page } from '@playwright/test';
-import { bresenhamLine, scanlineFill } from '../src/core';
+import { bresenhamLine, rasterizeTriangle, scanlineFill } from '../src/core';
 import { expect, gridCellPoint, test } from './fixtures';
 
 const SET = [37, 99, 235, 255];
@@ -244,5 +244,34 @@ test.describe('Lines: brute force and Bresenham', () => {
     await page.keyboard.press('ArrowUp');
     await expect(page.getByRole('button', { name: 'End point (6, 4) in the Brute force grid' })).toBeVisible();
     await expect(page).toHaveURL(/y1=4/);
+  });
+});
+
+test.describe('Triangles with edge functions', () => {
+  test('two triangles sharing AB: canvas pixels are the core’s, none twice; the probe shows barycentrics', async ({ page }) => {
+    await english(page, '/#/raster/triangles?edge=none');
+    const t1 = new Set(rasterizeTriangle([2, 2], [12, 6], [5, 10]).map(([x, y]) => `${x},${y}`));
+    const t2 = new Set(rasterizeTriangle([12, 6], [2, 2], [9, 0]).map(([x, y]) => `${x},${y}`));
+    for (const k of t1) expect(t2.has(k)).toBe(false);
+    const cells = await cellColours(page);
+    for (const [k, c] of cells) {
+      if (t1.has(k)) expect(c, k).toEqual(SET);
+      else if (t2.has(k)) expect(c, k).toEqual([234, 88, 12, 255]);
+      else expect(c, k).toEqual(cells.get('15,11'));
+    }
+    await expect(page.getByText(/Set twice: 0\./)).toBeVisible();
+    // The probe pixel with the keyboard: from (7, 4) on AB up to (7, 6), inside triangle 1 only.
+    const probe = page.getByRole('button', { name: /^Probe pixel/ });
+    await probe.focus();
+    await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowUp');
+    await expect(probe).toHaveAccessibleName('Probe pixel (7, 6)');
+    await expect(page.locator('.current-pixel')).toContainText('in triangle 1: inside; in triangle 2: outside');
+    await expect(page.locator('.live')).toContainText('E_AB = 20');
+  });
+
+  test('a collinear triangle says it covers nothing', async ({ page }) => {
+    await english(page, '/#/raster/triangles?ax=1&ay=1&bx=5&by=5&cx=9&cy=9&pair=0');
+    await expect(page.locator('.message')).toContainText('lie on one line');
   });
 });

@@ -17,6 +17,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham Schritt für Schritt',
     'raster.bresenham.summary':
       'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
+    'raster.triangles.title': 'Dreiecke mit Kantenfunktionen',
+    'raster.triangles.summary':
+      'Der Dreiecksrasterer der 3D-Pipeline: Kantenfunktionen, die Füllregel an zwei Dreiecken mit gemeinsamer Kante (kein Pixel doppelt, keiner vergessen) und baryzentrische Koordinaten unter dem Zeiger.',
     'raster.scanline.title': 'Scanline-Füllung mit ET und AET',
     'raster.scanline.summary':
       'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Pixelregel.',
@@ -34,6 +37,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham step by step',
     'raster.bresenham.summary':
       'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
+    'raster.triangles.title': 'Triangles with edge functions',
+    'raster.triangles.summary':
+      'The 3D pipeline’s triangle rasteriser: edge functions, the fill rule on two triangles sharing an edge (no pixel twice, none missed) and barycentric coordinates under the pointer.',
     'raster.scanline.title': 'Scanline fill with ET and AET',
     'raster.scanline.summary':
       'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_inters += 1/m and the pixel rule.',
@@ -67,6 +73,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'lines', title: 'raster.lines.title', summary: 'raster.lines.summary' },
       { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
       { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
+      { id: 'triangles', title: 'raster.triangles.title', summary: 'raster.triangles.summary' },
     ],
     load: () => import('./raster'),
   },

@@ -3,6 +3,7 @@ import { rasterImages } from '../widgets/raster-images/view';
 import { rasterBresenham } from '../widgets/raster-bresenham/view';
 import { rasterScanline } from '../widgets/raster-scanline/view';
 import { rasterLines } from '../widgets/raster-lines/view';
+import { rasterTriangles } from '../widgets/raster-triangles/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
@@ -10,4 +11,5 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   lines: rasterLines,
   bresenham: rasterBresenham,
   scanline: rasterScanline,
+  triangles: rasterTriangles,
 };
