@@ -1,6 +1,6 @@
 // The rasterisation widgets as a user meets them: drag and key the handles, step the traces, read tables and canvas pixels.
 import type { Page } from '@playwright/test';
-import { bresenhamLine, rasterizeTriangle, scanlineFill } from '../src/core';
+import { bresenhamLine, gouraudSteps, rasterizeTriangle, scanlineFill } from '../src/core';
 import { expect, gridCellPoint, test } from './fixtures';
 
 const SET = [37, 99, 235, 255];
@@ -273,5 +273,27 @@ test.describe('Triangles with edge functions', () => {
   test('a collinear triangle says it covers nothing', async ({ page }) => {
     await english(page, '/#/raster/triangles?ax=1&ay=1&bx=5&by=5&cx=9&cy=9&pair=0');
     await expect(page.locator('.message')).toContainText('lie on one line');
+  });
+});
+
+test.describe('Gouraud along the scanline', () => {
+  test('every pixel has the core’s interpolated colour; stepping shows the current pixel’s numbers', async ({ page }) => {
+    await english(page, '/#/raster/gouraud');
+    const px = [...gouraudSteps([[1, 1], [14, 4], [5, 10]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]])];
+    const cells = await cellColours(page);
+    for (const q of px) {
+      const c = cells.get(`${q.x},${q.y}`) ?? [];
+      const want = q.rgb.map((v) => Math.round(v * 255));
+      for (let k = 0; k < 3; k++) expect(Math.abs((c[k] ?? 0) - (want[k] ?? 0)), `${q.x},${q.y}`).toBeLessThanOrEqual(1);
+    }
+    await page.getByRole('slider', { name: 'Step' }).fill('30');
+    const cur = px[30];
+    if (cur === undefined) throw new Error('no pixel 30');
+    const [r, g, b] = cur.rgb.map((v) => Math.round(v * 255));
+    await expect(page.locator('.current-pixel')).toHaveText(`Pixel (${cur.x}, ${cur.y}): RGB (${r}, ${g}, ${b})`);
+    const vertex = page.getByRole('button', { name: 'Vertex C (5, 10)' });
+    await vertex.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(page).toHaveURL(/cx=6/);
   });
 });

@@ -17,6 +17,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham Schritt für Schritt',
     'raster.bresenham.summary':
       'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
+    'raster.gouraud.title': 'Gouraud entlang der Scanline',
+    'raster.gouraud.summary':
+      'Farben an den Ecken, interpoliert entlang der Kanten und über jede Spanne; für den aktuellen Pixel alle Zwischenwerte als Zahlen.',
     'raster.triangles.title': 'Dreiecke mit Kantenfunktionen',
     'raster.triangles.summary':
       'Der Dreiecksrasterer der 3D-Pipeline: Kantenfunktionen, die Füllregel an zwei Dreiecken mit gemeinsamer Kante (kein Pixel doppelt, keiner vergessen) und baryzentrische Koordinaten unter dem Zeiger.',
@@ -37,6 +40,9 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham step by step',
     'raster.bresenham.summary':
       'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
+    'raster.gouraud.title': 'Gouraud along the scanline',
+    'raster.gouraud.summary':
+      'Colours at the vertices, interpolated down the edges and across each span; for the current pixel every intermediate value as numbers.',
     'raster.triangles.title': 'Triangles with edge functions',
     'raster.triangles.summary':
       'The 3D pipeline’s triangle rasteriser: edge functions, the fill rule on two triangles sharing an edge (no pixel twice, none missed) and barycentric coordinates under the pointer.',
@@ -73,6 +79,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'lines', title: 'raster.lines.title', summary: 'raster.lines.summary' },
       { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
       { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
+      { id: 'gouraud', title: 'raster.gouraud.title', summary: 'raster.gouraud.summary' },
       { id: 'triangles', title: 'raster.triangles.title', summary: 'raster.triangles.summary' },
     ],
     load: () => import('./raster'),

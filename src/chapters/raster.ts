@@ -4,6 +4,7 @@ import { rasterBresenham } from '../widgets/raster-bresenham/view';
 import { rasterScanline } from '../widgets/raster-scanline/view';
 import { rasterLines } from '../widgets/raster-lines/view';
 import { rasterTriangles } from '../widgets/raster-triangles/view';
+import { rasterGouraud } from '../widgets/raster-gouraud/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
@@ -11,5 +12,6 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   lines: rasterLines,
   bresenham: rasterBresenham,
   scanline: rasterScanline,
+  gouraud: rasterGouraud,
   triangles: rasterTriangles,
 };

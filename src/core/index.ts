@@ -9,3 +9,4 @@ export * from './shading';
 export * from './texture';
 export * from './raster';
 export * from './raster/columns';
+export * from './raster/gouraud';
