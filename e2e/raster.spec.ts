@@ -297,3 +297,29 @@ test.describe('Gouraud along the scanline', () => {
     await expect(page).toHaveURL(/cx=6/);
   });
 });
+
+test.describe('Antialiased lines', () => {
+  test('Wu intensities on the canvas and in the table; every column sums to 1; keyboard half steps', async ({ page }) => {
+    await english(page, '/#/raster/antialias');
+    const rows = page.locator('table.data tbody tr');
+    await expect(rows).toHaveCount(14);
+    await expect(rows.locator('td:last-child')).toHaveText(Array.from({ length: 14 }, () => '1'));
+    // The real-size previews: the aliased one has full-strength pixels, the antialiased one partial ones.
+    const alphas = await page.locator('canvas.preview').evaluateAll((els) =>
+      els.map((el) => {
+        const c = el as HTMLCanvasElement;
+        const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
+        const out = new Set<number>();
+        for (let i = 3; i < d.length; i += 4) if ((d[i] ?? 0) > 0) out.add(d[i] ?? 0);
+        return [...out];
+      }),
+    );
+    expect(alphas[0]).toEqual([255]);
+    expect((alphas[1] ?? []).length).toBeGreaterThan(5);
+    const end = page.getByRole('button', { name: /^End point .* Antialiased \(Xiaolin Wu\) grid$/ });
+    await end.focus();
+    await page.keyboard.press('ArrowUp');
+    await expect(end).toHaveAccessibleName('End point (14, 8) in the Antialiased (Xiaolin Wu) grid');
+    await expect(page).toHaveURL(/y1=8/);
+  });
+});

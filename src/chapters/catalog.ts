@@ -23,6 +23,9 @@ export const catalogMsg = defineMessages(
     'raster.triangles.title': 'Dreiecke mit Kantenfunktionen',
     'raster.triangles.summary':
       'Der Dreiecksrasterer der 3D-Pipeline: Kantenfunktionen, die Füllregel an zwei Dreiecken mit gemeinsamer Kante (kein Pixel doppelt, keiner vergessen) und baryzentrische Koordinaten unter dem Zeiger.',
+    'raster.antialias.title': 'Antialiasierte Linien',
+    'raster.antialias.summary':
+      'Dieselbe Linie ohne und mit Antialiasing (Xiaolin Wu): die Intensität jedes Pixels, vergrößert und in echter Größe, und warum jede Spalte zusammen so stark ist wie ein Pixel.',
     'raster.scanline.title': 'Scanline-Füllung mit ET und AET',
     'raster.scanline.summary':
       'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Pixelregel.',
@@ -46,6 +49,9 @@ export const catalogMsg = defineMessages(
     'raster.triangles.title': 'Triangles with edge functions',
     'raster.triangles.summary':
       'The 3D pipeline’s triangle rasteriser: edge functions, the fill rule on two triangles sharing an edge (no pixel twice, none missed) and barycentric coordinates under the pointer.',
+    'raster.antialias.title': 'Antialiased lines',
+    'raster.antialias.summary':
+      'The same line aliased and antialiased (Xiaolin Wu): every pixel’s intensity, zoomed and at real size, and why each column together is as strong as one pixel.',
     'raster.scanline.title': 'Scanline fill with ET and AET',
     'raster.scanline.summary':
       'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_inters += 1/m and the pixel rule.',
@@ -78,6 +84,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' },
       { id: 'lines', title: 'raster.lines.title', summary: 'raster.lines.summary' },
       { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
+      { id: 'antialias', title: 'raster.antialias.title', summary: 'raster.antialias.summary' },
       { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
       { id: 'gouraud', title: 'raster.gouraud.title', summary: 'raster.gouraud.summary' },
       { id: 'triangles', title: 'raster.triangles.title', summary: 'raster.triangles.summary' },
