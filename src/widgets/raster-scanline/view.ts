@@ -210,7 +210,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const applyText = (): void => {
     const r = parsePolygon(polyField.value.trim());
     if (!r.ok) {
-      polyErr.textContent = r.reason;
+      polyErr.textContent = msg.t('polyBad', { reason: r.reason });
       polyField.setAttribute('aria-invalid', 'true');
       return;
     }

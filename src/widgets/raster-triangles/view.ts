@@ -67,7 +67,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h('section', { class: 'panel', 'aria-label': msg.t('probe', { x: '', y: '' }) }, probeTitle, probeText, fBary.el),
         h('section', { class: 'panel', 'aria-label': msg.t('edges') }, h('h3', {}, msg.t('edges')), windingText, fEdges.el, edgeList),
         h('p', { class: 'note' }, msg.t('rule')),
-        h('section', { class: 'panel', 'aria-label': 'AB' }, sharedText, countText),
+        h('section', { class: 'panel', 'aria-label': msg.t('sharedTitle') }, h('h3', {}, msg.t('sharedTitle')), sharedText, countText),
       ),
       h('div', { class: 'widget-side' }, controls.el),
     ),
