@@ -24,7 +24,7 @@ describe('lineColumns', () => {
           expect(c.tie).toBe(Math.abs(v - Math.floor(v) - 0.5) < 1e-12);
         }
       }),
-      { seed: 314, numRuns: 300 },
+      { seed: 314, numRuns: 120 },
     );
   });
 

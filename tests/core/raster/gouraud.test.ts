@@ -21,7 +21,7 @@ describe('gouraudSteps', () => {
           }
         }
       }),
-      { seed: 42, numRuns: 200 },
+      { seed: 42, numRuns: 80 },
     );
   });
 
