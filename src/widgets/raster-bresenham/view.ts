@@ -125,7 +125,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const zeroNote = h('p', { class: 'note', hidden: true }, msg.t('zeroLength'));
   const fSetup = new Formula('', true, msg.t('formulas'));
   const fStep = new Formula('', true, msg.t('formulas'));
-  const code = h('ol', { class: 'code-listing', start: 0, 'aria-label': msg.t('code') });
+  // Focusable: the listing scrolls sideways on narrow screens and in presenter mode.
+  const code = h('ol', { class: 'code-listing', start: 0, tabindex: 0, 'aria-label': msg.t('code') });
   const codeLines = bresenhamPseudoCode.map((line) => h('li', {}, h('code', {}, line)));
   code.append(...codeLines);
   const current = h('p', { class: 'current-pixel' });
