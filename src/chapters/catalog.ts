@@ -81,6 +81,24 @@ export const catalogMsg = defineMessages(
     'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
     'shading.torrance.summary':
       'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzpunkt.',
+    'raster.lines.title': 'Linien: Brute Force und Bresenham',
+    'raster.lines.summary':
+      'Beide Endpunkte ziehen: die Brute-Force-Linie (pro Spalte der nächste Pixel, Rundung genannt) neben Bresenham, Unterschiede markiert, und warum es keine gibt.',
+    'raster.bresenham.title': 'Bresenham Schritt für Schritt',
+    'raster.bresenham.summary':
+      'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
+    'raster.gouraud.title': 'Gouraud entlang der Scanline',
+    'raster.gouraud.summary':
+      'Farben an den Ecken, interpoliert entlang der Kanten und über jede Spanne; für den aktuellen Pixel alle Zwischenwerte als Zahlen.',
+    'raster.triangles.title': 'Dreiecke mit Kantenfunktionen',
+    'raster.triangles.summary':
+      'Der Dreiecksrasterer der 3D-Pipeline: Kantenfunktionen, die Füllregel an zwei Dreiecken mit gemeinsamer Kante (kein Pixel doppelt, keiner vergessen) und baryzentrische Koordinaten unter dem Zeiger.',
+    'raster.antialias.title': 'Antialiasierte Linien',
+    'raster.antialias.summary':
+      'Dieselbe Linie ohne und mit Antialiasing (Xiaolin Wu): die Intensität jedes Pixels, vergrößert und in echter Größe, und warum jede Spalte zusammen so stark ist wie ein Pixel.',
+    'raster.scanline.title': 'Scanline-Füllung mit ET und AET',
+    'raster.scanline.summary':
+      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Pixelregel.',
   },
   {
     'colour.title': 'Colour models',
@@ -159,6 +177,24 @@ export const catalogMsg = defineMessages(
     'shading.torrance.title': 'Torrance-Sparrow (Cook-Torrance)',
     'shading.torrance.summary':
       'The microfacet model with its three factors: the slope distribution D (roughness), the Fresnel term F and the geometric attenuation G, each over the angle, and a sphere beside Phong with a matched highlight.',
+    'raster.lines.title': 'Lines: brute force and Bresenham',
+    'raster.lines.summary':
+      'Drag both end points: the brute-force line (per column the nearest pixel, rounding stated) beside Bresenham, differences marked, and why there are none.',
+    'raster.bresenham.title': 'Bresenham step by step',
+    'raster.bresenham.summary':
+      'A line in any of the eight octants: the lecture’s normalisation, D, dDE and dDNE with numbers, the trace as a table and the pseudo-code with the current line.',
+    'raster.gouraud.title': 'Gouraud along the scanline',
+    'raster.gouraud.summary':
+      'Colours at the vertices, interpolated down the edges and across each span; for the current pixel every intermediate value as numbers.',
+    'raster.triangles.title': 'Triangles with edge functions',
+    'raster.triangles.summary':
+      'The 3D pipeline’s triangle rasteriser: edge functions, the fill rule on two triangles sharing an edge (no pixel twice, none missed) and barycentric coordinates under the pointer.',
+    'raster.antialias.title': 'Antialiased lines',
+    'raster.antialias.summary':
+      'The same line aliased and antialiased (Xiaolin Wu): every pixel’s intensity, zoomed and at real size, and why each column together is as strong as one pixel.',
+    'raster.scanline.title': 'Scanline fill with ET and AET',
+    'raster.scanline.summary':
+      'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_inters += 1/m and the pixel rule.',
   },
 );
 
@@ -209,7 +245,15 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'raster',
     title: 'raster.title',
     intro: 'raster.intro',
-    widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
+    widgets: [
+      { id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' },
+      { id: 'lines', title: 'raster.lines.title', summary: 'raster.lines.summary' },
+      { id: 'bresenham', title: 'raster.bresenham.title', summary: 'raster.bresenham.summary' },
+      { id: 'antialias', title: 'raster.antialias.title', summary: 'raster.antialias.summary' },
+      { id: 'scanline', title: 'raster.scanline.title', summary: 'raster.scanline.summary' },
+      { id: 'gouraud', title: 'raster.gouraud.title', summary: 'raster.gouraud.summary' },
+      { id: 'triangles', title: 'raster.triangles.title', summary: 'raster.triangles.summary' },
+    ],
     load: () => import('./raster'),
   },
   {

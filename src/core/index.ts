@@ -22,3 +22,5 @@ export * from './compose';
 export * from './homogeneous';
 export * from './rotations';
 export * from './hierarchy';
+export * from './raster/columns';
+export * from './raster/gouraud';
