@@ -96,3 +96,29 @@ test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Ho
   await page.getByLabel('Algorithm').selectOption('near');
   await expect(page.getByRole('table', { name: '3D: near plane in clip space' })).toContainText('outside → inside');
 });
+
+test('pipeline: stepping through the stages fills the table and marks where lighting happens', async ({ page }) => {
+  await english(page, '/#/viewing/pipeline');
+  const table = page.getByRole('table', { name: /Every vertex in every space/ });
+  const rowA = table.locator('tbody tr').first();
+  await expect(rowA.locator('td').nth(2)).toHaveText('…');
+  await expect(page.locator('[data-lighting]')).toBeHidden();
+  await page.getByRole('button', { name: 'Step forward' }).click();
+  await expect(rowA.locator('td').nth(2)).not.toHaveText('…');
+  await expect(page.locator('[data-lighting]')).toBeVisible();
+  for (let k = 0; k < 6; k++) await page.getByRole('button', { name: 'Step forward' }).click();
+  await expect(page.getByRole('heading', { name: /Stage 8/ })).toBeVisible();
+  for (let c = 1; c <= 6; c++) await expect(rowA.locator('td').nth(c)).not.toHaveText('…');
+  // The rendered triangle is on the image.
+  const lit = await page.getByRole('img', { name: 'Rasterisation with a depth buffer' }).evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    if (d !== undefined) for (let i = 0; i < d.length; i += 4) if ((d[i] ?? 0) > 150 && (d[i + 1] ?? 0) < 120) n++;
+    return n;
+  });
+  expect(lit).toBeGreaterThan(50);
+  // Pushing the triangle through the near plane clips it.
+  await page.getByRole('spinbutton', { name: 'Model translation in z' }).fill('3.5');
+  await expect(table).toContainText('clipped');
+});

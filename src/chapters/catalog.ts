@@ -77,6 +77,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'camera', title: 'viewing.camera.title', summary: 'viewing.camera.summary' },
       { id: 'projection', title: 'viewing.projection.title', summary: 'viewing.projection.summary' },
       { id: 'clipping', title: 'viewing.clipping.title', summary: 'viewing.clipping.summary' },
+      { id: 'pipeline', title: 'viewing.pipeline.title', summary: 'viewing.pipeline.summary' },
     ],
     load: () => import('./viewing'),
   },

@@ -2,6 +2,7 @@
 import { viewingCamera } from '../widgets/viewing-camera/view';
 import { viewingProjection } from '../widgets/viewing-projection/view';
 import { viewingClipping } from '../widgets/viewing-clipping/view';
+import { viewingPipeline } from '../widgets/viewing-pipeline/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { camera: viewingCamera, projection: viewingProjection, clipping: viewingClipping };
+export const widgets: Readonly<Record<string, WidgetDef>> = { camera: viewingCamera, projection: viewingProjection, clipping: viewingClipping, pipeline: viewingPipeline };
