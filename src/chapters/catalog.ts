@@ -11,6 +11,11 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'raytrace.title': 'Raytracing',
+    'raytrace.intro':
+      'Ein Strahl p(t) = e + t·d je Pixel: Schnitte mit Kugel, Dreieck und Ebene, Schatten, Spiegelung, Brechung und Fresnel, Antialiasing durch mehrere Strahlen je Pixel und die Beschleunigung mit BVH und k-d-Baum.',
+    'raytrace.intersect.title': 'Strahlen und Schnittpunkte',
+    'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
       'Aufgaben wie in der Klausur, aus einer Nummer erzeugt: dieselbe Nummer gibt dieselbe Aufgabe, ein Link teilt sie. Die Prüfung markiert falsche Felder und zeigt den ersten falschen Schritt der Musterlösung.',
@@ -26,6 +31,11 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'raytrace.title': 'Ray tracing',
+    'raytrace.intro':
+      'One ray p(t) = e + t·d per pixel: intersections with sphere, triangle and plane, shadows, reflection, refraction and Fresnel, antialiasing with several rays per pixel, and acceleration with a BVH and a k-d tree.',
+    'raytrace.intersect.title': 'Rays and intersections',
+    'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
       'Exam-style exercises made from a number: the same number gives the same exercise, a link shares it. Checking marks the wrong fields and points at the first wrong step of the worked solution.',
@@ -60,6 +70,15 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raster.intro',
     widgets: [{ id: 'images', title: 'raster.images.title', summary: 'raster.images.summary' }],
     load: () => import('./raster'),
+  },
+  {
+    id: 'raytrace',
+    title: 'raytrace.title',
+    intro: 'raytrace.intro',
+    widgets: [
+      { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
+    ],
+    load: () => import('./raytrace'),
   },
   // Not a lecture chapter: self-study across all of them, always last.
   {

@@ -1,0 +1,5 @@
+// The ray-tracing chapter's widgets (loaded lazily).
+import { rtIntersect } from '../widgets/rt-intersect/view';
+import type { WidgetDef } from '../widgets/types';
+
+export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect };
