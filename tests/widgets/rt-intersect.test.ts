@@ -1,7 +1,7 @@
 // The "Rays and intersections" model: the cross-section objects give the hits a hand computation gives.
 import { describe, expect, it } from 'vitest';
 import { defaults } from '../../src/app/params';
-import { analyse, moveHandle, params } from '../../src/widgets/rt-intersect/model';
+import { analyse, hitT, moveHandle, params } from '../../src/widgets/rt-intersect/model';
 
 const base = defaults(params);
 
@@ -18,8 +18,8 @@ describe('rt-intersect model', () => {
   it('the standing triangle is hit where its z = 0 section is: halfway between base edge and apex', () => {
     // P = (0, -2), Q = (0, 2): section from (0, -1) to (0, 1). A ray at height 0.9 hits, 1.1 misses.
     const p = { ...base, shape: 'triangle' as const, px: 0, py: -2, qx: 0, qy: 2, ex: -3, ax: -2 };
-    expect(analyse({ ...p, ey: 0.9, ay: 0.9 }).r.t).toBeCloseTo(3, 12);
-    expect(analyse({ ...p, ey: 1.1, ay: 1.1 }).r.t).toBeNull();
+    expect(hitT(analyse({ ...p, ey: 0.9, ay: 0.9 }))).toBeCloseTo(3, 12);
+    expect(hitT(analyse({ ...p, ey: 1.1, ay: 1.1 }))).toBeNull();
   });
 
   it('disc and square: plane hit, then the inside test against the radius', () => {

@@ -85,8 +85,9 @@ export function analyse(p: Params): Analysis {
   }
 }
 
-/** The t that counts (null for a miss). */
+/** The t that counts (null for a miss; the triangle's t is the plane's even when the inside test fails). */
 export function hitT(a: Analysis): number | null {
+  if (a.shape === 'triangle') return a.r.hit ? a.r.t : null;
   return a.r.t;
 }
 

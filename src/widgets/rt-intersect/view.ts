@@ -8,7 +8,7 @@ import { MessageArea } from '../kit/message';
 import { cssColour, Plane2D, type Handle2D } from '../kit/plane2d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { analyse, discOf, moveHandle, params, triangleOf, type Analysis, type Params, type Shape } from './model';
+import { analyse, discOf, hitT, moveHandle, params, triangleOf, type Analysis, type Params, type Shape } from './model';
 
 type Key = Parameters<typeof msg.t>[0];
 const n = (v: number): string => texNum(v, 3);
@@ -248,7 +248,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       }
     }
     replace(steps, ...blocks, extra === '' ? null : h('p', {}, extra));
-    const t = a.r.t;
+    const t = hitT(a);
     const pt = t === null ? null : [a.e[0] + t * a.d[0], a.e[1] + t * a.d[1], a.e[2] + t * a.d[2]];
     const result = pt === null || t === null ? msg.t('miss') : msg.t('hitAt', { t: fmt(t), x: fmt(pt[0] ?? 0), y: fmt(pt[1] ?? 0), z: fmt(pt[2] ?? 0) });
     verdict.textContent = result;
