@@ -15,6 +15,8 @@ export const catalogMsg = defineMessages(
     'raytrace.intro':
       'Ein Strahl p(t) = e + t·d je Pixel: Schnitte mit Kugel, Dreieck und Ebene, Schatten, Spiegelung, Brechung und Fresnel, Antialiasing durch mehrere Strahlen je Pixel und die Beschleunigung mit BVH und k-d-Baum.',
     'raytrace.intersect.title': 'Strahlen und Schnittpunkte',
+    'raytrace.sampling.title': 'Antialiasing durch Supersampling',
+    'raytrace.sampling.summary': 'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
     'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
@@ -35,6 +37,8 @@ export const catalogMsg = defineMessages(
     'raytrace.intro':
       'One ray p(t) = e + t·d per pixel: intersections with sphere, triangle and plane, shadows, reflection, refraction and Fresnel, antialiasing with several rays per pixel, and acceleration with a BVH and a k-d tree.',
     'raytrace.intersect.title': 'Rays and intersections',
+    'raytrace.sampling.title': 'Antialiasing by supersampling',
+    'raytrace.sampling.summary': 'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
     'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
@@ -77,6 +81,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raytrace.intro',
     widgets: [
       { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
+      { id: 'sampling', title: 'raytrace.sampling.title', summary: 'raytrace.sampling.summary' },
     ],
     load: () => import('./raytrace'),
   },

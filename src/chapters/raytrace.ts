@@ -1,5 +1,6 @@
 // The ray-tracing chapter's widgets (loaded lazily).
 import { rtIntersect } from '../widgets/rt-intersect/view';
+import { rtSampling } from '../widgets/rt-sampling/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect };
+export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect, sampling: rtSampling };
