@@ -1,0 +1,568 @@
+// The Whitted ray tracer's per-pixel shading as a pure module (node-testable, run by the workers): spheres, planes and a triangle mesh through the core's BVH, k-d tree or brute force; shadows, reflection, refraction, Fresnel, area lights, and a ray tree for one pixel.
+import { buildBVH, buildKdTree, fresnelExact, intersectBruteForce, schlick, type Hit } from '../core';
+import { faceNormals } from './meshes';
+
+export type V3 = [number, number, number];
+
+export interface Material {
+  /** Diffuse colour, linear 0…1. */
+  color: V3;
+  /** A checkerboard of color and color2 (planes), for seeing reflections and refraction. */
+  color2?: V3;
+  kd: number;
+  ks: number;
+  shininess: number;
+  /** Mirror reflection coefficient (used without Fresnel). */
+  reflect: number;
+  /** Share of light that is transmitted (refraction); 0 for opaque. */
+  transparency: number;
+  /** Index of refraction of the inside. */
+  ior: number;
+}
+
+export interface SceneDesc {
+  spheres: { c: V3; r: number; m: number; name: string }[];
+  planes: { p: V3; n: V3; m: number; name: string }[];
+  /** Triangle soup (9 floats per triangle) or null. */
+  mesh: Float32Array | null;
+  meshMaterial: number;
+  materials: Material[];
+  /** radius > 0: a square area light of side 2·radius facing down, sampled by several shadow rays. */
+  lights: { pos: V3; color: V3; radius: number }[];
+  ambient: number;
+  camera: { eye: V3; target: V3; up: V3; fovY: number };
+  background: V3;
+}
+
+export type Accel = 'brute' | 'bvh' | 'kd';
+
+export interface TraceOptions {
+  accel: Accel;
+  strategy: 'sah' | 'median';
+  shadows: boolean;
+  /** Shadow-ray start offset along the normal; 0 shows self-shadowing "acne". */
+  shadowOffset: number;
+  /** Shadow rays per area light: lightSamples² (stratified). */
+  lightSamples: number;
+  reflection: boolean;
+  /** Scales every material's mirror coefficient. */
+  reflectScale: number;
+  refraction: boolean;
+  /** Overrides the transparent materials' index of refraction when > 0. */
+  ior: number;
+  maxDepth: number;
+  fresnel: 'off' | 'schlick' | 'exact';
+  /** Rays per pixel (1, 4, 9, …: a regular grid). */
+  spp: number;
+}
+
+export const DEFAULT_OPTIONS: TraceOptions = {
+  accel: 'bvh',
+  strategy: 'sah',
+  shadows: true,
+  shadowOffset: 1e-4,
+  lightSamples: 1,
+  reflection: true,
+  reflectScale: 1,
+  refraction: true,
+  ior: 0,
+  maxDepth: 4,
+  fresnel: 'schlick',
+  spp: 1,
+};
+
+/** One ray of a pixel's ray tree. */
+export interface RayNode {
+  id: number;
+  parent: number;
+  kind: 'camera' | 'reflection' | 'refraction' | 'shadow';
+  depth: number;
+  origin: V3;
+  dir: V3;
+  /** Hit distance, null for a miss (for shadow rays: the blocker's distance, null = light reached). */
+  t: number | null;
+  /** What was hit ('' for nothing). */
+  object: string;
+  /** The weight this ray's colour gets in its parent (reflection coefficient, Fresnel term, …). */
+  weight: number;
+  /** The colour this ray returns (for shadow rays: the light it lets through). */
+  color: V3;
+  /** Explanation key: 'tir' for total internal reflection, 'maxDepth', 'acne', … */
+  note: string;
+}
+
+export interface TracerStats {
+  /** Every ray cast: camera, reflection, refraction and shadow rays. */
+  rays: number;
+  shadowRays: number;
+  /** Rays tested against the mesh (through the acceleration structure or by brute force). */
+  meshRays: number;
+  nodeVisits: number;
+  triangleTests: number;
+}
+
+interface MeshAccel {
+  intersect(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, tMax: number, hit: Hit): boolean;
+  readonly stats: { rays: number; nodeVisits: number; triangleTests: number };
+  resetStats(): void;
+  readonly depth: number;
+  readonly nodeCount: number;
+}
+
+// Nearest-hit record of the last intersect call (module scratch: single-threaded per worker).
+let hitT = 0;
+let hitKind = 0; // 0 none, 1 sphere, 2 plane, 3 triangle
+let hitIndex = -1;
+const meshHit: Hit = { t: 0, triangle: -1 };
+// Per-depth colour scratch: trace() writes its colour into col[depth*3 ..].
+const MAX_DEPTH = 12;
+const col = new Float64Array((MAX_DEPTH + 2) * 3);
+
+/** Deterministic hash to [0, 1) for stratified jitter (no allocation, reproducible per pixel and sample). */
+function hash01(a: number, b: number, c: number): number {
+  let h = Math.imul(a | 0, 0x27d4eb2d) ^ Math.imul(b | 0, 0x165667b1) ^ Math.imul(c | 0, 0x9e3779b1);
+  h = Math.imul(h ^ (h >>> 15), 0x85ebca6b);
+  h = Math.imul(h ^ (h >>> 13), 0xc2b2ae35);
+  return ((h ^ (h >>> 16)) >>> 0) / 4294967296;
+}
+
+export class RayTracer {
+  readonly stats: TracerStats = { rays: 0, shadowRays: 0, meshRays: 0, nodeVisits: 0, triangleTests: 0 };
+  /** Acceleration structure build time in ms (0 for brute force). */
+  readonly buildMs: number;
+  readonly accelDepth: number;
+  readonly accelNodes: number;
+  readonly triangleCount: number;
+  private readonly accel: MeshAccel | null;
+  private readonly normals: Float32Array;
+  private readonly mesh: Float32Array;
+  /** The colour of the last tracePixel call. */
+  readonly rgb: V3 = [0, 0, 0];
+  private tree: RayNode[] | null = null;
+  private pixelX = 0;
+  private pixelY = 0;
+  private sampleK = 0;
+  // Camera basis.
+  private readonly cu: V3;
+  private readonly cv: V3;
+  private readonly cw: V3;
+  private readonly tanHalf: number;
+
+  constructor(
+    readonly scene: SceneDesc,
+    public opts: TraceOptions,
+  ) {
+    this.mesh = scene.mesh ?? new Float32Array(0);
+    this.triangleCount = this.mesh.length / 9;
+    this.normals = faceNormals(this.mesh);
+    const t0 = now();
+    this.accel =
+      this.triangleCount === 0 || opts.accel === 'brute'
+        ? null
+        : opts.accel === 'kd'
+          ? buildKdTree(this.mesh)
+          : buildBVH(this.mesh, { strategy: opts.strategy });
+    this.buildMs = this.accel === null ? 0 : now() - t0;
+    this.accelDepth = this.accel?.depth ?? 0;
+    this.accelNodes = this.accel?.nodeCount ?? 0;
+    const { eye, target, up, fovY } = scene.camera;
+    const w = norm([eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]]);
+    const u = norm(crossV(up, w));
+    this.cw = w;
+    this.cu = u;
+    this.cv = crossV(w, u);
+    this.tanHalf = Math.tan((fovY * Math.PI) / 360);
+  }
+
+  resetStats(): void {
+    const s = this.stats;
+    s.rays = s.shadowRays = s.meshRays = s.nodeVisits = s.triangleTests = 0;
+    this.accel?.resetStats();
+  }
+
+  /** Copies the acceleration structure's counters into stats (brute force counts n tests per mesh ray). */
+  syncStats(): void {
+    if (this.accel !== null) {
+      this.stats.nodeVisits = this.accel.stats.nodeVisits;
+      this.stats.triangleTests = this.accel.stats.triangleTests;
+    } else {
+      this.stats.nodeVisits = 0;
+      this.stats.triangleTests = this.stats.meshRays * this.triangleCount;
+    }
+  }
+
+  /** Nearest hit with eps < t < tMax; sets hitT/hitKind/hitIndex. */
+  private intersect(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, tMax: number): boolean {
+    let best = tMax;
+    hitKind = 0;
+    const sp = this.scene.spheres;
+    const a = dx * dx + dy * dy + dz * dz;
+    for (let i = 0; i < sp.length; i++) {
+      const s = sp[i]!;
+      const ex = ox - s.c[0];
+      const ey = oy - s.c[1];
+      const ez = oz - s.c[2];
+      const b = 2 * (dx * ex + dy * ey + dz * ez);
+      const c = ex * ex + ey * ey + ez * ez - s.r * s.r;
+      const disc = b * b - 4 * a * c;
+      if (disc < 0) continue;
+      // The same stable roots as the core's sphereDetail.
+      const sq = Math.sqrt(disc);
+      const q = -0.5 * (b + (b >= 0 ? sq : -sq));
+      const t0 = q / a;
+      const t1 = q === 0 ? -t0 : c / q;
+      const lo = Math.min(t0, t1);
+      const hi = Math.max(t0, t1);
+      const t = lo > 0 ? lo : hi;
+      if (t > 0 && t < best) {
+        best = t;
+        hitKind = 1;
+        hitIndex = i;
+      }
+    }
+    const pl = this.scene.planes;
+    for (let i = 0; i < pl.length; i++) {
+      const p = pl[i]!;
+      const den = dx * p.n[0] + dy * p.n[1] + dz * p.n[2];
+      if (Math.abs(den) < 1e-12) continue;
+      const t = ((p.p[0] - ox) * p.n[0] + (p.p[1] - oy) * p.n[1] + (p.p[2] - oz) * p.n[2]) / den;
+      if (t > 0 && t < best) {
+        best = t;
+        hitKind = 2;
+        hitIndex = i;
+      }
+    }
+    if (this.triangleCount > 0) {
+      this.stats.meshRays++;
+      const found =
+        this.accel !== null
+          ? this.accel.intersect(ox, oy, oz, dx, dy, dz, best, meshHit)
+          : intersectBruteForce(this.mesh, ox, oy, oz, dx, dy, dz, best, meshHit);
+      if (found && meshHit.t < best) {
+        best = meshHit.t;
+        hitKind = 3;
+        hitIndex = meshHit.triangle;
+      }
+    }
+    hitT = best;
+    return hitKind !== 0;
+  }
+
+  private objectName(kind: number, index: number): string {
+    if (kind === 1) return this.scene.spheres[index]?.name ?? '';
+    if (kind === 2) return this.scene.planes[index]?.name ?? '';
+    if (kind === 3) return `mesh#${index}`;
+    return '';
+  }
+
+  private record(n: Omit<RayNode, 'id'>): number {
+    if (this.tree === null) return -1;
+    const id = this.tree.length;
+    this.tree.push({ id, ...n });
+    return id;
+  }
+
+  /** Traces one ray; its colour goes to col[depth*3..]. `parent` is the ray-tree parent (-1 when not recording). */
+  private trace(
+    ox: number, oy: number, oz: number, dx: number, dy: number, dz: number,
+    depth: number, kind: RayNode['kind'], weight: number, parent: number,
+  ): void {
+    this.stats.rays++;
+    const o3 = depth * 3;
+    const found = this.intersect(ox, oy, oz, dx, dy, dz, Infinity);
+    const sc = this.scene;
+    const node = this.tree === null ? -1 : this.record({
+      parent, kind, depth, origin: [ox, oy, oz], dir: [dx, dy, dz], t: found ? hitT : null,
+      object: found ? this.objectName(hitKind, hitIndex) : '', weight, color: [0, 0, 0], note: '',
+    });
+    if (!found) {
+      col[o3] = sc.background[0];
+      col[o3 + 1] = sc.background[1];
+      col[o3 + 2] = sc.background[2];
+      this.finish(node, o3);
+      return;
+    }
+    const t = hitT;
+    const kindHit = hitKind;
+    const idx = hitIndex;
+    const px = ox + t * dx;
+    const py = oy + t * dy;
+    const pz = oz + t * dz;
+    let nx: number;
+    let ny: number;
+    let nz: number;
+    let matIndex: number;
+    if (kindHit === 1) {
+      const s = sc.spheres[idx]!;
+      nx = (px - s.c[0]) / s.r;
+      ny = (py - s.c[1]) / s.r;
+      nz = (pz - s.c[2]) / s.r;
+      matIndex = s.m;
+    } else if (kindHit === 2) {
+      const p = sc.planes[idx]!;
+      const l = Math.hypot(p.n[0], p.n[1], p.n[2]);
+      nx = p.n[0] / l;
+      ny = p.n[1] / l;
+      nz = p.n[2] / l;
+      matIndex = p.m;
+    } else {
+      nx = this.normals[idx * 3]!;
+      ny = this.normals[idx * 3 + 1]!;
+      nz = this.normals[idx * 3 + 2]!;
+      matIndex = sc.meshMaterial;
+    }
+    const mat = sc.materials[matIndex] ?? sc.materials[0]!;
+    const dl = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    const ux = dx / dl;
+    const uy = dy / dl;
+    const uz = dz / dl;
+    // Entering (d·n < 0) or leaving the object; the shading normal faces the incoming ray.
+    let cosI = -(ux * nx + uy * ny + uz * nz);
+    const entering = cosI > 0;
+    if (!entering) {
+      nx = -nx;
+      ny = -ny;
+      nz = -nz;
+      cosI = -cosI;
+    }
+    let cr = mat.color[0];
+    let cg = mat.color[1];
+    let cb = mat.color[2];
+    if (mat.color2 !== undefined && kindHit === 2) {
+      // A checkerboard in world x, z (the floor).
+      if ((Math.floor(px) + Math.floor(pz)) % 2 !== 0) {
+        cr = mat.color2[0];
+        cg = mat.color2[1];
+        cb = mat.color2[2];
+      }
+    }
+    const o = this.opts;
+    // Local illumination: ambient + Phong per light, each light's share seen through its shadow rays.
+    let lr = sc.ambient * cr;
+    let lg = sc.ambient * cg;
+    let lb = sc.ambient * cb;
+    const off = o.shadowOffset;
+    const sx = px + off * nx;
+    const sy = py + off * ny;
+    const sz = pz + off * nz;
+    for (let li = 0; li < sc.lights.length; li++) {
+      const L = sc.lights[li]!;
+      const m = L.radius > 0 && o.shadows ? Math.max(1, o.lightSamples) : 1;
+      let seen = 0;
+      let dr = 0;
+      let dsp = 0;
+      for (let a = 0; a < m; a++) {
+        for (let b = 0; b < m; b++) {
+          // A stratified point on the square light (its centre for a point light).
+          let qx = L.pos[0];
+          let qz = L.pos[2];
+          if (L.radius > 0) {
+            const k = a * m + b;
+            qx += L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + this.sampleK * 977)) / m) - 1);
+            qz += L.radius * (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + this.sampleK * 977)) / m) - 1);
+          }
+          const qy = L.pos[1];
+          let lx = qx - px;
+          let ly = qy - py;
+          let lz = qz - pz;
+          const dist = Math.sqrt(lx * lx + ly * ly + lz * lz);
+          lx /= dist;
+          ly /= dist;
+          lz /= dist;
+          const ndl = nx * lx + ny * ly + nz * lz;
+          if (ndl <= 0) continue;
+          let vis = 1;
+          if (o.shadows) {
+            this.stats.rays++;
+            this.stats.shadowRays++;
+            const blocked = this.intersect(sx, sy, sz, qx - sx, qy - sy, qz - sz, 1);
+            // A transparent blocker still lets some light through (a cheap stand-in for caustics).
+            if (blocked) {
+              const bm = this.blockerMaterial();
+              vis = o.refraction ? bm.transparency * 0.8 : 0;
+            }
+            if (this.tree !== null) {
+              this.record({
+                parent: node, kind: 'shadow', depth: depth + 1, origin: [sx, sy, sz], dir: [qx - sx, qy - sy, qz - sz],
+                t: blocked ? hitT : null, object: blocked ? this.objectName(hitKind, hitIndex) : '', weight: 1 / (m * m),
+                color: [vis * L.color[0], vis * L.color[1], vis * L.color[2]], note: blocked && hitT * dist < 1e-3 ? 'acne' : '',
+              });
+            }
+          }
+          seen += vis;
+          dr += vis * ndl;
+          // Phong: (r·v)^n with r the light reflected at n.
+          const rdl = 2 * ndl;
+          const rx = rdl * nx - lx;
+          const ry = rdl * ny - ly;
+          const rz = rdl * nz - lz;
+          const rv = -(rx * ux + ry * uy + rz * uz);
+          if (rv > 0) dsp += vis * rv ** mat.shininess;
+        }
+      }
+      const inv = 1 / (m * m);
+      void seen;
+      lr += L.color[0] * (mat.kd * cr * dr + mat.ks * dsp) * inv;
+      lg += L.color[1] * (mat.kd * cg * dr + mat.ks * dsp) * inv;
+      lb += L.color[2] * (mat.kd * cb * dr + mat.ks * dsp) * inv;
+    }
+    let r = lr;
+    let g = lg;
+    let b = lb;
+    const kt = o.refraction ? mat.transparency : 0;
+    let kr = o.reflection ? mat.reflect * o.reflectScale : 0;
+    if (depth + 1 <= o.maxDepth && depth + 1 < MAX_DEPTH && (kr > 0 || kt > 0)) {
+      const ior = o.ior > 0 && mat.transparency > 0 ? o.ior : mat.ior;
+      const n1 = entering ? 1 : ior;
+      const n2 = entering ? ior : 1;
+      let kReflect = kr;
+      let kRefract = kt;
+      let tir = false;
+      // Snell: refracted direction, or total internal reflection.
+      const eta = n1 / n2;
+      const sin2 = eta * eta * (1 - cosI * cosI);
+      if (kt > 0) {
+        if (sin2 > 1) tir = true;
+        if (o.fresnel !== 'off') {
+          // The lecture's water: reflection and refraction mixed by the Fresnel term F.
+          const F = tir ? 1 : o.fresnel === 'schlick' ? schlick(Math.min(1, cosI), n1, n2) : fresnelExact(Math.min(1, cosI), n1, n2);
+          kReflect = kt * F + kr * (1 - kt);
+          kRefract = kt * (1 - F);
+        } else if (tir) {
+          kReflect += kt;
+          kRefract = 0;
+        }
+      }
+      const local = 1 - Math.min(1, kr + kt);
+      r *= local;
+      g *= local;
+      b *= local;
+      const o1 = (depth + 1) * 3;
+      if (kReflect > 0) {
+        const k2 = 2 * cosI;
+        this.trace(px + 1e-4 * nx, py + 1e-4 * ny, pz + 1e-4 * nz, ux + k2 * nx, uy + k2 * ny, uz + k2 * nz, depth + 1, 'reflection', kReflect, node);
+        r += kReflect * col[o1]!;
+        g += kReflect * col[o1 + 1]!;
+        b += kReflect * col[o1 + 2]!;
+      }
+      if (kRefract > 0 && !tir) {
+        const cos2 = Math.sqrt(1 - sin2);
+        const k = eta * cosI - cos2;
+        this.trace(px - 1e-4 * nx, py - 1e-4 * ny, pz - 1e-4 * nz, eta * ux + k * nx, eta * uy + k * ny, eta * uz + k * nz, depth + 1, 'refraction', kRefract, node);
+        r += kRefract * col[o1]!;
+        g += kRefract * col[o1 + 1]!;
+        b += kRefract * col[o1 + 2]!;
+      }
+      if (tir && this.tree !== null && node >= 0) this.tree[node]!.note = 'tir';
+    } else if ((kr > 0 || kt > 0) && this.tree !== null && node >= 0) {
+      this.tree[node]!.note = 'maxDepth';
+    }
+    col[o3] = r;
+    col[o3 + 1] = g;
+    col[o3 + 2] = b;
+    this.finish(node, o3);
+  }
+
+  private blockerMaterial(): Material {
+    const sc = this.scene;
+    const m = hitKind === 1 ? sc.spheres[hitIndex]!.m : hitKind === 2 ? sc.planes[hitIndex]!.m : sc.meshMaterial;
+    return sc.materials[m] ?? sc.materials[0]!;
+  }
+
+  private finish(node: number, o3: number): void {
+    if (this.tree !== null && node >= 0) this.tree[node]!.color = [col[o3]!, col[o3 + 1]!, col[o3 + 2]!];
+  }
+
+  /** The colour of pixel (x, y) of a w × h image (y down), averaged over spp rays; into this.rgb. */
+  tracePixel(x: number, y: number, w: number, h: number): V3 {
+    const side = Math.max(1, Math.round(Math.sqrt(this.opts.spp)));
+    const aspect = w / h;
+    let r = 0;
+    let g = 0;
+    let b = 0;
+    this.pixelX = x;
+    this.pixelY = y;
+    const { eye } = this.scene.camera;
+    const u = this.cu;
+    const v = this.cv;
+    const wv = this.cw;
+    for (let j = 0; j < side; j++) {
+      for (let i = 0; i < side; i++) {
+        this.sampleK = j * side + i;
+        const sx = ((2 * (x + (i + 0.5) / side)) / w - 1) * this.tanHalf * aspect;
+        const sy = (1 - (2 * (y + (j + 0.5) / side)) / h) * this.tanHalf;
+        const dx = sx * u[0] + sy * v[0] - wv[0];
+        const dy = sx * u[1] + sy * v[1] - wv[1];
+        const dz = sx * u[2] + sy * v[2] - wv[2];
+        this.trace(eye[0], eye[1], eye[2], dx, dy, dz, 0, 'camera', 1, -1);
+        r += col[0]!;
+        g += col[1]!;
+        b += col[2]!;
+      }
+    }
+    const inv = 1 / (side * side);
+    this.rgb[0] = r * inv;
+    this.rgb[1] = g * inv;
+    this.rgb[2] = b * inv;
+    return this.rgb;
+  }
+
+  /** The ray tree of pixel (x, y) (first sample ray of the pixel's centre): every ray, hit and contribution. */
+  rayTree(x: number, y: number, w: number, h: number): RayNode[] {
+    const keep = this.opts.spp;
+    (this.opts as { spp: number }).spp = 1;
+    this.tree = [];
+    try {
+      this.tracePixel(x, y, w, h);
+      return this.tree;
+    } finally {
+      this.tree = null;
+      (this.opts as { spp: number }).spp = keep;
+    }
+  }
+
+  /**
+   * Renders rows y0 ≤ y < y1 of a w × h image into rgba (the whole image's bytes). step > 1 is the coarse
+   * pass: one ray per step × step block, copied into the block.
+   */
+  renderRows(w: number, h: number, y0: number, y1: number, rgba: Uint8ClampedArray, step = 1): void {
+    for (let y = y0; y < y1; y += step) {
+      for (let x = 0; x < w; x += step) {
+        const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
+        const R = toByte(c[0]);
+        const G = toByte(c[1]);
+        const B = toByte(c[2]);
+        for (let yy = y; yy < Math.min(y1, y + step); yy++) {
+          for (let xx = x; xx < Math.min(w, x + step); xx++) {
+            const k = (yy * w + xx) * 4;
+            rgba[k] = R;
+            rgba[k + 1] = G;
+            rgba[k + 2] = B;
+            rgba[k + 3] = 255;
+          }
+        }
+      }
+    }
+  }
+}
+
+/** Linear 0…1 to a byte with gamma 2.2 (a NaN becomes 0, so no NaN pixel is ever drawn). */
+export function toByte(v: number): number {
+  if (!(v > 0)) return 0;
+  if (v >= 1) return 255;
+  return Math.round(255 * Math.pow(v, 1 / 2.2));
+}
+
+function now(): number {
+  return typeof performance !== 'undefined' ? performance.now() : Date.now();
+}
+
+function norm(a: V3): V3 {
+  const l = Math.hypot(a[0], a[1], a[2]);
+  if (!(l > 0)) throw new RangeError('the camera needs distinct eye and target and an up vector off the view direction');
+  return [a[0] / l, a[1] / l, a[2] / l];
+}
+
+function crossV(a: V3, b: V3): V3 {
+  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
