@@ -17,6 +17,8 @@ export const catalogMsg = defineMessages(
     'raytrace.intersect.title': 'Strahlen und Schnittpunkte',
     'raytrace.sampling.title': 'Antialiasing durch Supersampling',
     'raytrace.sampling.summary': 'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
+    'raytrace.accel.title': 'Beschleunigung: Brute Force, BVH, k-d-Baum',
+    'raytrace.accel.summary': 'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
     'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
@@ -39,6 +41,8 @@ export const catalogMsg = defineMessages(
     'raytrace.intersect.title': 'Rays and intersections',
     'raytrace.sampling.title': 'Antialiasing by supersampling',
     'raytrace.sampling.summary': 'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
+    'raytrace.accel.title': 'Acceleration: brute force, BVH, k-d tree',
+    'raytrace.accel.summary': 'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
     'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
@@ -82,6 +86,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
       { id: 'sampling', title: 'raytrace.sampling.title', summary: 'raytrace.sampling.summary' },
+      { id: 'accel', title: 'raytrace.accel.title', summary: 'raytrace.accel.summary' },
     ],
     load: () => import('./raytrace'),
   },

@@ -410,7 +410,7 @@ export class RayTracer {
     let g = lg;
     let b = lb;
     const kt = o.refraction ? mat.transparency : 0;
-    let kr = o.reflection ? mat.reflect * o.reflectScale : 0;
+    const kr = o.reflection ? mat.reflect * o.reflectScale : 0;
     if (depth + 1 <= o.maxDepth && depth + 1 < MAX_DEPTH && (kr > 0 || kt > 0)) {
       const ior = o.ior > 0 && mat.transparency > 0 ? o.ior : mat.ior;
       const n1 = entering ? 1 : ior;
@@ -523,9 +523,9 @@ export class RayTracer {
 
   /**
    * Renders rows y0 ≤ y < y1 of a w × h image into rgba (the whole image's bytes). step > 1 is the coarse
-   * pass: one ray per step × step block, copied into the block.
+   * pass: one ray per step × step block, copied into the block. originRow: the row rgba starts at.
    */
-  renderRows(w: number, h: number, y0: number, y1: number, rgba: Uint8ClampedArray, step = 1): void {
+  renderRows(w: number, h: number, y0: number, y1: number, rgba: Uint8ClampedArray, step = 1, originRow = 0): void {
     for (let y = y0; y < y1; y += step) {
       for (let x = 0; x < w; x += step) {
         const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
@@ -534,7 +534,7 @@ export class RayTracer {
         const B = toByte(c[2]);
         for (let yy = y; yy < Math.min(y1, y + step); yy++) {
           for (let xx = x; xx < Math.min(w, x + step); xx++) {
-            const k = (yy * w + xx) * 4;
+            const k = ((yy - originRow) * w + xx) * 4;
             rgba[k] = R;
             rgba[k + 1] = G;
             rgba[k + 2] = B;
