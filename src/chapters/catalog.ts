@@ -19,6 +19,8 @@ export const catalogMsg = defineMessages(
     'raytrace.sampling.summary': 'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
     'raytrace.accel.title': 'Beschleunigung: Brute Force, BVH, k-d-Baum',
     'raytrace.accel.summary': 'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
+    'raytrace.tracer.title': 'Der Raytracer',
+    'raytrace.tracer.summary': 'Kugeln, Ebenen und ein Dreiecksnetz mit Schatten (und Akne), Spiegelung, Brechung, Fresnel und Flächenlicht; ein Klick zeigt den Strahlbaum eines Pixels.',
     'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
@@ -43,6 +45,8 @@ export const catalogMsg = defineMessages(
     'raytrace.sampling.summary': 'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
     'raytrace.accel.title': 'Acceleration: brute force, BVH, k-d tree',
     'raytrace.accel.summary': 'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
+    'raytrace.tracer.title': 'The ray tracer',
+    'raytrace.tracer.summary': 'Spheres, planes and a triangle mesh with shadows (and acne), reflection, refraction, Fresnel and area light; a click shows a pixel’s ray tree.',
     'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
@@ -85,6 +89,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'raytrace.intro',
     widgets: [
       { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
+      { id: 'tracer', title: 'raytrace.tracer.title', summary: 'raytrace.tracer.summary' },
       { id: 'sampling', title: 'raytrace.sampling.title', summary: 'raytrace.sampling.summary' },
       { id: 'accel', title: 'raytrace.accel.title', summary: 'raytrace.accel.summary' },
     ],

@@ -2,6 +2,7 @@
 import { rtIntersect } from '../widgets/rt-intersect/view';
 import { rtSampling } from '../widgets/rt-sampling/view';
 import { rtAccel } from '../widgets/rt-accel/view';
+import { rtTracer } from '../widgets/rt-tracer/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect, sampling: rtSampling, accel: rtAccel };
+export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect, tracer: rtTracer, sampling: rtSampling, accel: rtAccel };
