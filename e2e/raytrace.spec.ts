@@ -26,13 +26,14 @@ test('rays and intersections: the sphere calculator follows the eye handle', asy
   await page.keyboard.press('Shift+ArrowDown');
   await expect(eye).toHaveAccessibleName(/Eye e at \(−4, −2\)/);
   await expect(page.locator('.rt-verdict')).not.toHaveText('Hit at t = 2.039, point (0.079, 0.02, 0).');
-  await page.getByLabel('Object').selectOption('triangle');
+  await page.getByLabel('Object', { exact: true }).selectOption('triangle');
   await expect(page.locator('.rt-steps')).toContainText('Inside test');
-  await page.getByLabel('Object').selectOption('disc');
+  await page.getByLabel('Object', { exact: true }).selectOption('disc');
   await expect(page.locator('.rt-steps')).toContainText('1. Hit the plane');
 });
 
-test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one ray gives only black and white', async ({ page }) => {
+test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one ray gives only black and white', async ({ page, errors }) => {
+  void errors;
   await english(page, 'sampling');
   await expect(page.getByRole('img', { name: /rendered with 16 rays per pixel/ })).toBeVisible();
   const one = await canvasPixels(page, '.rt-zoom >> nth=0');
@@ -47,7 +48,8 @@ test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one r
   await expect(page.getByRole('img', { name: /Poisson disc/ })).toBeVisible();
 });
 
-test('acceleration: toggling the BVH keeps the picture and changes the counters', async ({ page }) => {
+test('acceleration: toggling the BVH keeps the picture and changes the counters', async ({ page, errors }) => {
+  void errors;
   await english(page, 'accel?tris=1000&res=48&boxes=0');
   const status = page.locator('.rt-status');
   await expect(status).toHaveText(/BVH.*: \d+ ms/, { timeout: 60_000 });
@@ -66,7 +68,8 @@ test('acceleration: toggling the BVH keeps the picture and changes the counters'
   await expect(page.locator('.rt-facts')).toContainText('yes, no pixel differs');
 });
 
-test('ray tracer: clicking a pixel shows its ray tree; a control change cancels and restarts the render', async ({ page }) => {
+test('ray tracer: clicking a pixel shows its ray tree; a control change cancels and restarts the render', async ({ page, errors }) => {
+  void errors;
   await english(page, 'tracer?res=64');
   const status = page.locator('.rt-status[role="status"]');
   await expect(status).toHaveText(/Image 1: done/, { timeout: 90_000 });
