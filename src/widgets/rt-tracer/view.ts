@@ -44,7 +44,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const status = h('p', { class: 'rt-status', role: 'status' });
   const cancelNote = h('p', { class: 'rt-status rt-cancelled' });
   const treeTitle = h('h3', {}, msg.t('tree', { x: p.tx, y: p.ty }));
-  const treeList = h('div', { class: 'rt-tree' }, msg.t('treeEmpty'));
+  // The list scrolls, so it is focusable (keyboard users can scroll it) and named.
+  const treeList = h('div', { class: 'rt-tree', tabindex: 0, role: 'region', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) }, msg.t('treeEmpty'));
   const snell = new Formula('', true, msg.t('snell'));
 
   host.append(
@@ -146,6 +147,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const nodes = await pool.tree(specOf(p), optionsOf(p), p.res, p.res, p.tx, p.ty);
     if (mine !== treeReq) return;
     treeTitle.textContent = msg.t('tree', { x: p.tx, y: p.ty });
+    treeList.setAttribute('aria-label', treeTitle.textContent);
     replace(treeList, renderTree(nodes, -1));
     live.say(msg.t('say', { x: p.tx, y: p.ty, n: nodes.length }));
   }
