@@ -261,6 +261,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     drawPlot();
   };
   window.addEventListener('cgc-theme', onTheme);
+  live.sayNow(msg.t('rendering'));
   start();
   drawPlot();
   table.render(CONFIGS);

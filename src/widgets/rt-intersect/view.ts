@@ -256,6 +256,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     live.say(msg.t('say', { shape: msg.t(`s_${p.shape}`), result }));
   }
 
+  live.sayNow(msg.t('note'));
   render();
   return {
     destroy: () => {

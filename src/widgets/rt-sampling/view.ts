@@ -201,6 +201,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const onResize = (): void => render();
   window.addEventListener('resize', onResize);
   window.addEventListener('cgc-theme', onResize);
+  live.sayNow(msg.t('note'));
   render();
   return {
     destroy: () => {

@@ -177,6 +177,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   }
 
   window.addEventListener('cgc-theme', draw);
+  live.sayNow(msg.t('clickHelp'));
   start();
   return {
     destroy: () => {
