@@ -38,7 +38,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         void showTree();
       } else start();
     },
-    (k, c) => msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key),
+    (k, c) => (k === 'accel' || k === 'fresnel' || k === 'light' ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key) : c),
   );
   const canvas = h('canvas', { class: 'rt-render', role: 'img', 'aria-label': msg.t('image', { n: p.tris }) });
   const status = h('p', { class: 'rt-status', role: 'status' });
