@@ -44,6 +44,17 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Rasterbilder',
     'raster.images.summary':
       'Ein Bildspeicher zum Bemalen: Koordinaten jeder Zelle, ihr RGBA-Wert und ihr Platz im ImageData-Array, y nach oben gegenüber y nach unten.',
+    'raytrace.title': 'Raytracing',
+    'raytrace.intro':
+      'Ein Strahl p(t) = e + t·d je Pixel: Schnitte mit Kugel, Dreieck und Ebene, Schatten, Spiegelung, Brechung und Fresnel, Antialiasing durch mehrere Strahlen je Pixel und die Beschleunigung mit BVH und k-d-Baum.',
+    'raytrace.intersect.title': 'Strahlen und Schnittpunkte',
+    'raytrace.sampling.title': 'Antialiasing durch Supersampling',
+    'raytrace.sampling.summary': 'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
+    'raytrace.accel.title': 'Beschleunigung: Brute Force, BVH, k-d-Baum',
+    'raytrace.accel.summary': 'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
+    'raytrace.tracer.title': 'Der Raytracer',
+    'raytrace.tracer.summary': 'Kugeln, Ebenen und ein Dreiecksnetz mit Schatten (und Akne), Spiegelung, Brechung, Fresnel und Flächenlicht; ein Klick zeigt den Strahlbaum eines Pixels.',
+    'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
       'Aufgaben wie in der Klausur, aus einer Nummer erzeugt: dieselbe Nummer gibt dieselbe Aufgabe, ein Link teilt sie. Die Prüfung markiert falsche Felder und zeigt den ersten falschen Schritt der Musterlösung.',
@@ -140,6 +151,17 @@ export const catalogMsg = defineMessages(
     'raster.images.title': 'Raster images',
     'raster.images.summary':
       'A framebuffer to paint: every cell’s coordinates, its RGBA value and its place in the ImageData array, y up versus y down.',
+    'raytrace.title': 'Ray tracing',
+    'raytrace.intro':
+      'One ray p(t) = e + t·d per pixel: intersections with sphere, triangle and plane, shadows, reflection, refraction and Fresnel, antialiasing with several rays per pixel, and acceleration with a BVH and a k-d tree.',
+    'raytrace.intersect.title': 'Rays and intersections',
+    'raytrace.sampling.title': 'Antialiasing by supersampling',
+    'raytrace.sampling.summary': 'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
+    'raytrace.accel.title': 'Acceleration: brute force, BVH, k-d tree',
+    'raytrace.accel.summary': 'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
+    'raytrace.tracer.title': 'The ray tracer',
+    'raytrace.tracer.summary': 'Spheres, planes and a triangle mesh with shadows (and acne), reflection, refraction, Fresnel and area light; a click shows a pixel’s ray tree.',
+    'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
       'Exam-style exercises made from a number: the same number gives the same exercise, a link shares it. Checking marks the wrong fields and points at the first wrong step of the worked solution.',
@@ -279,6 +301,18 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'torrance', title: 'shading.torrance.title', summary: 'shading.torrance.summary' },
     ],
     load: () => import('./shading'),
+  },
+  {
+    id: 'raytrace',
+    title: 'raytrace.title',
+    intro: 'raytrace.intro',
+    widgets: [
+      { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
+      { id: 'tracer', title: 'raytrace.tracer.title', summary: 'raytrace.tracer.summary' },
+      { id: 'sampling', title: 'raytrace.sampling.title', summary: 'raytrace.sampling.summary' },
+      { id: 'accel', title: 'raytrace.accel.title', summary: 'raytrace.accel.summary' },
+    ],
+    load: () => import('./raytrace'),
   },
   // Not a lecture chapter: self-study across all of them, always last.
   {
