@@ -2,7 +2,8 @@
 // the worked solution as general feedback; it imports into Moodle's question bank.
 import { expectedText } from './check';
 import type { Exercise, Field } from './types';
-import type { Lang } from '../app/i18n';
+/** The two languages of the app (kept here so the quiz layer imports nothing above it). */
+type Lang = 'de' | 'en';
 
 /** Escapes text for XML character data and attribute values. */
 export function xmlEscape(s: string): string {
