@@ -15,22 +15,9 @@ import {
   translate2,
   triangleDetail,
 } from '../../core';
+import { base, num } from '../fields';
 import { n, rand } from '../random';
-import type { Bi, Exercise, ExerciseType, Field, Level } from '../types';
-
-const num = (id: string, label: string, expected: number, tol: number, step: number, fraction = false): Field => ({
-  id,
-  label: { de: label, en: label },
-  kind: 'number',
-  expected,
-  tol,
-  step,
-  fraction,
-});
-
-function base(t: ExerciseType, seed: number, level: Level): Pick<Exercise, 'type' | 'seed' | 'level' | 'title'> {
-  return { type: t.id, seed, level, title: t.title };
-}
+import type { Bi, ExerciseType, Field } from '../types';
 
 export const rgbToHsvEx: ExerciseType = {
   id: 'colour-rgb-hsv',

@@ -1,16 +1,8 @@
 // More exam-style exercises: fill in the edge table, which order of two operations, where a point lands in NDC.
 import { applyMat3ToPoint, clipToNdc, compose2, perspective, rotate2, scanlineEdgeTable, scale2, transformPoint4, translate2 } from '../../core';
 import { n, rand } from '../random';
+import { base, num } from '../fields';
 import type { Exercise, ExerciseType, Field, Level } from '../types';
-
-const num = (id: string, label: string, expected: number, tol: number, step: number): Field => ({
-  id,
-  label: { de: label, en: label },
-  kind: 'number',
-  expected,
-  tol,
-  step,
-});
 
 export const scanlineEt: ExerciseType = {
   id: 'scanline-et',
@@ -37,10 +29,7 @@ export const scanlineEt: ExerciseType = {
     });
     const vs = poly.map(([x, y], i) => `P${i} = (${x}, ${y})`).join(', ');
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Polygon ${vs} (Kanten P0P1, P1P2, …, zurück zu P0). Fülle die Kantentabelle aus, sortiert nach y_lower (dann x_lower); waagrechte Kanten entfallen. Reihenfolge der Zeilen: ${et.edges.map((e) => e.name).join(', ')}.`,
         en: `Polygon ${vs} (edges P0P1, P1P2, …, back to P0). Fill in the edge table, sorted by y_lower (then x_lower); horizontal edges are left out. Row order: ${et.edges.map((e) => e.name).join(', ')}.`,
@@ -83,10 +72,7 @@ export const transformOrder: ExerciseType = {
     const a = applyMat3ToPoint(trFirst, p);
     const b = applyMat3ToPoint(otherFirst, p);
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Der Punkt (${p[0]}, ${p[1]}) landet nach zwei Operationen bei (${n(q[0] ?? 0)}, ${n(q[1] ?? 0)}). Welches Produkt war es (Spaltenvektoren, der rechte Faktor wirkt zuerst)? T = T(${tx}, ${ty}).`,
         en: `The point (${p[0]}, ${p[1]}) lands at (${n(q[0] ?? 0)}, ${n(q[1] ?? 0)}) after two operations. Which product was it (column vectors, the right factor acts first)? T = T(${tx}, ${ty}).`,
@@ -134,10 +120,7 @@ export const viewingNdc: ExerciseType = {
     const clip = transformPoint4(P, [x, y, z]);
     const ndc = clipToNdc(clip);
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Perspektivische Projektion (OpenGL, Kamera blickt entlang −z) mit fovy = ${fov}°, aspect = ${aspect}, n = ${near}, f = ${far}. Wohin fällt der Kamerapunkt (${x}, ${y}, ${z})? Gib w_clip und die NDC-Koordinaten an.`,
         en: `Perspective projection (OpenGL, camera looking down −z) with fovy = ${fov}°, aspect = ${aspect}, n = ${near}, f = ${far}. Where does the camera-space point (${x}, ${y}, ${z}) land? Give w_clip and the NDC coordinates.`,

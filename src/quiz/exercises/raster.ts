@@ -1,6 +1,7 @@
 // Rasterisation exercises: Bresenham's pixels and D, and the scanline AET, from the core traces.
 import { bresenhamSetup, bresenhamSteps, scanlineEdgeTable, scanlineSteps } from '../../core';
 import { n, rand } from '../random';
+import { base } from '../fields';
 import type { Exercise, ExerciseType, Field, Level, SolutionStep } from '../types';
 
 function lineFor(seed: number, level: Level): [number, number, number, number] {
@@ -62,10 +63,7 @@ export const bresenhamPixels: ExerciseType = {
       steps: steps.map((s) => s.index + 1),
     };
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Welche Pixel setzt der Bresenham-Algorithmus der Vorlesung für die Linie von (${x0}, ${y0}) nach (${x1}, ${y1})? Liste sie auf, z. B. (0,0) (1,1).`,
         en: `Which pixels does the lecture's Bresenham algorithm set for the line from (${x0}, ${y0}) to (${x1}, ${y1})? List them, e.g. (0,0) (1,1).`,
@@ -88,10 +86,7 @@ export const bresenhamD: ExerciseType = {
     const st = steps[k - 1];
     const expected = st?.DNext ?? 0;
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Linie von (${x0}, ${y0}) nach (${x1}, ${y1}) mit dem Bresenham-Algorithmus der Vorlesung (D = dx − 2·dy zu Beginn, D < 0: Schritt in beiden Achsen). Welchen Wert hat D nach ${k} Schritt(en), also nach der Entscheidung beim ${k}. gesetzten Pixel?`,
         en: `Line from (${x0}, ${y0}) to (${x1}, ${y1}) with the lecture's Bresenham algorithm (D = dx − 2·dy at the start, D < 0: step on both axes). What is D after ${k} step(s), i.e. after the decision at the ${k}th pixel set?`,
@@ -151,10 +146,7 @@ export const scanlineAet: ExerciseType = {
       })),
     ];
     return {
-      type: this.id,
-      seed,
-      level,
-      title: this.title,
+      ...base(this, seed, level),
       question: {
         de: `Polygon ${vs} (Kanten P0P1, P1P2, …). Gib die aktive Kantentabelle bei y_scan = ${y} an, sortiert nach x_inters (Brüche wie −1/2 sind erlaubt).`,
         en: `Polygon ${vs} (edges P0P1, P1P2, …). Give the active edge table at y_scan = ${y}, sorted by x_inters (fractions such as −1/2 are accepted).`,
