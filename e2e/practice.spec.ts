@@ -122,3 +122,20 @@ test('lecturer sets: Moodle XML download and a worksheet in print layout', async
   await expect(page.locator('.worksheet')).toBeVisible();
   expect(await page.locator('.solution-sheet').evaluate((el) => getComputedStyle(el).breakBefore)).toBe('page');
 });
+
+test('"which shading?" shows a rendered picture and marks the choice', async ({ page }) => {
+  await page.goto('/#/practice/exercise?type=shading-which&seed=4');
+  const figure = page.getByRole('img', { name: 'Picture for the exercise: a shaded mesh' });
+  await expect(figure).toBeVisible();
+  const coloured = await figure.evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] !== 255 || d[i + 1] !== 255 || d[i + 2] !== 255) n++;
+    return n;
+  });
+  expect(coloured).toBeGreaterThan(5000);
+  await page.getByLabel('Method').selectOption({ index: 1 });
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(page.locator('.result')).toContainText(/Result: (0|100) % right\./);
+});

@@ -11,7 +11,7 @@ import {
   rayTriangleEx,
   rgbToHsvEx,
 } from './exercises/maths';
-import { scanlineEt, transformOrder, viewingNdc } from './exercises/more';
+import { scanlineEt, transformOrder, viewingNdc, whichShading } from './exercises/more';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -29,6 +29,7 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   viewingNdc,
   perspectiveEx,
   phongEx,
+  whichShading,
   raySphereEx,
   rayTriangleEx,
 ];
@@ -41,4 +42,4 @@ export function exerciseType(id: string): ExerciseType | undefined {
 
 export { checkExercise, expectedText, parseNumber, parsePixels } from './check';
 export type { CheckResult, FieldResult } from './check';
-export type { Bi, Exercise, ExerciseType, Field, Layout, Level, SolutionStep } from './types';
+export type { Bi, Exercise, ExerciseType, Field, Layout, Level, ShadingFigure, SolutionStep } from './types';

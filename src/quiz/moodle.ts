@@ -55,15 +55,19 @@ function questionXml(ex: Exercise, index: number, lang: Lang): string {
   ].join('\n');
 }
 
-/** The whole quiz file, with a category named after the set. */
+/**
+ * The whole quiz file, with a category named after the set. Exercises with a picture are left out: the picture
+ * is drawn by the app's renderer, which this pure module does not have.
+ */
 export function toMoodleXml(exercises: readonly Exercise[], lang: Lang, category: string): string {
+  const plain = exercises.filter((ex) => ex.figure === undefined);
   return [
     '<?xml version="1.0" encoding="UTF-8"?>',
     '<quiz>',
     '  <question type="category">',
     `    <category><text>${xmlEscape(`$course$/${category}`)}</text></category>`,
     '  </question>',
-    ...exercises.map((ex, i) => questionXml(ex, i, lang)),
+    ...plain.map((ex, i) => questionXml(ex, i, lang)),
     '</quiz>',
     '',
   ].join('\n');

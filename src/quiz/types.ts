@@ -24,6 +24,18 @@ export interface SolutionStep {
   tex?: string;
 }
 
+/** A picture the exercise shows, described as data (the practice widget renders it with the app's renderer). */
+export interface ShadingFigure {
+  kind: 'shading';
+  mode: 'flat' | 'gouraud' | 'phong';
+  mesh: 'sphere' | 'torus';
+  /** Tessellation of the mesh (stacks of the sphere, segments of the torus). */
+  detail: number;
+  yaw: number;
+  pitch: number;
+  shininess: number;
+}
+
 export interface Exercise {
   type: string;
   seed: number;
@@ -32,6 +44,7 @@ export interface Exercise {
   question: Bi;
   /** Optional TeX for the givens. */
   givensTex?: string;
+  figure?: ShadingFigure;
   fields: Field[];
   layout: Layout;
   solution: SolutionStep[];

@@ -36,7 +36,7 @@ describe('Moodle XML export', () => {
     const xml = toMoodleXml(exercises, lang, 'CG <Test> & "Übung"');
     expect(wellFormed(xml)).toBeNull();
     const questions = xml.match(/<question type="cloze">/g) ?? [];
-    expect(questions.length).toBe(exercises.length);
+    expect(questions.length).toBe(exercises.filter((e) => e.figure === undefined).length);
     for (const q of xml.split('<question type="cloze">').slice(1)) {
       expect(q).toMatch(/\{1:(NUMERICAL|MULTICHOICE|SHORTANSWER):([^}]*~)?=/);
       expect(q).toContain('<generalfeedback');

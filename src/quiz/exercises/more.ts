@@ -134,3 +134,47 @@ export const viewingNdc: ExerciseType = {
     };
   },
 };
+
+export const whichShading: ExerciseType = {
+  id: 'shading-which',
+  chapter: 'shading',
+  title: { de: 'Schattierung: welches Verfahren?', en: 'Shading: which method?' },
+  generate(seed, level: Level): Exercise {
+    const r = rand(seed);
+    const modes = ['flat', 'gouraud', 'phong'] as const;
+    const mode = r.pick(modes);
+    // Coarser meshes and sharper highlights make the difference stark; level 3 uses finer meshes.
+    const detail = level === 1 ? r.int(5, 7) : level === 2 ? r.int(7, 10) : r.int(10, 14);
+    const mesh = level === 3 && r.int(0, 1) === 1 ? 'torus' : 'sphere';
+    const names = [
+      { de: 'Flat Shading', en: 'flat shading' },
+      { de: 'Gouraud Shading', en: 'Gouraud shading' },
+      { de: 'Phong Shading', en: 'Phong shading' },
+    ];
+    const why = {
+      flat: {
+        de: 'Jede Fläche hat genau eine Farbe (aus ihrer Flächennormale): die Facetten sind sichtbar.',
+        en: 'Every face has exactly one colour (from its face normal): the facets show.',
+      },
+      gouraud: {
+        de: 'Glatte Übergänge, aber das Glanzlicht ist eckig verschmiert oder fehlt: Farben werden nur an den Ecken berechnet und interpoliert.',
+        en: 'Smooth transitions, but the highlight is smeared into a polygon or missing: colours are computed at the vertices only and interpolated.',
+      },
+      phong: {
+        de: 'Glatt und mit rundem, scharfem Glanzlicht: die Normalen werden interpoliert und jedes Pixel einzeln beleuchtet.',
+        en: 'Smooth with a round, sharp highlight: the normals are interpolated and every pixel is lit on its own.',
+      },
+    };
+    return {
+      ...base(this, seed, level),
+      question: {
+        de: 'Mit welchem Schattierungsverfahren wurde dieses Bild berechnet (gleiches Netz, gleiches Phong-Modell)?',
+        en: 'Which shading method produced this picture (same mesh, same Phong model)?',
+      },
+      figure: { kind: 'shading', mode, mesh, detail, yaw: r.int(-40, 40), pitch: r.int(10, 35), shininess: r.pick([40, 60, 80]) },
+      fields: [{ id: 'mode', label: { de: 'Verfahren', en: 'Method' }, kind: 'choice', options: names, expected: modes.indexOf(mode), step: 0 }],
+      layout: { kind: 'list' },
+      solution: [{ text: why[mode] }],
+    };
+  },
+};

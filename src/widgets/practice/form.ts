@@ -1,12 +1,38 @@
 // One exercise as a form: its question, answer fields in the exercise's layout, marking after a check, and the
 // worked solution that opens step by step. Used by the exercise widget and by exam mode.
 import { getLang } from '../../app/i18n';
-import { checkExercise, type CheckResult, type Exercise, type Field } from '../../quiz';
+import { checkExercise, type CheckResult, type Exercise, type Field, type ShadingFigure } from '../../quiz';
+import { Framebuffer, packRGBA } from '../../render/framebuffer';
+import { faceNormals, renderMesh, torus, uvSphere } from '../../render/meshshade';
+import { present } from '../../render/present';
 import { h, replace, uid } from '../kit/dom';
 import { msg } from './messages';
 
 export function bi(t: { de: string; en: string }): string {
   return getLang() === 'de' ? t.de : t.en;
+}
+
+const FIGURE_SIZE = 240;
+
+/** Draws an exercise's picture (same renderer as the shading widgets); the label does not give the answer away. */
+export function figureCanvas(f: ShadingFigure): HTMLCanvasElement {
+  const canvas = h('canvas', { class: 'exercise-figure', width: FIGURE_SIZE, height: FIGURE_SIZE, role: 'img', 'aria-label': msg.t('figureLabel') });
+  const fb = new Framebuffer(FIGURE_SIZE, FIGURE_SIZE);
+  const mesh = f.mesh === 'torus' ? torus(f.detail, Math.max(4, Math.round(f.detail / 2))) : uvSphere(f.detail, 2 * f.detail);
+  const grey = { r: 0.15, g: 0.35, b: 0.8 };
+  renderMesh(
+    fb,
+    mesh,
+    faceNormals(mesh),
+    { yaw: (f.yaw * Math.PI) / 180, pitch: (f.pitch * Math.PI) / 180, extent: f.mesh === 'torus' ? 1.15 : 1.2 },
+    { x: 0.4, y: 0.5, z: 1 },
+    { ka: grey, kd: grey, ks: { r: 1, g: 1, b: 1 }, shininess: f.shininess, ia: 0.25, il: 1 },
+    f.mode,
+    packRGBA(255, 255, 255, 255),
+  );
+  const ctx = canvas.getContext('2d');
+  if (ctx !== null) present(ctx, fb);
+  return canvas;
 }
 
 export class ExerciseForm {
@@ -59,6 +85,7 @@ export class ExerciseForm {
       { class: 'exercise' },
       h(heading, {}, `${bi(ex.title)} · ${msg.t('seed')} ${ex.seed}`),
       h('p', { class: 'question' }, bi(ex.question)),
+      ex.figure === undefined ? null : figureCanvas(ex.figure),
       body,
     );
   }

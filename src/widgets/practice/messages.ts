@@ -62,6 +62,8 @@ export const msg = defineMessages(
     noTypes: 'Bitte mindestens einen Aufgabentyp wählen.',
     setSummary: '{n} Aufgaben erzeugt.',
     category: 'Computergrafik',
+    figureLabel: 'Bild zur Aufgabe: ein schattiertes Netz',
+    noFigureInMoodle: 'Aufgaben mit Bild (welches Schattierungsverfahren?) fehlen im Moodle-Export; das Arbeitsblatt enthält sie.',
   },
   {
     type: 'Exercise type',
@@ -121,5 +123,7 @@ export const msg = defineMessages(
     noTypes: 'Please choose at least one exercise type.',
     setSummary: '{n} exercises generated.',
     category: 'Computer graphics',
+    figureLabel: 'Picture for the exercise: a shaded mesh',
+    noFigureInMoodle: 'Exercises with a picture (which shading method?) are left out of the Moodle export; the worksheet has them.',
   },
 );

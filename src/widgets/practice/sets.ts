@@ -11,7 +11,7 @@ import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { levelOf } from './exercise';
-import { bi, ExerciseForm } from './form';
+import { bi, ExerciseForm, figureCanvas } from './form';
 import { msg } from './messages';
 import { loadProgress, saveProgress } from './store';
 
@@ -200,9 +200,19 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
       h(
         'ol',
         { class: 'sheet-list' },
-        ...exercises.map((ex) => h('li', {}, h('strong', {}, tr(ex.title)), h('p', {}, tr(ex.question)), ...ex.fields.map((f) => h('p', { class: 'answer-line' }, `${tr(f.label)}: ____________________`)))),
+        ...exercises.map((ex) =>
+          h(
+            'li',
+            {},
+            h('strong', {}, tr(ex.title)),
+            h('p', {}, tr(ex.question)),
+            ex.figure === undefined ? null : figureCanvas(ex.figure),
+            ...ex.fields.map((f) => h('p', { class: 'answer-line' }, `${tr(f.label)}: ____________________`)),
+          ),
+        ),
       ),
     );
+    if (exercises.some((ex) => ex.figure !== undefined)) sheet.append(h('p', { class: 'note' }, msg.t('noFigureInMoodle')));
     replace(
       solutions,
       h('h2', { id: 'sol-title' }, msg.t('solutionSheet')),
