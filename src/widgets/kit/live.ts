@@ -7,7 +7,8 @@ export class LiveRegion {
   private timer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(label: string) {
-    this.el = h('p', { class: 'live', 'aria-live': 'polite', 'aria-atomic': 'true', 'aria-label': label });
+    // role=status (a polite live region) is what allows the label: a bare <p> may not carry aria-label.
+    this.el = h('p', { class: 'live', role: 'status', 'aria-live': 'polite', 'aria-atomic': 'true', 'aria-label': label });
   }
 
   /** Says `text` (after a short pause, so only the last of a quick series is read). */
