@@ -29,7 +29,7 @@ import {
 } from './model';
 
 const SET = packRGBA(37, 99, 235, 255);
-const TODO = packRGBA(37, 99, 235, 56);
+const PENDING = packRGBA(37, 99, 235, 56);
 
 /** "E" or "NE (y +1)": the choice with the original axis the minor step moves along. */
 export function choiceLabel(t: LineTrace, s: LineStep): string {
@@ -231,7 +231,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const S = t.setup;
     const frame = clampFrame(t, p.s);
     // Pixels already set are solid, the ones still to come faint.
-    t.steps.forEach((s, i) => grid.setCell(s.x, s.y, i < frame ? SET : TODO));
+    t.steps.forEach((s, i) => grid.setCell(s.x, s.y, i < frame ? SET : PENDING));
     grid.overlays = [{ kind: 'segment', a: [S.x0, S.y0], b: [S.x1, S.y1], style: 'ideal' }];
     const highlights: Highlight[] = [];
     const step = frame >= 1 ? t.steps[frame - 1] : undefined;

@@ -43,7 +43,7 @@ function texTerm(v: number): string {
 }
 
 const SET = packRGBA(37, 99, 235, 255);
-const TODO = packRGBA(37, 99, 235, 56);
+const PENDING = packRGBA(37, 99, 235, 56);
 
 /** 1/m or x as the lecture writes it (a decimal), with the exact fraction where three decimals are not exact. */
 export function numText(v: number, f: Fraction | null): string {
@@ -301,7 +301,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { poly: formatPolygon(p.poly), y }));
     if (t !== null) {
       for (const s of t.steps) {
-        for (const sp of s.spans) for (let x = sp.x0; x <= sp.x1; x++) grid.setCell(x, sp.y, s.index <= p.s ? SET : TODO);
+        for (const sp of s.spans) for (let x = sp.x0; x <= sp.x1; x++) grid.setCell(x, sp.y, s.index <= p.s ? SET : PENDING);
       }
     }
     if (st !== undefined) {
