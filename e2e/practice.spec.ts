@@ -36,6 +36,8 @@ test('a wrong answer is marked and the first wrong step is named; a right one sc
 
 test('the worked solution opens step by step with the presenter keys and all at once with the button', async ({ page }) => {
   await page.goto('/#/practice/exercise?type=colour-rgb-hsv&seed=3');
+  // The presenter keys drive the mounted widget: wait until it is there.
+  await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
   await expect(page.locator('.solution-box')).toBeHidden();
   await page.locator('body').press('p');
   await page.keyboard.press('ArrowRight');
