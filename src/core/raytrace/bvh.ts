@@ -100,8 +100,48 @@ const BOX_PAD = 2 ** -16;
 
 // ------------------------------------------------------------------------------------------ traversal
 
-/** The traversal stack: one entry per level at most, shared (single-threaded), grown by a deeper build. */
-let stack = new Int32Array(64);
+/**
+ * The traversal stack, shared (single-threaded) and grown by a deeper build: per entry a child reference
+ * (link, count as in the wide layout) and the ray's entry distance into its box, so that an entry farther
+ * than the nearest hit found meanwhile is dropped without touching its node. One entry per level at most.
+ */
+let stackLink = new Int32Array(64);
+let stackCount = new Int32Array(64);
+let stackT = new Float64Array(64);
+
+// ------------------------------------------------------------------------------------ the wide layout
+// What the traversal reads: one record per interior node, both children's boxes in the parent (16 words,
+// 64 bytes, one cache line), so that a node is fetched once, both children are tested together, the
+// nearer one is entered first and a missed child costs no fetch; leaves are referenced from their parent.
+//   f32[0..5]  child 0 box (min x y z, max x y z)    f32[6..11] child 1 box
+//   u32[12]    child 0 link: an interior record index, or a leaf's first triangle
+//   u32[13]    child 0 triangle count (0: interior)  u32[14], u32[15] the same for child 1
+// Records are in depth-first order of the interior nodes, so the first child is usually the next record.
+const WIDE_WORDS = 16;
+
+/** The wide records of a built tree (see above); a leaf root has none. */
+function widen(f32: Float32Array, u32: Uint32Array, nodes: number): { wf: Float32Array; wu: Uint32Array } {
+  const wideIndex = new Int32Array(nodes);
+  let interior = 0;
+  for (let node = 0; node < nodes; node++) wideIndex[node] = nodeIsLeaf(u32, node) ? -1 : interior++;
+  const buffer = new ArrayBuffer(interior * WIDE_WORDS * 4);
+  const wf = new Float32Array(buffer);
+  const wu = new Uint32Array(buffer);
+  for (let node = 0; node < nodes; node++) {
+    const w = wideIndex[node]!;
+    if (w < 0) continue;
+    const children = [node + 1, nodeLinkOf(u32, node)];
+    for (let c = 0; c < 2; c++) {
+      const child = children[c]!;
+      const o = w * WIDE_WORDS;
+      for (let k = 0; k < 6; k++) wf[o + c * 6 + k] = f32[child * NODE_WORDS + k]!;
+      const count = nodeCountOf(u32, child);
+      wu[o + 12 + 2 * c] = count > 0 ? nodeLinkOf(u32, child) : wideIndex[child]!;
+      wu[o + 13 + 2 * c] = count;
+    }
+  }
+  return { wf, wu };
+}
 
 class FlatBVH implements BVH {
   readonly stats: TraversalStats = { rays: 0, nodeVisits: 0, triangleTests: 0 };
@@ -116,6 +156,9 @@ class FlatBVH implements BVH {
     private readonly level: Uint8Array,
     readonly nodeCount: number,
     readonly depth: number,
+    /** The wide layout the traversal reads (see widen). */
+    private readonly wf: Float32Array,
+    private readonly wu: Uint32Array,
   ) {}
 
   get triangleCount(): number {
@@ -143,79 +186,127 @@ class FlatBVH implements BVH {
     if (this.nodeCount === 0) return false;
     const f32 = this.f32;
     const u32 = this.u32;
+    const wf = this.wf;
+    const wu = this.wu;
     const tris = this.tris;
     const triIndex = this.triIndex;
-    const st = stack;
+    const stL = stackLink;
+    const stC = stackCount;
+    const stT = stackT;
     const dLen = Math.sqrt(dx * dx + dy * dy + dz * dz);
     // 1/0 = ±Infinity: an axis-parallel ray's slab is then all or nothing; the NaN of 0·Infinity (origin
     // exactly on a box plane) fails the comparisons below and so leaves the interval alone.
     const ix = 1 / dx;
     const iy = 1 / dy;
     const iz = 1 / dz;
-    // Which box corner is entered first per axis: the near plane's offset within the node.
-    const nx = ix < 0 ? NODE_MAX : NODE_MIN;
-    const ny = (iy < 0 ? NODE_MAX : NODE_MIN) + 1;
-    const nz = (iz < 0 ? NODE_MAX : NODE_MIN) + 2;
-    const fx = NODE_MAX + NODE_MIN - nx;
-    const fy = NODE_MAX + NODE_MIN + 2 - ny;
-    const fz = NODE_MAX + NODE_MIN + 4 - nz;
-    // Bit a set when the ray runs towards -a: picks the near child with one shift by the split axis.
-    const negMask = (ix < 0 ? 1 : 0) | (iy < 0 ? 2 : 0) | (iz < 0 ? 4 : 0);
+    // Which box plane is entered first per axis: its offset within a box (min x y z, max x y z).
+    const nx = ix < 0 ? 3 : 0;
+    const ny = iy < 0 ? 4 : 1;
+    const nz = iz < 0 ? 5 : 2;
+    const fx = 3 - nx;
+    const fy = 5 - ny;
+    const fz = 7 - nz;
     let best = tMax;
     let bestTri = -1;
-    let visits = 0;
+    let visits = 1;
     let tests = 0;
     let sp = 0;
-    let node = 0;
+    // The root's own box (the only one not stored in a parent), clipped to (0, best).
+    let tn = 0;
+    let tf = best;
+    let s = (f32[nx]! - ox) * ix;
+    if (s > tn) tn = s;
+    s = (f32[fx]! - ox) * ix;
+    if (s < tf) tf = s;
+    s = (f32[ny]! - oy) * iy;
+    if (s > tn) tn = s;
+    s = (f32[fy]! - oy) * iy;
+    if (s < tf) tf = s;
+    s = (f32[nz]! - oz) * iz;
+    if (s > tn) tn = s;
+    s = (f32[fz]! - oz) * iz;
+    if (s < tf) tf = s;
+    if (!(tn <= tf)) return false;
+    let count = u32[NODE_META]! >>> 2;
+    let link = count > 0 ? u32[NODE_LINK]! : 0;
     for (;;) {
-      visits++;
-      const b = node * NODE_WORDS;
-      // Slab test clipped to (0, best): a box behind the ray or beyond the nearest hit so far is skipped.
-      let tn = 0;
-      let tf = best;
-      let s = (f32[b + nx]! - ox) * ix;
-      if (s > tn) tn = s;
-      s = (f32[b + fx]! - ox) * ix;
-      if (s < tf) tf = s;
-      s = (f32[b + ny]! - oy) * iy;
-      if (s > tn) tn = s;
-      s = (f32[b + fy]! - oy) * iy;
-      if (s < tf) tf = s;
-      s = (f32[b + nz]! - oz) * iz;
-      if (s > tn) tn = s;
-      s = (f32[b + fz]! - oz) * iz;
-      if (s < tf) tf = s;
-      if (tn <= tf) {
-        const meta = u32[b + NODE_META]!;
-        const count = meta >>> 2;
-        if (count > 0) {
-          const first = u32[b + NODE_LINK]!;
-          const end = first + count;
-          tests += count;
-          for (let k = first; k < end; k++) {
-            const t = hitTriangle(tris, k * TRI_WORDS, ox, oy, oz, dx, dy, dz, dLen);
-            // Equal t: the lower soup index wins, as in the brute force (which sees them in index order).
-            if (t < best || (t === best && triIndex[k]! < bestTri)) {
-              best = t;
-              bestTri = triIndex[k]!;
-            }
-          }
-          if (sp === 0) break;
-          node = st[--sp]!;
-        } else {
-          // Near child first: the ray runs towards -axis, so the second (upper) child comes first.
-          if ((negMask >>> (meta & 3)) & 1) {
-            st[sp++] = node + 1;
-            node = u32[b + NODE_LINK]!;
-          } else {
-            st[sp++] = u32[b + NODE_LINK]!;
-            node = node + 1;
+      if (count > 0) {
+        const end = link + count;
+        tests += count;
+        for (let k = link; k < end; k++) {
+          const t = hitTriangle(tris, k * TRI_WORDS, ox, oy, oz, dx, dy, dz, dLen);
+          // Equal t: the lower soup index wins, as in the brute force (which sees them in index order).
+          if (t < best || (t === best && triIndex[k]! < bestTri)) {
+            best = t;
+            bestTri = triIndex[k]!;
           }
         }
       } else {
-        if (sp === 0) break;
-        node = st[--sp]!;
+        // Both children's slabs, each clipped to (0, best).
+        const b = link * WIDE_WORDS;
+        visits += 2;
+        let tn0 = 0;
+        let tf0 = best;
+        s = (wf[b + nx]! - ox) * ix;
+        if (s > tn0) tn0 = s;
+        s = (wf[b + fx]! - ox) * ix;
+        if (s < tf0) tf0 = s;
+        s = (wf[b + ny]! - oy) * iy;
+        if (s > tn0) tn0 = s;
+        s = (wf[b + fy]! - oy) * iy;
+        if (s < tf0) tf0 = s;
+        s = (wf[b + nz]! - oz) * iz;
+        if (s > tn0) tn0 = s;
+        s = (wf[b + fz]! - oz) * iz;
+        if (s < tf0) tf0 = s;
+        let tn1 = 0;
+        let tf1 = best;
+        s = (wf[b + 6 + nx]! - ox) * ix;
+        if (s > tn1) tn1 = s;
+        s = (wf[b + 6 + fx]! - ox) * ix;
+        if (s < tf1) tf1 = s;
+        s = (wf[b + 6 + ny]! - oy) * iy;
+        if (s > tn1) tn1 = s;
+        s = (wf[b + 6 + fy]! - oy) * iy;
+        if (s < tf1) tf1 = s;
+        s = (wf[b + 6 + nz]! - oz) * iz;
+        if (s > tn1) tn1 = s;
+        s = (wf[b + 6 + fz]! - oz) * iz;
+        if (s < tf1) tf1 = s;
+        if (tn0 <= tf0) {
+          if (tn1 <= tf1) {
+            // Both: enter the nearer, keep the other with its entry distance.
+            if (tn1 < tn0) {
+              stL[sp] = wu[b + 12]!;
+              stC[sp] = wu[b + 13]!;
+              stT[sp++] = tn0;
+              link = wu[b + 14]!;
+              count = wu[b + 15]!;
+            } else {
+              stL[sp] = wu[b + 14]!;
+              stC[sp] = wu[b + 15]!;
+              stT[sp++] = tn1;
+              link = wu[b + 12]!;
+              count = wu[b + 13]!;
+            }
+          } else {
+            link = wu[b + 12]!;
+            count = wu[b + 13]!;
+          }
+          continue;
+        }
+        if (tn1 <= tf1) {
+          link = wu[b + 14]!;
+          count = wu[b + 15]!;
+          continue;
+        }
       }
+      // Next from the stack, skipping entries that begin beyond the nearest hit (a tie may still win).
+      while (sp > 0 && stT[sp - 1]! > best) sp--;
+      if (sp === 0) break;
+      sp--;
+      link = stL[sp]!;
+      count = stC[sp]!;
     }
     this.stats.nodeVisits += visits;
     this.stats.triangleTests += tests;
@@ -526,6 +617,8 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
       new Uint8Array(0),
       0,
       0,
+      new Float32Array(0),
+      new Uint32Array(0),
     );
   }
   const box = new Float32Array(n * 6);
@@ -564,16 +657,15 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
   // Copy the triangles in leaf order, so that one leaf's triangles are neighbours in memory.
   const tris = new Float32Array(n * TRI_WORDS);
   for (let k = 0; k < n; k++) prepareTriangle(positions, ids[k]!, tris, k * TRI_WORDS);
-  if (stack.length < s.depth + 1) stack = new Int32Array(s.depth + 1);
+  if (stackLink.length < s.depth + 1) {
+    stackLink = new Int32Array(s.depth + 1);
+    stackCount = new Int32Array(s.depth + 1);
+    stackT = new Float64Array(s.depth + 1);
+  }
   const used = new ArrayBuffer(s.nodes * NODE_WORDS * 4);
   new Uint32Array(used).set(s.u32.subarray(0, s.nodes * NODE_WORDS));
-  return new FlatBVH(
-    new Float32Array(used),
-    new Uint32Array(used),
-    tris,
-    ids,
-    s.level.slice(0, s.nodes),
-    s.nodes,
-    s.depth,
-  );
+  const f32 = new Float32Array(used);
+  const u32 = new Uint32Array(used);
+  const { wf, wu } = widen(f32, u32, s.nodes);
+  return new FlatBVH(f32, u32, tris, ids, s.level.slice(0, s.nodes), s.nodes, s.depth, wf, wu);
 }

@@ -149,6 +149,31 @@ export function intersectBruteForce(
   let best = tMax;
   let bestTri = -1;
   for (let i = 0; i < n; i++) {
+    // A quick rejection first: the start of hitTriangle's own arithmetic, in the same order, so that
+    // its u and v are bit for bit the numbers hitTriangle would compute and reject. Only triangles whose
+    // plane the ray meets inside them go on to the full test (with the parallel threshold and its two
+    // square roots): about a tenth of the cost per triangle.
+    const p = i * 9;
+    const ax = positions[p]!;
+    const ay = positions[p + 1]!;
+    const az = positions[p + 2]!;
+    const e1x = positions[p + 3]! - ax;
+    const e1y = positions[p + 4]! - ay;
+    const e1z = positions[p + 5]! - az;
+    const e2x = positions[p + 6]! - ax;
+    const e2y = positions[p + 7]! - ay;
+    const e2z = positions[p + 8]! - az;
+    const px = dy * e2z - dz * e2y;
+    const py = dz * e2x - dx * e2z;
+    const pz = dx * e2y - dy * e2x;
+    const inv = 1 / (e1x * px + e1y * py + e1z * pz);
+    const tx = ox - ax;
+    const ty = oy - ay;
+    const tz = oz - az;
+    const u = (tx * px + ty * py + tz * pz) * inv;
+    if (u < 0 || u > 1) continue;
+    const v = (dx * (ty * e1z - tz * e1y) + dy * (tz * e1x - tx * e1z) + dz * (tx * e1y - ty * e1x)) * inv;
+    if (v < 0 || u + v > 1) continue;
     prepareTriangle(positions, i, bruteTri, 0);
     const t = hitTriangle(bruteTri, 0, ox, oy, oz, dx, dy, dz, dLen);
     if (t < best) {
