@@ -1,5 +1,6 @@
 // `npm run bench`: every benchmark suite in one process, printed as rates and as ratios against references.
 import { suites } from './suites';
+import { isBenchWorker, rtWorkerMain } from './rtworkers';
 
 async function main(): Promise<void> {
   const only = process.argv[2];
@@ -10,4 +11,6 @@ async function main(): Promise<void> {
   }
 }
 
-void main();
+// The same bundle is the ray-tracing worker thread's script (see rtworkers.ts).
+if (isBenchWorker) rtWorkerMain();
+else void main();

@@ -21,7 +21,15 @@ function random(seed: number): () => number {
 }
 
 /** The reference: the common all-octant integer Bresenham (one error term, both axes), no clipping. */
-function plainBresenham(color: Uint32Array, w: number, x0: number, y0: number, x1: number, y1: number, rgba: number): void {
+function plainBresenham(
+  color: Uint32Array,
+  w: number,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  rgba: number,
+): void {
   const dx = Math.abs(x1 - x0);
   const sx = x0 < x1 ? 1 : -1;
   const dy = -Math.abs(y1 - y0);
@@ -63,7 +71,8 @@ function benchLines(): void {
       for (let i = 0; i < n * 4; i += 4) drawLine(fb, at(i), at(i + 1), at(i + 2), at(i + 3), rgba);
     },
     () => {
-      for (let i = 0; i < n * 4; i += 4) plainBresenham(fb.color, W, at(i), at(i + 1), at(i + 2), at(i + 3), rgba);
+      for (let i = 0; i < n * 4; i += 4)
+        plainBresenham(fb.color, W, at(i), at(i + 1), at(i + 2), at(i + 3), rgba);
     },
   ];
   const [ours, plain] = timeInterleaved(fns, 31);
@@ -100,7 +109,10 @@ function scatteredTriangles(n: number): Float32Array {
     const phi = rnd() * 2 * Math.PI;
     for (let k = 0; k < 3; k++) {
       const a = phi + (k * 2 * Math.PI) / 3 + (rnd() - 0.5) * 0.3;
-      v.set([cx + r * Math.cos(a), cy + r * Math.sin(a), rnd(), rnd(), rnd(), rnd()], (t * 3 + k) * TRIANGLE_VERTEX_STRIDE);
+      v.set(
+        [cx + r * Math.cos(a), cy + r * Math.sin(a), rnd(), rnd(), rnd(), rnd()],
+        (t * 3 + k) * TRIANGLE_VERTEX_STRIDE,
+      );
     }
   }
   return v;
@@ -199,12 +211,19 @@ function benchTriangles(label: string, v: Float32Array, n: number): void {
     `${rate(pixels, tri.medianMs, 'px')} median, ${rate(pixels, tri.bestMs, 'px')} best (${(pixels / 1e6).toFixed(2)} Mpx, ${(n / tri.medianMs).toFixed(0)} k tris/s)`,
     { ok: mpx >= 100, text: '>= 100 Mpx/s' },
   );
-  report('  per-pixel store loop (ceiling)', `${rate(pixels, ceil.medianMs, 'px')} median, ${rate(pixels, ceil.bestMs, 'px')} best`);
+  report(
+    '  per-pixel store loop (ceiling)',
+    `${rate(pixels, ceil.medianMs, 'px')} median, ${rate(pixels, ceil.bestMs, 'px')} best`,
+  );
   report('  fillTriangle / ceiling', `${((ceil.medianMs / tri.medianMs) * 100).toFixed(0)}%`);
-  report('  fillTriangle by CPU time', `${rate(pixels, triCpu, 'px')}, ceiling ${rate(pixels, ceilCpu, 'px')}`, {
-    ok: mpxCpu >= 100,
-    text: '>= 100 Mpx/s',
-  });
+  report(
+    '  fillTriangle by CPU time',
+    `${rate(pixels, triCpu, 'px')}, ceiling ${rate(pixels, ceilCpu, 'px')}`,
+    {
+      ok: mpxCpu >= 100,
+      text: '>= 100 Mpx/s',
+    },
+  );
   report('  machine', load());
 }
 

@@ -2,6 +2,7 @@
 import { run as pipeline } from './pipeline';
 import { run as raster } from './raster';
 import { runRaytrace } from './raytrace';
+import { runWorkers } from './rtworkers';
 
 export interface Suite {
   name: string;
@@ -12,4 +13,5 @@ export const suites: Suite[] = [
   { name: 'raster', run: raster },
   { name: 'raytrace', run: runRaytrace },
   { name: 'pipeline', run: pipeline },
+  { name: 'workers', run: runWorkers },
 ];
