@@ -10,7 +10,7 @@ export * from './texture';
 export * from './raster';
 export * from './raytrace/intersect';
 export { buildBVH } from './raytrace/bvh';
-export type { BVH, BVHNodeInfo, BVHOptions } from './raytrace/bvh';
+export type { Accelerator, BVH, BVHNodeInfo, BVHOptions } from './raytrace/bvh';
 export { intersectBruteForce } from './raytrace/soup';
 export type { Hit, TraversalStats } from './raytrace/soup';
 export { buildKdTree } from './raytrace/kdtree';

@@ -1,5 +1,13 @@
 // The Whitted ray tracer's per-pixel shading as a pure module (node-testable, run by the workers): spheres, planes and a triangle mesh through the core's BVH, k-d tree or brute force; shadows, reflection, refraction, Fresnel, area lights, and a ray tree for one pixel.
-import { buildBVH, buildKdTree, fresnelExact, intersectBruteForce, schlick, type Hit } from '../core';
+import {
+  buildBVH,
+  buildKdTree,
+  fresnelExact,
+  intersectBruteForce,
+  schlick,
+  type Accelerator,
+  type Hit,
+} from '../core';
 import { faceNormals } from './soupmeshes';
 
 export type V3 = [number, number, number];
@@ -101,14 +109,6 @@ export interface TracerStats {
   triangleTests: number;
 }
 
-interface MeshAccel {
-  intersect(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, tMax: number, hit: Hit): boolean;
-  readonly stats: { rays: number; nodeVisits: number; triangleTests: number };
-  resetStats(): void;
-  readonly depth: number;
-  readonly nodeCount: number;
-}
-
 // Nearest-hit record of the last intersect call (module scratch: single-threaded per worker).
 let hitT = 0;
 let hitKind = 0; // 0 none, 1 sphere, 2 plane, 3 triangle
@@ -133,7 +133,7 @@ export class RayTracer {
   readonly accelDepth: number;
   readonly accelNodes: number;
   readonly triangleCount: number;
-  private readonly accel: MeshAccel | null;
+  private readonly accel: Accelerator | null;
   private readonly normals: Float32Array;
   private readonly mesh: Float32Array;
   /** The colour of the last tracePixel call. */
@@ -192,7 +192,15 @@ export class RayTracer {
   }
 
   /** Nearest hit with eps < t < tMax; sets hitT/hitKind/hitIndex. */
-  private intersect(ox: number, oy: number, oz: number, dx: number, dy: number, dz: number, tMax: number): boolean {
+  private intersect(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMax: number,
+  ): boolean {
     let best = tMax;
     hitKind = 0;
     const sp = this.scene.spheres;
@@ -264,17 +272,36 @@ export class RayTracer {
 
   /** Traces one ray; its colour goes to col[depth*3..]. `parent` is the ray-tree parent (-1 when not recording). */
   private trace(
-    ox: number, oy: number, oz: number, dx: number, dy: number, dz: number,
-    depth: number, kind: RayNode['kind'], weight: number, parent: number,
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    depth: number,
+    kind: RayNode['kind'],
+    weight: number,
+    parent: number,
   ): void {
     this.stats.rays++;
     const o3 = depth * 3;
     const found = this.intersect(ox, oy, oz, dx, dy, dz, Infinity);
     const sc = this.scene;
-    const node = this.tree === null ? -1 : this.record({
-      parent, kind, depth, origin: [ox, oy, oz], dir: [dx, dy, dz], t: found ? hitT : null,
-      object: found ? this.objectName(hitKind, hitIndex) : '', weight, color: [0, 0, 0], note: '',
-    });
+    const node =
+      this.tree === null
+        ? -1
+        : this.record({
+            parent,
+            kind,
+            depth,
+            origin: [ox, oy, oz],
+            dir: [dx, dy, dz],
+            t: found ? hitT : null,
+            object: found ? this.objectName(hitKind, hitIndex) : '',
+            weight,
+            color: [0, 0, 0],
+            note: '',
+          });
     if (!found) {
       col[o3] = sc.background[0];
       col[o3 + 1] = sc.background[1];
@@ -358,8 +385,11 @@ export class RayTracer {
           let qz = L.pos[2];
           if (L.radius > 0) {
             const k = a * m + b;
-            qx += L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + this.sampleK * 977)) / m) - 1);
-            qz += L.radius * (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + this.sampleK * 977)) / m) - 1);
+            qx +=
+              L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + this.sampleK * 977)) / m) - 1);
+            qz +=
+              L.radius *
+              (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + this.sampleK * 977)) / m) - 1);
           }
           const qy = L.pos[1];
           let lx = qx - px;
@@ -383,9 +413,16 @@ export class RayTracer {
             }
             if (this.tree !== null) {
               this.record({
-                parent: node, kind: 'shadow', depth: depth + 1, origin: [sx, sy, sz], dir: [qx - sx, qy - sy, qz - sz],
-                t: blocked ? hitT : null, object: blocked ? this.objectName(hitKind, hitIndex) : '', weight: 1 / (m * m),
-                color: [vis * L.color[0], vis * L.color[1], vis * L.color[2]], note: blocked && hitT * dist < 1e-3 ? 'acne' : '',
+                parent: node,
+                kind: 'shadow',
+                depth: depth + 1,
+                origin: [sx, sy, sz],
+                dir: [qx - sx, qy - sy, qz - sz],
+                t: blocked ? hitT : null,
+                object: blocked ? this.objectName(hitKind, hitIndex) : '',
+                weight: 1 / (m * m),
+                color: [vis * L.color[0], vis * L.color[1], vis * L.color[2]],
+                note: blocked && hitT * dist < 1e-3 ? 'acne' : '',
               });
             }
           }
@@ -425,7 +462,11 @@ export class RayTracer {
         if (sin2 > 1) tir = true;
         if (o.fresnel !== 'off') {
           // The lecture's water: reflection and refraction mixed by the Fresnel term F.
-          const F = tir ? 1 : o.fresnel === 'schlick' ? schlick(Math.min(1, cosI), n1, n2) : fresnelExact(Math.min(1, cosI), n1, n2);
+          const F = tir
+            ? 1
+            : o.fresnel === 'schlick'
+              ? schlick(Math.min(1, cosI), n1, n2)
+              : fresnelExact(Math.min(1, cosI), n1, n2);
           kReflect = kt * F + kr * (1 - kt);
           kRefract = kt * (1 - F);
         } else if (tir) {
@@ -440,7 +481,18 @@ export class RayTracer {
       const o1 = (depth + 1) * 3;
       if (kReflect > 0) {
         const k2 = 2 * cosI;
-        this.trace(px + 1e-4 * nx, py + 1e-4 * ny, pz + 1e-4 * nz, ux + k2 * nx, uy + k2 * ny, uz + k2 * nz, depth + 1, 'reflection', kReflect, node);
+        this.trace(
+          px + 1e-4 * nx,
+          py + 1e-4 * ny,
+          pz + 1e-4 * nz,
+          ux + k2 * nx,
+          uy + k2 * ny,
+          uz + k2 * nz,
+          depth + 1,
+          'reflection',
+          kReflect,
+          node,
+        );
         r += kReflect * col[o1]!;
         g += kReflect * col[o1 + 1]!;
         b += kReflect * col[o1 + 2]!;
@@ -448,7 +500,18 @@ export class RayTracer {
       if (kRefract > 0 && !tir) {
         const cos2 = Math.sqrt(1 - sin2);
         const k = eta * cosI - cos2;
-        this.trace(px - 1e-4 * nx, py - 1e-4 * ny, pz - 1e-4 * nz, eta * ux + k * nx, eta * uy + k * ny, eta * uz + k * nz, depth + 1, 'refraction', kRefract, node);
+        this.trace(
+          px - 1e-4 * nx,
+          py - 1e-4 * ny,
+          pz - 1e-4 * nz,
+          eta * ux + k * nx,
+          eta * uy + k * ny,
+          eta * uz + k * nz,
+          depth + 1,
+          'refraction',
+          kRefract,
+          node,
+        );
         r += kRefract * col[o1]!;
         g += kRefract * col[o1 + 1]!;
         b += kRefract * col[o1 + 2]!;
@@ -465,7 +528,8 @@ export class RayTracer {
 
   private blockerMaterial(): Material {
     const sc = this.scene;
-    const m = hitKind === 1 ? sc.spheres[hitIndex]!.m : hitKind === 2 ? sc.planes[hitIndex]!.m : sc.meshMaterial;
+    const m =
+      hitKind === 1 ? sc.spheres[hitIndex]!.m : hitKind === 2 ? sc.planes[hitIndex]!.m : sc.meshMaterial;
     return sc.materials[m] ?? sc.materials[0]!;
   }
 
@@ -525,7 +589,15 @@ export class RayTracer {
    * Renders rows y0 ≤ y < y1 of a w × h image into rgba (the whole image's bytes). step > 1 is the coarse
    * pass: one ray per step × step block, copied into the block. originRow: the row rgba starts at.
    */
-  renderRows(w: number, h: number, y0: number, y1: number, rgba: Uint8ClampedArray, step = 1, originRow = 0): void {
+  renderRows(
+    w: number,
+    h: number,
+    y0: number,
+    y1: number,
+    rgba: Uint8ClampedArray,
+    step = 1,
+    originRow = 0,
+  ): void {
     for (let y = y0; y < y1; y += step) {
       for (let x = 0; x < w; x += step) {
         const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
@@ -559,7 +631,8 @@ function now(): number {
 
 function norm(a: V3): V3 {
   const l = Math.hypot(a[0], a[1], a[2]);
-  if (!(l > 0)) throw new RangeError('the camera needs distinct eye and target and an up vector off the view direction');
+  if (!(l > 0))
+    throw new RangeError('the camera needs distinct eye and target and an up vector off the view direction');
   return [a[0] / l, a[1] / l, a[2] / l];
 }
 

@@ -32,7 +32,8 @@ export interface BVHOptions {
   maxLeafSize?: number;
 }
 
-export interface BVH {
+/** What the BVH and the k-d tree share, so that the ray tracer and the widgets can swap them. */
+export interface Accelerator {
   /** Nearest hit with 0 < t < tMax, written into hit (left alone on a miss); no allocation. */
   intersect(
     ox: number,
@@ -52,9 +53,12 @@ export interface BVH {
   /** Accumulated by every intersect call until resetStats(). */
   readonly stats: TraversalStats;
   resetStats(): void;
-  /** The boxes of all nodes on one level (0 = the root), in depth-first order (padded outwards by 2^-16). */
+  /** The nodes of one level (0 = the root) in depth-first order, as the widget draws them. */
   nodeBounds(level: number): BVHNodeInfo[];
 }
+
+/** The BVH's boxes from nodeBounds are padded outwards by 2^-16 (relative). */
+export type BVH = Accelerator;
 
 // ------------------------------------------------------------------------------------ the node layout
 // One node is 8 32-bit words (32 bytes, two nodes per cache line), read through a Float32Array and a

@@ -1,5 +1,5 @@
 // A k-d tree over a triangle soup, the lecture's other acceleration structure: space split at the median, cells never overlap, triangles may sit in several cells.
-import type { BVHNodeInfo } from './bvh';
+import type { Accelerator, BVHNodeInfo } from './bvh';
 import {
   type Hit,
   type TraversalStats,
@@ -17,27 +17,10 @@ export interface KdTreeOptions {
   maxDepth?: number;
 }
 
-/** The same interface as the BVH, so the widget can swap them; nodeBounds gives the cells. */
-export interface KdTree {
-  intersect(
-    ox: number,
-    oy: number,
-    oz: number,
-    dx: number,
-    dy: number,
-    dz: number,
-    tMax: number,
-    hit: Hit,
-  ): boolean;
-  readonly nodeCount: number;
-  readonly depth: number;
-  readonly triangleCount: number;
+/** The BVH's interface; nodeBounds gives the cells (triangleCount: the triangles overlapping the cell). */
+export interface KdTree extends Accelerator {
   /** Triangle references in all leaves: more than triangleCount where triangles straddle split planes. */
   readonly referenceCount: number;
-  readonly stats: TraversalStats;
-  resetStats(): void;
-  /** The cells of one level (0 = the scene box); triangleCount counts the triangles overlapping the cell. */
-  nodeBounds(level: number): BVHNodeInfo[];
 }
 
 // Node layout, two 32-bit words per node, depth-first (the first child is the next node):
