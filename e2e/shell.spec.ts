@@ -167,6 +167,18 @@ test('presenter mode thickens the grid lines (read from the canvas)', async ({ p
   expect(grey.slice(0, 3)).not.toEqual([0, 0, 0]);
 });
 
+test('with the theme on auto, the canvases follow a switch of the system colour scheme', async ({ page }) => {
+  await page.emulateMedia({ colorScheme: 'light' });
+  await page.goto('/#/raster/images');
+  await expect(page.locator('.grid-canvas')).toBeVisible();
+  const light = await gridCellRGBA(page, 0, 0);
+  await page.emulateMedia({ colorScheme: 'dark' });
+  await expect.poll(async () => (await gridCellRGBA(page, 0, 0)).slice(0, 3)).not.toEqual(light.slice(0, 3));
+  const dark = await gridCellRGBA(page, 0, 0);
+  // A dark grid background: each channel well below the light one.
+  expect(dark[0]).toBeLessThan((light[0] ?? 0) - 100);
+});
+
 test('after one visit the app works offline (service worker precache)', async ({ page, context }) => {
   await page.goto('/#/');
   await page.evaluate(async () => {

@@ -33,6 +33,11 @@ export class Shell {
     this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
     replace(root, this.header, this.notices, this.main, this.announcer);
     this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
+    // Under 'auto' the CSS follows the system's scheme by itself; the canvases read their colours once per
+    // drawing, so tell them when the system switches (e.g. at dusk, or a lecturer's laptop going dark).
+    window.matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
+      if (document.documentElement.dataset.theme === undefined) window.dispatchEvent(new Event('cgc-theme'));
+    });
     document.documentElement.lang = getLang();
     if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) setPresenter(true);
     window.addEventListener('hashchange', () => this.route(false));
