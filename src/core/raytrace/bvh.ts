@@ -413,20 +413,8 @@ function selectNth(s: BuildState, axis: number, lo: number, hi: number, k: numbe
   }
 }
 
-/**
- * Binned SAH over [start, end) on the axis where the centroids spread widest (as pbrt-v4 does: binning all
- * three axes finds a slightly better tree for three times the build work). Counts and boxes per bucket,
- * then a forward and a backward sweep give every split's cost in O(buckets). Partitions the range and
- * returns the split position, or -1 when no split separates the centroids.
- */
-function sahSplit(s: BuildState, start: number, end: number, axis: number): number {
-  const { box, ids } = s;
-  const nb = s.nodeBox;
-  const n = end - start;
-  const c0 = nb[6 + axis]!;
-  const extent = nb[9 + axis]! - c0;
-  if (!(extent > 0)) return -1;
-  const sc = BUCKETS / extent;
+/** Bins triangles [start, end) by centroid along axis into the bucket scratch (count and box per bucket). */
+function bin(box: Float32Array, start: number, end: number, axis: number, c0: number, sc: number): void {
   bucketCount.fill(0);
   bucketMin.fill(Infinity);
   bucketMax.fill(-Infinity);
@@ -448,6 +436,10 @@ function sahSplit(s: BuildState, start: number, end: number, axis: number): numb
     if (hy > bucketMax[m + 1]!) bucketMax[m + 1] = hy;
     if (hz > bucketMax[m + 2]!) bucketMax[m + 2] = hz;
   }
+}
+
+/** The sweeps over the buckets: the split after bucket i (0 <= i < BUCKETS - 1) of least SAH cost, or -1. */
+function cheapestSplit(n: number): number {
   // Forward sweep: the cost share count · area of buckets [0, i], the left side of split i.
   let mnx = Infinity;
   let mny = Infinity;
@@ -496,12 +488,25 @@ function sahSplit(s: BuildState, start: number, end: number, axis: number): numb
       bestSplit = i - 1;
     }
   }
-  if (bestSplit < 0) return -1;
+  return bestSplit;
+}
+
+/** Partitions [start, end) in place, buckets <= split first (the binning's own arithmetic); the split index. */
+function partition(
+  box: Float32Array,
+  ids: Uint32Array,
+  start: number,
+  end: number,
+  axis: number,
+  c0: number,
+  sc: number,
+  split: number,
+): number {
   // Partition: buckets <= bestSplit to the left, with the same arithmetic as the binning above.
   let i = start;
   let j = end - 1;
   while (i <= j) {
-    if (Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= bestSplit) {
+    if (Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= split) {
       i++;
     } else {
       swapTriangles(box, ids, i, j);
@@ -511,15 +516,33 @@ function sahSplit(s: BuildState, start: number, end: number, axis: number): numb
   return i;
 }
 
-/** Builds the subtree over [start, end) at node index s.nodes (depth-first) and returns that index. */
-function buildNode(s: BuildState, start: number, end: number, lvl: number): number {
-  const node = s.nodes++;
-  s.level[node] = lvl;
-  if (lvl > s.depth) s.depth = lvl;
-  const box = s.box;
-  const n = end - start;
-  // The node's box and its (doubled) centroids' box, in one sequential pass.
+/**
+ * Binned SAH over [start, end) on the axis where the centroids spread widest (as pbrt-v4 does: binning all
+ * three axes finds a slightly better tree for three times the build work). Counts and boxes per bucket,
+ * then a forward and a backward sweep give every split's cost in O(buckets). Partitions the range and
+ * returns the split position, or -1 when no split separates the centroids.
+ */
+function sahSplit(s: BuildState, start: number, end: number, axis: number): number {
+  const { box, ids } = s;
   const nb = s.nodeBox;
+  const n = end - start;
+  const c0 = nb[6 + axis]!;
+  const extent = nb[9 + axis]! - c0;
+  if (!(extent > 0)) return -1;
+  const sc = BUCKETS / extent;
+  bin(box, start, end, axis, c0, sc);
+  const bestSplit = cheapestSplit(n);
+  if (bestSplit < 0) return -1;
+  return partition(box, ids, start, end, axis, c0, sc, bestSplit);
+}
+
+/**
+ * The box of triangles [start, end) into nb[0..5] and their (doubled) centroids' box into nb[6..11], in one
+ * sequential pass. A function of its own, like every hot loop of the build: the recursive buildNode then
+ * has no loop, so V8 never compiles one of its activations on stack replacement before the code after the
+ * loop has run (that had cost thousands of deoptimisations per build).
+ */
+function measure(box: Float32Array, nb: Float64Array, start: number, end: number): void {
   let mnx = Infinity,
     mny = Infinity,
     mnz = Infinity,
@@ -568,6 +591,17 @@ function buildNode(s: BuildState, start: number, end: number, lvl: number): numb
   nb[9] = cxx;
   nb[10] = cxy;
   nb[11] = cxz;
+}
+
+/** Builds the subtree over [start, end) at node index s.nodes (depth-first) and returns that index. */
+function buildNode(s: BuildState, start: number, end: number, lvl: number): number {
+  const node = s.nodes++;
+  s.level[node] = lvl;
+  if (lvl > s.depth) s.depth = lvl;
+  const box = s.box;
+  const n = end - start;
+  const nb = s.nodeBox;
+  measure(box, nb, start, end);
   writeNodeBox(s.f32, node, nb);
   // A depth cap far beyond any sensible tree keeps the stack bounded whatever the input.
   if (n <= s.maxLeaf || lvl >= 250) {
@@ -575,9 +609,9 @@ function buildNode(s: BuildState, start: number, end: number, lvl: number): numb
     return node;
   }
   // Split on the axis where the centroids spread widest.
-  const ex = cxx - cnx;
-  const ey = cxy - cny;
-  const ez = cxz - cnz;
+  const ex = nb[9]! - nb[6]!;
+  const ey = nb[10]! - nb[7]!;
+  const ez = nb[11]! - nb[8]!;
   const axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
   let mid = s.sah ? sahSplit(s, start, end, axis) : -1;
   if (mid < 0) {
