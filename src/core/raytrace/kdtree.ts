@@ -235,6 +235,36 @@ interface KdBuild {
   maxDepth: number;
 }
 
+/**
+ * The k-th smallest value of a (reordered in place): Hoare's quickselect with a middle pivot, O(n) on
+ * average, where a full sort per node had made the build O(n log² n).
+ */
+export function nthSmallest(a: Float64Array, k: number): number {
+  let lo = 0;
+  let hi = a.length - 1;
+  while (lo < hi) {
+    const pivot = a[(lo + hi) >>> 1]!;
+    let i = lo;
+    let j = hi;
+    while (i <= j) {
+      while (a[i]! < pivot) i++;
+      while (a[j]! > pivot) j--;
+      if (i <= j) {
+        const t = a[i]!;
+        a[i] = a[j]!;
+        a[j] = t;
+        i++;
+        j--;
+      }
+    }
+    // Now a[lo..j] <= pivot <= a[i..hi], and everything between j and i equals the pivot.
+    if (k <= j) hi = j;
+    else if (k >= i) lo = i;
+    else return a[k]!;
+  }
+  return a[k]!;
+}
+
 function buildKd(s: KdBuild, tris: number[], cell: number[], lvl: number): number {
   const node = s.level.length;
   s.level.push(lvl);
@@ -245,7 +275,8 @@ function buildKd(s: KdBuild, tris: number[], cell: number[], lvl: number): numbe
   const leaf = (): number => {
     s.nodes[node * KD_WORDS] = s.refs.length;
     s.nodes[node * KD_WORDS + 1] = (tris.length << 2) | KD_LEAF;
-    s.refs.push(...tris);
+    // A loop, not push(...tris): a leaf at the depth limit can hold more triangles than a call takes arguments.
+    for (const t of tris) s.refs.push(t);
     return node;
   };
   if (tris.length <= s.maxLeaf || lvl >= s.maxDepth) return leaf();
@@ -253,11 +284,9 @@ function buildKd(s: KdBuild, tris: number[], cell: number[], lvl: number): numbe
   // many objects on either side), clamped into the cell.
   const ext = [0, 1, 2].map((a) => (cell[a + 3] ?? 0) - (cell[a] ?? 0));
   const axis = ext[0]! >= ext[1]! && ext[0]! >= ext[2]! ? 0 : ext[1]! >= ext[2]! ? 1 : 2;
-  const centres = Float64Array.from(
-    tris,
-    (t) => 0.5 * (s.box[t * 6 + axis]! + s.box[t * 6 + 3 + axis]!),
-  ).sort();
-  const plane = Math.min(cell[axis + 3]!, Math.max(cell[axis]!, centres[centres.length >> 1]!));
+  const centres = Float64Array.from(tris, (t) => 0.5 * (s.box[t * 6 + axis]! + s.box[t * 6 + 3 + axis]!));
+  const median = nthSmallest(centres, centres.length >> 1);
+  const plane = Math.min(cell[axis + 3]!, Math.max(cell[axis]!, median));
   // A triangle goes to every side its box touches (inclusive), so a hit on the plane is in both cells.
   const below = tris.filter((t) => s.box[t * 6 + axis]! <= plane);
   const above = tris.filter((t) => s.box[t * 6 + 3 + axis]! >= plane);

@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { buildKdTree, intersectBruteForce, type Hit, type KdTree } from '../../../src/core';
+import { nthSmallest } from '../../../src/core/raytrace/kdtree';
 
 const SEED = 8080;
 
@@ -203,5 +204,37 @@ describe('k-d tree cells', () => {
     expect(() =>
       buildKdTree(new Float32Array(9)).intersect(0, 0, 0, 0, 0, 0, 1, { t: 0, triangle: 0 }),
     ).toThrow(/zero vector/);
+  });
+});
+
+describe('nthSmallest (the k-d build median)', () => {
+  it('is the k-th value of the sorted array, with duplicates and negative zeros', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.oneof(fc.integer({ min: -5, max: 5 }), fc.double({ min: -1e6, max: 1e6, noNaN: true })), {
+          minLength: 1,
+          maxLength: 60,
+        }),
+        fc.nat(),
+        (xs, k0) => {
+          const k = k0 % xs.length;
+          const sorted = [...xs].sort((a, b) => a - b);
+          expect(nthSmallest(Float64Array.from(xs), k)).toBe(sorted[k]! + 0);
+        },
+      ),
+      { seed: SEED, numRuns: 500 },
+    );
+  });
+});
+
+describe('k-d tree leaves', () => {
+  it('takes a leaf of more triangles than a call takes arguments (150k identical triangles)', () => {
+    const n = 150_000;
+    const soup = new Float32Array(n * 9);
+    for (let t = 0; t < n; t++) soup.set([0, 0, 0, 1, 0, 0, 0, 1, 0], t * 9);
+    const kd = buildKdTree(soup);
+    const hit: Hit = { t: 0, triangle: -1 };
+    expect(kd.intersect(0.25, 0.25, 1, 0, 0, -1, Infinity, hit)).toBe(true);
+    expect(hit).toEqual({ t: 1, triangle: 0 });
   });
 });
