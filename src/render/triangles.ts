@@ -116,8 +116,7 @@ export function fillTriangle(
   // E(P) = A·Px + B·Py + C per edge, interior positive; A, B in subpixel units, P in subpixels measured from
   // the first candidate pixel (x0, y0). The local origin keeps the numbers small: for a triangle of
   // on-screen size they stay int32, and E at (x0, y0) is just C. The "0 +" tells the JIT that a -0 from a
-  // product (0 times a negative) does not matter: without it V8 deoptimises on the first -0 and, with the
-  // loops already compiled on stack replacement, ran this function unoptimised at a third of the speed.
+  // product (0 times a negative) does not matter: without it V8 deoptimises this function on the first -0.
   const ox = x0 * SUBPIXEL;
   const oy = y0 * SUBPIXEL;
   const lxa = xa - ox;
