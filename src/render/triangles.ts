@@ -14,7 +14,7 @@ export const SUBPIXEL = 256;
 export const TRIANGLE_COORD_LIMIT = 2 ** 14;
 
 /** One triangle's planes, handed from the set-up to the row loop (see fillRows). */
-const P = new Float64Array(21);
+const P = new Float64Array(28);
 
 /** Cold path, kept out of fillTriangle so that the hot function stays small enough to inline. */
 function badVertex(verts: ArrayLike<number>, offsets: readonly number[]): never {
@@ -185,35 +185,83 @@ export function fillTriangle(
   const dbRow = t0 * ba + t1 * bb + t2 * bc;
 
   // f = E + bias at the first candidate pixel: integers below 2^48, so exact.
-  P[0] = C0 + bias0;
-  P[1] = C1 + bias1;
-  P[2] = C2 + bias2;
-  P[3] = step0;
-  P[4] = step1;
-  P[5] = step2;
-  P[6] = rowStep0;
-  P[7] = rowStep1;
-  P[8] = rowStep2;
-  P[9] = z00;
-  P[10] = dzRow;
-  P[11] = dz;
-  P[12] = r00;
-  P[13] = drRow;
-  P[14] = dr;
-  P[15] = g00;
-  P[16] = dgRow;
-  P[17] = dg;
-  P[18] = b00;
-  P[19] = dbRow;
-  P[20] = db;
-  return fillRows(fb.color, fb.depth, w, x0, y0, y1, x1 - x0);
+  P[LO_COUNT] = 0;
+  P[HI_COUNT] = 0;
+  P[DY_MIN] = 0;
+  P[DY_MAX] = y1 - y0;
+  placeEdge(C0 + bias0, step0, rowStep0);
+  placeEdge(C1 + bias1, step1, rowStep1);
+  placeEdge(C2 + bias2, step2, rowStep2);
+  // Unused slots get an edge that never binds (a triangle has one or two edges of each kind).
+  if (P[LO_COUNT] === 1) {
+    P[LO + 3] = 0;
+    P[LO + 4] = 1;
+    P[LO + 5] = 0;
+  }
+  if (P[HI_COUNT] === 1) {
+    P[HI + 3] = 2 ** 40;
+    P[HI + 4] = 1;
+    P[HI + 5] = 0;
+  }
+  P[ATTR] = z00;
+  P[ATTR + 1] = dzRow;
+  P[ATTR + 2] = dz;
+  P[ATTR + 3] = r00;
+  P[ATTR + 4] = drRow;
+  P[ATTR + 5] = dr;
+  P[ATTR + 6] = g00;
+  P[ATTR + 7] = dgRow;
+  P[ATTR + 8] = dg;
+  P[ATTR + 9] = b00;
+  P[ATTR + 10] = dbRow;
+  P[ATTR + 11] = db;
+  return fillRows(fb.color, fb.depth, w, x0, y0, x1 - x0);
+}
+
+// The hand-over from the set-up to the row loop, in P (a Float64Array: no heap numbers):
+//   LO..LO+5   two edges with step > 0 (they bound a row's span from below): f, step, rowStep each
+//   HI..HI+5   two edges with step < 0 (from above): f, -step, rowStep each
+//   ATTR..+11  z, r, g, b: the plane at (x0, y0), per row, per pixel
+//   DY_MIN, DY_MAX: the rows (counted from y0) that a horizontal edge lets through
+// Edge numbers are scaled by 2^-16: exact (a power of two), the same quotients, and rarely integers, so
+// that the JIT's first impression of them is "double" and not "small integer" (which a large triangle
+// later overflows, a deoptimisation).
+const LO = 0;
+const HI = 6;
+const ATTR = 12;
+const LO_COUNT = 24;
+const HI_COUNT = 25;
+const DY_MIN = 26;
+const DY_MAX = 27;
+const EDGE_SCALE = 2 ** -16;
+
+/** Files one edge for fillRows by the sign of its step; a horizontal edge clips the rows instead. */
+function placeEdge(f: number, step: number, rowStep: number): void {
+  if (step > 0) {
+    const o = LO + (P[LO_COUNT] === 0 ? 0 : 3);
+    P[o] = f * EDGE_SCALE;
+    P[o + 1] = step * EDGE_SCALE;
+    P[o + 2] = rowStep * EDGE_SCALE;
+    P[LO_COUNT] = (P[LO_COUNT] as number) + 1;
+  } else if (step < 0) {
+    const o = HI + (P[HI_COUNT] === 0 ? 0 : 3);
+    P[o] = f * EDGE_SCALE;
+    P[o + 1] = -step * EDGE_SCALE;
+    P[o + 2] = rowStep * EDGE_SCALE;
+    P[HI_COUNT] = (P[HI_COUNT] as number) + 1;
+  } else if (rowStep > 0) {
+    // f + dy·rowStep >= 0 from dy = ceil(-f / rowStep) on (exact: see fillRows).
+    P[DY_MIN] = Math.max(P[DY_MIN] as number, Math.ceil(-f / rowStep));
+  } else {
+    P[DY_MAX] = Math.min(P[DY_MAX] as number, Math.floor(f / -rowStep));
+  }
 }
 
 /**
- * The rows of one triangle, set up by fillTriangle in P. A function of its own, with no loop in the set-up:
- * when the JIT deoptimises the set-up (a -0 or an overflow it had not seen yet) it soon recompiles it,
- * whereas one big function whose loops had been compiled on stack replacement once stayed in the slow
- * tier for the rest of a run (a third of the speed). The numbers pass through P: no heap numbers.
+ * The rows of one triangle, set up by fillTriangle in P. A function of its own, and the set-up has no loop:
+ * V8 (Node 20) that deoptimised one big function whose loops had been compiled on stack replacement left
+ * it in the slow tier for the rest of a run, at a third of the speed. And no rare branch here: every
+ * comparison runs on every call, so none meets a case after compilation that it had not seen before.
  */
 function fillRows(
   color: Uint32Array,
@@ -221,95 +269,70 @@ function fillRows(
   w: number,
   x0: number,
   y0: number,
-  y1: number,
   last: number,
 ): number {
-  const f00 = P[0] as number;
-  const f10 = P[1] as number;
-  const f20 = P[2] as number;
-  const step0 = P[3] as number;
-  const step1 = P[4] as number;
-  const step2 = P[5] as number;
-  const rowStep0 = P[6] as number;
-  const rowStep1 = P[7] as number;
-  const rowStep2 = P[8] as number;
-  const z00 = P[9] as number;
-  const dzRow = P[10] as number;
-  const dz = P[11] as number;
-  const r00 = P[12] as number;
-  const drRow = P[13] as number;
-  const dr = P[14] as number;
-  const g00 = P[15] as number;
-  const dgRow = P[16] as number;
-  const dg = P[17] as number;
-  const b00 = P[18] as number;
-  const dbRow = P[19] as number;
-  const db = P[20] as number;
+  const fa = P[LO] as number;
+  const sa = P[LO + 1] as number;
+  const ra = P[LO + 2] as number;
+  const fb = P[LO + 3] as number;
+  const sb = P[LO + 4] as number;
+  const rb = P[LO + 5] as number;
+  const fc = P[HI] as number;
+  const sc = P[HI + 1] as number;
+  const rc = P[HI + 2] as number;
+  const fd = P[HI + 3] as number;
+  const sd = P[HI + 4] as number;
+  const rd = P[HI + 5] as number;
+  const z00 = P[ATTR] as number;
+  const dzRow = P[ATTR + 1] as number;
+  const dz = P[ATTR + 2] as number;
+  const r00 = P[ATTR + 3] as number;
+  const drRow = P[ATTR + 4] as number;
+  const dr = P[ATTR + 5] as number;
+  const g00 = P[ATTR + 6] as number;
+  const dgRow = P[ATTR + 7] as number;
+  const dg = P[ATTR + 8] as number;
+  const b00 = P[ATTR + 9] as number;
+  const dbRow = P[ATTR + 10] as number;
+  const db = P[ATTR + 11] as number;
+  const twoLo = P[LO_COUNT] === 2;
+  const dyMin = P[DY_MIN] as number;
+  const dyMax = P[DY_MAX] as number;
+  if (dyMin > dyMax) return 0;
   let covered = 0;
-  // Each row computes f afresh from y: exact products, and no loop-carried state across the `continue`s.
-  for (let y = y0; y <= y1; y++) {
-    const dy = y - y0;
-    const f0 = f00 + dy * rowStep0;
-    const f1 = f10 + dy * rowStep1;
-    const f2 = f20 + dy * rowStep2;
-    // The row's span from each edge: f + k·step >= 0. The quotient's ceil/floor is exact because a
-    // non-integer quotient lies at least 1/|step| from an integer, far more than its rounding error.
-    // Every assignment keeps lo and hi small int32s (never a double, never -0: a -0 or a double phi here
-    // once made V8 box the pixel loop's accumulators, a heap number per pixel, at a third of the speed).
-    let lo = 0;
-    let hi = last;
-    if (step0 > 0) {
-      const q = Math.ceil(-f0 / step0);
-      if (q > lo) {
-        if (q > last) continue;
-        lo = q | 0;
-      }
-    } else if (step0 < 0) {
-      const q = Math.floor(f0 / -step0);
-      if (q < hi) {
-        if (q < 0) continue;
-        hi = q | 0;
-      }
-    } else if (f0 < 0) continue;
-    if (step1 > 0) {
-      const q = Math.ceil(-f1 / step1);
-      if (q > lo) {
-        if (q > last) continue;
-        lo = q | 0;
-      }
-    } else if (step1 < 0) {
-      const q = Math.floor(f1 / -step1);
-      if (q < hi) {
-        if (q < 0) continue;
-        hi = q | 0;
-      }
-    } else if (f1 < 0) continue;
-    if (step2 > 0) {
-      const q = Math.ceil(-f2 / step2);
-      if (q > lo) {
-        if (q > last) continue;
-        lo = q | 0;
-      }
-    } else if (step2 < 0) {
-      const q = Math.floor(f2 / -step2);
-      if (q < hi) {
-        if (q < 0) continue;
-        hi = q | 0;
-      }
-    } else if (f2 < 0) continue;
+  for (let dy = dyMin | 0; dy <= dyMax; dy++) {
+    // The row's span from each edge: f + k·step >= 0, f computed afresh from dy (exact products: integers
+    // below 2^53 times 2^-16). The quotient's ceil/floor is exact because a non-integer quotient lies at
+    // least 1/|step| from an integer, far more than its rounding error.
+    const qa = Math.ceil(-(fa + dy * ra) / sa);
+    const qc = Math.floor((fc + dy * rc) / sc);
+    let lo: number;
+    let hi: number;
+    // Two edges on one side and one on the other (or one each and a horizontal one): the third
+    // division only where there is a third edge. Both cases are common, so both are compiled.
+    if (twoLo) {
+      lo = Math.max(0, qa, Math.ceil(-(fb + dy * rb) / sb));
+      hi = Math.min(last, qc);
+    } else {
+      lo = Math.max(0, qa);
+      hi = Math.min(last, qc, Math.floor((fd + dy * rd) / sd));
+    }
     if (lo > hi) continue;
-    covered += hi - lo + 1;
+    // Now 0 <= lo <= hi <= last: int32s for the index arithmetic (| 0 also turns a -0 into 0).
+    const l = lo | 0;
+    const n = hi | 0;
+    covered += n - l + 1;
     // Attributes at the span's first pixel from the planes (a product per row, no drift across rows).
-    let z = z00 + dy * dzRow + lo * dz;
-    let r = r00 + dy * drRow + lo * dr;
-    let g = g00 + dy * dgRow + lo * dg;
-    let b = b00 + dy * dbRow + lo * db;
-    const base = y * w + x0;
-    const end = base + hi;
+    let z = z00 + dy * dzRow + l * dz;
+    let r = r00 + dy * drRow + l * dr;
+    let g = g00 + dy * dgRow + l * dg;
+    let b = b00 + dy * dbRow + l * db;
+    const base = (y0 + dy) * w + x0;
+    const end = base + n;
     // Two copies of the pixel loop with the byte order as literals: shift amounts read from module
     // variables cost about 15% here (the bundler turns module constants into mutable vars).
     if (LITTLE_ENDIAN) {
-      for (let i = base + lo; i <= end; i++) {
+      for (let i = base + l; i <= end; i++) {
         if (z < (depth[i] as number)) {
           depth[i] = z;
           color[i] = 0xff000000 | (r | 0) | ((g | 0) << 8) | ((b | 0) << 16);
@@ -320,7 +343,7 @@ function fillRows(
         b += db;
       }
     } else {
-      for (let i = base + lo; i <= end; i++) {
+      for (let i = base + l; i <= end; i++) {
         if (z < (depth[i] as number)) {
           depth[i] = z;
           color[i] = ((r | 0) << 24) | ((g | 0) << 16) | ((b | 0) << 8) | 0xff;
