@@ -2,6 +2,7 @@
 import type { mat3 } from 'gl-matrix';
 import { reflect2, rotate2, scale2, shear2, translate2 } from '../../core';
 import { choice, custom, defaults, type ParamValues } from '../../app/params';
+import { clampTo, formatNum, inRange, LINK_NUM, parseStackWith, stackAfter } from '../kit/opstack-model';
 
 /** One elementary transform; angles in degrees (the UI's unit), converted to radians for the core. */
 export type Op =
@@ -64,11 +65,7 @@ export function newOp(kind: OpKind): Op {
   }
 }
 
-/** A number as the link writes it: at most four decimals, no exponent, no "-0". */
-export function formatNum(v: number): string {
-  const r = Math.round(v * 1e4) / 1e4;
-  return String(r === 0 ? 0 : r);
-}
+export { formatNum };
 
 export function formatOp(op: Op): string {
   switch (op.k) {
@@ -89,12 +86,8 @@ export function formatStack(ops: readonly Op[]): string {
   return ops.map(formatOp).join(';');
 }
 
-const NUM = '-?\\d{1,3}(?:\\.\\d{1,4})?';
+const NUM = LINK_NUM;
 const OP_RE = new RegExp(`^(?:([TS])\\((${NUM}),(${NUM})\\)|R\\((${NUM})\\)|M([xy])|H([xy])\\((${NUM})\\))$`);
-
-function inRange(v: number, [lo, hi]: readonly [number, number]): boolean {
-  return v >= lo && v <= hi;
-}
 
 /** Parses one operation; the whole text must match, numbers must lie in LIMITS. */
 export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
@@ -123,17 +116,7 @@ export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reaso
 
 /** Parses a whole stack; "" is the empty stack. At most MAX_OPS operations. */
 export function parseStack(text: string): { ok: true; value: Op[] } | { ok: false; reason: string } {
-  if (text === '') return { ok: true, value: [] };
-  if (text.length > 400) return { ok: false, reason: 'too long' };
-  const parts = text.split(';');
-  if (parts.length > MAX_OPS) return { ok: false, reason: `at most ${MAX_OPS} operations` };
-  const out: Op[] = [];
-  for (const p of parts) {
-    const r = parseOp(p);
-    if (!r.ok) return r;
-    out.push(r.op);
-  }
-  return { ok: true, value: out };
+  return parseStackWith(text, parseOp, MAX_OPS);
 }
 
 export const PRESETS = {
@@ -182,9 +165,7 @@ export type Action =
   | { type: 'clear' }
   | { type: 'read'; read: 'object' | 'axes' };
 
-function clamp(v: number, [lo, hi]: readonly [number, number]): number {
-  return Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : 0;
-}
+const clamp = clampTo;
 
 /** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
 export function coerceOp(op: Op): Op {
@@ -203,30 +184,14 @@ export function coerceOp(op: Op): Op {
 
 export function reduce(s: State, a: Action): State {
   const ops = s.p.stack;
+  const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
   switch (a.type) {
     case 'add':
-      if (ops.length >= MAX_OPS) return s;
-      // A new factor goes on the left: it acts last, after everything already in the stack.
-      return { p: { ...s.p, stack: [newOp(a.kind), ...ops] } };
+      return list(stackAfter(ops, { type: 'add', op: newOp(a.kind) }, MAX_OPS, coerceOp));
     case 'remove':
-      if (a.index < 0 || a.index >= ops.length) return s;
-      return { p: { ...s.p, stack: ops.filter((_, i) => i !== a.index) } };
-    case 'move': {
-      const { from } = a;
-      const to = Math.max(0, Math.min(ops.length - 1, a.to));
-      if (from < 0 || from >= ops.length || from === to) return s;
-      const next = ops.slice();
-      const [op] = next.splice(from, 1);
-      if (op === undefined) return s;
-      next.splice(to, 0, op);
-      return { p: { ...s.p, stack: next } };
-    }
-    case 'edit': {
-      if (a.index < 0 || a.index >= ops.length) return s;
-      const next = ops.slice();
-      next[a.index] = coerceOp(a.op);
-      return { p: { ...s.p, stack: next } };
-    }
+    case 'move':
+    case 'edit':
+      return list(stackAfter(ops, a, MAX_OPS, coerceOp));
     case 'preset':
       return { p: { ...s.p, stack: presetOps(a.name) } };
     case 'clear':

@@ -9,6 +9,7 @@ import { ParamControls, SliderField } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
+import { OpStackList, type StackFocus } from '../kit/opstack';
 import { savePngButton } from '../kit/savepng';
 import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import { Stepper } from '../kit/stepper';
@@ -132,12 +133,6 @@ function opText(op: Op): string {
   }
 }
 
-interface Item {
-  li: HTMLLIElement;
-  formula: Formula;
-  title: HTMLElement;
-}
-
 function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
   let state: State = { p: { ...ctx.values, stack: ctx.values.stack.slice() } };
   let mats: mat3[] = [];
@@ -166,8 +161,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const readNote = h('p', { class: 'note' });
 
   // The stack editor.
-  const list = h('ol', { class: 'op-stack', 'aria-label': msg.t('stack') });
-  let items: Item[] = [];
+  const stackList = new OpStackList<Op>({
+    label: msg.t('stack'),
+    empty: msg.t('empty'),
+    moveUp: (i) => msg.t('moveUp', { i: i + 1 }),
+    moveDown: (i) => msg.t('moveDown', { i: i + 1 }),
+    remove: (i) => msg.t('remove', { i: i + 1 }),
+    itemLabel: (op, i, k) => msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }),
+    fields: (op, i) => fieldsFor(op, i),
+    onMove: (from, to, focus) => dispatch({ type: 'move', from, to }, true, focus),
+    onRemove: (index, focus) => dispatch({ type: 'remove', index }, true, focus),
+  });
+  const list = stackList.el;
   const kindSel = h(
     'select',
     { 'aria-label': msg.t('addKind') },
@@ -279,84 +284,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     }
   }
 
-  let drag: { from: number; to: number; pointer: number } | null = null;
-
-  function buildList(focus?: { index: number; what: 'up' | 'down' | 'item' }): void {
-    const ops = state.p.stack;
-    const k = ops.length;
-    items = ops.map((op, i) => {
-      const title = h('span', { class: 'op-title' });
-      const grip = h('span', { class: 'op-grip', 'aria-hidden': 'true' }, '⠿');
-      const up = h('button', { type: 'button', class: 'icon', 'aria-label': msg.t('moveUp', { i: i + 1 }), title: msg.t('moveUp', { i: i + 1 }), disabled: i === 0, 'data-act': 'up' }, '↑');
-      const down = h('button', { type: 'button', class: 'icon', 'aria-label': msg.t('moveDown', { i: i + 1 }), title: msg.t('moveDown', { i: i + 1 }), disabled: i === k - 1, 'data-act': 'down' }, '↓');
-      const del = h('button', { type: 'button', class: 'icon', 'aria-label': msg.t('remove', { i: i + 1 }), title: msg.t('remove', { i: i + 1 }) }, '✕');
-      up.addEventListener('click', () => dispatch({ type: 'move', from: i, to: i - 1 }, true, { index: i - 1, what: 'up' }));
-      down.addEventListener('click', () => dispatch({ type: 'move', from: i, to: i + 1 }, true, { index: i + 1, what: 'down' }));
-      del.addEventListener('click', () => dispatch({ type: 'remove', index: i }, true, { index: Math.min(i, k - 2), what: 'item' }));
-      const formula = new Formula('', true, `M${i + 1}`);
-      const li = h(
-        'li',
-        { class: 'op-item', tabindex: 0, 'data-index': i },
-        h('div', { class: 'op-head' }, grip, title, h('span', { class: 'op-buttons' }, up, down, del)),
-        h('div', { class: 'op-fields' }, ...fieldsFor(op, i)),
-        formula.el,
-      );
-      li.setAttribute('aria-label', msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }));
-      li.addEventListener('keydown', (e) => {
-        if (e.target !== li) return;
-        if (e.altKey && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
-          e.preventDefault();
-          const to = e.key === 'ArrowUp' ? i - 1 : i + 1;
-          if (to >= 0 && to < k) dispatch({ type: 'move', from: i, to }, true, { index: to, what: 'item' });
-        } else if (e.key === 'Delete') {
-          e.preventDefault();
-          dispatch({ type: 'remove', index: i }, true, { index: Math.min(i, k - 2), what: 'item' });
-        }
-      });
-      // Dragging the grip reorders (pointer events: mouse, touch and pen alike).
-      grip.addEventListener('pointerdown', (e) => {
-        drag = { from: i, to: i, pointer: e.pointerId };
-        grip.setPointerCapture(e.pointerId);
-        li.classList.add('dragging');
-        e.preventDefault();
-      });
-      grip.addEventListener('pointermove', (e) => {
-        if (drag === null || drag.pointer !== e.pointerId) return;
-        drag.to = dropIndex(e.clientY);
-        items.forEach((it, j) => it.li.classList.toggle('drop-target', j === drag?.to && j !== drag.from));
-      });
-      const end = (e: PointerEvent): void => {
-        if (drag === null || drag.pointer !== e.pointerId) return;
-        const d = drag;
-        drag = null;
-        items.forEach((it) => it.li.classList.remove('drop-target', 'dragging'));
-        if (d.to !== d.from) dispatch({ type: 'move', from: d.from, to: d.to }, true, { index: d.to, what: 'item' });
-      };
-      grip.addEventListener('pointerup', end);
-      grip.addEventListener('pointercancel', end);
-      return { li, formula, title };
-    });
-    replace(list, ...items.map((it) => it.li));
-    if (k === 0) list.append(h('li', { class: 'op-empty' }, msg.t('empty')));
-    if (focus !== undefined && focus.index >= 0) {
-      const it = items[focus.index];
-      if (it !== undefined) {
-        const btn = focus.what === 'item' ? null : it.li.querySelector<HTMLButtonElement>(`button[data-act="${focus.what}"]`);
-        if (btn !== null && !btn.disabled) btn.focus();
-        else it.li.focus();
-      }
-    }
-  }
-
-  function dropIndex(clientY: number): number {
-    let to = 0;
-    items.forEach((it, j) => {
-      const r = it.li.getBoundingClientRect();
-      if (clientY > r.top + r.height / 2) to = j;
-    });
-    const first = items[0]?.li.getBoundingClientRect();
-    if (first !== undefined && clientY < first.top + first.height / 2) to = 0;
-    return to;
+  function buildList(focus?: StackFocus): void {
+    stackList.build(state.p.stack, focus);
   }
 
   function recompute(): void {
@@ -395,7 +324,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   function refreshProduct(): void {
     const k = state.p.stack.length;
-    items.forEach((it, i) => {
+    stackList.items.forEach((it, i) => {
       const op = state.p.stack[i];
       const m = mats[i];
       if (op === undefined || m === undefined) return;
@@ -545,7 +474,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     c.restore();
   }
 
-  function dispatch(a: Action, structural = true, focus?: { index: number; what: 'up' | 'down' | 'item' }): void {
+  function dispatch(a: Action, structural = true, focus?: StackFocus): void {
     const before = state;
     state = reduce(state, a);
     if (state.p === before.p) return;

@@ -1,0 +1,79 @@
+// The pure side of an operation-stack editor (the 2D and 3D composition widgets): link numbers, stack parsing and the list actions.
+
+/** A number as the link writes it: at most four decimals, no exponent, no "-0". */
+export function formatNum(v: number): string {
+  const r = Math.round(v * 1e4) / 1e4;
+  return String(r === 0 ? 0 : r);
+}
+
+/** The link's number syntax: up to three integer digits and four decimals, an optional minus. */
+export const LINK_NUM = '-?\\d{1,3}(?:\\.\\d{1,4})?';
+
+export type Parsed<T> = { ok: true; value: T } | { ok: false; reason: string };
+
+export function inRange(v: number, [lo, hi]: readonly [number, number]): boolean {
+  return v >= lo && v <= hi;
+}
+
+/** v clamped into [lo, hi]; NaN and ±∞ become 0 (an edit can never leave the link's limits). */
+export function clampTo(v: number, [lo, hi]: readonly [number, number]): number {
+  return Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : 0;
+}
+
+/**
+ * Parses "op;op;…" with a parser for one operation; "" is the empty stack. The text is bounded before it is
+ * split, so a hostile link costs nothing.
+ */
+export function parseStackWith<Op>(
+  text: string,
+  parseOp: (part: string) => { ok: true; op: Op } | { ok: false; reason: string },
+  maxOps: number,
+  maxLen = 400,
+): Parsed<Op[]> {
+  if (text === '') return { ok: true, value: [] };
+  if (text.length > maxLen) return { ok: false, reason: 'too long' };
+  const parts = text.split(';');
+  if (parts.length > maxOps) return { ok: false, reason: `at most ${maxOps} operations` };
+  const out: Op[] = [];
+  for (const p of parts) {
+    const r = parseOp(p);
+    if (!r.ok) return r;
+    out.push(r.op);
+  }
+  return { ok: true, value: out };
+}
+
+export type StackAction<Op> =
+  | { type: 'add'; op: Op }
+  | { type: 'remove'; index: number }
+  | { type: 'move'; from: number; to: number }
+  | { type: 'edit'; index: number; op: Op };
+
+/**
+ * The stack after one list action, or the same array when nothing changes (the widget compares by identity).
+ * A new factor goes on the left: it acts last, after everything already in the stack.
+ */
+export function stackAfter<Op>(ops: readonly Op[], a: StackAction<Op>, maxOps: number, coerce: (op: Op) => Op): readonly Op[] {
+  switch (a.type) {
+    case 'add':
+      return ops.length >= maxOps ? ops : [a.op, ...ops];
+    case 'remove':
+      return a.index < 0 || a.index >= ops.length ? ops : ops.filter((_, i) => i !== a.index);
+    case 'move': {
+      const { from } = a;
+      const to = Math.max(0, Math.min(ops.length - 1, a.to));
+      if (from < 0 || from >= ops.length || from === to) return ops;
+      const next = ops.slice();
+      const [op] = next.splice(from, 1);
+      if (op === undefined) return ops;
+      next.splice(to, 0, op);
+      return next;
+    }
+    case 'edit': {
+      if (a.index < 0 || a.index >= ops.length) return ops;
+      const next = ops.slice();
+      next[a.index] = coerce(a.op);
+      return next;
+    }
+  }
+}
