@@ -29,6 +29,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Verkettung in 2D',
     'transform.compose2d.summary':
       'Ein Stapel von Operationen, ihre Matrizen, das laufende Produkt und das F nach jedem Teilprodukt, Schritt für Schritt von rechts nach links, als bewegtes Objekt oder als bewegte Achsen gelesen.',
+    'transform.compose3d.title': 'Verkettung in 3D',
+    'transform.compose3d.summary':
+      'Dasselbe mit 4×4-Matrizen: Translation, Skalierung, Spiegelung an einer Koordinatenebene, Rotation um x, y, z und die drei Scherungen der Vorlesung, am F im Software-Renderer mit drehbarer Ansicht, Geistern und beiden Lesarten.',
     'transform.hierarchy.title': 'Transformationshierarchie',
     'transform.hierarchy.summary':
       'Ein Roboterarm als Szenengraph: lokale Matrix jedes Knotens, die Kette der Produkte bis zur Weltmatrix; wer den Elternknoten dreht, nimmt die Kinder mit.',
@@ -136,6 +139,9 @@ export const catalogMsg = defineMessages(
     'transform.compose2d.title': 'Composition in 2D',
     'transform.compose2d.summary':
       'A stack of operations, their matrices, the running product and the F after every partial product, step by step right to left, read as a moving object or as moving axes.',
+    'transform.compose3d.title': 'Composition in 3D',
+    'transform.compose3d.summary':
+      'The same with 4×4 matrices: translation, scaling, reflection across a coordinate plane, rotation about x, y, z and the lecture’s three shears, on an F drawn by the software renderer in an orbitable view, with ghosts and both readings.',
     'transform.hierarchy.title': 'Transformation hierarchy',
     'transform.hierarchy.summary':
       'A robot arm as a scene graph: each node’s local matrix, the chain of products up to the world matrix; turning a parent carries its children along.',
@@ -257,6 +263,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'homogeneous', title: 'transform.homogeneous.title', summary: 'transform.homogeneous.summary' },
       { id: 'compose2d', title: 'transform.compose2d.title', summary: 'transform.compose2d.summary' },
+      { id: 'compose3d', title: 'transform.compose3d.title', summary: 'transform.compose3d.summary' },
       { id: 'hierarchy', title: 'transform.hierarchy.title', summary: 'transform.hierarchy.summary' },
       { id: 'rotations', title: 'transform.rotations.title', summary: 'transform.rotations.summary' },
       { id: 'interpolate', title: 'transform.interpolate.title', summary: 'transform.interpolate.summary' },

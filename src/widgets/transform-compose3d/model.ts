@@ -1,0 +1,246 @@
+// The "Matrix composition in 3D" model: the 4×4 operation stack, its strict text form for the link, presets and pure actions.
+import type { mat4 } from 'gl-matrix';
+import { reflect3, rotate3, scale3, shear3, translate3, type Axis3, type Plane3 } from '../../core';
+import { choice, custom, defaults, type ParamValues } from '../../app/params';
+import { clampTo, formatNum, inRange, LINK_NUM, parseStackWith, stackAfter } from '../kit/opstack-model';
+
+/**
+ * One elementary transform; angles in degrees (the UI's unit). A shear H_axis tilts the named axis's column:
+ * its two numbers are the lecture's n for the other two axes in x, y, z order (Hx: n_y, n_z; Hy: n_x, n_z; Hz: n_x, n_y).
+ */
+export type Op =
+  | { k: 'T'; x: number; y: number; z: number }
+  | { k: 'S'; x: number; y: number; z: number }
+  | { k: 'R'; axis: Axis3; deg: number }
+  | { k: 'M'; plane: Plane3 }
+  | { k: 'H'; axis: Axis3; a: number; b: number };
+
+export type OpKind = 'T' | 'S' | 'Rx' | 'Ry' | 'Rz' | 'Mxy' | 'Myz' | 'Mxz' | 'Hx' | 'Hy' | 'Hz';
+export const OP_KINDS: readonly OpKind[] = ['T', 'S', 'Rx', 'Ry', 'Rz', 'Mxy', 'Myz', 'Mxz', 'Hx', 'Hy', 'Hz'];
+
+export const MAX_OPS = 10;
+/** The allowed ranges (the sliders' ranges and the parser's limits). */
+export const LIMITS = {
+  T: [-10, 10],
+  S: [-5, 5],
+  R: [-360, 360],
+  H: [-5, 5],
+} as const;
+
+/** The two axes whose coordinates a shear H_axis changes, in x, y, z order (the names of its two numbers). */
+export function shearTargets(axis: Axis3): [Axis3, Axis3] {
+  if (axis === 'x') return ['y', 'z'];
+  if (axis === 'y') return ['x', 'z'];
+  return ['x', 'y'];
+}
+
+export function opMatrix(op: Op): mat4 {
+  switch (op.k) {
+    case 'T':
+      return translate3(op.x, op.y, op.z);
+    case 'S':
+      return scale3(op.x, op.y, op.z);
+    case 'R':
+      return rotate3(op.axis, (op.deg * Math.PI) / 180);
+    case 'M':
+      return reflect3(op.plane);
+    case 'H':
+      return shear3(op.axis, op.a, op.b);
+  }
+}
+
+export function kindOf(op: Op): OpKind {
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return op.k;
+    case 'R':
+      return `R${op.axis}`;
+    case 'M':
+      return `M${op.plane}`;
+    case 'H':
+      return `H${op.axis}`;
+  }
+}
+
+/** A fresh operation of a kind, with values that show something. */
+export function newOp(kind: OpKind): Op {
+  switch (kind) {
+    case 'T':
+      return { k: 'T', x: 2, y: 0, z: 1 };
+    case 'S':
+      return { k: 'S', x: 1.5, y: 1, z: 1 };
+    case 'Rx':
+    case 'Ry':
+    case 'Rz':
+      return { k: 'R', axis: axisOf(kind[1]), deg: 30 };
+    case 'Mxy':
+    case 'Myz':
+    case 'Mxz':
+      return { k: 'M', plane: kind.slice(1) as Plane3 };
+    case 'Hx':
+    case 'Hy':
+    case 'Hz':
+      return { k: 'H', axis: axisOf(kind[1]), a: 0.5, b: 0 };
+  }
+}
+
+function axisOf(c: string | undefined): Axis3 {
+  return c === 'y' ? 'y' : c === 'z' ? 'z' : 'x';
+}
+
+export { formatNum };
+
+export function formatOp(op: Op): string {
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return `${op.k}(${formatNum(op.x)},${formatNum(op.y)},${formatNum(op.z)})`;
+    case 'R':
+      return `R${op.axis}(${formatNum(op.deg)})`;
+    case 'M':
+      return `M${op.plane}`;
+    case 'H':
+      return `H${op.axis}(${formatNum(op.a)},${formatNum(op.b)})`;
+  }
+}
+
+/** "T(2,0,1);Ry(45);S(1,2,1)": the product M1·M2·M3 written left to right. */
+export function formatStack(ops: readonly Op[]): string {
+  return ops.map(formatOp).join(';');
+}
+
+const NUM = LINK_NUM;
+const OP_RE = new RegExp(
+  `^(?:([TS])\\((${NUM}),(${NUM}),(${NUM})\\)|R([xyz])\\((${NUM})\\)|M(xy|yz|xz)|H([xyz])\\((${NUM}),(${NUM})\\))$`,
+);
+
+/** Parses one operation; the whole text must match, numbers must lie in LIMITS. */
+export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
+  const m = OP_RE.exec(text);
+  if (m === null)
+    return { ok: false, reason: `"${text.slice(0, 20)}" is no operation (T(x,y,z), S(x,y,z), Rx(deg), Ry, Rz, Mxy, Myz, Mxz, Hx(a,b), Hy, Hz)` };
+  const [, ts, a, b, c, raxis, deg, plane, haxis, ha, hb] = m;
+  if (ts === 'T' || ts === 'S') {
+    const v = [Number(a), Number(b), Number(c)] as const;
+    if (!v.every((x) => inRange(x, LIMITS[ts]))) return { ok: false, reason: `${ts} values must lie in [${LIMITS[ts].join(', ')}]` };
+    return { ok: true, op: { k: ts, x: v[0], y: v[1], z: v[2] } };
+  }
+  if (raxis !== undefined) {
+    const d = Number(deg);
+    if (!inRange(d, LIMITS.R)) return { ok: false, reason: 'R angles must lie in [-360, 360]' };
+    return { ok: true, op: { k: 'R', axis: axisOf(raxis), deg: d } };
+  }
+  if (plane === 'xy' || plane === 'yz' || plane === 'xz') return { ok: true, op: { k: 'M', plane } };
+  if (haxis !== undefined) {
+    const x = Number(ha);
+    const y = Number(hb);
+    if (!inRange(x, LIMITS.H) || !inRange(y, LIMITS.H)) return { ok: false, reason: 'H values must lie in [-5, 5]' };
+    return { ok: true, op: { k: 'H', axis: axisOf(haxis), a: x, b: y } };
+  }
+  return { ok: false, reason: 'no operation' };
+}
+
+/** Parses a whole stack; "" is the empty stack. At most MAX_OPS operations. */
+export function parseStack(text: string): { ok: true; value: Op[] } | { ok: false; reason: string } {
+  return parseStackWith(text, parseOp, MAX_OPS);
+}
+
+export const PRESETS = {
+  // Rotation about the vertical line through (1, 0, 1): carry the pivot to the origin, turn, carry it back.
+  pivot: 'T(1,0,1);Ry(90);T(-1,0,-1)',
+  // Scaling about the F's top corner (1.2, 2, 0.4): that corner stays where it is.
+  corner: 'T(1.2,2,0.4);S(1.5,1.5,1.5);T(-1.2,-2,-0.4)',
+  // Reflection across the plane x = y: turn the plane onto the xz-plane, mirror there, turn back.
+  plane: 'Rz(45);Mxz;Rz(-45)',
+  tr: 'T(3,0,0);Rz(90)',
+  rt: 'Rz(90);T(3,0,0)',
+} as const;
+export type PresetName = keyof typeof PRESETS;
+export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
+
+function presetOps(name: PresetName): Op[] {
+  const r = parseStack(PRESETS[name]);
+  return r.ok ? r.value : [];
+}
+
+const DEFAULT_STACK = 'T(2,0,1);Ry(45);S(1.5,1,1)';
+
+export const params = {
+  stack: custom<Op[], 'stack'>(presetOrEmpty(DEFAULT_STACK), 'stack', {
+    parse: parseStack,
+    format: formatStack,
+    equals: (a, b) => formatStack(a) === formatStack(b),
+  }),
+  read: choice(['object', 'axes'], 'object', 'reading'),
+} as const;
+
+function presetOrEmpty(text: string): Op[] {
+  const r = parseStack(text);
+  return r.ok ? r.value : [];
+}
+
+export type Params = ParamValues<typeof params>;
+
+export interface State {
+  p: Params;
+}
+
+export type Action =
+  | { type: 'add'; kind: OpKind }
+  | { type: 'remove'; index: number }
+  | { type: 'move'; from: number; to: number }
+  | { type: 'edit'; index: number; op: Op }
+  | { type: 'preset'; name: PresetName }
+  | { type: 'clear' }
+  | { type: 'read'; read: 'object' | 'axes' };
+
+/** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
+export function coerceOp(op: Op): Op {
+  switch (op.k) {
+    case 'T':
+    case 'S': {
+      const l = LIMITS[op.k];
+      return { k: op.k, x: clampTo(op.x, l), y: clampTo(op.y, l), z: clampTo(op.z, l) };
+    }
+    case 'R':
+      return { k: 'R', axis: op.axis, deg: clampTo(op.deg, LIMITS.R) };
+    case 'M':
+      return op;
+    case 'H':
+      return { k: 'H', axis: op.axis, a: clampTo(op.a, LIMITS.H), b: clampTo(op.b, LIMITS.H) };
+  }
+}
+
+export function reduce(s: State, a: Action): State {
+  const ops = s.p.stack;
+  const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
+  switch (a.type) {
+    case 'add':
+      return list(stackAfter(ops, { type: 'add', op: newOp(a.kind) }, MAX_OPS, coerceOp));
+    case 'remove':
+    case 'move':
+    case 'edit':
+      return list(stackAfter(ops, a, MAX_OPS, coerceOp));
+    case 'preset':
+      return { p: { ...s.p, stack: presetOps(a.name) } };
+    case 'clear':
+      return { p: { ...s.p, stack: [] } };
+    case 'read':
+      return { p: { ...s.p, read: a.read } };
+  }
+}
+
+export function defaultsState(): State {
+  return { p: defaults(params) };
+}
+
+/**
+ * The letter F as three boxes [x0, x1] × [y0, y1] × [z0, z1] (the 2D widget's F, 0.4 deep): its front
+ * face (z = 0.4) and its reading direction show every rotation and reflection.
+ */
+export const F_BOXES: ReadonlyArray<readonly [number, number, number, number, number, number]> = [
+  [0, 0.4, 0, 2, 0, 0.4],
+  [0.4, 0.9, 0.8, 1.2, 0, 0.4],
+  [0.4, 1.2, 1.6, 2, 0, 0.4],
+];
