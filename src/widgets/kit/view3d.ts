@@ -52,7 +52,9 @@ export function inkColor(ink: Ink): string {
 
 /** The background colour of the 3D views as the framebuffer's packed value. */
 export function backgroundPacked(): number {
-  const s = cssVar('--bg-2', '#f3f4f6');
+  const raw = cssVar('--bg-2', '#f3f4f6');
+  // The minifier shortens #111111 to #111: expand the three-digit form first.
+  const s = /^#[0-9a-f]{3}$/i.test(raw) ? `#${[...raw.slice(1)].map((c) => c + c).join('')}` : raw;
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(s);
   if (m === null) return packColor(0.95, 0.95, 0.96);
   return packColor(parseInt(m[1] ?? '0', 16) / 255, parseInt(m[2] ?? '0', 16) / 255, parseInt(m[3] ?? '0', 16) / 255);

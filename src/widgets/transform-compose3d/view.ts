@@ -137,9 +137,11 @@ function det3(m: ReadonlyMat4): number {
   return a * (e * i - f * hh) - b * (d * i - f * g) + c * (d * hh - e * g);
 }
 
-/** A CSS colour variable as r, g, b in [0, 1] (hex only; the themes define hex colours). */
+/** A CSS colour variable as r, g, b in [0, 1] (hex only, #rgb or #rrggbb; the themes define hex colours). */
 function cssRGB(name: string, fallback: V3): V3 {
-  const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  const raw = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  // The minifier writes #aabbcc as #abc: expand it.
+  const v = /^#[0-9a-f]{3}$/i.test(raw) ? `#${[...raw.slice(1)].map((c) => c + c).join('')}` : raw;
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(v);
   if (m === null) return fallback;
   return [parseInt(m[1] ?? '0', 16) / 255, parseInt(m[2] ?? '0', 16) / 255, parseInt(m[3] ?? '0', 16) / 255];
@@ -203,7 +205,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let mats: mat4[] = [];
   let steps: ComposeStep<mat4>[] = [];
   const fm = fMesh();
-  const am = axesMesh(AXIS_LEN, 0.045);
+  const am = axesMesh(AXIS_LEN, 0.06);
 
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('stepPanel'));
