@@ -109,15 +109,15 @@ test.describe('composition in 3D', () => {
     // The rotation went on the left: M = Rz(90°)·T(3, 0, 0), translate first, then rotate.
     await expect(page).toHaveURL(/stack=Rz%2890%29%3BT%283%2C0%2C0%29/);
     expect(await cells(page)).toEqual(RT);
-    // (0.2, 1, 0.4) → (3.2, 1, 0.4) → (−1, 3.2, 0.4); the start pose is left empty (a dashed ghost only).
-    await expectSeen(page, [-1, 3.2, 0.4], 'front');
-    await expectSeen(page, [2, 0.2, 0.4], 'bg');
+    // The top arm's front, (1, 1.8, 0.4) → (4, 1.8, 0.4) → (−1.8, 4, 0.4); where T·R would put it stays empty.
+    await expectSeen(page, [-1.8, 4, 0.4], 'front');
+    await expectSeen(page, [1.2, 1, 0.4], 'bg');
 
-    // Reorder with the button: T(3, 0, 0)·Rz(90°) rotates first: (0.2, 1, 0.4) → (−1, 0.2, 0.4) → (2, 0.2, 0.4).
+    // Reorder with the button: T(3, 0, 0)·Rz(90°) rotates first: (1, 1.8, 0.4) → (−1.8, 1, 0.4) → (1.2, 1, 0.4).
     await page.getByRole('button', { name: 'Move M2 left in the product' }).click();
     expect(await cells(page)).toEqual(TR);
-    await expectSeen(page, [2, 0.2, 0.4], 'front');
-    await expectSeen(page, [-1, 3.2, 0.4], 'bg');
+    await expectSeen(page, [1.2, 1, 0.4], 'front');
+    await expectSeen(page, [-1.8, 4, 0.4], 'bg');
     await expect(page.locator('.live')).toContainText('top (0, 2, 0) at (1, 0, 0)');
 
     // Reorder with the keyboard: Alt+Arrow down on M1 swaps back.
@@ -125,9 +125,22 @@ test.describe('composition in 3D', () => {
     await page.keyboard.press('Alt+ArrowDown');
     await expect(page.getByRole('listitem', { name: /^M2 = Translation/ })).toBeFocused();
     expect(await cells(page)).toEqual(RT);
-    await expectSeen(page, [-1, 3.2, 0.4], 'front');
+    await expectSeen(page, [-1.8, 4, 0.4], 'front');
     await page.keyboard.press('Alt+ArrowUp');
     await expect(page.getByRole('listitem', { name: /^M1 = Translation/ })).toBeFocused();
+    expect(await cells(page)).toEqual(TR);
+
+    // Reorder by dragging the grip of M2 above M1: back to Rz(90°)·T(3, 0, 0).
+    const grip = page.locator('.op-item').nth(1).locator('.op-grip');
+    const target = await page.locator('.op-item').nth(0).boundingBox();
+    const g = await grip.boundingBox();
+    if (target === null || g === null) throw new Error('no layout');
+    await page.mouse.move(g.x + g.width / 2, g.y + g.height / 2);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
+    await page.mouse.up();
+    expect(await cells(page)).toEqual(RT);
+    await page.getByRole('button', { name: 'Move M2 left in the product' }).click();
     expect(await cells(page)).toEqual(TR);
 
     // The link reproduces the stack in a fresh page.
@@ -138,7 +151,7 @@ test.describe('composition in 3D', () => {
     await other.goto(url);
     await expect(other.getByTestId('product-cells')).toBeVisible({ timeout: 15_000 });
     expect(await cells(other)).toEqual(TR);
-    await expectSeen(other, [2, 0.2, 0.4], 'front');
+    await expectSeen(other, [1.2, 1, 0.4], 'front');
     await other.close();
   });
 
@@ -204,4 +217,22 @@ test.describe('composition in 3D', () => {
     await expect(page.locator('.op-item')).toHaveCount(3);
     await expect(page.getByRole('listitem', { name: /^M1 = Translation \(2, 0, 1\)/ })).toBeVisible();
   });
+});
+
+test('presenter mode redraws the 3D view on the projection theme’s dark background; → and Home step', async ({ page }) => {
+  await page.emulateMedia({ colorScheme: 'light', reducedMotion: 'reduce' });
+  await page.goto('/#/transform/compose3d?stack=T(3,0,0);Rz(90)');
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  const canvas = page.locator('.tf3d .view3d canvas');
+  await expect(canvas).toBeVisible({ timeout: 15_000 });
+  const corner = (): Promise<number[]> =>
+    canvas.evaluate((c) => Array.from((c as HTMLCanvasElement).getContext('2d')?.getImageData(3, 3, 1, 1).data ?? []));
+  expect(await corner()).toEqual([243, 244, 246, 255]);
+  await page.locator('body').press('p');
+  await expect(page.locator('html')).toHaveClass(/presenter/);
+  await expect.poll(corner).toEqual([17, 17, 17, 255]);
+  await page.keyboard.press('Home');
+  await expect(page.locator('.step-text')).toHaveText(/^No factor yet/);
+  await page.keyboard.press('ArrowRight');
+  await expect(page.locator('.step-text')).toContainText('M2 = Rotation about the z-axis 90° acts');
 });
