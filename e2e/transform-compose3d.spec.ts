@@ -3,7 +3,7 @@ import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
 
 // The view's start camera (src/widgets/transform-compose3d/view.ts CAMERA, kit/view3d.ts: 45° field of view, aspect 4:3).
-const CAM = { yaw: 0.6, pitch: 0.4, dist: 11, center: [1.2, 1, 0.5] };
+const CAM = { yaw: 0.6, pitch: 0.4, dist: 9.5, center: [1.2, 1.2, 0.5] };
 
 type Kind = 'front' | 'back' | 'side' | 'bg' | 'other';
 
@@ -64,6 +64,11 @@ async function expectSeen(page: Page, p: [number, number, number], kind: Kind): 
   await expect.poll(async () => (await seen(page, p))[kind], { message: `${kind} at (${p.join(', ')})` }).toBeGreaterThanOrEqual(15);
 }
 
+/** Hardly a pixel of this kind around p (ghost lines and axes may pass there, the F itself is gone). */
+async function expectAbsent(page: Page, p: [number, number, number], kind: Kind): Promise<void> {
+  await expect.poll(async () => (await seen(page, p))[kind], { message: `no ${kind} at (${p.join(', ')})` }).toBeLessThanOrEqual(2);
+}
+
 async function cells(page: Page): Promise<string[][]> {
   return page.getByTestId('product-cells').locator('tr').evaluateAll((trs) =>
     trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
@@ -111,13 +116,13 @@ test.describe('composition in 3D', () => {
     expect(await cells(page)).toEqual(RT);
     // The top arm's front, (1, 1.8, 0.4) → (4, 1.8, 0.4) → (−1.8, 4, 0.4); where T·R would put it stays empty.
     await expectSeen(page, [-1.8, 4, 0.4], 'front');
-    await expectSeen(page, [1.2, 1, 0.4], 'bg');
+    await expectAbsent(page, [1.2, 1, 0.4], 'front');
 
     // Reorder with the button: T(3, 0, 0)·Rz(90°) rotates first: (1, 1.8, 0.4) → (−1.8, 1, 0.4) → (1.2, 1, 0.4).
     await page.getByRole('button', { name: 'Move M2 left in the product' }).click();
     expect(await cells(page)).toEqual(TR);
     await expectSeen(page, [1.2, 1, 0.4], 'front');
-    await expectSeen(page, [-1.8, 4, 0.4], 'bg');
+    await expectAbsent(page, [-1.8, 4, 0.4], 'front');
     await expect(page.locator('.live')).toContainText('top (0, 2, 0) at (1, 0, 0)');
 
     // Reorder with the keyboard: Alt+Arrow down on M1 swaps back.
@@ -164,7 +169,7 @@ test.describe('composition in 3D', () => {
     // Rz(90°) acts first: (0.2, 1, 0.4) → (−1, 0.2, 0.4).
     await expect(page.locator('.step-text')).toContainText('M2 = Rotation about the z-axis 90° acts');
     await expectSeen(page, [-1, 0.2, 0.4], 'front');
-    await expectSeen(page, [0.2, 1, 0.4], 'bg');
+    await expectAbsent(page, [0.2, 1, 0.4], 'front');
     await page.getByRole('button', { name: 'Step forward', exact: true }).click();
     await expectSeen(page, [2, 0.2, 0.4], 'front');
 

@@ -42,6 +42,8 @@ export const msg = defineMessages(
       'Eine neue Operation wird von links an das Produkt multipliziert: Sie wirkt nach allen anderen. Umordnen durch Ziehen am Griff ⠿, mit den Pfeil-Knöpfen oder mit Alt+Pfeil hoch/runter.',
     shearHint:
       'Scherung wie in der Vorlesung: Die Spalte der genannten Achse kippt. Hx(n_y, n_z): y′ = y + n_y·x, z′ = z + n_z·x; Hy(n_x, n_z): x′ = x + n_x·y, z′ = z + n_z·y; Hz(n_x, n_y): x′ = x + n_x·z, y′ = y + n_y·z.',
+    watchRy:
+      'In der Zusammenfassung ist die Matrix der Rotation um die y-Achse über mehrere Zeilen zerrissen. Richtig ist R_y(φ) = [[cos φ, 0, sin φ, 0], [0, 1, 0, 0], [−sin φ, 0, cos φ, 0], [0, 0, 0, 1]]: Das Minus steht hier unten links, anders als bei R_x und R_z, weil z × x = y gilt.',
     preset: 'Vorlage',
     p_pivot: 'Rotation um die senkrechte Achse durch (1, 0, 1): T·R·T⁻¹',
     p_corner: 'Skalierung um die Ecke (1.2, 2, 0.4)',
@@ -116,6 +118,8 @@ export const msg = defineMessages(
       'A new operation is multiplied onto the product from the left: it acts after all the others. Reorder by dragging the grip ⠿, with the arrow buttons or with Alt+Arrow up/down.',
     shearHint:
       'Shear as in the lecture: the named axis’s column tilts. Hx(n_y, n_z): y′ = y + n_y·x, z′ = z + n_z·x; Hy(n_x, n_z): x′ = x + n_x·y, z′ = z + n_z·y; Hz(n_x, n_y): x′ = x + n_x·z, y′ = y + n_y·z.',
+    watchRy:
+      'In the lecture summary the matrix of the rotation about the y-axis is split over several lines. It is R_y(φ) = [[cos φ, 0, sin φ, 0], [0, 1, 0, 0], [−sin φ, 0, cos φ, 0], [0, 0, 0, 1]]: the minus sits in the lower left here, unlike R_x and R_z, because z × x = y.',
     preset: 'Preset',
     p_pivot: 'Rotation about the vertical axis through (1, 0, 1): T·R·T⁻¹',
     p_corner: 'Scaling about the corner (1.2, 2, 0.4)',

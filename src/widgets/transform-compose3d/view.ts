@@ -9,7 +9,7 @@ import { h, replace } from '../kit/dom';
 import { ParamControls, SliderField } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
+import { MessageArea, watchOut } from '../kit/message';
 import { OpStackList, type StackFocus } from '../kit/opstack';
 import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
@@ -37,7 +37,7 @@ import {
 type MsgKey = Parameters<typeof msg.t>[0];
 
 /** The orbit camera's start (the e2e spec projects world points with the same numbers). */
-export const CAMERA = { yaw: 0.6, pitch: 0.4, dist: 11, center: [1.2, 1, 0.5] as V3 };
+export const CAMERA = { yaw: 0.6, pitch: 0.4, dist: 9.5, center: [1.2, 1.2, 0.5] as V3 };
 const AXIS_LEN = 4;
 
 // Scratch of one frame (nothing allocated per frame but the overlay's own calls).
@@ -304,6 +304,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           fullNote,
           h('p', { class: 'hint' }, msg.t('addHint')),
           h('p', { class: 'hint' }, msg.t('shearHint')),
+          watchOut(msg.t('watchRy')),
           h('div', { class: 'button-row' }, presetSel, presetBtn),
         ),
         h(
