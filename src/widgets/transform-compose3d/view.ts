@@ -263,11 +263,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const legend = h(
     'p',
     { class: 'tf3d-legend' },
-    h('span', { class: 'tf3d-swatch tf3d-front', 'aria-hidden': 'true' }),
-    msg.t('legendFront'),
-    h('span', { class: 'tf3d-swatch tf3d-back', 'aria-hidden': 'true' }),
-    msg.t('legendBack'),
-    h('span', {}, ` ${msg.t('legendNote')}`),
+    h('span', { class: 'tf3d-key' }, h('span', { class: 'tf3d-swatch tf3d-front', 'aria-hidden': 'true' }), msg.t('legendFront')),
+    h('span', { class: 'tf3d-key' }, h('span', { class: 'tf3d-swatch tf3d-back', 'aria-hidden': 'true' }), msg.t('legendBack')),
+    h('span', {}, msg.t('legendNote')),
   );
 
   host.append(
