@@ -241,3 +241,35 @@ test('presenter mode redraws the 3D view on the projection theme’s dark backgr
   await page.keyboard.press('ArrowRight');
   await expect(page.locator('.step-text')).toContainText('M2 = Rotation about the z-axis 90° acts');
 });
+
+/** Pixels of the F's front colour in the whole 3D view. */
+async function frontPixels(page: Page): Promise<number> {
+  return page.locator('.tf3d .view3d canvas').evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const r = d[i] ?? 0;
+      const g = d[i + 1] ?? 0;
+      const b = d[i + 2] ?? 0;
+      if (r > 90 && r > 1.5 * g && b < 40) n++;
+    }
+    return n;
+  });
+}
+
+test('a far translation stays in the picture (the camera backs off); + and − zoom the focused view', async ({ page }) => {
+  await english(page, '/#/transform/compose3d?stack=T(10,0,0)');
+  // Without moving back only a sliver of the F at x = 10 shows (about 90 front pixels, fitted about 1800).
+  await expect.poll(() => frontPixels(page)).toBeGreaterThan(800);
+  const fitted = await frontPixels(page);
+  // Zoom out: the F shrinks; zoom back in: it grows again (the camera looks at the fixed centre, so the
+  // fitted F near the edge of the picture is the most that zooming in keeps in view).
+  const canvas = page.locator('.tf3d .view3d canvas');
+  await canvas.focus();
+  for (let i = 0; i < 3; i++) await canvas.press('-');
+  await expect.poll(() => frontPixels(page)).toBeLessThan(fitted * 0.8);
+  const small = await frontPixels(page);
+  for (let i = 0; i < 3; i++) await canvas.press('+');
+  await expect.poll(() => frontPixels(page)).toBeGreaterThan(small * 1.2);
+});

@@ -57,7 +57,11 @@ export function backgroundPacked(): number {
   const s = /^#[0-9a-f]{3}$/i.test(raw) ? `#${[...raw.slice(1)].map((c) => c + c).join('')}` : raw;
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(s);
   if (m === null) return packColor(0.95, 0.95, 0.96);
-  return packColor(parseInt(m[1] ?? '0', 16) / 255, parseInt(m[2] ?? '0', 16) / 255, parseInt(m[3] ?? '0', 16) / 255);
+  return packColor(
+    parseInt(m[1] ?? '0', 16) / 255,
+    parseInt(m[2] ?? '0', 16) / 255,
+    parseInt(m[3] ?? '0', 16) / 255,
+  );
 }
 
 /** Device pixels per CSS pixel for a canvas this wide: the screen's ratio, capped so a frame stays cheap. */
@@ -100,7 +104,19 @@ export class View3D {
   private fixedCamera: Camera | null = null;
   private cssW = 320;
   private cssH = 240;
-  private drag: { id: string | null; x: number; y: number; yaw: number; pitch: number; pointer: number } | null = null;
+  private drag: {
+    id: string | null;
+    x: number;
+    y: number;
+    yaw: number;
+    pitch: number;
+    pointer: number;
+  } | null = null;
+  /** Touch points on the canvas, for the two-finger pinch (zoom). */
+  private readonly touches = new Map<number, { x: number; y: number }>();
+  private pinch: { span: number; dist: number } | null = null;
+  /** The start distance: zoom stays within a quarter and four times it. */
+  private readonly dist0: number;
   private readonly ro: ResizeObserver | null;
   private readonly onTheme = (): void => this.redraw();
   draw: (fb: Framebuffer, camera: Camera, overlay: Overlay) => void = () => {};
@@ -110,24 +126,42 @@ export class View3D {
     this.yaw = opts.yaw ?? 0.7;
     this.pitch = opts.pitch ?? 0.45;
     this.dist = opts.dist ?? 12;
+    this.dist0 = this.dist;
     this.center = opts.center ?? [0, 0, 0];
     this.aspect = opts.aspect ?? 4 / 3;
-    this.canvas = h('canvas', { role: 'img', 'aria-label': opts.label, tabindex: opts.fixed === true ? undefined : 0 });
+    this.canvas = h('canvas', {
+      role: 'img',
+      'aria-label': opts.label,
+      tabindex: opts.fixed === true ? undefined : 0,
+    });
     this.layer = h('div', { class: 'view3d-handles' });
     this.el = h('div', { class: 'view3d' }, this.canvas, this.layer);
     if (opts.fixed !== true) {
       this.canvas.addEventListener('pointerdown', (e) => this.down(e, null));
       this.canvas.addEventListener('keydown', (e) => this.orbitKey(e));
+      // Ctrl + wheel (a trackpad's pinch arrives so too) zooms; a plain wheel keeps scrolling the page.
+      this.canvas.addEventListener(
+        'wheel',
+        (e) => {
+          if (!e.ctrlKey && !e.metaKey) return;
+          e.preventDefault();
+          this.zoomBy(Math.exp(e.deltaY * 0.002));
+        },
+        { passive: false },
+      );
     }
     this.canvas.addEventListener('pointermove', (e) => this.move(e));
-    this.canvas.addEventListener('pointerup', () => (this.drag = null));
-    this.canvas.addEventListener('pointercancel', () => (this.drag = null));
+    this.canvas.addEventListener('pointerup', (e) => this.up(e));
+    this.canvas.addEventListener('pointercancel', (e) => this.up(e));
     window.addEventListener('cgc-theme', this.onTheme);
     // Redraw only when the width changed: the canvas keeps its aspect through CSS (width 100%, height auto),
     // so a redraw never changes the layout and cannot feed back into the observer.
-    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
-      if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
-    }) : null;
+    this.ro =
+      typeof ResizeObserver === 'function'
+        ? new ResizeObserver(() => {
+            if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
+          })
+        : null;
     this.ro?.observe(this.el);
   }
 
@@ -143,7 +177,10 @@ export class View3D {
       this.center[1] + this.dist * Math.sin(this.pitch),
       this.center[2] + this.dist * cp * Math.cos(this.yaw),
     ];
-    return { view: lookAt(eye, this.center, [0, 1, 0]).view, projection: perspective(Math.PI / 4, this.aspect, 0.1, 200) };
+    return {
+      view: lookAt(eye, this.center, [0, 1, 0]).view,
+      projection: perspective(Math.PI / 4, this.aspect, 0.1, 200),
+    };
   }
 
   private camera(): Camera {
@@ -162,7 +199,12 @@ export class View3D {
     for (const hd of hs) {
       let b = this.buttons.get(hd.id);
       if (b === undefined) {
-        b = h('button', { type: 'button', class: `handle3 ink-${hd.ink}`, 'data-handle': hd.id, title: this.opts.handleHelp });
+        b = h('button', {
+          type: 'button',
+          class: `handle3 ink-${hd.ink}`,
+          'data-handle': hd.id,
+          title: this.opts.handleHelp,
+        });
         const id = hd.id;
         b.addEventListener('pointerdown', (e) => this.down(e, id));
         b.addEventListener('pointermove', (e) => this.move(e));
@@ -198,19 +240,78 @@ export class View3D {
     else if (e.key === 'ArrowRight') this.yaw += s;
     else if (e.key === 'ArrowUp') this.pitch = Math.min(1.5, this.pitch + s);
     else if (e.key === 'ArrowDown') this.pitch = Math.max(-1.5, this.pitch - s);
+    else if (e.key === '+' || e.key === '=') return this.keyZoom(e, 1 / 1.15);
+    else if (e.key === '-' || e.key === '_') return this.keyZoom(e, 1.15);
     else return;
     e.preventDefault();
     e.stopPropagation();
     this.redraw();
   }
 
+  private keyZoom(e: KeyboardEvent, factor: number): void {
+    e.preventDefault();
+    e.stopPropagation();
+    this.zoomBy(factor);
+  }
+
+  /** Moves the orbit camera nearer (factor < 1) or farther, within a quarter and four times the start. */
+  zoomBy(factor: number): void {
+    if (!(factor > 0)) return;
+    this.setDistance(this.dist * factor);
+  }
+
+  /** The orbit camera's distance from the centre, clamped as in zoomBy; redraws unless told not to. */
+  setDistance(d: number, redraw = true): void {
+    if (!Number.isFinite(d)) return;
+    const next = Math.min(this.dist0 * 4, Math.max(this.dist0 / 4, d));
+    if (next === this.dist) return;
+    this.dist = next;
+    if (redraw) this.redraw();
+  }
+
+  get distance(): number {
+    return this.dist;
+  }
+
   private down(e: PointerEvent, id: string | null): void {
     e.preventDefault();
+    if (id === null && e.pointerType === 'touch') {
+      this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      if (this.touches.size === 2) {
+        // A second finger: pinch instead of orbit.
+        this.drag = null;
+        this.pinch = { span: this.span(), dist: this.dist };
+        (e.currentTarget as Element).setPointerCapture?.(e.pointerId);
+        return;
+      }
+    }
     (e.currentTarget as Element).setPointerCapture?.(e.pointerId);
     this.drag = { id, x: e.clientX, y: e.clientY, yaw: this.yaw, pitch: this.pitch, pointer: e.pointerId };
   }
 
+  private span(): number {
+    const [a, b] = [...this.touches.values()];
+    return a === undefined || b === undefined ? 0 : Math.hypot(a.x - b.x, a.y - b.y);
+  }
+
+  private up(e: PointerEvent): void {
+    this.drag = null;
+    this.touches.delete(e.pointerId);
+    if (this.touches.size < 2) this.pinch = null;
+  }
+
   private move(e: PointerEvent): void {
+    const t = this.touches.get(e.pointerId);
+    if (t !== undefined) {
+      t.x = e.clientX;
+      t.y = e.clientY;
+      const p = this.pinch;
+      if (p !== null) {
+        const span = this.span();
+        if (span > 0 && p.span > 0) this.setDistance((p.dist * p.span) / span);
+        return;
+      }
+    }
     const d = this.drag;
     if (d === null || d.pointer !== e.pointerId) return;
     if (d.id === null) {

@@ -57,7 +57,8 @@ export const msg = defineMessages(
     cellsCaption: 'M zeilenweise (wie die Vorlesung sie schreibt)',
     cell: 'Zeile {r}, Spalte {c}',
     stepNone: 'Noch kein Faktor: die Einheitsmatrix, das F in Ausgangslage.',
-    stepObject: '{i} von {k} Faktoren: {op} wirkt; das F hat die letzten {i} Faktoren von rechts nach links durchlaufen.',
+    stepObject:
+      '{i} von {k} Faktoren: {op} wirkt; das F hat die letzten {i} Faktoren von rechts nach links durchlaufen.',
     stepAxes: '{i} von {k} Faktoren: {op} bewegt die Achsen; das F sitzt in den bewegten Achsen.',
     convention:
       'Konvention: Spaltenvektoren, p′ = M·p. Im Produkt M = M₁·M₂·…·Mₖ wirkt der letzte Faktor zuerst. gl-matrix speichert spaltenweise: m[0] … m[3] ist die erste Spalte, die Verschiebung steht in m[12], m[13], m[14].',
@@ -70,7 +71,8 @@ export const msg = defineMessages(
     singular: 'det M = 0: Das F fällt in eine Ebene, eine Gerade oder einen Punkt, M hat keine Inverse.',
     canvasLabel:
       'Das F nach dem aktuellen Teilprodukt, vom Software-Renderer gezeichnet, mit den Weltachsen x (rot), y (grün), z (blau); gestrichelte Geister zeigen die vorigen Schritte. Ziehen oder Pfeiltasten drehen die Ansicht.',
-    viewHint: 'Ansicht drehen: ziehen, oder die Zeichnung fokussieren und die Pfeiltasten drücken (mit Umschalt schneller).',
+    viewHint:
+      'Ansicht drehen: ziehen, oder die Zeichnung fokussieren und die Pfeiltasten drücken (mit Umschalt schneller); zoomen mit + und −, Strg + Mausrad oder zwei Fingern.',
     legendFront: 'Vorderseite des F (z = 0.4)',
     legendBack: 'Rückseite (z = 0)',
     legendNote: 'Nach einer Spiegelung zeigt das F die Rückseite oder liest sich verkehrt herum.',
@@ -137,8 +139,7 @@ export const msg = defineMessages(
     stepAxes: '{i} of {k} factors: {op} moves the axes; the F sits in the moved axes.',
     convention:
       'Convention: column vectors, p′ = M·p. In the product M = M₁·M₂·…·Mₖ the last factor acts first. gl-matrix stores column by column: m[0] … m[3] is the first column, the translation sits in m[12], m[13], m[14].',
-    readObjectNote:
-      'Fixed axes: the product is read right to left. Mₖ moves the F first, M₁ last.',
+    readObjectNote: 'Fixed axes: the product is read right to left. Mₖ moves the F first, M₁ last.',
     readAxesNote:
       'Moving axes: the same product read left to right. M₁ moves the coordinate frame (x′, y′, z′), M₂ acts in the frame already moved, and so on; at the end the F is drawn in the last frame. Both readings end in the same picture.',
     empty: 'No operations: M is the identity.',
@@ -146,7 +147,8 @@ export const msg = defineMessages(
     singular: 'det M = 0: the F collapses into a plane, a line or a point, and M has no inverse.',
     canvasLabel:
       'The F after the current partial product, drawn by the software renderer, with the world axes x (red), y (green), z (blue); dashed ghosts show the earlier steps. Drag or use the arrow keys to turn the view.',
-    viewHint: 'Turn the view: drag, or focus the picture and press the arrow keys (with Shift for larger steps).',
+    viewHint:
+      'Turn the view: drag, or focus the picture and press the arrow keys (with Shift for larger steps); zoom with + and −, Ctrl + wheel or two fingers.',
     legendFront: 'Front of the F (z = 0.4)',
     legendBack: 'Back (z = 0)',
     legendNote: 'After a reflection the F shows its back or reads backwards.',

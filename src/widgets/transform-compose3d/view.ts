@@ -3,7 +3,7 @@
 import type { mat4, ReadonlyMat4 } from 'gl-matrix';
 import { compose3Steps, mat4Rows, type ComposeStep } from '../../core';
 import { fmt } from '../../app/i18n';
-import { render, type Camera } from '../../render/pipeline';
+import { projectPoint, render, type Camera } from '../../render/pipeline';
 import type { Framebuffer } from '../../render/framebuffer';
 import { h, replace } from '../kit/dom';
 import { ParamControls, SliderField } from '../kit/controls';
@@ -131,9 +131,15 @@ function applyInto(m: ReadonlyMat4, x: number, y: number, z: number, out: V3): V
 }
 
 function det3(m: ReadonlyMat4): number {
-  const a = m[0] ?? 0, b = m[4] ?? 0, c = m[8] ?? 0;
-  const d = m[1] ?? 0, e = m[5] ?? 0, f = m[9] ?? 0;
-  const g = m[2] ?? 0, hh = m[6] ?? 0, i = m[10] ?? 0;
+  const a = m[0] ?? 0,
+    b = m[4] ?? 0,
+    c = m[8] ?? 0;
+  const d = m[1] ?? 0,
+    e = m[5] ?? 0,
+    f = m[9] ?? 0;
+  const g = m[2] ?? 0,
+    hh = m[6] ?? 0,
+    i = m[10] ?? 0;
   return a * (e * i - f * hh) - b * (d * i - f * g) + c * (d * hh - e * g);
 }
 
@@ -250,7 +256,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ...PRESET_NAMES.map((p) => h('option', { value: p }, msg.t(`p_${p}`))),
   );
   const presetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('loadPreset'));
-  presetBtn.addEventListener('click', () => dispatch({ type: 'preset', name: presetSel.value as PresetName }));
+  presetBtn.addEventListener('click', () =>
+    dispatch({ type: 'preset', name: presetSel.value as PresetName }),
+  );
   const clearBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('clear'));
   clearBtn.addEventListener('click', () => dispatch({ type: 'clear' }));
   const fullNote = h('p', { class: 'hint', 'aria-live': 'polite' });
@@ -263,8 +271,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const legend = h(
     'p',
     { class: 'tf3d-legend' },
-    h('span', { class: 'tf3d-key' }, h('span', { class: 'tf3d-swatch tf3d-front', 'aria-hidden': 'true' }), msg.t('legendFront')),
-    h('span', { class: 'tf3d-key' }, h('span', { class: 'tf3d-swatch tf3d-back', 'aria-hidden': 'true' }), msg.t('legendBack')),
+    h(
+      'span',
+      { class: 'tf3d-key' },
+      h('span', { class: 'tf3d-swatch tf3d-front', 'aria-hidden': 'true' }),
+      msg.t('legendFront'),
+    ),
+    h(
+      'span',
+      { class: 'tf3d-key' },
+      h('span', { class: 'tf3d-swatch tf3d-back', 'aria-hidden': 'true' }),
+      msg.t('legendBack'),
+    ),
     h('span', {}, msg.t('legendNote')),
   );
 
@@ -281,7 +299,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         controls.el,
         readNote,
-        h('div', { class: 'button-row' }, savePngButton(view.canvas, () => 'composition-3d.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(view.canvas, () => 'composition-3d.png'),
+        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('stepPanel') },
@@ -334,17 +356,23 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       case 'T':
       case 'S': {
         const [lo, hi] = LIMITS[op.k];
-        const names = op.k === 'T' ? (['f_tx', 'f_ty', 'f_tz'] as const) : (['f_sx', 'f_sy', 'f_sz'] as const);
-        return (['x', 'y', 'z'] as const).map((c, j) =>
-          new SliderField(label(names[j] ?? 'f_tx'), lo, hi, 0.1, op[c], (v) => {
-            const cur = current();
-            if (cur.k === 'T' || cur.k === 'S') edit({ ...cur, [c]: v });
-          }).el,
+        const names =
+          op.k === 'T' ? (['f_tx', 'f_ty', 'f_tz'] as const) : (['f_sx', 'f_sy', 'f_sz'] as const);
+        return (['x', 'y', 'z'] as const).map(
+          (c, j) =>
+            new SliderField(label(names[j] ?? 'f_tx'), lo, hi, 0.1, op[c], (v) => {
+              const cur = current();
+              if (cur.k === 'T' || cur.k === 'S') edit({ ...cur, [c]: v });
+            }).el,
         );
       }
       case 'R': {
         const axis = op.axis;
-        return [new SliderField(label('f_deg'), LIMITS.R[0], LIMITS.R[1], 1, op.deg, (v) => edit({ k: 'R', axis, deg: v })).el];
+        return [
+          new SliderField(label('f_deg'), LIMITS.R[0], LIMITS.R[1], 1, op.deg, (v) =>
+            edit({ k: 'R', axis, deg: v }),
+          ).el,
+        ];
       }
       case 'H': {
         const [u, w] = shearTargets(op.axis);
@@ -371,6 +399,33 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     });
     mats = got?.ms ?? [];
     steps = got?.steps ?? [];
+    fitView();
+  }
+
+  /**
+   * Moves the camera back (never nearer: the user's zoom stays) until every state of the F lies inside the
+   * picture: far translations and big scalings would otherwise leave it.
+   */
+  function fitView(): void {
+    const start = view.distance;
+    for (let tries = 0; tries < 16 && !allInView(view.orbitCamera()); tries++) {
+      const before = view.distance;
+      view.setDistance(before * 1.15, false);
+      if (view.distance === before) break; // as far as the zoom goes
+    }
+    if (view.distance !== start) view.redraw();
+  }
+
+  function allInView(cam: Camera): boolean {
+    for (const st of steps) {
+      for (let c = 0; c < 8; c++) {
+        applyInto(st.product, c & 1 ? 1.2 : 0, c & 2 ? 2 : 0, c & 4 ? F_DEPTH : 0, p0);
+        // On a 2×2 "screen" the picture spans -0.5 … 1.5 in both directions.
+        const q = projectPoint(cam, p0, 2, 2);
+        if (q === null || q[0] < -0.5 || q[0] > 1.5 || q[1] < -0.5 || q[1] > 1.5) return false;
+      }
+    }
+    return true;
   }
 
   function productTex(): string {
@@ -393,7 +448,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       if (op === undefined || m === undefined) return;
       it.title.textContent = `M${i + 1} = ${opText(op)} · ${roleOf(i, k)}`;
       it.formula.set(`M_{${i + 1}} = ${opTex(op)} = ${texMatrix(mat4Rows(m))}`);
-      it.li.setAttribute('aria-label', msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }));
+      it.li.setAttribute(
+        'aria-label',
+        msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }),
+      );
     });
     productFormula.set(productTex());
     const final = steps[steps.length - 1]?.product;
@@ -402,7 +460,21 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         cellsTable,
         h('caption', {}, msg.t('cellsCaption')),
         ...mat4Rows(final).map((r, ri) =>
-          h('tr', {}, ...r.map((v, ci) => h('td', { 'aria-label': `${msg.t('cell', { r: ri + 1, c: ci + 1 })}: ${fmt(v)}`, 'data-r': ri, 'data-c': ci }, fmt(v)))),
+          h(
+            'tr',
+            {},
+            ...r.map((v, ci) =>
+              h(
+                'td',
+                {
+                  'aria-label': `${msg.t('cell', { r: ri + 1, c: ci + 1 })}: ${fmt(v)}`,
+                  'data-r': ri,
+                  'data-c': ci,
+                },
+                fmt(v),
+              ),
+            ),
+          ),
         ),
       );
       const det = det3(final);
@@ -492,7 +564,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     }
     for (let i = 0; i < NO; i++) {
       const j = (i + 1) % NO;
-      const fi = ghostFront[i], fj = ghostFront[j], bi = ghostBack[i], bj = ghostBack[j];
+      const fi = ghostFront[i],
+        fj = ghostFront[j],
+        bi = ghostBack[i],
+        bj = ghostBack[j];
       if (fi === undefined || fj === undefined || bi === undefined || bj === undefined) continue;
       o.line(fi, fj, 'muted', true, 1);
       o.line(bi, bj, 'muted', true, 1);

@@ -14,12 +14,13 @@ export const msg = defineMessages(
     py: 'Punkt, y (Kamera)',
     pz: 'Punkt, z (Kamera)',
     worldLabel: 'Weltansicht: das Sichtvolumen von außen, die Szene (außerhalb grau) und der Punkt',
-    world: 'Sichtvolumen von außen (ziehen dreht die Ansicht); außerhalb liegt grau',
+    world: 'Sichtvolumen von außen (ziehen dreht die Ansicht, + und − zoomen); außerhalb liegt grau',
     persImg: 'Bild perspektivisch',
     orthoImg: 'Bild orthografisch',
     persLabel: 'Das Bild der perspektivischen Projektion',
     orthoLabel: 'Das Bild der orthografischen Projektion',
-    handleHelp: 'Ziehen verschiebt den Punkt; Pfeiltasten in x und z, Bild auf/ab in y, mit Umschalt zehnfach.',
+    handleHelp:
+      'Ziehen verschiebt den Punkt; Pfeiltasten in x und z, Bild auf/ab in y, mit Umschalt zehnfach.',
     point: 'Punkt p ({x}, {y}, {z}) im Kamerasystem',
     matrix: 'Projektionsmatrix',
     coords: 'Der Punkt durch die Räume',
@@ -34,8 +35,10 @@ export const msg = defineMessages(
     behind: 'w ≤ 0: hinter der Kamera; das Clipping entfernt ihn vor der Division',
     convention:
       'OpenGL-Konvention: die Kamera blickt entlang −z, n und f sind positive Abstände, die Near-Ebene liegt bei z = −n, NDC ist [−1, 1]³ mit −1 an der Near-Ebene. Die Szene liegt 5 Einheiten vor der Kamera.',
-    orthoBox: 'Die orthografische Box hat den Querschnitt des Frustums im Abstand 5 (Szenenmitte): t = 5·tan(fovy/2), r = t·Seitenverhältnis.',
-    watch: 'Die letzte Zeile der orthografischen Matrix ist 0 0 0 1. Das ± der Zusammenfassung gehört zur perspektivischen Matrix: dort steht −1 in der dritten Spalte der letzten Zeile (w = −z).',
+    orthoBox:
+      'Die orthografische Box hat den Querschnitt des Frustums im Abstand 5 (Szenenmitte): t = 5·tan(fovy/2), r = t·Seitenverhältnis.',
+    watch:
+      'Die letzte Zeile der orthografischen Matrix ist 0 0 0 1. Das ± der Zusammenfassung gehört zur perspektivischen Matrix: dort steht −1 in der dritten Spalte der letzten Zeile (w = −z).',
     say: '{proj}: Punkt ({p}) im Kamerasystem, Clip ({c}), NDC ({n}), Bildschirm ({s}); {status}.',
   },
   {
@@ -50,12 +53,13 @@ export const msg = defineMessages(
     py: 'Point, y (camera)',
     pz: 'Point, z (camera)',
     worldLabel: 'World view: the view volume from outside, the scene (grey outside) and the point',
-    world: 'The view volume from outside (drag to orbit); grey lies outside',
+    world: 'The view volume from outside (drag to orbit, + and − to zoom); grey lies outside',
     persImg: 'Perspective image',
     orthoImg: 'Orthographic image',
     persLabel: 'The image of the perspective projection',
     orthoLabel: 'The image of the orthographic projection',
-    handleHelp: 'Drag to move the point; arrow keys in x and z, Page Up/Down in y, Shift for ten times as far.',
+    handleHelp:
+      'Drag to move the point; arrow keys in x and z, Page Up/Down in y, Shift for ten times as far.',
     point: 'Point p ({x}, {y}, {z}) in camera space',
     matrix: 'Projection matrix',
     coords: 'The point through the spaces',
@@ -70,8 +74,10 @@ export const msg = defineMessages(
     behind: 'w ≤ 0: behind the camera; clipping removes it before the divide',
     convention:
       'OpenGL convention: the camera looks down −z, n and f are positive distances, the near plane is z = −n, NDC is [−1, 1]³ with −1 at the near plane. The scene lies 5 units in front of the camera.',
-    orthoBox: 'The orthographic box has the frustum’s cross-section at distance 5 (the scene’s centre): t = 5·tan(fovy/2), r = t·aspect.',
-    watch: 'The last row of the orthographic matrix is 0 0 0 1. The summary’s ± belongs to the perspective matrix: there the last row has −1 in its third column (w = −z).',
+    orthoBox:
+      'The orthographic box has the frustum’s cross-section at distance 5 (the scene’s centre): t = 5·tan(fovy/2), r = t·aspect.',
+    watch:
+      'The last row of the orthographic matrix is 0 0 0 1. The summary’s ± belongs to the perspective matrix: there the last row has −1 in its third column (w = −z).',
     say: '{proj}: point ({p}) in camera space, clip ({c}), NDC ({n}), screen ({s}); {status}.',
   },
 );
