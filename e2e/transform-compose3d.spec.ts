@@ -273,3 +273,29 @@ test('a far translation stays in the picture (the camera backs off); + and − z
   for (let i = 0; i < 3; i++) await canvas.press('+');
   await expect.poll(() => frontPixels(page)).toBeGreaterThan(small * 1.2);
 });
+
+test('two fingers pinch the 3D view: spreading them zooms in', async ({ page }) => {
+  await english(page, '/#/transform/compose3d?stack=');
+  await expect.poll(() => frontPixels(page)).toBeGreaterThan(500);
+  const before = await frontPixels(page);
+  // Two touch pointers 40 px apart around the F, then spread to 120 px (pointer events as a touch screen sends them).
+  await page.locator('.tf3d .view3d canvas').evaluate((el) => {
+    const r = el.getBoundingClientRect();
+    const cx = r.left + r.width * 0.45;
+    const cy = r.top + r.height * 0.5;
+    const send = (type: string, id: number, x: number): void => {
+      el.dispatchEvent(
+        new PointerEvent(type, { pointerId: id, pointerType: 'touch', clientX: x, clientY: cy, bubbles: true, cancelable: true }),
+      );
+    };
+    send('pointerdown', 11, cx - 20);
+    send('pointerdown', 12, cx + 20);
+    for (let k = 1; k <= 4; k++) {
+      send('pointermove', 11, cx - 20 - 10 * k);
+      send('pointermove', 12, cx + 20 + 10 * k);
+    }
+    send('pointerup', 11, cx - 60);
+    send('pointerup', 12, cx + 60);
+  });
+  await expect.poll(() => frontPixels(page)).toBeGreaterThan(before * 1.5);
+});
