@@ -6,7 +6,9 @@ export const DRAW_LINE_LIMIT = 2 ** 20;
 
 function requireLineCoord(name: string, v: number): void {
   if (!Number.isInteger(v) || Math.abs(v) > DRAW_LINE_LIMIT) {
-    throw new RangeError(`${name} must be an integer framebuffer coordinate with |${name}| <= 2^20, got ${String(v)}`);
+    throw new RangeError(
+      `${name} must be an integer framebuffer coordinate with |${name}| <= 2^20, got ${String(v)}`,
+    );
   }
 }
 
@@ -17,7 +19,14 @@ function requireLineCoord(name: string, v: number): void {
  * y-up teaching grid should call bresenhamLine and plot its pixels: mirroring a steep line can move a
  * D == 0 tie to the other pixel, so drawLine(x0, H-1-y0, …) is not always the mirror image.
  */
-export function drawLine(fb: Framebuffer, x0: number, row0: number, x1: number, row1: number, rgba: number): void {
+export function drawLine(
+  fb: Framebuffer,
+  x0: number,
+  row0: number,
+  x1: number,
+  row1: number,
+  rgba: number,
+): void {
   requireLineCoord('x0', x0);
   requireLineCoord('row0', row0);
   requireLineCoord('x1', x1);
@@ -88,6 +97,57 @@ export function drawLine(fb: Framebuffer, x0: number, row0: number, x1: number, 
     } else {
       i += majorInc;
       D += dDE;
+    }
+  }
+}
+
+/**
+ * A depth-tested line for 3D views: from (x0, row0, z0) to (x1, row1, z1) in framebuffer pixels (centres at
+ * integers, row down) with z in the depth buffer's units (the pipeline's, smaller is nearer). A pixel is
+ * written where the line's z is at most the stored depth plus `bias` (so a line on a face stays visible),
+ * and the depth buffer is left alone: a ghost outline hides behind solids without hiding anything itself.
+ * `width` pixels across the minor axis; dashes of `dash` pixels on and `dash` off (0: solid). Non-finite
+ * input draws nothing; the part outside the framebuffer is skipped. Allocates nothing.
+ */
+export function drawLineDepth(
+  fb: Framebuffer,
+  x0: number,
+  row0: number,
+  z0: number,
+  x1: number,
+  row1: number,
+  z1: number,
+  rgba: number,
+  width = 1,
+  dash = 0,
+  bias = 1e-4,
+): void {
+  const dx = x1 - x0;
+  const dy = row1 - row0;
+  const steps = Math.ceil(Math.max(Math.abs(dx), Math.abs(dy)));
+  // Also rejects NaN and ±Infinity (and absurdly long lines, which only a broken projection makes).
+  if (!(steps <= 1 << 16) || !Number.isFinite(z0) || !Number.isFinite(z1)) return;
+  const W = fb.width;
+  const H = fb.height;
+  const color = fb.color;
+  const depth = fb.depth;
+  const xMajor = Math.abs(dx) >= Math.abs(dy);
+  const wpx = Math.max(1, Math.round(width));
+  const kLo = -((wpx - 1) >> 1);
+  const kHi = kLo + wpx - 1;
+  const n = Math.max(1, steps);
+  for (let i = 0; i <= steps; i++) {
+    if (dash > 0 && Math.floor(i / dash) % 2 === 1) continue;
+    const t = i / n;
+    const x = Math.round(x0 + t * dx);
+    const y = Math.round(row0 + t * dy);
+    const z = z0 + t * (z1 - z0);
+    for (let k = kLo; k <= kHi; k++) {
+      const px = xMajor ? x : x + k;
+      const py = xMajor ? y + k : y;
+      if (px < 0 || py < 0 || px >= W || py >= H) continue;
+      const j = py * W + px;
+      if (z <= (depth[j] as number) + bias) color[j] = rgba;
     }
   }
 }

@@ -4,7 +4,8 @@ import type { mat4, ReadonlyMat4 } from 'gl-matrix';
 import { compose3Steps, mat4Rows, type ComposeStep } from '../../core';
 import { fmt } from '../../app/i18n';
 import { projectPoint, render, type Camera } from '../../render/pipeline';
-import type { Framebuffer } from '../../render/framebuffer';
+import { drawLineDepth } from '../../render/lines';
+import { packColor, type Framebuffer } from '../../render/framebuffer';
 import { h, replace } from '../kit/dom';
 import { ParamControls, SliderField } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
@@ -556,7 +557,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     return tweenM;
   }
 
-  function ghost(o: Overlay, m: ReadonlyMat4): void {
+  /**
+   * A previous state of the F as a dashed outline drawn into the framebuffer with the depth test, so that
+   * it hides behind the current F and the axes like a real object (an overlay line would show through).
+   */
+  function ghost(fb: Framebuffer, cam: Camera, m: ReadonlyMat4, rgba: number, width: number): void {
     for (let i = 0; i < NO; i++) {
       const q = F_OUTLINE[i];
       applyInto(m, q?.[0] ?? 0, q?.[1] ?? 0, F_DEPTH, ghostFront[i] ?? p0);
@@ -569,10 +574,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         bi = ghostBack[i],
         bj = ghostBack[j];
       if (fi === undefined || fj === undefined || bi === undefined || bj === undefined) continue;
-      o.line(fi, fj, 'muted', true, 1);
-      o.line(bi, bj, 'muted', true, 1);
-      o.line(fi, bi, 'muted', true, 1);
+      ghostEdge(fb, cam, fi, fj, rgba, width);
+      ghostEdge(fb, cam, bi, bj, rgba, width);
+      ghostEdge(fb, cam, fi, bi, rgba, width);
     }
+  }
+
+  function ghostEdge(fb: Framebuffer, cam: Camera, a: V3, b: V3, rgba: number, width: number): void {
+    // An edge with an end behind the camera is left out (the fitted view keeps every state in front).
+    const pa = projectPoint(cam, a, fb.width, fb.height);
+    const pb = projectPoint(cam, b, fb.width, fb.height);
+    if (pa === null || pb === null) return;
+    drawLineDepth(fb, pa[0], pa[1], pa[2], pb[0], pb[1], pb[2], rgba, width, 4 * width);
   }
 
   function frameArrows(o: Overlay, m: ReadonlyMat4, current: boolean): void {
@@ -614,10 +627,17 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const axes = state.p.read === 'axes';
     const m = currentMatrix() ?? identity;
     message.guard(() => render(fb, fm.mesh, m, cam, { cull: 'none', shade }));
+    const ghostInk = cssRGB('--fg-muted', [0.25, 0.25, 0.28]);
+    const ghostRGBA = packColor(ghostInk[0], ghostInk[1], ghostInk[2]);
+    // About 1.5 CSS pixels wide whatever the device's pixel ratio.
+    const ghostWidth = Math.max(
+      1,
+      Math.round((1.5 * fb.width) / Math.max(1, view.canvas.clientWidth || fb.width)),
+    );
     for (let i = 0; i < cur; i++) {
       const s = steps[i];
       if (s === undefined) continue;
-      ghost(o, s.product);
+      ghost(fb, cam, s.product, ghostRGBA, ghostWidth);
       if (axes) frameArrows(o, s.product, false);
     }
     if (axes) frameArrows(o, m, true);
