@@ -1,4 +1,5 @@
 // The pure side of an operation-stack editor (the 2D and 3D composition widgets): link numbers, stack parsing and the list actions.
+import { choice, custom, defaults, type ParamValues } from '../../app/params';
 
 /** A number as the link writes it: at most four decimals, no exponent, no "-0". */
 export function formatNum(v: number): string {
@@ -53,7 +54,12 @@ export type StackAction<Op> =
  * The stack after one list action, or the same array when nothing changes (the widget compares by identity).
  * A new factor goes on the left: it acts last, after everything already in the stack.
  */
-export function stackAfter<Op>(ops: readonly Op[], a: StackAction<Op>, maxOps: number, coerce: (op: Op) => Op): readonly Op[] {
+export function stackAfter<Op>(
+  ops: readonly Op[],
+  a: StackAction<Op>,
+  maxOps: number,
+  coerce: (op: Op) => Op,
+): readonly Op[] {
   switch (a.type) {
     case 'add':
       return ops.length >= maxOps ? ops : [a.op, ...ops];
@@ -76,4 +82,74 @@ export function stackAfter<Op>(ops: readonly Op[], a: StackAction<Op>, maxOps: n
       return next;
     }
   }
+}
+
+/** What a composition widget tells stackModel about its operations. */
+export interface StackSpec<Op, Kind extends string, Preset extends string> {
+  parseOp: (part: string) => { ok: true; op: Op } | { ok: false; reason: string };
+  formatOp: (op: Op) => string;
+  /** A fresh operation of a kind, with values that show something. */
+  newOp: (kind: Kind) => Op;
+  /** An edited operation brought into the link's limits. */
+  coerceOp: (op: Op) => Op;
+  maxOps: number;
+  presets: Readonly<Record<Preset, string>>;
+  defaultStack: string;
+}
+
+/** The two readings of a product: the object moving in fixed axes, or the axes moving. */
+export type Reading = 'object' | 'axes';
+
+export type StackModelAction<Op, Kind, Preset> =
+  | { type: 'add'; kind: Kind }
+  | { type: 'remove'; index: number }
+  | { type: 'move'; from: number; to: number }
+  | { type: 'edit'; index: number; op: Op }
+  | { type: 'preset'; name: Preset }
+  | { type: 'clear' }
+  | { type: 'read'; read: Reading };
+
+/**
+ * The model of a composition widget from its operations: the stack's strict text form for the link, the
+ * parameter table (stack and reading), and the pure reducer. The 2D and 3D widgets differ only in `spec`.
+ */
+export function stackModel<Op, Kind extends string, Preset extends string>(
+  spec: StackSpec<Op, Kind, Preset>,
+) {
+  const parseStack = (text: string): Parsed<Op[]> => parseStackWith(text, spec.parseOp, spec.maxOps);
+  const formatStack = (ops: readonly Op[]): string => ops.map(spec.formatOp).join(';');
+  const opsOf = (text: string): Op[] => {
+    const r = parseStack(text);
+    return r.ok ? r.value : [];
+  };
+  const params = {
+    stack: custom<Op[], 'stack'>(opsOf(spec.defaultStack), 'stack', {
+      parse: parseStack,
+      format: formatStack,
+      equals: (a, b) => formatStack(a) === formatStack(b),
+    }),
+    read: choice(['object', 'axes'] as const, 'object', 'reading'),
+  } as const;
+  type State = { p: ParamValues<typeof params> };
+  const reduce = (s: State, a: StackModelAction<Op, Kind, Preset>): State => {
+    const ops = s.p.stack;
+    const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
+    switch (a.type) {
+      case 'add':
+        return list(stackAfter(ops, { type: 'add', op: spec.newOp(a.kind) }, spec.maxOps, spec.coerceOp));
+      case 'remove':
+      case 'move':
+      case 'edit':
+        return list(stackAfter(ops, a, spec.maxOps, spec.coerceOp));
+      case 'preset':
+        return { p: { ...s.p, stack: opsOf(spec.presets[a.name]) } };
+      case 'clear':
+        return { p: { ...s.p, stack: [] } };
+      case 'read':
+        return { p: { ...s.p, read: a.read } };
+    }
+  };
+  const defaultsState = (): State => ({ p: defaults(params) });
+  const presetNames = Object.keys(spec.presets) as Preset[];
+  return { parseStack, formatStack, params, reduce, defaultsState, presetNames };
 }

@@ -1,8 +1,15 @@
 // The "Matrix composition in 2D" model: the operation stack, its strict text form for the link, presets and pure actions.
 import type { mat3 } from 'gl-matrix';
 import { reflect2, rotate2, scale2, shear2, translate2 } from '../../core';
-import { choice, custom, defaults, type ParamValues } from '../../app/params';
-import { clampTo, formatNum, inRange, LINK_NUM, parseStackWith, stackAfter } from '../kit/opstack-model';
+import type { ParamValues } from '../../app/params';
+import {
+  clampTo,
+  formatNum,
+  inRange,
+  LINK_NUM,
+  stackModel,
+  type StackModelAction,
+} from '../kit/opstack-model';
 
 /** One elementary transform; angles in degrees (the UI's unit), converted to radians for the core. */
 export type Op =
@@ -82,22 +89,23 @@ export function formatOp(op: Op): string {
 }
 
 /** "T(2,1);R(45);S(1,2)": the product M1·M2·M3 written left to right. */
-export function formatStack(ops: readonly Op[]): string {
-  return ops.map(formatOp).join(';');
-}
-
 const NUM = LINK_NUM;
 const OP_RE = new RegExp(`^(?:([TS])\\((${NUM}),(${NUM})\\)|R\\((${NUM})\\)|M([xy])|H([xy])\\((${NUM})\\))$`);
 
 /** Parses one operation; the whole text must match, numbers must lie in LIMITS. */
 export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
   const m = OP_RE.exec(text);
-  if (m === null) return { ok: false, reason: `"${text.slice(0, 20)}" is no operation (T(x,y), S(x,y), R(deg), Mx, My, Hx(n), Hy(n))` };
+  if (m === null)
+    return {
+      ok: false,
+      reason: `"${text.slice(0, 20)}" is no operation (T(x,y), S(x,y), R(deg), Mx, My, Hx(n), Hy(n))`,
+    };
   const [, ts, a, b, deg, maxis, hdir, n] = m;
   if (ts === 'T' || ts === 'S') {
     const x = Number(a);
     const y = Number(b);
-    if (!inRange(x, LIMITS[ts]) || !inRange(y, LIMITS[ts])) return { ok: false, reason: `${ts} values must lie in [${LIMITS[ts].join(', ')}]` };
+    if (!inRange(x, LIMITS[ts]) || !inRange(y, LIMITS[ts]))
+      return { ok: false, reason: `${ts} values must lie in [${LIMITS[ts].join(', ')}]` };
     return { ok: true, op: { k: ts, x, y } };
   }
   if (deg !== undefined) {
@@ -114,11 +122,6 @@ export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reaso
   return { ok: false, reason: 'no operation' };
 }
 
-/** Parses a whole stack; "" is the empty stack. At most MAX_OPS operations. */
-export function parseStack(text: string): { ok: true; value: Op[] } | { ok: false; reason: string } {
-  return parseStackWith(text, parseOp, MAX_OPS);
-}
-
 export const PRESETS = {
   pivot: 'T(2,1);R(60);T(-2,-1)',
   corner: 'T(1.2,2);S(1.5,1.5);T(-1.2,-2)',
@@ -129,41 +132,23 @@ export const PRESETS = {
 export type PresetName = keyof typeof PRESETS;
 export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
-function presetOps(name: PresetName): Op[] {
-  const r = parseStack(PRESETS[name]);
-  return r.ok ? r.value : [];
-}
-
 const DEFAULT_STACK = 'T(3,1);R(45);S(1.5,1)';
 
-export const params = {
-  stack: custom<Op[], 'stack'>(presetOrEmpty(DEFAULT_STACK), 'stack', {
-    parse: parseStack,
-    format: formatStack,
-    equals: (a, b) => formatStack(a) === formatStack(b),
-  }),
-  read: choice(['object', 'axes'], 'object', 'reading'),
-} as const;
+const model = stackModel({
+  parseOp,
+  formatOp,
+  newOp,
+  coerceOp,
+  maxOps: MAX_OPS,
+  presets: PRESETS,
+  defaultStack: DEFAULT_STACK,
+});
 
-function presetOrEmpty(text: string): Op[] {
-  const r = parseStack(text);
-  return r.ok ? r.value : [];
-}
-
+/** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
+export const { parseStack, formatStack, params, reduce, defaultsState } = model;
 export type Params = ParamValues<typeof params>;
-
-export interface State {
-  p: Params;
-}
-
-export type Action =
-  | { type: 'add'; kind: OpKind }
-  | { type: 'remove'; index: number }
-  | { type: 'move'; from: number; to: number }
-  | { type: 'edit'; index: number; op: Op }
-  | { type: 'preset'; name: PresetName }
-  | { type: 'clear' }
-  | { type: 'read'; read: 'object' | 'axes' };
+export type State = ReturnType<typeof defaultsState>;
+export type Action = StackModelAction<Op, OpKind, PresetName>;
 
 const clamp = clampTo;
 
@@ -180,29 +165,6 @@ export function coerceOp(op: Op): Op {
     case 'H':
       return { k: 'H', dir: op.dir, n: clamp(op.n, LIMITS.H) };
   }
-}
-
-export function reduce(s: State, a: Action): State {
-  const ops = s.p.stack;
-  const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
-  switch (a.type) {
-    case 'add':
-      return list(stackAfter(ops, { type: 'add', op: newOp(a.kind) }, MAX_OPS, coerceOp));
-    case 'remove':
-    case 'move':
-    case 'edit':
-      return list(stackAfter(ops, a, MAX_OPS, coerceOp));
-    case 'preset':
-      return { p: { ...s.p, stack: presetOps(a.name) } };
-    case 'clear':
-      return { p: { ...s.p, stack: [] } };
-    case 'read':
-      return { p: { ...s.p, read: a.read } };
-  }
-}
-
-export function defaultsState(): State {
-  return { p: defaults(params) };
 }
 
 /** The letter F (its orientation shows reflections and rotations), as a polygon in world units. */

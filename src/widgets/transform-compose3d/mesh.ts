@@ -1,5 +1,6 @@
 // The meshes of the 3D composition view: the letter F as three boxes (front, back and side faces told apart) and the world axes as thin bars.
 import type { Mesh } from '../../render/pipeline';
+import { F_SHAPE } from '../transform-compose/model';
 import { F_BOXES } from './model';
 
 /** Which colour a face gets: the F's front (+z), its back (−z), its sides; an axis bar's axis. */
@@ -68,16 +69,5 @@ export function axesMesh(len: number, w: number): TaggedMesh {
 }
 
 /** The F's outline for wireframe ghosts: the polygon of the 2D F at z = 0 and at z = 0.4, and the edges between them. */
-export const F_OUTLINE: ReadonlyArray<readonly [number, number]> = [
-  [0, 0],
-  [0.4, 0],
-  [0.4, 0.8],
-  [0.9, 0.8],
-  [0.9, 1.2],
-  [0.4, 1.2],
-  [0.4, 1.6],
-  [1.2, 1.6],
-  [1.2, 2],
-  [0, 2],
-];
+export const F_OUTLINE = F_SHAPE;
 export const F_DEPTH = 0.4;

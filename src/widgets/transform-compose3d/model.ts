@@ -1,8 +1,15 @@
 // The "Matrix composition in 3D" model: the 4×4 operation stack, its strict text form for the link, presets and pure actions.
 import type { mat4 } from 'gl-matrix';
 import { reflect3, rotate3, scale3, shear3, translate3, type Axis3, type Plane3 } from '../../core';
-import { choice, custom, defaults, type ParamValues } from '../../app/params';
-import { clampTo, formatNum, inRange, LINK_NUM, parseStackWith, stackAfter } from '../kit/opstack-model';
+import type { ParamValues } from '../../app/params';
+import {
+  clampTo,
+  formatNum,
+  inRange,
+  LINK_NUM,
+  stackModel,
+  type StackModelAction,
+} from '../kit/opstack-model';
 
 /**
  * One elementary transform; angles in degrees (the UI's unit). A shear H_axis tilts the named axis's column:
@@ -16,7 +23,19 @@ export type Op =
   | { k: 'H'; axis: Axis3; a: number; b: number };
 
 export type OpKind = 'T' | 'S' | 'Rx' | 'Ry' | 'Rz' | 'Mxy' | 'Myz' | 'Mxz' | 'Hx' | 'Hy' | 'Hz';
-export const OP_KINDS: readonly OpKind[] = ['T', 'S', 'Rx', 'Ry', 'Rz', 'Mxy', 'Myz', 'Mxz', 'Hx', 'Hy', 'Hz'];
+export const OP_KINDS: readonly OpKind[] = [
+  'T',
+  'S',
+  'Rx',
+  'Ry',
+  'Rz',
+  'Mxy',
+  'Myz',
+  'Mxz',
+  'Hx',
+  'Hy',
+  'Hz',
+];
 
 export const MAX_OPS = 10;
 /** The allowed ranges (the sliders' ranges and the parser's limits). */
@@ -106,10 +125,6 @@ export function formatOp(op: Op): string {
 }
 
 /** "T(2,0,1);Ry(45);S(1,2,1)": the product M1·M2·M3 written left to right. */
-export function formatStack(ops: readonly Op[]): string {
-  return ops.map(formatOp).join(';');
-}
-
 const NUM = LINK_NUM;
 const OP_RE = new RegExp(
   `^(?:([TS])\\((${NUM}),(${NUM}),(${NUM})\\)|R([xyz])\\((${NUM})\\)|M(xy|yz|xz)|H([xyz])\\((${NUM}),(${NUM})\\))$`,
@@ -119,11 +134,15 @@ const OP_RE = new RegExp(
 export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
   const m = OP_RE.exec(text);
   if (m === null)
-    return { ok: false, reason: `"${text.slice(0, 20)}" is no operation (T(x,y,z), S(x,y,z), Rx(deg), Ry, Rz, Mxy, Myz, Mxz, Hx(a,b), Hy, Hz)` };
+    return {
+      ok: false,
+      reason: `"${text.slice(0, 20)}" is no operation (T(x,y,z), S(x,y,z), Rx(deg), Ry, Rz, Mxy, Myz, Mxz, Hx(a,b), Hy, Hz)`,
+    };
   const [, ts, a, b, c, raxis, deg, plane, haxis, ha, hb] = m;
   if (ts === 'T' || ts === 'S') {
     const v = [Number(a), Number(b), Number(c)] as const;
-    if (!v.every((x) => inRange(x, LIMITS[ts]))) return { ok: false, reason: `${ts} values must lie in [${LIMITS[ts].join(', ')}]` };
+    if (!v.every((x) => inRange(x, LIMITS[ts])))
+      return { ok: false, reason: `${ts} values must lie in [${LIMITS[ts].join(', ')}]` };
     return { ok: true, op: { k: ts, x: v[0], y: v[1], z: v[2] } };
   }
   if (raxis !== undefined) {
@@ -135,15 +154,11 @@ export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reaso
   if (haxis !== undefined) {
     const x = Number(ha);
     const y = Number(hb);
-    if (!inRange(x, LIMITS.H) || !inRange(y, LIMITS.H)) return { ok: false, reason: 'H values must lie in [-5, 5]' };
+    if (!inRange(x, LIMITS.H) || !inRange(y, LIMITS.H))
+      return { ok: false, reason: 'H values must lie in [-5, 5]' };
     return { ok: true, op: { k: 'H', axis: axisOf(haxis), a: x, b: y } };
   }
   return { ok: false, reason: 'no operation' };
-}
-
-/** Parses a whole stack; "" is the empty stack. At most MAX_OPS operations. */
-export function parseStack(text: string): { ok: true; value: Op[] } | { ok: false; reason: string } {
-  return parseStackWith(text, parseOp, MAX_OPS);
 }
 
 export const PRESETS = {
@@ -159,41 +174,23 @@ export const PRESETS = {
 export type PresetName = keyof typeof PRESETS;
 export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
-function presetOps(name: PresetName): Op[] {
-  const r = parseStack(PRESETS[name]);
-  return r.ok ? r.value : [];
-}
-
 const DEFAULT_STACK = 'T(2,0,1);Ry(45);S(1.5,1,1)';
 
-export const params = {
-  stack: custom<Op[], 'stack'>(presetOrEmpty(DEFAULT_STACK), 'stack', {
-    parse: parseStack,
-    format: formatStack,
-    equals: (a, b) => formatStack(a) === formatStack(b),
-  }),
-  read: choice(['object', 'axes'], 'object', 'reading'),
-} as const;
+const model = stackModel({
+  parseOp,
+  formatOp,
+  newOp,
+  coerceOp,
+  maxOps: MAX_OPS,
+  presets: PRESETS,
+  defaultStack: DEFAULT_STACK,
+});
 
-function presetOrEmpty(text: string): Op[] {
-  const r = parseStack(text);
-  return r.ok ? r.value : [];
-}
-
+/** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
+export const { parseStack, formatStack, params, reduce, defaultsState } = model;
 export type Params = ParamValues<typeof params>;
-
-export interface State {
-  p: Params;
-}
-
-export type Action =
-  | { type: 'add'; kind: OpKind }
-  | { type: 'remove'; index: number }
-  | { type: 'move'; from: number; to: number }
-  | { type: 'edit'; index: number; op: Op }
-  | { type: 'preset'; name: PresetName }
-  | { type: 'clear' }
-  | { type: 'read'; read: 'object' | 'axes' };
+export type State = ReturnType<typeof defaultsState>;
+export type Action = StackModelAction<Op, OpKind, PresetName>;
 
 /** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
 export function coerceOp(op: Op): Op {
@@ -210,29 +207,6 @@ export function coerceOp(op: Op): Op {
     case 'H':
       return { k: 'H', axis: op.axis, a: clampTo(op.a, LIMITS.H), b: clampTo(op.b, LIMITS.H) };
   }
-}
-
-export function reduce(s: State, a: Action): State {
-  const ops = s.p.stack;
-  const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
-  switch (a.type) {
-    case 'add':
-      return list(stackAfter(ops, { type: 'add', op: newOp(a.kind) }, MAX_OPS, coerceOp));
-    case 'remove':
-    case 'move':
-    case 'edit':
-      return list(stackAfter(ops, a, MAX_OPS, coerceOp));
-    case 'preset':
-      return { p: { ...s.p, stack: presetOps(a.name) } };
-    case 'clear':
-      return { p: { ...s.p, stack: [] } };
-    case 'read':
-      return { p: { ...s.p, read: a.read } };
-  }
-}
-
-export function defaultsState(): State {
-  return { p: defaults(params) };
 }
 
 /**
