@@ -13,6 +13,7 @@ import { OpStackList, type StackFocus } from '../kit/opstack';
 import { savePngButton } from '../kit/savepng';
 import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import { Stepper } from '../kit/stepper';
+import { StepTween } from '../kit/steptween';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import {
@@ -42,7 +43,6 @@ const fy = new Float64Array(NF);
 // Scratch matrices of the step animation.
 const tweenOp = new Float64Array(9);
 const tweenM = new Float64Array(9);
-const TWEEN_MS = 320;
 
 /** The operation a fraction t of the way from the identity (t = 1: the operation itself), column-major into out. */
 function opAtInto(op: Op, t: number, out: Float64Array): void {
@@ -83,7 +83,10 @@ function opAtInto(op: Op, t: number, out: Float64Array): void {
 function mul3(a: ArrayLike<number>, b: ArrayLike<number>, out: Float64Array): void {
   for (let c = 0; c < 3; c++) {
     for (let r = 0; r < 3; r++) {
-      out[c * 3 + r] = (a[r] ?? 0) * (b[c * 3] ?? 0) + (a[3 + r] ?? 0) * (b[c * 3 + 1] ?? 0) + (a[6 + r] ?? 0) * (b[c * 3 + 2] ?? 0);
+      out[c * 3 + r] =
+        (a[r] ?? 0) * (b[c * 3] ?? 0) +
+        (a[3 + r] ?? 0) * (b[c * 3 + 1] ?? 0) +
+        (a[6 + r] ?? 0) * (b[c * 3 + 2] ?? 0);
     }
   }
 }
@@ -93,7 +96,12 @@ function apply(m: ReadonlyMat3, x: number, y: number): [number, number] {
 }
 
 function transformF(m: ReadonlyMat3): void {
-  const a = m[0] ?? 0, b = m[1] ?? 0, c = m[3] ?? 0, d = m[4] ?? 0, e = m[6] ?? 0, f = m[7] ?? 0;
+  const a = m[0] ?? 0,
+    b = m[1] ?? 0,
+    c = m[3] ?? 0,
+    d = m[4] ?? 0,
+    e = m[6] ?? 0,
+    f = m[7] ?? 0;
   for (let i = 0; i < NF; i++) {
     const p = F_SHAPE[i];
     const x = p?.[0] ?? 0;
@@ -145,9 +153,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr));
     ghostLabels(c, v, pal, dpr);
   });
-  let shownCursor = -1;
-  let anim: { start: number; frame: number } | null = null;
   const stepper = new Stepper(1, () => refreshStep());
+  const tween = new StepTween(() => scene.render());
 
   const controls = new ParamControls(
     params,
@@ -186,7 +193,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ...PRESET_NAMES.map((p) => h('option', { value: p }, msg.t(`p_${p}`))),
   );
   const presetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('loadPreset'));
-  presetBtn.addEventListener('click', () => dispatch({ type: 'preset', name: presetSel.value as PresetName }));
+  presetBtn.addEventListener('click', () =>
+    dispatch({ type: 'preset', name: presetSel.value as PresetName }),
+  );
   const clearBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('clear'));
   clearBtn.addEventListener('click', () => dispatch({ type: 'clear' }));
   const fullNote = h('p', { class: 'hint', 'aria-live': 'polite' });
@@ -209,7 +218,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         controls.el,
         readNote,
-        h('div', { class: 'button-row' }, savePngButton(scene.canvas, () => 'composition-2d.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(scene.canvas, () => 'composition-2d.png'),
+        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('stepPanel') },
@@ -272,11 +285,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         return [fxF.el, fyF.el];
       }
       case 'R': {
-        const f = new SliderField(label('f_deg'), LIMITS.R[0], LIMITS.R[1], 1, op.deg, (v) => edit({ k: 'R', deg: v }));
+        const f = new SliderField(label('f_deg'), LIMITS.R[0], LIMITS.R[1], 1, op.deg, (v) =>
+          edit({ k: 'R', deg: v }),
+        );
         return [f.el];
       }
       case 'H': {
-        const f = new SliderField(label('f_n'), LIMITS.H[0], LIMITS.H[1], 0.1, op.n, (v) => edit({ k: 'H', dir: op.dir, n: v }));
+        const f = new SliderField(label('f_n'), LIMITS.H[0], LIMITS.H[1], 0.1, op.n, (v) =>
+          edit({ k: 'H', dir: op.dir, n: v }),
+        );
         return [f.el];
       }
       case 'M':
@@ -296,9 +313,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     mats = got?.ms ?? [];
     steps = got?.steps ?? [];
     // The view shows every step whole (and at least a fixed box, so small moves do not rescale it).
-    let xmin = -4, xmax = 5, ymin = -3, ymax = 4;
+    let xmin = -4,
+      xmax = 5,
+      ymin = -3,
+      ymax = 4;
     for (const s of steps) {
-      const frame: Array<[number, number]> = [[0, 0], [1, 0], [0, 1]];
+      const frame: Array<[number, number]> = [
+        [0, 0],
+        [1, 0],
+        [0, 1],
+      ];
       const pts = state.p.read === 'axes' ? [...F_SHAPE, ...frame] : F_SHAPE;
       for (const p of pts) {
         const [x, y] = apply(s.product, p[0], p[1]);
@@ -316,7 +340,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   function productTex(): string {
     const ops = state.p.stack;
     const final = steps[steps.length - 1]?.product;
-    if (ops.length === 0 || final === undefined) return `M = I = ${texMatrix(mat3Rows(final ?? new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])))}`;
+    if (ops.length === 0 || final === undefined)
+      return `M = I = ${texMatrix(mat3Rows(final ?? new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1])))}`;
     const names = ops.map((_, i) => `M_{${i + 1}}`).join('\\,');
     const sym = ops.map(opTex).join('\\cdot ');
     return `\\begin{aligned} M &= ${names} \\\\ &= ${sym} \\\\ &= ${texMatrix(mat3Rows(final))} \\end{aligned}`;
@@ -330,7 +355,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       if (op === undefined || m === undefined) return;
       it.title.textContent = `M${i + 1} = ${opText(op)} · ${roleOf(i, k)}`;
       it.formula.set(`M_{${i + 1}} = ${opTex(op)} = ${texMatrix(mat3Rows(m))}`);
-      it.li.setAttribute('aria-label', msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }));
+      it.li.setAttribute(
+        'aria-label',
+        msg.t('itemLabel', { i: i + 1, name: opText(op), role: roleOf(i, k) }),
+      );
     });
     productFormula.set(productTex());
     const final = steps[steps.length - 1]?.product;
@@ -340,7 +368,21 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         cellsTable,
         h('caption', {}, msg.t('cellsCaption')),
         ...rows.map((r, ri) =>
-          h('tr', {}, ...r.map((v, ci) => h('td', { 'aria-label': `${msg.t('cell', { r: ri + 1, c: ci + 1 })}: ${fmt(v)}`, 'data-r': ri, 'data-c': ci }, fmt(v)))),
+          h(
+            'tr',
+            {},
+            ...r.map((v, ci) =>
+              h(
+                'td',
+                {
+                  'aria-label': `${msg.t('cell', { r: ri + 1, c: ci + 1 })}: ${fmt(v)}`,
+                  'data-r': ri,
+                  'data-c': ci,
+                },
+                fmt(v),
+              ),
+            ),
+          ),
         ),
       );
       const det = (final[0] ?? 0) * (final[4] ?? 0) - (final[3] ?? 0) * (final[1] ?? 0);
@@ -371,37 +413,17 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const [x0, y0] = apply(s.product, 0, 0);
     const [x1, y1] = apply(s.product, 0, 2);
     live.say(msg.t('say', { step: text, x0: fmt(x0, 2), y0: fmt(y0, 2), x1: fmt(x1, 2), y1: fmt(y1, 2) }));
-    // One step forward is animated: the added factor grows from the identity to itself.
-    const forward = stepper.cursor === shownCursor + 1 && shownCursor >= 0;
-    shownCursor = stepper.cursor;
-    stopAnim();
-    if (forward && !matchMedia('(prefers-reduced-motion: reduce)').matches) {
-      const tick = (): void => {
-        if (anim === null) return;
-        scene.render();
-        if (performance.now() - anim.start < TWEEN_MS) anim.frame = requestAnimationFrame(tick);
-        else anim = null;
-      };
-      anim = { start: performance.now(), frame: requestAnimationFrame(tick) };
-    } else {
-      scene.request();
-    }
-  }
-
-  function stopAnim(): void {
-    if (anim !== null) cancelAnimationFrame(anim.frame);
-    anim = null;
+    tween.moved(stepper.cursor);
   }
 
   /** The matrix of the current state: mid-animation, the previous product with the added factor partly applied. */
   function currentMatrix(): ReadonlyMat3 | undefined {
     const s = steps[stepper.cursor];
     const prev = steps[stepper.cursor - 1];
-    if (anim === null || s === undefined || prev === undefined) return s?.product;
+    const e = tween.progress();
+    if (e === null || s === undefined || prev === undefined) return s?.product;
     const op = state.p.stack[s.added];
     if (op === undefined) return s.product;
-    const t = Math.min(1, (performance.now() - anim.start) / TWEEN_MS);
-    const e = t * t * (3 - 2 * t);
     opAtInto(op, e, tweenOp);
     // Fixed axes: the new factor multiplies from the left; moving axes: from the right.
     if (state.p.read === 'axes') mul3(prev.product, tweenOp, tweenM);
@@ -409,7 +431,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     return tweenM;
   }
 
-  function drawFrame(view: View2D, m: ReadonlyMat3, pal: ScenePalette, alpha: number, gridToo: boolean): void {
+  function drawFrame(
+    view: View2D,
+    m: ReadonlyMat3,
+    pal: ScenePalette,
+    alpha: number,
+    gridToo: boolean,
+  ): void {
     const [ox, oy] = apply(m, 0, 0);
     const [ax, ay] = apply(m, 1, 0);
     const [bx, by] = apply(m, 0, 1);
@@ -500,7 +528,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     step: (d) => stepper.dispatch({ type: d > 0 ? 'forward' : 'back' }),
     reset: () => stepper.dispatch({ type: 'reset' }),
     destroy: () => {
-      stopAnim();
+      tween.stop();
       stepper.destroy();
       scene.destroy();
       live.destroy();

@@ -14,6 +14,7 @@ import { MessageArea, watchOut } from '../kit/message';
 import { OpStackList, type StackFocus } from '../kit/opstack';
 import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
+import { StepTween } from '../kit/steptween';
 import { View3D, type Overlay, type V3 } from '../kit/view3d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -44,7 +45,6 @@ const AXIS_LEN = 4;
 // Scratch of one frame (nothing allocated per frame but the overlay's own calls).
 const tweenOp = new Float64Array(16);
 const tweenM = new Float64Array(16);
-const TWEEN_MS = 320;
 const NO = F_OUTLINE.length;
 const ghostFront: V3[] = F_OUTLINE.map(() => [0, 0, 0]);
 const ghostBack: V3[] = F_OUTLINE.map(() => [0, 0, 0]);
@@ -218,9 +218,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const live = new LiveRegion(msg.t('stepPanel'));
   const view = new View3D({ label: msg.t('canvasLabel'), handleHelp: '', ...CAMERA });
   view.draw = drawScene;
-  let shownCursor = -1;
-  let anim: { start: number; frame: number } | null = null;
   const stepper = new Stepper(1, () => refreshStep());
+  const tween = new StepTween(() => view.redraw());
 
   const controls = new ParamControls(
     params,
@@ -516,40 +515,17 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         z1: fmt(b[2], 2),
       }),
     );
-    // One step forward is animated: the added factor grows from the identity to itself.
-    const forward = stepper.cursor === shownCursor + 1 && shownCursor >= 0;
-    shownCursor = stepper.cursor;
-    stopAnim();
-    if (forward && !matchMedia('(prefers-reduced-motion: reduce)').matches) {
-      const tick = (): void => {
-        if (anim === null) return;
-        view.redraw();
-        if (performance.now() - anim.start < TWEEN_MS) anim.frame = requestAnimationFrame(tick);
-        else {
-          anim = null;
-          view.redraw();
-        }
-      };
-      anim = { start: performance.now(), frame: requestAnimationFrame(tick) };
-    } else {
-      view.redraw();
-    }
-  }
-
-  function stopAnim(): void {
-    if (anim !== null) cancelAnimationFrame(anim.frame);
-    anim = null;
+    tween.moved(stepper.cursor);
   }
 
   /** The matrix of the current state: mid-animation, the previous product with the added factor partly applied. */
   function currentMatrix(): ReadonlyMat4 | undefined {
     const s = steps[stepper.cursor];
     const prev = steps[stepper.cursor - 1];
-    if (anim === null || s === undefined || prev === undefined) return s?.product;
+    const e = tween.progress();
+    if (e === null || s === undefined || prev === undefined) return s?.product;
     const op = state.p.stack[s.added];
     if (op === undefined) return s.product;
-    const t = Math.min(1, (performance.now() - anim.start) / TWEEN_MS);
-    const e = t * t * (3 - 2 * t);
     opAtInto(op, e, tweenOp);
     // Fixed axes: the new factor multiplies from the left; moving axes: from the right.
     if (state.p.read === 'axes') mul4(prev.product, tweenOp, tweenM);
@@ -675,7 +651,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     step: (d) => stepper.dispatch({ type: d > 0 ? 'forward' : 'back' }),
     reset: () => stepper.dispatch({ type: 'reset' }),
     destroy: () => {
-      stopAnim();
+      tween.stop();
       stepper.destroy();
       view.destroy();
       live.destroy();
