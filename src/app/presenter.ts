@@ -1,5 +1,5 @@
 // Presenter mode: the key map (a pure function, so it can be tested without a DOM) and the switch itself.
-import { storage } from './storage';
+import { storage } from '../services/storage';
 
 export type PresenterCommand = 'toggle' | 'leave' | 'fullscreen' | 'forward' | 'back' | 'reset';
 

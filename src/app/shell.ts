@@ -2,12 +2,12 @@
 import { CHAPTERS, catalogMsg, findRoute, type ChapterEntry, type WidgetEntry } from '../chapters/catalog';
 import { h, replace } from '../widgets/kit/dom';
 import type { WidgetInstance } from '../widgets/types';
-import { getLang, LANGS, onLangChange, setLang } from './i18n';
-import { shellMsg as m } from './messages';
-import { decodeParams, encodeParams, type ParamNotice } from './params';
+import { getLang, LANGS, onLangChange, setLang } from '../services/i18n';
+import { shellMsg as m } from '../services/messages';
+import { decodeParams, encodeParams, type ParamNotice } from '../services/params';
 import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscreen } from './presenter';
 import { formatHash, parseHash, type Location } from './router';
-import { oneOf, storage } from './storage';
+import { oneOf, storage } from '../services/storage';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];

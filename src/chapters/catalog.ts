@@ -1,6 +1,6 @@
 // The lecture's chapters in order, with the widgets that exist: titles live here (small, in the first bundle),
 // the widgets themselves load lazily per chapter.
-import { defineMessages } from '../app/i18n';
+import { defineMessages } from '../services/i18n';
 import type { WidgetDef } from '../widgets/types';
 
 export const catalogMsg = defineMessages(

@@ -1,5 +1,5 @@
 // What a widget is to the shell: a parameter table, a mount function, and optional step/reset hooks.
-import type { ParamTable, ParamValues } from '../app/params';
+import type { ParamTable, ParamValues } from '../services/params';
 
 export interface WidgetContext<T extends ParamTable> {
   /** The parameters decoded from the link (defaults where absent or invalid). */

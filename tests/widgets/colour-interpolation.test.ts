@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { hsvToRgb, lerpColor, parseHex, rgbToHsv, toHex, type RGB } from '../../src/core';
 import { hueArc, params, probe, reduce, stripColours } from '../../src/widgets/colour-interpolation/model';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 
 const unit = fc.double({ min: 0, max: 1, noNaN: true });
 const rgbArb = fc.record({ r: unit, g: unit, b: unit });

@@ -1,7 +1,7 @@
 // The mixing model: the textbook overlap colours, partial strengths, and regions found where the discs overlap.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { discLayout, MASKS, maskAt, params, regionPoints, regions } from '../../src/widgets/colour-mixing/model';
 
 const p0 = defaults(params);

@@ -1,7 +1,7 @@
 // The "Linked pickers" model: every representation follows one colour, greys keep the picker's hue, links round-trip.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { decodeParams, encodeParams } from '../../src/app/params';
+import { decodeParams, encodeParams } from '../../src/services/params';
 import { derive, params, reduce, stateFrom, type State } from '../../src/widgets/colour-pickers/model';
 
 const start = (): State => stateFrom({ c: { r: 1, g: 0, b: 0 } });

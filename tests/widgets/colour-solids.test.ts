@@ -1,6 +1,6 @@
 // The solids model: rotation wraps and clamps, the cut height is the colour's value, the cone radius is s·v.
 import { describe, expect, it } from 'vitest';
-import { defaults, decodeParams, encodeParams } from '../../src/app/params';
+import { defaults, decodeParams, encodeParams } from '../../src/services/params';
 import { params, place, reduce } from '../../src/widgets/colour-solids/model';
 
 const p0 = defaults(params);

@@ -1,6 +1,6 @@
 // The "flat vs Gouraud vs Phong" model: the lost-highlight preset looks straight at a face, orbiting wraps and clamps, the difference image.
 import { describe, expect, it } from 'vitest';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { faceNormals, icosahedron } from '../../src/render/meshshade';
 import { buildMesh, diffImage, lightDir, params, reduce } from '../../src/widgets/interp/model';
 

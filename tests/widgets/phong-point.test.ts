@@ -1,7 +1,7 @@
 // The "Phong at one point" model: hand-computed cases (normal incidence, 60°, mirror, behind), viewer independence of diffuse, angle wrapping, colour links.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { decodeParams, defaults, encodeParams } from '../../src/app/params';
+import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 import { params, reduce, terms, wrapDeg, type Params } from '../../src/widgets/phong-point/model';
 
 const base: Params = { ...defaults(params), ka: 'ffffff', kd: 'ffffff', ks: 'ffffff', ia: 0.5, il: 1, ns: 10 };

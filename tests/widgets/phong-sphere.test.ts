@@ -1,7 +1,7 @@
 // The "three terms on a sphere" model: light moves and orbits stay in range; the predicted highlight is the half vector.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { phongTerms } from '../../src/core';
 import { EXTENT, highlightNormal, materialOf, params, reduce } from '../../src/widgets/phong-sphere/model';
 

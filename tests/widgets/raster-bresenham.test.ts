@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { candidatesOf, clampFrame, frameCount, lineTrace, midpointOf, octantRange, params } from '../../src/widgets/raster-bresenham/model';
 
 describe('raster-bresenham model', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { params, probe, triangleModel } from '../../src/widgets/raster-triangles/model';
 
 const c = (hi: number): fc.Arbitrary<number> => fc.integer({ min: 0, max: hi });

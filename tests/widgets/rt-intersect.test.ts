@@ -1,6 +1,6 @@
 // The "Rays and intersections" model: the cross-section objects give the hits a hand computation gives.
 import { describe, expect, it } from 'vitest';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { analyse, hitT, moveHandle, params } from '../../src/widgets/rt-intersect/model';
 
 const base = defaults(params);

@@ -1,6 +1,6 @@
 // The Torrance-Sparrow model: the factor curves at their known limits (F(0°) = ((n−1)/(n+1))², F(90°) = 1, G <= 1, D peaks at α = 0) and the probe's values.
 import { describe, expect, it } from 'vitest';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { cookTorrance, f0FromIor } from '../../src/core';
 import { curves, factorsAt, newCurves, params, reduce } from '../../src/widgets/torrance/model';
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { applyMat3ToPoint, compose2, compose2Steps, mat3Rows } from '../../src/core';
-import { decodeParams, encodeParams } from '../../src/app/params';
+import { decodeParams, encodeParams } from '../../src/services/params';
 import {
   defaultsState,
   formatStack,

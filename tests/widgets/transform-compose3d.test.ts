@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { applyMat4ToPoint, compose3, compose3Steps, mat4Rows } from '../../src/core';
-import { decodeParams, encodeParams } from '../../src/app/params';
+import { decodeParams, encodeParams } from '../../src/services/params';
 import {
   defaultsState,
   formatStack,

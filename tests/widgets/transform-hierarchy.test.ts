@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { applyMat3ToPoint } from '../../src/core';
-import { decodeParams, encodeParams } from '../../src/app/params';
+import { decodeParams, encodeParams } from '../../src/services/params';
 import { armNodes, chainTo, defaultsState, LENGTHS, params, reduce, subtree, world } from '../../src/widgets/transform-hierarchy/model';
 
 const round = (v: ArrayLike<number>): number[] => Array.from(v).map((x) => Math.round(x * 1e9) / 1e9);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { applyMat4ToPoint, eulerXYZ, quatFromMat4, quatToMat4 } from '../../src/core';
-import { decodeParams, encodeParams } from '../../src/app/params';
+import { decodeParams, encodeParams } from '../../src/services/params';
 import * as rot from '../../src/widgets/transform-rotations/model';
 import * as itp from '../../src/widgets/transform-interpolate/model';
 

@@ -1,7 +1,7 @@
 // The viewing widgets' models: the camera basis from the parameters, the projection spaces of a point, the clipping traces and handles.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/app/params';
+import { defaults } from '../../src/services/params';
 import { camera, params as camParams, reduce } from '../../src/widgets/viewing-camera/model';
 import { params as projParams, pointSpaces, projectionMatrix, volumeCorners } from '../../src/widgets/viewing-projection/model';
 import { formatPoints, fromClip, moveHandle, params as clipParams, parsePoints, toClip, trace } from '../../src/widgets/viewing-clipping/model';

@@ -1,5 +1,5 @@
 // The "Interpolation depends on the colour model" model: two end colours, a probe t, the gradients and paths in RGB, CMY, HSV.
-import { num, type ParamValues } from '../../app/params';
+import { num, type ParamValues } from '../../services/params';
 import { lerpColor, rgbToHsv, toHex, type ColorSpace, type HSV, type RGB } from '../../core';
 import { hexParam } from '../colour-pickers/model';
 

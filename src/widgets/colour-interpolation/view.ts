@@ -1,5 +1,5 @@
 // The "Interpolation depends on the colour model" widget: one gradient per model, their paths through the spaces, the probe values.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { parseHex, rgbToHsv, toHex, type ColorSpace } from '../../core';
 import { Framebuffer, packColor, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';

@@ -1,5 +1,5 @@
 // The "Additive vs subtractive mixing" model: light and ink strengths, disc layout, and the colour of every overlap region.
-import { num, type ParamValues } from '../../app/params';
+import { num, type ParamValues } from '../../services/params';
 import { cmyToRgb, toHex, type RGB } from '../../core';
 
 export const params = {

@@ -1,5 +1,5 @@
 // The "Additive vs subtractive mixing" widget: three light discs beside three ink discs, every overlap region read out.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { Framebuffer, packColor, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { cssPixel } from '../../render/colourpics';

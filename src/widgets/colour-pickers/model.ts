@@ -1,5 +1,5 @@
 // The "Linked pickers" model: one colour as RGB plus the HSV the picker shows (keeping the hue of a grey), and pure actions.
-import { custom, type ParamValues } from '../../app/params';
+import { custom, type ParamValues } from '../../services/params';
 import {
   cmykToCmy,
   cmyToCmyk,

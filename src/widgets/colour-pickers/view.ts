@@ -1,5 +1,5 @@
 // The "Linked pickers" widget: one colour shown and edited at once as RGB, CMY, CMYK (both forms) and HSV, with the formulas.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { rgbToHsvSteps, type HSV } from '../../core';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';

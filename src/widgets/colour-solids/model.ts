@@ -1,5 +1,5 @@
 // The "RGB cube and HSV cone" model: the colour, the shared camera angles, the cut, and where the colour sits in each solid.
-import { bool, num, type ParamValues } from '../../app/params';
+import { bool, num, type ParamValues } from '../../services/params';
 import { rgbToHsv, type HSV, type RGB } from '../../core';
 import { hexParam } from '../colour-pickers/model';
 

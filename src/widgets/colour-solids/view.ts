@@ -1,5 +1,5 @@
 // The "RGB cube and HSV cone" widget: both colour solids ray-cast in software, rotatable together, the colour marked in each.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { parseHex, toHex } from '../../core';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';

@@ -1,5 +1,5 @@
 // The "flat vs Gouraud vs Phong shading" model: mesh, tessellation, camera, light, and the lost-highlight preset.
-import { bool, choice, defaults, int, num, type ParamValues } from '../../app/params';
+import { bool, choice, defaults, int, num, type ParamValues } from '../../services/params';
 import { faceNormals, icosahedron, torus, uvSphere, type Mesh } from '../../render/meshshade';
 
 export const MESHES = ['sphere', 'torus', 'ico'] as const;

@@ -1,5 +1,5 @@
 // A colour parameter (#rrggbb in the link as "rrggbb") and its labelled colour picker, for reflection coefficients.
-import { custom, type Spec } from '../../app/params';
+import { custom, type Spec } from '../../services/params';
 import type { RGB } from '../../core';
 import { h, uid } from './dom';
 

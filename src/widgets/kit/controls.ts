@@ -1,8 +1,8 @@
 // Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
 import { h, uid } from './dom';
-import { shellMsg } from '../../app/messages';
-import { fmt } from '../../app/i18n';
-import type { ParamTable, ParamValues, Spec } from '../../app/params';
+import { shellMsg } from '../../services/messages';
+import { fmt } from '../../services/i18n';
+import type { ParamTable, ParamValues, Spec } from '../../services/params';
 
 /** A slider and a number field for one value; a bad typed value is marked and not passed on. */
 export class SliderField {

@@ -1,6 +1,6 @@
 // Vector and matrix editors: a grid of number fields, each labelled by its place, with validation per cell.
 import { h } from './dom';
-import { shellMsg } from '../../app/messages';
+import { shellMsg } from '../../services/messages';
 
 export class MatrixEditor {
   readonly el: HTMLElement;

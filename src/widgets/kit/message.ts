@@ -1,6 +1,6 @@
 // The message area: shows a core RangeError (or any problem) as a clear sentence inside the widget.
 import { h } from './dom';
-import { shellMsg } from '../../app/messages';
+import { shellMsg } from '../../services/messages';
 
 export class MessageArea {
   readonly el: HTMLElement;

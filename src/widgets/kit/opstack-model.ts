@@ -1,5 +1,5 @@
 // The pure side of an operation-stack editor (the 2D and 3D composition widgets): link numbers, stack parsing and the list actions.
-import { choice, custom, defaults, type ParamValues } from '../../app/params';
+import { choice, custom, defaults, type ParamValues } from '../../services/params';
 
 /** A number as the link writes it: at most four decimals, no exponent, no "-0". */
 export function formatNum(v: number): string {

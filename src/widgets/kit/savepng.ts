@@ -1,6 +1,6 @@
 // "Save as PNG" for a canvas: a button that downloads the canvas' current picture.
 import { h } from './dom';
-import { shellMsg } from '../../app/messages';
+import { shellMsg } from '../../services/messages';
 
 export function savePngButton(canvas: HTMLCanvasElement, filename: () => string): HTMLButtonElement {
   const b = h('button', { type: 'button', class: 'secondary' }, shellMsg.t('savePng'));

@@ -1,6 +1,6 @@
 // Step controls for a trace: a pure cursor model (reduce) and its view (play/pause, back, step, reset, speed, scrubber).
 import { h } from './dom';
-import { shellMsg } from '../../app/messages';
+import { shellMsg } from '../../services/messages';
 
 export interface StepState {
   /** The current step, 0 … count − 1 (0 when there are no steps). */

@@ -1,5 +1,5 @@
 // The "Phong at one point" model: the parameter table (angles in degrees, colours, n_s, intensities) and pure actions.
-import { defaults, int, num, type ParamValues } from '../../app/params';
+import { defaults, int, num, type ParamValues } from '../../services/params';
 import { phongTerms, type PhongTerms } from '../../core';
 import { colour, hexToRgb } from '../kit/colourfield';
 

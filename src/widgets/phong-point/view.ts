@@ -1,5 +1,5 @@
 // The "Phong at one point" widget: drag l and v around a surface point, read each term with its live numbers.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import type { RGB } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { present } from '../../render/present';

@@ -1,5 +1,5 @@
 // Strings of the "three terms on a sphere" widget.
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

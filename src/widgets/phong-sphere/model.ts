@@ -1,5 +1,5 @@
 // The "three terms on a sphere" model: light type and position, material, and pure actions (move, orbit, reset).
-import { choice, defaults, int, num, type ParamValues } from '../../app/params';
+import { choice, defaults, int, num, type ParamValues } from '../../services/params';
 import { hexToRgb } from '../kit/colourfield';
 import { colour } from '../kit/colourfield';
 import type { PhongMaterial, SphereLight } from '../../render/spheres';

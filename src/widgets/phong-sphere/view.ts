@@ -1,5 +1,5 @@
 // The "three terms on a sphere" widget: ambient, diffuse, specular and their sum side by side, the light draggable.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { renderPhongSphere, sphereToPixel, type PhongTerm } from '../../render/spheres';
 import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';

@@ -1,6 +1,6 @@
 // The exercise widget: a generated exercise from (type, level, seed) in the link, answer fields, checking with
 // the wrong fields marked and the first wrong step of the worked solution pointed out, and progress.
-import { choice, int, type ParamValues } from '../../app/params';
+import { choice, int, type ParamValues } from '../../services/params';
 import { EXERCISE_IDS, exerciseType } from '../../quiz';
 import { recordAttempt } from '../../quiz/progress';
 import { h, replace } from '../kit/dom';

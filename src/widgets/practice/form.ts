@@ -1,6 +1,6 @@
 // One exercise as a form: its question, answer fields in the exercise's layout, marking after a check, and the
 // worked solution that opens step by step. Used by the exercise widget and by exam mode.
-import { getLang } from '../../app/i18n';
+import { getLang } from '../../services/i18n';
 import { checkExercise, type CheckResult, type Exercise, type Field, type ShadingFigure } from '../../quiz';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { faceNormals, renderMesh, torus, uvSphere } from '../../render/meshshade';

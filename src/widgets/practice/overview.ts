@@ -1,8 +1,8 @@
 // The self-study overview: what is practised, what is weak, the suggested next exercise, export and import.
-import { getLang } from '../../app/i18n';
+import { getLang } from '../../services/i18n';
 import { EXERCISE_IDS, exerciseType } from '../../quiz';
 import { emptyProgress, suggest, summarise, validateProgress } from '../../quiz/progress';
-import { safeParse } from '../../app/storage';
+import { safeParse } from '../../services/storage';
 import { h, replace } from '../kit/dom';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';

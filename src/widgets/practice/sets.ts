@@ -1,7 +1,7 @@
 // Exam mode and exercise sets for lecturers: a timed exam with hidden solutions, and N variants of chosen types
 // exported as Moodle XML or printed as a worksheet with a separate solution sheet.
-import { getLang } from '../../app/i18n';
-import { custom, int, type ParamValues } from '../../app/params';
+import { getLang } from '../../services/i18n';
+import { custom, int, type ParamValues } from '../../services/params';
 import { EXERCISE_IDS, expectedText, exerciseType, type Exercise } from '../../quiz';
 import { toMoodleXml } from '../../quiz/moodle';
 import { recordAttempt } from '../../quiz/progress';

@@ -1,5 +1,5 @@
 // The practice widgets' progress, read and written through the app's guarded storage.
-import { storage } from '../../app/storage';
+import { storage } from '../../services/storage';
 import { EXERCISE_IDS } from '../../quiz';
 import { emptyProgress, validateProgress, type Progress } from '../../quiz/progress';
 

@@ -1,5 +1,5 @@
 // The "Antialiased lines" model: the parameter table, the aliased and the Wu line, and the per-column intensity sums.
-import { num, type ParamValues } from '../../app/params';
+import { num, type ParamValues } from '../../services/params';
 import { bresenhamLine, wuLine, type Pixel, type WuPixel } from '../../core';
 
 export const W = 16;

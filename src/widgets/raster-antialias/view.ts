@@ -1,7 +1,7 @@
 // The "Antialiased lines" widget: one line aliased and with Wu's antialiasing, intensities per pixel, zoomed and at real size.
 import type { Pixel } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Overlay } from '../../render/pixelgrid';
 import { present } from '../../render/present';

@@ -1,5 +1,5 @@
 // The "Bresenham step by step" model: the parameter table, the trace (setup frame + one frame per loop step) and what each frame shows.
-import { custom, int, type ParamValues } from '../../app/params';
+import { custom, int, type ParamValues } from '../../services/params';
 import { bresenhamSetup, bresenhamSteps, type BresenhamSetup, type LineStep } from '../../core';
 
 /** The grid spans −R … R on both axes so that all eight octants fit around any start point. */

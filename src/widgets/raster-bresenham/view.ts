@@ -1,7 +1,7 @@
 // The "Bresenham step by step" widget: drag a line in any octant, watch the normalisation, step the loop with D, dDE, dDNE.
 import { bresenhamPseudoCode, type LineStep } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';

@@ -1,5 +1,5 @@
 // Strings of the "Gouraud along the scanline" widget.
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

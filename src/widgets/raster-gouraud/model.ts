@@ -1,5 +1,5 @@
 // The "Gouraud along the scanline" model: a triangle with vertex colours, and its pixels with their interpolated colours.
-import { choice, custom, int, type ParamValues } from '../../app/params';
+import { choice, custom, int, type ParamValues } from '../../services/params';
 import { gouraudSteps, type GouraudPixel, type VertexColour } from '../../core';
 
 export const W = 16;

@@ -1,7 +1,7 @@
 // The "Gouraud along the scanline" widget: vertex colours blended down the edges and across each span, pixel by pixel.
 import { orientSign, type GouraudEnd, type GouraudPixel } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid } from '../../render/pixelgrid';
 import { h } from '../kit/dom';

@@ -1,5 +1,5 @@
 // The "Raster images" model: the parameter table, the painted cells, and pure actions on them.
-import { choice, custom, defaults, int, type ParamValues } from '../../app/params';
+import { choice, custom, defaults, int, type ParamValues } from '../../services/params';
 
 /** The paint palette; index 0 is "empty" (transparent black). Letters a…i encode the cells in a link. */
 export const PALETTE = [

@@ -3,7 +3,7 @@ import { pixelAddress } from '../../core';
 import { Framebuffer, packRGBA, unpackRGBA } from '../../render/framebuffer';
 import { PixelGrid } from '../../render/pixelgrid';
 import { present } from '../../render/present';
-import { shellMsg } from '../../app/messages';
+import { shellMsg } from '../../services/messages';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';

@@ -1,5 +1,5 @@
 // The "Brute force vs Bresenham" model: the parameter table and the per-column comparison of the two lines.
-import { choice, int, type ParamValues } from '../../app/params';
+import { choice, int, type ParamValues } from '../../services/params';
 import { bresenhamLine, lineColumns, type LineColumn, type Pixel } from '../../core';
 
 export const R = 9;

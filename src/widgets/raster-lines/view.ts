@@ -1,7 +1,7 @@
 // The "Brute force vs Bresenham" widget: one line rasterised both ways side by side, differing pixels crossed out.
 import type { LineColumn, Pixel } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h } from '../kit/dom';

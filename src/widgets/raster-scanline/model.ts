@@ -1,5 +1,5 @@
 // The "Scanline fill" model: the polygon as a strict URL list, presets, vertex edits as pure functions, and the trace.
-import { custom, type ParamValues } from '../../app/params';
+import { custom, type ParamValues } from '../../services/params';
 import { orientSign, scanlineEdgeTable, scanlineSteps, type EdgeTable, type EdgeTableEntry, type Polygon, type ScanlineStep } from '../../core';
 
 /** The grid: x 0 … W − 1, y 0 … H − 1. */

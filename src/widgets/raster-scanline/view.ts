@@ -1,7 +1,7 @@
 // The "Scanline fill" widget: edit a polygon, step scanline by scanline through the lecture's ET and AET, see the spans.
 import type { AetRow, EdgeTableEntry, Fraction, ScanlineStep } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { h, replace, uid } from '../kit/dom';

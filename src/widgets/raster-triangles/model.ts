@@ -1,5 +1,5 @@
 // The "Triangles with edge functions" model: parameters, both triangles' pixels, the shared-edge check, the probe's values.
-import { bool, choice, int, type ParamValues } from '../../app/params';
+import { bool, choice, int, type ParamValues } from '../../services/params';
 import { barycentric, edgeFunctions, rasterizeTriangle, type Pixel, type TriangleEdges } from '../../core';
 
 export const W = 16;

@@ -1,7 +1,7 @@
 // The "Triangles with edge functions" widget: the 3D pipeline's rasteriser, its edge functions, the fill rule on a shared edge, barycentrics.
 import type { EdgeFunction, Pixel } from '../../core';
-import { fmt } from '../../app/i18n';
-import { shellMsg } from '../../app/messages';
+import { fmt } from '../../services/i18n';
+import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';

@@ -1,5 +1,5 @@
 // Strings of the "Acceleration: brute force vs BVH vs k-d tree" widget.
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

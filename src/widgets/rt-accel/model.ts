@@ -1,5 +1,5 @@
 // The "Acceleration" model: parameters, the trace options of a mesh-only render, the camera projection for drawing boxes, and the O(n) vs O(log n) measurement.
-import { bool, choice, int, type ParamValues } from '../../app/params';
+import { bool, choice, int, type ParamValues } from '../../services/params';
 import { buildBVH, type Hit } from '../../core';
 import { torusWithTriangles } from '../../render/soupmeshes';
 import { DEFAULT_OPTIONS, type SceneDesc, type TraceOptions } from '../../render/raytracer';

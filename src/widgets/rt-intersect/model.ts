@@ -1,5 +1,5 @@
 // The "Rays and intersections" model: the parameter table and the 3D objects of the cross-section z = 0, fed to the core's detail functions.
-import { choice, num, type ParamValues } from '../../app/params';
+import { choice, num, type ParamValues } from '../../services/params';
 import {
   discDetail,
   polygonDetail,

@@ -1,5 +1,5 @@
 // The "Rays and intersections" widget: drag eye, ray and object in a cross-section; ray-sphere, ray-triangle (Cramer) and plane-then-inside calculators with live numbers.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';

@@ -1,5 +1,5 @@
 // The "Antialiasing by supersampling" model: parameters, the test figure (a slanted edge and a disc), and coverage per pixel from a sampling pattern.
-import { choice, int, num, type ParamValues } from '../../app/params';
+import { choice, int, num, type ParamValues } from '../../services/params';
 import { samplePattern, type Sample2, type SamplePatternKind } from '../../core';
 
 export const KINDS = ['regular', 'random', 'jittered', 'rotated', 'poisson'] as const satisfies readonly SamplePatternKind[];

@@ -1,5 +1,5 @@
 // The "Antialiasing by supersampling" widget: the sampling patterns inside one pixel and their effect on a jagged edge, side by side with one ray per pixel.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { h } from '../kit/dom';

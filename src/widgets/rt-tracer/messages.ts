@@ -1,5 +1,5 @@
 // Strings of the "Ray tracer" widget.
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

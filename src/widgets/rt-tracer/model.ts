@@ -1,5 +1,5 @@
 // The "Ray tracer" model: the parameter table and the scene spec and trace options it gives the workers.
-import { bool, choice, int, num, type ParamValues } from '../../app/params';
+import { bool, choice, int, num, type ParamValues } from '../../services/params';
 import type { TraceOptions } from '../../render/raytracer';
 import type { SceneSpec } from '../../render/rtjob';
 

@@ -1,5 +1,5 @@
 // The "Ray tracer" widget: Whitted ray tracing in workers (progressive, cancellable) with shadows, reflection, refraction, Fresnel and area lights; click a pixel for its ray tree.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import type { RayNode } from '../../render/raytracer';

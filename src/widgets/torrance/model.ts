@@ -1,5 +1,5 @@
 // The Torrance-Sparrow model widget: roughness, index of refraction, light and probe angles, and the factor curves.
-import { bool, defaults, int, num, type ParamValues } from '../../app/params';
+import { bool, defaults, int, num, type ParamValues } from '../../services/params';
 import { beckmannD, f0FromIor, fresnelDielectric, geometricAttenuation, schlickFresnel } from '../../core';
 import { matchedPhongKs, matchedShininess } from '../../render/spheres';
 import { colour } from '../kit/colourfield';

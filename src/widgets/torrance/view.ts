@@ -1,5 +1,5 @@
 // The Torrance-Sparrow widget: D, F and G plotted over the angle, and a Cook-Torrance sphere beside a matched Phong sphere.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { f0FromIor } from '../../core';
 import { matchedPhongKs, matchedShininess, renderMicrofacetSphere, sphereToPixel } from '../../render/spheres';
 import { ColourField, hexToRgb } from '../kit/colourfield';

@@ -1,5 +1,5 @@
 // Strings of the "Matrix composition in 2D" widget.
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

@@ -1,7 +1,7 @@
 // The "Matrix composition in 2D" model: the operation stack, its strict text form for the link, presets and pure actions.
 import type { mat3 } from 'gl-matrix';
 import { reflect2, rotate2, scale2, shear2, translate2 } from '../../core';
-import type { ParamValues } from '../../app/params';
+import type { ParamValues } from '../../services/params';
 import {
   clampTo,
   formatNum,

@@ -2,7 +2,7 @@
 // each partial product, read right to left (the object moves) or left to right (the axes move).
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
 import { compose2Steps, mat3Rows, type ComposeStep } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { h, replace } from '../kit/dom';
 import { ParamControls, SliderField } from '../kit/controls';

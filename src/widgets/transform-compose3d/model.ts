@@ -1,7 +1,7 @@
 // The "Matrix composition in 3D" model: the 4×4 operation stack, its strict text form for the link, presets and pure actions.
 import type { mat4 } from 'gl-matrix';
 import { reflect3, rotate3, scale3, shear3, translate3, type Axis3, type Plane3 } from '../../core';
-import type { ParamValues } from '../../app/params';
+import type { ParamValues } from '../../services/params';
 import {
   clampTo,
   formatNum,

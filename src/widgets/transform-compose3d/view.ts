@@ -2,7 +2,7 @@
 // software renderer after each partial product, read right to left (the object moves) or left to right (the axes move).
 import type { mat4, ReadonlyMat4 } from 'gl-matrix';
 import { compose3Steps, mat4Rows, type ComposeStep } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { projectPoint, render, type Camera } from '../../render/pipeline';
 import { drawLineDepth } from '../../render/lines';
 import { packColor, type Framebuffer } from '../../render/framebuffer';

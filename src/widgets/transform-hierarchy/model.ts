@@ -2,7 +2,7 @@
 // fingers), each node's local matrix from the parameters, the chain to the selected node and its world matrix.
 import type { mat3 } from 'gl-matrix';
 import { chainOf, compose2, rotate2, translate2, worldMatrices, type SceneNode } from '../../core';
-import { choice, defaults, num, type ParamValues } from '../../app/params';
+import { choice, defaults, num, type ParamValues } from '../../services/params';
 
 export const NODE_IDS = ['base', 'upper', 'fore', 'hand', 'fingerL', 'fingerR'] as const;
 export type NodeId = (typeof NODE_IDS)[number];

@@ -2,7 +2,7 @@
 // the chain of products that gives its world matrix; turning a parent carries the children along.
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
 import { mat3Rows, worldMatrices } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';

@@ -1,7 +1,7 @@
 // The "Homogeneous coordinates" model: the 3×3 matrix's entries, the point, and which map is shown (affine or (x², y²)).
 import type { mat3 } from 'gl-matrix';
 import { affineThrough, squareMap } from '../../core';
-import { bool, choice, defaults, num, type ParamValues } from '../../app/params';
+import { bool, choice, defaults, num, type ParamValues } from '../../services/params';
 
 export const params = {
   a11: num(1, -3, 3, 'a11', 0.1),

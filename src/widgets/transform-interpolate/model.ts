@@ -2,7 +2,7 @@
 // the angles and slerp of the quaternions take between them.
 import type { mat4, quat } from 'gl-matrix';
 import { eulerXYZ, lerpEuler, quatFromMat4, slerpEuler, type EulerAngles } from '../../core';
-import { defaults, num, type ParamValues } from '../../app/params';
+import { defaults, num, type ParamValues } from '../../services/params';
 
 export const params = {
   a1: num(0, -180, 180, 'a1', 1),

@@ -2,7 +2,7 @@
 // quaternions, side by side, with the path of the box's x-axis tip and the angle turned so far.
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { eulerXYZ, slerp } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';

@@ -1,7 +1,7 @@
 // The "Rotations compared" model: Euler angles (with gimbal lock), axis and angle (Rodrigues), and its quaternion.
 import type { mat4 } from 'gl-matrix';
 import { eulerXYZ, gimbalCombined, isGimbalLock, rotate3, compose3 } from '../../core';
-import { defaults, num, type ParamValues } from '../../app/params';
+import { defaults, num, type ParamValues } from '../../services/params';
 
 export const params = {
   al: num(30, -180, 180, 'al', 1),

@@ -2,7 +2,7 @@
 // Rodrigues' P, I − P and Q, and the same turn as a quaternion in the lecture's and gl-matrix's notation.
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { axisAngle, mat3Rows, mat4Rows, quatFromAxisAngle, quatToMat4, rodriguesParts } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';

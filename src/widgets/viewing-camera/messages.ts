@@ -1,5 +1,5 @@
 // Strings of the "camera" widget (viewing transformation: e, g, t → u, v, w).
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

@@ -1,5 +1,5 @@
 // The "camera" model: eye, target and up as parameters, the lecture's basis u, v, w and the viewing matrix.
-import { defaults, num, type ParamValues } from '../../app/params';
+import { defaults, num, type ParamValues } from '../../services/params';
 import { lookAt } from '../../core';
 
 export const params = {

@@ -1,6 +1,6 @@
 // The "camera" widget: drag eye, target and up in a world view; see u, v, w, the viewing matrix and the camera's image.
 import { perspective } from '../../core';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';

@@ -1,5 +1,5 @@
 // Strings of the "clipping" widget (Cohen-Sutherland, Sutherland-Hodgman, the near plane in 3D).
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

@@ -1,5 +1,5 @@
 // The "clipping" model: the window, the line, the polygon and the near-plane triangle; the traces of the three clippers.
-import { choice, custom, num, type ParamValues } from '../../app/params';
+import { choice, custom, num, type ParamValues } from '../../services/params';
 import {
   cohenSutherlandSteps,
   nearClipSteps,

@@ -1,5 +1,5 @@
 // The "clipping" widget: Cohen-Sutherland and Sutherland-Hodgman in 2D step by step, then Sutherland-Hodgman against the near plane in clip space.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { outcodeBits, OUT_BOTTOM, OUT_LEFT, OUT_RIGHT, OUT_TOP, type ClipEdge, type CohenSutherlandStep, type HodgmanCase, type NearCase } from '../../core';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';

@@ -1,6 +1,6 @@
 // The "pipeline stage by stage" model: one triangle through model, world, camera, clip, clipping, NDC and screen coordinates.
 import { mat4 } from 'gl-matrix';
-import { num, type ParamValues } from '../../app/params';
+import { num, type ParamValues } from '../../services/params';
 import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4 } from '../../core';
 
 export const STAGES = ['model', 'world', 'camera', 'clip', 'clipping', 'ndc', 'screen', 'raster'] as const;

@@ -1,6 +1,6 @@
 // The "pipeline stage by stage" widget: one triangle followed through every space, a table of its coordinates and a view of each stage.
 import { mat4 } from 'gl-matrix';
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { render, type Mesh } from '../../render/pipeline';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';

@@ -1,5 +1,5 @@
 // Strings of the "projections" widget (orthographic and perspective view volumes, clip → NDC → screen).
-import { defineMessages } from '../../app/i18n';
+import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {

@@ -1,5 +1,5 @@
 // The "projections" model: fov, aspect, near, far and a point; both projection matrices and the point's coordinates in every space.
-import { choice, num, type ParamValues } from '../../app/params';
+import { choice, num, type ParamValues } from '../../services/params';
 import { clipToNdc, insideNdc, ndcToViewport, ortho, perspective, transformPoint4 } from '../../core';
 
 export const PROJECTIONS = ['perspective', 'orthographic'] as const;

@@ -1,5 +1,5 @@
 // The "projections" widget: the orthographic and the perspective view volume from outside, their matrices and a point through clip, NDC and screen.
-import { fmt } from '../../app/i18n';
+import { fmt } from '../../services/i18n';
 import { lookAt } from '../../core';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';

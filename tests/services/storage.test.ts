@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { oneOf, safeParse, Storage, type KeyValueStore } from '../../src/app/storage';
+import { oneOf, safeParse, Storage, type KeyValueStore } from '../../src/services/storage';
 
 class MapStore implements KeyValueStore {
   readonly map = new Map<string, string>();

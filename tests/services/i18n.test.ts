@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { fmt, type Messages } from '../../src/app/i18n';
+import { fmt, type Messages } from '../../src/services/i18n';
 
 // Every catalogue is a module named messages.ts (or the chapter catalogue); each exports Messages objects.
 const modules = import.meta.glob<Record<string, unknown>>(['../../src/**/messages.ts', '../../src/chapters/catalog.ts'], { eager: true });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { bool, choice, custom, decodeParams, defaults, encodeParams, int, MAX_QUERY, num } from '../../src/app/params';
+import { bool, choice, custom, decodeParams, defaults, encodeParams, int, MAX_QUERY, num } from '../../src/services/params';
 import { params as rasterParams } from '../../src/widgets/raster-images/model';
 
 const table = {
