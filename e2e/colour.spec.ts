@@ -10,10 +10,14 @@ async function english(page: Page, route: string): Promise<void> {
 
 /** RGBA of canvas pixel (x, row) in backing-store pixels. */
 async function pixel(page: Page, selector: string, x: number, row: number): Promise<number[]> {
-  return page.locator(selector).first().evaluate(
-    (el: Element, [px, py]: readonly [number, number]) => Array.from((el as HTMLCanvasElement).getContext('2d')?.getImageData(px, py, 1, 1).data ?? []),
-    [x, row] as const,
-  );
+  return page
+    .locator(selector)
+    .first()
+    .evaluate(
+      (el: Element, [px, py]: readonly [number, number]) =>
+        Array.from((el as HTMLCanvasElement).getContext('2d')?.getImageData(px, py, 1, 1).data ?? []),
+      [x, row] as const,
+    );
 }
 
 test.describe('linked pickers', () => {
@@ -71,7 +75,9 @@ test.describe('linked pickers', () => {
     await expect(page.getByRole('spinbutton', { name: 'G (0–255)' })).toHaveValue('204');
   });
 
-  test('the hue handle turns with the arrow keys; the lecture examples are one click away', async ({ page }) => {
+  test('the hue handle turns with the arrow keys; the lecture examples are one click away', async ({
+    page,
+  }) => {
     const handle = page.getByRole('button', { name: /^Hue 0°/ });
     await handle.focus();
     await page.keyboard.press('Shift+ArrowRight');
@@ -100,14 +106,19 @@ test.describe('linked pickers', () => {
 test.describe('interpolation', () => {
   test.beforeEach(async ({ page }) => english(page, '/#/colour/interpolation'));
 
-  test('the gradients’ midpoint pixels read from the canvas match the core’s numbers in the table', async ({ page }) => {
+  test('the gradients’ midpoint pixels read from the canvas match the core’s numbers in the table', async ({
+    page,
+  }) => {
     await page.getByRole('textbox', { name: 'Start colour a', exact: true }).fill('#ff0000');
     await page.getByRole('textbox', { name: 'End colour b', exact: true }).fill('#0000ff');
     const rows = page.locator('table.data tbody tr');
     await expect(rows).toHaveCount(3);
     for (const [i, space] of (['rgb', 'cmy', 'hsv'] as const).entries()) {
       const text = (await rows.nth(i).locator('td').nth(2).textContent()) ?? '';
-      const expected = text.replace(/[()]/g, '').split(',').map((v) => Number(v.trim()));
+      const expected = text
+        .replace(/[()]/g, '')
+        .split(',')
+        .map((v) => Number(v.trim()));
       // Column 200 of 401 is t = 0.5 exactly; row 20 is clear of the probe notches.
       const px = await pixel(page, `canvas[data-space="${space}"]`, 200, 20);
       expect(px).toEqual([...expected, 255]);
@@ -122,7 +133,8 @@ test.describe('interpolation', () => {
     await page.getByRole('spinbutton', { name: 'Position t' }).fill('0.25');
     await expect(page).toHaveURL(/a=0000ff/);
     await expect(page).toHaveURL(/t=0.25/);
-    const rgbText = (await page.locator('table.data tbody tr').first().locator('td').nth(2).textContent()) ?? '';
+    const rgbText =
+      (await page.locator('table.data tbody tr').first().locator('td').nth(2).textContent()) ?? '';
     expect(rgbText).toBe('(64, 64, 191)');
     // Column 100 of 401 is t = 0.25.
     expect(await pixel(page, 'canvas[data-space="rgb"]', 100, 20)).toEqual([64, 64, 191, 255]);
@@ -151,7 +163,10 @@ test.describe('mixing', () => {
       const masks = [1, 2, 4, 3, 5, 6, 7];
       for (const [i, mask] of masks.entries()) {
         const text = (await rows.nth(i).locator('td').nth(1).textContent()) ?? '';
-        const expected = text.replace(/[()]/g, '').split(',').map((v) => Number(v.trim()));
+        const expected = text
+          .replace(/[()]/g, '')
+          .split(',')
+          .map((v) => Number(v.trim()));
         expect(await region(page, mode, mask)).toEqual([...expected, 255]);
       }
     }
@@ -166,7 +181,9 @@ test.describe('mixing', () => {
     await page.getByRole('spinbutton', { name: 'Ink yellow' }).fill('0.5');
     await expect(page).toHaveURL(/ic=0.5/);
     expect(await region(page, 'subtractive', 7)).toEqual([128, 128, 128, 255]);
-    await expect(page.locator('table.data').nth(1).locator('tbody tr').last()).toContainText('(128, 128, 128)');
+    await expect(page.locator('table.data').nth(1).locator('tbody tr').last()).toContainText(
+      '(128, 128, 128)',
+    );
   });
 });
 
@@ -177,11 +194,15 @@ test.describe('solids', () => {
   async function markPixel(page: Page, solid: string): Promise<{ px: number[]; visible: boolean }> {
     const sel = `canvas[data-solid="${solid}"]`;
     await expect(page.locator(sel)).toHaveAttribute('data-mark', /,/);
-    const [x, y, vis] = ((await page.locator(sel).getAttribute('data-mark')) ?? '0,0,0').split(',').map(Number);
+    const [x, y, vis] = ((await page.locator(sel).getAttribute('data-mark')) ?? '0,0,0')
+      .split(',')
+      .map(Number);
     return { px: await pixel(page, sel, x ?? 0, y ?? 0), visible: vis === 1 };
   }
 
-  test('cut open at its value, the colour is on the surface of both solids: the marked pixel is that colour', async ({ page }) => {
+  test('cut open at its value, the colour is on the surface of both solids: the marked pixel is that colour', async ({
+    page,
+  }) => {
     await page.getByRole('textbox', { name: 'Colour', exact: true }).fill('#3366cc');
     await page.getByRole('button', { name: 'From above', exact: true }).click();
     await expect(page).toHaveURL(/c=3366cc/);
@@ -189,22 +210,32 @@ test.describe('solids', () => {
       const { px, visible } = await markPixel(page, solid);
       expect(visible).toBe(true);
       // Pixel-centre sampling moves the surface point by under a pixel: allow a few units per channel.
-      for (const [i, want] of [0x33, 0x66, 0xcc].entries()) expect(Math.abs((px[i] ?? 0) - want)).toBeLessThanOrEqual(6);
+      for (const [i, want] of [0x33, 0x66, 0xcc].entries())
+        expect(Math.abs((px[i] ?? 0) - want)).toBeLessThanOrEqual(6);
     }
   });
 
-  test('dragging turns both solids; the arrow keys do too; without the cut the colour is inside', async ({ page }) => {
+  test('dragging turns both solids; the arrow keys do too; without the cut the colour is inside', async ({
+    page,
+  }) => {
     const yaw = page.getByRole('spinbutton', { name: 'Turn about the vertical axis (degrees)' });
     await expect(yaw).toHaveValue('35');
     const box = await page.locator('canvas[data-solid="cone"]').boundingBox();
     if (box === null) throw new Error('no cone');
-    const before = await page.locator('canvas[data-solid="cube"]').evaluate((el) => (el as HTMLCanvasElement).toDataURL());
+    const before = await page
+      .locator('canvas[data-solid="cube"]')
+      .evaluate((el) => (el as HTMLCanvasElement).toDataURL());
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
-    for (let k = 1; k <= 5; k++) await page.mouse.move(box.x + box.width / 2 - 10 * k, box.y + box.height / 2);
+    for (let k = 1; k <= 5; k++)
+      await page.mouse.move(box.x + box.width / 2 - 10 * k, box.y + box.height / 2);
     await page.mouse.up();
     await expect(yaw).toHaveValue('65');
-    await expect.poll(() => page.locator('canvas[data-solid="cube"]').evaluate((el) => (el as HTMLCanvasElement).toDataURL())).not.toBe(before);
+    await expect
+      .poll(() =>
+        page.locator('canvas[data-solid="cube"]').evaluate((el) => (el as HTMLCanvasElement).toDataURL()),
+      )
+      .not.toBe(before);
     await page.locator('canvas[data-solid="cube"]').focus();
     await page.keyboard.press('Shift+ArrowLeft');
     await expect(yaw).toHaveValue('80');

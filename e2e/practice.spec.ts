@@ -6,7 +6,9 @@ test.beforeEach(async ({ page }) => {
   await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
 });
 
-test('a wrong answer is marked and the first wrong step is named; a right one scores 100 %', async ({ page }) => {
+test('a wrong answer is marked and the first wrong step is named; a right one scores 100 %', async ({
+  page,
+}) => {
   // Bresenham, first octant: the line in the question is known, so the right pixels can be computed here.
   await page.goto('/#/practice/exercise?type=bresenham-d&level=1&seed=17');
   const question = await page.locator('.question').innerText();
@@ -34,7 +36,9 @@ test('a wrong answer is marked and the first wrong step is named; a right one sc
   await expect(field).toHaveAttribute('aria-invalid', 'false');
 });
 
-test('the worked solution opens step by step with the presenter keys and all at once with the button', async ({ page }) => {
+test('the worked solution opens step by step with the presenter keys and all at once with the button', async ({
+  page,
+}) => {
   await page.goto('/#/practice/exercise?type=colour-rgb-hsv&seed=3');
   // The presenter keys drive the mounted widget: wait until it is there.
   await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
@@ -51,7 +55,10 @@ test('the worked solution opens step by step with the presenter keys and all at 
   await expect(page.locator('.solution li:visible')).toHaveCount(3);
 });
 
-test('the same number gives the same exercise; "next" gives another and updates the link', async ({ page, context }) => {
+test('the same number gives the same exercise; "next" gives another and updates the link', async ({
+  page,
+  context,
+}) => {
   await page.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=42');
   const q1 = await page.locator('.question').innerText();
   const other = await context.newPage();
@@ -71,7 +78,9 @@ test('progress survives a reload and a corrupted storage entry', async ({ page }
   await expect(row).toContainText('1');
   await page.reload();
   await expect(row.locator('td').first()).toHaveText('1');
-  await page.evaluate(() => localStorage.setItem('cgc:progress', '{"version":1,"skills":{"colour-cmy-cmyk":{"attempts":"x"}}'));
+  await page.evaluate(() =>
+    localStorage.setItem('cgc:progress', '{"version":1,"skills":{"colour-cmy-cmyk":{"attempts":"x"}}'),
+  );
   await page.reload();
   await expect(row.locator('td').first()).toHaveText('0');
   await page.evaluate(() => localStorage.setItem('cgc:progress', 'not json at all'));
@@ -82,12 +91,21 @@ test('progress survives a reload and a corrupted storage entry', async ({ page }
 
 test('importing a broken progress file says so and changes nothing', async ({ page }) => {
   await page.goto('/#/practice/overview');
-  await page.getByLabel('Import progress (JSON file)').setInputFiles({ name: 'p.json', mimeType: 'application/json', buffer: Buffer.from('{"__proto__":{"x":1}}') });
+  await page.getByLabel('Import progress (JSON file)').setInputFiles({
+    name: 'p.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from('{"__proto__":{"x":1}}'),
+  });
   await expect(page.getByRole('alert')).toContainText('not a valid progress file');
   await page.getByLabel('Import progress (JSON file)').setInputFiles({
     name: 'p.json',
     mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify({ version: 1, skills: { 'bresenham-pixels': { attempts: 4, correct: 4, last: 1, bestLevel: 2 } } })),
+    buffer: Buffer.from(
+      JSON.stringify({
+        version: 1,
+        skills: { 'bresenham-pixels': { attempts: 4, correct: 4, last: 1, bestLevel: 2 } },
+      }),
+    ),
   });
   await expect(page.getByText('Progress imported: 1 exercise types.')).toBeVisible();
   await expect(page.locator('tr[data-skill="bresenham-pixels"]')).toContainText('confident');
@@ -110,7 +128,10 @@ test('lecturer sets: Moodle XML download and a worksheet in print layout', async
   await page.goto('/#/practice/sets?types=bresenham-pixels,raytrace-sphere&variants=2');
   await expect(page.locator('.worksheet .sheet-list > li')).toHaveCount(4);
   await expect(page.locator('.solution-sheet .sheet-list > li')).toHaveCount(4);
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download Moodle XML' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Download Moodle XML' }).click(),
+  ]);
   const stream = await download.createReadStream();
   let xml = '';
   for await (const chunk of stream) xml += String(chunk);
@@ -122,7 +143,9 @@ test('lecturer sets: Moodle XML download and a worksheet in print layout', async
   await expect(page.locator('.app-header')).toBeHidden();
   await expect(page.locator('.sets-controls')).toBeHidden();
   await expect(page.locator('.worksheet')).toBeVisible();
-  expect(await page.locator('.solution-sheet').evaluate((el) => getComputedStyle(el).breakBefore)).toBe('page');
+  expect(await page.locator('.solution-sheet').evaluate((el) => getComputedStyle(el).breakBefore)).toBe(
+    'page',
+  );
 });
 
 test('"which shading?" shows a rendered picture and marks the choice', async ({ page }) => {

@@ -65,7 +65,11 @@ test('resizing keeps painted cells where they were and updates the preview', asy
   expect(await gridCellRGBA(page, 2, 2)).toEqual([220, 38, 38, 255]);
   const preview = await page.locator('canvas.preview').evaluate((el) => {
     const c = el as HTMLCanvasElement;
-    return { w: c.width, h: c.height, px: Array.from(c.getContext('2d')?.getImageData(2, 12 - 1 - 2, 1, 1).data ?? []) };
+    return {
+      w: c.width,
+      h: c.height,
+      px: Array.from(c.getContext('2d')?.getImageData(2, 12 - 1 - 2, 1, 1).data ?? []),
+    };
   });
   expect(preview).toEqual({ w: 24, h: 12, px: [220, 38, 38, 255] });
 });

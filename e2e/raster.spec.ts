@@ -10,46 +10,49 @@ const SET = [37, 99, 235, 255];
  * overlay lines and frames can cover one or two of them, never three). Keyed "x,y" in lecture coordinates.
  */
 async function cellColours(page: Page, selector = '.grid-canvas'): Promise<Map<string, number[]>> {
-  const list = await page.locator(selector).first().evaluate((el) => {
-    const c = el as HTMLCanvasElement;
-    const d = c.dataset;
-    const cell = Number(d.cell);
-    const left = Number(d.left);
-    const top = Number(d.top);
-    const x0 = Number(d.x0);
-    const y0 = Number(d.y0);
-    const rows = Number(d.rows);
-    const cols = Math.round((c.clientWidth - left - 8) / cell);
-    const dpr = c.width / c.clientWidth;
-    const ctx = c.getContext('2d');
-    const out: [string, number[]][] = [];
-    if (ctx === null) return out;
-    const img = ctx.getImageData(0, 0, c.width, c.height).data;
-    const offs = [
-      [0.3, 0.1],
-      [-0.1, 0.3],
-      [-0.3, -0.1],
-      [0.1, -0.3],
-      [0.2, -0.2],
-    ];
-    for (let y = y0; y < y0 + rows; y++) {
-      for (let x = x0; x < x0 + cols; x++) {
-        const counts = new Map<string, number>();
-        for (const [ox, oy] of offs) {
-          const px = Math.round((left + (x - x0 + 0.5 + (ox ?? 0)) * cell) * dpr);
-          const py = Math.round((top + (y0 + rows - 1 - y + 0.5 + (oy ?? 0)) * cell) * dpr);
-          const i = 4 * (py * c.width + px);
-          const k = `${img[i]},${img[i + 1]},${img[i + 2]},${img[i + 3]}`;
-          counts.set(k, (counts.get(k) ?? 0) + 1);
+  const list = await page
+    .locator(selector)
+    .first()
+    .evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const d = c.dataset;
+      const cell = Number(d.cell);
+      const left = Number(d.left);
+      const top = Number(d.top);
+      const x0 = Number(d.x0);
+      const y0 = Number(d.y0);
+      const rows = Number(d.rows);
+      const cols = Math.round((c.clientWidth - left - 8) / cell);
+      const dpr = c.width / c.clientWidth;
+      const ctx = c.getContext('2d');
+      const out: [string, number[]][] = [];
+      if (ctx === null) return out;
+      const img = ctx.getImageData(0, 0, c.width, c.height).data;
+      const offs = [
+        [0.3, 0.1],
+        [-0.1, 0.3],
+        [-0.3, -0.1],
+        [0.1, -0.3],
+        [0.2, -0.2],
+      ];
+      for (let y = y0; y < y0 + rows; y++) {
+        for (let x = x0; x < x0 + cols; x++) {
+          const counts = new Map<string, number>();
+          for (const [ox, oy] of offs) {
+            const px = Math.round((left + (x - x0 + 0.5 + (ox ?? 0)) * cell) * dpr);
+            const py = Math.round((top + (y0 + rows - 1 - y + 0.5 + (oy ?? 0)) * cell) * dpr);
+            const i = 4 * (py * c.width + px);
+            const k = `${img[i]},${img[i + 1]},${img[i + 2]},${img[i + 3]}`;
+            counts.set(k, (counts.get(k) ?? 0) + 1);
+          }
+          let best = '';
+          let n = 0;
+          for (const [k, v] of counts) if (v > n) [best, n] = [k, v];
+          out.push([`${x},${y}`, best.split(',').map(Number)]);
         }
-        let best = '';
-        let n = 0;
-        for (const [k, v] of counts) if (v > n) [best, n] = [k, v];
-        out.push([`${x},${y}`, best.split(',').map(Number)]);
       }
-    }
-    return out;
-  }, undefined);
+      return out;
+    }, undefined);
   return new Map(list);
 }
 
@@ -60,7 +63,9 @@ async function english(page: Page, route: string): Promise<void> {
 }
 
 test.describe('Bresenham step by step', () => {
-  test('dragging the end point with the mouse changes the line, its octant and the link', async ({ page }) => {
+  test('dragging the end point with the mouse changes the line, its octant and the link', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/bresenham');
     const end = page.getByRole('button', { name: /^End point/ });
     const box = await end.boundingBox();
@@ -69,7 +74,10 @@ test.describe('Bresenham step by step', () => {
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     for (let k = 1; k <= 8; k++) {
-      await page.mouse.move(box.x + box.width / 2 + ((to.x - box.x - box.width / 2) * k) / 8, box.y + box.height / 2 + ((to.y - box.y - box.height / 2) * k) / 8);
+      await page.mouse.move(
+        box.x + box.width / 2 + ((to.x - box.x - box.width / 2) * k) / 8,
+        box.y + box.height / 2 + ((to.y - box.y - box.height / 2) * k) / 8,
+      );
     }
     await page.mouse.up();
     await expect(end).toHaveAccessibleName('End point (2, 7)');
@@ -164,10 +172,20 @@ test.describe('Scanline fill with ET and AET', () => {
     await expect(rows.nth(1).locator('td')).toHaveText(['BC', '5.5', '6', '−0.5', 'NULL']);
     await expect(page.locator('.scan-spans')).toContainText('pixels ⌈1⌉ … ⌈5.5⌉ − 1 = 1 … 5');
     const et = page.getByRole('region', { name: /Edge table/ }).locator('tbody tr');
-    await expect(et.filter({ hasText: 'AB' }).locator('td')).toHaveText(['AB', '5', '0', '6', '4', 'NULL', 'still in the ET']);
+    await expect(et.filter({ hasText: 'AB' }).locator('td')).toHaveText([
+      'AB',
+      '5',
+      '0',
+      '6',
+      '4',
+      'NULL',
+      'still in the ET',
+    ]);
   });
 
-  test('build a polygon: type it, add a vertex on an edge, delete one, and the canvas matches the core', async ({ page }) => {
+  test('build a polygon: type it, add a vertex on an edge, delete one, and the canvas matches the core', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/scanline');
     await page.getByRole('textbox', { name: /Vertices/ }).fill('1,1;12,1;12,9;1,9');
     await page.getByRole('button', { name: 'Apply' }).click();
@@ -188,8 +206,18 @@ test.describe('Scanline fill with ET and AET', () => {
     await expect(aet).toHaveCount(4);
     await expect(aet.locator('td:first-child')).toHaveText(['EA', 'DE', 'CD', 'BC']);
     // Every cell: solid where the core fills at or below y = 6, faint above, empty outside.
-    const poly: [number, number][] = [[1, 1], [12, 1], [12, 9], [6, 4], [1, 9]];
-    const filled = new Map<string, number>(scanlineFill(poly).flatMap((s) => Array.from({ length: s.x1 - s.x0 + 1 }, (_v, i) => [`${s.x0 + i},${s.y}`, s.y] as [string, number])));
+    const poly: [number, number][] = [
+      [1, 1],
+      [12, 1],
+      [12, 9],
+      [6, 4],
+      [1, 9],
+    ];
+    const filled = new Map<string, number>(
+      scanlineFill(poly).flatMap((s) =>
+        Array.from({ length: s.x1 - s.x0 + 1 }, (_v, i) => [`${s.x0 + i},${s.y}`, s.y] as [string, number]),
+      ),
+    );
     const cells = await cellColours(page);
     const bg = cells.get('15,11');
     for (const [k, c] of cells) {
@@ -220,7 +248,9 @@ test.describe('Scanline fill with ET and AET', () => {
 });
 
 test.describe('Lines: brute force and Bresenham', () => {
-  test('both grids show the core pixels; ties rounded up differ exactly at the ties and are marked', async ({ page }) => {
+  test('both grids show the core pixels; ties rounded up differ exactly at the ties and are marked', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/lines');
     await expect(page.locator('.current-pixel')).toHaveText('Both lines set the same 13 pixels.');
     const line = new Set(bresenhamLine(-6, -3, 6, 3).map(([x, y]) => `${x},${y}`));
@@ -242,13 +272,17 @@ test.describe('Lines: brute force and Bresenham', () => {
     const end = page.getByRole('button', { name: /^End point .* Bresenham grid$/ });
     await end.focus();
     await page.keyboard.press('ArrowUp');
-    await expect(page.getByRole('button', { name: 'End point (6, 4) in the Brute force grid' })).toBeVisible();
+    await expect(
+      page.getByRole('button', { name: 'End point (6, 4) in the Brute force grid' }),
+    ).toBeVisible();
     await expect(page).toHaveURL(/y1=4/);
   });
 });
 
 test.describe('Triangles with edge functions', () => {
-  test('two triangles sharing AB: canvas pixels are the core’s, none twice; the probe shows barycentrics', async ({ page }) => {
+  test('two triangles sharing AB: canvas pixels are the core’s, none twice; the probe shows barycentrics', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/triangles?edge=none');
     const t1 = new Set(rasterizeTriangle([2, 2], [12, 6], [5, 10]).map(([x, y]) => `${x},${y}`));
     const t2 = new Set(rasterizeTriangle([12, 6], [2, 2], [9, 0]).map(([x, y]) => `${x},${y}`));
@@ -266,7 +300,9 @@ test.describe('Triangles with edge functions', () => {
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('ArrowUp');
     await expect(probe).toHaveAccessibleName('Probe pixel (7, 6)');
-    await expect(page.locator('.current-pixel')).toContainText('in triangle 1: inside; in triangle 2: outside');
+    await expect(page.locator('.current-pixel')).toContainText(
+      'in triangle 1: inside; in triangle 2: outside',
+    );
     await expect(page.locator('.live')).toContainText('E_AB = 20');
   });
 
@@ -277,20 +313,38 @@ test.describe('Triangles with edge functions', () => {
 });
 
 test.describe('Gouraud along the scanline', () => {
-  test('every pixel has the core’s interpolated colour; stepping shows the current pixel’s numbers', async ({ page }) => {
+  test('every pixel has the core’s interpolated colour; stepping shows the current pixel’s numbers', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/gouraud');
-    const px = [...gouraudSteps([[1, 1], [14, 4], [5, 10]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]])];
+    const px = [
+      ...gouraudSteps(
+        [
+          [1, 1],
+          [14, 4],
+          [5, 10],
+        ],
+        [
+          [1, 0, 0],
+          [0, 1, 0],
+          [0, 0, 1],
+        ],
+      ),
+    ];
     const cells = await cellColours(page);
     for (const q of px) {
       const c = cells.get(`${q.x},${q.y}`) ?? [];
       const want = q.rgb.map((v) => Math.round(v * 255));
-      for (let k = 0; k < 3; k++) expect(Math.abs((c[k] ?? 0) - (want[k] ?? 0)), `${q.x},${q.y}`).toBeLessThanOrEqual(1);
+      for (let k = 0; k < 3; k++)
+        expect(Math.abs((c[k] ?? 0) - (want[k] ?? 0)), `${q.x},${q.y}`).toBeLessThanOrEqual(1);
     }
     await page.getByRole('slider', { name: 'Step' }).fill('30');
     const cur = px[30];
     if (cur === undefined) throw new Error('no pixel 30');
     const [r, g, b] = cur.rgb.map((v) => Math.round(v * 255));
-    await expect(page.locator('.current-pixel')).toHaveText(`Pixel (${cur.x}, ${cur.y}): RGB (${r}, ${g}, ${b})`);
+    await expect(page.locator('.current-pixel')).toHaveText(
+      `Pixel (${cur.x}, ${cur.y}): RGB (${r}, ${g}, ${b})`,
+    );
     const vertex = page.getByRole('button', { name: 'Vertex C (5, 10)' });
     await vertex.focus();
     await page.keyboard.press('ArrowRight');
@@ -299,7 +353,9 @@ test.describe('Gouraud along the scanline', () => {
 });
 
 test.describe('Antialiased lines', () => {
-  test('Wu intensities on the canvas and in the table; every column sums to 1; keyboard half steps', async ({ page }) => {
+  test('Wu intensities on the canvas and in the table; every column sums to 1; keyboard half steps', async ({
+    page,
+  }) => {
     await english(page, '/#/raster/antialias');
     const rows = page.locator('table.data tbody tr');
     await expect(rows).toHaveCount(14);

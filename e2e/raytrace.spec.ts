@@ -9,11 +9,14 @@ async function english(page: Page, route: string): Promise<void> {
 
 /** All pixels of a canvas as one array (for "the same picture"). */
 async function canvasPixels(page: Page, selector: string): Promise<number[]> {
-  return page.locator(selector).first().evaluate((el) => {
-    const c = el as HTMLCanvasElement;
-    const g = c.getContext('2d');
-    return g === null ? [] : Array.from(g.getImageData(0, 0, c.width, c.height).data);
-  });
+  return page
+    .locator(selector)
+    .first()
+    .evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const g = c.getContext('2d');
+      return g === null ? [] : Array.from(g.getImageData(0, 0, c.width, c.height).data);
+    });
 }
 
 test('rays and intersections: the sphere calculator follows the eye handle', async ({ page, errors }) => {
@@ -32,7 +35,10 @@ test('rays and intersections: the sphere calculator follows the eye handle', asy
   await expect(page.locator('.rt-steps')).toContainText('1. Hit the plane');
 });
 
-test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one ray gives only black and white', async ({ page, errors }) => {
+test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one ray gives only black and white', async ({
+  page,
+  errors,
+}) => {
   void errors;
   await english(page, 'sampling');
   await expect(page.getByRole('img', { name: /rendered with 16 rays per pixel/ })).toBeVisible();
@@ -48,12 +54,16 @@ test('antialiasing: 16 jittered rays per pixel give grey edge pixels where one r
   await expect(page.getByRole('img', { name: /Poisson disc/ })).toBeVisible();
 });
 
-test('acceleration: toggling the BVH keeps the picture and changes the counters', async ({ page, errors }) => {
+test('acceleration: toggling the BVH keeps the picture and changes the counters', async ({
+  page,
+  errors,
+}) => {
   void errors;
   await english(page, 'accel?tris=1000&res=48&boxes=0');
   const status = page.locator('.rt-status');
   await expect(status).toHaveText(/BVH.*: \d+ ms/, { timeout: 60_000 });
-  const tests = (): Promise<string> => page.locator('.rt-facts dt:has-text("Triangle tests per ray") + dd').innerText();
+  const tests = (): Promise<string> =>
+    page.locator('.rt-facts dt:has-text("Triangle tests per ray") + dd').innerText();
   const withBvh = await canvasPixels(page, '.rt-render');
   const bvhTests = await tests();
   await page.getByLabel('Method').selectOption('brute');
@@ -68,7 +78,10 @@ test('acceleration: toggling the BVH keeps the picture and changes the counters'
   await expect(page.locator('.rt-facts')).toContainText('yes, no pixel differs');
 });
 
-test('ray tracer: clicking a pixel shows its ray tree; a control change cancels and restarts the render', async ({ page, errors }) => {
+test('ray tracer: clicking a pixel shows its ray tree; a control change cancels and restarts the render', async ({
+  page,
+  errors,
+}) => {
   void errors;
   await english(page, 'tracer?res=64');
   const status = page.locator('.rt-status[role="status"]');

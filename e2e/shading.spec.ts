@@ -9,33 +9,46 @@ async function english(page: Page, route: string): Promise<void> {
 }
 
 /** The brightest pixel (by luma) of a canvas, and how many distinct opaque colours it has. */
-async function canvasStats(page: Page, selector: string): Promise<{ col: number; row: number; luma: number; colours: number; w: number; half: number }> {
-  return page.locator(selector).first().evaluate((el) => {
-    const c = el as HTMLCanvasElement;
-    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
-    let best = -1;
-    let at = 0;
-    const seen = new Set<number>();
-    for (let i = 0; i < d.length; i += 4) {
-      if ((d[i + 3] ?? 0) === 0) continue;
-      const r = d[i] ?? 0;
-      const g = d[i + 1] ?? 0;
-      const b = d[i + 2] ?? 0;
-      seen.add((r << 16) | (g << 8) | b);
-      const y = 0.299 * r + 0.587 * g + 0.114 * b;
-      if (y > best) {
-        best = y;
-        at = i / 4;
+async function canvasStats(
+  page: Page,
+  selector: string,
+): Promise<{ col: number; row: number; luma: number; colours: number; w: number; half: number }> {
+  return page
+    .locator(selector)
+    .first()
+    .evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray();
+      let best = -1;
+      let at = 0;
+      const seen = new Set<number>();
+      for (let i = 0; i < d.length; i += 4) {
+        if ((d[i + 3] ?? 0) === 0) continue;
+        const r = d[i] ?? 0;
+        const g = d[i + 1] ?? 0;
+        const b = d[i + 2] ?? 0;
+        seen.add((r << 16) | (g << 8) | b);
+        const y = 0.299 * r + 0.587 * g + 0.114 * b;
+        if (y > best) {
+          best = y;
+          at = i / 4;
+        }
       }
-    }
-    // How many pixels are at least half as bright as the brightest: the highlight's size.
-    let half = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      if ((d[i + 3] ?? 0) === 0) continue;
-      if (0.299 * (d[i] ?? 0) + 0.587 * (d[i + 1] ?? 0) + 0.114 * (d[i + 2] ?? 0) >= best / 2) half++;
-    }
-    return { col: at % c.width, row: Math.floor(at / c.width), luma: best, colours: seen.size, w: c.width, half };
-  }, undefined);
+      // How many pixels are at least half as bright as the brightest: the highlight's size.
+      let half = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        if ((d[i + 3] ?? 0) === 0) continue;
+        if (0.299 * (d[i] ?? 0) + 0.587 * (d[i + 1] ?? 0) + 0.114 * (d[i + 2] ?? 0) >= best / 2) half++;
+      }
+      return {
+        col: at % c.width,
+        row: Math.floor(at / c.width),
+        luma: best,
+        colours: seen.size,
+        w: c.width,
+        half,
+      };
+    }, undefined);
 }
 
 test.describe('Phong at one point', () => {
@@ -48,23 +61,31 @@ test.describe('Phong at one point', () => {
     await page.keyboard.press('Shift+ArrowRight');
     await expect(page.getByRole('button', { name: /^Light direction l: 51°/ })).toBeFocused();
     await expect(page).toHaveURL(/light=51/);
-    await expect(page.getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' })).toHaveValue('51');
+    await expect(
+      page.getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' }),
+    ).toHaveValue('51');
   });
 
   test('moving the viewer changes the specular term, not the diffuse one', async ({ page }) => {
     const vals = page.locator('.ph-swatch-val');
     const diffuse = await vals.nth(1).textContent();
     const specular = await vals.nth(2).textContent();
-    await page.getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' }).fill('10');
+    await page
+      .getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' })
+      .fill('10');
     await expect(vals.nth(2)).not.toHaveText(specular ?? '');
     await expect(vals.nth(1)).toHaveText(diffuse ?? '');
     // Viewer in the mirror direction of l (−40°): the specular factor is 1.
-    await page.getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' }).fill('-40');
+    await page
+      .getByRole('spinbutton', { name: 'Direction to the viewer v (degrees from the normal)' })
+      .fill('-40');
     await expect(vals.nth(2)).toHaveText('(1, 1, 1)');
   });
 
   test('a light from behind clamps diffuse and specular to 0 and says so', async ({ page }) => {
-    await page.getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' }).fill('120');
+    await page
+      .getByRole('spinbutton', { name: 'Direction to the light l (degrees from the normal)' })
+      .fill('120');
     const vals = page.locator('.ph-swatch-val');
     await expect(vals.nth(1)).toHaveText('(0, 0, 0)');
     await expect(vals.nth(2)).toHaveText('(0, 0, 0)');
@@ -120,7 +141,9 @@ test.describe('The three terms on a sphere', () => {
     expect(Math.abs(s.row - s.w / 2)).toBeLessThan(s.w / 8);
   });
 
-  test('ambient is one flat colour, diffuse is shaded; a directional light predicts the highlight at h', async ({ page }) => {
+  test('ambient is one flat colour, diffuse is shaded; a directional light predicts the highlight at h', async ({
+    page,
+  }) => {
     expect((await canvasStats(page, '.ps-ambient canvas')).colours).toBe(1);
     expect((await canvasStats(page, '.ps-diffuse canvas')).colours).toBeGreaterThan(50);
     await page.getByLabel('Light type').selectOption('directional');
@@ -133,7 +156,9 @@ test.describe('The three terms on a sphere', () => {
 test.describe('Torrance-Sparrow', () => {
   test.beforeEach(async ({ page }) => english(page, '/#/shading/torrance'));
 
-  test('F at normal incidence is ((n − 1)/(n + 1))²; a rougher surface has a dimmer, wider highlight', async ({ page }) => {
+  test('F at normal incidence is ((n − 1)/(n + 1))²; a rougher surface has a dimmer, wider highlight', async ({
+    page,
+  }) => {
     await expect(page.getByText('At normal incidence F(0°) = ((n − 1)/(n + 1))² = 0.04.')).toBeVisible();
     await page.getByRole('spinbutton', { name: 'Index of refraction n' }).fill('3');
     await expect(page.getByText('= 0.25.')).toBeVisible();
@@ -153,7 +178,9 @@ test.describe('Torrance-Sparrow', () => {
 test.describe('Flat vs Gouraud vs Phong shading', () => {
   test.beforeEach(async ({ page }) => english(page, '/#/shading/interp'));
 
-  test('flat has one colour per visible face; Gouraud smooths; Phong keeps the lost highlight', async ({ page }) => {
+  test('flat has one colour per visible face; Gouraud smooths; Phong keeps the lost highlight', async ({
+    page,
+  }) => {
     const flat = await canvasStats(page, '.is-flat canvas');
     const gouraud = await canvasStats(page, '.is-gouraud canvas');
     const label = (await page.locator('.is-flat canvas').getAttribute('aria-label')) ?? '';

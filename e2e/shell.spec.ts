@@ -2,15 +2,22 @@
 import { CHAPTERS } from '../src/chapters/catalog';
 import { axeViolations, expect, gridCellRGBA, test } from './fixtures';
 
-const ROUTES = ['#/', ...CHAPTERS.flatMap((c) => [`#/${c.id}`, ...c.widgets.map((w) => `#/${c.id}/${w.id}`)])];
+const ROUTES = [
+  '#/',
+  ...CHAPTERS.flatMap((c) => [`#/${c.id}`, ...c.widgets.map((w) => `#/${c.id}/${w.id}`)]),
+];
 
 test.describe('every route', () => {
   for (const route of ROUTES) {
-    test(`${route} loads with no console error and no axe violation (light and dark)`, async ({ page, errors }) => {
+    test(`${route} loads with no console error and no axe violation (light and dark)`, async ({
+      page,
+      errors,
+    }) => {
       await page.emulateMedia({ colorScheme: 'light' });
       await page.goto(`/${route}`);
       await expect(page.locator('h1')).toBeVisible();
-      if (route.split('/').length === 3) await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
+      if (route.split('/').length === 3)
+        await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       await page.waitForLoadState('networkidle');
       expect(await axeViolations(page)).toEqual([]);
       await page.emulateMedia({ colorScheme: 'dark' });
@@ -78,7 +85,11 @@ test('back and forward move between routes', async ({ page }) => {
 test('a copied link reproduces the setup in a new page', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('/#/raster/images');
-  await page.getByLabel(/Breite|Width/).locator('visible=true').first().fill('20');
+  await page
+    .getByLabel(/Breite|Width/)
+    .locator('visible=true')
+    .first()
+    .fill('20');
   await page.getByLabel(/Farbe zum Malen|Paint colour/).selectOption('blue');
   const cell = page.locator('.grid-canvas');
   await cell.click({ position: { x: 60, y: 30 } });
@@ -88,7 +99,8 @@ test('a copied link reproduces the setup in a new page', async ({ page, context 
   const url = (await notice.locator('span').textContent())?.match(/http:\/\/\S+/)?.[0] ?? '';
   expect(url).toContain('w=20');
   expect(url).toContain('ink=blue');
-  const pixels = (p: typeof page) => p.locator('.grid-canvas').evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+  const pixels = (p: typeof page) =>
+    p.locator('.grid-canvas').evaluate((c) => (c as HTMLCanvasElement).toDataURL());
   const before = await pixels(page);
   const other = await context.newPage();
   await other.goto(url);
@@ -138,7 +150,9 @@ test('presenter mode: P, the remote keys, Home, Esc', async ({ page }) => {
   await expect(page.locator('.brand')).toBeHidden();
   await page.keyboard.press('Home');
   await expect(page.locator('.step-label')).toHaveText('Step 1 of 192');
-  const scale = await page.evaluate(() => getComputedStyle(document.documentElement).getPropertyValue('--ui-scale').trim());
+  const scale = await page.evaluate(() =>
+    getComputedStyle(document.documentElement).getPropertyValue('--ui-scale').trim(),
+  );
   expect(Number(scale)).toBeGreaterThan(1);
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('PageDown');

@@ -61,18 +61,25 @@ async function seen(page: Page, p: [number, number, number]): Promise<Record<Kin
 
 /** The patch around p is mostly (≥ 15 of 25 pixels) of this kind. */
 async function expectSeen(page: Page, p: [number, number, number], kind: Kind): Promise<void> {
-  await expect.poll(async () => (await seen(page, p))[kind], { message: `${kind} at (${p.join(', ')})` }).toBeGreaterThanOrEqual(15);
+  await expect
+    .poll(async () => (await seen(page, p))[kind], { message: `${kind} at (${p.join(', ')})` })
+    .toBeGreaterThanOrEqual(15);
 }
 
 /** Hardly a pixel of this kind around p (ghost lines and axes may pass there, the F itself is gone). */
 async function expectAbsent(page: Page, p: [number, number, number], kind: Kind): Promise<void> {
-  await expect.poll(async () => (await seen(page, p))[kind], { message: `no ${kind} at (${p.join(', ')})` }).toBeLessThanOrEqual(2);
+  await expect
+    .poll(async () => (await seen(page, p))[kind], { message: `no ${kind} at (${p.join(', ')})` })
+    .toBeLessThanOrEqual(2);
 }
 
 async function cells(page: Page): Promise<string[][]> {
-  return page.getByTestId('product-cells').locator('tr').evaluateAll((trs) =>
-    trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
-  );
+  return page
+    .getByTestId('product-cells')
+    .locator('tr')
+    .evaluateAll((trs) =>
+      trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
+    );
 }
 
 async function english(page: Page, route: string): Promise<void> {
@@ -98,7 +105,9 @@ const TR = [
 test.describe('composition in 3D', () => {
   test.describe.configure({ timeout: 60_000 });
 
-  test('build a stack, reorder it: the product cells and the rendered F follow the maths; the link reproduces it', async ({ page }) => {
+  test('build a stack, reorder it: the product cells and the rendered F follow the maths; the link reproduces it', async ({
+    page,
+  }) => {
     await english(page, '/#/transform/compose3d?stack=');
     await expect(page.getByText('No operations: M is the identity.')).toBeVisible();
     // The F in its start pose: the front face of the stem, (0.2, 1, 0.4).
@@ -142,7 +151,8 @@ test.describe('composition in 3D', () => {
     if (target === null || g === null) throw new Error('no layout');
     await page.mouse.move(g.x + g.width / 2, g.y + g.height / 2);
     await page.mouse.down();
-    for (let k = 1; k <= 8; k++) await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
+    for (let k = 1; k <= 8; k++)
+      await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
     await page.mouse.up();
     expect(await cells(page)).toEqual(RT);
     await page.getByRole('button', { name: 'Move M2 left in the product' }).click();
@@ -160,7 +170,9 @@ test.describe('composition in 3D', () => {
     await other.close();
   });
 
-  test('stepping applies the factors right to left; the axes reading ends in the same picture', async ({ page }) => {
+  test('stepping applies the factors right to left; the axes reading ends in the same picture', async ({
+    page,
+  }) => {
     await english(page, '/#/transform/compose3d?stack=T(3,0,0);Rz(90)');
     await page.getByRole('button', { name: 'Reset', exact: true }).click();
     await expect(page.locator('.step-text')).toHaveText(/^No factor yet/);
@@ -183,7 +195,9 @@ test.describe('composition in 3D', () => {
     await expectSeen(page, [3.2, 1.2, 0.4], 'front');
   });
 
-  test('a reflection shows the back of the F; a shear fills the lecture’s column; the view turns', async ({ page }) => {
+  test('a reflection shows the back of the F; a shear fills the lecture’s column; the view turns', async ({
+    page,
+  }) => {
     await english(page, '/#/transform/compose3d?stack=Mxy');
     expect((await cells(page))[2]).toEqual(['0', '0', '−1', '0']);
     await expect(page.getByText('det M = −1')).toBeVisible();
@@ -224,14 +238,18 @@ test.describe('composition in 3D', () => {
   });
 });
 
-test('presenter mode redraws the 3D view on the projection theme’s dark background; → and Home step', async ({ page }) => {
+test('presenter mode redraws the 3D view on the projection theme’s dark background; → and Home step', async ({
+  page,
+}) => {
   await page.emulateMedia({ colorScheme: 'light', reducedMotion: 'reduce' });
   await page.goto('/#/transform/compose3d?stack=T(3,0,0);Rz(90)');
   await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
   const canvas = page.locator('.tf3d .view3d canvas');
   await expect(canvas).toBeVisible({ timeout: 15_000 });
   const corner = (): Promise<number[]> =>
-    canvas.evaluate((c) => Array.from((c as HTMLCanvasElement).getContext('2d')?.getImageData(3, 3, 1, 1).data ?? []));
+    canvas.evaluate((c) =>
+      Array.from((c as HTMLCanvasElement).getContext('2d')?.getImageData(3, 3, 1, 1).data ?? []),
+    );
   expect(await corner()).toEqual([243, 244, 246, 255]);
   await page.locator('body').press('p');
   await expect(page.locator('html')).toHaveClass(/presenter/);
@@ -258,7 +276,9 @@ async function frontPixels(page: Page): Promise<number> {
   });
 }
 
-test('a far translation stays in the picture (the camera backs off); + and − zoom the focused view', async ({ page }) => {
+test('a far translation stays in the picture (the camera backs off); + and − zoom the focused view', async ({
+  page,
+}) => {
   await english(page, '/#/transform/compose3d?stack=T(10,0,0)');
   // Without moving back only a sliver of the F at x = 10 shows (about 90 front pixels, fitted about 1800).
   await expect.poll(() => frontPixels(page)).toBeGreaterThan(800);
@@ -285,7 +305,14 @@ test('two fingers pinch the 3D view: spreading them zooms in', async ({ page }) 
     const cy = r.top + r.height * 0.5;
     const send = (type: string, id: number, x: number): void => {
       el.dispatchEvent(
-        new PointerEvent(type, { pointerId: id, pointerType: 'touch', clientX: x, clientY: cy, bubbles: true, cancelable: true }),
+        new PointerEvent(type, {
+          pointerId: id,
+          pointerType: 'touch',
+          clientX: x,
+          clientY: cy,
+          bubbles: true,
+          cancelable: true,
+        }),
       );
     };
     send('pointerdown', 11, cx - 20);

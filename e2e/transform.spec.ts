@@ -4,30 +4,39 @@ import { expect, test } from './fixtures';
 
 /** The RGBA at world point (x, y) of the first scene canvas (its data attributes give the world-to-pixel map). */
 async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
-  return page.locator('canvas.scene-canvas').nth(nth).evaluate(
-    (el, [wx, wy]) => {
-      const c = el as HTMLCanvasElement;
-      const d = c.dataset;
-      const px = Math.round(Number(d.ox) + wx * Number(d.scale));
-      const py = Math.round(Number(d.oy) - wy * Number(d.scale));
-      return Array.from(c.getContext('2d')?.getImageData(px, py, 1, 1).data ?? []);
-    },
-    [x, y] as const,
-  );
+  return page
+    .locator('canvas.scene-canvas')
+    .nth(nth)
+    .evaluate(
+      (el, [wx, wy]) => {
+        const c = el as HTMLCanvasElement;
+        const d = c.dataset;
+        const px = Math.round(Number(d.ox) + wx * Number(d.scale));
+        const py = Math.round(Number(d.oy) - wy * Number(d.scale));
+        return Array.from(c.getContext('2d')?.getImageData(px, py, 1, 1).data ?? []);
+      },
+      [x, y] as const,
+    );
 }
 
 /** A CSS colour variable as [r, g, b, 255]. */
 async function cssRGBA(page: Page, name: string): Promise<number[]> {
-  const hex = await page.evaluate((n) => getComputedStyle(document.documentElement).getPropertyValue(n).trim(), name);
+  const hex = await page.evaluate(
+    (n) => getComputedStyle(document.documentElement).getPropertyValue(n).trim(),
+    name,
+  );
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(hex);
   if (m === null) throw new Error(`unexpected colour ${hex}`);
   return [parseInt(m[1] ?? '0', 16), parseInt(m[2] ?? '0', 16), parseInt(m[3] ?? '0', 16), 255];
 }
 
 async function cells(page: Page): Promise<string[][]> {
-  return page.getByTestId('product-cells').locator('tr').evaluateAll((trs) =>
-    trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
-  );
+  return page
+    .getByTestId('product-cells')
+    .locator('tr')
+    .evaluateAll((trs) =>
+      trs.map((tr) => Array.from(tr.querySelectorAll('td')).map((td) => td.textContent ?? '')),
+    );
 }
 
 async function english(page: Page, route: string): Promise<void> {
@@ -94,7 +103,8 @@ test.describe('composition in 2D', () => {
     if (target === null || g === null) throw new Error('no layout');
     await page.mouse.move(g.x + g.width / 2, g.y + g.height / 2);
     await page.mouse.down();
-    for (let k = 1; k <= 8; k++) await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
+    for (let k = 1; k <= 8; k++)
+      await page.mouse.move(g.x + g.width / 2, g.y + ((target.y + 5 - g.y) * k) / 8);
     await page.mouse.up();
     expect((await cells(page))[0]).toEqual(['0', '−1', '3']);
 
@@ -112,7 +122,9 @@ test.describe('composition in 2D', () => {
     await other.close();
   });
 
-  test('stepping applies the factors right to left; the axes reading ends in the same picture', async ({ page }) => {
+  test('stepping applies the factors right to left; the axes reading ends in the same picture', async ({
+    page,
+  }) => {
     await english(page, '/#/transform/compose2d?stack=T(3,0);R(90)');
     const accent = await cssRGBA(page, '--accent');
     await page.getByRole('button', { name: 'Reset', exact: true }).click();
@@ -157,7 +169,9 @@ test.describe('homogeneous coordinates', () => {
   test('the matrix acts on (x, y, 1): editing t moves the image, the keyboard moves p', async ({ page }) => {
     await english(page, '/#/transform/homogeneous');
     const good = await cssRGBA(page, '--good');
-    await expect(page.locator('.live')).toHaveText('p = (1.5, 1) goes to p′ = (4, 2); the origin goes to t = (2, 1).');
+    await expect(page.locator('.live')).toHaveText(
+      'p = (1.5, 1) goes to p′ = (4, 2); the origin goes to t = (2, 1).',
+    );
     expect(await worldRGBA(page, 4, 2)).toEqual(good);
     await page.getByRole('spinbutton', { name: 'M row 1, column 3' }).fill('-1');
     await expect(page.locator('.live')).toContainText('p′ = (1, 2)');
@@ -174,7 +188,9 @@ test.describe('homogeneous coordinates', () => {
   test('(x², y²) fails: the only candidate matrix is the identity and misses f(p)', async ({ page }) => {
     await english(page, '/#/transform/homogeneous?px=2&py=1.5');
     await page.getByLabel('Map', { exact: true }).selectOption('square');
-    await expect(page.locator('.live')).toHaveText('f(p) = (4, 2.25), the only fitting matrix would give (2, 1.5): (x², y²) is no matrix.');
+    await expect(page.locator('.live')).toHaveText(
+      'f(p) = (4, 2.25), the only fitting matrix would give (2, 1.5): (x², y²) is no matrix.',
+    );
     await expect(page.getByText('Linearity fails: f(2p) = (16, 9), but 2·f(p) = (8, 4.5).')).toBeVisible();
     expect(await worldRGBA(page, 4, 2.25)).toEqual(await cssRGBA(page, '--good'));
     await expect(page.getByRole('group', { name: 'Matrix M (the last row stays 0 0 1)' })).toBeHidden();
@@ -185,11 +201,17 @@ test.describe('rotations', () => {
   test('gimbal lock: β = 90° lines the rings up and α, γ only count as α + γ', async ({ page }) => {
     await english(page, '/#/transform/rotations');
     await expect(page.locator('.gimbal-state')).toHaveText(/^No gimbal lock/);
-    const before = await page.locator('canvas.scene-canvas').first().evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+    const before = await page
+      .locator('canvas.scene-canvas')
+      .first()
+      .evaluate((c) => (c as HTMLCanvasElement).toDataURL());
     await page.getByRole('button', { name: 'Show gimbal lock (β = 90°)' }).click();
     await expect(page.locator('.gimbal-state')).toContainText('Only α + γ = 40° counts');
     await expect(page).toHaveURL(/be=90/);
-    const after = await page.locator('canvas.scene-canvas').first().evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+    const after = await page
+      .locator('canvas.scene-canvas')
+      .first()
+      .evaluate((c) => (c as HTMLCanvasElement).toDataURL());
     expect(after).not.toEqual(before);
     // Turning α up and γ down by the same amount changes nothing in the picture.
     await page.getByRole('spinbutton', { name: 'α about x (degrees)' }).fill('50');
@@ -236,10 +258,15 @@ test.describe('transformation hierarchy', () => {
   test('select a node to see its chain; turning the parent moves the children', async ({ page }) => {
     await english(page, '/#/transform/hierarchy?bx=0&th1=0&th2=0&th3=0');
     await page.getByRole('button', { name: 'Hand', exact: true }).click();
-    await expect(page.getByRole('button', { name: 'Hand', exact: true })).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.getByRole('button', { name: 'Hand', exact: true })).toHaveAttribute(
+      'aria-pressed',
+      'true',
+    );
     await expect(page).toHaveURL(/sel=hand/);
     // Straight arm: the wrist at (3 + 2.4, 0.6).
-    await expect(page.locator('.live')).toContainText('Hand: its origin is at (5.4, 0.6) in world coordinates. W = M_Base·M_Upper arm·M_Forearm·M_Hand. Moves with it: Left finger, Right finger.');
+    await expect(page.locator('.live')).toContainText(
+      'Hand: its origin is at (5.4, 0.6) in world coordinates. W = M_Base·M_Upper arm·M_Forearm·M_Hand. Moves with it: Left finger, Right finger.',
+    );
     const accent = await cssRGBA(page, '--accent');
     expect(await worldRGBA(page, 5.7, 0.85)).toEqual(accent);
     await page.getByRole('spinbutton', { name: 'Shoulder θ₁ (degrees)' }).fill('90');

@@ -8,7 +8,8 @@ async function fingerprint(canvas: Locator): Promise<number> {
     const c = el as HTMLCanvasElement;
     const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
     let s = 0;
-    if (d !== undefined) for (let i = 0; i < d.length; i += 7) s = (s + (d[i] ?? 0) * ((i % 9973) + 1)) % 1_000_000_007;
+    if (d !== undefined)
+      for (let i = 0; i < d.length; i += 7) s = (s + (d[i] ?? 0) * ((i % 9973) + 1)) % 1_000_000_007;
     return s;
   });
 }
@@ -39,7 +40,9 @@ test('camera: moving the eye changes u, v, w, the matrix and the image', async (
   await expect(page.locator('.live')).toContainText('Eye (2, 3.5, 5)');
 });
 
-test('camera: the eye dragged with the mouse moves; a degenerate up vector shows a clear message', async ({ page }) => {
+test('camera: the eye dragged with the mouse moves; a degenerate up vector shows a clear message', async ({
+  page,
+}) => {
   await english(page, '/#/viewing/camera');
   const eye = page.getByRole('button', { name: /^Eye e/ });
   const box = await eye.boundingBox();
@@ -57,7 +60,9 @@ test('camera: the eye dragged with the mouse moves; a degenerate up vector shows
   await expect(page.getByRole('alert')).toBeHidden();
 });
 
-test('projections: switching the projection changes the picture; the point shows clip, NDC and screen', async ({ page }) => {
+test('projections: switching the projection changes the picture; the point shows clip, NDC and screen', async ({
+  page,
+}) => {
   await english(page, '/#/viewing/projection');
   const world = page.getByRole('img', { name: /^World view: the view volume/ });
   await expect(world).toBeVisible();
@@ -80,7 +85,9 @@ test('projections: switching the projection changes the picture; the point shows
   expect(pers).not.toBe(orth);
 });
 
-test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Hodgman walks the clip edges', async ({ page }) => {
+test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Hodgman walks the clip edges', async ({
+  page,
+}) => {
   await english(page, '/#/viewing/clipping');
   const table = page.getByRole('table').first();
   await expect(table.locator('tbody tr')).toHaveCount(3);
@@ -94,10 +101,14 @@ test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Ho
   await page.getByRole('button', { name: 'Step forward' }).click();
   await expect(sh).toContainText('right');
   await page.getByLabel('Algorithm').selectOption('near');
-  await expect(page.getByRole('table', { name: '3D: near plane in clip space' })).toContainText('outside → inside');
+  await expect(page.getByRole('table', { name: '3D: near plane in clip space' })).toContainText(
+    'outside → inside',
+  );
 });
 
-test('pipeline: stepping through the stages fills the table and marks where lighting happens', async ({ page }) => {
+test('pipeline: stepping through the stages fills the table and marks where lighting happens', async ({
+  page,
+}) => {
   await english(page, '/#/viewing/pipeline');
   const table = page.getByRole('table', { name: /Every vertex in every space/ });
   const rowA = table.locator('tbody tr').first();
@@ -114,7 +125,8 @@ test('pipeline: stepping through the stages fills the table and marks where ligh
     const c = el as HTMLCanvasElement;
     const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
     let n = 0;
-    if (d !== undefined) for (let i = 0; i < d.length; i += 4) if ((d[i] ?? 0) > 150 && (d[i + 1] ?? 0) < 120) n++;
+    if (d !== undefined)
+      for (let i = 0; i < d.length; i += 4) if ((d[i] ?? 0) > 150 && (d[i + 1] ?? 0) < 120) n++;
     return n;
   });
   expect(lit).toBeGreaterThan(50);

@@ -11,11 +11,17 @@ if (found !== null) {
 const cmd = 'apt-get update && apt-get install -y --no-install-recommends chromium';
 const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
 if (!isRoot) {
-  console.error(`No Chromium found for the browser tests. Install one with:\n  sudo sh -c '${cmd}'\nor set CHROMIUM_PATH.`);
+  console.error(
+    `No Chromium found for the browser tests. Install one with:\n  sudo sh -c '${cmd}'\nor set CHROMIUM_PATH.`,
+  );
   process.exit(1);
 }
 console.log(`No Chromium found; installing Debian's: ${cmd}`);
-execSync(cmd, { stdio: 'inherit', shell: '/bin/sh', env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
+execSync(cmd, {
+  stdio: 'inherit',
+  shell: '/bin/sh',
+  env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' },
+});
 const after = findChromium();
 if (after === null) {
   console.error('Installing chromium did not yield a browser at /usr/bin/chromium.');

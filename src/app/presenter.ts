@@ -11,7 +11,12 @@ export type KeyTarget = 'field' | 'control' | 'other';
  * step forward, ← / PageUp step back, Home resets, F toggles fullscreen, Esc leaves. Keys a focused control
  * needs for itself (arrows and Home in fields, Space on buttons) are left to it.
  */
-export function presenterCommand(key: string, on: boolean, target: KeyTarget, mods: { ctrl: boolean; alt: boolean; meta: boolean }): PresenterCommand | null {
+export function presenterCommand(
+  key: string,
+  on: boolean,
+  target: KeyTarget,
+  mods: { ctrl: boolean; alt: boolean; meta: boolean },
+): PresenterCommand | null {
   if (mods.ctrl || mods.alt || mods.meta || target === 'field') return null;
   if (key === 'p' || key === 'P') return 'toggle';
   if (!on) return null;

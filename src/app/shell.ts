@@ -51,7 +51,9 @@ export class Shell {
     const langSel = h(
       'select',
       { id: 'lang-select' },
-      ...LANGS.map((l) => h('option', { value: l, selected: l === getLang(), lang: l }, l === 'de' ? 'Deutsch' : 'English')),
+      ...LANGS.map((l) =>
+        h('option', { value: l, selected: l === getLang(), lang: l }, l === 'de' ? 'Deutsch' : 'English'),
+      ),
     );
     langSel.addEventListener('change', () => setLang(langSel.value === 'en' ? 'en' : 'de'));
     const theme = storage.get<Theme>('theme', oneOf(THEMES), 'auto');
@@ -59,7 +61,11 @@ export class Shell {
       'select',
       { id: 'theme-select' },
       ...THEMES.map((t) =>
-        h('option', { value: t, selected: t === theme }, m.t(t === 'auto' ? 'themeAuto' : t === 'light' ? 'themeLight' : 'themeDark')),
+        h(
+          'option',
+          { value: t, selected: t === theme },
+          m.t(t === 'auto' ? 'themeAuto' : t === 'light' ? 'themeLight' : 'themeDark'),
+        ),
       ),
     );
     themeSel.addEventListener('change', () => {
@@ -67,16 +73,34 @@ export class Shell {
       storage.set('theme', t);
       this.applyTheme(t);
     });
-    const presenterBtn = h('button', { type: 'button', id: 'presenter-toggle', 'aria-pressed': String(isPresenter()), 'aria-keyshortcuts': 'P' }, m.t('presenter'));
+    const presenterBtn = h(
+      'button',
+      {
+        type: 'button',
+        id: 'presenter-toggle',
+        'aria-pressed': String(isPresenter()),
+        'aria-keyshortcuts': 'P',
+      },
+      m.t('presenter'),
+    );
     presenterBtn.addEventListener('click', () => this.presenter(!isPresenter()));
     const copyBtn = h('button', { type: 'button', id: 'copy-link' }, m.t('copyLink'));
     copyBtn.addEventListener('click', () => void this.copyLink());
-    const leave = h('button', { type: 'button', class: 'leave-presenter', id: 'leave-presenter' }, m.t('leavePresenter'));
+    const leave = h(
+      'button',
+      { type: 'button', class: 'leave-presenter', id: 'leave-presenter' },
+      m.t('leavePresenter'),
+    );
     leave.addEventListener('click', () => this.presenter(false));
     replace(
       this.header,
       h('a', { class: 'skip-link', href: '#content' }, m.t('skipToContent')),
-      h('a', { class: 'brand', href: '#/' }, h('span', { class: 'brand-title' }, m.t('appTitle')), h('span', { class: 'brand-sub' }, m.t('appSubtitle'))),
+      h(
+        'a',
+        { class: 'brand', href: '#/' },
+        h('span', { class: 'brand-title' }, m.t('appTitle')),
+        h('span', { class: 'brand-sub' }, m.t('appSubtitle')),
+      ),
       h(
         'div',
         { class: 'header-tools' },
@@ -110,7 +134,11 @@ export class Shell {
 
   private onKey(e: KeyboardEvent): void {
     if (e.defaultPrevented) return;
-    const cmd = presenterCommand(e.key, isPresenter(), keyTarget(e.target), { ctrl: e.ctrlKey, alt: e.altKey, meta: e.metaKey });
+    const cmd = presenterCommand(e.key, isPresenter(), keyTarget(e.target), {
+      ctrl: e.ctrlKey,
+      alt: e.altKey,
+      meta: e.metaKey,
+    });
     if (cmd === null) return;
     e.preventDefault();
     const w = this.mounted?.instance;
@@ -143,7 +171,12 @@ export class Shell {
   /** A visible, dismissible notice. */
   notice(text: string, kind: 'info' | 'warn'): void {
     const close = h('button', { type: 'button', class: 'notice-close', 'aria-label': m.t('dismiss') }, '×');
-    const n = h('div', { class: `notice ${kind}`, role: kind === 'warn' ? 'alert' : 'status' }, h('span', {}, text), close);
+    const n = h(
+      'div',
+      { class: `notice ${kind}`, role: kind === 'warn' ? 'alert' : 'status' },
+      h('span', {}, text),
+      close,
+    );
     close.addEventListener('click', () => n.remove());
     this.notices.append(n);
   }
@@ -265,9 +298,19 @@ export class Shell {
     );
   }
 
-  private async widgetPage(c: ChapterEntry, w: WidgetEntry, loc: Location, nav: number, restored: unknown): Promise<void> {
+  private async widgetPage(
+    c: ChapterEntry,
+    w: WidgetEntry,
+    loc: Location,
+    nav: number,
+    restored: unknown,
+  ): Promise<void> {
     this.title(catalogMsg.t(w.title), catalogMsg.t(c.title));
-    const host = h('section', { class: 'widget', 'aria-labelledby': 'widget-title', 'data-widget': `${c.id}/${w.id}` }, h('p', {}, m.t('loading')));
+    const host = h(
+      'section',
+      { class: 'widget', 'aria-labelledby': 'widget-title', 'data-widget': `${c.id}/${w.id}` },
+      h('p', {}, m.t('loading')),
+    );
     replace(
       this.main,
       this.breadcrumb(c),
@@ -279,7 +322,8 @@ export class Shell {
     try {
       mod = await c.load();
     } catch (e) {
-      if (nav === this.navCount) replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: String(e) })));
+      if (nav === this.navCount)
+        replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: String(e) })));
       return;
     }
     if (nav !== this.navCount) return; // the user went elsewhere meanwhile
@@ -306,7 +350,14 @@ export class Shell {
         this.mounted = { key: `${c.id}/${w.id}`, instance };
         host.dataset.ready = 'true';
       } catch (e) {
-        replace(host, h('p', { class: 'message', role: 'alert' }, m.t('widgetFailed', { reason: e instanceof Error ? e.message : String(e) })));
+        replace(
+          host,
+          h(
+            'p',
+            { class: 'message', role: 'alert' },
+            m.t('widgetFailed', { reason: e instanceof Error ? e.message : String(e) }),
+          ),
+        );
       }
     };
     mountWith(restored);

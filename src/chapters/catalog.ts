@@ -52,34 +52,46 @@ export const catalogMsg = defineMessages(
       'Ein Strahl p(t) = e + t·d je Pixel: Schnitte mit Kugel, Dreieck und Ebene, Schatten, Spiegelung, Brechung und Fresnel, Antialiasing durch mehrere Strahlen je Pixel und die Beschleunigung mit BVH und k-d-Baum.',
     'raytrace.intersect.title': 'Strahlen und Schnittpunkte',
     'raytrace.sampling.title': 'Antialiasing durch Supersampling',
-    'raytrace.sampling.summary': 'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
+    'raytrace.sampling.summary':
+      'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
     'raytrace.accel.title': 'Beschleunigung: Brute Force, BVH, k-d-Baum',
-    'raytrace.accel.summary': 'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
+    'raytrace.accel.summary':
+      'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
     'raytrace.tracer.title': 'Der Raytracer',
-    'raytrace.tracer.summary': 'Kugeln, Ebenen und ein Dreiecksnetz mit Schatten (und Akne), Spiegelung, Brechung, Fresnel und Flächenlicht; ein Klick zeigt den Strahlbaum eines Pixels.',
-    'raytrace.intersect.summary': 'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
+    'raytrace.tracer.summary':
+      'Kugeln, Ebenen und ein Dreiecksnetz mit Schatten (und Akne), Spiegelung, Brechung, Fresnel und Flächenlicht; ein Klick zeigt den Strahlbaum eines Pixels.',
+    'raytrace.intersect.summary':
+      'Auge, Strahl und Objekt ziehen; Kugel (Diskriminante, Wurzeln), Dreieck (Cramersche Regel) und Ebene, dann Innen-Test, mit den aktuellen Zahlen.',
     'practice.title': 'Üben',
     'practice.intro':
       'Aufgaben wie in der Klausur, aus einer Nummer erzeugt: dieselbe Nummer gibt dieselbe Aufgabe, ein Link teilt sie. Die Prüfung markiert falsche Felder und zeigt den ersten falschen Schritt der Musterlösung.',
     'practice.exercise.title': 'Aufgaben',
-    'practice.exercise.summary': 'Eine Aufgabe je Thema und Schwierigkeit, mit Prüfung, Teilpunkten und Musterlösung Schritt für Schritt.',
+    'practice.exercise.summary':
+      'Eine Aufgabe je Thema und Schwierigkeit, mit Prüfung, Teilpunkten und Musterlösung Schritt für Schritt.',
     'practice.overview.title': 'Mein Fortschritt',
-    'practice.overview.summary': 'Was geübt ist, was noch schwach ist, der Vorschlag für die nächste Aufgabe; Export und Import.',
+    'practice.overview.summary':
+      'Was geübt ist, was noch schwach ist, der Vorschlag für die nächste Aufgabe; Export und Import.',
     'practice.exam.title': 'Prüfungsmodus',
-    'practice.exam.summary': 'Eine Reihe gemischter Aufgaben auf Zeit; die Lösungen erscheinen erst nach der Abgabe.',
+    'practice.exam.summary':
+      'Eine Reihe gemischter Aufgaben auf Zeit; die Lösungen erscheinen erst nach der Abgabe.',
     'practice.sets.title': 'Aufgabensätze für Lehrende',
-    'practice.sets.summary': 'N Varianten gewählter Aufgabentypen als Moodle-XML (Cloze-Fragen mit Feedback) oder als druckbares Arbeitsblatt mit Lösungsblatt.',
+    'practice.sets.summary':
+      'N Varianten gewählter Aufgabentypen als Moodle-XML (Cloze-Fragen mit Feedback) oder als druckbares Arbeitsblatt mit Lösungsblatt.',
     'viewing.title': 'Kamera und Projektion',
     'viewing.intro':
       'Von der Welt auf den Bildschirm: die Kamera (e, g, t → u, v, w), orthografische und perspektivische Projektion, Clipping und die Viewing-Pipeline Stufe für Stufe. Die Kamera blickt entlang −z (OpenGL), NDC ist [−1, 1]³.',
     'viewing.camera.title': 'Die Kamera',
-    'viewing.camera.summary': 'Auge, Ziel und Oben-Vektor ziehen; die Basis u, v, w, die Viewing-Matrix mit Zahlen und das Bild der Kamera.',
+    'viewing.camera.summary':
+      'Auge, Ziel und Oben-Vektor ziehen; die Basis u, v, w, die Viewing-Matrix mit Zahlen und das Bild der Kamera.',
     'viewing.projection.title': 'Projektionen',
-    'viewing.projection.summary': 'Orthografisch und perspektivisch: Sichtvolumen, Matrizen mit Zahlen und ein Punkt durch Clip-, NDC- und Bildschirmkoordinaten.',
+    'viewing.projection.summary':
+      'Orthografisch und perspektivisch: Sichtvolumen, Matrizen mit Zahlen und ein Punkt durch Clip-, NDC- und Bildschirmkoordinaten.',
     'viewing.clipping.title': 'Clipping',
-    'viewing.clipping.summary': 'Cohen-Sutherland für Linien, Sutherland-Hodgman für Polygone Schritt für Schritt, dann an der Near-Ebene in 3D.',
+    'viewing.clipping.summary':
+      'Cohen-Sutherland für Linien, Sutherland-Hodgman für Polygone Schritt für Schritt, dann an der Near-Ebene in 3D.',
     'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
-    'viewing.pipeline.summary': 'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
+    'viewing.pipeline.summary':
+      'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -162,34 +174,45 @@ export const catalogMsg = defineMessages(
       'One ray p(t) = e + t·d per pixel: intersections with sphere, triangle and plane, shadows, reflection, refraction and Fresnel, antialiasing with several rays per pixel, and acceleration with a BVH and a k-d tree.',
     'raytrace.intersect.title': 'Rays and intersections',
     'raytrace.sampling.title': 'Antialiasing by supersampling',
-    'raytrace.sampling.summary': 'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
+    'raytrace.sampling.summary':
+      'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
     'raytrace.accel.title': 'Acceleration: brute force, BVH, k-d tree',
-    'raytrace.accel.summary': 'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
+    'raytrace.accel.summary':
+      'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
     'raytrace.tracer.title': 'The ray tracer',
-    'raytrace.tracer.summary': 'Spheres, planes and a triangle mesh with shadows (and acne), reflection, refraction, Fresnel and area light; a click shows a pixel’s ray tree.',
-    'raytrace.intersect.summary': 'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
+    'raytrace.tracer.summary':
+      'Spheres, planes and a triangle mesh with shadows (and acne), reflection, refraction, Fresnel and area light; a click shows a pixel’s ray tree.',
+    'raytrace.intersect.summary':
+      'Drag eye, ray and object; sphere (discriminant, roots), triangle (Cramer’s rule) and plane, then inside test, with the current numbers.',
     'practice.title': 'Practice',
     'practice.intro':
       'Exam-style exercises made from a number: the same number gives the same exercise, a link shares it. Checking marks the wrong fields and points at the first wrong step of the worked solution.',
     'practice.exercise.title': 'Exercises',
-    'practice.exercise.summary': 'One exercise per topic and difficulty, with checking, partial credit and a step-by-step worked solution.',
+    'practice.exercise.summary':
+      'One exercise per topic and difficulty, with checking, partial credit and a step-by-step worked solution.',
     'practice.overview.title': 'My progress',
-    'practice.overview.summary': 'What is practised, what is still weak, the suggested next exercise; export and import.',
+    'practice.overview.summary':
+      'What is practised, what is still weak, the suggested next exercise; export and import.',
     'practice.exam.title': 'Exam mode',
     'practice.exam.summary': 'A timed set of mixed exercises; the solutions appear only after handing in.',
     'practice.sets.title': 'Exercise sets for lecturers',
-    'practice.sets.summary': 'N variants of chosen exercise types as Moodle XML (Cloze questions with feedback) or as a printable worksheet with a solution sheet.',
+    'practice.sets.summary':
+      'N variants of chosen exercise types as Moodle XML (Cloze questions with feedback) or as a printable worksheet with a solution sheet.',
     'viewing.title': 'Camera and projection',
     'viewing.intro':
       'From the world to the screen: the camera (e, g, t → u, v, w), orthographic and perspective projection, clipping and the viewing pipeline stage by stage. The camera looks down −z (OpenGL), NDC is [−1, 1]³.',
     'viewing.camera.title': 'The camera',
-    'viewing.camera.summary': 'Drag eye, target and up; the basis u, v, w, the viewing matrix with numbers and the camera’s image.',
+    'viewing.camera.summary':
+      'Drag eye, target and up; the basis u, v, w, the viewing matrix with numbers and the camera’s image.',
     'viewing.projection.title': 'Projections',
-    'viewing.projection.summary': 'Orthographic and perspective: the view volume, the matrices with numbers and a point through clip, NDC and screen coordinates.',
+    'viewing.projection.summary':
+      'Orthographic and perspective: the view volume, the matrices with numbers and a point through clip, NDC and screen coordinates.',
     'viewing.clipping.title': 'Clipping',
-    'viewing.clipping.summary': 'Cohen-Sutherland for lines and Sutherland-Hodgman for polygons step by step, then against the near plane in 3D.',
+    'viewing.clipping.summary':
+      'Cohen-Sutherland for lines and Sutherland-Hodgman for polygons step by step, then against the near plane in 3D.',
     'viewing.pipeline.title': 'The pipeline stage by stage',
-    'viewing.pipeline.summary': 'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
+    'viewing.pipeline.summary':
+      'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',

@@ -5,4 +5,9 @@ import { rtAccel } from '../widgets/rt-accel/view';
 import { rtTracer } from '../widgets/rt-tracer/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { intersect: rtIntersect, tracer: rtTracer, sampling: rtSampling, accel: rtAccel };
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  intersect: rtIntersect,
+  tracer: rtTracer,
+  sampling: rtSampling,
+  accel: rtAccel,
+};

@@ -5,4 +5,9 @@ import { torrance } from '../widgets/torrance/view';
 import { interp } from '../widgets/interp/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { phong: phongPoint, terms: phongSphere, interp, torrance };
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  phong: phongPoint,
+  terms: phongSphere,
+  interp,
+  torrance,
+};

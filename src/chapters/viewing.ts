@@ -5,4 +5,9 @@ import { viewingClipping } from '../widgets/viewing-clipping/view';
 import { viewingPipeline } from '../widgets/viewing-pipeline/view';
 import type { WidgetDef } from '../widgets/types';
 
-export const widgets: Readonly<Record<string, WidgetDef>> = { camera: viewingCamera, projection: viewingProjection, clipping: viewingClipping, pipeline: viewingPipeline };
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  camera: viewingCamera,
+  projection: viewingProjection,
+  clipping: viewingClipping,
+  pipeline: viewingPipeline,
+};

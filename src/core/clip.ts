@@ -280,7 +280,9 @@ export function clipPolygonPlane(
 }
 
 /** A readable (allocating) near-plane clipper for the widgets and tests: vertices are [x, y, z, w]. */
-export function clipPolygonNear(polygon: ReadonlyArray<readonly [number, number, number, number]>): [number, number, number, number][] {
+export function clipPolygonNear(
+  polygon: ReadonlyArray<readonly [number, number, number, number]>,
+): [number, number, number, number][] {
   const src = new Float64Array(polygon.length * 4);
   polygon.forEach((p, i) => {
     for (let k = 0; k < 4; k++) src[i * 4 + k] = requireFinite(`polygon[${i}][${k}]`, p[k] ?? NaN);
@@ -288,7 +290,8 @@ export function clipPolygonNear(polygon: ReadonlyArray<readonly [number, number,
   const dst = new Float64Array(polygon.length * 2 * 4);
   const n = clipPolygonPlane(src, polygon.length, 4, NEAR_PLANE, dst);
   const out: [number, number, number, number][] = [];
-  for (let i = 0; i < n; i++) out.push([dst[i * 4] ?? 0, dst[i * 4 + 1] ?? 0, dst[i * 4 + 2] ?? 0, dst[i * 4 + 3] ?? 0]);
+  for (let i = 0; i < n; i++)
+    out.push([dst[i * 4] ?? 0, dst[i * 4 + 1] ?? 0, dst[i * 4 + 2] ?? 0, dst[i * 4 + 3] ?? 0]);
   return out;
 }
 
@@ -307,8 +310,12 @@ export interface NearCase {
  * arithmetic as clipPolygonPlane: crossings interpolated from the inside end). The emitted vertices, in
  * order, are clipPolygonNear's result.
  */
-export function* nearClipSteps(polygon: ReadonlyArray<readonly [number, number, number, number]>): Generator<NearCase> {
-  const q = polygon.map((p, i) => p.map((c, k) => requireFinite(`polygon[${i}][${k}]`, c)) as [number, number, number, number]);
+export function* nearClipSteps(
+  polygon: ReadonlyArray<readonly [number, number, number, number]>,
+): Generator<NearCase> {
+  const q = polygon.map(
+    (p, i) => p.map((c, k) => requireFinite(`polygon[${i}][${k}]`, c)) as [number, number, number, number],
+  );
   const d = (v: readonly number[]): number => (v[2] ?? 0) + (v[3] ?? 0);
   for (let i = 0; i < q.length; i++) {
     const s = q[(i + q.length - 1) % q.length] ?? [0, 0, 0, 0];

@@ -26,7 +26,11 @@ function factorsOf(k: number, count: number, reading: Reading): number[] {
   return out;
 }
 
-function* steps<M, R>(ms: readonly R[], reading: Reading, compose: (...f: R[]) => M): Generator<ComposeStep<M>> {
+function* steps<M, R>(
+  ms: readonly R[],
+  reading: Reading,
+  compose: (...f: R[]) => M,
+): Generator<ComposeStep<M>> {
   const k = ms.length;
   for (let count = 0; count <= k; count++) {
     const factors = factorsOf(k, count, reading);

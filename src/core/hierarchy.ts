@@ -20,7 +20,8 @@ function check(nodes: readonly SceneNode[]): void {
 /** The node indices from the root down to node i (inclusive). */
 export function chainOf(nodes: readonly SceneNode[], i: number): number[] {
   check(nodes);
-  if (!Number.isInteger(i) || i < 0 || i >= nodes.length) throw new RangeError(`node index must be 0 … ${nodes.length - 1}, got ${i}`);
+  if (!Number.isInteger(i) || i < 0 || i >= nodes.length)
+    throw new RangeError(`node index must be 0 … ${nodes.length - 1}, got ${i}`);
   const out: number[] = [];
   for (let k = i; k >= 0; k = nodes[k]?.parent ?? -1) out.unshift(k);
   return out;

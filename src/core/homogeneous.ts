@@ -18,12 +18,17 @@ export function fromHomogeneous2(q: readonly [number, number, number]): [number,
   requireFinite('x', x);
   requireFinite('y', y);
   requireFinite('w', w);
-  if (w === 0) throw new RangeError('w = 0 is a direction (a point at infinity), not a point: it cannot be divided out');
+  if (w === 0)
+    throw new RangeError('w = 0 is a direction (a point at infinity), not a point: it cannot be divided out');
   return [x / w, y / w];
 }
 
 /** The parts of an affine 3×3 matrix: A (2×2, row by row) and t; `affine` is false when the last row is not 0 0 1. */
-export function affineParts(m: ReadonlyMat3): { A: [[number, number], [number, number]]; t: [number, number]; affine: boolean } {
+export function affineParts(m: ReadonlyMat3): {
+  A: [[number, number], [number, number]];
+  t: [number, number];
+  affine: boolean;
+} {
   const a = readMat3('m', m);
   const e = (r: number, c: number): number => a[c * 3 + r] ?? 0;
   return {

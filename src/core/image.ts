@@ -20,9 +20,12 @@ export function pixelAddress(x: number, y: number, width: number, height: number
   requireInt('height', height);
   requireInt('x', x);
   requireInt('y', y);
-  if (width < 1 || height < 1) throw new RangeError(`the image needs at least 1×1 pixels, got ${width}×${height}`);
+  if (width < 1 || height < 1)
+    throw new RangeError(`the image needs at least 1×1 pixels, got ${width}×${height}`);
   if (x < 0 || x >= width || y < 0 || y >= height) {
-    throw new RangeError(`pixel (${x}, ${y}) is outside the image: x must be 0…${width - 1}, y 0…${height - 1}`);
+    throw new RangeError(
+      `pixel (${x}, ${y}) is outside the image: x must be 0…${width - 1}, y 0…${height - 1}`,
+    );
   }
   const row = yUp ? height - 1 - y : y;
   const pixel = row * width + x;
@@ -35,7 +38,9 @@ export function pixelAtByte(byte: number, width: number, height: number, yUp = t
   requireInt('width', width);
   requireInt('height', height);
   if (byte < 0 || byte % 4 !== 0 || byte >= 4 * width * height) {
-    throw new RangeError(`byte offset must be a multiple of 4 from 0 to ${4 * width * height - 4}, got ${byte}`);
+    throw new RangeError(
+      `byte offset must be a multiple of 4 from 0 to ${4 * width * height - 4}, got ${byte}`,
+    );
   }
   const pixel = byte / 4;
   const row = Math.floor(pixel / width);

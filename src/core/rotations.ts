@@ -12,7 +12,9 @@ import { eulerXYZ, quatToMat4, slerp } from './transform';
 export function quatFromMat4(m: ReadonlyMat4): quat {
   const a = readMat4('m', m);
   const e = (r: number, c: number): number => a[c * 4 + r] ?? 0;
-  const m00 = e(0, 0), m11 = e(1, 1), m22 = e(2, 2);
+  const m00 = e(0, 0),
+    m11 = e(1, 1),
+    m22 = e(2, 2);
   const tr = m00 + m11 + m22;
   let x: number, y: number, z: number, w: number;
   if (tr > 0) {
@@ -68,7 +70,7 @@ export function quatAngle(q: ReadonlyQuat): number {
   const [x = 0, y = 0, z = 0, w = 0] = readVec('q', q, 4);
   const len = Math.hypot(x, y, z, w);
   if (!(len > 0)) throw new RangeError('q must be a non-zero quaternion');
-  return 2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w)) ;
+  return 2 * Math.atan2(Math.hypot(x, y, z), Math.abs(w));
 }
 
 /**

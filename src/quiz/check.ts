@@ -57,7 +57,8 @@ function checkField(f: Field, response: string): FieldResult {
   switch (f.kind) {
     case 'number': {
       const v = parseNumber(response);
-      if (v === null) return { ...base, score: 0, correct: false, unreadable: response.trim() !== '', wrongStep: f.step };
+      if (v === null)
+        return { ...base, score: 0, correct: false, unreadable: response.trim() !== '', wrongStep: f.step };
       const ok = Math.abs(v - f.expected) <= f.tol;
       return { ...base, score: ok ? 1 : 0, correct: ok, wrongStep: ok ? null : f.step };
     }
@@ -67,7 +68,8 @@ function checkField(f: Field, response: string): FieldResult {
     }
     case 'pixels': {
       const given = parsePixels(response);
-      if (given === null) return { ...base, score: 0, correct: false, unreadable: true, wrongStep: f.steps[0] ?? 0 };
+      if (given === null)
+        return { ...base, score: 0, correct: false, unreadable: true, wrongStep: f.steps[0] ?? 0 };
       const key = (p: readonly [number, number]): string => `${p[0]},${p[1]}`;
       const want = new Set(f.expected.map(key));
       const got = new Set(given.map(key));
@@ -88,7 +90,9 @@ function checkField(f: Field, response: string): FieldResult {
 
 /** Checks every field of the exercise against `responses` (by field id). Never throws. */
 export function checkExercise(ex: Exercise, responses: Readonly<Record<string, string>>): CheckResult {
-  const fields = ex.fields.map((f) => checkField(f, Object.hasOwn(responses, f.id) ? (responses[f.id] ?? '') : ''));
+  const fields = ex.fields.map((f) =>
+    checkField(f, Object.hasOwn(responses, f.id) ? (responses[f.id] ?? '') : ''),
+  );
   const score = fields.length === 0 ? 0 : fields.reduce((a, r) => a + r.score, 0) / fields.length;
   const wrong = fields.map((r) => r.wrongStep).filter((s): s is number => s !== null);
   return {

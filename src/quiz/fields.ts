@@ -2,11 +2,22 @@
 import type { Exercise, ExerciseType, Field, Level } from './types';
 
 /** A numeric blank with the same label in both languages (symbols such as x_inters, K, t). */
-export function num(id: string, label: string, expected: number, tol: number, step: number, fraction = false): Field {
+export function num(
+  id: string,
+  label: string,
+  expected: number,
+  tol: number,
+  step: number,
+  fraction = false,
+): Field {
   return { id, label: { de: label, en: label }, kind: 'number', expected, tol, step, fraction };
 }
 
 /** type, seed, level and title of an exercise made by `t`. */
-export function base(t: ExerciseType, seed: number, level: Level): Pick<Exercise, 'type' | 'seed' | 'level' | 'title'> {
+export function base(
+  t: ExerciseType,
+  seed: number,
+  level: Level,
+): Pick<Exercise, 'type' | 'seed' | 'level' | 'title'> {
   return { type: t.id, seed, level, title: t.title };
 }

@@ -7,7 +7,12 @@ type Lang = 'de' | 'en';
 
 /** Escapes text for XML character data and attribute values. */
 export function xmlEscape(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&apos;');
+  return s
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;')
+    .replace(/'/g, '&apos;');
 }
 
 /** Escapes the characters that are syntax inside a Cloze answer. */
@@ -34,9 +39,7 @@ function blank(f: Field, lang: Lang): string {
 
 function questionXml(ex: Exercise, index: number, lang: Lang): string {
   const tr = (b: { de: string; en: string }): string => (lang === 'de' ? b.de : b.en);
-  const rows = ex.fields
-    .map((f) => `<p>${xmlEscape(tr(f.label))}: ${blank(f, lang)}</p>`)
-    .join('\n');
+  const rows = ex.fields.map((f) => `<p>${xmlEscape(tr(f.label))}: ${blank(f, lang)}</p>`).join('\n');
   const pixelNote = ex.fields.some((f) => f.kind === 'pixels')
     ? `<p><em>${xmlEscape(lang === 'de' ? 'Pixel genau in der Form (x,y) (x,y) … in der Reihenfolge des Algorithmus.' : 'Pixels exactly as (x,y) (x,y) … in the order of the algorithm.')}</em></p>`
     : '';

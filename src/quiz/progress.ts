@@ -40,8 +40,20 @@ export function validateProgress(raw: unknown, knownIds: readonly string[]): Pro
     const correct = nonNeg(e.correct, 1e9);
     const last = nonNeg(e.last, 1);
     const bestLevel = nonNeg(e.bestLevel, 3);
-    if (attempts === undefined || correct === undefined || last === undefined || bestLevel === undefined || correct > attempts) continue;
-    skills[id] = { attempts: Math.floor(attempts), correct: Math.floor(correct), last, bestLevel: Math.floor(bestLevel) };
+    if (
+      attempts === undefined ||
+      correct === undefined ||
+      last === undefined ||
+      bestLevel === undefined ||
+      correct > attempts
+    )
+      continue;
+    skills[id] = {
+      attempts: Math.floor(attempts),
+      correct: Math.floor(correct),
+      last,
+      bestLevel: Math.floor(bestLevel),
+    };
   }
   return { version: 1, skills };
 }
@@ -72,7 +84,8 @@ export function summarise(p: Progress, ids: readonly string[]): SkillSummary[] {
     const s = Object.hasOwn(p.skills, id) ? p.skills[id] : undefined;
     if (s === undefined || s.attempts === 0) return { id, attempts: 0, rate: null, status: 'new' as const };
     const rate = s.correct / s.attempts;
-    const status = s.attempts >= 3 && rate >= 0.8 && s.last >= 1 ? 'strong' : rate < 0.5 ? 'weak' : 'practising';
+    const status =
+      s.attempts >= 3 && rate >= 0.8 && s.last >= 1 ? 'strong' : rate < 0.5 ? 'weak' : 'practising';
     return { id, attempts: s.attempts, rate, status };
   });
 }

@@ -20,12 +20,35 @@ export function hsvInto(out: Float64Array, h: number, s: number, v: number): Flo
   let g: number;
   let b: number;
   switch (sector) {
-    case 0: r = vv; g = t; b = p; break;
-    case 1: r = q; g = vv; b = p; break;
-    case 2: r = p; g = vv; b = t; break;
-    case 3: r = p; g = q; b = vv; break;
-    case 4: r = t; g = p; b = vv; break;
-    default: r = vv; g = p; b = q;
+    case 0:
+      r = vv;
+      g = t;
+      b = p;
+      break;
+    case 1:
+      r = q;
+      g = vv;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = vv;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = vv;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = vv;
+      break;
+    default:
+      r = vv;
+      g = p;
+      b = q;
   }
   out[0] = r;
   out[1] = g;
@@ -136,14 +159,29 @@ export function ringMarker(fb: Framebuffer, cx: number, cy: number, r: number, w
 }
 
 /** A two-tone marker (dark inside light) that shows on any colour. */
-export function marker(fb: Framebuffer, cx: number, cy: number, r: number, dark: number, light: number): void {
+export function marker(
+  fb: Framebuffer,
+  cx: number,
+  cy: number,
+  r: number,
+  dark: number,
+  light: number,
+): void {
   ringMarker(fb, cx, cy, r + 1.5, 2, light);
   ringMarker(fb, cx, cy, r, 2, dark);
   ringMarker(fb, cx, cy, r - 1.5, 1.5, light);
 }
 
 /** A line of thickness ~w from (x0, y0) to (x1, y1) by stamping squares along it (no allocation). */
-export function line(fb: Framebuffer, x0: number, y0: number, x1: number, y1: number, w: number, c: number): void {
+export function line(
+  fb: Framebuffer,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  w: number,
+  c: number,
+): void {
   const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0)));
   const half = Math.max(0, Math.floor(w / 2));
   const { width, height, color } = fb;

@@ -38,8 +38,16 @@ export class Framebuffer {
   readonly depth: Float32Array;
 
   constructor(width: number, height: number) {
-    if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1 || width * height > 1 << 26) {
-      throw new RangeError(`framebuffer size must be positive integers up to 2^26 pixels, got ${width}×${height}`);
+    if (
+      !Number.isInteger(width) ||
+      !Number.isInteger(height) ||
+      width < 1 ||
+      height < 1 ||
+      width * height > 1 << 26
+    ) {
+      throw new RangeError(
+        `framebuffer size must be positive integers up to 2^26 pixels, got ${width}×${height}`,
+      );
     }
     this.width = width;
     this.height = height;
@@ -56,7 +64,14 @@ export class Framebuffer {
   }
 
   inside(x: number, row: number): boolean {
-    return x >= 0 && row >= 0 && x < this.width && row < this.height && Number.isInteger(x) && Number.isInteger(row);
+    return (
+      x >= 0 &&
+      row >= 0 &&
+      x < this.width &&
+      row < this.height &&
+      Number.isInteger(x) &&
+      Number.isInteger(row)
+    );
   }
 
   clear(rgba = 0, depth = Infinity): void {

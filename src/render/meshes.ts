@@ -26,12 +26,42 @@ export function cube(s = 1): Mesh {
   const idx: number[] = [];
   // Each face: normal n, and two in-plane axes a, b with a × b = n so that the quad is counter-clockwise.
   const faces: [number[], number[], number[], number[]][] = [
-    [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0.85, 0.3, 0.3]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0], [0.3, 0.75, 0.75]],
-    [[0, 1, 0], [0, 0, 1], [1, 0, 0], [0.3, 0.75, 0.35]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1], [0.75, 0.35, 0.75]],
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0], [0.3, 0.45, 0.9]],
-    [[0, 0, -1], [0, 1, 0], [1, 0, 0], [0.9, 0.8, 0.3]],
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+      [0.85, 0.3, 0.3],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+      [0.3, 0.75, 0.75],
+    ],
+    [
+      [0, 1, 0],
+      [0, 0, 1],
+      [1, 0, 0],
+      [0.3, 0.75, 0.35],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+      [0.75, 0.35, 0.75],
+    ],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+      [0.3, 0.45, 0.9],
+    ],
+    [
+      [0, 0, -1],
+      [0, 1, 0],
+      [1, 0, 0],
+      [0.9, 0.8, 0.3],
+    ],
   ];
   for (const [n, a, b, c] of faces) {
     const base = pos.length / 3;
@@ -86,18 +116,43 @@ export function icosphere(r = 1, subdivisions = 2): Mesh {
   requireCount('subdivisions', subdivisions, 0, 7);
   const t = (1 + Math.sqrt(5)) / 2;
   const verts: number[][] = [
-    [-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0],
-    [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-    [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1],
+    [-1, t, 0],
+    [1, t, 0],
+    [-1, -t, 0],
+    [1, -t, 0],
+    [0, -1, t],
+    [0, 1, t],
+    [0, -1, -t],
+    [0, 1, -t],
+    [t, 0, -1],
+    [t, 0, 1],
+    [-t, 0, -1],
+    [-t, 0, 1],
   ].map(([x = 0, y = 0, z = 0]) => {
     const l = Math.hypot(x, y, z);
     return [x / l, y / l, z / l];
   });
   let faces: number[][] = [
-    [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11],
-    [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8],
-    [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9],
-    [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+    [0, 11, 5],
+    [0, 5, 1],
+    [0, 1, 7],
+    [0, 7, 10],
+    [0, 10, 11],
+    [1, 5, 9],
+    [5, 11, 4],
+    [11, 10, 2],
+    [10, 7, 6],
+    [7, 1, 8],
+    [3, 9, 4],
+    [3, 4, 2],
+    [3, 2, 6],
+    [3, 6, 8],
+    [3, 8, 9],
+    [4, 9, 5],
+    [2, 4, 11],
+    [6, 2, 10],
+    [8, 6, 7],
+    [9, 8, 1],
   ];
   for (let s = 0; s < subdivisions; s++) {
     const mid = new Map<number, number>();
@@ -122,7 +177,11 @@ export function icosphere(r = 1, subdivisions = 2): Mesh {
     }
     faces = next;
   }
-  return mesh(verts.flatMap((v) => v.map((c) => c * r)), verts.flat(), faces.flat());
+  return mesh(
+    verts.flatMap((v) => v.map((c) => c * r)),
+    verts.flat(),
+    faces.flat(),
+  );
 }
 
 /** A torus around the y axis: ring radius R, tube radius r, `segments` around the ring, `sides` around the tube. */
@@ -239,7 +298,8 @@ export function parseMesh(text: string, maxVertices = 200_000): Mesh {
         const i = /^-?[0-9]+$/.test(s) ? Number(s) : NaN;
         const nv = pos.length / 3;
         const j = i < 0 ? nv + i : i - 1;
-        if (!Number.isInteger(j) || j < 0 || j >= nv) throw new RangeError(`${where}: vertex index "${p}" out of range`);
+        if (!Number.isInteger(j) || j < 0 || j >= nv)
+          throw new RangeError(`${where}: vertex index "${p}" out of range`);
         return j;
       });
       if (vs.length < 3) throw new RangeError(`${where}: a face needs at least 3 vertices`);

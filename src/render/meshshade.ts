@@ -12,7 +12,8 @@ export interface Mesh {
 }
 
 function checkCount(name: string, v: number, lo: number, hi: number): void {
-  if (!Number.isInteger(v) || v < lo || v > hi) throw new RangeError(`${name} must be an integer from ${lo} to ${hi}, got ${v}`);
+  if (!Number.isInteger(v) || v < lo || v > hi)
+    throw new RangeError(`${name} must be an integer from ${lo} to ${hi}, got ${v}`);
 }
 
 /** A UV sphere of radius 1: `stacks` bands from pole to pole, `slices` around; the normal is the position. */
@@ -83,9 +84,18 @@ export function torus(major: number, minor: number, R = 0.7, r = 0.3): Mesh {
 export function icosahedron(): Mesh {
   const t = (1 + Math.sqrt(5)) / 2;
   const raw = [
-    [-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0],
-    [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-    [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1],
+    [-1, t, 0],
+    [1, t, 0],
+    [-1, -t, 0],
+    [1, -t, 0],
+    [0, -1, t],
+    [0, 1, t],
+    [0, -1, -t],
+    [0, 1, -t],
+    [t, 0, -1],
+    [t, 0, 1],
+    [-t, 0, -1],
+    [-t, 0, 1],
   ];
   const pos = new Float32Array(36);
   raw.forEach((p, i) => {
@@ -95,10 +105,8 @@ export function icosahedron(): Mesh {
     pos[i * 3 + 2] = (p[2] ?? 0) / l;
   });
   const idx = [
-    0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11,
-    1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8,
-    3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9,
-    4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1,
+    0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4,
+    3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1,
   ];
   return { positions: pos, normals: pos.slice(), indices: Uint32Array.from(idx) };
 }
@@ -160,10 +168,15 @@ export function cameraMatrices(cam: MeshCamera): { view: mat4; proj: mat4 } {
   requireFinite('yaw', cam.yaw);
   requireFinite('pitch', cam.pitch);
   requireFinite('extent', cam.extent);
-  if (!(Math.abs(cam.pitch) < Math.PI / 2 - 1e-3)) throw new RangeError('pitch must lie strictly between −90° and 90°');
+  if (!(Math.abs(cam.pitch) < Math.PI / 2 - 1e-3))
+    throw new RangeError('pitch must lie strictly between −90° and 90°');
   if (!(cam.extent > 0)) throw new RangeError('extent must be > 0');
   const d = 4;
-  const eye = [d * Math.cos(cam.pitch) * Math.sin(cam.yaw), d * Math.sin(cam.pitch), d * Math.cos(cam.pitch) * Math.cos(cam.yaw)] as const;
+  const eye = [
+    d * Math.cos(cam.pitch) * Math.sin(cam.yaw),
+    d * Math.sin(cam.pitch),
+    d * Math.cos(cam.pitch) * Math.cos(cam.yaw),
+  ] as const;
   const { view } = lookAt([...eye], [0, 0, 0], [0, 1, 0]);
   const proj = ortho(-cam.extent, cam.extent, -cam.extent, cam.extent, 1, 7);
   return { view, proj };
@@ -186,7 +199,15 @@ function grow(nv: number, nf: number): void {
  * Phong at a normal (nx, ny, nz) (normalised here) for light l (unit) and the orthographic viewer v = (0, 0, 1):
  * ka·Ia + kd·I·max(0, n·l) + ks·I·max(0, r·v)^ns, 0 specular where n·l <= 0; r·v = 2(n·l)n_z − l_z. Into COL.
  */
-function shade(m: MeshMaterial, lx: number, ly: number, lz: number, nx: number, ny: number, nz: number): void {
+function shade(
+  m: MeshMaterial,
+  lx: number,
+  ly: number,
+  lz: number,
+  nx: number,
+  ny: number,
+  nz: number,
+): void {
   const len = Math.sqrt(nx * nx + ny * ny + nz * nz) || 1;
   nx /= len;
   ny /= len;
@@ -317,7 +338,16 @@ function setVertexColour(v: number): void {
  * The per-pixel triangle loop for Phong shading: the same snapped edge functions and fill rule as fillTriangle
  * (so it covers the same pixels), with the barycentric weights interpolating z and the view-space vertex normals.
  */
-function phongTriangle(fb: Framebuffer, m: MeshMaterial, lx: number, ly: number, lz: number, ia: number, ib: number, ic: number): number {
+function phongTriangle(
+  fb: Framebuffer,
+  m: MeshMaterial,
+  lx: number,
+  ly: number,
+  lz: number,
+  ia: number,
+  ib: number,
+  ic: number,
+): number {
   const a = ia;
   let b = ib;
   let c = ic;
@@ -350,19 +380,33 @@ function phongTriangle(fb: Framebuffer, m: MeshMaterial, lx: number, ly: number,
   const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
   const y1 = Math.min(fb.height - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
   if (x0 > x1 || y0 > y1) return 0;
-  const A0 = yb - yc, B0 = xc - xb, C0 = xb * yc - yb * xc;
-  const A1 = yc - ya, B1 = xa - xc, C1 = xc * ya - yc * xa;
-  const A2 = ya - yb, B2 = xb - xa, C2 = xa * yb - ya * xb;
+  const A0 = yb - yc,
+    B0 = xc - xb,
+    C0 = xb * yc - yb * xc;
+  const A1 = yc - ya,
+    B1 = xa - xc,
+    C1 = xc * ya - yc * xa;
+  const A2 = ya - yb,
+    B2 = xb - xa,
+    C2 = xa * yb - ya * xb;
   // The fill rule's tie-break as in fillTriangle: an edge owns its zero set when its interior lies towards +x,
   // or (horizontal edge) towards +y.
   const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
   const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
   const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
   const inv = 1 / area2;
-  const za = screen[a * S + 2] ?? 0, zb = screen[b * S + 2] ?? 0, zc = screen[c * S + 2] ?? 0;
-  const nax = viewNormals[a * 3] ?? 0, nay = viewNormals[a * 3 + 1] ?? 0, naz = viewNormals[a * 3 + 2] ?? 0;
-  const nbx = viewNormals[b * 3] ?? 0, nby = viewNormals[b * 3 + 1] ?? 0, nbz = viewNormals[b * 3 + 2] ?? 0;
-  const ncx = viewNormals[c * 3] ?? 0, ncy = viewNormals[c * 3 + 1] ?? 0, ncz = viewNormals[c * 3 + 2] ?? 0;
+  const za = screen[a * S + 2] ?? 0,
+    zb = screen[b * S + 2] ?? 0,
+    zc = screen[c * S + 2] ?? 0;
+  const nax = viewNormals[a * 3] ?? 0,
+    nay = viewNormals[a * 3 + 1] ?? 0,
+    naz = viewNormals[a * 3 + 2] ?? 0;
+  const nbx = viewNormals[b * 3] ?? 0,
+    nby = viewNormals[b * 3 + 1] ?? 0,
+    nbz = viewNormals[b * 3 + 2] ?? 0;
+  const ncx = viewNormals[c * 3] ?? 0,
+    ncy = viewNormals[c * 3 + 1] ?? 0,
+    ncz = viewNormals[c * 3 + 2] ?? 0;
   const color = fb.color;
   const depth = fb.depth;
   let covered = 0;
@@ -382,7 +426,15 @@ function phongTriangle(fb: Framebuffer, m: MeshMaterial, lx: number, ly: number,
       const i = y * fb.width + x;
       if (!(z < (depth[i] ?? 0))) continue;
       depth[i] = z;
-      shade(m, lx, ly, lz, w0 * nax + w1 * nbx + w2 * ncx, w0 * nay + w1 * nby + w2 * ncy, w0 * naz + w1 * nbz + w2 * ncz);
+      shade(
+        m,
+        lx,
+        ly,
+        lz,
+        w0 * nax + w1 * nbx + w2 * ncx,
+        w0 * nay + w1 * nby + w2 * ncy,
+        w0 * naz + w1 * nbz + w2 * ncz,
+      );
       color[i] = packColor(COL[0] ?? 0, COL[1] ?? 0, COL[2] ?? 0);
     }
   }
@@ -394,7 +446,14 @@ function phongTriangle(fb: Framebuffer, m: MeshMaterial, lx: number, ly: number,
  * used on front faces: face normals from the face centroids (flat), or vertex normals (Gouraud, Phong), `len`
  * model units long. Call right after renderMesh with the same mesh. Returns the number of segments.
  */
-export function normalSegments(mesh: Mesh, cam: MeshCamera, kind: 'face' | 'vertex', len: number, fb: Framebuffer, out: Float32Array): number {
+export function normalSegments(
+  mesh: Mesh,
+  cam: MeshCamera,
+  kind: 'face' | 'vertex',
+  len: number,
+  fb: Framebuffer,
+  out: Float32Array,
+): number {
   const s = fb.width / (2 * cam.extent);
   let k = 0;
   const S = TRIANGLE_VERTEX_STRIDE;

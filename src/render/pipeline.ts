@@ -68,7 +68,12 @@ export interface RenderStats {
 }
 
 /** The camera of lookAt(eye, target, up) with a projection matrix (throws lookAt's RangeError when degenerate). */
-export function makeCamera(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3, projection: ReadonlyMat4): Camera {
+export function makeCamera(
+  eye: ReadonlyVec3,
+  target: ReadonlyVec3,
+  up: ReadonlyVec3,
+  projection: ReadonlyMat4,
+): Camera {
   return { view: lookAt(eye, target, up).view, projection };
 }
 
@@ -114,7 +119,14 @@ const guardL: Plane = [1, 0, 0, 1]; // guard band, G set per render: x >= -G w
 const guardR: Plane = [-1, 0, 0, 1];
 const guardB: Plane = [0, 1, 0, 1];
 const guardT: Plane = [0, -1, 0, 1];
-const planes: readonly Plane[] = [[0, 0, 1, 1] /* near: z >= -w */, [0, 0, -1, 1] /* far: z <= w */, guardL, guardR, guardB, guardT];
+const planes: readonly Plane[] = [
+  [0, 0, 1, 1] /* near: z >= -w */,
+  [0, 0, -1, 1] /* far: z <= w */,
+  guardL,
+  guardR,
+  guardB,
+  guardT,
+];
 const NEAR = 1;
 const FAR = 2;
 
@@ -143,9 +155,15 @@ function mul4(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): vo
 
 /** The inverse transpose of the model's upper 3×3 (the cofactor matrix; its scale does not matter). */
 function normalMatrix(out: Float64Array, m: ArrayLike<number>): void {
-  const a = m[0] ?? 0, b = m[4] ?? 0, c = m[8] ?? 0; // row 0
-  const d = m[1] ?? 0, e = m[5] ?? 0, f = m[9] ?? 0; // row 1
-  const g = m[2] ?? 0, h = m[6] ?? 0, i = m[10] ?? 0; // row 2
+  const a = m[0] ?? 0,
+    b = m[4] ?? 0,
+    c = m[8] ?? 0; // row 0
+  const d = m[1] ?? 0,
+    e = m[5] ?? 0,
+    f = m[9] ?? 0; // row 1
+  const g = m[2] ?? 0,
+    h = m[6] ?? 0,
+    i = m[10] ?? 0; // row 2
   // Cofactor matrix C (C = det · M^-T), stored column-major like the rest.
   out[0] = e * i - f * h;
   out[3] = -(d * i - f * g);
@@ -183,7 +201,13 @@ function checkMesh(mesh: Mesh): number {
  * statistics object. Throws a RangeError for a malformed mesh, an index out of range or a non-finite matrix;
  * a vertex whose transformed position is not finite is dropped with its triangles (nothing NaN is drawn).
  */
-export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera: Camera, options: RenderOptions = {}): RenderStats {
+export function render(
+  fb: Framebuffer,
+  mesh: Mesh,
+  model: ReadonlyMat4,
+  camera: Camera,
+  options: RenderOptions = {},
+): RenderStats {
   const nv = checkMesh(mesh);
   requireMat('model', model);
   requireMat('view', camera.view);
@@ -211,12 +235,34 @@ export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera:
   const Nn = mesh.normals;
   const Cc = mesh.colors;
   const m = model;
-  const m0 = m[0] ?? 0, m1 = m[1] ?? 0, m2 = m[2] ?? 0, m4 = m[4] ?? 0, m5 = m[5] ?? 0, m6 = m[6] ?? 0;
-  const m8 = m[8] ?? 0, m9 = m[9] ?? 0, m10 = m[10] ?? 0, m12 = m[12] ?? 0, m13 = m[13] ?? 0, m14 = m[14] ?? 0;
-  const p0 = PV[0] ?? 0, p1 = PV[1] ?? 0, p2 = PV[2] ?? 0, p3 = PV[3] ?? 0;
-  const p4 = PV[4] ?? 0, p5 = PV[5] ?? 0, p6 = PV[6] ?? 0, p7 = PV[7] ?? 0;
-  const p8 = PV[8] ?? 0, p9 = PV[9] ?? 0, p10 = PV[10] ?? 0, p11 = PV[11] ?? 0;
-  const p12 = PV[12] ?? 0, p13 = PV[13] ?? 0, p14 = PV[14] ?? 0, p15 = PV[15] ?? 0;
+  const m0 = m[0] ?? 0,
+    m1 = m[1] ?? 0,
+    m2 = m[2] ?? 0,
+    m4 = m[4] ?? 0,
+    m5 = m[5] ?? 0,
+    m6 = m[6] ?? 0;
+  const m8 = m[8] ?? 0,
+    m9 = m[9] ?? 0,
+    m10 = m[10] ?? 0,
+    m12 = m[12] ?? 0,
+    m13 = m[13] ?? 0,
+    m14 = m[14] ?? 0;
+  const p0 = PV[0] ?? 0,
+    p1 = PV[1] ?? 0,
+    p2 = PV[2] ?? 0,
+    p3 = PV[3] ?? 0;
+  const p4 = PV[4] ?? 0,
+    p5 = PV[5] ?? 0,
+    p6 = PV[6] ?? 0,
+    p7 = PV[7] ?? 0;
+  const p8 = PV[8] ?? 0,
+    p9 = PV[9] ?? 0,
+    p10 = PV[10] ?? 0,
+    p11 = PV[11] ?? 0;
+  const p12 = PV[12] ?? 0,
+    p13 = PV[13] ?? 0,
+    p14 = PV[14] ?? 0,
+    p15 = PV[15] ?? 0;
   for (let i = 0; i < nv; i++) {
     const o = i * 3;
     const x = P[o] ?? 0;
@@ -238,9 +284,13 @@ export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera:
     let r = Cc !== undefined ? (Cc[o] ?? 0) : base[0];
     let g = Cc !== undefined ? (Cc[o + 1] ?? 0) : base[1];
     let b = Cc !== undefined ? (Cc[o + 2] ?? 0) : base[2];
-    let nx = 0, ny = 0, nz = 0;
+    let nx = 0,
+      ny = 0,
+      nz = 0;
     if (Nn !== undefined) {
-      const ax = Nn[o] ?? 0, ay = Nn[o + 1] ?? 0, az = Nn[o + 2] ?? 0;
+      const ax = Nn[o] ?? 0,
+        ay = Nn[o + 1] ?? 0,
+        az = Nn[o + 2] ?? 0;
       nx = (NM[0] ?? 0) * ax + (NM[3] ?? 0) * ay + (NM[6] ?? 0) * az;
       ny = (NM[1] ?? 0) * ax + (NM[4] ?? 0) * ay + (NM[7] ?? 0) * az;
       nz = (NM[2] ?? 0) * ax + (NM[5] ?? 0) * ay + (NM[8] ?? 0) * az;
@@ -298,7 +348,8 @@ export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera:
     const ia = I[t * 3] ?? 0;
     const ib = I[t * 3 + 1] ?? 0;
     const ic = I[t * 3 + 2] ?? 0;
-    if (ia >= nv || ib >= nv || ic >= nv) throw new RangeError(`mesh.indices: triangle ${t} names a vertex beyond ${nv - 1}`);
+    if (ia >= nv || ib >= nv || ic >= nv)
+      throw new RangeError(`mesh.indices: triangle ${t} names a vertex beyond ${nv - 1}`);
     const ca = vCode[ia] ?? 63;
     const cb = vCode[ib] ?? 63;
     const cc = vCode[ic] ?? 63;
@@ -311,8 +362,11 @@ export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera:
       const ob = ib * TRIANGLE_VERTEX_STRIDE;
       const oc = ic * TRIANGLE_VERTEX_STRIDE;
       if (cull !== 'none') {
-        const xa = vScreen[oa] ?? 0, ya = vScreen[oa + 1] ?? 0;
-        const area = ((vScreen[ob] ?? 0) - xa) * ((vScreen[oc + 1] ?? 0) - ya) - ((vScreen[ob + 1] ?? 0) - ya) * ((vScreen[oc] ?? 0) - xa);
+        const xa = vScreen[oa] ?? 0,
+          ya = vScreen[oa + 1] ?? 0;
+        const area =
+          ((vScreen[ob] ?? 0) - xa) * ((vScreen[oc + 1] ?? 0) - ya) -
+          ((vScreen[ob + 1] ?? 0) - ya) * ((vScreen[oc] ?? 0) - xa);
         // Counter-clockwise in NDC (y up) is clockwise, negative area, in these y-down pixels.
         if (cull === 'back' ? area >= 0 : area <= 0) {
           stats.culled++;
@@ -362,9 +416,14 @@ export function render(fb: Framebuffer, mesh: Mesh, model: ReadonlyMat4, camera:
     }
     if (cull !== 'none') {
       for (let k = 1; k + 1 < n; k++) {
-        const s0 = 0, s1 = k * TRIANGLE_VERTEX_STRIDE, s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
-        const x0 = polyScreen[s0] ?? 0, y0 = polyScreen[s0 + 1] ?? 0;
-        area += ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) - ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
+        const s0 = 0,
+          s1 = k * TRIANGLE_VERTEX_STRIDE,
+          s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
+        const x0 = polyScreen[s0] ?? 0,
+          y0 = polyScreen[s0 + 1] ?? 0;
+        area +=
+          ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) -
+          ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
       }
       if (cull === 'back' ? area >= 0 : area <= 0) {
         stats.culled++;
@@ -390,7 +449,15 @@ function loadClipVertex(slot: number, i: number): void {
 }
 
 /** Fills slot `slot` of pixVerts from a clip position (at clip[co]) and ATTR attributes (at attr[ao]). */
-function writePixVertex(slot: number, co: number, clip: ArrayLike<number>, ao: number, attr: ArrayLike<number>, sx: number, sy: number): void {
+function writePixVertex(
+  slot: number,
+  co: number,
+  clip: ArrayLike<number>,
+  ao: number,
+  attr: ArrayLike<number>,
+  sx: number,
+  sy: number,
+): void {
   const w = clip[co + 3] ?? 1;
   const iw = 1 / w;
   const o = slot * PSTRIDE;
@@ -414,15 +481,24 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
   let ob = ib * PSTRIDE;
   let oc = ic * PSTRIDE;
   const snap = (v: number): number => Math.round(v * SUBPIXEL);
-  const xa = snap(pixVerts[oa] ?? 0), ya = snap(pixVerts[oa + 1] ?? 0);
-  let xb = snap(pixVerts[ob] ?? 0), yb = snap(pixVerts[ob + 1] ?? 0);
-  let xc = snap(pixVerts[oc] ?? 0), yc = snap(pixVerts[oc + 1] ?? 0);
+  const xa = snap(pixVerts[oa] ?? 0),
+    ya = snap(pixVerts[oa + 1] ?? 0);
+  let xb = snap(pixVerts[ob] ?? 0),
+    yb = snap(pixVerts[ob + 1] ?? 0);
+  let xc = snap(pixVerts[oc] ?? 0),
+    yc = snap(pixVerts[oc + 1] ?? 0);
   let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
   if (area2 === 0 || !Number.isFinite(area2)) return 0;
   if (area2 < 0) {
-    let t = xb; xb = xc; xc = t;
-    t = yb; yb = yc; yc = t;
-    t = ob; ob = oc; oc = t;
+    let t = xb;
+    xb = xc;
+    xc = t;
+    t = yb;
+    yb = yc;
+    yc = t;
+    t = ob;
+    ob = oc;
+    oc = t;
     area2 = -area2;
   }
   const W = fb.width;
@@ -432,9 +508,15 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
   const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
   const y1 = Math.min(H - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
   if (x0 > x1 || y0 > y1) return 0;
-  const A0 = yb - yc, B0 = xc - xb, C0 = xb * yc - yb * xc;
-  const A1 = yc - ya, B1 = xa - xc, C1 = xc * ya - yc * xa;
-  const A2 = ya - yb, B2 = xb - xa, C2 = xa * yb - ya * xb;
+  const A0 = yb - yc,
+    B0 = xc - xb,
+    C0 = xb * yc - yb * xc;
+  const A1 = yc - ya,
+    B1 = xa - xc,
+    C1 = xc * ya - yc * xa;
+  const A2 = ya - yb,
+    B2 = xb - xa,
+    C2 = xa * yb - ya * xb;
   const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
   const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
   const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
@@ -451,7 +533,9 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
       const e2 = A2 * px + B2 * py + C2;
       if (e0 + bias0 < 0 || e1 + bias1 < 0 || e2 + bias2 < 0) continue;
       covered++;
-      const l0 = e0 * inv, l1 = e1 * inv, l2 = e2 * inv;
+      const l0 = e0 * inv,
+        l1 = e1 * inv,
+        l2 = e2 * inv;
       const z = l0 * (pixVerts[oa + 2] ?? 0) + l1 * (pixVerts[ob + 2] ?? 0) + l2 * (pixVerts[oc + 2] ?? 0);
       const i = y * W + x;
       if (!(z < (depth[i] ?? 0))) continue;
@@ -459,16 +543,29 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
       const q = 1 / iw;
       for (let k = 0; k < 3; k++) {
         const c = 4 + k;
-        pixOut[k] = (l0 * (pixVerts[oa + c] ?? 0) + l1 * (pixVerts[ob + c] ?? 0) + l2 * (pixVerts[oc + c] ?? 0)) * q;
-        hookPos[k] = (l0 * (pixVerts[oa + c + 3] ?? 0) + l1 * (pixVerts[ob + c + 3] ?? 0) + l2 * (pixVerts[oc + c + 3] ?? 0)) * q;
-        hookNrm[k] = (l0 * (pixVerts[oa + c + 6] ?? 0) + l1 * (pixVerts[ob + c + 6] ?? 0) + l2 * (pixVerts[oc + c + 6] ?? 0)) * q;
+        pixOut[k] =
+          (l0 * (pixVerts[oa + c] ?? 0) + l1 * (pixVerts[ob + c] ?? 0) + l2 * (pixVerts[oc + c] ?? 0)) * q;
+        hookPos[k] =
+          (l0 * (pixVerts[oa + c + 3] ?? 0) +
+            l1 * (pixVerts[ob + c + 3] ?? 0) +
+            l2 * (pixVerts[oc + c + 3] ?? 0)) *
+          q;
+        hookNrm[k] =
+          (l0 * (pixVerts[oa + c + 6] ?? 0) +
+            l1 * (pixVerts[ob + c + 6] ?? 0) +
+            l2 * (pixVerts[oc + c + 6] ?? 0)) *
+          q;
       }
       const nl = Math.hypot(hookNrm[0] ?? 0, hookNrm[1] ?? 0, hookNrm[2] ?? 0);
       if (nl > 0) for (let k = 0; k < 3; k++) hookNrm[k] = (hookNrm[k] ?? 0) / nl;
       hook(hookPos, hookNrm, pixOut);
       depth[i] = z;
-      const r = to8(pixOut[0] ?? 0), g = to8(pixOut[1] ?? 0), b = to8(pixOut[2] ?? 0);
-      color[i] = LITTLE_ENDIAN ? 0xff000000 | r | (g << 8) | (b << 16) : (r << 24) | (g << 16) | (b << 8) | 0xff;
+      const r = to8(pixOut[0] ?? 0),
+        g = to8(pixOut[1] ?? 0),
+        b = to8(pixOut[2] ?? 0);
+      color[i] = LITTLE_ENDIAN
+        ? 0xff000000 | r | (g << 8) | (b << 16)
+        : (r << 24) | (g << 16) | (b << 8) | 0xff;
     }
   }
   return covered;
@@ -479,9 +576,16 @@ function to8(v: number): number {
 }
 
 /** Where a world point lands on a W×H screen: [x, y (pixels, y down), depth in [0, 1]], or null behind the near plane. */
-export function projectPoint(camera: Camera, p: ReadonlyVec3, W: number, H: number): [number, number, number] | null {
+export function projectPoint(
+  camera: Camera,
+  p: ReadonlyVec3,
+  W: number,
+  H: number,
+): [number, number, number] | null {
   mul4(PV, camera.projection, camera.view);
-  const x = p[0] ?? 0, y = p[1] ?? 0, z = p[2] ?? 0;
+  const x = p[0] ?? 0,
+    y = p[1] ?? 0,
+    z = p[2] ?? 0;
   const cx = (PV[0] ?? 0) * x + (PV[4] ?? 0) * y + (PV[8] ?? 0) * z + (PV[12] ?? 0);
   const cy = (PV[1] ?? 0) * x + (PV[5] ?? 0) * y + (PV[9] ?? 0) * z + (PV[13] ?? 0);
   const cz = (PV[2] ?? 0) * x + (PV[6] ?? 0) * y + (PV[10] ?? 0) * z + (PV[14] ?? 0);
@@ -494,11 +598,21 @@ export function projectPoint(camera: Camera, p: ReadonlyVec3, W: number, H: numb
  * A world segment as seen by the camera, clipped to the near plane first (so a segment reaching behind the
  * camera still draws its visible part): screen end points [x0, y0, x1, y1], or null when all of it is behind.
  */
-export function projectSegment(camera: Camera, a: ReadonlyVec3, b: ReadonlyVec3, W: number, H: number): [number, number, number, number] | null {
+export function projectSegment(
+  camera: Camera,
+  a: ReadonlyVec3,
+  b: ReadonlyVec3,
+  W: number,
+  H: number,
+): [number, number, number, number] | null {
   mul4(PV, camera.projection, camera.view);
   const clip = (p: ReadonlyVec3): [number, number, number, number] => {
-    const x = p[0] ?? 0, y = p[1] ?? 0, z = p[2] ?? 0;
-    return [0, 1, 2, 3].map((r) => (PV[r] ?? 0) * x + (PV[4 + r] ?? 0) * y + (PV[8 + r] ?? 0) * z + (PV[12 + r] ?? 0)) as [number, number, number, number];
+    const x = p[0] ?? 0,
+      y = p[1] ?? 0,
+      z = p[2] ?? 0;
+    return [0, 1, 2, 3].map(
+      (r) => (PV[r] ?? 0) * x + (PV[4 + r] ?? 0) * y + (PV[8 + r] ?? 0) * z + (PV[12 + r] ?? 0),
+    ) as [number, number, number, number];
   };
   let ca = clip(a);
   let cb = clip(b);

@@ -114,8 +114,7 @@ export class PixelGrid {
     this.canvas.addEventListener('pointermove', (e) => this.cellPointer(e, 'move'));
     this.canvas.addEventListener('pointerup', (e) => this.cellPointer(e, 'up'));
     this.canvas.addEventListener('pointercancel', (e) => this.cellPointer(e, 'up'));
-    this.resize =
-      typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.render());
+    this.resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.render());
     this.resize?.observe(this.el);
     window.addEventListener('cgc-theme', this.onTheme);
   }
@@ -394,7 +393,8 @@ export class PixelGrid {
     const c = this.cell;
     ctx.save();
     ctx.lineWidth = Math.max(2, c * 0.12);
-    ctx.strokeStyle = hl.kind === 'diff' ? p.bad : hl.kind === 'mark' ? p.good : hl.kind === 'cursor' ? p.fg : p.accent2;
+    ctx.strokeStyle =
+      hl.kind === 'diff' ? p.bad : hl.kind === 'mark' ? p.good : hl.kind === 'cursor' ? p.fg : p.accent2;
     if (hl.kind === 'cursor') ctx.setLineDash([c * 0.2, c * 0.12]);
     const inset = ctx.lineWidth / 2 + 1;
     ctx.strokeRect(cx - c / 2 + inset, cy - c / 2 + inset, c - 2 * inset, c - 2 * inset);

@@ -14,7 +14,12 @@ export function imageDataOf(fb: Framebuffer): ImageData {
 }
 
 /** Copies the framebuffer 1:1 into a 2D context at (dx, dy). */
-export function present(ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D, fb: Framebuffer, dx = 0, dy = 0): void {
+export function present(
+  ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
+  fb: Framebuffer,
+  dx = 0,
+  dy = 0,
+): void {
   ctx.putImageData(imageDataOf(fb), dx, dy);
 }
 
@@ -23,7 +28,8 @@ export function present(ctx: CanvasRenderingContext2D | OffscreenCanvasRendering
  * and a phone; returns the scale from CSS pixels to device pixels. Only resizes when the size changed.
  */
 export function fitToDevice(canvas: HTMLCanvasElement, cssWidth: number, cssHeight: number): number {
-  const dpr = typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? Math.min(devicePixelRatio, 4) : 1;
+  const dpr =
+    typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? Math.min(devicePixelRatio, 4) : 1;
   const w = Math.max(1, Math.round(cssWidth * dpr));
   const hgt = Math.max(1, Math.round(cssHeight * dpr));
   if (canvas.width !== w) canvas.width = w;

@@ -53,6 +53,15 @@ export interface WorkerStats {
 
 export type FromWorker =
   | { type: 'rows'; job: number; y0: number; y1: number; step: number; pixels: ArrayBuffer | null }
-  | { type: 'done'; job: number; stats: WorkerStats; buildMs: number; depth: number; nodes: number; triangles: number; ms: number }
+  | {
+      type: 'done';
+      job: number;
+      stats: WorkerStats;
+      buildMs: number;
+      depth: number;
+      nodes: number;
+      triangles: number;
+      ms: number;
+    }
   | { type: 'tree'; job: number; nodes: RayNode[] }
   | { type: 'error'; job: number; message: string };

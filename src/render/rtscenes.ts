@@ -4,7 +4,16 @@ import type { Material, SceneDesc, V3 } from './raytracer';
 
 const MATERIALS: Material[] = [
   // 0 floor: a checkerboard, slightly reflective
-  { color: [0.85, 0.85, 0.8], color2: [0.15, 0.2, 0.3], kd: 0.9, ks: 0.1, shininess: 20, reflect: 0.15, transparency: 0, ior: 1 },
+  {
+    color: [0.85, 0.85, 0.8],
+    color2: [0.15, 0.2, 0.3],
+    kd: 0.9,
+    ks: 0.1,
+    shininess: 20,
+    reflect: 0.15,
+    transparency: 0,
+    ior: 1,
+  },
   // 1 mirror
   { color: [0.9, 0.9, 0.95], kd: 0.1, ks: 0.8, shininess: 200, reflect: 0.85, transparency: 0, ior: 1 },
   // 2 glass (water-like index by default)

@@ -233,7 +233,8 @@ export class View2D {
 
   /** An open polyline through n world points. */
   polyline(xs: ArrayLike<number>, ys: ArrayLike<number>, n: number, c: RGBA, width = 2): void {
-    for (let i = 1; i < n; i++) this.line(xs[i - 1] ?? NaN, ys[i - 1] ?? NaN, xs[i] ?? NaN, ys[i] ?? NaN, c, width);
+    for (let i = 1; i < n; i++)
+      this.line(xs[i - 1] ?? NaN, ys[i - 1] ?? NaN, xs[i] ?? NaN, ys[i] ?? NaN, c, width);
   }
 
   /** A dashed line: dashes and gaps of `dash` device pixels. */

@@ -26,12 +26,16 @@ export class OrbitCamera {
     const wx = Math.cos(p) * Math.cos(y);
     const wy = Math.cos(p) * Math.sin(y);
     const wz = Math.sin(p);
-    this.w[0] = wx; this.w[1] = wy; this.w[2] = wz;
+    this.w[0] = wx;
+    this.w[1] = wy;
+    this.w[2] = wz;
     // u = up × w, normalised (up = z); v = w × u.
     const ul = Math.hypot(wy, wx) || 1;
     const ux = -wy / ul;
     const uy = wx / ul;
-    this.u[0] = ux; this.u[1] = uy; this.u[2] = 0;
+    this.u[0] = ux;
+    this.u[1] = uy;
+    this.u[2] = 0;
     this.v[0] = wy * 0 - wz * uy;
     this.v[1] = wz * ux - wx * 0;
     this.v[2] = wx * uy - wy * ux;
@@ -43,8 +47,16 @@ export class OrbitCamera {
  * writes [px, py, depth] into out (depth grows towards the viewer).
  */
 export function project(
-  out: Float64Array, cam: OrbitCamera, cx: number, cy: number, cz: number,
-  x: number, y: number, z: number, width: number, height: number,
+  out: Float64Array,
+  cam: OrbitCamera,
+  cx: number,
+  cy: number,
+  cz: number,
+  x: number,
+  y: number,
+  z: number,
+  width: number,
+  height: number,
 ): Float64Array {
   const dx = x - cx;
   const dy = y - cy;
@@ -95,7 +107,17 @@ export function hsvToConePoint(out: Float64Array, h: number, s: number, v: numbe
 const rgbScratch = new Float64Array(3);
 
 /** Where a ray from pixel centre (px, row) starts and goes: origin on a plane far in front, direction −w. */
-function rayOrigin(cam: OrbitCamera, cx: number, cy: number, cz: number, px: number, py: number, width: number, height: number, o: Float64Array): void {
+function rayOrigin(
+  cam: OrbitCamera,
+  cx: number,
+  cy: number,
+  cz: number,
+  px: number,
+  py: number,
+  width: number,
+  height: number,
+  o: Float64Array,
+): void {
   const scale = Math.min(width, height) / cam.span;
   const a = (px - width / 2) / scale;
   const b = (height / 2 - py) / scale;
@@ -129,12 +151,19 @@ export function renderCube(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
         const o = orig[k] ?? 0;
         const d = k === 0 ? dx : k === 1 ? dy : dz;
         if (Math.abs(d) < 1e-12) {
-          if (o < 0 || o > m) { t0 = Infinity; break; }
+          if (o < 0 || o > m) {
+            t0 = Infinity;
+            break;
+          }
           continue;
         }
         let ta = (0 - o) / d;
         let tb = (m - o) / d;
-        if (ta > tb) { const s = ta; ta = tb; tb = s; }
+        if (ta > tb) {
+          const s = ta;
+          ta = tb;
+          tb = s;
+        }
         if (ta > t0) t0 = ta;
         if (tb < t1) t1 = tb;
       }
@@ -200,12 +229,18 @@ export function renderCone(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
           den = dz;
         }
         if (Math.abs(den) < 1e-12) {
-          if (num < 0) { miss = true; break; }
+          if (num < 0) {
+            miss = true;
+            break;
+          }
           continue;
         }
         const t = num / den;
         if (den < 0) {
-          if (t > t0) { t0 = t; face = k; }
+          if (t > t0) {
+            t0 = t;
+            face = k;
+          }
         } else if (t < t1) t1 = t;
       }
       if (miss || !(t0 <= t1) || face < 0) {
@@ -229,7 +264,10 @@ export function renderCone(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
       const s = pz > 1e-9 ? Math.min(1, rad / pz) : 0;
       // Edges: the rim of the top face, and the six slanted edges where two sides meet.
       // Seen at a grazing angle the top face is squeezed by |dz|: widen its rim so the line stays solid.
-      const rim = face === 6 ? top - rad < (edgeW * 1.2) / Math.max(0.35, Math.abs(dz)) : pz - rad < edgeW * 1.2 && pz > top - edgeW;
+      const rim =
+        face === 6
+          ? top - rad < (edgeW * 1.2) / Math.max(0.35, Math.abs(dz))
+          : pz - rad < edgeW * 1.2 && pz > top - edgeW;
       let slant = false;
       if (face < 6 && rad > 1e-9) {
         const frac = (a / 60) % 1;

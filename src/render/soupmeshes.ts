@@ -4,7 +4,15 @@
  * A torus around the y axis (major radius R, tube radius r) centred at (cx, cy, cz), nu × nv quads split
  * into 2·nu·nv triangles.
  */
-export function torusMesh(R: number, r: number, nu: number, nv: number, cx = 0, cy = 0, cz = 0): Float32Array {
+export function torusMesh(
+  R: number,
+  r: number,
+  nu: number,
+  nv: number,
+  cx = 0,
+  cy = 0,
+  cz = 0,
+): Float32Array {
   const out = new Float32Array(nu * nv * 18);
   const pt = (i: number, j: number, o: number): void => {
     const u = (2 * Math.PI * (i % nu)) / nu;
@@ -30,7 +38,14 @@ export function torusMesh(R: number, r: number, nu: number, nv: number, cx = 0, 
 }
 
 /** A torus with about `triangles` triangles (the tube gets a third of the segments of the ring). */
-export function torusWithTriangles(triangles: number, R: number, r: number, cx = 0, cy = 0, cz = 0): Float32Array {
+export function torusWithTriangles(
+  triangles: number,
+  R: number,
+  r: number,
+  cx = 0,
+  cy = 0,
+  cz = 0,
+): Float32Array {
   const quads = Math.max(8, Math.round(triangles / 2));
   const nv = Math.max(3, Math.round(Math.sqrt(quads / 3)));
   const nu = Math.max(3, Math.round(quads / nv));

@@ -38,7 +38,13 @@ export interface PhongMaterial {
 export type PhongTerm = 'ambient' | 'diffuse' | 'specular' | 'sum';
 
 /** The view-space point and normal under pixel (col, row): false outside the sphere. Writes into `out`. */
-export function spherePoint(fb: Framebuffer, view: SphereView, col: number, row: number, out: Float64Array): boolean {
+export function spherePoint(
+  fb: Framebuffer,
+  view: SphereView,
+  col: number,
+  row: number,
+  out: Float64Array,
+): boolean {
   const half = Math.min(fb.width, fb.height) / 2;
   const s = view.extent / half;
   const x = (col + 0.5 - fb.width / 2) * s;
@@ -65,7 +71,8 @@ function checkLight(light: SphereLight): void {
   if (light.kind === 'directional' && light.x === 0 && light.y === 0 && light.z === 0) {
     throw new RangeError('a directional light needs a direction other than (0, 0, 0)');
   }
-  if (light.kind !== 'directional' && light.kind !== 'point') throw new RangeError('light kind must be directional or point');
+  if (light.kind !== 'directional' && light.kind !== 'point')
+    throw new RangeError('light kind must be directional or point');
 }
 
 function checkView(view: SphereView): void {
@@ -105,7 +112,13 @@ export const PHONG_PIXEL = new Float64Array(9);
  * inlined (r·v = 2(n·l)n_z − l_z): ambient = ka·Ia, diffuse = kd·I·max(0, n·l), specular = ks·I·max(0, r·v)^ns,
  * 0 where n·l <= 0. Result in PHONG_PIXEL (3 × rgb). Tested equal to core phongTerms.
  */
-export function phongAtSpherePoint(light: SphereLight, m: PhongMaterial, nx: number, ny: number, nz: number): void {
+export function phongAtSpherePoint(
+  light: SphereLight,
+  m: PhongMaterial,
+  nx: number,
+  ny: number,
+  nz: number,
+): void {
   const ok = toLight(light, nx, ny, nz, L);
   const lx = L[0] ?? 0;
   const ly = L[1] ?? 0;
@@ -200,10 +213,17 @@ export interface MicrofacetMaterial {
  * (That is π times the BRDF D F G/(4 (n·l)(n·v)) times n·l.) 0 where n·l <= 0 or n·v <= 0.
  */
 export function cookTorranceRadiance(
-  nx: number, ny: number, nz: number,
-  lx: number, ly: number, lz: number,
-  vx: number, vy: number, vz: number,
-  roughness: number, ior: number,
+  nx: number,
+  ny: number,
+  nz: number,
+  lx: number,
+  ly: number,
+  lz: number,
+  vx: number,
+  vy: number,
+  vz: number,
+  roughness: number,
+  ior: number,
 ): number {
   const nl = nx * lx + ny * ly + nz * lz;
   const nv = nx * vx + ny * vy + nz * vz;
@@ -283,7 +303,8 @@ export function renderMicrofacetSphere(
       const nl = ok ? nx * lx + ny * ly + nz * lz : 0;
       let spec = 0;
       if (ok && nl > 0) {
-        if (model === 'cook-torrance') spec = cookTorranceRadiance(nx, ny, nz, lx, ly, lz, 0, 0, 1, m.roughness, m.ior);
+        if (model === 'cook-torrance')
+          spec = cookTorranceRadiance(nx, ny, nz, lx, ly, lz, 0, 0, 1, m.roughness, m.ior);
         else {
           const rv = 2 * nl * nz - lz;
           spec = rv > 0 ? kp * rv ** ns : 0;

@@ -47,7 +47,14 @@ export class Camera3D {
   height = 1;
 
   /** Looks from `eye` at `target`; fovY in radians; the aspect is taken from the framebuffer size. */
-  set(eye: ReadonlyVec3, target: ReadonlyVec3, up: ReadonlyVec3, fovY: number, width: number, height: number): void {
+  set(
+    eye: ReadonlyVec3,
+    target: ReadonlyVec3,
+    up: ReadonlyVec3,
+    fovY: number,
+    width: number,
+    height: number,
+  ): void {
     this.width = width;
     this.height = height;
     const { view, w } = lookAt(eye, target, up);
@@ -105,7 +112,15 @@ export class Camera3D {
    * A box with half extents (hx, hy, hz) about the model origin: faces in the colour of the axis their normal
    * points along, darker the more they turn away; back faces are culled by their screen winding.
    */
-  box(view: View2D, model: ReadonlyMat4, hx: number, hy: number, hz: number, axisColors: readonly [RGBA, RGBA, RGBA], edge: RGBA): void {
+  box(
+    view: View2D,
+    model: ReadonlyMat4,
+    hx: number,
+    hy: number,
+    hz: number,
+    axisColors: readonly [RGBA, RGBA, RGBA],
+    edge: RGBA,
+  ): void {
     mul4Into(mvp, this.viewProj, model);
     for (let i = 0; i < 8; i++) {
       const ok = this.project(mvp, i & 1 ? hx : -hx, i & 2 ? hy : -hy, i & 4 ? hz : -hz);
@@ -124,7 +139,8 @@ export class Camera3D {
       faceY[3] = cornerY[d] ?? NaN;
       // Signed area in device pixels (y down): counter-clockwise from outside shows as negative when facing us.
       let area = 0;
-      for (let k = 0, j = 3; k < 4; j = k++) area += (faceX[j] ?? 0) * (faceY[k] ?? 0) - (faceX[k] ?? 0) * (faceY[j] ?? 0);
+      for (let k = 0, j = 3; k < 4; j = k++)
+        area += (faceX[j] ?? 0) * (faceY[k] ?? 0) - (faceX[k] ?? 0) * (faceY[j] ?? 0);
       if (!(area < 0)) continue;
       const base = axisColors[axis] ?? edge;
       // Flat shading with a headlight: the face normal is the model's axis column, compared with the view direction.
@@ -137,7 +153,8 @@ export class Camera3D {
       shade.g = base.g * w;
       shade.b = base.b * w;
       view.fillDev(faceX, faceY, 4, shade);
-      for (let k = 0, j = 3; k < 4; j = k++) view.lineDev(faceX[j] ?? 0, faceY[j] ?? 0, faceX[k] ?? 0, faceY[k] ?? 0, edge, 1.5);
+      for (let k = 0, j = 3; k < 4; j = k++)
+        view.lineDev(faceX[j] ?? 0, faceY[j] ?? 0, faceX[k] ?? 0, faceY[k] ?? 0, edge, 1.5);
     }
   }
 

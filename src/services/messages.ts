@@ -13,7 +13,8 @@ export const shellMsg = defineMessages(
     themeLight: 'hell',
     themeDark: 'dunkel',
     presenter: 'Präsentationsmodus',
-    presenterOn: 'Präsentationsmodus an: → / Leertaste / Bild↓ vor, ← / Bild↑ zurück, Pos1 zurücksetzen, F Vollbild, Esc verlassen.',
+    presenterOn:
+      'Präsentationsmodus an: → / Leertaste / Bild↓ vor, ← / Bild↑ zurück, Pos1 zurücksetzen, F Vollbild, Esc verlassen.',
     presenterOff: 'Präsentationsmodus aus.',
     leavePresenter: 'Präsentationsmodus verlassen',
     copyLink: 'Link kopieren',
@@ -30,7 +31,8 @@ export const shellMsg = defineMessages(
     loadFailed: 'Dieses Kapitel konnte nicht geladen werden ({reason}).',
     widgetFailed: 'Dieses Widget ist auf einen Fehler gestoßen: {reason}',
     paramBad: 'Der Link-Parameter „{key}“ ist ungültig ({reason}); es gilt der Standardwert.',
-    paramClamped: 'Der Link-Parameter „{key}“ lag außerhalb des erlaubten Bereichs und wurde auf {value} gesetzt.',
+    paramClamped:
+      'Der Link-Parameter „{key}“ lag außerhalb des erlaubten Bereichs und wurde auf {value} gesetzt.',
     paramTooLong: 'Der Link ist zu lang und wurde ignoriert; es gelten die Standardwerte.',
     conventions: 'Konventionen',
     // widget kit
@@ -60,7 +62,8 @@ export const shellMsg = defineMessages(
     themeLight: 'light',
     themeDark: 'dark',
     presenter: 'Presenter mode',
-    presenterOn: 'Presenter mode on: → / Space / PageDown step forward, ← / PageUp step back, Home resets, F fullscreen, Esc leaves.',
+    presenterOn:
+      'Presenter mode on: → / Space / PageDown step forward, ← / PageUp step back, Home resets, F fullscreen, Esc leaves.',
     presenterOff: 'Presenter mode off.',
     leavePresenter: 'Leave presenter mode',
     copyLink: 'Copy link',

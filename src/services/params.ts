@@ -21,7 +21,9 @@ export interface Spec<V, K extends string = string> {
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- a table holds specs of different value types
 export type ParamTable = Readonly<Record<string, Spec<any>>>;
-export type ParamValues<T extends ParamTable> = { -readonly [P in keyof T]: T[P] extends Spec<infer V> ? V : never };
+export type ParamValues<T extends ParamTable> = {
+  -readonly [P in keyof T]: T[P] extends Spec<infer V> ? V : never;
+};
 
 const INT = /^-?\d{1,9}$/;
 const NUM = /^-?(\d{1,20}(\.\d{0,30})?|\.\d{1,30})([eE][-+]?\d{1,3})?$/;
@@ -32,7 +34,12 @@ function clampNum(v: number, min: number, max: number): number {
 
 export function int<K extends string>(def: number, min: number, max: number, label: K): Spec<number, K> {
   return {
-    kind: 'int', default: def, label, min, max, step: 1,
+    kind: 'int',
+    default: def,
+    label,
+    min,
+    max,
+    step: 1,
     parse(text) {
       if (!INT.test(text)) return { ok: false, reason: 'not an integer' };
       const v = Number(text);
@@ -45,9 +52,20 @@ export function int<K extends string>(def: number, min: number, max: number, lab
   };
 }
 
-export function num<K extends string>(def: number, min: number, max: number, label: K, step = 0.01): Spec<number, K> {
+export function num<K extends string>(
+  def: number,
+  min: number,
+  max: number,
+  label: K,
+  step = 0.01,
+): Spec<number, K> {
   return {
-    kind: 'number', default: def, label, min, max, step,
+    kind: 'number',
+    default: def,
+    label,
+    min,
+    max,
+    step,
     parse(text) {
       if (!NUM.test(text)) return { ok: false, reason: 'not a number' };
       const v = Number(text);
@@ -64,7 +82,9 @@ export function num<K extends string>(def: number, min: number, max: number, lab
 
 export function bool<K extends string>(def: boolean, label: K): Spec<boolean, K> {
   return {
-    kind: 'bool', default: def, label,
+    kind: 'bool',
+    default: def,
+    label,
     parse(text) {
       if (text === '1' || text === 'true') return { ok: true, value: true };
       if (text === '0' || text === 'false') return { ok: true, value: false };
@@ -76,13 +96,22 @@ export function bool<K extends string>(def: boolean, label: K): Spec<boolean, K>
   };
 }
 
-export function choice<const C extends string, K extends string>(choices: readonly C[], def: C, label: K): Spec<C, K> {
+export function choice<const C extends string, K extends string>(
+  choices: readonly C[],
+  def: C,
+  label: K,
+): Spec<C, K> {
   const list: readonly string[] = choices;
   return {
-    kind: 'choice', default: def, label, choices,
+    kind: 'choice',
+    default: def,
+    label,
+    choices,
     parse(text) {
       const i = list.indexOf(text);
-      return i < 0 ? { ok: false, reason: `not one of ${list.join(', ')}` } : { ok: true, value: choices[i] ?? def };
+      return i < 0
+        ? { ok: false, reason: `not one of ${list.join(', ')}` }
+        : { ok: true, value: choices[i] ?? def };
     },
     format: (v) => v,
     equals: (a, b) => a === b,
@@ -102,7 +131,15 @@ export function custom<V, K extends string>(
   },
 ): Spec<V, K> {
   const coerce = codec.coerce ?? ((v: V) => v);
-  return { kind: 'custom', default: def, label, parse: codec.parse, format: codec.format, equals: codec.equals, coerce };
+  return {
+    kind: 'custom',
+    default: def,
+    label,
+    parse: codec.parse,
+    format: codec.format,
+    equals: codec.equals,
+    coerce,
+  };
 }
 
 export type ParamNotice =

@@ -94,7 +94,8 @@ export class Storage {
 
 /** A validator that accepts one of a fixed list of strings. */
 export function oneOf<T extends string>(choices: readonly T[]): Validate<T> {
-  return (raw) => (typeof raw === 'string' && (choices as readonly string[]).includes(raw) ? (raw as T) : undefined);
+  return (raw) =>
+    typeof raw === 'string' && (choices as readonly string[]).includes(raw) ? (raw as T) : undefined;
 }
 
 /** The app's one storage instance. */

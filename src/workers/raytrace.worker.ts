@@ -50,8 +50,14 @@ async function render(r: RenderRequest): Promise<void> {
   if (r.job !== latest) return;
   rt.syncStats();
   post({
-    type: 'done', job: r.job, stats: { ...rt.stats }, buildMs: rt.buildMs, depth: rt.accelDepth,
-    nodes: rt.accelNodes, triangles: rt.triangleCount, ms: performance.now() - t0,
+    type: 'done',
+    job: r.job,
+    stats: { ...rt.stats },
+    buildMs: rt.buildMs,
+    depth: rt.accelDepth,
+    nodes: rt.accelNodes,
+    triangles: rt.triangleCount,
+    ms: performance.now() - t0,
   });
 }
 

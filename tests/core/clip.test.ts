@@ -52,15 +52,18 @@ function area(poly: readonly (readonly [number, number])[]): number {
 function hull(points: [number, number][]): [number, number][] {
   const ps = [...points].sort((a, b) => a[0] - b[0] || a[1] - b[1]);
   const cross = (o: number[], a: number[], b: number[]) =>
-    ((a[0] ?? 0) - (o[0] ?? 0)) * ((b[1] ?? 0) - (o[1] ?? 0)) - ((a[1] ?? 0) - (o[1] ?? 0)) * ((b[0] ?? 0) - (o[0] ?? 0));
+    ((a[0] ?? 0) - (o[0] ?? 0)) * ((b[1] ?? 0) - (o[1] ?? 0)) -
+    ((a[1] ?? 0) - (o[1] ?? 0)) * ((b[0] ?? 0) - (o[0] ?? 0));
   const lower: [number, number][] = [];
   for (const p of ps) {
-    while (lower.length >= 2 && cross(lower[lower.length - 2] ?? [], lower[lower.length - 1] ?? [], p) <= 0) lower.pop();
+    while (lower.length >= 2 && cross(lower[lower.length - 2] ?? [], lower[lower.length - 1] ?? [], p) <= 0)
+      lower.pop();
     lower.push(p);
   }
   const upper: [number, number][] = [];
   for (const p of [...ps].reverse()) {
-    while (upper.length >= 2 && cross(upper[upper.length - 2] ?? [], upper[upper.length - 1] ?? [], p) <= 0) upper.pop();
+    while (upper.length >= 2 && cross(upper[upper.length - 2] ?? [], upper[upper.length - 1] ?? [], p) <= 0)
+      upper.pop();
     upper.push(p);
   }
   return [...lower.slice(0, -1), ...upper.slice(0, -1)];
@@ -82,7 +85,8 @@ function gridArea(inside: (p: [number, number]) => boolean, r: ClipRect, n: numb
   let k = 0;
   const hx = (r.xmax - r.xmin) / n;
   const hy = (r.ymax - r.ymin) / n;
-  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) if (inside([r.xmin + (i + 0.5) * hx, r.ymin + (j + 0.5) * hy])) k++;
+  for (let i = 0; i < n; i++)
+    for (let j = 0; j < n; j++) if (inside([r.xmin + (i + 0.5) * hx, r.ymin + (j + 0.5) * hy])) k++;
   return k * hx * hy;
 }
 
@@ -111,7 +115,8 @@ describe('Cohen-Sutherland', () => {
         const ref = paramRange(a, b, R);
         const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
         if (ref === null || (ref[1] - ref[0]) * len < 1e-9) {
-          if (got !== null) expect(Math.hypot(got[1][0] - got[0][0], got[1][1] - got[0][1])).toBeLessThan(1e-6);
+          if (got !== null)
+            expect(Math.hypot(got[1][0] - got[0][0], got[1][1] - got[0][1])).toBeLessThan(1e-6);
           return;
         }
         expect(got).not.toBeNull();
@@ -133,15 +138,35 @@ describe('Cohen-Sutherland', () => {
 
 describe('Sutherland-Hodgman', () => {
   it('shows the four cases of the lecture per clip edge', () => {
-    const steps = [...sutherlandHodgmanSteps([[-4, 0], [1, 0], [1, 1]], R)];
+    const steps = [
+      ...sutherlandHodgmanSteps(
+        [
+          [-4, 0],
+          [1, 0],
+          [1, 1],
+        ],
+        R,
+      ),
+    ];
     expect(steps.map((s) => s.edge)).toEqual(['left', 'right', 'bottom', 'top']);
     const left = steps[0];
     expect(left?.cases.map((c) => c.kind)).toEqual(['in-out', 'out-in', 'in-in']);
-    expect(left?.cases[1]?.emitted).toEqual([[-2, 0], [1, 0]]);
+    expect(left?.cases[1]?.emitted).toEqual([
+      [-2, 0],
+      [1, 0],
+    ]);
   });
 
   it('clips a square overlapping a corner to the overlap', () => {
-    const out = sutherlandHodgman([[2, 1], [5, 1], [5, 4], [2, 4]], R);
+    const out = sutherlandHodgman(
+      [
+        [2, 1],
+        [5, 1],
+        [5, 4],
+        [2, 4],
+      ],
+      R,
+    );
     expect(Math.abs(area(out))).toBeCloseTo(1, 12);
   });
 
@@ -161,9 +186,15 @@ describe('Sutherland-Hodgman', () => {
           expect(insideConvex(poly, p, 1e-7)).toBe(true);
         }
         // Every polygon vertex inside the window, and every window corner inside the polygon, survives.
-        const has = (q: readonly [number, number]) => out.some((p) => Math.hypot(p[0] - q[0], p[1] - q[1]) < 1e-9);
+        const has = (q: readonly [number, number]) =>
+          out.some((p) => Math.hypot(p[0] - q[0], p[1] - q[1]) < 1e-9);
         for (const p of poly) if (outcode(p[0], p[1], R) === 0) expect(has(p)).toBe(true);
-        for (const c of [[R.xmin, R.ymin], [R.xmax, R.ymin], [R.xmax, R.ymax], [R.xmin, R.ymax]] as const)
+        for (const c of [
+          [R.xmin, R.ymin],
+          [R.xmax, R.ymin],
+          [R.xmax, R.ymax],
+          [R.xmin, R.ymax],
+        ] as const)
           if (insideConvex(poly, c, -1e-7)) expect(has(c)).toBe(true);
         // The area equals the grid estimate of the intersection (its error is bounded by perimeter · cell).
         const n = 150;
@@ -176,8 +207,25 @@ describe('Sutherland-Hodgman', () => {
   });
 
   it('rejects fewer than 3 vertices and non-finite input', () => {
-    expect(() => sutherlandHodgman([[0, 0], [1, 1]], R)).toThrow(RangeError);
-    expect(() => sutherlandHodgman([[0, 0], [1, NaN], [2, 0]], R)).toThrow(RangeError);
+    expect(() =>
+      sutherlandHodgman(
+        [
+          [0, 0],
+          [1, 1],
+        ],
+        R,
+      ),
+    ).toThrow(RangeError);
+    expect(() =>
+      sutherlandHodgman(
+        [
+          [0, 0],
+          [1, NaN],
+          [2, 0],
+        ],
+        R,
+      ),
+    ).toThrow(RangeError);
   });
 });
 
@@ -189,7 +237,8 @@ describe('clipping in homogeneous clip space', () => {
       fc.property(fc.array(v4, { minLength: 3, maxLength: 8 }), (poly) => {
         const out = clipPolygonNear(poly);
         for (const p of out) expect(p[2] + p[3]).toBeGreaterThanOrEqual(-1e-9);
-        for (const p of poly) if (p[2] + p[3] >= 0) expect(out.some((q) => q.every((c, k) => c === p[k]))).toBe(true);
+        for (const p of poly)
+          if (p[2] + p[3] >= 0) expect(out.some((q) => q.every((c, k) => c === p[k]))).toBe(true);
         const fresh = out.filter((q) => !poly.some((p) => q.every((c, k) => c === p[k])));
         for (const q of fresh) expect(Math.abs(q[2] + q[3])).toBeLessThan(1e-9);
         if (poly.every((p) => p[2] + p[3] < 0)) expect(out).toEqual([]);
@@ -210,7 +259,8 @@ describe('clipping in homogeneous clip space', () => {
     const n2 = clipPolygonPlane([...b, ...a, ...d], 3, 5, [0, 0, 1, 1], dst2);
     expect(n1).toBe(4);
     expect(n2).toBe(3);
-    const rows = (d: Float64Array, n: number) => Array.from({ length: n }, (_, i) => [...d.subarray(i * 5, i * 5 + 5)]);
+    const rows = (d: Float64Array, n: number) =>
+      Array.from({ length: n }, (_, i) => [...d.subarray(i * 5, i * 5 + 5)]);
     // t = 4 / (4 + 4) = 0.5: (2, 0, -2, 2, 15)
     expect(rows(dst1, n1)).toContainEqual([2, 0, -2, 2, 15]);
     expect(rows(dst2, n2)).toContainEqual([2, 0, -2, 2, 15]);

@@ -251,14 +251,9 @@ describe('lerpColor', () => {
 
   it('gives a at t = 0 and b at t = 1 in every space', () => {
     fc.assert(
-      fc.property(
-        rgbArb,
-        rgbArb,
-        fc.constantFrom<ColorSpace[]>('rgb', 'hsv', 'cmy'),
-        (a, b, sp) => {
-          return closeRgb(lerpColor(a, b, 0, sp), a, 1e-12) && closeRgb(lerpColor(a, b, 1, sp), b, 1e-12);
-        },
-      ),
+      fc.property(rgbArb, rgbArb, fc.constantFrom<ColorSpace[]>('rgb', 'hsv', 'cmy'), (a, b, sp) => {
+        return closeRgb(lerpColor(a, b, 0, sp), a, 1e-12) && closeRgb(lerpColor(a, b, 1, sp), b, 1e-12);
+      }),
       SEED,
     );
   });

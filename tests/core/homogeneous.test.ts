@@ -26,7 +26,14 @@ describe('homogeneous coordinates', () => {
 
   it('reads A and t off the lecture matrix [[A11 A12 t1], [A21 A22 t2], [0 0 1]]', () => {
     const m = compose2(translate2(2, 1), shear2('x', 0.5));
-    expect(affineParts(m)).toEqual({ A: [[1, 0.5], [0, 1]], t: [2, 1], affine: true });
+    expect(affineParts(m)).toEqual({
+      A: [
+        [1, 0.5],
+        [0, 1],
+      ],
+      t: [2, 1],
+      affine: true,
+    });
     expect(affineParts(Float64Array.from([1, 0, 1, 0, 1, 0, 0, 0, 1])).affine).toBe(false);
   });
 

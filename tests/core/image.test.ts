@@ -11,19 +11,24 @@ describe('pixelAddress', () => {
 
   it('every pixel has its own 4-byte slot, and pixelAtByte inverts it', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 1, max: 40 }), fc.integer({ min: 1, max: 40 }), fc.boolean(), (w, h, yUp) => {
-        const seen = new Set<number>();
-        for (let y = 0; y < h; y++) {
-          for (let x = 0; x < w; x++) {
-            const a = pixelAddress(x, y, w, h, yUp);
-            expect(a.byte % 4).toBe(0);
-            seen.add(a.byte);
-            expect(pixelAtByte(a.byte, w, h, yUp)).toEqual([x, y]);
+      fc.property(
+        fc.integer({ min: 1, max: 40 }),
+        fc.integer({ min: 1, max: 40 }),
+        fc.boolean(),
+        (w, h, yUp) => {
+          const seen = new Set<number>();
+          for (let y = 0; y < h; y++) {
+            for (let x = 0; x < w; x++) {
+              const a = pixelAddress(x, y, w, h, yUp);
+              expect(a.byte % 4).toBe(0);
+              seen.add(a.byte);
+              expect(pixelAtByte(a.byte, w, h, yUp)).toEqual([x, y]);
+            }
           }
-        }
-        expect(seen.size).toBe(w * h);
-        expect(Math.max(...seen)).toBe(4 * (w * h - 1));
-      }),
+          expect(seen.size).toBe(w * h);
+          expect(Math.max(...seen)).toBe(4 * (w * h - 1));
+        },
+      ),
       { seed: 3, numRuns: 60 },
     );
   });

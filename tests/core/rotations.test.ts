@@ -21,13 +21,27 @@ function close(a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-9): void {
 describe('quatFromMat4', () => {
   it('inverts quatToMat4 up to sign, for every branch of Shepperd’s method', () => {
     fc.assert(
-      fc.property(fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })).filter(([x, y, z]) => Math.hypot(x, y, z) > 1e-3), fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }), (axis, alpha) => {
-        const q = quatFromAxisAngle(axis, alpha);
-        const back = quatFromMat4(quatToMat4(q));
-        const s = Math.sign((back[3] ?? 0) * (q[3] ?? 0)) || 1;
-        close(back, Array.from(q).map((v) => s * v), 1e-7);
-        expect(back[3] ?? 0).toBeGreaterThanOrEqual(0);
-      }),
+      fc.property(
+        fc
+          .tuple(
+            fc.double({ min: -1, max: 1, noNaN: true }),
+            fc.double({ min: -1, max: 1, noNaN: true }),
+            fc.double({ min: -1, max: 1, noNaN: true }),
+          )
+          .filter(([x, y, z]) => Math.hypot(x, y, z) > 1e-3),
+        fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }),
+        (axis, alpha) => {
+          const q = quatFromAxisAngle(axis, alpha);
+          const back = quatFromMat4(quatToMat4(q));
+          const s = Math.sign((back[3] ?? 0) * (q[3] ?? 0)) || 1;
+          close(
+            back,
+            Array.from(q).map((v) => s * v),
+            1e-7,
+          );
+          expect(back[3] ?? 0).toBeGreaterThanOrEqual(0);
+        },
+      ),
       { seed: 41 },
     );
   });
@@ -80,5 +94,4 @@ describe('gimbal lock', () => {
     );
     expect(gimbalCombined(0.3, 0.2, 0.1)).toBeNull();
   });
-
 });

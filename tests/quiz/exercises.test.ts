@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { bresenhamLine, rgbToHsv, scanlineFill } from '../../src/core';
-import { checkExercise, EXERCISE_TYPES, expectedText, parseNumber, parsePixels, type Exercise, type Level } from '../../src/quiz';
+import {
+  checkExercise,
+  EXERCISE_TYPES,
+  expectedText,
+  parseNumber,
+  parsePixels,
+  type Exercise,
+  type Level,
+} from '../../src/quiz';
 
 const LEVELS: Level[] = [1, 2, 3];
 
@@ -16,7 +24,8 @@ describe.each(EXERCISE_TYPES.map((t) => [t.id, t] as const))('exercise %s', (_id
         const ex = type.generate(seed, level);
         expect(ex.fields.length).toBeGreaterThan(0);
         expect(ex.solution.length).toBeGreaterThan(0);
-        for (const f of ex.fields) if (f.kind === 'number') expect(Number.isFinite(f.expected), f.id).toBe(true);
+        for (const f of ex.fields)
+          if (f.kind === 'number') expect(Number.isFinite(f.expected), f.id).toBe(true);
         const right = checkExercise(ex, rightAnswers(ex));
         expect(right.correct).toBe(true);
         expect(right.score).toBe(1);
@@ -25,7 +34,12 @@ describe.each(EXERCISE_TYPES.map((t) => [t.id, t] as const))('exercise %s', (_id
         const f = ex.fields[0];
         if (f === undefined) return;
         const wrong = { ...rightAnswers(ex) };
-        wrong[f.id] = f.kind === 'number' ? String(f.expected + f.tol + 1) : f.kind === 'choice' ? String(f.expected + 1) : expectedText({ ...f, expected: f.expected.slice(1) });
+        wrong[f.id] =
+          f.kind === 'number'
+            ? String(f.expected + f.tol + 1)
+            : f.kind === 'choice'
+              ? String(f.expected + 1)
+              : expectedText({ ...f, expected: f.expected.slice(1) });
         const res = checkExercise(ex, wrong);
         expect(res.correct).toBe(false);
         expect(res.score).toBeLessThan(1);
@@ -37,7 +51,8 @@ describe.each(EXERCISE_TYPES.map((t) => [t.id, t] as const))('exercise %s', (_id
   });
 
   it('is deterministic per seed', () => {
-    for (const level of LEVELS) expect(JSON.stringify(type.generate(1234, level))).toBe(JSON.stringify(type.generate(1234, level)));
+    for (const level of LEVELS)
+      expect(JSON.stringify(type.generate(1234, level))).toBe(JSON.stringify(type.generate(1234, level)));
     expect(JSON.stringify(type.generate(1, 2))).not.toBe(JSON.stringify(type.generate(2, 2)));
   });
 
@@ -67,11 +82,15 @@ describe('exercises agree with independent computations', () => {
     const type = EXERCISE_TYPES.find((t) => t.id === 'scanline-aet');
     for (let seed = 0; seed < 30; seed++) {
       const ex = type!.generate(seed, 3);
-      const xs = ex.fields.filter((f) => f.id.startsWith('x')).map((f) => (f.kind === 'number' ? f.expected : NaN));
+      const xs = ex.fields
+        .filter((f) => f.id.startsWith('x'))
+        .map((f) => (f.kind === 'number' ? f.expected : NaN));
       expect(xs.length % 2).toBe(0);
       expect([...xs].sort((a, b) => a - b)).toEqual(xs);
       const y = Number(/y_scan = (-?\d+)/.exec(ex.question.en)?.[1]);
-      const pts = [...ex.question.en.matchAll(/P\d = \((-?\d+), (-?\d+)\)/g)].map((m) => [Number(m[1]), Number(m[2])] as [number, number]);
+      const pts = [...ex.question.en.matchAll(/P\d = \((-?\d+), (-?\d+)\)/g)].map(
+        (m) => [Number(m[1]), Number(m[2])] as [number, number],
+      );
       const spans = scanlineFill(pts).filter((s) => s.y === y);
       // Every span starts at the ceiling of a left x_inters.
       for (const s of spans) expect(xs.some((x) => Math.ceil(x) === s.x0)).toBe(true);
@@ -90,10 +109,19 @@ describe('exercises agree with independent computations', () => {
     const type = EXERCISE_TYPES.find((t) => t.id === 'colour-rgb-hsv');
     for (let seed = 0; seed < 40; seed++) {
       const ex = type!.generate(seed, 2);
-      const [r, g, b] = (/\((\d+), (\d+), (\d+)\)/.exec(ex.question.en) ?? []).slice(1).map((x) => Number(x) / 255) as [number, number, number];
+      const [r, g, b] = (/\((\d+), (\d+), (\d+)\)/.exec(ex.question.en) ?? [])
+        .slice(1)
+        .map((x) => Number(x) / 255) as [number, number, number];
       const max = Math.max(r, g, b);
       const d = max - Math.min(r, g, b);
-      let h = d === 0 ? 0 : max === r ? 60 * (((g - b) / d) % 6) : max === g ? 60 * ((b - r) / d + 2) : 60 * ((r - g) / d + 4);
+      let h =
+        d === 0
+          ? 0
+          : max === r
+            ? 60 * (((g - b) / d) % 6)
+            : max === g
+              ? 60 * ((b - r) / d + 2)
+              : 60 * ((r - g) / d + 4);
       if (h < 0) h += 360;
       const f = ex.fields[0];
       expect(f?.kind === 'number' ? f.expected : NaN).toBeCloseTo(h, 6);
@@ -115,8 +143,14 @@ describe('answer parsing', () => {
   });
 
   it('reads pixel lists in several notations and rejects junk', () => {
-    expect(parsePixels('(1,2) (2,3)')).toEqual([[1, 2], [2, 3]]);
-    expect(parsePixels('1 2; 2 3')).toEqual([[1, 2], [2, 3]]);
+    expect(parsePixels('(1,2) (2,3)')).toEqual([
+      [1, 2],
+      [2, 3],
+    ]);
+    expect(parsePixels('1 2; 2 3')).toEqual([
+      [1, 2],
+      [2, 3],
+    ]);
     expect(parsePixels('(−1, 0)')).toEqual([[-1, 0]]);
     expect(parsePixels('(1,2) (3)')).toBeNull();
     expect(parsePixels('(1,2) x')).toBeNull();

@@ -32,16 +32,19 @@ function wellFormed(xml: string): string | null {
 describe('Moodle XML export', () => {
   const exercises = EXERCISE_TYPES.flatMap((t) => ([1, 2, 3] as Level[]).map((l) => t.generate(100 + l, l)));
 
-  it.each(['de', 'en'] as const)('is well-formed (%s), one question per exercise, each with an answer blank', (lang) => {
-    const xml = toMoodleXml(exercises, lang, 'CG <Test> & "Übung"');
-    expect(wellFormed(xml)).toBeNull();
-    const questions = xml.match(/<question type="cloze">/g) ?? [];
-    expect(questions.length).toBe(exercises.filter((e) => e.figure === undefined).length);
-    for (const q of xml.split('<question type="cloze">').slice(1)) {
-      expect(q).toMatch(/\{1:(NUMERICAL|MULTICHOICE|SHORTANSWER):([^}]*~)?=/);
-      expect(q).toContain('<generalfeedback');
-    }
-  });
+  it.each(['de', 'en'] as const)(
+    'is well-formed (%s), one question per exercise, each with an answer blank',
+    (lang) => {
+      const xml = toMoodleXml(exercises, lang, 'CG <Test> & "Übung"');
+      expect(wellFormed(xml)).toBeNull();
+      const questions = xml.match(/<question type="cloze">/g) ?? [];
+      expect(questions.length).toBe(exercises.filter((e) => e.figure === undefined).length);
+      for (const q of xml.split('<question type="cloze">').slice(1)) {
+        expect(q).toMatch(/\{1:(NUMERICAL|MULTICHOICE|SHORTANSWER):([^}]*~)?=/);
+        expect(q).toContain('<generalfeedback');
+      }
+    },
+  );
 
   it('the checker catches broken XML (so the test above can fail)', () => {
     expect(wellFormed('<quiz><a></quiz>')).not.toBeNull();

@@ -3,7 +3,16 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { hsvToRgb } from '../../src/core';
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
-import { drawWheel, hsvInto, hueAtPoint, huePoint, svAtPoint, svPoint, wheelLayout, wheelPart } from '../../src/render/colourpics';
+import {
+  drawWheel,
+  hsvInto,
+  hueAtPoint,
+  huePoint,
+  svAtPoint,
+  svPoint,
+  wheelLayout,
+  wheelPart,
+} from '../../src/render/colourpics';
 
 describe('hsvInto', () => {
   it('gives exactly the core hsvToRgb on a dense lattice (h every 0.5° from −360° to 720°, s and v in eighths)', () => {
@@ -25,11 +34,16 @@ describe('hsvInto', () => {
   it('equals the core for random hues, saturations and values', () => {
     const out = new Float64Array(3);
     fc.assert(
-      fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (h, s, v) => {
-        const ref = hsvToRgb({ h, s, v });
-        hsvInto(out, h, s, v);
-        expect([out[0], out[1], out[2]]).toEqual([ref.r, ref.g, ref.b]);
-      }),
+      fc.property(
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (h, s, v) => {
+          const ref = hsvToRgb({ h, s, v });
+          hsvInto(out, h, s, v);
+          expect([out[0], out[1], out[2]]).toEqual([ref.r, ref.g, ref.b]);
+        },
+      ),
       { seed: 7 },
     );
   });
@@ -80,7 +94,12 @@ describe('cssPixel', () => {
     const { packRGBA } = await import('../../src/render/framebuffer');
     const g = globalThis as unknown as { getComputedStyle?: unknown; document?: unknown };
     const saved = [g.getComputedStyle, g.document];
-    const values: Record<string, string> = { '--a': ' #000', '--b': '#12ab3c', '--c': 'rgb(1, 2, 3)', '--d': 'bogus' };
+    const values: Record<string, string> = {
+      '--a': ' #000',
+      '--b': '#12ab3c',
+      '--c': 'rgb(1, 2, 3)',
+      '--d': 'bogus',
+    };
     g.document = { documentElement: {} };
     g.getComputedStyle = () => ({ getPropertyValue: (n: string) => values[n] ?? '' });
     try {

@@ -13,9 +13,15 @@ describe('Framebuffer', () => {
 
   it('pack and unpack are inverse on every byte pattern', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 255 }), fc.integer({ min: 0, max: 255 }), fc.integer({ min: 0, max: 255 }), fc.integer({ min: 0, max: 255 }), (r, g, b, a) => {
-        expect(unpackRGBA(packRGBA(r, g, b, a))).toEqual([r, g, b, a]);
-      }),
+      fc.property(
+        fc.integer({ min: 0, max: 255 }),
+        fc.integer({ min: 0, max: 255 }),
+        fc.integer({ min: 0, max: 255 }),
+        fc.integer({ min: 0, max: 255 }),
+        (r, g, b, a) => {
+          expect(unpackRGBA(packRGBA(r, g, b, a))).toEqual([r, g, b, a]);
+        },
+      ),
       { seed: 1 },
     );
   });

@@ -3,10 +3,25 @@ import { describe, expect, it } from 'vitest';
 import { lookAt, ndcToViewport, ortho, phongTerms, transformPoint4, type RGB } from '../../src/core';
 import { Framebuffer, packColor, unpackRGBA } from '../../src/render/framebuffer';
 import { fillTriangle } from '../../src/render/triangles';
-import { faceNormals, icosahedron, renderMesh, torus, uvSphere, type MeshCamera, type MeshMaterial } from '../../src/render/meshshade';
+import {
+  faceNormals,
+  icosahedron,
+  renderMesh,
+  torus,
+  uvSphere,
+  type MeshCamera,
+  type MeshMaterial,
+} from '../../src/render/meshshade';
 
 const grey = (x: number): RGB => ({ r: x, g: x, b: x });
-const MAT: MeshMaterial = { ka: grey(0.1), kd: { r: 0.8, g: 0.3, b: 0.2 }, ks: grey(0.6), shininess: 30, ia: 1, il: 1 };
+const MAT: MeshMaterial = {
+  ka: grey(0.1),
+  kd: { r: 0.8, g: 0.3, b: 0.2 },
+  ks: grey(0.6),
+  shininess: 30,
+  ia: 1,
+  il: 1,
+};
 const CAM: MeshCamera = { yaw: 0.4, pitch: 0.3, extent: 1.2 };
 const LIGHT = { x: -0.4, y: 0.6, z: 0.7 };
 
@@ -16,7 +31,10 @@ describe('meshes', () => {
     expect(m.positions.length / 3).toBe(7 * 11);
     expect(m.indices.length / 3).toBe(2 * 10 * 5);
     for (let i = 0; i < m.positions.length; i += 3) {
-      expect(Math.hypot(m.positions[i] ?? 0, m.positions[i + 1] ?? 0, m.positions[i + 2] ?? 0)).toBeCloseTo(1, 6);
+      expect(Math.hypot(m.positions[i] ?? 0, m.positions[i + 1] ?? 0, m.positions[i + 2] ?? 0)).toBeCloseTo(
+        1,
+        6,
+      );
       expect(m.normals[i]).toBe(m.positions[i]);
     }
   });
@@ -29,7 +47,10 @@ describe('meshes', () => {
         let d = 0;
         for (let j = 0; j < 3; j++) {
           const v = m.indices[f * 3 + j] ?? 0;
-          d += (fn[f * 3] ?? 0) * (m.normals[v * 3] ?? 0) + (fn[f * 3 + 1] ?? 0) * (m.normals[v * 3 + 1] ?? 0) + (fn[f * 3 + 2] ?? 0) * (m.normals[v * 3 + 2] ?? 0);
+          d +=
+            (fn[f * 3] ?? 0) * (m.normals[v * 3] ?? 0) +
+            (fn[f * 3 + 1] ?? 0) * (m.normals[v * 3 + 1] ?? 0) +
+            (fn[f * 3 + 2] ?? 0) * (m.normals[v * 3 + 2] ?? 0);
         }
         expect(d).toBeGreaterThan(0);
       }
@@ -57,14 +78,21 @@ describe('meshes', () => {
 describe('renderMesh', () => {
   it('projects the vertices as the core lookAt, ortho and ndcToViewport do', () => {
     // A one-triangle mesh: the covered pixels' bounding box matches the core's projected corners.
-    const m = { positions: Float32Array.from([-0.5, -0.5, 0, 0.6, -0.4, 0, 0, 0.7, 0]), normals: Float32Array.from([0, 0, 1, 0, 0, 1, 0, 0, 1]), indices: Uint32Array.from([0, 1, 2]) };
+    const m = {
+      positions: Float32Array.from([-0.5, -0.5, 0, 0.6, -0.4, 0, 0, 0.7, 0]),
+      normals: Float32Array.from([0, 0, 1, 0, 0, 1, 0, 0, 1]),
+      indices: Uint32Array.from([0, 1, 2]),
+    };
     const cam = { yaw: 0, pitch: 0, extent: 1 };
     const fb = new Framebuffer(40, 40);
     renderMesh(fb, m, faceNormals(m), cam, LIGHT, MAT, 'gouraud');
     const { view } = lookAt([0, 0, 4], [0, 0, 0], [0, 1, 0]);
     const proj = ortho(-1, 1, -1, 1, 1, 7);
     const corners = [0, 1, 2].map((i) => {
-      const c = transformPoint4(proj, transformPoint4(view, [m.positions[i * 3] ?? 0, m.positions[i * 3 + 1] ?? 0, 0]));
+      const c = transformPoint4(
+        proj,
+        transformPoint4(view, [m.positions[i * 3] ?? 0, m.positions[i * 3 + 1] ?? 0, 0]),
+      );
       return ndcToViewport([c[0] ?? 0, c[1] ?? 0, c[2] ?? 0], 40, 40);
     });
     // The same triangle, projected by the core and filled by fillTriangle, covers the same pixels.
@@ -80,15 +108,40 @@ describe('renderMesh', () => {
     const fn = faceNormals(mesh);
     const fb = new Framebuffer(96, 96);
     const stats = renderMesh(fb, mesh, fn, CAM, LIGHT, MAT, 'flat');
-    const { view } = lookAt([4 * Math.cos(CAM.pitch) * Math.sin(CAM.yaw), 4 * Math.sin(CAM.pitch), 4 * Math.cos(CAM.pitch) * Math.cos(CAM.yaw)], [0, 0, 0], [0, 1, 0]);
+    const { view } = lookAt(
+      [
+        4 * Math.cos(CAM.pitch) * Math.sin(CAM.yaw),
+        4 * Math.sin(CAM.pitch),
+        4 * Math.cos(CAM.pitch) * Math.cos(CAM.yaw),
+      ],
+      [0, 0, 0],
+      [0, 1, 0],
+    );
     const allowed = new Set<number>();
     for (let f = 0; f < 20; f++) {
-      const n = [0, 1, 2].map((r) => (view[r] ?? 0) * (fn[f * 3] ?? 0) + (view[r + 4] ?? 0) * (fn[f * 3 + 1] ?? 0) + (view[r + 8] ?? 0) * (fn[f * 3 + 2] ?? 0));
+      const n = [0, 1, 2].map(
+        (r) =>
+          (view[r] ?? 0) * (fn[f * 3] ?? 0) +
+          (view[r + 4] ?? 0) * (fn[f * 3 + 1] ?? 0) +
+          (view[r + 8] ?? 0) * (fn[f * 3 + 2] ?? 0),
+      );
       if (!((n[2] ?? 0) > 0)) continue;
-      const t = phongTerms({ normal: n, toLight: [LIGHT.x, LIGHT.y, LIGHT.z], toViewer: [0, 0, 1], ka: MAT.ka, kd: MAT.kd, ks: MAT.ks, shininess: MAT.shininess, ambient: grey(MAT.ia), light: grey(MAT.il) });
+      const t = phongTerms({
+        normal: n,
+        toLight: [LIGHT.x, LIGHT.y, LIGHT.z],
+        toViewer: [0, 0, 1],
+        ka: MAT.ka,
+        kd: MAT.kd,
+        ks: MAT.ks,
+        shininess: MAT.shininess,
+        ambient: grey(MAT.ia),
+        light: grey(MAT.il),
+      });
       const [r, g, b] = unpackRGBA(packColor(t.color.r, t.color.g, t.color.b));
       // fillTriangle rounds each channel as c·255 + 0.5 truncated: allow one step either way.
-      for (const dr of [-1, 0, 1]) for (const dg of [-1, 0, 1]) for (const db of [-1, 0, 1]) allowed.add(((r + dr) << 16) | ((g + dg) << 8) | (b + db));
+      for (const dr of [-1, 0, 1])
+        for (const dg of [-1, 0, 1])
+          for (const db of [-1, 0, 1]) allowed.add(((r + dr) << 16) | ((g + dg) << 8) | (b + db));
     }
     const seen = new Set<number>();
     fb.depth.forEach((d, i) => {
@@ -135,9 +188,15 @@ describe('renderMesh', () => {
   it('bad input throws a RangeError', () => {
     const mesh = uvSphere(4, 6);
     const fb = new Framebuffer(8, 8);
-    expect(() => renderMesh(fb, mesh, faceNormals(mesh), { ...CAM, pitch: Math.PI / 2 }, LIGHT, MAT, 'flat')).toThrow(RangeError);
-    expect(() => renderMesh(fb, mesh, faceNormals(mesh), CAM, { x: 0, y: 0, z: 0 }, MAT, 'flat')).toThrow(RangeError);
-    expect(() => renderMesh(fb, mesh, faceNormals(mesh), CAM, LIGHT, { ...MAT, shininess: NaN }, 'flat')).toThrow(RangeError);
+    expect(() =>
+      renderMesh(fb, mesh, faceNormals(mesh), { ...CAM, pitch: Math.PI / 2 }, LIGHT, MAT, 'flat'),
+    ).toThrow(RangeError);
+    expect(() => renderMesh(fb, mesh, faceNormals(mesh), CAM, { x: 0, y: 0, z: 0 }, MAT, 'flat')).toThrow(
+      RangeError,
+    );
+    expect(() =>
+      renderMesh(fb, mesh, faceNormals(mesh), CAM, LIGHT, { ...MAT, shininess: NaN }, 'flat'),
+    ).toThrow(RangeError);
     expect(() => uvSphere(1, 8)).toThrow(RangeError);
   });
 });

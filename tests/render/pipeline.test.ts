@@ -2,7 +2,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { mat4 } from 'gl-matrix';
-import { clipToNdc, frustum, insideNdc, ortho, perspective, perspectiveCorrect, transformPoint4 } from '../../src/core';
+import {
+  clipToNdc,
+  frustum,
+  insideNdc,
+  ortho,
+  perspective,
+  perspectiveCorrect,
+  transformPoint4,
+} from '../../src/core';
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import { cube, icosphere, parseMesh, plane, torus, uvSphere } from '../../src/render/meshes';
 import { makeCamera, projectPoint, render, type Camera, type Mesh } from '../../src/render/pipeline';
@@ -11,7 +19,8 @@ const I4 = mat4.create();
 
 function coveredSet(fb: Framebuffer): string[] {
   const out: string[] = [];
-  for (let i = 0; i < fb.depth.length; i++) if (fb.depth[i] !== Infinity) out.push(`${i % fb.width},${Math.floor(i / fb.width)}`);
+  for (let i = 0; i < fb.depth.length; i++)
+    if (fb.depth[i] !== Infinity) out.push(`${i % fb.width},${Math.floor(i / fb.width)}`);
   return out.sort();
 }
 
@@ -39,7 +48,11 @@ describe('viewing: the frustum fills NDC', () => {
         fc.double({ min: 0.3, max: 3, noNaN: true }),
         fc.double({ min: 0.05, max: 2, noNaN: true }),
         fc.double({ min: 1.5, max: 50, noNaN: true }),
-        fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })),
+        fc.tuple(
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: 0, max: 1, noNaN: true }),
+        ),
         (fov, aspect, n, k, [sx, sy, sd]) => {
           const f = n * k;
           const P = perspective(fov, aspect, n, f);
@@ -110,7 +123,13 @@ describe('render', () => {
           const px = i % W;
           const py = Math.floor(i / W);
           let hit = false;
-          for (const [ox, oy] of [[0, 0], [0.7, 0], [-0.7, 0], [0, 0.7], [0, -0.7]] as const) {
+          for (const [ox, oy] of [
+            [0, 0],
+            [0.7, 0],
+            [-0.7, 0],
+            [0, 0.7],
+            [0, -0.7],
+          ] as const) {
             const dx = (((px + ox + 0.5) / W) * 2 - 1) * t * (W / H);
             const dy = (1 - ((py + oy + 0.5) / H) * 2) * t;
             const r = rayTriangle([dx, dy, -1], a, b, d);
@@ -128,7 +147,11 @@ describe('render', () => {
     // as colours r = u, g = v. Screen positions (2, 2), (14, 2), (2, 14) put the centroid on pixel (6, 6).
     const W = 16;
     const cam: Camera = { view: I4, projection: frustum(-1, 1, -1, 1, 1, 10) };
-    const eyeAt = (sx: number, sy: number, d: number) => [(((sx + 0.5) / W) * 2 - 1) * d, (1 - ((sy + 0.5) / W) * 2) * d, -d];
+    const eyeAt = (sx: number, sy: number, d: number) => [
+      (((sx + 0.5) / W) * 2 - 1) * d,
+      (1 - ((sy + 0.5) / W) * 2) * d,
+      -d,
+    ];
     const mesh: Mesh = {
       positions: Float32Array.from([...eyeAt(2, 2, 1), ...eyeAt(14, 2, 2), ...eyeAt(2, 14, 2)]),
       colors: Float32Array.from([0, 0, 0, 0, 1, 0, 1, 0, 0]),
@@ -146,7 +169,17 @@ describe('render', () => {
     const c = seen.get('6,6') ?? [];
     expect(c[0]).toBeCloseTo(0.25, 5);
     expect(c[1]).toBeCloseTo(0.25, 5);
-    expect(perspectiveCorrect([1 / 3, 1 / 3, 1 / 3], [[0, 0], [0, 1], [1, 0]], [1, 2, 2])).toEqual([0.25, 0.25]);
+    expect(
+      perspectiveCorrect(
+        [1 / 3, 1 / 3, 1 / 3],
+        [
+          [0, 0],
+          [0, 1],
+          [1, 0],
+        ],
+        [1, 2, 2],
+      ),
+    ).toEqual([0.25, 0.25]);
     // Every pixel's interpolated world position projects back onto that pixel's centre.
     for (const [key, v] of seen) {
       const [x, y] = key.split(',').map(Number);
@@ -182,8 +215,14 @@ describe('render', () => {
     for (const m of [cube(), icosphere(1, 2), torus(1, 0.4, 24, 12)]) {
       const a = new Framebuffer(48, 48);
       const b = new Framebuffer(48, 48);
-      render(a, m, I4, cam, { cull: 'back', shade: (_p, n, c) => c.set([Math.abs(n[0] ?? 0), Math.abs(n[1] ?? 0), Math.abs(n[2] ?? 0)]) });
-      render(b, m, I4, cam, { cull: 'none', shade: (_p, n, c) => c.set([Math.abs(n[0] ?? 0), Math.abs(n[1] ?? 0), Math.abs(n[2] ?? 0)]) });
+      render(a, m, I4, cam, {
+        cull: 'back',
+        shade: (_p, n, c) => c.set([Math.abs(n[0] ?? 0), Math.abs(n[1] ?? 0), Math.abs(n[2] ?? 0)]),
+      });
+      render(b, m, I4, cam, {
+        cull: 'none',
+        shade: (_p, n, c) => c.set([Math.abs(n[0] ?? 0), Math.abs(n[1] ?? 0), Math.abs(n[2] ?? 0)]),
+      });
       let diff = 0;
       for (let i = 0; i < a.color.length; i++) if (a.color[i] !== b.color[i]) diff++;
       // Only silhouette pixels may differ (a back face at equal depth).
@@ -195,18 +234,32 @@ describe('render', () => {
   it('throws a RangeError for malformed meshes and matrices', () => {
     const cam = makeCamera([0, 0, 1], [0, 0, 0], [0, 1, 0], ortho(-2, 2, -2, 2, 0.1, 10));
     const fb = new Framebuffer(4, 4);
-    expect(() => render(fb, { positions: new Float32Array(4), indices: new Uint32Array(0) }, I4, cam)).toThrow(RangeError);
+    expect(() =>
+      render(fb, { positions: new Float32Array(4), indices: new Uint32Array(0) }, I4, cam),
+    ).toThrow(RangeError);
     expect(() => render(fb, { ...quad, indices: Uint32Array.from([0, 1, 9]) }, I4, cam)).toThrow(RangeError);
-    expect(() => render(fb, quad, mat4.fromValues(NaN, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), cam)).toThrow(RangeError);
+    expect(() =>
+      render(fb, quad, mat4.fromValues(NaN, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), cam),
+    ).toThrow(RangeError);
   });
 });
 
 /** Ray from the origin along d against triangle abc (Cramer's rule): the ray parameter's depth -z, or null. */
-function rayTriangle(d: number[], a: readonly number[], b: readonly number[], c: readonly number[]): number | null {
+function rayTriangle(
+  d: number[],
+  a: readonly number[],
+  b: readonly number[],
+  c: readonly number[],
+): number | null {
   const e1 = [0, 1, 2].map((k) => (b[k] ?? 0) - (a[k] ?? 0));
   const e2 = [0, 1, 2].map((k) => (c[k] ?? 0) - (a[k] ?? 0));
-  const cr = (u: number[], v: number[]) => [(u[1] ?? 0) * (v[2] ?? 0) - (u[2] ?? 0) * (v[1] ?? 0), (u[2] ?? 0) * (v[0] ?? 0) - (u[0] ?? 0) * (v[2] ?? 0), (u[0] ?? 0) * (v[1] ?? 0) - (u[1] ?? 0) * (v[0] ?? 0)];
-  const dot = (u: number[], v: number[]) => (u[0] ?? 0) * (v[0] ?? 0) + (u[1] ?? 0) * (v[1] ?? 0) + (u[2] ?? 0) * (v[2] ?? 0);
+  const cr = (u: number[], v: number[]) => [
+    (u[1] ?? 0) * (v[2] ?? 0) - (u[2] ?? 0) * (v[1] ?? 0),
+    (u[2] ?? 0) * (v[0] ?? 0) - (u[0] ?? 0) * (v[2] ?? 0),
+    (u[0] ?? 0) * (v[1] ?? 0) - (u[1] ?? 0) * (v[0] ?? 0),
+  ];
+  const dot = (u: number[], v: number[]) =>
+    (u[0] ?? 0) * (v[0] ?? 0) + (u[1] ?? 0) * (v[1] ?? 0) + (u[2] ?? 0) * (v[2] ?? 0);
   const p = cr(d, e2);
   const det = dot(e1, p);
   if (Math.abs(det) < 1e-12) return null;
@@ -227,9 +280,15 @@ describe('meshes', () => {
     const P = m.positions;
     for (let t = 0; t < m.indices.length; t += 3) {
       const [a, b, c] = [0, 1, 2].map((k) => (m.indices[t + k] ?? 0) * 3) as [number, number, number];
-      const ax = P[a] ?? 0, ay = P[a + 1] ?? 0, az = P[a + 2] ?? 0;
-      const bx = P[b] ?? 0, by = P[b + 1] ?? 0, bz = P[b + 2] ?? 0;
-      const cx = P[c] ?? 0, cy = P[c + 1] ?? 0, cz = P[c + 2] ?? 0;
+      const ax = P[a] ?? 0,
+        ay = P[a + 1] ?? 0,
+        az = P[a + 2] ?? 0;
+      const bx = P[b] ?? 0,
+        by = P[b + 1] ?? 0,
+        bz = P[b + 2] ?? 0;
+      const cx = P[c] ?? 0,
+        cy = P[c + 1] ?? 0,
+        cz = P[c + 2] ?? 0;
       v += (ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx)) / 6;
     }
     return v;
@@ -248,7 +307,11 @@ describe('meshes', () => {
     for (let i = 0; i < s.positions.length; i += 3) {
       const n = [s.normals?.[i] ?? 0, s.normals?.[i + 1] ?? 0, s.normals?.[i + 2] ?? 0];
       expect(Math.hypot(...n)).toBeCloseTo(1, 5);
-      expect((n[0] ?? 0) * (s.positions[i] ?? 0) + (n[1] ?? 0) * (s.positions[i + 1] ?? 0) + (n[2] ?? 0) * (s.positions[i + 2] ?? 0)).toBeCloseTo(2, 4);
+      expect(
+        (n[0] ?? 0) * (s.positions[i] ?? 0) +
+          (n[1] ?? 0) * (s.positions[i + 1] ?? 0) +
+          (n[2] ?? 0) * (s.positions[i + 2] ?? 0),
+      ).toBeCloseTo(2, 4);
     }
     expect(uvSphere(1, 4, 6).indices.length / 3).toBe(2 * 6 * 3);
     expect(plane(1, 3, 2).indices.length / 3).toBe(12);

@@ -18,7 +18,14 @@ describe('ray tracer', () => {
     expect(render({ accel: 'bvh', strategy: 'median' })).toEqual(brute);
     expect(render({ accel: 'kd' })).toEqual(brute);
     // The picture is not trivial: many distinct colours.
-    expect(new Set(Array.from({ length: 64 * 64 }, (_, k) => brute[k * 4]! * 65536 + brute[k * 4 + 1]! * 256 + brute[k * 4 + 2]!)).size).toBeGreaterThan(200);
+    expect(
+      new Set(
+        Array.from(
+          { length: 64 * 64 },
+          (_, k) => brute[k * 4]! * 65536 + brute[k * 4 + 1]! * 256 + brute[k * 4 + 2]!,
+        ),
+      ).size,
+    ).toBeGreaterThan(200);
   }, 60_000);
 
   it('the BVH needs far fewer triangle tests than brute force on the same mesh image', () => {
@@ -36,7 +43,12 @@ describe('ray tracer', () => {
 
   it('the inline sphere test gives the core intersectSphere hit (camera ray through the red sphere)', () => {
     const scene = classicScene(0, false);
-    const rt = new RayTracer(scene, { ...DEFAULT_OPTIONS, reflection: false, refraction: false, shadows: false });
+    const rt = new RayTracer(scene, {
+      ...DEFAULT_OPTIONS,
+      reflection: false,
+      refraction: false,
+      shadows: false,
+    });
     const red = scene.spheres[2]!;
     const eye = scene.camera.eye;
     const d: [number, number, number] = [red.c[0] - eye[0], red.c[1] - eye[1], red.c[2] - eye[2]];

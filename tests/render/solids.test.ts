@@ -2,16 +2,29 @@
 import { describe, expect, it } from 'vitest';
 import { hsvToRgb, rgbToHsv } from '../../src/core';
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
-import { hexNorm, hsvToConePoint, OrbitCamera, project, renderCone, renderCube } from '../../src/render/solids';
+import {
+  hexNorm,
+  hsvToConePoint,
+  OrbitCamera,
+  project,
+  renderCone,
+  renderCube,
+} from '../../src/render/solids';
 
 const BG = 0x12345678;
 const EDGE = 0;
 
 describe('OrbitCamera', () => {
   it('builds an orthonormal right-handed basis u, v, w for any yaw and pitch', () => {
-    for (const [yaw, pitch] of [[0, 0], [35, 28], [-120, 80], [180, -10]] as const) {
+    for (const [yaw, pitch] of [
+      [0, 0],
+      [35, 28],
+      [-120, 80],
+      [180, -10],
+    ] as const) {
       const c = new OrbitCamera(yaw, pitch);
-      const dot = (a: Float64Array, b: Float64Array): number => (a[0] ?? 0) * (b[0] ?? 0) + (a[1] ?? 0) * (b[1] ?? 0) + (a[2] ?? 0) * (b[2] ?? 0);
+      const dot = (a: Float64Array, b: Float64Array): number =>
+        (a[0] ?? 0) * (b[0] ?? 0) + (a[1] ?? 0) * (b[1] ?? 0) + (a[2] ?? 0) * (b[2] ?? 0);
       expect(dot(c.u, c.u)).toBeCloseTo(1, 12);
       expect(dot(c.v, c.v)).toBeCloseTo(1, 12);
       expect(dot(c.w, c.w)).toBeCloseTo(1, 12);
@@ -34,7 +47,11 @@ describe('renderCube', () => {
     renderCube(fb, cam, 1, BG, EDGE);
     // The top face (b = 1) faces the camera: sample points on it.
     const out = new Float64Array(3);
-    for (const [r, g] of [[0.3, 0.6], [0.7, 0.2], [0.5, 0.5]] as const) {
+    for (const [r, g] of [
+      [0.3, 0.6],
+      [0.7, 0.2],
+      [0.5, 0.5],
+    ] as const) {
       project(out, cam, 0.5, 0.5, 0.5, r, g, 1, 200, 200);
       const [pr, pg, pb] = unpackRGBA(fb.get(Math.floor(out[0] ?? 0), Math.floor(out[1] ?? 0)));
       expect(Math.abs(pr - r * 255)).toBeLessThanOrEqual(4);
@@ -77,13 +94,20 @@ describe('renderCone', () => {
     renderCone(fb, cam, 1, BG, EDGE);
     const out = new Float64Array(3);
     const pt = new Float64Array(3);
-    for (const [h, s] of [[0, 0.5], [100, 0.8], [210, 0.3], [300, 0.9]] as const) {
+    for (const [h, s] of [
+      [0, 0.5],
+      [100, 0.8],
+      [210, 0.3],
+      [300, 0.9],
+    ] as const) {
       hsvToConePoint(pt, h, s, 1);
       project(out, cam, 0, 0, 0.5, pt[0] ?? 0, pt[1] ?? 0, pt[2] ?? 0, 240, 240);
       const [r, g, b] = unpackRGBA(fb.get(Math.floor(out[0] ?? 0), Math.floor(out[1] ?? 0)));
       const ref = hsvToRgb({ h, s, v: 1 });
       const got = rgbToHsv({ r: r / 255, g: g / 255, b: b / 255 });
-      expect(Math.abs(r - ref.r * 255) + Math.abs(g - ref.g * 255) + Math.abs(b - ref.b * 255)).toBeLessThanOrEqual(24);
+      expect(
+        Math.abs(r - ref.r * 255) + Math.abs(g - ref.g * 255) + Math.abs(b - ref.b * 255),
+      ).toBeLessThanOrEqual(24);
       expect(got.v).toBeGreaterThan(0.98);
     }
     // Outside the hexagon: background.

@@ -17,10 +17,21 @@ import {
 
 const SEED = { seed: 7 };
 const grey = (x: number): RGB => ({ r: x, g: x, b: x });
-const MAT: PhongMaterial = { ka: { r: 0.2, g: 0.3, b: 0.4 }, kd: { r: 0.7, g: 0.5, b: 0.3 }, ks: grey(0.8), shininess: 20, ia: 0.3, il: 1 };
+const MAT: PhongMaterial = {
+  ka: { r: 0.2, g: 0.3, b: 0.4 },
+  kd: { r: 0.7, g: 0.5, b: 0.3 },
+  ks: grey(0.8),
+  shininess: 20,
+  ia: 0.3,
+  il: 1,
+};
 
 const unit = fc
-  .tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }))
+  .tuple(
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+    fc.double({ min: -1, max: 1, noNaN: true }),
+  )
   .filter(([x, y, z]) => x * x + y * y + z * z > 0.01)
   .map(([x, y, z]) => {
     const l = Math.hypot(x, y, z);
@@ -34,8 +45,15 @@ describe('phongAtSpherePoint', () => {
         const m = { ...MAT, shininess: ns };
         phongAtSpherePoint({ kind: 'directional', x: l[0], y: l[1], z: l[2] }, m, n[0], n[1], n[2]);
         const t = phongTerms({
-          normal: [...n], toLight: [...l], toViewer: [0, 0, 1], ka: m.ka, kd: m.kd, ks: m.ks, shininess: ns,
-          ambient: grey(m.ia), light: grey(m.il),
+          normal: [...n],
+          toLight: [...l],
+          toViewer: [0, 0, 1],
+          ka: m.ka,
+          kd: m.kd,
+          ks: m.ks,
+          shininess: ns,
+          ambient: grey(m.ia),
+          light: grey(m.il),
         });
         const want = [t.ambient, t.diffuse, t.specular].flatMap((c) => [c.r, c.g, c.b]);
         want.forEach((w, i) => expect(PHONG_PIXEL[i]).toBeCloseTo(w, 9));
@@ -64,7 +82,7 @@ describe('renderPhongSphere', () => {
     let checked = 0;
     for (let i = 0; i < fb.color.length; i++) {
       for (let c = 0; c < 3; c++) {
-        const s = (parts[3]?.[i]?.[c] ?? 0);
+        const s = parts[3]?.[i]?.[c] ?? 0;
         const add = (parts[0]?.[i]?.[c] ?? 0) + (parts[1]?.[i]?.[c] ?? 0) + (parts[2]?.[i]?.[c] ?? 0);
         if (add < 250) {
           expect(Math.abs(s - add)).toBeLessThanOrEqual(2);
@@ -92,12 +110,21 @@ describe('renderPhongSphere', () => {
   });
 
   it('the brightest diffuse pixel is where the normal points at the light', () => {
-    renderPhongSphere(fb, { extent: 1 }, { kind: 'directional', x: -0.5, y: 0.5, z: Math.SQRT1_2 }, { ...MAT, ka: grey(0) }, 'diffuse');
+    renderPhongSphere(
+      fb,
+      { extent: 1 },
+      { kind: 'directional', x: -0.5, y: 0.5, z: Math.SQRT1_2 },
+      { ...MAT, ka: grey(0) },
+      'diffuse',
+    );
     let best = -1;
     let at = 0;
     fb.color.forEach((p, i) => {
       const [r] = unpackRGBA(p);
-      if (r > best) { best = r; at = i; }
+      if (r > best) {
+        best = r;
+        at = i;
+      }
     });
     const out = new Float64Array(3);
     spherePoint(fb, { extent: 1 }, at % 64, Math.floor(at / 64), out);
@@ -114,9 +141,15 @@ describe('renderPhongSphere', () => {
 
   it('bad input throws a RangeError before any pixel is written', () => {
     fb.clear(5);
-    expect(() => renderPhongSphere(fb, { extent: 1 }, { kind: 'point', x: NaN, y: 0, z: 1 }, MAT, 'sum')).toThrow(RangeError);
-    expect(() => renderPhongSphere(fb, { extent: 1 }, { kind: 'directional', x: 0, y: 0, z: 0 }, MAT, 'sum')).toThrow(RangeError);
-    expect(() => renderPhongSphere(fb, { extent: 1 }, light, { ...MAT, shininess: 0 }, 'sum')).toThrow(RangeError);
+    expect(() =>
+      renderPhongSphere(fb, { extent: 1 }, { kind: 'point', x: NaN, y: 0, z: 1 }, MAT, 'sum'),
+    ).toThrow(RangeError);
+    expect(() =>
+      renderPhongSphere(fb, { extent: 1 }, { kind: 'directional', x: 0, y: 0, z: 0 }, MAT, 'sum'),
+    ).toThrow(RangeError);
+    expect(() => renderPhongSphere(fb, { extent: 1 }, light, { ...MAT, shininess: 0 }, 'sum')).toThrow(
+      RangeError,
+    );
     expect(() => renderPhongSphere(fb, { extent: 0.5 }, light, MAT, 'sum')).toThrow(RangeError);
     expect(fb.color.every((p) => p === 5)).toBe(true);
   });
@@ -125,21 +158,37 @@ describe('renderPhongSphere', () => {
 describe('Cook-Torrance on the sphere', () => {
   it('cookTorranceRadiance is π times the core radiance (exact dielectric Fresnel)', () => {
     fc.assert(
-      fc.property(unit, unit, fc.double({ min: 0.05, max: 1, noNaN: true }), fc.double({ min: 1.05, max: 3, noNaN: true }), (n, l, m, ior) => {
-        fc.pre(Math.hypot(l[0], l[1], l[2] + 1) > 1e-3);
-        // Keep clear of subnormal dot products, where the core's DFG/(4 n·l n·v)·n·l is 0/0.
-        const nl = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
-        fc.pre(Math.abs(nl) > 1e-9 && Math.abs(n[2]) > 1e-9);
-        const core = cookTorrance({ normal: [...n], toLight: [...l], toViewer: [0, 0, 1], roughness: m, f0: f0FromIor(ior), fresnel: 'dielectric' });
-        const mine = cookTorranceRadiance(n[0], n[1], n[2], l[0], l[1], l[2], 0, 0, 1, m, ior);
-        expect(mine).toBeCloseTo(Math.PI * core.radiance, 6);
-      }),
+      fc.property(
+        unit,
+        unit,
+        fc.double({ min: 0.05, max: 1, noNaN: true }),
+        fc.double({ min: 1.05, max: 3, noNaN: true }),
+        (n, l, m, ior) => {
+          fc.pre(Math.hypot(l[0], l[1], l[2] + 1) > 1e-3);
+          // Keep clear of subnormal dot products, where the core's DFG/(4 n·l n·v)·n·l is 0/0.
+          const nl = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+          fc.pre(Math.abs(nl) > 1e-9 && Math.abs(n[2]) > 1e-9);
+          const core = cookTorrance({
+            normal: [...n],
+            toLight: [...l],
+            toViewer: [0, 0, 1],
+            roughness: m,
+            f0: f0FromIor(ior),
+            fresnel: 'dielectric',
+          });
+          const mine = cookTorranceRadiance(n[0], n[1], n[2], l[0], l[1], l[2], 0, 0, 1, m, ior);
+          expect(mine).toBeCloseTo(Math.PI * core.radiance, 6);
+        },
+      ),
       SEED,
     );
   });
 
   it('the matched Phong lobe has the same peak at normal incidence', () => {
-    for (const [m, ior] of [[0.2, 1.5], [0.5, 2.4]] as const) {
+    for (const [m, ior] of [
+      [0.2, 1.5],
+      [0.5, 2.4],
+    ] as const) {
       const ct = cookTorranceRadiance(0, 0, 1, 0, 0, 1, 0, 0, 1, m, ior);
       expect(matchedPhongKs(m, ior)).toBeCloseTo(ct, 12);
       // ((1.5 − 1)/(1.5 + 1))² / (4 · 0.04) = 0.04 / 0.16 = 0.25.
@@ -152,10 +201,32 @@ describe('Cook-Torrance on the sphere', () => {
   it('renders without NaN pixels and reports the specular peak', () => {
     const fb = new Framebuffer(48, 48);
     const mat = { kd: grey(0.5), ks: grey(1), ka: grey(0.1), ia: 0.2, il: 1, roughness: 0.3, ior: 1.5 };
-    const peakCT = renderMicrofacetSphere(fb, { extent: 1.05 }, { kind: 'directional', x: 0, y: 0, z: 1 }, mat, 'cook-torrance', true);
-    const peakP = renderMicrofacetSphere(fb, { extent: 1.05 }, { kind: 'directional', x: 0, y: 0, z: 1 }, mat, 'phong', true);
+    const peakCT = renderMicrofacetSphere(
+      fb,
+      { extent: 1.05 },
+      { kind: 'directional', x: 0, y: 0, z: 1 },
+      mat,
+      'cook-torrance',
+      true,
+    );
+    const peakP = renderMicrofacetSphere(
+      fb,
+      { extent: 1.05 },
+      { kind: 'directional', x: 0, y: 0, z: 1 },
+      mat,
+      'phong',
+      true,
+    );
     expect(peakCT).toBeGreaterThan(0);
     expect(Math.abs(peakCT - peakP) / peakP).toBeLessThan(0.05);
-    expect(() => renderMicrofacetSphere(fb, { extent: 1 }, { kind: 'directional', x: 0, y: 0, z: 1 }, { ...mat, roughness: 0 }, 'phong')).toThrow(RangeError);
+    expect(() =>
+      renderMicrofacetSphere(
+        fb,
+        { extent: 1 },
+        { kind: 'directional', x: 0, y: 0, z: 1 },
+        { ...mat, roughness: 0 },
+        'phong',
+      ),
+    ).toThrow(RangeError);
   });
 });

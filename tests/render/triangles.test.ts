@@ -13,7 +13,8 @@ const H = 18;
 
 function covered(fb: Framebuffer): string[] {
   const out: string[] = [];
-  for (let i = 0; i < fb.depth.length; i++) if (fb.depth[i] !== Infinity) out.push(`${i % fb.width},${Math.floor(i / fb.width)}`);
+  for (let i = 0; i < fb.depth.length; i++)
+    if (fb.depth[i] !== Infinity) out.push(`${i % fb.width},${Math.floor(i / fb.width)}`);
   return out.sort();
 }
 
@@ -26,7 +27,9 @@ const vertex = fc.tuple(vx, vy);
 
 function verts(...ps: Array<[number, number, number?, number?, number?, number?]>): Float32Array {
   const v = new Float32Array(ps.length * TRIANGLE_VERTEX_STRIDE);
-  ps.forEach((p, i) => v.set([p[0], p[1], p[2] ?? 0, p[3] ?? 1, p[4] ?? 1, p[5] ?? 1], i * TRIANGLE_VERTEX_STRIDE));
+  ps.forEach((p, i) =>
+    v.set([p[0], p[1], p[2] ?? 0, p[3] ?? 1, p[4] ?? 1, p[5] ?? 1], i * TRIANGLE_VERTEX_STRIDE),
+  );
   return v;
 }
 
@@ -36,7 +39,9 @@ describe('fillTriangle', () => {
     fc.assert(
       fc.property(vertex, vertex, vertex, fc.boolean(), (a, b, c, flip) => {
         fb.clear();
-        const n = flip ? fillTriangle(fb, verts(a, c, b), 0, 1, 2) : fillTriangle(fb, verts(a, b, c), 0, 1, 2);
+        const n = flip
+          ? fillTriangle(fb, verts(a, c, b), 0, 1, 2)
+          : fillTriangle(fb, verts(a, b, c), 0, 1, 2);
         const want = rasterizeTriangle(a, b, c)
           .filter(([x, y]) => x >= 0 && y >= 0 && x < W && y < H)
           .map(([x, y]) => `${x},${y}`)
@@ -52,7 +57,10 @@ describe('fillTriangle', () => {
     const fb = new Framebuffer(W, H);
     const near = verts([0, 0, 0.2, 1, 0, 0], [W, 0, 0.2, 1, 0, 0], [0, H, 0.2, 1, 0, 0]);
     const far = verts([0, 0, 0.7, 0, 0, 1], [W, 0, 0.7, 0, 0, 1], [0, H, 0.7, 0, 0, 1]);
-    for (const order of [[near, far], [far, near]]) {
+    for (const order of [
+      [near, far],
+      [far, near],
+    ]) {
       fb.clear();
       for (const v of order) fillTriangle(fb, v, 0, 1, 2);
       expect(unpackRGBA(fb.color[fb.index(2, 2)] ?? 0)).toEqual([255, 0, 0, 255]);

@@ -2,7 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { fmt, type Messages } from '../../src/services/i18n';
 
 // Every catalogue is a module named messages.ts (or the chapter catalogue); each exports Messages objects.
-const modules = import.meta.glob<Record<string, unknown>>(['../../src/**/messages.ts', '../../src/chapters/catalog.ts'], { eager: true });
+const modules = import.meta.glob<Record<string, unknown>>(
+  ['../../src/**/messages.ts', '../../src/chapters/catalog.ts'],
+  { eager: true },
+);
 
 function catalogues(): Array<[string, Messages<string>]> {
   const out: Array<[string, Messages<string>]> = [];

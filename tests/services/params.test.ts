@@ -1,6 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { bool, choice, custom, decodeParams, defaults, encodeParams, int, MAX_QUERY, num } from '../../src/services/params';
+import {
+  bool,
+  choice,
+  custom,
+  decodeParams,
+  defaults,
+  encodeParams,
+  int,
+  MAX_QUERY,
+  num,
+} from '../../src/services/params';
 import { params as rasterParams } from '../../src/widgets/raster-images/model';
 
 const table = {
@@ -9,7 +19,10 @@ const table = {
   on: bool(false, 'on'),
   mode: choice(['rgb', 'hsv', 'cmy'] as const, 'rgb', 'mode'),
   pts: custom<number[], 'pts'>([1, 2], 'pts', {
-    parse: (t) => (/^\d{1,3}(,\d{1,3}){0,20}$/.test(t) ? { ok: true, value: t.split(',').map(Number) } : { ok: false, reason: 'bad' }),
+    parse: (t) =>
+      /^\d{1,3}(,\d{1,3}){0,20}$/.test(t)
+        ? { ok: true, value: t.split(',').map(Number) }
+        : { ok: false, reason: 'bad' },
     format: (v) => v.join(','),
     equals: (a, b) => a.join(',') === b.join(','),
   }),
@@ -25,11 +38,16 @@ const validValues = fc.record({
 
 function isValid(v: ReturnType<typeof defaults<typeof table>>): boolean {
   return (
-    Number.isInteger(v.n) && v.n >= -5 && v.n <= 20 &&
-    Number.isFinite(v.f) && v.f >= -2 && v.f <= 2 &&
+    Number.isInteger(v.n) &&
+    v.n >= -5 &&
+    v.n <= 20 &&
+    Number.isFinite(v.f) &&
+    v.f >= -2 &&
+    v.f <= 2 &&
     typeof v.on === 'boolean' &&
     ['rgb', 'hsv', 'cmy'].includes(v.mode) &&
-    Array.isArray(v.pts) && v.pts.every((p) => Number.isInteger(p))
+    Array.isArray(v.pts) &&
+    v.pts.every((p) => Number.isInteger(p))
   );
 }
 
@@ -69,9 +87,15 @@ describe('URL-state codec', () => {
         'n=99999999999999999999',
         'f=.5e-3',
       ),
-      fc.array(fc.tuple(fc.constantFrom('n', 'f', 'on', 'mode', 'pts', '__proto__', 'x'), fc.string({ maxLength: 30 })), { maxLength: 8 }).map((kv) =>
-        kv.map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&'),
-      ),
+      fc
+        .array(
+          fc.tuple(
+            fc.constantFrom('n', 'f', 'on', 'mode', 'pts', '__proto__', 'x'),
+            fc.string({ maxLength: 30 }),
+          ),
+          { maxLength: 8 },
+        )
+        .map((kv) => kv.map(([k, v]) => `${k}=${encodeURIComponent(v)}`).join('&')),
     );
     fc.assert(
       fc.property(hostile, (q) => {
@@ -109,8 +133,15 @@ describe('URL-state codec', () => {
     expect(table.mode.coerce('nope' as 'rgb')).toBe('rgb');
   });
 
-  it("the raster-images table round-trips a painted image", () => {
-    const v = { ...defaults(rasterParams), w: 20, ink: 'blue' as const, x: 3, y: 4, cells: [0, 0, 5, 5, 5, 0, 1] };
+  it('the raster-images table round-trips a painted image', () => {
+    const v = {
+      ...defaults(rasterParams),
+      w: 20,
+      ink: 'blue' as const,
+      x: 3,
+      y: 4,
+      cells: [0, 0, 5, 5, 5, 0, 1],
+    };
     const q = encodeParams(rasterParams, v);
     expect(q).toBe('w=20&ink=blue&x=3&y=4&cells=a2f3ab');
     expect(decodeParams(rasterParams, q).values).toEqual(v);

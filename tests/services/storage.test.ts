@@ -35,7 +35,9 @@ describe('storage', () => {
   });
 
   it('drops __proto__, constructor and prototype keys', () => {
-    const v = safeParse('{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"x": 1}}, "ok": 2}') as Record<string, unknown>;
+    const v = safeParse(
+      '{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"x": 1}}, "ok": 2}',
+    ) as Record<string, unknown>;
     expect(v).toEqual({ ok: 2 });
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
     expect(Object.getPrototypeOf(v)).toBe(Object.prototype);
@@ -71,7 +73,15 @@ describe('storage', () => {
     const store = new MapStore();
     store.setItem('cgc:x', '1');
     const s = new Storage(store);
-    expect(s.get('x', () => { throw new Error('boom'); }, 'fallback')).toBe('fallback');
+    expect(
+      s.get(
+        'x',
+        () => {
+          throw new Error('boom');
+        },
+        'fallback',
+      ),
+    ).toBe('fallback');
   });
 
   it('does not throw on values JSON cannot write', () => {

@@ -55,7 +55,11 @@ describe('colour-interpolation model', () => {
         expect(Math.abs(arc.dh)).toBeLessThanOrEqual(180);
         const ha = rgbToHsv(a);
         const hb = rgbToHsv(b);
-        const mine = hsvToRgb({ h: arc.h0 + t * arc.dh, s: ha.s + (hb.s - ha.s) * t, v: ha.v + (hb.v - ha.v) * t });
+        const mine = hsvToRgb({
+          h: arc.h0 + t * arc.dh,
+          s: ha.s + (hb.s - ha.s) * t,
+          v: ha.v + (hb.v - ha.v) * t,
+        });
         const core = lerpColor(a, b, t, 'hsv');
         expect(mine.r).toBeCloseTo(core.r, 9);
         expect(mine.g).toBeCloseTo(core.g, 9);

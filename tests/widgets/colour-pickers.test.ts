@@ -16,7 +16,10 @@ describe('colour-pickers model', () => {
     expect(d.hex).toBe('#336699');
     // By hand: C = 1 − 0.2 = 0.8, M = 0.6, Y = 0.4; K = 0.4, lecture (0.4, 0.2, 0, 0.4); print (2/3, 1/3, 0, 0.4).
     expect(d.cmy.c).toBeCloseTo(0.8, 12);
-    expect(d.cmyk).toMatchObject({ k: expect.closeTo(0.4, 12) as number, y: expect.closeTo(0, 12) as number });
+    expect(d.cmyk).toMatchObject({
+      k: expect.closeTo(0.4, 12) as number,
+      y: expect.closeTo(0, 12) as number,
+    });
     expect(d.cmyk.c).toBeCloseTo(0.4, 12);
     expect(d.cmykPrint.c).toBeCloseTo(2 / 3, 12);
     expect(d.cmykPrint.m).toBeCloseTo(1 / 3, 12);
@@ -57,7 +60,12 @@ describe('colour-pickers model', () => {
 
   it('a hue edit changes the hue only: saturation and value stay (a drag on the ring)', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: 3599 }), fc.double({ min: 0.05, max: 1, noNaN: true }), fc.double({ min: 0.05, max: 1, noNaN: true }), fc.integer({ min: 0, max: 3599 }), (h10, sat, v, h210) => {
+      fc.property(
+        fc.integer({ min: 0, max: 3599 }),
+        fc.double({ min: 0.05, max: 1, noNaN: true }),
+        fc.double({ min: 0.05, max: 1, noNaN: true }),
+        fc.integer({ min: 0, max: 3599 }),
+        (h10, sat, v, h210) => {
           const h = h10 / 10;
           const h2 = h210 / 10;
           const s = reduce(reduce(start(), { type: 'hsv', h, s: sat, v }), { type: 'hsv', h: h2 });
@@ -65,7 +73,8 @@ describe('colour-pickers model', () => {
           // The colour really has that saturation and value.
           expect(derive(s).coreHsv.v).toBeCloseTo(v, 12);
           expect(derive(s).coreHsv.s).toBeCloseTo(sat, 9);
-        }),
+        },
+      ),
       { seed: 3 },
     );
   });

@@ -11,7 +11,10 @@ describe('colour-solids model', () => {
     expect(reduce(p0, { type: 'rotate', dyaw: -215, dpitch: 0 }).yaw).toBe(-180);
     expect(reduce(p0, { type: 'rotate', dyaw: 145, dpitch: 0 }).yaw).toBe(180);
     expect(reduce(p0, { type: 'rotate', dyaw: 0, dpitch: 500 }).pitch).toBe(85);
-    expect(reduce(p0, { type: 'rotate', dyaw: NaN, dpitch: NaN })).toMatchObject({ yaw: p0.yaw, pitch: p0.pitch });
+    expect(reduce(p0, { type: 'rotate', dyaw: NaN, dpitch: NaN })).toMatchObject({
+      yaw: p0.yaw,
+      pitch: p0.pitch,
+    });
   });
 
   it('placement: the cube point is (r, g, b), the cut is at v = max(r, g, b), the cone radius is s·v = max − min', () => {

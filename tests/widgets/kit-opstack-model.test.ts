@@ -44,7 +44,9 @@ describe('stackAfter', () => {
     expect(stackAfter(ops, { type: 'remove', index: -1 }, 4, id)).toBe(ops);
     expect(stackAfter(ops, { type: 'move', from: 0, to: 2 }, 4, id)).toEqual([2, 3, 1]);
     expect(stackAfter(ops, { type: 'move', from: 2, to: 99 }, 4, id)).toBe(ops);
-    expect(stackAfter(ops, { type: 'edit', index: 1, op: 50 }, 4, (n) => clampTo(n, [0, 10]))).toEqual([1, 10, 3]);
+    expect(stackAfter(ops, { type: 'edit', index: 1, op: 50 }, 4, (n) => clampTo(n, [0, 10]))).toEqual([
+      1, 10, 3,
+    ]);
     expect(ops).toEqual([1, 2, 3]);
   });
 

@@ -4,7 +4,15 @@ import fc from 'fast-check';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 import { params, reduce, terms, wrapDeg, type Params } from '../../src/widgets/phong-point/model';
 
-const base: Params = { ...defaults(params), ka: 'ffffff', kd: 'ffffff', ks: 'ffffff', ia: 0.5, il: 1, ns: 10 };
+const base: Params = {
+  ...defaults(params),
+  ka: 'ffffff',
+  kd: 'ffffff',
+  ks: 'ffffff',
+  ia: 0.5,
+  il: 1,
+  ns: 10,
+};
 
 describe('phong-point model', () => {
   it('normal incidence, viewer on the normal: diffuse = kd·I, specular = ks·I', () => {
@@ -39,15 +47,20 @@ describe('phong-point model', () => {
 
   it('the diffuse term does not depend on the viewer; all terms stay >= 0', () => {
     fc.assert(
-      fc.property(fc.integer({ min: -180, max: 180 }), fc.integer({ min: -180, max: 180 }), fc.integer({ min: -180, max: 180 }), (l, v1, v2) => {
-        const a = terms({ ...base, light: l, viewer: v1 });
-        const b = terms({ ...base, light: l, viewer: v2 });
-        expect(a.diffuse.r).toBe(b.diffuse.r);
-        for (const c of [a.ambient, a.diffuse, a.specular]) expect(c.r).toBeGreaterThanOrEqual(0);
-        // Energy: with unit coefficients each of diffuse and specular is at most I.
-        expect(a.diffuse.r).toBeLessThanOrEqual(1 + 1e-12);
-        expect(a.specular.r).toBeLessThanOrEqual(1 + 1e-12);
-      }),
+      fc.property(
+        fc.integer({ min: -180, max: 180 }),
+        fc.integer({ min: -180, max: 180 }),
+        fc.integer({ min: -180, max: 180 }),
+        (l, v1, v2) => {
+          const a = terms({ ...base, light: l, viewer: v1 });
+          const b = terms({ ...base, light: l, viewer: v2 });
+          expect(a.diffuse.r).toBe(b.diffuse.r);
+          for (const c of [a.ambient, a.diffuse, a.specular]) expect(c.r).toBeGreaterThanOrEqual(0);
+          // Energy: with unit coefficients each of diffuse and specular is at most I.
+          expect(a.diffuse.r).toBeLessThanOrEqual(1 + 1e-12);
+          expect(a.specular.r).toBeLessThanOrEqual(1 + 1e-12);
+        },
+      ),
       { seed: 3 },
     );
   });

@@ -27,13 +27,25 @@ describe('phong-sphere model', () => {
 
   it('at the predicted highlight normal h the mirror direction r equals v = (0, 0, 1)', () => {
     fc.assert(
-      fc.property(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.05, max: 2, noNaN: true }), (x, y, z) => {
-        const h = highlightNormal(x, y, z);
-        expect(h).toBeDefined();
-        if (h === undefined) return;
-        const t = phongTerms({ ...materialOf(base), normal: h, toLight: [x, y, z], toViewer: [0, 0, 1], ambient: { r: 0, g: 0, b: 0 }, light: { r: 1, g: 1, b: 1 } });
-        expect(t.rDotV).toBeCloseTo(1, 9);
-      }),
+      fc.property(
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: 0.05, max: 2, noNaN: true }),
+        (x, y, z) => {
+          const h = highlightNormal(x, y, z);
+          expect(h).toBeDefined();
+          if (h === undefined) return;
+          const t = phongTerms({
+            ...materialOf(base),
+            normal: h,
+            toLight: [x, y, z],
+            toViewer: [0, 0, 1],
+            ambient: { r: 0, g: 0, b: 0 },
+            light: { r: 1, g: 1, b: 1 },
+          });
+          expect(t.rDotV).toBeCloseTo(1, 9);
+        },
+      ),
       { seed: 5 },
     );
     expect(highlightNormal(0, 0, -1)).toBeUndefined();

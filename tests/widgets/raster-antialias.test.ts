@@ -11,7 +11,9 @@ describe('raster-antialias model', () => {
         const m = aaModel({ x0, y0, x1, y1 });
         for (const c of m.columns) expect(c.sum).toBeCloseTo(1, 12);
         const [a0, a1] = m.steep ? [y0, y1] : [x0, x1];
-        expect(m.columns.length).toBe(Math.abs(Math.round(Math.max(a0, a1)) - Math.round(Math.min(a0, a1))) + 1);
+        expect(m.columns.length).toBe(
+          Math.abs(Math.round(Math.max(a0, a1)) - Math.round(Math.min(a0, a1))) + 1,
+        );
       }),
       { seed: 3 },
     );

@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { defaults } from '../../src/services/params';
-import { candidatesOf, clampFrame, frameCount, lineTrace, midpointOf, octantRange, params } from '../../src/widgets/raster-bresenham/model';
+import {
+  candidatesOf,
+  clampFrame,
+  frameCount,
+  lineTrace,
+  midpointOf,
+  octantRange,
+  params,
+} from '../../src/widgets/raster-bresenham/model';
 
 describe('raster-bresenham model', () => {
   it('the default line is the link-less state and has its pixel count', () => {
@@ -12,23 +20,29 @@ describe('raster-bresenham model', () => {
 
   it('the midpoint lies half-way between the E and NE candidates, in every octant', () => {
     fc.assert(
-      fc.property(fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), fc.integer({ min: -9, max: 9 }), (x0, y0, x1, y1) => {
-        const t = lineTrace({ x0, y0, x1, y1 });
-        for (const s of t.steps) {
-          const m = midpointOf(t, s);
-          const c = candidatesOf(t, s);
-          if (s.last) {
-            expect(m).toBeNull();
-            continue;
+      fc.property(
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+        fc.integer({ min: -9, max: 9 }),
+        (x0, y0, x1, y1) => {
+          const t = lineTrace({ x0, y0, x1, y1 });
+          for (const s of t.steps) {
+            const m = midpointOf(t, s);
+            const c = candidatesOf(t, s);
+            if (s.last) {
+              expect(m).toBeNull();
+              continue;
+            }
+            expect(c).not.toBeNull();
+            if (m === null || c === null) return;
+            expect(m).toEqual([(c.E[0] + c.NE[0]) / 2, (c.E[1] + c.NE[1]) / 2]);
+            // The next pixel of the trace is the candidate the decision chose.
+            const next = t.steps[s.index + 1];
+            expect(next && [next.x, next.y]).toEqual(s.move === 'E' ? c.E : c.NE);
           }
-          expect(c).not.toBeNull();
-          if (m === null || c === null) return;
-          expect(m).toEqual([(c.E[0] + c.NE[0]) / 2, (c.E[1] + c.NE[1]) / 2]);
-          // The next pixel of the trace is the candidate the decision chose.
-          const next = t.steps[s.index + 1];
-          expect(next && [next.x, next.y]).toEqual(s.move === 'E' ? c.E : c.NE);
-        }
-      }),
+        },
+      ),
       { seed: 7 },
     );
   });

@@ -17,12 +17,31 @@ import {
 
 describe('raster-scanline model', () => {
   it('the vertex list round-trips and the parser is strict', () => {
-    expect(parsePolygon('1,1;8,2;5,7')).toEqual({ ok: true, value: [[1, 1], [8, 2], [5, 7]] });
+    expect(parsePolygon('1,1;8,2;5,7')).toEqual({
+      ok: true,
+      value: [
+        [1, 1],
+        [8, 2],
+        [5, 7],
+      ],
+    });
     expect(parsePolygon('1,1;8.5,2;5,7.5').ok).toBe(true);
-    for (const bad of ['', '1,1;2,2', '1,1;2,2;x,3', '1,1;2,2;3,3;', '1,1;2,2;3.25,3', '-1,1;2,2;3,3', '1,1;2,2;16,3', '1,1;2,2;3,12', '1e1,1;2,2;3,3', '1,1;2,2;3,3;4,4;5,5;6,6;7,7;8,8;9,9;10,10;11,11;12,11;13,11']) {
+    for (const bad of [
+      '',
+      '1,1;2,2',
+      '1,1;2,2;x,3',
+      '1,1;2,2;3,3;',
+      '1,1;2,2;3.25,3',
+      '-1,1;2,2;3,3',
+      '1,1;2,2;16,3',
+      '1,1;2,2;3,12',
+      '1e1,1;2,2;3,3',
+      '1,1;2,2;3,3;4,4;5,5;6,6;7,7;8,8;9,9;10,10;11,11;12,11;13,11',
+    ]) {
       expect(parsePolygon(bad).ok, bad).toBe(false);
     }
-    for (const n of PRESET_NAMES) expect(parsePolygon(formatPolygon(presetPolygon(n)))).toEqual({ ok: true, value: presetPolygon(n) });
+    for (const n of PRESET_NAMES)
+      expect(parsePolygon(formatPolygon(presetPolygon(n)))).toEqual({ ok: true, value: presetPolygon(n) });
   });
 
   it("the lecture preset has the lecture's tables at y = 3: AET DA (1, 5, −0.5) and BC (5.5, 6, −0.5), ET AB waiting", () => {
@@ -33,7 +52,13 @@ describe('raster-scanline model', () => {
       ['BC', 5.5, 6, -0.5],
     ]);
     const ab = t.et.edges.find((e) => e.name === 'AB');
-    expect(ab && [ab.y_lower, ab.x_lower, ab.y_upper, ab.invM, edgeStatus(ab, 3)]).toEqual([5, 0, 6, 4, 'waiting']);
+    expect(ab && [ab.y_lower, ab.x_lower, ab.y_upper, ab.invM, edgeStatus(ab, 3)]).toEqual([
+      5,
+      0,
+      6,
+      4,
+      'waiting',
+    ]);
     // Pixels 1 … 5 on y = 3: ⌈1⌉ … ⌈5.5⌉ − 1.
     expect(st?.spans).toEqual([{ y: 3, x0: 1, x1: 5 }]);
   });
@@ -52,20 +77,40 @@ describe('raster-scanline model', () => {
   });
 
   it('a click near an edge finds that edge, far from all edges none', () => {
-    const sq: [number, number][] = [[1, 1], [9, 1], [9, 9], [1, 9]];
+    const sq: [number, number][] = [
+      [1, 1],
+      [9, 1],
+      [9, 9],
+      [1, 9],
+    ];
     expect(nearestEdge(sq, 5, 1.3)).toBe(0);
     expect(nearestEdge(sq, 8.8, 5)).toBe(1);
     expect(nearestEdge(sq, 5, 5)).toBe(-1);
   });
 
   it('collapsed polygons: collinear or repeated vertices', () => {
-    expect(isCollapsed([[1, 1], [3, 3], [5, 5]])).toBe(true);
-    expect(isCollapsed([[2, 2], [2, 2], [2, 2]])).toBe(true);
+    expect(
+      isCollapsed([
+        [1, 1],
+        [3, 3],
+        [5, 5],
+      ]),
+    ).toBe(true);
+    expect(
+      isCollapsed([
+        [2, 2],
+        [2, 2],
+        [2, 2],
+      ]),
+    ).toBe(true);
     expect(isCollapsed(presetPolygon('star'))).toBe(false);
   });
 
   it('the trace steps give exactly the lean scanlineFill pixels for any polygon in the grid', () => {
-    const v = fc.tuple(fc.integer({ min: 0, max: 30 }).map((x) => x / 2), fc.integer({ min: 0, max: 22 }).map((y) => y / 2));
+    const v = fc.tuple(
+      fc.integer({ min: 0, max: 30 }).map((x) => x / 2),
+      fc.integer({ min: 0, max: 22 }).map((y) => y / 2),
+    );
     fc.assert(
       fc.property(fc.array(v, { minLength: 3, maxLength: 8 }), (poly) => {
         const t = scanTrace(poly);

@@ -1,6 +1,14 @@
 // The antialiasing model: supersampling converges to the exact coverage, and one ray per pixel is all-or-nothing.
 import { describe, expect, it } from 'vitest';
-import { coverage, IMG_H, IMG_W, inside, patternsFor, referenceCoverage, rmsError } from '../../src/widgets/rt-sampling/model';
+import {
+  coverage,
+  IMG_H,
+  IMG_W,
+  inside,
+  patternsFor,
+  referenceCoverage,
+  rmsError,
+} from '../../src/widgets/rt-sampling/model';
 
 describe('rt-sampling model', () => {
   it('one ray per pixel gives only 0 or 1 (the staircase)', () => {

@@ -14,7 +14,8 @@ describe('torrance model', () => {
       expect(c.Fschlick[0]).toBeCloseTo(((ior - 1) / (ior + 1)) ** 2, 12);
       expect(c.Fexact[90]).toBeCloseTo(1, 6);
       // Both grow monotonically with the angle.
-      for (let k = 1; k <= 90; k++) expect(c.Fexact[k] ?? 0).toBeGreaterThanOrEqual((c.Fexact[k - 1] ?? 0) - 1e-12);
+      for (let k = 1; k <= 90; k++)
+        expect(c.Fexact[k] ?? 0).toBeGreaterThanOrEqual((c.Fexact[k - 1] ?? 0) - 1e-12);
     }
   });
 

@@ -22,7 +22,11 @@ const opArb: fc.Arbitrary<Op> = fc.oneof(
   fc.record({ k: fc.constant('S' as const), x: num4(-5, 5), y: num4(-5, 5) }),
   fc.record({ k: fc.constant('R' as const), deg: num4(-360, 360) }),
   fc.record({ k: fc.constant('M' as const), axis: fc.constantFrom('x' as const, 'y' as const) }),
-  fc.record({ k: fc.constant('H' as const), dir: fc.constantFrom('x' as const, 'y' as const), n: num4(-5, 5) }),
+  fc.record({
+    k: fc.constant('H' as const),
+    dir: fc.constantFrom('x' as const, 'y' as const),
+    n: num4(-5, 5),
+  }),
 );
 const stackArb = fc.array(opArb, { maxLength: MAX_OPS });
 
@@ -47,7 +51,10 @@ describe('the stack text form', () => {
         const back = parseStack(text);
         expect(back.ok).toBe(true);
         if (back.ok) expect(formatStack(back.value)).toBe(text);
-        if (back.ok) back.value.forEach((op, i) => expect(mat3Rows(opMatrix(op))).toEqual(mat3Rows(opMatrix(ops[i] as Op))));
+        if (back.ok)
+          back.value.forEach((op, i) =>
+            expect(mat3Rows(opMatrix(op))).toEqual(mat3Rows(opMatrix(ops[i] as Op))),
+          );
       }),
       { seed: 21 },
     );
@@ -60,14 +67,42 @@ describe('the stack text form', () => {
       { k: 'S', x: 1, y: 2 },
     ]);
     expect(stack('')).toEqual([]);
-    expect(stack('Mx;Hy(-0.5)')).toEqual([{ k: 'M', axis: 'x' }, { k: 'H', dir: 'y', n: -0.5 }]);
+    expect(stack('Mx;Hy(-0.5)')).toEqual([
+      { k: 'M', axis: 'x' },
+      { k: 'H', dir: 'y', n: -0.5 },
+    ]);
   });
 
   it('is strict: rejects junk, spaces, exponents, out-of-range values and too many operations', () => {
-    for (const bad of ['T(2,1);', ';', 'T(2, 1)', 'T(1e2,0)', 'R(45', 'X(1)', 'T(11,0)', 'S(0,6)', 'R(400)', 'Hx(9)', 'Mz', 'R(1.23456)', 'T(2,1)R(3)', 'r(3)', '<script>', 'R(0x10)', 'R(NaN)', 'R(Infinity)']) {
+    for (const bad of [
+      'T(2,1);',
+      ';',
+      'T(2, 1)',
+      'T(1e2,0)',
+      'R(45',
+      'X(1)',
+      'T(11,0)',
+      'S(0,6)',
+      'R(400)',
+      'Hx(9)',
+      'Mz',
+      'R(1.23456)',
+      'T(2,1)R(3)',
+      'r(3)',
+      '<script>',
+      'R(0x10)',
+      'R(NaN)',
+      'R(Infinity)',
+    ]) {
       expect(parseStack(bad).ok, bad).toBe(false);
     }
-    expect(parseStack(Array(MAX_OPS + 1).fill('Mx').join(';')).ok).toBe(false);
+    expect(
+      parseStack(
+        Array(MAX_OPS + 1)
+          .fill('Mx')
+          .join(';'),
+      ).ok,
+    ).toBe(false);
     expect(parseStack(Array(MAX_OPS).fill('Mx').join(';')).ok).toBe(true);
   });
 
@@ -96,16 +131,21 @@ describe('stack actions', () => {
 
   it('move takes one operation to a new place and keeps the others in order', () => {
     fc.assert(
-      fc.property(stackArb.filter((o) => o.length > 0), fc.nat(), fc.nat(), (ops, a, b) => {
-        const from = a % ops.length;
-        const to = b % ops.length;
-        const s = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to });
-        const moved = s.p.stack;
-        expect(moved).toHaveLength(ops.length);
-        expect(moved[to]).toEqual(ops[from]);
-        const rest = ops.filter((_, i) => i !== from);
-        expect(moved.filter((_, i) => i !== to)).toEqual(rest);
-      }),
+      fc.property(
+        stackArb.filter((o) => o.length > 0),
+        fc.nat(),
+        fc.nat(),
+        (ops, a, b) => {
+          const from = a % ops.length;
+          const to = b % ops.length;
+          const s = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to });
+          const moved = s.p.stack;
+          expect(moved).toHaveLength(ops.length);
+          expect(moved[to]).toEqual(ops[from]);
+          const rest = ops.filter((_, i) => i !== from);
+          expect(moved.filter((_, i) => i !== to)).toEqual(rest);
+        },
+      ),
       { seed: 22 },
     );
   });
@@ -135,7 +175,8 @@ describe('stack actions', () => {
 });
 
 describe('presets', () => {
-  const image = (text: string, x: number, y: number): number[] => Array.from(applyMat3ToPoint(compose2(...stack(text).map(opMatrix)), [x, y]));
+  const image = (text: string, x: number, y: number): number[] =>
+    Array.from(applyMat3ToPoint(compose2(...stack(text).map(opMatrix)), [x, y]));
 
   it('rotation about a pivot keeps the pivot and turns a point about it', () => {
     close(image(PRESETS.pivot, 2, 1), [2, 1]);

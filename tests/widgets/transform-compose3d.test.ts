@@ -24,7 +24,10 @@ const opArb: fc.Arbitrary<Op> = fc.oneof(
   fc.record({ k: fc.constant('T' as const), x: num4(-10, 10), y: num4(-10, 10), z: num4(-10, 10) }),
   fc.record({ k: fc.constant('S' as const), x: num4(-5, 5), y: num4(-5, 5), z: num4(-5, 5) }),
   fc.record({ k: fc.constant('R' as const), axis, deg: num4(-360, 360) }),
-  fc.record({ k: fc.constant('M' as const), plane: fc.constantFrom('xy' as const, 'yz' as const, 'xz' as const) }),
+  fc.record({
+    k: fc.constant('M' as const),
+    plane: fc.constantFrom('xy' as const, 'yz' as const, 'xz' as const),
+  }),
   fc.record({ k: fc.constant('H' as const), axis, a: num4(-5, 5), b: num4(-5, 5) }),
 );
 const stackArb = fc.array(opArb, { maxLength: MAX_OPS });
@@ -45,7 +48,8 @@ function rows(text: string): number[] {
 }
 function close(a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-9): void {
   expect(a.length).toBe(b.length);
-  for (let i = 0; i < a.length; i++) expect(Math.abs((a[i] ?? 0) - (b[i] ?? 0)), `entry ${i}`).toBeLessThan(eps);
+  for (let i = 0; i < a.length; i++)
+    expect(Math.abs((a[i] ?? 0) - (b[i] ?? 0)), `entry ${i}`).toBeLessThan(eps);
 }
 function image(text: string, p: [number, number, number]): number[] {
   return Array.from(applyMat4ToPoint(product(text), p));
@@ -61,7 +65,9 @@ describe('the stack text form', () => {
         expect(back.ok).toBe(true);
         if (!back.ok) return;
         expect(formatStack(back.value)).toBe(text);
-        back.value.forEach((op, i) => expect(mat4Rows(opMatrix(op))).toEqual(mat4Rows(opMatrix(ops[i] as Op))));
+        back.value.forEach((op, i) =>
+          expect(mat4Rows(opMatrix(op))).toEqual(mat4Rows(opMatrix(ops[i] as Op))),
+        );
       }),
       { seed: 31 },
     );
@@ -81,13 +87,42 @@ describe('the stack text form', () => {
 
   it('is strict: rejects junk, spaces, exponents, out-of-range values, hostile text and too many operations', () => {
     for (const bad of [
-      'T(2,1,0);', ';', 'T(2, 1, 0)', 'T(2,1)', 'T(1e2,0,0)', 'Rx(45', 'R(45)', 'Rw(3)', 'X(1)', 'T(11,0,0)', 'S(0,6,1)',
-      'Rz(400)', 'Hx(9,0)', 'Hx(0.5)', 'Mzz', 'Mx', 'Myx', 'Rx(1.23456)', 'T(2,1,0)Rx(3)', 'rx(3)', '<script>',
-      'Rx(0x10)', 'Rx(NaN)', 'Ry(Infinity)', 'T(1,1,1);alert(1)', 'Mxy;'.repeat(200),
+      'T(2,1,0);',
+      ';',
+      'T(2, 1, 0)',
+      'T(2,1)',
+      'T(1e2,0,0)',
+      'Rx(45',
+      'R(45)',
+      'Rw(3)',
+      'X(1)',
+      'T(11,0,0)',
+      'S(0,6,1)',
+      'Rz(400)',
+      'Hx(9,0)',
+      'Hx(0.5)',
+      'Mzz',
+      'Mx',
+      'Myx',
+      'Rx(1.23456)',
+      'T(2,1,0)Rx(3)',
+      'rx(3)',
+      '<script>',
+      'Rx(0x10)',
+      'Rx(NaN)',
+      'Ry(Infinity)',
+      'T(1,1,1);alert(1)',
+      'Mxy;'.repeat(200),
     ]) {
       expect(parseStack(bad).ok, bad).toBe(false);
     }
-    expect(parseStack(Array(MAX_OPS + 1).fill('Mxy').join(';')).ok).toBe(false);
+    expect(
+      parseStack(
+        Array(MAX_OPS + 1)
+          .fill('Mxy')
+          .join(';'),
+      ).ok,
+    ).toBe(false);
     expect(parseStack(Array(MAX_OPS).fill('Mxy').join(';')).ok).toBe(true);
   });
 
@@ -145,14 +180,20 @@ describe('stack actions', () => {
 
   it('move takes one operation to a new place and keeps the others in order', () => {
     fc.assert(
-      fc.property(stackArb.filter((o) => o.length > 0), fc.nat(), fc.nat(), (ops, a, b) => {
-        const from = a % ops.length;
-        const to = b % ops.length;
-        const moved = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to }).p.stack;
-        expect(moved).toHaveLength(ops.length);
-        expect(moved[to]).toEqual(ops[from]);
-        expect(moved.filter((_, i) => i !== to)).toEqual(ops.filter((_, i) => i !== from));
-      }),
+      fc.property(
+        stackArb.filter((o) => o.length > 0),
+        fc.nat(),
+        fc.nat(),
+        (ops, a, b) => {
+          const from = a % ops.length;
+          const to = b % ops.length;
+          const moved = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to }).p
+            .stack;
+          expect(moved).toHaveLength(ops.length);
+          expect(moved[to]).toEqual(ops[from]);
+          expect(moved.filter((_, i) => i !== to)).toEqual(ops.filter((_, i) => i !== from));
+        },
+      ),
       { seed: 32 },
     );
   });

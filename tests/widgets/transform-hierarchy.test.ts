@@ -1,7 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import { applyMat3ToPoint } from '../../src/core';
 import { decodeParams, encodeParams } from '../../src/services/params';
-import { armNodes, chainTo, defaultsState, LENGTHS, params, reduce, subtree, world } from '../../src/widgets/transform-hierarchy/model';
+import {
+  armNodes,
+  chainTo,
+  defaultsState,
+  LENGTHS,
+  params,
+  reduce,
+  subtree,
+  world,
+} from '../../src/widgets/transform-hierarchy/model';
 
 const round = (v: ArrayLike<number>): number[] => Array.from(v).map((x) => Math.round(x * 1e9) / 1e9);
 
@@ -9,14 +18,20 @@ describe('hierarchy model', () => {
   it('a straight arm along x: the hand sits at base + (upper + fore, 0.6)', () => {
     const p = { ...defaultsState().p, bx: 1, th1: 0, th2: 0, th3: 0 };
     const w = world(p);
-    expect(round(applyMat3ToPoint(w[3] ?? new Float64Array(9), [0, 0]))).toEqual([1 + LENGTHS.upper + LENGTHS.fore, 0.6]);
+    expect(round(applyMat3ToPoint(w[3] ?? new Float64Array(9), [0, 0]))).toEqual([
+      1 + LENGTHS.upper + LENGTHS.fore,
+      0.6,
+    ]);
   });
 
   it('turning the shoulder by 90° moves the elbow to straight above it, and the children along', () => {
     const p = { ...defaultsState().p, bx: 0, th1: 90, th2: 0, th3: 0 };
     const w = world(p);
     expect(round(applyMat3ToPoint(w[2] ?? new Float64Array(9), [0, 0]))).toEqual([0, 0.6 + LENGTHS.upper]);
-    expect(round(applyMat3ToPoint(w[3] ?? new Float64Array(9), [0, 0]))).toEqual([0, 0.6 + LENGTHS.upper + LENGTHS.fore]);
+    expect(round(applyMat3ToPoint(w[3] ?? new Float64Array(9), [0, 0]))).toEqual([
+      0,
+      0.6 + LENGTHS.upper + LENGTHS.fore,
+    ]);
     // The children's local matrices did not change.
     const before = armNodes({ ...p, th1: 0 });
     const after = armNodes(p);
@@ -30,7 +45,11 @@ describe('hierarchy model', () => {
   });
 
   it('selection and angles travel in the link; a bad node name falls back', () => {
-    const s = reduce(reduce(defaultsState(), { type: 'select', id: 'hand' }), { type: 'set', key: 'th1', value: 999 });
+    const s = reduce(reduce(defaultsState(), { type: 'select', id: 'hand' }), {
+      type: 'set',
+      key: 'th1',
+      value: 999,
+    });
     expect(s.p.th1).toBe(180);
     expect(decodeParams(params, encodeParams(params, s.p)).values).toEqual(s.p);
     expect(decodeParams(params, 'sel=__proto__').values.sel).toBe('fore');

@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { decodeParams, encodeParams } from '../../src/services/params';
-import { candidateOf, defaultsState, mapOf, matrixOf, params, reduce } from '../../src/widgets/transform-homogeneous/model';
+import {
+  candidateOf,
+  defaultsState,
+  mapOf,
+  matrixOf,
+  params,
+  reduce,
+} from '../../src/widgets/transform-homogeneous/model';
 import { applyMat3ToPoint } from '../../src/core';
 
 describe('homogeneous-coordinates model', () => {

@@ -21,7 +21,10 @@ describe('rotations model', () => {
     expect(s.p.be).toBe(90);
     close(rot.gimbalAxes(s.p)[2] ?? [], [1, 0, 0], 1e-12);
     expect(rot.gimbalState(s.p)).toEqual({ locked: true, combined: 40 });
-    expect(rot.gimbalState(rot.reduce(s, { type: 'gimbal', sign: -1 }).p)).toEqual({ locked: true, combined: 20 });
+    expect(rot.gimbalState(rot.reduce(s, { type: 'gimbal', sign: -1 }).p)).toEqual({
+      locked: true,
+      combined: 20,
+    });
     expect(rot.gimbalState(rot.defaultsState().p).locked).toBe(false);
   });
 
@@ -62,7 +65,12 @@ describe('interpolation model', () => {
     const axis = [(q[0] ?? 0) / n, (q[1] ?? 0) / n, (q[2] ?? 0) / n];
     const path = itp.tipPath(p, 'slerp', 33);
     const heights: number[] = [];
-    for (let i = 0; i < 33; i++) heights.push((path[3 * i] ?? 0) * (axis[0] ?? 0) + (path[3 * i + 1] ?? 0) * (axis[1] ?? 0) + (path[3 * i + 2] ?? 0) * (axis[2] ?? 0));
+    for (let i = 0; i < 33; i++)
+      heights.push(
+        (path[3 * i] ?? 0) * (axis[0] ?? 0) +
+          (path[3 * i + 1] ?? 0) * (axis[1] ?? 0) +
+          (path[3 * i + 2] ?? 0) * (axis[2] ?? 0),
+      );
     for (const hgt of heights) expect(hgt).toBeCloseTo(heights[0] ?? 0, 9);
     // Check quatToMat4 sanity of that end point too.
     close(quatToMat4(q), eulerXYZ(...itp.endAngles(p)), 1e-9);
@@ -72,7 +80,9 @@ describe('interpolation model', () => {
     const p = itp.defaultsState().p;
     const total = itp.turnedFromStart(p, eulerXYZ(...itp.endAngles(p)));
     expect(itp.turnedFromStart(p, itp.orientationAt(p, 'slerp', 0.5))).toBeCloseTo(total / 2, 9);
-    expect(Math.abs(itp.turnedFromStart(p, itp.orientationAt(p, 'lerp', 0.5)) - total / 2)).toBeGreaterThan(0.3);
+    expect(Math.abs(itp.turnedFromStart(p, itp.orientationAt(p, 'lerp', 0.5)) - total / 2)).toBeGreaterThan(
+      0.3,
+    );
   });
 
   it('swap exchanges the orientations', () => {

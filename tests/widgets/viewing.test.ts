@@ -3,8 +3,21 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { defaults } from '../../src/services/params';
 import { camera, params as camParams, reduce } from '../../src/widgets/viewing-camera/model';
-import { params as projParams, pointSpaces, projectionMatrix, volumeCorners } from '../../src/widgets/viewing-projection/model';
-import { formatPoints, fromClip, moveHandle, params as clipParams, parsePoints, toClip, trace } from '../../src/widgets/viewing-clipping/model';
+import {
+  params as projParams,
+  pointSpaces,
+  projectionMatrix,
+  volumeCorners,
+} from '../../src/widgets/viewing-projection/model';
+import {
+  formatPoints,
+  fromClip,
+  moveHandle,
+  params as clipParams,
+  parsePoints,
+  toClip,
+  trace,
+} from '../../src/widgets/viewing-clipping/model';
 
 describe('camera model', () => {
   it('gives the lecture basis for the default camera (hand-computed)', () => {
@@ -41,17 +54,21 @@ describe('camera model', () => {
 describe('projection model', () => {
   it('maps the view volume corners to the NDC cube corners', () => {
     fc.assert(
-      fc.property(fc.constantFrom('perspective' as const, 'orthographic' as const), fc.double({ min: 10, max: 150, noNaN: true }), (kind, fov) => {
-        const p = { ...defaults(projParams), fov };
-        const corners = volumeCorners(p, kind);
-        corners.forEach(([x, y, z], i) => {
-          const s = pointSpaces({ ...p, px: x, py: y, pz: z }, kind);
-          const n = s.ndc ?? [NaN, NaN, NaN];
-          expect(Math.abs(n[0])).toBeCloseTo(1, 9);
-          expect(Math.abs(n[1])).toBeCloseTo(1, 9);
-          expect(n[2]).toBeCloseTo(i < 4 ? -1 : 1, 9);
-        });
-      }),
+      fc.property(
+        fc.constantFrom('perspective' as const, 'orthographic' as const),
+        fc.double({ min: 10, max: 150, noNaN: true }),
+        (kind, fov) => {
+          const p = { ...defaults(projParams), fov };
+          const corners = volumeCorners(p, kind);
+          corners.forEach(([x, y, z], i) => {
+            const s = pointSpaces({ ...p, px: x, py: y, pz: z }, kind);
+            const n = s.ndc ?? [NaN, NaN, NaN];
+            expect(Math.abs(n[0])).toBeCloseTo(1, 9);
+            expect(Math.abs(n[1])).toBeCloseTo(1, 9);
+            expect(n[2]).toBeCloseTo(i < 4 ? -1 : 1, 9);
+          });
+        },
+      ),
       { seed: 21, numRuns: 100 },
     );
   });
@@ -71,7 +88,11 @@ describe('projection model', () => {
 
 describe('clipping model', () => {
   it('round-trips point lists and rejects hostile ones', () => {
-    const ps: [number, number][] = [[1, 2], [-3.5, 0.25], [4, -4]];
+    const ps: [number, number][] = [
+      [1, 2],
+      [-3.5, 0.25],
+      [4, -4],
+    ];
     expect(parsePoints(formatPoints(ps))).toEqual(ps);
     expect(parsePoints('1,2;3,4')).toBeUndefined();
     expect(parsePoints('1,2;3,4;x,5')).toBeUndefined();
@@ -95,7 +116,8 @@ describe('clipping model', () => {
     const back = fromClip(t.P, toClip(t.P, -3, 1.5));
     expect(back[0]).toBeCloseTo(-3, 12);
     expect(back[1]).toBeCloseTo(1.5, 12);
-    for (const v of t.steps.flatMap((s) => s.emitted)) expect(fromClip(t.P, v)[0]).toBeLessThanOrEqual(-p.nearN + 1e-9);
+    for (const v of t.steps.flatMap((s) => s.emitted))
+      expect(fromClip(t.P, v)[0]).toBeLessThanOrEqual(-p.nearN + 1e-9);
   });
 
   it('moves handles by id and clamps them', () => {

@@ -26,7 +26,12 @@ export function orientSign(ax: number, ay: number, bx: number, by: number, cx: n
   const detSum = Math.abs(detLeft) + Math.abs(detRight);
   if (detSum < Infinity && detSum > TINY && Math.abs(det) > CCW_ERR_BOUND * detSum) return det > 0 ? 1 : -1;
   if (
-    isSmallInt(ax) && isSmallInt(ay) && isSmallInt(bx) && isSmallInt(by) && isSmallInt(cx) && isSmallInt(cy)
+    isSmallInt(ax) &&
+    isSmallInt(ay) &&
+    isSmallInt(bx) &&
+    isSmallInt(by) &&
+    isSmallInt(cx) &&
+    isSmallInt(cy)
   ) {
     return det > 0 ? 1 : det < 0 ? -1 : 0;
   }
@@ -42,7 +47,14 @@ function orientSignExact(ax: number, ay: number, bx: number, by: number, cx: num
   const vs = [ax, ay, bx, by, cx, cy].map(toScaled);
   let eMin = 0;
   for (const v of vs) eMin = Math.min(eMin, v.e);
-  const [A, B, C, D, E, F] = vs.map((v) => v.m << BigInt(v.e - eMin)) as [bigint, bigint, bigint, bigint, bigint, bigint];
+  const [A, B, C, D, E, F] = vs.map((v) => v.m << BigInt(v.e - eMin)) as [
+    bigint,
+    bigint,
+    bigint,
+    bigint,
+    bigint,
+    bigint,
+  ];
   const det = (C - A) * (F - B) - (D - B) * (E - A);
   return det > 0n ? 1 : det < 0n ? -1 : 0;
 }

@@ -36,10 +36,13 @@ function lerp3(a: VertexColour, b: VertexColour, t: number): [number, number, nu
  */
 export function* gouraudSteps(polygon: Polygon, colours: readonly VertexColour[]): Generator<GouraudPixel> {
   if (colours.length !== polygon.length) {
-    throw new RangeError(`gouraudSteps needs one colour per vertex: ${polygon.length} vertices, ${colours.length} colours`);
+    throw new RangeError(
+      `gouraudSteps needs one colour per vertex: ${polygon.length} vertices, ${colours.length} colours`,
+    );
   }
   for (const c of colours) {
-    if (c.length !== 3 || !c.every((v) => Number.isFinite(v))) throw new RangeError('a vertex colour must be three finite numbers [r, g, b]');
+    if (c.length !== 3 || !c.every((v) => Number.isFinite(v)))
+      throw new RangeError('a vertex colour must be three finite numbers [r, g, b]');
   }
   const n = polygon.length;
   const end = (edge: number, y: number, x: number): GouraudEnd => {

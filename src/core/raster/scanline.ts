@@ -215,7 +215,14 @@ export function scanlineEdgeTable(polygon: Polygon): EdgeTable {
     const f = crossing[k + 1];
     if (e !== undefined && f !== undefined && e.firstScanline === f.firstScanline) e.next = f.id;
   }
-  return { vertexCount: n, integerVertices, edges, horizontal, yStart: Math.ceil(yMin) + 0, yEnd: Math.ceil(yMax) - 1 };
+  return {
+    vertexCount: n,
+    integerVertices,
+    edges,
+    horizontal,
+    yStart: Math.ceil(yMin) + 0,
+    yEnd: Math.ceil(yMax) - 1,
+  };
 }
 
 function isExactInt(v: number): boolean {
@@ -258,7 +265,9 @@ export function* scanlineSteps(polygon: Polygon): Generator<ScanlineStep> {
         name: e.name,
         x_inters: xInters.get(e.id) ?? x,
         x,
-        xExact: et.integerVertices ? fraction(e.x_lower * dy + (y - e.y_lower) * (e.x_upper - e.x_lower), dy) : null,
+        xExact: et.integerVertices
+          ? fraction(e.x_lower * dy + (y - e.y_lower) * (e.x_upper - e.x_lower), dy)
+          : null,
         xCeil: ceilCrossing(e.x_lower, e.y_lower, e.x_upper, e.y_upper, y, x),
         y_upper: e.y_upper,
         invM: e.invM,
@@ -315,7 +324,16 @@ export function scanlineFill(polygon: Polygon): Span[] {
     for (let e = edges[next]; e !== undefined && e.firstScanline <= y; e = edges[++next]) active.push(e);
     ceils.length = 0;
     for (const e of active) {
-      ceils.push(ceilCrossing(e.x_lower, e.y_lower, e.x_upper, e.y_upper, y, crossingX(e.x_lower, e.y_lower, e.x_upper, e.y_upper, y)));
+      ceils.push(
+        ceilCrossing(
+          e.x_lower,
+          e.y_lower,
+          e.x_upper,
+          e.y_upper,
+          y,
+          crossingX(e.x_lower, e.y_lower, e.x_upper, e.y_upper, y),
+        ),
+      );
     }
     ceils.sort((p, q) => p - q);
     for (let k = 0; k + 1 < ceils.length; k += 2) mergeInto(spans, y, ceils[k] ?? 0, (ceils[k + 1] ?? 0) - 1);

@@ -60,7 +60,12 @@ function readPoint(name: string, p: RasterPoint): [number, number] {
   return [requireCoord(`${name}[0]`, p[0] ?? NaN), requireCoord(`${name}[1]`, p[1] ?? NaN)];
 }
 
-function edgeFunction(name: EdgeFunction['name'], p: [number, number], q: [number, number], s: number): EdgeFunction {
+function edgeFunction(
+  name: EdgeFunction['name'],
+  p: [number, number],
+  q: [number, number],
+  s: number,
+): EdgeFunction {
   // E(x, y) = (q - p) × ((x, y) - p), times s so that the interior is positive.
   const A = s * (p[1] - q[1]) + 0;
   const B = s * (q[0] - p[0]) + 0;
@@ -84,7 +89,12 @@ export function edgeFunctions(a: RasterPoint, b: RasterPoint, c: RasterPoint): T
 }
 
 /** Barycentric weights [α, β, γ] of p (p = α·a + β·b + γ·c, α + β + γ = 1); RangeError for a degenerate triangle. */
-export function barycentric(a: RasterPoint, b: RasterPoint, c: RasterPoint, p: RasterPoint): [number, number, number] {
+export function barycentric(
+  a: RasterPoint,
+  b: RasterPoint,
+  c: RasterPoint,
+  p: RasterPoint,
+): [number, number, number] {
   const pa = readPoint('a', a);
   const pb = readPoint('b', b);
   const pc = readPoint('c', c);

@@ -26,7 +26,17 @@ export const rgbToHsvEx: ExerciseType = {
   generate(seed, level) {
     const r = rand(seed);
     // Level 1 uses the lecture's pure colours and greys; higher levels any 8-bit colour.
-    const pure: Array<[number, number, number]> = [[255, 0, 0], [0, 255, 0], [0, 0, 255], [255, 255, 0], [0, 255, 255], [255, 0, 255], [128, 128, 128], [0, 0, 0], [255, 255, 255]];
+    const pure: Array<[number, number, number]> = [
+      [255, 0, 0],
+      [0, 255, 0],
+      [0, 0, 255],
+      [255, 255, 0],
+      [0, 255, 255],
+      [255, 0, 255],
+      [128, 128, 128],
+      [0, 0, 0],
+      [255, 255, 255],
+    ];
     const [R, G, B] = level === 1 ? r.pick(pure) : [r.int(0, 255), r.int(0, 255), r.int(0, 255)];
     const st = rgbToHsvSteps({ r: R / 255, g: G / 255, b: B / 255 });
     return {
@@ -38,9 +48,24 @@ export const rgbToHsvEx: ExerciseType = {
       fields: [num('h', 'H (°)', st.h, 0.6, 1), num('s', 'S', st.s, 0.005, 2), num('v', 'V', st.v, 0.005, 0)],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: `max = ${n(st.max)}, min = ${n(st.min)}, Δ = max − min = ${n(st.delta)}; V = max = ${n(st.v)}.`, en: `max = ${n(st.max)}, min = ${n(st.min)}, Δ = max − min = ${n(st.delta)}; V = max = ${n(st.v)}.` } },
-        { text: { de: `Fall ${st.sector}: ${st.formula} ⇒ H = ${n(st.h, 2)}°.`, en: `Case ${st.sector}: ${st.formula} ⇒ H = ${n(st.h, 2)}°.` } },
-        { text: { de: `S = Δ / max = ${n(st.s)} (0, wenn max = 0).`, en: `S = Δ / max = ${n(st.s)} (0 when max = 0).` } },
+        {
+          text: {
+            de: `max = ${n(st.max)}, min = ${n(st.min)}, Δ = max − min = ${n(st.delta)}; V = max = ${n(st.v)}.`,
+            en: `max = ${n(st.max)}, min = ${n(st.min)}, Δ = max − min = ${n(st.delta)}; V = max = ${n(st.v)}.`,
+          },
+        },
+        {
+          text: {
+            de: `Fall ${st.sector}: ${st.formula} ⇒ H = ${n(st.h, 2)}°.`,
+            en: `Case ${st.sector}: ${st.formula} ⇒ H = ${n(st.h, 2)}°.`,
+          },
+        },
+        {
+          text: {
+            de: `S = Δ / max = ${n(st.s)} (0, wenn max = 0).`,
+            en: `S = Δ / max = ${n(st.s)} (0 when max = 0).`,
+          },
+        },
       ],
     };
   },
@@ -66,8 +91,18 @@ export const hsvToRgbEx: ExerciseType = {
       fields: [num('r', 'R', c.r, 0.005, 1), num('g', 'G', c.g, 0.005, 1), num('b', 'B', c.b, 0.005, 1)],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: `Sektor ⌊H/60°⌋ = ${sector}, f = H/60° − ${sector} = ${n(h / 60 - sector)}; p = V(1 − S) = ${n(v * (1 - s))}, q = V(1 − S·f) = ${n(v * (1 - s * (h / 60 - sector)))}, t = V(1 − S(1 − f)) = ${n(v * (1 - s * (1 - (h / 60 - sector))))}.`, en: `Sector ⌊H/60°⌋ = ${sector}, f = H/60° − ${sector} = ${n(h / 60 - sector)}; p = V(1 − S) = ${n(v * (1 - s))}, q = V(1 − S·f) = ${n(v * (1 - s * (h / 60 - sector)))}, t = V(1 − S(1 − f)) = ${n(v * (1 - s * (1 - (h / 60 - sector))))}.` } },
-        { text: { de: `(R, G, B) = (${n(c.r)}, ${n(c.g)}, ${n(c.b)}).`, en: `(R, G, B) = (${n(c.r)}, ${n(c.g)}, ${n(c.b)}).` } },
+        {
+          text: {
+            de: `Sektor ⌊H/60°⌋ = ${sector}, f = H/60° − ${sector} = ${n(h / 60 - sector)}; p = V(1 − S) = ${n(v * (1 - s))}, q = V(1 − S·f) = ${n(v * (1 - s * (h / 60 - sector)))}, t = V(1 − S(1 − f)) = ${n(v * (1 - s * (1 - (h / 60 - sector))))}.`,
+            en: `Sector ⌊H/60°⌋ = ${sector}, f = H/60° − ${sector} = ${n(h / 60 - sector)}; p = V(1 − S) = ${n(v * (1 - s))}, q = V(1 − S·f) = ${n(v * (1 - s * (h / 60 - sector)))}, t = V(1 − S(1 − f)) = ${n(v * (1 - s * (1 - (h / 60 - sector))))}.`,
+          },
+        },
+        {
+          text: {
+            de: `(R, G, B) = (${n(c.r)}, ${n(c.g)}, ${n(c.b)}).`,
+            en: `(R, G, B) = (${n(c.r)}, ${n(c.g)}, ${n(c.b)}).`,
+          },
+        },
       ],
     };
   },
@@ -88,11 +123,26 @@ export const cmyToCmykEx: ExerciseType = {
         de: `Rechne (C, M, Y) = (${c.c}, ${c.m}, ${c.y}) in CMYK um, in der Form der Vorlesung (K = min(C, M, Y), dann C − K, M − K, Y − K).`,
         en: `Convert (C, M, Y) = (${c.c}, ${c.m}, ${c.y}) to CMYK in the lecture's form (K = min(C, M, Y), then C − K, M − K, Y − K).`,
       },
-      fields: [num('k', 'K', k.k, 0.005, 0), num('c', 'C', k.c, 0.005, 1), num('m', 'M', k.m, 0.005, 1), num('y', 'Y', k.y, 0.005, 1)],
+      fields: [
+        num('k', 'K', k.k, 0.005, 0),
+        num('c', 'C', k.c, 0.005, 1),
+        num('m', 'M', k.m, 0.005, 1),
+        num('y', 'Y', k.y, 0.005, 1),
+      ],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: `K = min(${c.c}, ${c.m}, ${c.y}) = ${n(k.k)}.`, en: `K = min(${c.c}, ${c.m}, ${c.y}) = ${n(k.k)}.` } },
-        { text: { de: `C = ${n(k.c)}, M = ${n(k.m)}, Y = ${n(k.y)} (jeweils minus K). Druckprogramme normieren oft zusätzlich: C' = (C − K)/(1 − K).`, en: `C = ${n(k.c)}, M = ${n(k.m)}, Y = ${n(k.y)} (each minus K). Print tools often normalise as well: C' = (C − K)/(1 − K).` } },
+        {
+          text: {
+            de: `K = min(${c.c}, ${c.m}, ${c.y}) = ${n(k.k)}.`,
+            en: `K = min(${c.c}, ${c.m}, ${c.y}) = ${n(k.k)}.`,
+          },
+        },
+        {
+          text: {
+            de: `C = ${n(k.c)}, M = ${n(k.m)}, Y = ${n(k.y)} (jeweils minus K). Druckprogramme normieren oft zusätzlich: C' = (C − K)/(1 − K).`,
+            en: `C = ${n(k.c)}, M = ${n(k.m)}, Y = ${n(k.y)} (each minus K). Print tools often normalise as well: C' = (C − K)/(1 − K).`,
+          },
+        },
       ],
     };
   },
@@ -105,20 +155,39 @@ function randomOp(r: ReturnType<typeof rand>): Op {
     case 0: {
       const tx = r.int(-3, 3);
       const ty = r.int(-3, 3);
-      return { name: { de: `Verschiebung um (${tx}, ${ty})`, en: `translation by (${tx}, ${ty})` }, tex: `T(${tx},${ty})`, m: translate2(tx, ty) };
+      return {
+        name: { de: `Verschiebung um (${tx}, ${ty})`, en: `translation by (${tx}, ${ty})` },
+        tex: `T(${tx},${ty})`,
+        m: translate2(tx, ty),
+      };
     }
     case 1: {
       const deg = r.pick([90, 180, 270, -90]);
-      return { name: { de: `Drehung um ${deg}° (gegen den Uhrzeigersinn)`, en: `rotation by ${deg}° (counter-clockwise)` }, tex: `R(${deg}^\\circ)`, m: rotate2((deg * Math.PI) / 180) };
+      return {
+        name: {
+          de: `Drehung um ${deg}° (gegen den Uhrzeigersinn)`,
+          en: `rotation by ${deg}° (counter-clockwise)`,
+        },
+        tex: `R(${deg}^\\circ)`,
+        m: rotate2((deg * Math.PI) / 180),
+      };
     }
     case 2: {
       const sx = r.pick([2, 3, 0.5]);
       const sy = r.pick([1, 2, -1]);
-      return { name: { de: `Skalierung mit (${sx}, ${sy})`, en: `scaling by (${sx}, ${sy})` }, tex: `S(${sx},${sy})`, m: scale2(sx, sy) };
+      return {
+        name: { de: `Skalierung mit (${sx}, ${sy})`, en: `scaling by (${sx}, ${sy})` },
+        tex: `S(${sx},${sy})`,
+        m: scale2(sx, sy),
+      };
     }
     default: {
       const axis = r.pick(['x', 'y'] as const);
-      return { name: { de: `Spiegelung an der ${axis}-Achse`, en: `reflection across the ${axis}-axis` }, tex: `M_${axis}`, m: reflect2(axis) };
+      return {
+        name: { de: `Spiegelung an der ${axis}-Achse`, en: `reflection across the ${axis}-axis` },
+        tex: `M_${axis}`,
+        m: reflect2(axis),
+      };
     }
   }
 }
@@ -134,7 +203,8 @@ export const composeMatrixEx: ExerciseType = {
     const product = compose2(...[...ops].reverse().map((o) => o.m));
     const fields: Field[] = [];
     for (let i = 0; i < 3; i++) {
-      for (let j = 0; j < 3; j++) fields.push(num(`m${i}${j}`, `M[${i + 1},${j + 1}]`, product[j * 3 + i] ?? 0, 1e-6, ops.length));
+      for (let j = 0; j < 3; j++)
+        fields.push(num(`m${i}${j}`, `M[${i + 1},${j + 1}]`, product[j * 3 + i] ?? 0, 1e-6, ops.length));
     }
     const order = ops.map((o) => o.name);
     return {
@@ -146,11 +216,22 @@ export const composeMatrixEx: ExerciseType = {
       fields,
       layout: { kind: 'matrix', rows: 3, cols: 3 },
       solution: [
-        ...ops.map((o, i) => ({ text: { de: `Schritt ${i + 1}: ${o.name.de} = ${o.tex}.`, en: `Step ${i + 1}: ${o.name.en} = ${o.tex}.` } })),
+        ...ops.map((o, i) => ({
+          text: {
+            de: `Schritt ${i + 1}: ${o.name.de} = ${o.tex}.`,
+            en: `Step ${i + 1}: ${o.name.en} = ${o.tex}.`,
+          },
+        })),
         {
           text: {
-            de: `Der zuerst angewandte Faktor steht rechts: M = ${[...ops].reverse().map((o) => o.tex).join(' · ')}.`,
-            en: `The factor applied first stands on the right: M = ${[...ops].reverse().map((o) => o.tex).join(' · ')}.`,
+            de: `Der zuerst angewandte Faktor steht rechts: M = ${[...ops]
+              .reverse()
+              .map((o) => o.tex)
+              .join(' · ')}.`,
+            en: `The factor applied first stands on the right: M = ${[...ops]
+              .reverse()
+              .map((o) => o.tex)
+              .join(' · ')}.`,
           },
         },
       ],
@@ -179,7 +260,10 @@ export const cameraBasisEx: ExerciseType = {
       const fields: Field[] = [];
       (['u', 'v', 'w'] as const).forEach((name, k) => {
         const vv = cam[name];
-        for (let i = 0; i < 3; i++) fields.push(num(`${name}${i}`, `${name}${'xyz'[i]}`, vv[i] ?? 0, 0.005, k === 0 ? 1 : k === 1 ? 2 : 0));
+        for (let i = 0; i < 3; i++)
+          fields.push(
+            num(`${name}${i}`, `${name}${'xyz'[i]}`, vv[i] ?? 0, 0.005, k === 0 ? 1 : k === 1 ? 2 : 0),
+          );
       });
       return {
         ...base(this, seed, level),
@@ -188,10 +272,24 @@ export const cameraBasisEx: ExerciseType = {
           en: `Camera with e = ${vec(e)}, gaze g = ${vec(g)} and up vector t = ${vec(t)}. Compute w = −g/‖g‖, u = (t × w)/‖t × w‖ and v = w × u (3 decimals).`,
         },
         fields,
-        layout: { kind: 'table', columns: [{ de: 'x', en: 'x' }, { de: 'y', en: 'y' }, { de: 'z', en: 'z' }], rows: [['u0', 'u1', 'u2'], ['v0', 'v1', 'v2'], ['w0', 'w1', 'w2']] },
+        layout: {
+          kind: 'table',
+          columns: [
+            { de: 'x', en: 'x' },
+            { de: 'y', en: 'y' },
+            { de: 'z', en: 'z' },
+          ],
+          rows: [
+            ['u0', 'u1', 'u2'],
+            ['v0', 'v1', 'v2'],
+            ['w0', 'w1', 'w2'],
+          ],
+        },
         solution: [
           { text: { de: `w = −g/‖g‖ = ${vec(cam.w)}.`, en: `w = −g/‖g‖ = ${vec(cam.w)}.` } },
-          { text: { de: `u = (t × w)/‖t × w‖ = ${vec(cam.u)}.`, en: `u = (t × w)/‖t × w‖ = ${vec(cam.u)}.` } },
+          {
+            text: { de: `u = (t × w)/‖t × w‖ = ${vec(cam.u)}.`, en: `u = (t × w)/‖t × w‖ = ${vec(cam.u)}.` },
+          },
           { text: { de: `v = w × u = ${vec(cam.v)}.`, en: `v = w × u = ${vec(cam.v)}.` } },
         ],
       };
@@ -218,7 +316,12 @@ export const phongEx: ExerciseType = {
       normal: new Float64Array([0, 1, 0]),
       toLight: new Float64Array([Math.sin(a), Math.cos(a), 0]),
       toViewer: new Float64Array([-Math.sin(b), Math.cos(b), 0]),
-      ka: grey(ka), kd: grey(kd), ks: grey(ks), shininess: ns, ambient: grey(1), light: grey(1),
+      ka: grey(ka),
+      kd: grey(kd),
+      ks: grey(ks),
+      shininess: ns,
+      ambient: grey(1),
+      light: grey(1),
     });
     return {
       ...base(this, seed, level),
@@ -226,12 +329,32 @@ export const phongEx: ExerciseType = {
         de: `Normale n = (0, 1, 0). Das Licht fällt unter ${deg}° zur Normalen ein (Richtung zum Licht in der xy-Ebene, +x-Seite), der Betrachter steht unter ${viewDeg}° auf der anderen Seite (−x). k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Berechne die drei Phong-Terme und die Summe.`,
         en: `Normal n = (0, 1, 0). The light comes in at ${deg}° to the normal (direction to the light in the xy plane, +x side), the viewer stands at ${viewDeg}° on the other side (−x). k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Compute the three Phong terms and their sum.`,
       },
-      fields: [num('a', 'ambient', p.ambient.r, 0.005, 0), num('d', 'diffuse', p.diffuse.r, 0.005, 1), num('s', 'specular', p.specular.r, 0.005, 2), num('sum', 'sum', p.color.r, 0.01, 3)],
+      fields: [
+        num('a', 'ambient', p.ambient.r, 0.005, 0),
+        num('d', 'diffuse', p.diffuse.r, 0.005, 1),
+        num('s', 'specular', p.specular.r, 0.005, 2),
+        num('sum', 'sum', p.color.r, 0.01, 3),
+      ],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: `ambient = k_a · I_a = ${n(p.ambient.r)} (ein Produkt, nicht k_a + I_a wie in der Zusammenfassung).`, en: `ambient = k_a · I_a = ${n(p.ambient.r)} (a product, not k_a + I_a as in the summary).` } },
-        { text: { de: `n·l = cos ${deg}° = ${n(p.nDotL)}; diffus = k_d · I · max(0, n·l) = ${n(p.diffuse.r)}.`, en: `n·l = cos ${deg}° = ${n(p.nDotL)}; diffuse = k_d · I · max(0, n·l) = ${n(p.diffuse.r)}.` } },
-        { text: { de: `r = 2(n·l)n − l, r·v = ${n(p.rDotV)}; spekular = k_s · I · max(0, r·v)^${ns} = ${n(p.specular.r)}.`, en: `r = 2(n·l)n − l, r·v = ${n(p.rDotV)}; specular = k_s · I · max(0, r·v)^${ns} = ${n(p.specular.r)}.` } },
+        {
+          text: {
+            de: `ambient = k_a · I_a = ${n(p.ambient.r)} (ein Produkt, nicht k_a + I_a wie in der Zusammenfassung).`,
+            en: `ambient = k_a · I_a = ${n(p.ambient.r)} (a product, not k_a + I_a as in the summary).`,
+          },
+        },
+        {
+          text: {
+            de: `n·l = cos ${deg}° = ${n(p.nDotL)}; diffus = k_d · I · max(0, n·l) = ${n(p.diffuse.r)}.`,
+            en: `n·l = cos ${deg}° = ${n(p.nDotL)}; diffuse = k_d · I · max(0, n·l) = ${n(p.diffuse.r)}.`,
+          },
+        },
+        {
+          text: {
+            de: `r = 2(n·l)n − l, r·v = ${n(p.rDotV)}; spekular = k_s · I · max(0, r·v)^${ns} = ${n(p.specular.r)}.`,
+            en: `r = 2(n·l)n − l, r·v = ${n(p.rDotV)}; specular = k_s · I · max(0, r·v)^${ns} = ${n(p.specular.r)}.`,
+          },
+        },
         { text: { de: `Summe = ${n(p.color.r)}.`, en: `Sum = ${n(p.color.r)}.` } },
       ],
     };
@@ -258,12 +381,33 @@ export const raySphereEx: ExerciseType = {
           de: `Strahl p(t) = e + t·d mit e = (0, 0, 0), d = (${d.join(', ')}); Kugel mit Mittelpunkt (${c.join(', ')}) und Radius ${rad}. Gib a, b, c der quadratischen Gleichung, die Diskriminante und das t des ersten Treffers an (−1, wenn es keinen gibt).`,
           en: `Ray p(t) = e + t·d with e = (0, 0, 0), d = (${d.join(', ')}); sphere with centre (${c.join(', ')}) and radius ${rad}. Give a, b, c of the quadratic, the discriminant and the t of the first hit (−1 when there is none).`,
         },
-        fields: [num('a', 'a', s.a, 1e-6, 0), num('b', 'b', s.b, 1e-6, 0), num('c', 'c', s.c, 1e-6, 0), num('disc', 'b² − 4ac', s.discriminant, 1e-6, 1), num('t', 't', hit ? (s.t ?? -1) : -1, 0.005, 2)],
+        fields: [
+          num('a', 'a', s.a, 1e-6, 0),
+          num('b', 'b', s.b, 1e-6, 0),
+          num('c', 'c', s.c, 1e-6, 0),
+          num('disc', 'b² − 4ac', s.discriminant, 1e-6, 1),
+          num('t', 't', hit ? (s.t ?? -1) : -1, 0.005, 2),
+        ],
         layout: { kind: 'list' },
         solution: [
-          { text: { de: `a = d·d = ${n(s.a)}, b = 2 d·(e − c) = ${n(s.b)}, c = (e − c)·(e − c) − r² = ${n(s.c)}.`, en: `a = d·d = ${n(s.a)}, b = 2 d·(e − c) = ${n(s.b)}, c = (e − c)·(e − c) − r² = ${n(s.c)}.` } },
-          { text: { de: `Diskriminante b² − 4ac = ${n(s.discriminant)}${s.discriminant < 0 ? ' < 0: kein Treffer' : ''}.`, en: `Discriminant b² − 4ac = ${n(s.discriminant)}${s.discriminant < 0 ? ' < 0: no hit' : ''}.` } },
-          { text: { de: `Nullstellen ${s.roots.map((x) => n(x)).join(', ') || '—'}; es zählt die kleinste positive: t = ${hit ? n(s.t ?? 0) : '—'}.`, en: `Roots ${s.roots.map((x) => n(x)).join(', ') || '—'}; the smallest positive one counts: t = ${hit ? n(s.t ?? 0) : '—'}.` } },
+          {
+            text: {
+              de: `a = d·d = ${n(s.a)}, b = 2 d·(e − c) = ${n(s.b)}, c = (e − c)·(e − c) − r² = ${n(s.c)}.`,
+              en: `a = d·d = ${n(s.a)}, b = 2 d·(e − c) = ${n(s.b)}, c = (e − c)·(e − c) − r² = ${n(s.c)}.`,
+            },
+          },
+          {
+            text: {
+              de: `Diskriminante b² − 4ac = ${n(s.discriminant)}${s.discriminant < 0 ? ' < 0: kein Treffer' : ''}.`,
+              en: `Discriminant b² − 4ac = ${n(s.discriminant)}${s.discriminant < 0 ? ' < 0: no hit' : ''}.`,
+            },
+          },
+          {
+            text: {
+              de: `Nullstellen ${s.roots.map((x) => n(x)).join(', ') || '—'}; es zählt die kleinste positive: t = ${hit ? n(s.t ?? 0) : '—'}.`,
+              en: `Roots ${s.roots.map((x) => n(x)).join(', ') || '—'}; the smallest positive one counts: t = ${hit ? n(s.t ?? 0) : '—'}.`,
+            },
+          },
         ],
       };
     }
@@ -282,7 +426,13 @@ export const rayTriangleEx: ExerciseType = {
     const C = [r.int(-1, 1), r.int(1, 3), z + (level === 1 ? 0 : r.int(-1, 1))];
     const d = [level === 3 ? r.dec(-0.5, 0.5, 1) : 0, level === 3 ? r.dec(-0.5, 0.5, 1) : 0, -1];
     const o = [r.int(-1, 1), r.int(-1, 1), 0];
-    const s = triangleDetail(new Float64Array(o), new Float64Array(d), new Float64Array(A), new Float64Array(B), new Float64Array(C));
+    const s = triangleDetail(
+      new Float64Array(o),
+      new Float64Array(d),
+      new Float64Array(A),
+      new Float64Array(B),
+      new Float64Array(C),
+    );
     return {
       ...base(this, seed, level),
       question: {
@@ -298,7 +448,10 @@ export const rayTriangleEx: ExerciseType = {
           id: 'hit',
           label: { de: 'Trifft der Strahl das Dreieck?', en: 'Does the ray hit the triangle?' },
           kind: 'choice',
-          options: [{ de: 'nein', en: 'no' }, { de: 'ja', en: 'yes' }],
+          options: [
+            { de: 'nein', en: 'no' },
+            { de: 'ja', en: 'yes' },
+          ],
           expected: s.hit ? 1 : 0,
           step: 2,
         },
@@ -306,7 +459,12 @@ export const rayTriangleEx: ExerciseType = {
       layout: { kind: 'list' },
       solution: [
         { text: { de: `det[d, A−B, A−C] = ${n(s.det)}.`, en: `det[d, A−B, A−C] = ${n(s.det)}.` } },
-        { text: { de: `t = ${n(s.detT)}/${n(s.det)} = ${n(s.t ?? NaN)}, β = ${n(s.detBeta)}/${n(s.det)} = ${n(s.beta ?? NaN)}, γ = ${n(s.detGamma)}/${n(s.det)} = ${n(s.gamma ?? NaN)}.`, en: `t = ${n(s.detT)}/${n(s.det)} = ${n(s.t ?? NaN)}, β = ${n(s.detBeta)}/${n(s.det)} = ${n(s.beta ?? NaN)}, γ = ${n(s.detGamma)}/${n(s.det)} = ${n(s.gamma ?? NaN)}.` } },
+        {
+          text: {
+            de: `t = ${n(s.detT)}/${n(s.det)} = ${n(s.t ?? NaN)}, β = ${n(s.detBeta)}/${n(s.det)} = ${n(s.beta ?? NaN)}, γ = ${n(s.detGamma)}/${n(s.det)} = ${n(s.gamma ?? NaN)}.`,
+            en: `t = ${n(s.detT)}/${n(s.det)} = ${n(s.t ?? NaN)}, β = ${n(s.detBeta)}/${n(s.det)} = ${n(s.beta ?? NaN)}, γ = ${n(s.detGamma)}/${n(s.det)} = ${n(s.gamma ?? NaN)}.`,
+          },
+        },
         {
           text: {
             de: `Innentest: β ≥ 0 ${s.tests.betaNonNegative ? '✓' : '✗'}, γ ≥ 0 ${s.tests.gammaNonNegative ? '✓' : '✗'}, β + γ ≤ 1 ${s.tests.sumAtMostOne ? '✓' : '✗'}, t > 0 ${s.tests.tAfterTMin ? '✓' : '✗'} ⇒ ${s.hit ? 'Treffer' : 'kein Treffer'}.`,
@@ -326,7 +484,18 @@ export const perspectiveEx: ExerciseType = {
     const r = rand(seed);
     // Level 1 is the lecture's worked example itself.
     const z: [number, number, number] = level === 1 ? [1, 2, 2] : [r.int(1, 4), r.int(1, 4), r.int(1, 4)];
-    const uv: [number[], number[], number[]] = level === 1 ? [[0, 0], [0, 1], [1, 0]] : [[0, 0], [r.int(0, 1), 1], [1, r.int(0, 1)]];
+    const uv: [number[], number[], number[]] =
+      level === 1
+        ? [
+            [0, 0],
+            [0, 1],
+            [1, 0],
+          ]
+        : [
+            [0, 0],
+            [r.int(0, 1), 1],
+            [1, r.int(0, 1)],
+          ];
     const w: [number, number, number] = level === 3 ? [0.5, 0.25, 0.25] : [1 / 3, 1 / 3, 1 / 3];
     const s = perspectiveCorrectSteps(w, uv, z);
     const [u, v] = s.result;
@@ -339,8 +508,18 @@ export const perspectiveEx: ExerciseType = {
       fields: [num('u', 'u', u ?? NaN, 0.005, 1, true), num('v', 'v', v ?? NaN, 0.005, 1, true)],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: 'Interpoliere uv/z und 1/z mit den Gewichten (nicht uv selbst).', en: 'Interpolate uv/z and 1/z with the weights (not uv itself).' } },
-        { text: { de: `Ergebnis: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) nach Division durch die interpolierte 1/z.`, en: `Result: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) after dividing by the interpolated 1/z.` } },
+        {
+          text: {
+            de: 'Interpoliere uv/z und 1/z mit den Gewichten (nicht uv selbst).',
+            en: 'Interpolate uv/z and 1/z with the weights (not uv itself).',
+          },
+        },
+        {
+          text: {
+            de: `Ergebnis: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) nach Division durch die interpolierte 1/z.`,
+            en: `Result: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) after dividing by the interpolated 1/z.`,
+          },
+        },
       ],
     };
   },

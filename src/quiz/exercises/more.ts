@@ -1,5 +1,15 @@
 // More exam-style exercises: fill in the edge table, which order of two operations, where a point lands in NDC.
-import { applyMat3ToPoint, clipToNdc, compose2, perspective, rotate2, scanlineEdgeTable, scale2, transformPoint4, translate2 } from '../../core';
+import {
+  applyMat3ToPoint,
+  clipToNdc,
+  compose2,
+  perspective,
+  rotate2,
+  scanlineEdgeTable,
+  scale2,
+  transformPoint4,
+  translate2,
+} from '../../core';
 import { n, rand } from '../random';
 import { base, num } from '../fields';
 import type { Exercise, ExerciseType, Field, Level } from '../types';
@@ -37,7 +47,12 @@ export const scanlineEt: ExerciseType = {
       fields,
       layout: {
         kind: 'table',
-        columns: [{ de: 'y_lower', en: 'y_lower' }, { de: 'x_lower', en: 'x_lower' }, { de: 'y_upper', en: 'y_upper' }, { de: '1/m', en: '1/m' }],
+        columns: [
+          { de: 'y_lower', en: 'y_lower' },
+          { de: 'x_lower', en: 'x_lower' },
+          { de: 'y_upper', en: 'y_upper' },
+          { de: '1/m', en: '1/m' },
+        ],
         rows,
       },
       solution: et.edges.map((e) => ({
@@ -61,7 +76,12 @@ export const transformOrder: ExerciseType = {
     const deg = r.pick([90, -90, 180]);
     const s = r.pick([2, 3]);
     const T = translate2(tx, ty);
-    const other = level === 1 ? rotate2((deg * Math.PI) / 180) : r.int(0, 1) === 0 ? rotate2((deg * Math.PI) / 180) : scale2(s, s);
+    const other =
+      level === 1
+        ? rotate2((deg * Math.PI) / 180)
+        : r.int(0, 1) === 0
+          ? rotate2((deg * Math.PI) / 180)
+          : scale2(s, s);
     const otherName = other[0] === s && other[4] === s ? `S(${s})` : `R(${deg}°)`;
     const p: [number, number] = [r.int(1, 2), r.int(0, 2)];
     const trFirst = compose2(other, T); // T acts first
@@ -106,7 +126,10 @@ export const transformOrder: ExerciseType = {
 export const viewingNdc: ExerciseType = {
   id: 'viewing-ndc',
   chapter: 'viewing',
-  title: { de: 'Projektion: wohin fällt ein Punkt in NDC?', en: 'Projection: where does a point land in NDC?' },
+  title: {
+    de: 'Projektion: wohin fällt ein Punkt in NDC?',
+    en: 'Projection: where does a point land in NDC?',
+  },
   generate(seed, level: Level): Exercise {
     const r = rand(seed);
     const fov = r.pick([60, 90]);
@@ -125,11 +148,26 @@ export const viewingNdc: ExerciseType = {
         de: `Perspektivische Projektion (OpenGL, Kamera blickt entlang −z) mit fovy = ${fov}°, aspect = ${aspect}, n = ${near}, f = ${far}. Wohin fällt der Kamerapunkt (${x}, ${y}, ${z})? Gib w_clip und die NDC-Koordinaten an.`,
         en: `Perspective projection (OpenGL, camera looking down −z) with fovy = ${fov}°, aspect = ${aspect}, n = ${near}, f = ${far}. Where does the camera-space point (${x}, ${y}, ${z}) land? Give w_clip and the NDC coordinates.`,
       },
-      fields: [num('w', 'w_clip', clip[3] ?? 0, 0.005, 0), num('x', 'x_ndc', ndc[0] ?? 0, 0.005, 1), num('y', 'y_ndc', ndc[1] ?? 0, 0.005, 1), num('z', 'z_ndc', ndc[2] ?? 0, 0.005, 1)],
+      fields: [
+        num('w', 'w_clip', clip[3] ?? 0, 0.005, 0),
+        num('x', 'x_ndc', ndc[0] ?? 0, 0.005, 1),
+        num('y', 'y_ndc', ndc[1] ?? 0, 0.005, 1),
+        num('z', 'z_ndc', ndc[2] ?? 0, 0.005, 1),
+      ],
       layout: { kind: 'list' },
       solution: [
-        { text: { de: `Clip = P·(x, y, z, 1) = (${Array.from(clip, (v) => n(v)).join(', ')}); w_clip = −z = ${n(clip[3] ?? 0)}.`, en: `Clip = P·(x, y, z, 1) = (${Array.from(clip, (v) => n(v)).join(', ')}); w_clip = −z = ${n(clip[3] ?? 0)}.` } },
-        { text: { de: `NDC = Clip / w = (${Array.from(ndc, (v) => n(v)).join(', ')}).`, en: `NDC = clip / w = (${Array.from(ndc, (v) => n(v)).join(', ')}).` } },
+        {
+          text: {
+            de: `Clip = P·(x, y, z, 1) = (${Array.from(clip, (v) => n(v)).join(', ')}); w_clip = −z = ${n(clip[3] ?? 0)}.`,
+            en: `Clip = P·(x, y, z, 1) = (${Array.from(clip, (v) => n(v)).join(', ')}); w_clip = −z = ${n(clip[3] ?? 0)}.`,
+          },
+        },
+        {
+          text: {
+            de: `NDC = Clip / w = (${Array.from(ndc, (v) => n(v)).join(', ')}).`,
+            en: `NDC = clip / w = (${Array.from(ndc, (v) => n(v)).join(', ')}).`,
+          },
+        },
       ],
     };
   },
@@ -171,8 +209,25 @@ export const whichShading: ExerciseType = {
         de: 'Mit welchem Schattierungsverfahren wurde dieses Bild berechnet (gleiches Netz, gleiches Phong-Modell)?',
         en: 'Which shading method produced this picture (same mesh, same Phong model)?',
       },
-      figure: { kind: 'shading', mode, mesh, detail, yaw: r.int(-40, 40), pitch: r.int(10, 35), shininess: r.pick([40, 60, 80]) },
-      fields: [{ id: 'mode', label: { de: 'Verfahren', en: 'Method' }, kind: 'choice', options: names, expected: modes.indexOf(mode), step: 0 }],
+      figure: {
+        kind: 'shading',
+        mode,
+        mesh,
+        detail,
+        yaw: r.int(-40, 40),
+        pitch: r.int(10, 35),
+        shininess: r.pick([40, 60, 80]),
+      },
+      fields: [
+        {
+          id: 'mode',
+          label: { de: 'Verfahren', en: 'Method' },
+          kind: 'choice',
+          options: names,
+          expected: modes.indexOf(mode),
+          step: 0,
+        },
+      ],
       layout: { kind: 'list' },
       solution: [{ text: why[mode] }],
     };

@@ -17,7 +17,12 @@ function lineFor(seed: number, level: Level): [number, number, number, number] {
   if (level >= 2 && r.int(0, 1) === 1) dx = -dx;
   if (level === 3 && r.int(0, 1) === 1) [dx, dy] = [dy, dx];
   if (level === 1 && dy === dx) dy -= 1;
-  return [x0 + Math.max(0, -dx), y0 + Math.max(0, -dy), x0 + Math.max(0, -dx) + dx, y0 + Math.max(0, -dy) + dy];
+  return [
+    x0 + Math.max(0, -dx),
+    y0 + Math.max(0, -dy),
+    x0 + Math.max(0, -dx) + dx,
+    y0 + Math.max(0, -dy) + dy,
+  ];
 }
 
 function setupSteps(x0: number, y0: number, x1: number, y1: number): SolutionStep[] {
@@ -101,9 +106,26 @@ export const bresenhamD: ExerciseType = {
 function polygonFor(seed: number, level: Level): Array<[number, number]> {
   const r = rand(seed);
   // Level 1: a triangle; 2: a convex quadrilateral; 3: a concave pentagon (the lecture's kind of example).
-  if (level === 1) return [[r.int(0, 2), r.int(0, 1)], [r.int(7, 9), r.int(1, 3)], [r.int(3, 6), r.int(6, 8)]];
-  if (level === 2) return [[r.int(0, 2), r.int(0, 2)], [r.int(6, 8), r.int(0, 1)], [r.int(7, 9), r.int(5, 7)], [r.int(1, 3), r.int(6, 8)]];
-  return [[r.int(0, 1), r.int(0, 1)], [r.int(8, 9), r.int(0, 2)], [r.int(7, 9), r.int(7, 8)], [r.int(4, 5), r.int(3, 4)], [r.int(0, 2), r.int(6, 8)]];
+  if (level === 1)
+    return [
+      [r.int(0, 2), r.int(0, 1)],
+      [r.int(7, 9), r.int(1, 3)],
+      [r.int(3, 6), r.int(6, 8)],
+    ];
+  if (level === 2)
+    return [
+      [r.int(0, 2), r.int(0, 2)],
+      [r.int(6, 8), r.int(0, 1)],
+      [r.int(7, 9), r.int(5, 7)],
+      [r.int(1, 3), r.int(6, 8)],
+    ];
+  return [
+    [r.int(0, 1), r.int(0, 1)],
+    [r.int(8, 9), r.int(0, 2)],
+    [r.int(7, 9), r.int(7, 8)],
+    [r.int(4, 5), r.int(3, 4)],
+    [r.int(0, 2), r.int(6, 8)],
+  ];
 }
 
 export const scanlineAet: ExerciseType = {
@@ -122,14 +144,40 @@ export const scanlineAet: ExerciseType = {
     const fields: Field[] = [];
     const layoutRows: string[][] = [];
     rows.forEach((row, i) => {
-      fields.push({ id: `x${i}`, label: { de: `${row.name}: x_inters`, en: `${row.name}: x_inters` }, kind: 'number', expected: row.x, tol: 0.01, step: 1 + stepIndex, fraction: true });
-      fields.push({ id: `u${i}`, label: { de: `${row.name}: y_upper`, en: `${row.name}: y_upper` }, kind: 'number', expected: row.y_upper, tol: 0, step: 0 });
-      fields.push({ id: `m${i}`, label: { de: `${row.name}: 1/m`, en: `${row.name}: 1/m` }, kind: 'number', expected: row.invM, tol: 0.01, step: 0, fraction: true });
+      fields.push({
+        id: `x${i}`,
+        label: { de: `${row.name}: x_inters`, en: `${row.name}: x_inters` },
+        kind: 'number',
+        expected: row.x,
+        tol: 0.01,
+        step: 1 + stepIndex,
+        fraction: true,
+      });
+      fields.push({
+        id: `u${i}`,
+        label: { de: `${row.name}: y_upper`, en: `${row.name}: y_upper` },
+        kind: 'number',
+        expected: row.y_upper,
+        tol: 0,
+        step: 0,
+      });
+      fields.push({
+        id: `m${i}`,
+        label: { de: `${row.name}: 1/m`, en: `${row.name}: 1/m` },
+        kind: 'number',
+        expected: row.invM,
+        tol: 0.01,
+        step: 0,
+        fraction: true,
+      });
       layoutRows.push([`x${i}`, `u${i}`, `m${i}`]);
     });
     const vs = poly.map(([x, yy], i) => `P${i} = (${x}, ${yy})`).join(', ');
     const etText = et.edges
-      .map((e) => `${e.name}: y_lower = ${e.y_lower}, x_lower = ${n(e.x_lower)}, y_upper = ${e.y_upper}, 1/m = ${n(e.invM)}`)
+      .map(
+        (e) =>
+          `${e.name}: y_lower = ${e.y_lower}, x_lower = ${n(e.x_lower)}, y_upper = ${e.y_upper}, 1/m = ${n(e.invM)}`,
+      )
       .join('; ');
     const solution: SolutionStep[] = [
       {

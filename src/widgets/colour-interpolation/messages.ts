@@ -19,14 +19,16 @@ export const msg = defineMessages(
     s_cmy: 'in CMY',
     s_hsv: 'in HSV',
     stripLabel: 'Verlauf von {a} nach {b}, interpoliert {space}; die Markierung steht bei t = {t}',
-    lecture: 'Die Vorlesung warnt: Interpolation mit unterschiedlichen Farbmodellen erzeugt unterschiedliche Ergebnisse.',
+    lecture:
+      'Die Vorlesung warnt: Interpolation mit unterschiedlichen Farbmodellen erzeugt unterschiedliche Ergebnisse.',
     cmyNote:
       'CMY ergibt exakt denselben Verlauf wie RGB: C = 1 − R ist eine affine Abbildung, und lineare Interpolation vertauscht mit affinen Abbildungen. HSV dagegen ist nicht affin (max, min und ein Winkel): dort läuft der Weg um den Farbkreis statt gerade durch den Würfel.',
     pathsTitle: 'Die Wege durch die Farbräume',
     discTitle: 'HSV-Kegel von oben (Farbwinkel, Sättigung)',
     discLabel: 'Draufsicht auf den HSV-Kegel: der RGB-Weg (gleich dem CMY-Weg) und der HSV-Weg von a nach b',
     cubeTitle: 'RGB-Würfel (Schwarz unten, Weiß oben)',
-    cubeLabel: 'RGB-Würfel als Drahtmodell mit dem RGB-Weg (eine Gerade) und dem HSV-Weg (eine Kurve) von a nach b',
+    cubeLabel:
+      'RGB-Würfel als Drahtmodell mit dem RGB-Weg (eine Gerade) und dem HSV-Weg (eine Kurve) von a nach b',
     legend: 'Weiß umrandet: Weg in RGB = CMY; schwarz umrandet: Weg in HSV; Ringe: die Stelle t.',
     tableCaption: 'Die Farbe bei t = {t}, wie die Umrechnungen sie liefern',
     colSpace: 'Modell',
@@ -35,7 +37,8 @@ export const msg = defineMessages(
     colHsv: 'HSV',
     formulaRgb: 'Lineare Interpolation in RGB (und CMY)',
     formulaHsv: 'Interpolation in HSV (kürzerer Bogen)',
-    greyEnd: 'Ein Ende ist grau (Sättigung 0, Farbton undefiniert): es übernimmt den Farbton des anderen Endes, damit der Weg nicht durch alle Farbtöne läuft.',
+    greyEnd:
+      'Ein Ende ist grau (Sättigung 0, Farbton undefiniert): es übernimmt den Farbton des anderen Endes, damit der Weg nicht durch alle Farbtöne läuft.',
     half: 'Genau 180° auseinander: beide Bögen sind gleich lang; gewählt wird der zu steigendem Farbton.',
     say: 'Bei t = {t}: RGB {rgb}, CMY {cmy}, HSV {hsv}.',
     stepHelp: 'Die Schritte fahren t in Zwanzigsteln von 0 bis 1.',
@@ -64,7 +67,8 @@ export const msg = defineMessages(
     discTitle: 'HSV cone from above (hue angle, saturation)',
     discLabel: 'Top view of the HSV cone: the RGB path (equal to the CMY path) and the HSV path from a to b',
     cubeTitle: 'RGB cube (black at the bottom, white at the top)',
-    cubeLabel: 'Wireframe RGB cube with the RGB path (a straight line) and the HSV path (a curve) from a to b',
+    cubeLabel:
+      'Wireframe RGB cube with the RGB path (a straight line) and the HSV path (a curve) from a to b',
     legend: 'White outline: path in RGB = CMY; black outline: path in HSV; rings: the position t.',
     tableCaption: 'The colour at t = {t}, as the conversions give it',
     colSpace: 'Model',
@@ -73,7 +77,8 @@ export const msg = defineMessages(
     colHsv: 'HSV',
     formulaRgb: 'Linear interpolation in RGB (and CMY)',
     formulaHsv: 'Interpolation in HSV (shorter arc)',
-    greyEnd: 'One end is grey (saturation 0, hue undefined): it takes the other end’s hue so that the path does not sweep through all hues.',
+    greyEnd:
+      'One end is grey (saturation 0, hue undefined): it takes the other end’s hue so that the path does not sweep through all hues.',
     half: 'Exactly 180° apart: both arcs are equally long; the one towards increasing hue is taken.',
     say: 'At t = {t}: RGB {rgb}, CMY {cmy}, HSV {hsv}.',
     stepHelp: 'The steps move t in twentieths from 0 to 1.',

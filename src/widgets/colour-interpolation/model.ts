@@ -85,7 +85,13 @@ export function hueArc(a: RGB, b: RGB): { h0: number; dh: number; greyA: boolean
 }
 
 /** Column colours of a strip `width` pixels wide: column x is t = x / (width − 1), through the core's lerpColor. */
-export function stripColours(out: Float64Array, a: RGB, b: RGB, space: ColorSpace, width: number): Float64Array {
+export function stripColours(
+  out: Float64Array,
+  a: RGB,
+  b: RGB,
+  space: ColorSpace,
+  width: number,
+): Float64Array {
   for (let x = 0; x < width; x++) {
     const c = lerpColor(a, b, width === 1 ? 0 : x / (width - 1), space);
     out[3 * x] = c.r;

@@ -16,7 +16,18 @@ import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { hueArc, params, PRESETS, probe, reduce, SPACES, stripColours, type Action, type Params, type ProbeRow } from './model';
+import {
+  hueArc,
+  params,
+  PRESETS,
+  probe,
+  reduce,
+  SPACES,
+  stripColours,
+  type Action,
+  type Params,
+  type ProbeRow,
+} from './model';
 
 /** Column x of a strip is t = x / (W − 1): W odd puts t = 0.5 exactly on a column. */
 export const STRIP_W = 401;
@@ -48,11 +59,31 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('probe'));
   const stripFbs = SPACES.map(() => new Framebuffer(STRIP_W, STRIP_H));
-  const strips = SPACES.map((s) => h('canvas', { class: 'colour-canvas strip-canvas', width: STRIP_W, height: STRIP_H, role: 'img', 'data-space': s }));
+  const strips = SPACES.map((s) =>
+    h('canvas', {
+      class: 'colour-canvas strip-canvas',
+      width: STRIP_W,
+      height: STRIP_H,
+      role: 'img',
+      'data-space': s,
+    }),
+  );
   const discFb = new Framebuffer(PLOT, PLOT);
   const cubeFb = new Framebuffer(PLOT, PLOT);
-  const disc = h('canvas', { class: 'colour-canvas', width: PLOT, height: PLOT, role: 'img', 'aria-label': msg.t('discLabel') });
-  const cube = h('canvas', { class: 'colour-canvas', width: PLOT, height: PLOT, role: 'img', 'aria-label': msg.t('cubeLabel') });
+  const disc = h('canvas', {
+    class: 'colour-canvas',
+    width: PLOT,
+    height: PLOT,
+    role: 'img',
+    'aria-label': msg.t('discLabel'),
+  });
+  const cube = h('canvas', {
+    class: 'colour-canvas',
+    width: PLOT,
+    height: PLOT,
+    role: 'img',
+    'aria-label': msg.t('cubeLabel'),
+  });
   const cam = new OrbitCamera(-60, 22);
   cam.span = 1.85;
 
@@ -65,8 +96,20 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     update(endsChanged);
   };
 
-  const aField = new HexField(msg.t('start'), p.a, msg.t('hexBad'), (rgb) => dispatch({ type: 'a', rgb }), `${msg.t('start')}: ${msg.t('systemPicker')}`);
-  const bField = new HexField(msg.t('end'), p.b, msg.t('hexBad'), (rgb) => dispatch({ type: 'b', rgb }), `${msg.t('end')}: ${msg.t('systemPicker')}`);
+  const aField = new HexField(
+    msg.t('start'),
+    p.a,
+    msg.t('hexBad'),
+    (rgb) => dispatch({ type: 'a', rgb }),
+    `${msg.t('start')}: ${msg.t('systemPicker')}`,
+  );
+  const bField = new HexField(
+    msg.t('end'),
+    p.b,
+    msg.t('hexBad'),
+    (rgb) => dispatch({ type: 'b', rgb }),
+    `${msg.t('end')}: ${msg.t('systemPicker')}`,
+  );
   const tField = new SliderField(msg.t('probe'), 0, 1, 0.01, p.t, (t) => dispatch({ type: 't', t }));
   const stepper = new Stepper(21, (k) => dispatch({ type: 't', t: k / 20 }), Math.round(p.t * 20));
   const swap = h('button', { type: 'button', class: 'secondary' }, msg.t('swap'));
@@ -96,7 +139,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       h(
         'div',
         { class: 'widget-figure' },
-        ...SPACES.map((s, i) => h('div', { class: 'strip-row' }, h('span', { class: 'strip-name' }, spaceLabel(s)), strips[i] ?? '')),
+        ...SPACES.map((s, i) =>
+          h(
+            'div',
+            { class: 'strip-row' },
+            h('span', { class: 'strip-name' }, spaceLabel(s)),
+            strips[i] ?? '',
+          ),
+        ),
         stepper.el,
         h('p', { class: 'hint' }, msg.t('stepHelp')),
         h('p', { class: 'note' }, msg.t('lecture'), ' ', msg.t('cmyNote')),
@@ -108,7 +158,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           h('figure', {}, cube, h('figcaption', {}, msg.t('cubeTitle'))),
         ),
         h('p', { class: 'hint' }, msg.t('legend')),
-        h('div', { class: 'button-row' }, savePngButton(cube, () => `rgb-cube-paths-${toHex(p.a).slice(1)}-${toHex(p.b).slice(1)}.png`)),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(cube, () => `rgb-cube-paths-${toHex(p.a).slice(1)}-${toHex(p.b).slice(1)}.png`),
+        ),
       ),
       h(
         'div',
@@ -146,7 +200,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       rect(fb, notch - 1, STRIP_H - NOTCH, notch + 2, STRIP_H, fg);
       const c2d = cv.getContext('2d');
       if (c2d !== null) present(c2d, fb);
-      cv.setAttribute('aria-label', msg.t('stripLabel', { a: toHex(p.a), b: toHex(p.b), space: spaceLabel(space), t: fmt(p.t, 2) }));
+      cv.setAttribute(
+        'aria-label',
+        msg.t('stripLabel', { a: toHex(p.a), b: toHex(p.b), space: spaceLabel(space), t: fmt(p.t, 2) }),
+      );
     });
   }
 
@@ -182,18 +239,28 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     out[1] = PLOT / 2 - rad * Math.sin(a);
   }
 
-  function drawPath(fb: Framebuffer, path: Float64Array, toXY: (out: Float64Array, r: number, g: number, b: number) => void, outline: number): void {
+  function drawPath(
+    fb: Framebuffer,
+    path: Float64Array,
+    toXY: (out: Float64Array, r: number, g: number, b: number) => void,
+    outline: number,
+  ): void {
     for (let pass = 0; pass < 2; pass++) {
       for (let k = 0; k < PATH_N; k++) {
         toXY(pA, path[3 * k] ?? 0, path[3 * k + 1] ?? 0, path[3 * k + 2] ?? 0);
         toXY(pB, path[3 * k + 3] ?? 0, path[3 * k + 4] ?? 0, path[3 * k + 5] ?? 0);
-        const c = pass === 0 ? outline : packColor(path[3 * k] ?? 0, path[3 * k + 1] ?? 0, path[3 * k + 2] ?? 0);
+        const c =
+          pass === 0 ? outline : packColor(path[3 * k] ?? 0, path[3 * k + 1] ?? 0, path[3 * k + 2] ?? 0);
         line(fb, pA[0] ?? 0, pA[1] ?? 0, pB[0] ?? 0, pB[1] ?? 0, pass === 0 ? 7 : 3, c);
       }
     }
   }
 
-  function probeMarks(fb: Framebuffer, toXY: (out: Float64Array, r: number, g: number, b: number) => void, rows: ProbeRow[]): void {
+  function probeMarks(
+    fb: Framebuffer,
+    toXY: (out: Float64Array, r: number, g: number, b: number) => void,
+    rows: ProbeRow[],
+  ): void {
     for (const r of rows) {
       if (r.space === 'cmy') continue;
       toXY(pA, r.rgb.r, r.rgb.g, r.rgb.b);
@@ -246,7 +313,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const b = (k >> 2) & 1;
       cubeXY(pA, r, g, b);
       rect(cubeFb, (pA[0] ?? 0) - 5, (pA[1] ?? 0) - 5, (pA[0] ?? 0) + 6, (pA[1] ?? 0) + 6, fg);
-      rect(cubeFb, (pA[0] ?? 0) - 4, (pA[1] ?? 0) - 4, (pA[0] ?? 0) + 5, (pA[1] ?? 0) + 5, packColor(r, g, b));
+      rect(
+        cubeFb,
+        (pA[0] ?? 0) - 4,
+        (pA[1] ?? 0) - 4,
+        (pA[0] ?? 0) + 5,
+        (pA[1] ?? 0) + 5,
+        packColor(r, g, b),
+      );
     }
     drawPath(cubeFb, pathRgb, cubeXY, WHITE);
     drawPath(cubeFb, pathHsv, cubeXY, BLACK);

@@ -39,7 +39,12 @@ export interface Region {
 export function regions(p: Params, mode: Mode): Region[] {
   return MASKS.map((mask) => {
     const rgb = regionColour(p, mode, mask);
-    return { mask, rgb, rgb8: [Math.round(rgb.r * 255), Math.round(rgb.g * 255), Math.round(rgb.b * 255)], hex: toHex(rgb) };
+    return {
+      mask,
+      rgb,
+      rgb8: [Math.round(rgb.r * 255), Math.round(rgb.g * 255), Math.round(rgb.b * 255)],
+      hex: toHex(rgb),
+    };
   });
 }
 

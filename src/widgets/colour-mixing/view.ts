@@ -12,7 +12,17 @@ import { savePngButton } from '../kit/savepng';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { discLayout, maskAt, params, regionColour, regionPoints, regions, type Mode, type Params, type Region } from './model';
+import {
+  discLayout,
+  maskAt,
+  params,
+  regionColour,
+  regionPoints,
+  regions,
+  type Mode,
+  type Params,
+  type Region,
+} from './model';
 
 const SIZE = 300;
 // One palette entry per mask (0 = background), rebuilt on every change; the pixel loop only looks up.
@@ -39,8 +49,22 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const live = new LiveRegion(msg.t('colName'));
   const fbs = { additive: new Framebuffer(SIZE, SIZE), subtractive: new Framebuffer(SIZE, SIZE) };
   const canvases = {
-    additive: h('canvas', { class: 'colour-canvas mix-canvas', width: SIZE, height: SIZE, role: 'img', 'aria-label': msg.t('addLabel'), 'data-mode': 'additive' }),
-    subtractive: h('canvas', { class: 'colour-canvas mix-canvas', width: SIZE, height: SIZE, role: 'img', 'aria-label': msg.t('subLabel'), 'data-mode': 'subtractive' }),
+    additive: h('canvas', {
+      class: 'colour-canvas mix-canvas',
+      width: SIZE,
+      height: SIZE,
+      role: 'img',
+      'aria-label': msg.t('addLabel'),
+      'data-mode': 'additive',
+    }),
+    subtractive: h('canvas', {
+      class: 'colour-canvas mix-canvas',
+      width: SIZE,
+      height: SIZE,
+      role: 'img',
+      'aria-label': msg.t('subLabel'),
+      'data-mode': 'subtractive',
+    }),
   };
   const under = h('p', { class: 'live mix-under', 'aria-live': 'polite' });
 
@@ -52,7 +76,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     controls.set(p);
     draw();
   };
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) => set({ [key]: Number(value) }));
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => set({ [key]: Number(value) }),
+  );
   const full = h('button', { type: 'button', class: 'secondary' }, msg.t('presetFull'));
   full.addEventListener('click', () => set({ lr: 1, lg: 1, lb: 1, ic: 1, im: 1, iy: 1 }));
   const half = h('button', { type: 'button', class: 'secondary' }, msg.t('presetHalf'));
@@ -87,8 +116,17 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         ),
         under,
         h('p', { class: 'hint' }, msg.t('dragHelp')),
-        h('div', { class: 'colour-figure-grid' }, h('div', {}, fAdd.el, h('p', { class: 'note' }, msg.t('explainAdd'))), h('div', {}, fSub.el, h('p', { class: 'note' }, msg.t('explainSub')))),
-        h('div', { class: 'button-row' }, savePngButton(canvases.subtractive, () => 'subtractive-mixing.png')),
+        h(
+          'div',
+          { class: 'colour-figure-grid' },
+          h('div', {}, fAdd.el, h('p', { class: 'note' }, msg.t('explainAdd'))),
+          h('div', {}, fSub.el, h('p', { class: 'note' }, msg.t('explainSub'))),
+        ),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(canvases.subtractive, () => 'subtractive-mixing.png'),
+        ),
       ),
       h(
         'div',
@@ -148,8 +186,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       tables.additive.render(ra);
       tables.subtractive.render(rs);
       const n = (v: number): string => fmt(v, 2);
-      fAdd.set(`\\text{RGB}_{R+G+B}=(${n(p.lr)},\\,0,\\,0)+(0,\\,${n(p.lg)},\\,0)+(0,\\,0,\\,${n(p.lb)})=(${n(p.lr)},\\,${n(p.lg)},\\,${n(p.lb)})`);
-      fSub.set(`\\text{RGB}_{C+M+Y}=(1,1,1)-(${n(p.ic)},\\,${n(p.im)},\\,${n(p.iy)})=(${n(1 - p.ic)},\\,${n(1 - p.im)},\\,${n(1 - p.iy)})`);
+      fAdd.set(
+        `\\text{RGB}_{R+G+B}=(${n(p.lr)},\\,0,\\,0)+(0,\\,${n(p.lg)},\\,0)+(0,\\,0,\\,${n(p.lb)})=(${n(p.lr)},\\,${n(p.lg)},\\,${n(p.lb)})`,
+      );
+      fSub.set(
+        `\\text{RGB}_{C+M+Y}=(1,1,1)-(${n(p.ic)},\\,${n(p.im)},\\,${n(p.iy)})=(${n(1 - p.ic)},\\,${n(1 - p.im)},\\,${n(1 - p.iy)})`,
+      );
       const all = (r: Region[]): string => {
         const last = r[r.length - 1];
         return last === undefined ? '' : `${resultName(last)} (${last.rgb8.join(', ')})`;
@@ -168,13 +210,21 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     };
     const read = (x: number, y: number): void => {
       const m = maskAt(discLayout(SIZE, p.spread), x, y);
-      const c = m === 0 ? (mode === 'additive' ? { r: 0, g: 0, b: 0 } : { r: 1, g: 1, b: 1 }) : regionColour(p, mode, m);
+      const c =
+        m === 0
+          ? mode === 'additive'
+            ? { r: 0, g: 0, b: 0 }
+            : { r: 1, g: 1, b: 1 }
+          : regionColour(p, mode, m);
       const reg = regions(p, mode).find((r) => r.mask === m);
       const rgb8 = reg?.rgb8 ?? [Math.round(c.r * 255), Math.round(c.g * 255), Math.round(c.b * 255)];
       under.textContent = msg.t('under', {
         mode: msg.t(mode === 'additive' ? 'modeAdd' : 'modeSub'),
         region: m === 0 ? msg.t('none') : regionName(mode, m),
-        r: rgb8[0], g: rgb8[1], b: rgb8[2], hex: reg?.hex ?? (mode === 'additive' ? '#000000' : '#ffffff'),
+        r: rgb8[0],
+        g: rgb8[1],
+        b: rgb8[2],
+        hex: reg?.hex ?? (mode === 'additive' ? '#000000' : '#ffffff'),
       });
     };
     cv.addEventListener('pointerdown', (e) => {

@@ -4,7 +4,8 @@ import { defineMessages } from '../../services/i18n';
 export const msg = defineMessages(
   {
     colour: 'Farbe',
-    wheelLabel: 'Farbkreis (Farbton h) mit S-V-Quadrat (Sättigung nach rechts, Hellwert nach oben) für h = {h}°',
+    wheelLabel:
+      'Farbkreis (Farbton h) mit S-V-Quadrat (Sättigung nach rechts, Hellwert nach oben) für h = {h}°',
     wheelHelp:
       'Auf dem Ring ziehen ändert nur den Farbton, im Quadrat Sättigung (nach rechts) und Hellwert (nach oben). Mit der Tastatur: die beiden runden Griffe fokussieren und die Pfeiltasten nutzen (mit Umschalt in großen Schritten).',
     hueHandle: 'Farbton {h}°; Pfeiltasten drehen',

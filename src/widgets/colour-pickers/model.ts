@@ -38,7 +38,17 @@ export const params = {
 export type Params = ParamValues<typeof params>;
 
 /** The lecture's examples (and the other corners of the RGB cube), as HSV: black and white with any hue. */
-export const EXAMPLES = ['black', 'white', 'red', 'green', 'blue', 'yellow', 'cyan', 'magenta', 'grey'] as const;
+export const EXAMPLES = [
+  'black',
+  'white',
+  'red',
+  'green',
+  'blue',
+  'yellow',
+  'cyan',
+  'magenta',
+  'grey',
+] as const;
 export type Example = (typeof EXAMPLES)[number];
 
 export interface State {
@@ -100,7 +110,14 @@ export function reduce(s: State, a: Action): State {
     case 'cmyk':
       return fromRgb(
         s,
-        cmyToRgb(cmykToCmy({ c: clamp01(a.cmyk.c), m: clamp01(a.cmyk.m), y: clamp01(a.cmyk.y), k: clamp01(a.cmyk.k) })),
+        cmyToRgb(
+          cmykToCmy({
+            c: clamp01(a.cmyk.c),
+            m: clamp01(a.cmyk.m),
+            y: clamp01(a.cmyk.y),
+            k: clamp01(a.cmyk.k),
+          }),
+        ),
       );
     case 'hsv':
       return fromHsv({ h: a.h ?? s.hsv.h, s: a.s ?? s.hsv.s, v: a.v ?? s.hsv.v });

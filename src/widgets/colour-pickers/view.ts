@@ -3,7 +3,17 @@ import { fmt } from '../../services/i18n';
 import { rgbToHsvSteps, type HSV } from '../../core';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
-import { drawWheel, huePoint, hueAtPoint, marker, svAtPoint, svPoint, wheelLayout, wheelPart, cssPixel } from '../../render/colourpics';
+import {
+  drawWheel,
+  huePoint,
+  hueAtPoint,
+  marker,
+  svAtPoint,
+  svPoint,
+  wheelLayout,
+  wheelPart,
+  cssPixel,
+} from '../../render/colourpics';
 import { h } from '../kit/dom';
 import { SliderField } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
@@ -47,7 +57,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const layout = wheelLayout(SIZE);
   const fb = new Framebuffer(SIZE, SIZE);
   const canvas = h('canvas', {
-    class: 'wheel-canvas', width: SIZE, height: SIZE, role: 'img', 'aria-label': msg.t('wheelLabel', { h: 0 }),
+    class: 'wheel-canvas',
+    width: SIZE,
+    height: SIZE,
+    role: 'img',
+    'aria-label': msg.t('wheelLabel', { h: 0 }),
   });
   const helpId = `wheel-help-${Math.random().toString(36).slice(2, 8)}`;
   const hueHandle = h('button', { type: 'button', class: 'wheel-handle', 'aria-describedby': helpId });
@@ -66,16 +80,40 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   // RGB: 8-bit sliders, 0–1 fields and hex.
   const ch = ['r', 'g', 'b'] as const;
-  const rgb8 = ch.map((c) => new SliderField(msg.t(`${c}8`), 0, 255, 1, 0, (v) => dispatch({ type: 'channel', channel: c, value: v / 255 })));
-  const rgb1 = ch.map((c) => new SliderField(msg.t(`${c}1`), 0, 1, 0.001, 0, (v) => dispatch({ type: 'channel', channel: c, value: v })));
-  const hex = new HexField(msg.t('hex'), state.rgb, msg.t('hexBad'), (rgb) => dispatch({ type: 'rgb', rgb }), msg.t('systemPicker'));
+  const rgb8 = ch.map(
+    (c) =>
+      new SliderField(msg.t(`${c}8`), 0, 255, 1, 0, (v) =>
+        dispatch({ type: 'channel', channel: c, value: v / 255 }),
+      ),
+  );
+  const rgb1 = ch.map(
+    (c) =>
+      new SliderField(msg.t(`${c}1`), 0, 1, 0.001, 0, (v) =>
+        dispatch({ type: 'channel', channel: c, value: v }),
+      ),
+  );
+  const hex = new HexField(
+    msg.t('hex'),
+    state.rgb,
+    msg.t('hexBad'),
+    (rgb) => dispatch({ type: 'rgb', rgb }),
+    msg.t('systemPicker'),
+  );
   const cmyF = (['c', 'm', 'y'] as const).map(
-    (k) => new SliderField(msg.t(k === 'c' ? 'cC' : k === 'm' ? 'cM' : 'cY'), 0, 1, 0.001, 0, (v) => dispatch({ type: 'cmy', cmy: { ...derive(state).cmy, [k]: v } })),
+    (k) =>
+      new SliderField(msg.t(k === 'c' ? 'cC' : k === 'm' ? 'cM' : 'cY'), 0, 1, 0.001, 0, (v) =>
+        dispatch({ type: 'cmy', cmy: { ...derive(state).cmy, [k]: v } }),
+      ),
   );
   const cmykF = (['c', 'm', 'y', 'k'] as const).map(
     (k) =>
-      new SliderField(msg.t(k === 'c' ? 'kC' : k === 'm' ? 'kM' : k === 'y' ? 'kY' : 'kK'), 0, 1, 0.001, 0, (v) =>
-        dispatch({ type: 'cmyk', cmyk: { ...derive(state).cmyk, [k]: v } }),
+      new SliderField(
+        msg.t(k === 'c' ? 'kC' : k === 'm' ? 'kM' : k === 'y' ? 'kY' : 'kK'),
+        0,
+        1,
+        0.001,
+        0,
+        (v) => dispatch({ type: 'cmyk', cmyk: { ...derive(state).cmyk, [k]: v } }),
       ),
   );
   const hsvF = [
@@ -110,19 +148,47 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h('p', { class: 'hint', id: helpId }, msg.t('wheelHelp')),
         h('div', { class: 'button-row', role: 'group', 'aria-label': msg.t('examples') }, ...exampleButtons),
         greyNote,
-        h('div', { class: 'button-row' }, savePngButton(canvas, () => `hsv-wheel-${derive(state).hex.slice(1)}.png`)),
-        panel(msg.t('formulas'), h('h4', {}, msg.t('fRgbCmy')), fCmy.el, h('h4', {}, msg.t('fCmyk')), fCmyk.el, h('h4', {}, msg.t('fPrint')), fPrint.el, h('h4', {}, msg.t('fHsv')), fHsv.el),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(canvas, () => `hsv-wheel-${derive(state).hex.slice(1)}.png`),
+        ),
+        panel(
+          msg.t('formulas'),
+          h('h4', {}, msg.t('fRgbCmy')),
+          fCmy.el,
+          h('h4', {}, msg.t('fCmyk')),
+          fCmyk.el,
+          h('h4', {}, msg.t('fPrint')),
+          fPrint.el,
+          h('h4', {}, msg.t('fHsv')),
+          fHsv.el,
+        ),
       ),
       h(
         'div',
         { class: 'widget-side' },
-        panel(msg.t('rgbPanel'), h('div', { class: 'controls' }, ...rgb8.map((f) => f.el), ...rgb1.map((f) => f.el), hex.el)),
+        panel(
+          msg.t('rgbPanel'),
+          h('div', { class: 'controls' }, ...rgb8.map((f) => f.el), ...rgb1.map((f) => f.el), hex.el),
+        ),
         panel(msg.t('hsvPanel'), h('div', { class: 'controls' }, ...hsvF.map((f) => f.el))),
         panel(msg.t('cmyPanel'), h('div', { class: 'controls' }, ...cmyF.map((f) => f.el))),
         panel(msg.t('cmykPanel'), h('div', { class: 'controls' }, ...cmykF.map((f) => f.el))),
         panel(
           msg.t('printPanel'),
-          h('dl', { class: 'facts' }, h('dt', {}, 'C′'), printCells[0] ?? '', h('dt', {}, 'M′'), printCells[1] ?? '', h('dt', {}, 'Y′'), printCells[2] ?? '', h('dt', {}, 'K'), printCells[3] ?? ''),
+          h(
+            'dl',
+            { class: 'facts' },
+            h('dt', {}, 'C′'),
+            printCells[0] ?? '',
+            h('dt', {}, 'M′'),
+            printCells[1] ?? '',
+            h('dt', {}, 'Y′'),
+            printCells[2] ?? '',
+            h('dt', {}, 'K'),
+            printCells[3] ?? '',
+          ),
           h('p', { class: 'note' }, msg.t('printNote')),
         ),
         watchOut(msg.t('watchCmyk')),
@@ -166,7 +232,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   wrap.addEventListener('pointercancel', endDrag);
 
   const keyStep = (e: KeyboardEvent, f: (dx: number, dy: number) => void): void => {
-    const dirs: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const dirs: Record<string, [number, number]> = {
+      ArrowLeft: [-1, 0],
+      ArrowRight: [1, 0],
+      ArrowUp: [0, 1],
+      ArrowDown: [0, -1],
+    };
     const d = Object.hasOwn(dirs, e.key) ? dirs[e.key] : undefined;
     if (d === undefined) return;
     e.preventDefault();
@@ -179,7 +250,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   );
   svHandle.addEventListener('keydown', (e) =>
     keyStep(e, (dx, dy) =>
-      dispatch({ type: 'hsv', s: Math.round(state.hsv.s * 100 + dx) / 100, v: Math.round(state.hsv.v * 100 + dy) / 100 }),
+      dispatch({
+        type: 'hsv',
+        s: Math.round(state.hsv.s * 100 + dx) / 100,
+        v: Math.round(state.hsv.v * 100 + dy) / 100,
+      }),
     ),
   );
 
@@ -248,11 +323,24 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       `\\begin{aligned}&\\max=${n(st.max)},\\;\\min=${n(st.min)},\\;\\Delta=\\max-\\min=${n(st.delta)}\\\\ &${hueTex}\\\\ &s=${d.black ? `0\\;(\\max=0)` : `\\tfrac{\\Delta}{\\max}=${n(st.s)}`},\\;v=\\max=${n(st.v)}\\end{aligned}`,
     );
     greyNote.hidden = !d.grey;
-    greyNote.textContent = d.grey ? `${msg.t('greyNote', { h: fmt(state.hsv.h, 1) })}${d.black ? ` ${msg.t('blackNote')}` : ''}` : '';
+    greyNote.textContent = d.grey
+      ? `${msg.t('greyNote', { h: fmt(state.hsv.h, 1) })}${d.black ? ` ${msg.t('blackNote')}` : ''}`
+      : '';
     const say = msg.t('say', {
-      hex: d.hex, r: d.rgb8[0], g: d.rgb8[1], b: d.rgb8[2],
-      h: d.grey ? msg.t('hueUndef') : fmt(d.coreHsv.h, 1), s: pct(d.coreHsv.s), v: pct(d.coreHsv.v),
-      c: fmt(d.cmy.c), m: fmt(d.cmy.m), y: fmt(d.cmy.y), kc: fmt(d.cmyk.c), km: fmt(d.cmyk.m), ky: fmt(d.cmyk.y), kk: fmt(d.cmyk.k),
+      hex: d.hex,
+      r: d.rgb8[0],
+      g: d.rgb8[1],
+      b: d.rgb8[2],
+      h: d.grey ? msg.t('hueUndef') : fmt(d.coreHsv.h, 1),
+      s: pct(d.coreHsv.s),
+      v: pct(d.coreHsv.v),
+      c: fmt(d.cmy.c),
+      m: fmt(d.cmy.m),
+      y: fmt(d.cmy.y),
+      kc: fmt(d.cmyk.c),
+      km: fmt(d.cmyk.m),
+      ky: fmt(d.cmyk.y),
+      kk: fmt(d.cmyk.k),
     });
     live.say(d.grey ? `${say} ${msg.t('sayGrey')}` : say);
     drawPicture();

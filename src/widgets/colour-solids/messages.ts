@@ -11,14 +11,17 @@ export const msg = defineMessages(
     cut: 'Beim Hellwert der Farbe aufschneiden',
     cubeTitle: 'RGB-Würfel: (R, G, B) sind die Koordinaten',
     coneTitle: 'HSV-Sechseckkegel: Höhe V, Winkel H, Abstand von der Achse S·V',
-    cubeLabel: 'RGB-Würfel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei ({r}, {g}, {b}){hidden}',
-    coneLabel: 'HSV-Kegel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei Höhe {v}, Winkel {h}°, Radius {rho}{hidden}',
+    cubeLabel:
+      'RGB-Würfel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei ({r}, {g}, {b}){hidden}',
+    coneLabel:
+      'HSV-Kegel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei Höhe {v}, Winkel {h}°, Radius {rho}{hidden}',
     cutText: ', aufgeschnitten beim Hellwert {v}',
     hiddenText: '; die Markierung liegt gerade auf der abgewandten Seite',
     help: 'Ziehen dreht beide Körper gemeinsam; mit der Tastatur ein Bild fokussieren und die Pfeiltasten nutzen (mit Umschalt 15°).',
     cutNote:
       'Aufgeschnitten zeigen beide Körper nur die Farben mit Hellwert ≤ V der gewählten Farbe. Im Würfel ist das der kleinere Würfel [0, V]³, denn V = max(R, G, B): die Farbe liegt auf seiner Oberfläche. Im Kegel ist die Schnittfläche das Sechseck aller Farbtöne und Sättigungen zu diesem V, mit der Farbe darauf.',
-    greyNote: 'Grautöne liegen im Würfel auf der Diagonale von Schwarz nach Weiß und im Kegel auf der Achse: dort hat der Winkel (Farbton) keine Bedeutung.',
+    greyNote:
+      'Grautöne liegen im Würfel auf der Diagonale von Schwarz nach Weiß und im Kegel auf der Achse: dort hat der Winkel (Farbton) keine Bedeutung.',
     say: 'Farbe {hex}: im Würfel bei ({r}, {g}, {b}); im Kegel bei Höhe V = {v}, Winkel H = {h}°, Abstand S·V = {rho}.',
     presetView: 'Ansicht',
     viewFront: 'Schräg von oben',
@@ -36,14 +39,17 @@ export const msg = defineMessages(
     cut: 'Cut open at the colour’s value',
     cubeTitle: 'RGB cube: (R, G, B) are the coordinates',
     coneTitle: 'HSV hexcone: height V, angle H, distance from the axis S·V',
-    cubeLabel: 'RGB cube{cut}, turned by {yaw}° and tilted by {pitch}°, the colour {hex} marked at ({r}, {g}, {b}){hidden}',
-    coneLabel: 'HSV cone{cut}, turned by {yaw}° and tilted by {pitch}°, the colour {hex} marked at height {v}, angle {h}°, radius {rho}{hidden}',
+    cubeLabel:
+      'RGB cube{cut}, turned by {yaw}° and tilted by {pitch}°, the colour {hex} marked at ({r}, {g}, {b}){hidden}',
+    coneLabel:
+      'HSV cone{cut}, turned by {yaw}° and tilted by {pitch}°, the colour {hex} marked at height {v}, angle {h}°, radius {rho}{hidden}',
     cutText: ', cut open at value {v}',
     hiddenText: '; the mark is on the far side just now',
     help: 'Dragging turns both solids together; with the keyboard, focus a picture and use the arrow keys (with Shift 15°).',
     cutNote:
       'Cut open, both solids show only the colours with value ≤ V of the chosen colour. In the cube that is the smaller cube [0, V]³, since V = max(R, G, B): the colour lies on its surface. In the cone the cut face is the hexagon of all hues and saturations at this V, with the colour on it.',
-    greyNote: 'Greys lie on the cube’s diagonal from black to white and on the cone’s axis: there the angle (the hue) means nothing.',
+    greyNote:
+      'Greys lie on the cube’s diagonal from black to white and on the cone’s axis: there the angle (the hue) means nothing.',
     say: 'Colour {hex}: in the cube at ({r}, {g}, {b}); in the cone at height V = {v}, angle H = {h}°, distance S·V = {rho}.',
     presetView: 'View',
     viewFront: 'Obliquely from above',

@@ -11,11 +11,14 @@ export const params = {
 } as const;
 export type Params = ParamValues<typeof params>;
 
-export type Action = { type: 'colour'; rgb: RGB } | { type: 'rotate'; dyaw: number; dpitch: number } | { type: 'set'; patch: Partial<Params> };
+export type Action =
+  | { type: 'colour'; rgb: RGB }
+  | { type: 'rotate'; dyaw: number; dpitch: number }
+  | { type: 'set'; patch: Partial<Params> };
 
 function wrapYaw(y: number): number {
   // Keep the angle in [−180, 180] so the slider and the link stay in range while a drag goes round and round.
-  let a = ((y + 180) % 360 + 360) % 360 - 180;
+  let a = ((((y + 180) % 360) + 360) % 360) - 180;
   if (a === -180 && y > 0) a = 180;
   return a;
 }
@@ -32,7 +35,12 @@ export function reduce(p: Params, a: Action): Params {
       };
     case 'set': {
       const next = { ...p, ...a.patch };
-      return { ...next, yaw: params.yaw.coerce(next.yaw), pitch: params.pitch.coerce(next.pitch), cut: next.cut === true };
+      return {
+        ...next,
+        yaw: params.yaw.coerce(next.yaw),
+        pitch: params.pitch.coerce(next.pitch),
+        cut: next.cut === true,
+      };
     }
   }
 }

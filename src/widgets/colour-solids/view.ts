@@ -37,7 +37,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const cubeFb = new Framebuffer(SIZE, SIZE);
   const coneFb = new Framebuffer(SIZE, SIZE);
   const mk = (kind: string): HTMLCanvasElement =>
-    h('canvas', { class: 'colour-canvas solid-canvas', width: SIZE, height: SIZE, role: 'img', tabindex: 0, 'aria-describedby': helpId, 'data-solid': kind });
+    h('canvas', {
+      class: 'colour-canvas solid-canvas',
+      width: SIZE,
+      height: SIZE,
+      role: 'img',
+      tabindex: 0,
+      'aria-describedby': helpId,
+      'data-solid': kind,
+    });
   const cubeCv = mk('cube');
   const coneCv = mk('cone');
   const cubeCam = new OrbitCamera();
@@ -54,15 +62,26 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     hex.set(p.c);
     controls.set(p);
     // Drags fire faster than frames: draw once per frame.
-    if (frame === 0) frame = requestAnimationFrame(() => {
-      frame = 0;
-      draw();
-    });
+    if (frame === 0)
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        draw();
+      });
   };
 
-  const hex = new HexField(msg.t('colour'), p.c, msg.t('hexBad'), (rgb) => dispatch({ type: 'colour', rgb }), msg.t('systemPicker'));
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    dispatch({ type: 'set', patch: { [key]: key === 'cut' ? value === true : Number(value) } }),
+  const hex = new HexField(
+    msg.t('colour'),
+    p.c,
+    msg.t('hexBad'),
+    (rgb) => dispatch({ type: 'colour', rgb }),
+    msg.t('systemPicker'),
+  );
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) =>
+      dispatch({ type: 'set', patch: { [key]: key === 'cut' ? value === true : Number(value) } }),
   );
   const viewButtons = VIEWS.map((v) => {
     const b = h('button', { type: 'button', class: 'secondary' }, msg.t(v.id));
@@ -87,7 +106,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         ),
         h('p', { class: 'hint', id: helpId }, msg.t('help')),
         formula.el,
-        h('div', { class: 'button-row' }, savePngButton(coneCv, () => `hsv-cone-${toHex(p.c).slice(1)}.png`)),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(coneCv, () => `hsv-cone-${toHex(p.c).slice(1)}.png`),
+        ),
       ),
       h(
         'div',
@@ -104,7 +127,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   );
 
   /** Marks world point (x, y, z) of a solid; a mark on the far side is drawn as a thin grey ring. */
-  function mark(fb: Framebuffer, cam: OrbitCamera, cx: number, cy: number, cz: number, x: number, y: number, z: number): boolean {
+  function mark(
+    fb: Framebuffer,
+    cam: OrbitCamera,
+    cx: number,
+    cy: number,
+    cz: number,
+    x: number,
+    y: number,
+    z: number,
+  ): boolean {
     project(proj, cam, cx, cy, cz, x, y, z, SIZE, SIZE);
     const px = proj[0] ?? 0;
     const py = proj[1] ?? 0;
@@ -122,7 +154,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     return visible;
   }
 
-  function label(cv: HTMLCanvasElement, cam: OrbitCamera, cx: number, cy: number, cz: number, items: readonly (readonly [string, number, number, number])[]): void {
+  function label(
+    cv: HTMLCanvasElement,
+    cam: OrbitCamera,
+    cx: number,
+    cy: number,
+    cz: number,
+    items: readonly (readonly [string, number, number, number])[],
+  ): void {
     const c2d = cv.getContext('2d');
     if (c2d === null) return;
     c2d.font = '600 13px system-ui, sans-serif';
@@ -153,27 +192,60 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     if (c2 !== null) present(c2, coneFb);
     // Corner names just outside the solids (thin text labels over the rendered picture).
     label(cubeCv, cubeCam, 0.5, 0.5, 0.5, [
-      ['R', 1.18, -0.08, -0.08], ['G', -0.08, 1.18, -0.08], ['B', -0.08, -0.08, 1.18],
+      ['R', 1.18, -0.08, -0.08],
+      ['G', -0.08, 1.18, -0.08],
+      ['B', -0.08, -0.08, 1.18],
     ]);
     label(coneCv, coneCam, 0, 0, 0.5, [
-      ['0°', 1.2, 0, 1], ['120°', -0.6, 1.04, 1], ['240°', -0.6, -1.04, 1], [msg.t('k'), 0, 0, -0.14],
+      ['0°', 1.2, 0, 1],
+      ['120°', -0.6, 1.04, 1],
+      ['240°', -0.6, -1.04, 1],
+      [msg.t('k'), 0, 0, -0.14],
     ]);
     const hexText = toHex(p.c);
     const n = (v: number): string => fmt(v, 3);
     const cutText = p.cut ? msg.t('cutText', { v: n(pl.cutAt) }) : '';
-    cubeCv.setAttribute('aria-label', msg.t('cubeLabel', {
-      cut: cutText, yaw: fmt(p.yaw, 0), pitch: fmt(p.pitch, 0), hex: hexText, r: n(p.c.r), g: n(p.c.g), b: n(p.c.b),
-      hidden: cubeVisible ? '' : msg.t('hiddenText'),
-    }));
-    coneCv.setAttribute('aria-label', msg.t('coneLabel', {
-      cut: cutText, yaw: fmt(p.yaw, 0), pitch: fmt(p.pitch, 0), hex: hexText, v: n(pl.hsv.v), h: fmt(pl.hsv.h, 1), rho: n(pl.coneRadius),
-      hidden: coneVisible ? '' : msg.t('hiddenText'),
-    }));
+    cubeCv.setAttribute(
+      'aria-label',
+      msg.t('cubeLabel', {
+        cut: cutText,
+        yaw: fmt(p.yaw, 0),
+        pitch: fmt(p.pitch, 0),
+        hex: hexText,
+        r: n(p.c.r),
+        g: n(p.c.g),
+        b: n(p.c.b),
+        hidden: cubeVisible ? '' : msg.t('hiddenText'),
+      }),
+    );
+    coneCv.setAttribute(
+      'aria-label',
+      msg.t('coneLabel', {
+        cut: cutText,
+        yaw: fmt(p.yaw, 0),
+        pitch: fmt(p.pitch, 0),
+        hex: hexText,
+        v: n(pl.hsv.v),
+        h: fmt(pl.hsv.h, 1),
+        rho: n(pl.coneRadius),
+        hidden: coneVisible ? '' : msg.t('hiddenText'),
+      }),
+    );
     const t = (v: number): string => texNum(v, 3);
     formula.set(
       `\\begin{gathered}p_{\\text{cube}}=(R,G,B)=(${t(p.c.r)},\\,${t(p.c.g)},\\,${t(p.c.b)})\\\\ p_{\\text{cone}}:\\;V=${t(pl.hsv.v)},\\;H=${t(pl.hsv.h)}^\\circ,\\;S\\cdot V=${t(pl.hsv.s)}\\cdot${t(pl.hsv.v)}=${t(pl.coneRadius)}\\end{gathered}`,
     );
-    live.say(msg.t('say', { hex: hexText, r: n(p.c.r), g: n(p.c.g), b: n(p.c.b), v: n(pl.hsv.v), h: fmt(pl.hsv.h, 1), rho: n(pl.coneRadius) }));
+    live.say(
+      msg.t('say', {
+        hex: hexText,
+        r: n(p.c.r),
+        g: n(p.c.g),
+        b: n(p.c.b),
+        v: n(pl.hsv.v),
+        h: fmt(pl.hsv.h, 1),
+        rho: n(pl.coneRadius),
+      }),
+    );
   }
 
   // Drag to rotate (pointer events: mouse, touch, pen); arrow keys on a focused picture.
@@ -198,7 +270,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     cv.addEventListener('pointercancel', end);
     cv.addEventListener('keydown', (e) => {
       const k = e.shiftKey ? 15 : 5;
-      const d: Record<string, [number, number]> = { ArrowLeft: [k, 0], ArrowRight: [-k, 0], ArrowUp: [0, k], ArrowDown: [0, -k] };
+      const d: Record<string, [number, number]> = {
+        ArrowLeft: [k, 0],
+        ArrowRight: [-k, 0],
+        ArrowUp: [0, k],
+        ArrowDown: [0, -k],
+      };
       const m = Object.hasOwn(d, e.key) ? d[e.key] : undefined;
       if (m === undefined) return;
       e.preventDefault();
@@ -213,7 +290,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   return {
     // Presenter steps turn the solids by 15°.
     step: (d) => dispatch({ type: 'rotate', dyaw: 15 * d, dpitch: 0 }),
-    reset: () => dispatch({ type: 'set', patch: { yaw: params.yaw.default, pitch: params.pitch.default, c: parseHex('#e07b39') } }),
+    reset: () =>
+      dispatch({
+        type: 'set',
+        patch: { yaw: params.yaw.default, pitch: params.pitch.default, c: parseHex('#e07b39') },
+      }),
     destroy: () => {
       if (frame !== 0) cancelAnimationFrame(frame);
       window.removeEventListener('cgc-theme', onTheme);

@@ -85,7 +85,12 @@ export function lightDir(p: Params): { x: number; y: number; z: number } {
  * The difference image of two colour buffers: |a − b| per channel, amplified by `gain`, into `out` (opaque);
  * returns the largest channel difference and the number of pixels that differ at all.
  */
-export function diffImage(a: Uint8ClampedArray, b: Uint8ClampedArray, out: Uint8ClampedArray, gain = 4): { max: number; differing: number } {
+export function diffImage(
+  a: Uint8ClampedArray,
+  b: Uint8ClampedArray,
+  out: Uint8ClampedArray,
+  gain = 4,
+): { max: number; differing: number } {
   let max = 0;
   let differing = 0;
   for (let i = 0; i < a.length; i += 4) {

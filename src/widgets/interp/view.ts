@@ -1,5 +1,12 @@
 // The "flat vs Gouraud vs Phong shading" widget: one mesh in three views, normals drawn, a difference image on demand.
-import { faceNormals, normalSegments, renderMesh, type Mesh, type MeshMaterial, type ShadingMode } from '../../render/meshshade';
+import {
+  faceNormals,
+  normalSegments,
+  renderMesh,
+  type Mesh,
+  type MeshMaterial,
+  type ShadingMode,
+} from '../../render/meshshade';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { LiveRegion } from '../kit/live';
@@ -8,7 +15,16 @@ import { brightestPixel, SphereFigure } from '../kit/spherefigure';
 import { setAttrs, svg } from '../kit/svg';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { buildMesh, diffImage, lightDir, params, reduce, type Action, type MeshKind, type Params } from './model';
+import {
+  buildMesh,
+  diffImage,
+  lightDir,
+  params,
+  reduce,
+  type Action,
+  type MeshKind,
+  type Params,
+} from './model';
 
 const SIZE = 220;
 const MODES: readonly ShadingMode[] = ['flat', 'gouraud', 'phong'];
@@ -26,7 +42,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let p: Params = { ...ctx.values };
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('diff'));
-  const figures = MODES.map((m) => new SphereFigure(SIZE, msg.t(m), `${msg.t(m)}: ${msg.t(NOTE_KEY[m])}`, `is-${m}`));
+  const figures = MODES.map(
+    (m) => new SphereFigure(SIZE, msg.t(m), `${msg.t(m)}: ${msg.t(NOTE_KEY[m])}`, `is-${m}`),
+  );
   const normalPaths = figures.map((f) => {
     const path = svg('path', { class: 'is-normals' });
     f.overlay.append(path);
@@ -44,7 +62,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     params,
     (k) => msg.t(k as Parameters<typeof msg.t>[0]),
     p,
-    (key, value) => dispatch({ type: 'set', p: { [key]: typeof value === 'string' || typeof value === 'boolean' ? value : Number(value) } }),
+    (key, value) =>
+      dispatch({
+        type: 'set',
+        p: { [key]: typeof value === 'string' || typeof value === 'boolean' ? value : Number(value) },
+      }),
     (key, c) => (key === 'mesh' ? msg.t(`m_${c as MeshKind}`) : msg.t(`d_${c as Params['diff']}`)),
   );
   const presetBtn = h('button', { type: 'button' }, msg.t('preset'));
@@ -66,7 +88,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h('div', { class: 'button-row' }, presetBtn, resetBtn),
         h('p', { class: 'note' }, msg.t('presetNote')),
       ),
-      h('div', { class: 'widget-side' }, controls.el, h('p', { class: 'note' }, msg.t('lecture')), h('p', { class: 'note' }, msg.t('presenter'))),
+      h(
+        'div',
+        { class: 'widget-side' },
+        controls.el,
+        h('p', { class: 'note' }, msg.t('lecture')),
+        h('p', { class: 'note' }, msg.t('presenter')),
+      ),
     ),
     message.el,
     live.el,
@@ -114,7 +142,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const need = Math.max(mesh.positions.length / 3, mesh.indices.length / 3) * 4;
       if (segs.length < need) segs = new Float32Array(need);
     }
-    const cam = { yaw: (p.yaw * Math.PI) / 180, pitch: (p.pitch * Math.PI) / 180, extent: p.mesh === 'torus' ? 1.15 : 1.2 };
+    const cam = {
+      yaw: (p.yaw * Math.PI) / 180,
+      pitch: (p.pitch * Math.PI) / 180,
+      extent: p.mesh === 'torus' ? 1.15 : 1.2,
+    };
     const light = lightDir(p);
     const mat = { ...MAT, shininess: p.ns };
     const meshName = msg.t(`m_${p.mesh}`);
@@ -128,7 +160,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         f.present();
         const b = brightestPixel(f.fb);
         peaks.push(Math.round(b.luma));
-        f.setLabel(msg.t('viewLabel', { mode: msg.t(mode), mesh: meshName, faces: stats.faces, peak: Math.round(b.luma) }));
+        f.setLabel(
+          msg.t('viewLabel', {
+            mode: msg.t(mode),
+            mesh: meshName,
+            faces: stats.faces,
+            peak: Math.round(b.luma),
+          }),
+        );
         const path = normalPaths[i];
         if (path === undefined) return;
         if (!p.normals) {
@@ -169,7 +208,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         sayDiff = msg.t('sayDiff', { what, stats });
       }
     }
-    live.say(msg.t('say', { mesh: meshName, faces, f: peaks[0] ?? 0, g: peaks[1] ?? 0, p: peaks[2] ?? 0, diff: sayDiff }));
+    live.say(
+      msg.t('say', {
+        mesh: meshName,
+        faces,
+        f: peaks[0] ?? 0,
+        g: peaks[1] ?? 0,
+        p: peaks[2] ?? 0,
+        diff: sayDiff,
+      }),
+    );
   }
 
   draw();

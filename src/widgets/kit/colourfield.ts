@@ -14,7 +14,10 @@ export function hexToRgb(text: string): RGB | undefined {
 }
 
 export function rgbToHex(c: RGB): string {
-  const b = (v: number): string => Math.max(0, Math.min(255, Math.round(v * 255))).toString(16).padStart(2, '0');
+  const b = (v: number): string =>
+    Math.max(0, Math.min(255, Math.round(v * 255)))
+      .toString(16)
+      .padStart(2, '0');
   return `${b(c.r)}${b(c.g)}${b(c.b)}`;
 }
 

@@ -85,7 +85,14 @@ export class ParamControls<T extends ParamTable> {
       const label = labelOf(spec.label);
       const emit = (v: unknown): void => onChange(key, v);
       if (spec.kind === 'int' || spec.kind === 'number') {
-        const f = new SliderField(label, spec.min ?? 0, spec.max ?? 1, spec.step ?? 1, Number(vals[key]), emit);
+        const f = new SliderField(
+          label,
+          spec.min ?? 0,
+          spec.max ?? 1,
+          spec.step ?? 1,
+          Number(vals[key]),
+          emit,
+        );
         this.setters.set(key, (v) => f.set(Number(v)));
         this.el.append(f.el);
       } else if (spec.kind === 'bool') {
@@ -98,7 +105,9 @@ export class ParamControls<T extends ParamTable> {
         const sel = h(
           'select',
           { id },
-          ...(spec.choices ?? []).map((c) => h('option', { value: c, selected: c === vals[key] }, choiceLabel(key, c))),
+          ...(spec.choices ?? []).map((c) =>
+            h('option', { value: c, selected: c === vals[key] }, choiceLabel(key, c)),
+          ),
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));

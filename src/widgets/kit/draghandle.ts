@@ -17,7 +17,10 @@ export interface DragHandleOptions {
 export class DragHandle {
   readonly el: HTMLButtonElement;
 
-  constructor(private readonly container: HTMLElement, opts: DragHandleOptions) {
+  constructor(
+    private readonly container: HTMLElement,
+    opts: DragHandleOptions,
+  ) {
     this.el = h('button', {
       type: 'button',
       class: `grid-handle drag-handle ${opts.className ?? ''}`.trim(),
@@ -26,7 +29,12 @@ export class DragHandle {
     });
     container.append(this.el);
     this.el.addEventListener('keydown', (e) => {
-      const d: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const d: Record<string, [number, number]> = {
+        ArrowLeft: [-1, 0],
+        ArrowRight: [1, 0],
+        ArrowUp: [0, 1],
+        ArrowDown: [0, -1],
+      };
       const m = Object.hasOwn(d, e.key) ? d[e.key] : undefined;
       if (m === undefined) return;
       e.preventDefault();

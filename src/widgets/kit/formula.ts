@@ -13,7 +13,12 @@ export class Formula {
    * focusable (keyboard users can scroll it) and named by `label`.
    */
   constructor(tex = '', display = true, label = 'Formel / formula') {
-    this.el = h('div', { class: display ? 'formula display' : 'formula', tabindex: 0, role: 'group', 'aria-label': label });
+    this.el = h('div', {
+      class: display ? 'formula display' : 'formula',
+      tabindex: 0,
+      role: 'group',
+      'aria-label': label,
+    });
     this.display = display;
     if (tex !== '') this.set(tex);
   }
@@ -24,7 +29,12 @@ export class Formula {
     if (tex === this.last) return;
     this.last = tex;
     try {
-      katex.render(tex, this.el, { displayMode: this.display, throwOnError: false, output: 'htmlAndMathml', strict: 'ignore' });
+      katex.render(tex, this.el, {
+        displayMode: this.display,
+        throwOnError: false,
+        output: 'htmlAndMathml',
+        strict: 'ignore',
+      });
     } catch {
       this.el.textContent = tex;
     }

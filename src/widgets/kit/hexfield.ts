@@ -17,12 +17,25 @@ export class HexField {
   ) {
     const id = uid('hex');
     this.input = h('input', {
-      type: 'text', id, value: toHex(value), spellcheck: 'false', autocomplete: 'off', maxlength: 7,
-      class: 'hex-input', 'aria-describedby': `${id}-err`,
+      type: 'text',
+      id,
+      value: toHex(value),
+      spellcheck: 'false',
+      autocomplete: 'off',
+      maxlength: 7,
+      class: 'hex-input',
+      'aria-describedby': `${id}-err`,
     });
     this.picker = h('input', { type: 'color', value: toHex(value), 'aria-label': pickerLabel, tabindex: -1 });
     this.error = h('span', { class: 'field-error', id: `${id}-err`, 'aria-live': 'polite' });
-    this.el = h('div', { class: 'hex-field' }, h('label', { for: id }, label), this.input, this.picker, this.error);
+    this.el = h(
+      'div',
+      { class: 'hex-field' },
+      h('label', { for: id }, label),
+      this.input,
+      this.picker,
+      this.error,
+    );
     // While typing, only a complete six-digit value is taken; Enter or leaving the field checks any form.
     this.input.addEventListener('input', () => {
       if (/^#?[0-9a-f]{6}$/i.test(this.input.value.trim())) this.read(false);

@@ -8,7 +8,13 @@ export class LiveRegion {
 
   constructor(label: string) {
     // role=status (a polite live region) is what allows the label: a bare <p> may not carry aria-label.
-    this.el = h('p', { class: 'live', role: 'status', 'aria-live': 'polite', 'aria-atomic': 'true', 'aria-label': label });
+    this.el = h('p', {
+      class: 'live',
+      role: 'status',
+      'aria-live': 'polite',
+      'aria-atomic': 'true',
+      'aria-label': label,
+    });
   }
 
   /** Says `text` (after a short pause, so only the last of a quick series is read). */

@@ -18,7 +18,12 @@ export class MessageArea {
       this.text.textContent = '';
       return;
     }
-    const msg = problem instanceof Error ? problem.message : typeof problem === 'string' ? problem : JSON.stringify(problem);
+    const msg =
+      problem instanceof Error
+        ? problem.message
+        : typeof problem === 'string'
+          ? problem
+          : JSON.stringify(problem);
     this.text.textContent = `${shellMsg.t('error')}: ${msg}`;
     this.el.hidden = false;
   }

@@ -50,7 +50,11 @@ export class OpStackList<Op> {
       const title = h('span', { class: 'op-title' });
       const grip = h('span', { class: 'op-grip', 'aria-hidden': 'true' }, '⠿');
       const iconButton = (label: string, text: string, act: string, disabled: boolean): HTMLButtonElement =>
-        h('button', { type: 'button', class: 'icon', 'aria-label': label, title: label, disabled, 'data-act': act }, text);
+        h(
+          'button',
+          { type: 'button', class: 'icon', 'aria-label': label, title: label, disabled, 'data-act': act },
+          text,
+        );
       const up = iconButton(o.moveUp(i), '↑', 'up', i === 0);
       const down = iconButton(o.moveDown(i), '↓', 'down', i === k - 1);
       const del = iconButton(o.remove(i), '✕', 'remove', false);
@@ -106,7 +110,10 @@ export class OpStackList<Op> {
     if (focus !== undefined && focus.index >= 0) {
       const it = this.items[focus.index];
       if (it !== undefined) {
-        const btn = focus.what === 'item' ? null : it.li.querySelector<HTMLButtonElement>(`button[data-act="${focus.what}"]`);
+        const btn =
+          focus.what === 'item'
+            ? null
+            : it.li.querySelector<HTMLButtonElement>(`button[data-act="${focus.what}"]`);
         if (btn !== null && !btn.disabled) btn.focus();
         else it.li.focus();
       }

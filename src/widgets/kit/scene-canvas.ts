@@ -46,7 +46,12 @@ function readPalette(el: Element): ScenePalette {
 }
 
 export type SceneDraw = (view: View2D, pal: ScenePalette) => void;
-export type SceneLabels = (ctx: CanvasRenderingContext2D, view: View2D, pal: ScenePalette, dpr: number) => void;
+export type SceneLabels = (
+  ctx: CanvasRenderingContext2D,
+  view: View2D,
+  pal: ScenePalette,
+  dpr: number,
+) => void;
 
 export class SceneCanvas {
   readonly canvas: HTMLCanvasElement;
@@ -124,7 +129,13 @@ export class SceneCanvas {
 }
 
 /** Axis tick numbers every `step` world units along both axes, in the overlay. */
-export function axisLabels(ctx: CanvasRenderingContext2D, view: View2D, pal: ScenePalette, dpr: number, step: number): void {
+export function axisLabels(
+  ctx: CanvasRenderingContext2D,
+  view: View2D,
+  pal: ScenePalette,
+  dpr: number,
+  step: number,
+): void {
   const v = view.visible();
   ctx.save();
   ctx.fillStyle = pal.css.muted;

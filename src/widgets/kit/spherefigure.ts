@@ -16,7 +16,13 @@ export class SphereFigure {
 
   constructor(size: number, label: string, caption: string, className = '') {
     this.fb = new Framebuffer(size, size);
-    this.canvas = h('canvas', { width: size, height: size, class: 'sf-canvas', role: 'img', 'aria-label': label });
+    this.canvas = h('canvas', {
+      width: size,
+      height: size,
+      class: 'sf-canvas',
+      role: 'img',
+      'aria-label': label,
+    });
     this.overlay = svg('svg', { viewBox: `0 0 ${size} ${size}`, class: 'sf-overlay', 'aria-hidden': 'true' });
     this.stage = h('div', { class: 'sf-stage' }, this.canvas);
     this.stage.append(this.overlay);
@@ -54,5 +60,7 @@ export function brightestPixel(fb: Framebuffer): { col: number; row: number; lum
       at = i;
     }
   }
-  return at < 0 ? { col: -1, row: -1, luma: -1 } : { col: at % fb.width, row: Math.floor(at / fb.width), luma: best };
+  return at < 0
+    ? { col: -1, row: -1, luma: -1 }
+    : { col: at % fb.width, row: Math.floor(at / fb.width), luma: best };
 }

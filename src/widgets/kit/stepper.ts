@@ -77,11 +77,25 @@ export class Stepper {
   ) {
     this.state = { cursor: clampCursor(initial, count), count, playing: false, speed: 2 };
     const m = shellMsg;
-    this.backBtn = h('button', { type: 'button', 'aria-label': m.t('stepBack'), title: m.t('stepBack') }, '◀');
+    this.backBtn = h(
+      'button',
+      { type: 'button', 'aria-label': m.t('stepBack'), title: m.t('stepBack') },
+      '◀',
+    );
     this.playBtn = h('button', { type: 'button', 'aria-label': m.t('play'), title: m.t('play') }, '▶▶');
-    this.fwdBtn = h('button', { type: 'button', 'aria-label': m.t('stepForward'), title: m.t('stepForward') }, '▶');
+    this.fwdBtn = h(
+      'button',
+      { type: 'button', 'aria-label': m.t('stepForward'), title: m.t('stepForward') },
+      '▶',
+    );
     this.resetBtn = h('button', { type: 'button', 'aria-label': m.t('reset'), title: m.t('reset') }, '⟲');
-    this.scrub = h('input', { type: 'range', min: 0, max: Math.max(0, count - 1), step: 1, 'aria-label': m.t('scrubber') });
+    this.scrub = h('input', {
+      type: 'range',
+      min: 0,
+      max: Math.max(0, count - 1),
+      step: 1,
+      'aria-label': m.t('scrubber'),
+    });
     this.speedSel = h(
       'select',
       { 'aria-label': m.t('speed') },
@@ -104,7 +118,9 @@ export class Stepper {
     this.resetBtn.addEventListener('click', () => this.dispatch({ type: 'reset' }));
     this.playBtn.addEventListener('click', () => this.dispatch({ type: 'toggle' }));
     this.scrub.addEventListener('input', () => this.dispatch({ type: 'seek', to: Number(this.scrub.value) }));
-    this.speedSel.addEventListener('change', () => this.dispatch({ type: 'speed', speed: Number(this.speedSel.value) }));
+    this.speedSel.addEventListener('change', () =>
+      this.dispatch({ type: 'speed', speed: Number(this.speedSel.value) }),
+    );
     this.sync();
   }
 
@@ -136,7 +152,8 @@ export class Stepper {
   private schedule(): void {
     if (this.timer !== null) clearInterval(this.timer);
     this.timer = null;
-    if (this.state.playing) this.timer = setInterval(() => this.dispatch({ type: 'tick' }), 1000 / this.state.speed);
+    if (this.state.playing)
+      this.timer = setInterval(() => this.dispatch({ type: 'tick' }), 1000 / this.state.speed);
   }
 
   private sync(): void {

@@ -5,7 +5,11 @@ const NS = 'http://www.w3.org/2000/svg';
 export type SvgAttrs = Record<string, string | number | undefined>;
 
 /** Creates an SVG element with the given attributes (undefined ones are left out) and children. */
-export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: SvgAttrs = {}, ...children: (Node | string)[]): SVGElementTagNameMap[K] {
+export function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: SvgAttrs = {},
+  ...children: (Node | string)[]
+): SVGElementTagNameMap[K] {
   const el = document.createElementNS(NS, tag);
   for (const [name, value] of Object.entries(attrs)) {
     if (value === undefined) continue;

@@ -24,7 +24,11 @@ export class DataTable<R> {
     this.body = h('tbody');
     this.table = h('table', { class: 'data' }, this.caption, this.head, this.body);
     // The wrapper scrolls long traces; it is focusable so keyboard users can scroll it too.
-    this.el = h('div', { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': caption }, this.table);
+    this.el = h(
+      'div',
+      { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': caption },
+      this.table,
+    );
   }
 
   setCaption(text: string): void {
@@ -44,6 +48,7 @@ export class DataTable<R> {
     );
     replace(this.body, ...trs);
     const cur = trs[current];
-    if (cur !== undefined && typeof cur.scrollIntoView === 'function') cur.scrollIntoView({ block: 'nearest' });
+    if (cur !== undefined && typeof cur.scrollIntoView === 'function')
+      cur.scrollIntoView({ block: 'nearest' });
   }
 }

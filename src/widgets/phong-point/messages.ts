@@ -24,13 +24,15 @@ export const msg = defineMessages(
     sum: 'Summe',
     clamped: 'abgeschnitten',
     plotTitle: 'Abhängigkeit vom Betrachter: Faktoren über dem Betrachterwinkel',
-    plotLabel: 'Diagramm: der diffuse Faktor max(0, n·l) bleibt konstant, wenn der Betrachter wandert; der spekulare Faktor max(0, r·v)^n_s hat ein Maximum bei v = r',
+    plotLabel:
+      'Diagramm: der diffuse Faktor max(0, n·l) bleibt konstant, wenn der Betrachter wandert; der spekulare Faktor max(0, r·v)^n_s hat ein Maximum bei v = r',
     plotNote:
       'Der diffuse Anteil hängt nur von n und l ab: Er bleibt gleich, wohin der Betrachter auch geht (waagerechte Linie). Der spekulare Anteil hängt über r·v vom Betrachter ab und ist am größten, wenn v in Spiegelrichtung r liegt.',
     viewerHere: 'Betrachter jetzt',
     say: 'Licht bei {l}°, Betrachter bei {v}°. n·l = {nl}, r·v = {rv}. Ambient {a}, diffus {d}, spekular {s}, Summe {sum}.',
     sayClamped: ' Das Licht liegt hinter der Oberfläche: diffuser und spekularer Anteil sind 0.',
-    watchAmbient: 'In der Zusammenfassung steht L_ambient = k_ambient + I_ambient. Richtig ist das Produkt: L_ambient = k_ambient · I_ambient.',
+    watchAmbient:
+      'In der Zusammenfassung steht L_ambient = k_ambient + I_ambient. Richtig ist das Produkt: L_ambient = k_ambient · I_ambient.',
     watchR: 'In der Zusammenfassung fehlt ein Minuszeichen: r = 2(n·l)n − l.',
     note: 'Alle Vektoren zeigen vom Oberflächenpunkt weg und sind normiert. Die Summe wird hier pro Kanal nicht abgeschnitten; erst beim Anzeigen wird auf [0, 1] begrenzt.',
     presenter: 'Präsentationsmodus: → / ← drehen den Betrachter um 10°, Pos1 setzt zurück.',
@@ -58,13 +60,15 @@ export const msg = defineMessages(
     sum: 'sum',
     clamped: 'clamped',
     plotTitle: 'Dependence on the viewer: the factors over the viewer angle',
-    plotLabel: 'Chart: the diffuse factor max(0, n·l) stays constant as the viewer moves; the specular factor max(0, r·v)^n_s peaks where v = r',
+    plotLabel:
+      'Chart: the diffuse factor max(0, n·l) stays constant as the viewer moves; the specular factor max(0, r·v)^n_s peaks where v = r',
     plotNote:
       'The diffuse term depends only on n and l: it stays the same wherever the viewer goes (a flat line). The specular term depends on the viewer through r·v and is largest when v lies in the mirror direction r.',
     viewerHere: 'viewer now',
     say: 'Light at {l}°, viewer at {v}°. n·l = {nl}, r·v = {rv}. Ambient {a}, diffuse {d}, specular {s}, sum {sum}.',
     sayClamped: ' The light is behind the surface: the diffuse and specular terms are 0.',
-    watchAmbient: 'The summary writes L_ambient = k_ambient + I_ambient. Correct is the product: L_ambient = k_ambient · I_ambient.',
+    watchAmbient:
+      'The summary writes L_ambient = k_ambient + I_ambient. Correct is the product: L_ambient = k_ambient · I_ambient.',
     watchR: 'The summary lost a minus sign: r = 2(n·l)n − l.',
     note: 'All vectors point away from the surface point and are normalised. The sum is not clamped per channel here; only the display limits it to [0, 1].',
     presenter: 'Presenter mode: → / ← turn the viewer by 10°, Home resets.',

@@ -26,7 +26,10 @@ const texRgb = (c: RGB): string => `(${texNum(c.r, 2)},\\,${texNum(c.g, 2)},\\,$
 const textRgb = (c: RGB): string => `(${fmt(c.r, 2)}, ${fmt(c.g, 2)}, ${fmt(c.b, 2)})`;
 
 /** An arrow from the surface point along (x, y) (diagram units, y up): its shaft and head. */
-function arrow(cls: string, label: string): { g: SVGGElement; set: (x: number, y: number, len?: number) => void } {
+function arrow(
+  cls: string,
+  label: string,
+): { g: SVGGElement; set: (x: number, y: number, len?: number) => void } {
   const line = svg('line', { class: `ph-shaft ${cls}` });
   const head = svg('polygon', { class: `ph-head ${cls}` });
   const text = svg('text', { class: `ph-label ${cls}` }, label);
@@ -81,14 +84,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     describedBy: helpId,
     className: 'ph-handle-l',
     onDrag: (fx, fy) => dispatch({ type: 'light', deg: angleFromDrag(fx, fy) }),
-    onKey: (dx, dy, big) => dispatch({ type: 'light', deg: p.light + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
+    onKey: (dx, dy, big) =>
+      dispatch({ type: 'light', deg: p.light + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
   });
   const viewerHandle = new DragHandle(stage, {
     label: '',
     describedBy: helpId,
     className: 'ph-handle-v',
     onDrag: (fx, fy) => dispatch({ type: 'viewer', deg: angleFromDrag(fx, fy) }),
-    onKey: (dx, dy, big) => dispatch({ type: 'viewer', deg: p.viewer + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
+    onKey: (dx, dy, big) =>
+      dispatch({ type: 'viewer', deg: p.viewer + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
   });
 
   // --- the viewer-dependence plot: factors over the viewer angle −90°…90°
@@ -129,7 +134,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const fSum = new Formula('', true, msg.t('sum'));
   // The four colours as one small framebuffer (one pixel per term), shown enlarged.
   const swatchFb = new Framebuffer(4, 1);
-  const swatchCanvas = h('canvas', { width: 4, height: 1, class: 'ph-swatch-canvas', role: 'img', 'aria-label': msg.t('terms') });
+  const swatchCanvas = h('canvas', {
+    width: 4,
+    height: 1,
+    class: 'ph-swatch-canvas',
+    role: 'img',
+    'aria-label': msg.t('terms'),
+  });
   const swatchEls = (['ambient', 'diffuse', 'specular', 'sum'] as const).map((k) => {
     const val = h('span', { class: 'ph-swatch-val' });
     return { val, el: h('div', { class: 'ph-swatch-item' }, h('span', {}, msg.t(k)), val) };
@@ -139,8 +150,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     key: k,
     field: new ColourField(msg.t(k), p[k], (hex) => dispatch({ type: 'set', p: { [k]: hex } })),
   }));
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    dispatch({ type: 'set', p: { [key]: Number(value) } }),
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => dispatch({ type: 'set', p: { [key]: Number(value) } }),
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetAll'));
   resetBtn.addEventListener('click', () => dispatch({ type: 'reset' }));
@@ -219,7 +233,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const nl = t.nDotL;
     const rv = t.rDotV;
     const clampTex = (x: number, what: string): string =>
-      x < 0 ? `\\underbrace{\\max(0,\\,${what})}_{${texNum(x)}\\,<\\,0\\ \\Rightarrow\\ 0}` : `\\max(0,\\,${what})`;
+      x < 0
+        ? `\\underbrace{\\max(0,\\,${what})}_{${texNum(x)}\\,<\\,0\\ \\Rightarrow\\ 0}`
+        : `\\max(0,\\,${what})`;
     fDots.set(
       `\\begin{aligned}n\\cdot l &= \\cos(${p.light}^\\circ) = ${texNum(nl)}\\\\ r &= 2(n\\cdot l)\\,n - l = (${texNum(t.r[0])},\\,${texNum(t.r[1])})\\\\ r\\cdot v &= ${texNum(rv)}\\end{aligned}`,
     );

@@ -21,18 +21,22 @@ export const msg = defineMessages(
     sum: 'Summe',
     viewLabel: 'Kugel, {term}, beleuchtet von {kind} bei ({x}, {y}, {z})',
     lightHandle: '{kind} bei x = {x}, y = {y}',
-    handleHelp: 'Das Licht (Kreis in der Summen-Ansicht) ziehen oder mit den Pfeiltasten verschieben (0.05, mit Umschalt 0.25).',
+    handleHelp:
+      'Das Licht (Kreis in der Summen-Ansicht) ziehen oder mit den Pfeiltasten verschieben (0.05, mit Umschalt 0.25).',
     setup: 'Aufbau',
     setupText:
       'Orthografische Sicht auf die Einheitskugel: Für jedes Pixel (x, y) ist der Punkt p = n = (x, y, √(1 − x² − y²)) exakt bekannt, der Betrachter liegt in Richtung v = (0, 0, 1).',
-    directional: 'Gerichtetes Licht: l ist überall gleich, die halbe Kugel zum Licht ist beleuchtet. Der Glanzpunkt liegt dort, wo n = h = (l + v)/|l + v|.',
-    point: 'Punktlicht: l = (L − p)/|L − p| ändert sich von Punkt zu Punkt; ein nahes Licht beleuchtet weniger als die halbe Kugel.',
+    directional:
+      'Gerichtetes Licht: l ist überall gleich, die halbe Kugel zum Licht ist beleuchtet. Der Glanzpunkt liegt dort, wo n = h = (l + v)/|l + v|.',
+    point:
+      'Punktlicht: l = (L − p)/|L − p| ändert sich von Punkt zu Punkt; ein nahes Licht beleuchtet weniger als die halbe Kugel.',
     highlight: 'Hellstes Pixel der Summe',
     highlightAt: 'Spalte {col}, Zeile {row} (Kugelpunkt x = {x}, y = {y})',
     predicted: 'Vorhergesagter Glanzpunkt n = h',
     none: '—',
     say: '{kind} bei ({x}, {y}, {z}). Das hellste Pixel der Summe liegt bei x = {hx}, y = {hy} auf der Kugel.',
-    watchAmbient: 'Die Zusammenfassung schreibt L_ambient = k_ambient + I_ambient; richtig ist k_ambient · I_ambient (die ambiente Kugel ist gleichmäßig gefärbt).',
+    watchAmbient:
+      'Die Zusammenfassung schreibt L_ambient = k_ambient + I_ambient; richtig ist k_ambient · I_ambient (die ambiente Kugel ist gleichmäßig gefärbt).',
     presenter: 'Präsentationsmodus: → / ← drehen das Licht um die Blickachse, Pos1 setzt zurück.',
     resetAll: 'Alles zurücksetzen',
     behindNote: 'Das Licht liegt hinter der Kugel (z < 0).',
@@ -56,18 +60,22 @@ export const msg = defineMessages(
     sum: 'sum',
     viewLabel: 'Sphere, {term}, lit by a {kind} at ({x}, {y}, {z})',
     lightHandle: '{kind} at x = {x}, y = {y}',
-    handleHelp: 'Drag the light (the circle in the sum view) or move it with the arrow keys (0.05, with Shift 0.25).',
+    handleHelp:
+      'Drag the light (the circle in the sum view) or move it with the arrow keys (0.05, with Shift 0.25).',
     setup: 'Set-up',
     setupText:
       'An orthographic view of the unit sphere: for every pixel (x, y) the point p = n = (x, y, √(1 − x² − y²)) is known exactly, and the viewer lies in the direction v = (0, 0, 1).',
-    directional: 'Directional light: l is the same everywhere, and the half of the sphere facing the light is lit. The highlight sits where n = h = (l + v)/|l + v|.',
-    point: 'Point light: l = (L − p)/|L − p| changes from point to point; a near light lights less than half the sphere.',
+    directional:
+      'Directional light: l is the same everywhere, and the half of the sphere facing the light is lit. The highlight sits where n = h = (l + v)/|l + v|.',
+    point:
+      'Point light: l = (L − p)/|L − p| changes from point to point; a near light lights less than half the sphere.',
     highlight: 'Brightest pixel of the sum',
     highlightAt: 'column {col}, row {row} (sphere point x = {x}, y = {y})',
     predicted: 'Predicted highlight n = h',
     none: '—',
     say: '{kind} at ({x}, {y}, {z}). The brightest pixel of the sum is at x = {hx}, y = {hy} on the sphere.',
-    watchAmbient: 'The summary writes L_ambient = k_ambient + I_ambient; correct is k_ambient · I_ambient (the ambient sphere is one flat colour).',
+    watchAmbient:
+      'The summary writes L_ambient = k_ambient + I_ambient; correct is k_ambient · I_ambient (the ambient sphere is one flat colour).',
     presenter: 'Presenter mode: → / ← turn the light about the viewing axis, Home resets.',
     resetAll: 'Reset all',
     behindNote: 'The light is behind the sphere (z < 0).',

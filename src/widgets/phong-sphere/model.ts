@@ -29,7 +29,8 @@ export type Action =
   | { type: 'set'; p: Partial<Params> }
   | { type: 'reset' };
 
-const clamp = (v: number, lo: number, hi: number): number => (Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : 0);
+const clamp = (v: number, lo: number, hi: number): number =>
+  Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : 0;
 const round2 = (v: number): number => Math.round(v * 100) / 100;
 
 export function reduce(p: Params, a: Action): Params {

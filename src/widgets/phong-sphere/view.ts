@@ -12,14 +12,26 @@ import { brightestPixel, SphereFigure } from '../kit/spherefigure';
 import { setAttrs, svg } from '../kit/svg';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { EXTENT, highlightNormal, lightOf, materialOf, params, reduce, type Action, type Params } from './model';
+import {
+  EXTENT,
+  highlightNormal,
+  lightOf,
+  materialOf,
+  params,
+  reduce,
+  type Action,
+  type Params,
+} from './model';
 
 const SIZE = 200;
 const VIEW = { extent: EXTENT };
 const TERMS: readonly PhongTerm[] = ['ambient', 'diffuse', 'specular', 'sum'];
 
 /** The light's marker: a bulb with rays (point) or an arrow pointing at the sphere (directional). */
-function lightMarker(): { g: SVGGElement; set: (kind: 'point' | 'directional', x: number, y: number, behind: boolean) => void } {
+function lightMarker(): {
+  g: SVGGElement;
+  set: (kind: 'point' | 'directional', x: number, y: number, behind: boolean) => void;
+} {
   const bulb = svg('circle', { r: 9, class: 'ps-bulb' });
   const rays = svg('path', { class: 'ps-rays' });
   const shaft = svg('line', { class: 'ps-ray-dir' });
@@ -52,7 +64,9 @@ function lightMarker(): { g: SVGGElement; set: (kind: 'point' | 'directional', x
       const ex = x + ux * 30;
       const ey = y + uy * 30;
       setAttrs(shaft, { x1: x, y1: y, x2: ex - ux * 8, y2: ey - uy * 8 });
-      setAttrs(head, { points: `${ex},${ey} ${ex - ux * 10 - uy * 6},${ey - uy * 10 + ux * 6} ${ex - ux * 10 + uy * 6},${ey - uy * 10 - ux * 6}` });
+      setAttrs(head, {
+        points: `${ex},${ey} ${ex - ux * 10 - uy * 6},${ey - uy * 10 + ux * 6} ${ex - ux * 10 + uy * 6},${ey - uy * 10 - ux * 6}`,
+      });
     },
   };
 }
@@ -79,7 +93,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     label: '',
     describedBy: helpId,
     onDrag: (fx, fy) => dispatch({ type: 'moveLight', x: (fx * 2 - 1) * EXTENT, y: (1 - fy * 2) * EXTENT }),
-    onKey: (dx, dy, big) => dispatch({ type: 'nudge', dx: dx * (big ? 0.25 : 0.05), dy: dy * (big ? 0.25 : 0.05) }),
+    onKey: (dx, dy, big) =>
+      dispatch({ type: 'nudge', dx: dx * (big ? 0.25 : 0.05), dy: dy * (big ? 0.25 : 0.05) }),
   });
 
   const facts = { bright: h('dd'), predicted: h('dd') };
@@ -172,7 +187,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     handle.place((mx + 0.5) / SIZE, (my + 0.5) / SIZE);
     handle.setLabel(msg.t('lightHandle', { kind, x: fmt(p.lx, 2), y: fmt(p.ly, 2) }));
     figures.forEach((f, i) =>
-      f.setLabel(msg.t('viewLabel', { term: msg.t(TERMS[i] ?? 'sum'), kind, x: fmt(p.lx, 2), y: fmt(p.ly, 2), z: fmt(p.lz, 2) })),
+      f.setLabel(
+        msg.t('viewLabel', {
+          term: msg.t(TERMS[i] ?? 'sum'),
+          kind,
+          x: fmt(p.lx, 2),
+          y: fmt(p.ly, 2),
+          z: fmt(p.lz, 2),
+        }),
+      ),
     );
 
     const b = brightestPixel(fb);
@@ -180,7 +203,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const bx = (b.col + 0.5 - SIZE / 2) * s;
     const by = (SIZE / 2 - (b.row + 0.5)) * s;
     setAttrs(brightRing, { cx: b.col + 0.5, cy: b.row + 0.5 });
-    facts.bright.textContent = b.col < 0 ? msg.t('none') : msg.t('highlightAt', { col: b.col, row: b.row, x: fmt(bx, 2), y: fmt(by, 2) });
+    facts.bright.textContent =
+      b.col < 0
+        ? msg.t('none')
+        : msg.t('highlightAt', { col: b.col, row: b.row, x: fmt(bx, 2), y: fmt(by, 2) });
 
     const hn = p.kind === 'directional' ? highlightNormal(p.lx, p.ly, p.lz) : undefined;
     if (hn !== undefined) {
@@ -199,7 +225,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         ? `l = \\frac{(${texNum(p.lx, 2)},\\,${texNum(p.ly, 2)},\\,${texNum(p.lz, 2)})}{\\lVert\\cdot\\rVert},\\quad L = k_a I_a + k_d I \\max(0, n\\cdot l) + k_s I \\max(0, r\\cdot v)^{${p.ns}}`
         : `l(p) = \\frac{L_{pos} - p}{\\lVert L_{pos} - p\\rVert},\\ L_{pos} = (${texNum(p.lx, 2)},\\,${texNum(p.ly, 2)},\\,${texNum(p.lz, 2)}),\\quad n_s = ${p.ns}`,
     );
-    live.say(msg.t('say', { kind, x: fmt(p.lx, 2), y: fmt(p.ly, 2), z: fmt(p.lz, 2), hx: fmt(bx, 2), hy: fmt(by, 2) }));
+    live.say(
+      msg.t('say', {
+        kind,
+        x: fmt(p.lx, 2),
+        y: fmt(p.ly, 2),
+        z: fmt(p.lz, 2),
+        hx: fmt(bx, 2),
+        hy: fmt(by, 2),
+      }),
+    );
   }
 
   const onTheme = (): void => draw();

@@ -37,9 +37,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const live = new LiveRegion(msg.t('answer'));
   const slot = h('div', { class: 'exercise-slot' });
   const checkBtn = h('button', { type: 'submit', class: 'primary' }, msg.t('check'));
-  const solBtn = h('button', { type: 'button', class: 'secondary', 'aria-expanded': 'false' }, msg.t('showSolution'));
+  const solBtn = h(
+    'button',
+    { type: 'button', class: 'secondary', 'aria-expanded': 'false' },
+    msg.t('showSolution'),
+  );
   const nextBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('next'));
-  const form = h('form', { class: 'answer-form', novalidate: true }, slot, h('div', { class: 'button-row' }, checkBtn, solBtn, nextBtn));
+  const form = h(
+    'form',
+    { class: 'answer-form', novalidate: true },
+    slot,
+    h('div', { class: 'button-row' }, checkBtn, solBtn, nextBtn),
+  );
   const resultSlot = h('div');
   let current: ExerciseForm | null = null;
 
@@ -59,7 +68,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   );
 
   host.append(
-    h('div', { class: 'widget-body practice' }, h('div', { class: 'widget-side' }, controls.el), h('div', { class: 'widget-figure' }, form, resultSlot)),
+    h(
+      'div',
+      { class: 'widget-body practice' },
+      h('div', { class: 'widget-side' }, controls.el),
+      h('div', { class: 'widget-figure' }, form, resultSlot),
+    ),
     message.el,
     live.el,
   );
@@ -98,9 +112,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const res = current.check();
     saveProgress(recordAttempt(loadProgress(), current.ex.type, res.score, current.ex.level));
     const pct = Math.round(res.score * 100);
-    live.say(res.correct ? msg.t('allRight') : `${msg.t('score', { pct })}${res.firstWrongStep !== null ? ` ${msg.t('firstWrong', { k: res.firstWrongStep + 1 })}` : ''}`);
+    live.say(
+      res.correct
+        ? msg.t('allRight')
+        : `${msg.t('score', { pct })}${res.firstWrongStep !== null ? ` ${msg.t('firstWrong', { k: res.firstWrongStep + 1 })}` : ''}`,
+    );
   });
-  solBtn.addEventListener('click', () => reveal(current !== null && current.shown === current.ex.solution.length ? 0 : (current?.ex.solution.length ?? 0)));
+  solBtn.addEventListener('click', () =>
+    reveal(
+      current !== null && current.shown === current.ex.solution.length
+        ? 0
+        : (current?.ex.solution.length ?? 0),
+    ),
+  );
   nextBtn.addEventListener('click', () => {
     p = { ...p, seed: nextSeed(p.seed) };
     controls.set(p);

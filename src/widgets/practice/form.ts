@@ -16,15 +16,28 @@ const FIGURE_SIZE = 240;
 
 /** Draws an exercise's picture (same renderer as the shading widgets); the label does not give the answer away. */
 export function figureCanvas(f: ShadingFigure): HTMLCanvasElement {
-  const canvas = h('canvas', { class: 'exercise-figure', width: FIGURE_SIZE, height: FIGURE_SIZE, role: 'img', 'aria-label': msg.t('figureLabel') });
+  const canvas = h('canvas', {
+    class: 'exercise-figure',
+    width: FIGURE_SIZE,
+    height: FIGURE_SIZE,
+    role: 'img',
+    'aria-label': msg.t('figureLabel'),
+  });
   const fb = new Framebuffer(FIGURE_SIZE, FIGURE_SIZE);
-  const mesh = f.mesh === 'torus' ? torus(f.detail, Math.max(4, Math.round(f.detail / 2))) : uvSphere(f.detail, 2 * f.detail);
+  const mesh =
+    f.mesh === 'torus'
+      ? torus(f.detail, Math.max(4, Math.round(f.detail / 2)))
+      : uvSphere(f.detail, 2 * f.detail);
   const grey = { r: 0.15, g: 0.35, b: 0.8 };
   renderMesh(
     fb,
     mesh,
     faceNormals(mesh),
-    { yaw: (f.yaw * Math.PI) / 180, pitch: (f.pitch * Math.PI) / 180, extent: f.mesh === 'torus' ? 1.15 : 1.2 },
+    {
+      yaw: (f.yaw * Math.PI) / 180,
+      pitch: (f.pitch * Math.PI) / 180,
+      extent: f.mesh === 'torus' ? 1.15 : 1.2,
+    },
     { x: 0.4, y: 0.5, z: 1 },
     { ka: grey, kd: grey, ks: { r: 1, g: 1, b: 1 }, shininess: f.shininess, ia: 0.25, il: 1 },
     f.mode,
@@ -55,7 +68,16 @@ export class ExerciseForm {
       body = h(
         'table',
         { class: 'data answer-table' },
-        h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, '#'), ...layout.columns.map((c) => h('th', { scope: 'col' }, bi(c))))),
+        h(
+          'thead',
+          {},
+          h(
+            'tr',
+            {},
+            h('th', { scope: 'col' }, '#'),
+            ...layout.columns.map((c) => h('th', { scope: 'col' }, bi(c))),
+          ),
+        ),
         h(
           'tbody',
           {},
@@ -73,13 +95,26 @@ export class ExerciseForm {
         ),
       );
     } else if (layout.kind === 'matrix') {
-      body = h('div', { class: `answer-matrix cols-${layout.cols}`, role: 'group', 'aria-label': msg.t('answer') }, ...ex.fields.map((f) => this.field(f)));
+      body = h(
+        'div',
+        { class: `answer-matrix cols-${layout.cols}`, role: 'group', 'aria-label': msg.t('answer') },
+        ...ex.fields.map((f) => this.field(f)),
+      );
     } else {
       body = h('div', { class: 'answer-list' }, ...ex.fields.map((f) => this.field(f)));
     }
     this.result = h('div', { class: 'result', role: 'status' });
-    this.solutionList = h('ol', { class: 'solution' }, ...ex.solution.map((s, i) => h('li', { 'data-step': i, hidden: true }, bi(s.text))));
-    this.solutionBox = h('section', { class: 'panel solution-box', hidden: true }, h('h3', {}, msg.t('solution')), this.solutionList);
+    this.solutionList = h(
+      'ol',
+      { class: 'solution' },
+      ...ex.solution.map((s, i) => h('li', { 'data-step': i, hidden: true }, bi(s.text))),
+    );
+    this.solutionBox = h(
+      'section',
+      { class: 'panel solution-box', hidden: true },
+      h('h3', {}, msg.t('solution')),
+      this.solutionList,
+    );
     this.el = h(
       'article',
       { class: 'exercise' },
@@ -96,7 +131,12 @@ export class ExerciseForm {
     this.marks.set(f.id, mark);
     let input: HTMLInputElement | HTMLSelectElement;
     if (f.kind === 'choice') {
-      input = h('select', { id }, h('option', { value: '' }, msg.t('choose')), ...f.options.map((o, i) => h('option', { value: i }, bi(o))));
+      input = h(
+        'select',
+        { id },
+        h('option', { value: '' }, msg.t('choose')),
+        ...f.options.map((o, i) => h('option', { value: i }, bi(o))),
+      );
     } else {
       input = h('input', {
         id,
@@ -109,7 +149,14 @@ export class ExerciseForm {
       });
     }
     this.inputs.set(f.id, input);
-    const help = f.kind === 'choice' ? null : h('span', { id: `${id}-help`, class: 'visually-hidden' }, f.kind === 'pixels' ? msg.t('pixelsHelp') : msg.t('numberHelp'));
+    const help =
+      f.kind === 'choice'
+        ? null
+        : h(
+            'span',
+            { id: `${id}-help`, class: 'visually-hidden' },
+            f.kind === 'pixels' ? msg.t('pixelsHelp') : msg.t('numberHelp'),
+          );
     return h('div', { class: 'answer-field' }, h('label', { for: id }, bi(f.label)), input, mark, help);
   }
 
@@ -126,16 +173,27 @@ export class ExerciseForm {
       this.inputs.get(fr.id)?.setAttribute('aria-invalid', String(!fr.correct));
       const mark = this.marks.get(fr.id);
       if (mark !== undefined) {
-        mark.textContent = fr.correct ? `✓ ${msg.t('right')}` : `✗ ${fr.unreadable ? msg.t('unreadable') : msg.t('wrong')}`;
+        mark.textContent = fr.correct
+          ? `✓ ${msg.t('right')}`
+          : `✗ ${fr.unreadable ? msg.t('unreadable') : msg.t('wrong')}`;
         mark.className = fr.correct ? 'mark good' : 'mark bad';
       }
     }
     const pct = Math.round(res.score * 100);
-    const parts: HTMLElement[] = [h('p', { class: res.correct ? 'good' : 'bad' }, res.correct ? `${msg.t('allRight')} ${msg.t('score', { pct })}` : msg.t('score', { pct }))];
+    const parts: HTMLElement[] = [
+      h(
+        'p',
+        { class: res.correct ? 'good' : 'bad' },
+        res.correct ? `${msg.t('allRight')} ${msg.t('score', { pct })}` : msg.t('score', { pct }),
+      ),
+    ];
     if (res.firstWrongStep !== null) {
       const k = Math.min(res.firstWrongStep, this.ex.solution.length - 1);
       const step = this.ex.solution[k];
-      parts.push(h('p', {}, msg.t('firstWrong', { k: k + 1 })), h('blockquote', { class: 'first-wrong' }, step === undefined ? '' : bi(step.text)));
+      parts.push(
+        h('p', {}, msg.t('firstWrong', { k: k + 1 })),
+        h('blockquote', { class: 'first-wrong' }, step === undefined ? '' : bi(step.text)),
+      );
     }
     replace(this.result, ...parts);
     return res;

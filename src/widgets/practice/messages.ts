@@ -48,7 +48,8 @@ export const msg = defineMessages(
     minutes: 'Zeit (Minuten)',
     start: 'Prüfung beginnen',
     finish: 'Abgeben',
-    examIntro: 'Prüfungsmodus: {count} Aufgaben, {minutes} Minuten. Die Lösungen bleiben bis zur Abgabe verborgen; nach Ablauf der Zeit wird automatisch abgegeben.',
+    examIntro:
+      'Prüfungsmodus: {count} Aufgaben, {minutes} Minuten. Die Lösungen bleiben bis zur Abgabe verborgen; nach Ablauf der Zeit wird automatisch abgegeben.',
     timeLeft: 'Verbleibende Zeit: {time}',
     timeWarn: 'Noch {min} Minute(n).',
     examDone: 'Abgegeben: {pts} von {max} Punkten ({pct} %).',
@@ -63,7 +64,8 @@ export const msg = defineMessages(
     setSummary: '{n} Aufgaben erzeugt.',
     category: 'Computergrafik',
     figureLabel: 'Bild zur Aufgabe: ein schattiertes Netz',
-    noFigureInMoodle: 'Aufgaben mit Bild (welches Schattierungsverfahren?) fehlen im Moodle-Export; das Arbeitsblatt enthält sie.',
+    noFigureInMoodle:
+      'Aufgaben mit Bild (welches Schattierungsverfahren?) fehlen im Moodle-Export; das Arbeitsblatt enthält sie.',
   },
   {
     type: 'Exercise type',
@@ -109,7 +111,8 @@ export const msg = defineMessages(
     minutes: 'Time (minutes)',
     start: 'Start the exam',
     finish: 'Hand in',
-    examIntro: 'Exam mode: {count} exercises, {minutes} minutes. The solutions stay hidden until you hand in; when the time is up, it hands in by itself.',
+    examIntro:
+      'Exam mode: {count} exercises, {minutes} minutes. The solutions stay hidden until you hand in; when the time is up, it hands in by itself.',
     timeLeft: 'Time left: {time}',
     timeWarn: '{min} minute(s) left.',
     examDone: 'Handed in: {pts} of {max} points ({pct} %).',
@@ -124,6 +127,7 @@ export const msg = defineMessages(
     setSummary: '{n} exercises generated.',
     category: 'Computer graphics',
     figureLabel: 'Picture for the exercise: a shaded mesh',
-    noFigureInMoodle: 'Exercises with a picture (which shading method?) are left out of the Moodle export; the worksheet has them.',
+    noFigureInMoodle:
+      'Exercises with a picture (which shading method?) are left out of the Moodle export; the worksheet has them.',
   },
 );

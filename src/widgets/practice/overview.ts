@@ -43,7 +43,17 @@ function mount(host: HTMLElement): WidgetInstance {
     replace(
       table,
       h('caption', {}, msg.t('progressCaption')),
-      h('thead', {}, h('tr', {}, ...[msg.t('skill'), msg.t('attempts'), msg.t('rate'), msg.t('status')].map((t) => h('th', { scope: 'col' }, t)))),
+      h(
+        'thead',
+        {},
+        h(
+          'tr',
+          {},
+          ...[msg.t('skill'), msg.t('attempts'), msg.t('rate'), msg.t('status')].map((t) =>
+            h('th', { scope: 'col' }, t),
+          ),
+        ),
+      ),
       h(
         'tbody',
         {},
@@ -60,9 +70,20 @@ function mount(host: HTMLElement): WidgetInstance {
       ),
     );
     const next = suggest(p, EXERCISE_IDS);
-    replace(suggestion, msg.t('suggestion'), ' ', next === undefined ? '–' : h('a', { href: exerciseHash(next) }, title(next)));
+    replace(
+      suggestion,
+      msg.t('suggestion'),
+      ' ',
+      next === undefined ? '–' : h('a', { href: exerciseHash(next) }, title(next)),
+    );
     const practised = rows.filter((r) => r.attempts > 0).length;
-    live.say(msg.t('overviewSay', { n: practised, strong: rows.filter((r) => r.status === 'strong').length, weak: rows.filter((r) => r.status === 'weak').length }));
+    live.say(
+      msg.t('overviewSay', {
+        n: practised,
+        strong: rows.filter((r) => r.status === 'strong').length,
+        weak: rows.filter((r) => r.status === 'weak').length,
+      }),
+    );
   }
 
   exportBtn.addEventListener('click', () => {

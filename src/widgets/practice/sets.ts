@@ -45,7 +45,12 @@ function typeChecks(selected: readonly string[], onChange: (ids: string[]) => vo
     const t = exerciseType(id);
     return Object.assign(box, { labelText: t === undefined ? id : bi(t.title) });
   });
-  return h('fieldset', { class: 'type-checks' }, h('legend', {}, msg.t('types')), ...boxes.map((b) => h('label', { class: 'check' }, b, ` ${b.labelText}`)));
+  return h(
+    'fieldset',
+    { class: 'type-checks' },
+    h('legend', {}, msg.t('types')),
+    ...boxes.map((b) => h('label', { class: 'check' }, b, ` ${b.labelText}`)),
+  );
 }
 
 // ---------------------------------------------------------------------------------------------- exam mode
@@ -78,11 +83,36 @@ function mountExam(host: HTMLElement, ctx: WidgetContext<typeof examParams>): Wi
     ctx.setParams(p);
     intro.textContent = msg.t('examIntro', { count: p.count, minutes: p.minutes });
   };
-  const controls = new ParamControls(examParams, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    set({ ...p, [key]: examParams[key].coerce(value as never) }),
+  const controls = new ParamControls(
+    examParams,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => set({ ...p, [key]: examParams[key].coerce(value as never) }),
   );
-  const setup = h('div', { class: 'widget-side' }, controls.el, typeChecks(p.types, (ids) => set({ ...p, types: ids })));
-  host.append(h('div', { class: 'widget-body practice' }, setup, h('div', { class: 'widget-figure' }, intro, h('div', { class: 'button-row' }, startBtn, finishBtn), clock, summary, list)), message.el, live.el);
+  const setup = h(
+    'div',
+    { class: 'widget-side' },
+    controls.el,
+    typeChecks(p.types, (ids) => set({ ...p, types: ids })),
+  );
+  host.append(
+    h(
+      'div',
+      { class: 'widget-body practice' },
+      setup,
+      h(
+        'div',
+        { class: 'widget-figure' },
+        intro,
+        h('div', { class: 'button-row' }, startBtn, finishBtn),
+        clock,
+        summary,
+        list,
+      ),
+    ),
+    message.el,
+    live.el,
+  );
   set(p);
 
   function tick(): void {
@@ -171,14 +201,23 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
     ctx.setParams(p);
     render();
   };
-  const controls = new ParamControls(setParams, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    set({ ...p, [key]: setParams[key].coerce(value as never) }),
+  const controls = new ParamControls(
+    setParams,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => set({ ...p, [key]: setParams[key].coerce(value as never) }),
   );
   host.append(
     h(
       'div',
       { class: 'widget-body practice' },
-      h('div', { class: 'widget-side sets-controls' }, controls.el, typeChecks(p.types, (ids) => set({ ...p, types: ids })), h('div', { class: 'button-row' }, moodleBtn, printBtn)),
+      h(
+        'div',
+        { class: 'widget-side sets-controls' },
+        controls.el,
+        typeChecks(p.types, (ids) => set({ ...p, types: ids })),
+        h('div', { class: 'button-row' }, moodleBtn, printBtn),
+      ),
       h('div', { class: 'widget-figure' }, sheet, solutions),
     ),
     message.el,
@@ -212,7 +251,8 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
         ),
       ),
     );
-    if (exercises.some((ex) => ex.figure !== undefined)) sheet.append(h('p', { class: 'note' }, msg.t('noFigureInMoodle')));
+    if (exercises.some((ex) => ex.figure !== undefined))
+      sheet.append(h('p', { class: 'note' }, msg.t('noFigureInMoodle')));
     replace(
       solutions,
       h('h2', { id: 'sol-title' }, msg.t('solutionSheet')),
@@ -224,7 +264,16 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
             'li',
             {},
             h('strong', {}, `${tr(ex.title)} (#${ex.seed})`),
-            h('p', {}, ex.fields.map((f) => `${tr(f.label)} = ${f.kind === 'choice' ? tr(f.options[f.expected] ?? { de: '?', en: '?' }) : expectedText(f)}`).join('; ')),
+            h(
+              'p',
+              {},
+              ex.fields
+                .map(
+                  (f) =>
+                    `${tr(f.label)} = ${f.kind === 'choice' ? tr(f.options[f.expected] ?? { de: '?', en: '?' }) : expectedText(f)}`,
+                )
+                .join('; '),
+            ),
             h('ol', { class: 'solution' }, ...ex.solution.map((s) => h('li', {}, tr(s.text)))),
           ),
         ),

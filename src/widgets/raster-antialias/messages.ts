@@ -17,8 +17,7 @@ export const msg = defineMessages(
     preview: 'Echte Größe (ein Bildschirmpixel je Pixel): links ohne, rechts mit Antialiasing',
     previewAliased: 'Vorschau in echter Größe ohne Antialiasing',
     previewWu: 'Vorschau in echter Größe mit Antialiasing',
-    sum:
-      'Wie die Vorlesung sagt: statt eines Pixels pro Schritt werden zwei gesetzt, deren Intensitäten zusammen so stark sind wie der eine Pixel ohne Antialiasing. Hier in jeder Spalte: 1 − f und f, Summe 1.',
+    sum: 'Wie die Vorlesung sagt: statt eines Pixels pro Schritt werden zwei gesetzt, deren Intensitäten zusammen so stark sind wie der eine Pixel ohne Antialiasing. Hier in jeder Spalte: 1 − f und f, Summe 1.',
     table: 'Spalte für Spalte',
     colMajor: 'Spalte {major}',
     colPixels: 'Pixel und Intensität',
@@ -42,8 +41,7 @@ export const msg = defineMessages(
     preview: 'Real size (one screen pixel per pixel): aliased left, antialiased right',
     previewAliased: 'Real-size preview, aliased',
     previewWu: 'Real-size preview, antialiased',
-    sum:
-      'As the lecture puts it: instead of one pixel per step two are set, whose intensities together are as strong as the single pixel without antialiasing. Here in every column: 1 − f and f, sum 1.',
+    sum: 'As the lecture puts it: instead of one pixel per step two are set, whose intensities together are as strong as the single pixel without antialiasing. Here in every column: 1 − f and f, sum 1.',
     table: 'Column by column',
     colMajor: 'Column {major}',
     colPixels: 'Pixels and intensity',

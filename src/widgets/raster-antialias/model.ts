@@ -38,6 +38,10 @@ export function aaModel(p: Params): AaModel {
     list.push(q);
     byMajor.set(m, list);
   }
-  const columns = [...byMajor.entries()].map(([major, pixels]) => ({ major, pixels, sum: pixels.reduce((s, q) => s + q.intensity, 0) }));
+  const columns = [...byMajor.entries()].map(([major, pixels]) => ({
+    major,
+    pixels,
+    sum: pixels.reduce((s, q) => s + q.intensity, 0),
+  }));
   return { aliased, wu, columns, steep };
 }

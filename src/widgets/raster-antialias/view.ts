@@ -29,17 +29,39 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const gW = new PixelGrid({ cols: W, rows: H, label: '', handleHelp: help, maxCell: 40 });
   const fbA = new Framebuffer(W, H);
   const fbW = new Framebuffer(W, H);
-  const prevA = h('canvas', { class: 'preview', width: W, height: H, role: 'img', 'aria-label': msg.t('previewAliased') });
-  const prevW = h('canvas', { class: 'preview', width: W, height: H, role: 'img', 'aria-label': msg.t('previewWu') });
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    update({ ...p, [key]: Number(value) }),
+  const prevA = h('canvas', {
+    class: 'preview',
+    width: W,
+    height: H,
+    role: 'img',
+    'aria-label': msg.t('previewAliased'),
+  });
+  const prevW = h('canvas', {
+    class: 'preview',
+    width: W,
+    height: H,
+    role: 'img',
+    'aria-label': msg.t('previewWu'),
+  });
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => update({ ...p, [key]: Number(value) }),
   );
   const roundedText = h('p', {});
   const zeroText = h('p', { class: 'note', hidden: true }, msg.t('zero'));
   const table = new DataTable<AaColumn>(
     [
-      { header: () => msg.t('colMajor', { major: model?.steep === true ? 'y' : 'x' }), cell: (c) => fmt(c.major), numeric: true },
-      { header: () => msg.t('colPixels'), cell: (c) => c.pixels.map((q) => `(${fmt(q.x)}, ${fmt(q.y)}): ${fmt(q.intensity)}`).join('; ') },
+      {
+        header: () => msg.t('colMajor', { major: model?.steep === true ? 'y' : 'x' }),
+        cell: (c) => fmt(c.major),
+        numeric: true,
+      },
+      {
+        header: () => msg.t('colPixels'),
+        cell: (c) => c.pixels.map((q) => `(${fmt(q.x)}, ${fmt(q.y)}): ${fmt(q.intensity)}`).join('; '),
+      },
       { header: () => msg.t('colSum'), cell: (c) => fmt(c.sum), numeric: true },
     ],
     msg.t('table'),
@@ -58,10 +80,22 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           h('figure', {}, h('figcaption', {}, msg.t('aliased')), gA.el),
           h('figure', {}, h('figcaption', {}, msg.t('wu')), gW.el),
         ),
-        h('figure', { class: 'preview-figure' }, h('div', { class: 'button-row' }, prevA, prevW), h('figcaption', {}, msg.t('preview'))),
+        h(
+          'figure',
+          { class: 'preview-figure' },
+          h('div', { class: 'button-row' }, prevA, prevW),
+          h('figcaption', {}, msg.t('preview')),
+        ),
         h('section', { class: 'panel', 'aria-label': msg.t('table') }, table.el),
       ),
-      h('div', { class: 'widget-side' }, controls.el, h('p', { class: 'note' }, msg.t('sum')), roundedText, zeroText),
+      h(
+        'div',
+        { class: 'widget-side' },
+        controls.el,
+        h('p', { class: 'note' }, msg.t('sum')),
+        roundedText,
+        zeroText,
+      ),
     ),
     message.el,
     live.el,
@@ -82,8 +116,20 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   function handles(g: PixelGrid, name: string): void {
     g.setHandles([
-      { id: 'start', x: p.x0, y: p.y0, step: 0.5, label: msg.t('handleStart', { x: fmt(p.x0), y: fmt(p.y0), grid: name }) },
-      { id: 'end', x: p.x1, y: p.y1, step: 0.5, label: msg.t('handleEnd', { x: fmt(p.x1), y: fmt(p.y1), grid: name }) },
+      {
+        id: 'start',
+        x: p.x0,
+        y: p.y0,
+        step: 0.5,
+        label: msg.t('handleStart', { x: fmt(p.x0), y: fmt(p.y0), grid: name }),
+      },
+      {
+        id: 'end',
+        x: p.x1,
+        y: p.y1,
+        step: 0.5,
+        label: msg.t('handleEnd', { x: fmt(p.x1), y: fmt(p.y1), grid: name }),
+      },
     ]);
   }
 
@@ -104,7 +150,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       for (const q of m.wu) {
         gW.setCell(q.x, q.y, ink(q.intensity));
         put(fbW, [q.x, q.y], ink(q.intensity));
-        labels.push({ kind: 'label', at: [q.x - 0.42, q.y - 0.3], text: fmt(q.intensity, 2).replace(/^0\./, '.') });
+        labels.push({
+          kind: 'label',
+          at: [q.x - 0.42, q.y - 0.3],
+          text: fmt(q.intensity, 2).replace(/^0\./, '.'),
+        });
       }
     }
     const seg: Overlay = { kind: 'segment', a: [p.x0, p.y0], b: [p.x1, p.y1], style: 'edge' };
@@ -117,7 +167,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     handles(gW, msg.t('wu'));
     gA.render();
     gW.render();
-    for (const [c, fb] of [[prevA, fbA], [prevW, fbW]] as const) {
+    for (const [c, fb] of [
+      [prevA, fbA],
+      [prevW, fbW],
+    ] as const) {
       const g = c.getContext('2d');
       if (g !== null) present(g, fb);
     }

@@ -26,7 +26,8 @@ export const msg = defineMessages(
     pixelCount: 'Pixelzahl max(|x1 − x0|, |y1 − y0|) + 1 = max({adx}, {ady}) + 1 = {n}',
     pixelCountOk: 'Die Spur setzt {n} Pixel: stimmt.',
     pixelCountBad: 'Die Spur setzt {n} Pixel, erwartet {m}.',
-    zeroLength: 'Start und Ende fallen zusammen: eine Linie der Länge 0 ist genau ein Pixel (max(0, 0) + 1 = 1).',
+    zeroLength:
+      'Start und Ende fallen zusammen: eine Linie der Länge 0 ist genau ein Pixel (max(0, 0) + 1 = 1).',
     trace: 'Spur der Schleife',
     colStep: 'Schritt',
     colX: 'x',
@@ -41,14 +42,16 @@ export const msg = defineMessages(
     choiceLast: '{c} (Ende)',
     code: 'Pseudo-Code der Vorlesung (korrigiert), aktuelle Zeile markiert',
     formulas: 'Entscheidungsgröße',
-    setupSay: 'Normalisierung: Oktant {k}. {swap} {ends} step = {step}. dx = {dx}, dy = {dy}, D = {D}. {n} Pixel.',
+    setupSay:
+      'Normalisierung: Oktant {k}. {swap} {ends} step = {step}. dx = {dx}, dy = {dy}, D = {D}. {n} Pixel.',
     swapYes: 'x und y getauscht.',
     swapNo: 'x und y nicht getauscht.',
     endsYes: 'Endpunkte getauscht.',
     endsNo: 'Endpunkte nicht getauscht.',
     stepSay: 'Schritt {i} von {n}: Pixel ({x}, {y}) gesetzt, D = {D}, Wahl {c}, D danach {Dn}.',
     legendPixel: 'gesetzte Pixel',
-    legendCurrent: 'roter Rahmen: aktueller Pixel; grüne Rahmen: Kandidaten E und NE; Punkt: Mittelpunkt, über den D entscheidet',
+    legendCurrent:
+      'roter Rahmen: aktueller Pixel; grüne Rahmen: Kandidaten E und NE; Punkt: Mittelpunkt, über den D entscheidet',
     watchSwap:
       'Die Zusammenfassung schreibt „tmp, y1, x1 = y1, x1, tmp“. Gemeint ist: bei |m| > 1 x und y beider Endpunkte tauschen (x0 ↔ y0, x1 ↔ y1) und die Pixel als (y, x) setzen.',
     watchDelta:
@@ -95,14 +98,16 @@ export const msg = defineMessages(
     choiceLast: '{c} (end)',
     code: 'The lecture’s pseudo-code (corrected), current line marked',
     formulas: 'Decision variable',
-    setupSay: 'Normalisation: octant {k}. {swap} {ends} step = {step}. dx = {dx}, dy = {dy}, D = {D}. {n} pixels.',
+    setupSay:
+      'Normalisation: octant {k}. {swap} {ends} step = {step}. dx = {dx}, dy = {dy}, D = {D}. {n} pixels.',
     swapYes: 'x and y swapped.',
     swapNo: 'x and y not swapped.',
     endsYes: 'End points swapped.',
     endsNo: 'End points not swapped.',
     stepSay: 'Step {i} of {n}: pixel ({x}, {y}) set, D = {D}, choice {c}, D after {Dn}.',
     legendPixel: 'pixels set',
-    legendCurrent: 'red frame: current pixel; green frames: candidates E and NE; dot: the midpoint D decides about',
+    legendCurrent:
+      'red frame: current pixel; green frames: candidates E and NE; dot: the midpoint D decides about',
     watchSwap:
       'The summary writes “tmp, y1, x1 = y1, x1, tmp”. What is meant: when |m| > 1 swap x and y of both end points (x0 ↔ y0, x1 ↔ y1) and set the pixels as (y, x).',
     watchDelta:

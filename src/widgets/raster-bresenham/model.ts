@@ -34,7 +34,10 @@ export interface LineTrace {
 
 /** The setup and all loop iterations of the line (RangeError from the core for bad end points). */
 export function lineTrace(p: Pick<Params, 'x0' | 'y0' | 'x1' | 'y1'>): LineTrace {
-  return { setup: bresenhamSetup(p.x0, p.y0, p.x1, p.y1), steps: [...bresenhamSteps(p.x0, p.y0, p.x1, p.y1)] };
+  return {
+    setup: bresenhamSetup(p.x0, p.y0, p.x1, p.y1),
+    steps: [...bresenhamSteps(p.x0, p.y0, p.x1, p.y1)],
+  };
 }
 
 /** Frames of the stepper: the normalisation, then one per set pixel. */
@@ -54,7 +57,10 @@ export function midpointOf(t: LineTrace, step: LineStep): [number, number] | nul
 }
 
 /** The two candidate pixels of the next column (E and NE) in the caller's coordinates. */
-export function candidatesOf(t: LineTrace, step: LineStep): { E: [number, number]; NE: [number, number] } | null {
+export function candidatesOf(
+  t: LineTrace,
+  step: LineStep,
+): { E: [number, number]; NE: [number, number] } | null {
   if (step.last) return null;
   const e: [number, number] = [step.xNorm + 1, step.yNorm];
   const ne: [number, number] = [step.xNorm + 1, step.yNorm + t.setup.yStep];

@@ -107,9 +107,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     handleHelp: `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`,
     maxCell: 34,
   });
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) => {
-    if (key === 'x0' || key === 'y0' || key === 'x1' || key === 'y1') setEnds({ ...p, [key]: Number(value) });
-  });
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => {
+      if (key === 'x0' || key === 'y0' || key === 'x1' || key === 'y1')
+        setEnds({ ...p, [key]: Number(value) });
+    },
+  );
   const stepper = new Stepper(1, (k) => {
     p = { ...p, s: k };
     ctx.setParams(p);
@@ -118,7 +124,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   const octantTitle = h('h3', {});
   const octantText = h('p', {});
-  const compass = h('canvas', { class: 'octant-compass', role: 'img', 'aria-label': msg.t('octant', { k: 1 }) });
+  const compass = h('canvas', {
+    class: 'octant-compass',
+    role: 'img',
+    'aria-label': msg.t('octant', { k: 1 }),
+  });
   const normList = h('ol', { class: 'norm-list' });
   const afterNorm = h('p', {});
   const countText = h('p', { class: 'pixel-count' });
@@ -155,14 +165,23 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         current,
         h('p', { class: 'hint' }, msg.t('legendCurrent')),
-        h('div', { class: 'button-row' }, savePngButton(grid.canvas, () => 'bresenham.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(grid.canvas, () => 'bresenham.png'),
+        ),
         h('section', { class: 'panel', 'aria-label': msg.t('trace') }, table.el),
       ),
       h(
         'div',
         { class: 'widget-side' },
         controls.el,
-        h('section', { class: 'panel octant-panel', 'aria-labelledby': 'bres-oct' }, octantTitle, h('div', { class: 'octant-row' }, compass, octantText)),
+        h(
+          'section',
+          { class: 'panel octant-panel', 'aria-labelledby': 'bres-oct' },
+          octantTitle,
+          h('div', { class: 'octant-row' }, compass, octantText),
+        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('normalisation') },
@@ -172,7 +191,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           countText,
           zeroNote,
         ),
-        h('section', { class: 'panel', 'aria-label': msg.t('formulas') }, h('h3', {}, msg.t('formulas')), fSetup.el, fStep.el, h('p', { class: 'hint' }, msg.t('midNote'))),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('formulas') },
+          h('h3', {}, msg.t('formulas')),
+          fSetup.el,
+          fStep.el,
+          h('p', { class: 'hint' }, msg.t('midNote')),
+        ),
         h('section', { class: 'panel', 'aria-label': msg.t('code') }, h('h3', {}, msg.t('code')), code),
         watchOut(msg.t('watchSwap')),
         watchOut(msg.t('watchDelta')),
@@ -238,7 +264,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     if (step !== undefined) {
       highlights.push({ x: step.x, y: step.y, kind: 'current' });
       const cand = candidatesOf(t, step);
-      if (cand !== null) highlights.push({ x: cand.E[0], y: cand.E[1], kind: 'mark' }, { x: cand.NE[0], y: cand.NE[1], kind: 'mark' });
+      if (cand !== null)
+        highlights.push(
+          { x: cand.E[0], y: cand.E[1], kind: 'mark' },
+          { x: cand.NE[0], y: cand.NE[1], kind: 'mark' },
+        );
       const mid = midpointOf(t, step);
       if (mid !== null) grid.overlays.push({ kind: 'point', p: mid, style: 'accent', label: 'M' });
     }
@@ -264,7 +294,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     afterNorm.textContent = msg.t('afterNorm', { ax: fmt(S.start.x), ay: fmt(S.start.y), bx: fmt(S.end.x) });
     const countOk = t.steps.length === S.pixelCount;
     countText.textContent = `${msg.t('pixelCount', { adx: Math.abs(rawDx), ady: Math.abs(rawDy), n: S.pixelCount })}. ${
-      countOk ? msg.t('pixelCountOk', { n: t.steps.length }) : msg.t('pixelCountBad', { n: t.steps.length, m: S.pixelCount })
+      countOk
+        ? msg.t('pixelCountOk', { n: t.steps.length })
+        : msg.t('pixelCountBad', { n: t.steps.length, m: S.pixelCount })
     }`;
     countText.classList.toggle('ok', countOk);
     zeroNote.hidden = !(rawDx === 0 && rawDy === 0);
@@ -274,7 +306,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         `dD_E &= -2\\,dy = ${texNum(S.dDE)} \\\\ dD_{NE} &= 2\\,(dx - dy) = 2\\cdot(${texNum(S.dx)} - ${texNum(S.dy)}) = ${texNum(S.dDNE)} \\end{aligned}`,
     );
     if (step === undefined) {
-      fStep.set(`\\text{step} = ${texNum(S.yStep)},\\quad (x, y) = (${texNum(S.start.x)}, ${texNum(S.start.y)})`);
+      fStep.set(
+        `\\text{step} = ${texNum(S.yStep)},\\quad (x, y) = (${texNum(S.start.x)}, ${texNum(S.start.y)})`,
+      );
     } else if (step.move === 'NE') {
       fStep.set(
         `D = ${texNum(step.D)} < 0 \\Rightarrow \\text{NE}:\\; y \\leftarrow y + \\text{step},\\; D \\leftarrow D + dD_{NE} = ${texNum(step.D)} + ${texNum(step.dDNE)} = ${texNum(step.DNext)}`,
@@ -287,7 +321,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
     // Pseudo-code: the lines this frame ran, and its current one.
     const ran = step === undefined ? S.pseudoCodeLines : step.pseudoCodeLines;
-    const cur = step === undefined ? (S.pseudoCodeLines[S.pseudoCodeLines.length - 1] ?? -1) : step.pseudoCodeLine;
+    const cur =
+      step === undefined ? (S.pseudoCodeLines[S.pseudoCodeLines.length - 1] ?? -1) : step.pseudoCodeLine;
     codeLines.forEach((li, i) => {
       li.classList.toggle('ran', ran.includes(i));
       li.classList.toggle('current', i === cur);

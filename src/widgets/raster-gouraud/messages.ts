@@ -21,18 +21,22 @@ export const msg = defineMessages(
     c_magenta: 'Magenta',
     c_white: 'Weiß',
     c_black: 'Schwarz',
-    gridLabel: 'Dreieck A({ax}, {ay}) B({bx}, {by}) C({cx}, {cy}) mit Gouraud-Schattierung; aktueller Pixel ({x}, {y})',
+    gridLabel:
+      'Dreieck A({ax}, {ay}) B({bx}, {by}) C({cx}, {cy}) mit Gouraud-Schattierung; aktueller Pixel ({x}, {y})',
     handle: 'Ecke {v} ({x}, {y})',
-    dragHelp: 'Ecken ziehen oder mit den Pfeiltasten bewegen; ein Klick auf einen Pixel macht ihn zum aktuellen.',
+    dragHelp:
+      'Ecken ziehen oder mit den Pfeiltasten bewegen; ein Klick auf einen Pixel macht ihn zum aktuellen.',
     edges: 'Entlang der Kanten',
     span: 'Entlang der Spanne',
     current: 'Pixel ({x}, {y}): RGB ({r}, {g}, {b})',
     endText: 'Kante {e} bei y = {y}: x = {x}, s = {s}, RGB ({r}, {g}, {b})',
-    degenerate: 'Die Ecken liegen auf einer Geraden: das Dreieck hat keine Fläche, es gibt keinen Pixel zu schattieren.',
+    degenerate:
+      'Die Ecken liegen auf einer Geraden: das Dreieck hat keine Fläche, es gibt keinen Pixel zu schattieren.',
     none: 'Das Dreieck überdeckt keine Pixelmitte.',
     explain:
       'Gouraud: die Farben der Ecken werden zuerst entlang der Kanten linear interpoliert (auf der Scanline y mit s = (y − y_a)/(y_b − y_a)), dann entlang der Spanne zwischen den beiden Schnittpunkten (mit u = (x − x_links)/(x_rechts − x_links)). Die Scanline liefert die Schnittpunkte; zusätzlich werden die Farben mitgeführt.',
-    legend: 'Rote Rahmen: aktueller Pixel; gestrichelt: seine Scanline; Punkte: die Schnittpunkte mit den Kanten, deren Farben interpoliert werden.',
+    legend:
+      'Rote Rahmen: aktueller Pixel; gestrichelt: seine Scanline; Punkte: die Schnittpunkte mit den Kanten, deren Farben interpoliert werden.',
   },
   {
     ax: 'A x',
@@ -53,9 +57,11 @@ export const msg = defineMessages(
     c_magenta: 'magenta',
     c_white: 'white',
     c_black: 'black',
-    gridLabel: 'Triangle A({ax}, {ay}) B({bx}, {by}) C({cx}, {cy}) with Gouraud shading; current pixel ({x}, {y})',
+    gridLabel:
+      'Triangle A({ax}, {ay}) B({bx}, {by}) C({cx}, {cy}) with Gouraud shading; current pixel ({x}, {y})',
     handle: 'Vertex {v} ({x}, {y})',
-    dragHelp: 'Drag the vertices or move them with the arrow keys; a click on a pixel makes it the current one.',
+    dragHelp:
+      'Drag the vertices or move them with the arrow keys; a click on a pixel makes it the current one.',
     edges: 'Down the edges',
     span: 'Across the span',
     current: 'Pixel ({x}, {y}): RGB ({r}, {g}, {b})',
@@ -64,6 +70,7 @@ export const msg = defineMessages(
     none: 'The triangle covers no pixel centre.',
     explain:
       'Gouraud: the vertex colours are first interpolated linearly down the edges (on scanline y with s = (y − y_a)/(y_b − y_a)), then across the span between the two intersections (with u = (x − x_left)/(x_right − x_left)). The scanline gives the intersections; the colours are carried along.',
-    legend: 'Red frame: the current pixel; dashed: its scanline; dots: the intersections with the edges whose colours are interpolated.',
+    legend:
+      'Red frame: the current pixel; dashed: its scanline; dots: the intersections with the edges whose colours are interpolated.',
   },
 );

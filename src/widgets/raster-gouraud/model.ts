@@ -4,7 +4,16 @@ import { gouraudSteps, type GouraudPixel, type VertexColour } from '../../core';
 
 export const W = 16;
 export const H = 12;
-export const COLOURS = { red: [1, 0, 0], green: [0, 1, 0], blue: [0, 0, 1], yellow: [1, 1, 0], cyan: [0, 1, 1], magenta: [1, 0, 1], white: [1, 1, 1], black: [0, 0, 0] } as const satisfies Record<string, VertexColour>;
+export const COLOURS = {
+  red: [1, 0, 0],
+  green: [0, 1, 0],
+  blue: [0, 0, 1],
+  yellow: [1, 1, 0],
+  cyan: [0, 1, 1],
+  magenta: [1, 0, 1],
+  white: [1, 1, 1],
+  black: [0, 0, 0],
+} as const satisfies Record<string, VertexColour>;
 export type ColourName = keyof typeof COLOURS;
 export const COLOUR_NAMES = Object.keys(COLOURS) as ColourName[];
 
@@ -20,7 +29,8 @@ export const params = {
   cc: choice(COLOUR_NAMES, 'blue', 'cc'),
   // The current pixel (its index in scanline order); the stepper is its control.
   s: custom<number, 'pixel'>(0, 'pixel', {
-    parse: (t) => (/^\d{1,3}$/.test(t) ? { ok: true, value: Number(t) } : { ok: false, reason: 'not a pixel number' }),
+    parse: (t) =>
+      /^\d{1,3}$/.test(t) ? { ok: true, value: Number(t) } : { ok: false, reason: 'not a pixel number' },
     format: (v) => String(v),
     equals: (a, b) => a === b,
   }),
@@ -29,7 +39,16 @@ export type Params = ParamValues<typeof params>;
 
 /** All pixels of the triangle with their Gouraud colours, in scanline order (RangeError from the core). */
 export function gouraudPixels(p: Params): GouraudPixel[] {
-  return [...gouraudSteps([[p.ax, p.ay], [p.bx, p.by], [p.cx, p.cy]], [COLOURS[p.ca], COLOURS[p.cb], COLOURS[p.cc]])];
+  return [
+    ...gouraudSteps(
+      [
+        [p.ax, p.ay],
+        [p.bx, p.by],
+        [p.cx, p.cy],
+      ],
+      [COLOURS[p.ca], COLOURS[p.cb], COLOURS[p.cc]],
+    ),
+  ];
 }
 
 /** A colour in 0…1 as the 0…255 bytes the framebuffer stores (rounded, clamped). */

@@ -27,7 +27,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let pixels: GouraudPixel[] = [];
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('pixel'));
-  const grid = new PixelGrid({ cols: W, rows: H, label: '', handleHelp: `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`, maxCell: 44 });
+  const grid = new PixelGrid({
+    cols: W,
+    rows: H,
+    label: '',
+    handleHelp: `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`,
+    maxCell: 44,
+  });
   const controls = new ParamControls(
     params,
     (k) => msg.t(k as Parameters<typeof msg.t>[0]),
@@ -58,8 +64,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         h('p', { class: 'current-row' }, swatch, ' ', current),
         h('p', { class: 'hint' }, msg.t('legend')),
-        h('div', { class: 'button-row' }, savePngButton(grid.canvas, () => 'gouraud.png')),
-        h('section', { class: 'panel', 'aria-label': msg.t('edges') }, h('h3', {}, msg.t('edges')), h('ul', { class: 'scan-spans' }, leftText, rightText), fEdges.el),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(grid.canvas, () => 'gouraud.png'),
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('edges') },
+          h('h3', {}, msg.t('edges')),
+          h('ul', { class: 'scan-spans' }, leftText, rightText),
+          fEdges.el,
+        ),
         h('section', { class: 'panel', 'aria-label': msg.t('span') }, h('h3', {}, msg.t('span')), fSpan.el),
       ),
       h('div', { class: 'widget-side' }, controls.el, h('p', { class: 'note' }, msg.t('explain'))),
@@ -115,7 +131,17 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     }
     const cur = pixels[p.s];
     grid.highlights = cur === undefined ? [] : [{ x: cur.x, y: cur.y, kind: 'current' }];
-    grid.overlays = [{ kind: 'polygon', points: [[p.ax, p.ay], [p.bx, p.by], [p.cx, p.cy]], style: 'edge' }];
+    grid.overlays = [
+      {
+        kind: 'polygon',
+        points: [
+          [p.ax, p.ay],
+          [p.bx, p.by],
+          [p.cx, p.cy],
+        ],
+        style: 'edge',
+      },
+    ];
     if (cur !== undefined) {
       grid.overlays.push(
         { kind: 'hline', y: cur.y, style: 'scan' },
@@ -123,9 +149,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { kind: 'point', p: [cur.right.x, cur.y], style: 'accent' },
       );
     }
-    const verts: [string, number, number][] = [['A', p.ax, p.ay], ['B', p.bx, p.by], ['C', p.cx, p.cy]];
+    const verts: [string, number, number][] = [
+      ['A', p.ax, p.ay],
+      ['B', p.bx, p.by],
+      ['C', p.cx, p.cy],
+    ];
     for (const [v, x, y] of verts) grid.overlays.push({ kind: 'label', at: [x + 0.25, y + 0.25], text: v });
-    grid.setHandles(verts.map(([v, x, y]) => ({ id: v.toLowerCase(), x, y, label: msg.t('handle', { v, x, y }) })));
+    grid.setHandles(
+      verts.map(([v, x, y]) => ({ id: v.toLowerCase(), x, y, label: msg.t('handle', { v, x, y }) })),
+    );
     grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { ...p, x: cur?.x ?? '–', y: cur?.y ?? '–' }));
     grid.render();
     if (cur === undefined) {

@@ -11,7 +11,8 @@ export const msg = defineMessages(
     brushX: 'Pinsel x',
     brushY: 'Pinsel y',
     cursorHandle: 'Pinsel auf Zelle ({x}, {y}); Eingabe oder Leertaste malt',
-    paintHelp: 'Klicken oder ziehen malt Zellen. Mit der Tastatur: den Pinsel mit den Pfeiltasten bewegen, Eingabe oder Leertaste malt die Zelle.',
+    paintHelp:
+      'Klicken oder ziehen malt Zellen. Mit der Tastatur: den Pinsel mit den Pfeiltasten bewegen, Eingabe oder Leertaste malt die Zelle.',
     clear: 'Alles löschen',
     fill: 'Alles füllen',
     preview: 'Echte Größe (1 Bildpunkt je Pixel)',
@@ -27,7 +28,8 @@ export const msg = defineMessages(
     convention:
       'Die Vorlesung zeichnet y nach oben (Zeile y = 0 unten). Ein Canvas und sein ImageData-Array zählen Zeilen von oben: Zeile = Höhe − 1 − y. Jeder Pixel belegt vier Bytes R, G, B, A, Zeile für Zeile hintereinander.',
     walk: 'Schritte gehen die Pixel in Speicherreihenfolge durch (Index 0 ist oben links).',
-    cellsBad: 'Die Zellen im Link passen nicht zur Bildgröße; fehlende sind leer, überzählige wurden verworfen.',
+    cellsBad:
+      'Die Zellen im Link passen nicht zur Bildgröße; fehlende sind leer, überzählige wurden verworfen.',
     c_empty: 'leer (transparent)',
     c_black: 'Schwarz',
     c_white: 'Weiß',
@@ -47,7 +49,8 @@ export const msg = defineMessages(
     brushX: 'Brush x',
     brushY: 'Brush y',
     cursorHandle: 'Brush on cell ({x}, {y}); Enter or Space paints',
-    paintHelp: 'Click or drag to paint cells. With the keyboard: move the brush with the arrow keys, Enter or Space paints the cell.',
+    paintHelp:
+      'Click or drag to paint cells. With the keyboard: move the brush with the arrow keys, Enter or Space paints the cell.',
     clear: 'Clear all',
     fill: 'Fill all',
     preview: 'Real size (one screen pixel per pixel)',
@@ -63,7 +66,8 @@ export const msg = defineMessages(
     convention:
       'The lecture draws y pointing up (row y = 0 at the bottom). A canvas and its ImageData array count rows from the top: row = height − 1 − y. Each pixel takes four bytes R, G, B, A, row after row.',
     walk: 'Steps walk through the pixels in memory order (index 0 is the top left).',
-    cellsBad: 'The cells in the link do not fit the image size; missing ones are empty, extra ones were dropped.',
+    cellsBad:
+      'The cells in the link do not fit the image size; missing ones are empty, extra ones were dropped.',
     c_empty: 'empty (transparent)',
     c_black: 'black',
     c_white: 'white',

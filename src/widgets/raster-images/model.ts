@@ -86,7 +86,11 @@ export type Action =
   | { type: 'seekIndex'; pixel: number };
 
 /** Cells fitted to the size; returns whether the given list had to be changed to fit. */
-export function fitCells(cells: readonly number[], w: number, h: number): { cells: number[]; changed: boolean } {
+export function fitCells(
+  cells: readonly number[],
+  w: number,
+  h: number,
+): { cells: number[]; changed: boolean } {
   const n = w * h;
   const out = cells.slice(0, n);
   const changed = cells.length > n;

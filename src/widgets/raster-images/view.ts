@@ -82,7 +82,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         grid.el,
         stepper.el,
-        h('div', { class: 'button-row' }, clearBtn, fillBtn, savePngButton(grid.canvas, () => 'raster-image-grid.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          clearBtn,
+          fillBtn,
+          savePngButton(grid.canvas, () => 'raster-image-grid.png'),
+        ),
         h('p', { class: 'hint' }, msg.t('paintHelp')),
       ),
       h(
@@ -150,9 +156,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       }
     }
     grid.highlights = [{ x: cx, y: cy, kind: 'cursor' }];
-    grid.setHandles([
-      { id: 'brush', x: cx, y: cy, label: msg.t('cursorHandle', { x: cx, y: cy }) },
-    ]);
+    grid.setHandles([{ id: 'brush', x: cx, y: cy, label: msg.t('cursorHandle', { x: cx, y: cy }) }]);
     grid.render();
     preview.width = w;
     preview.height = hh;
@@ -176,7 +180,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const paintedText = msg.t('painted', { n, total: w * hh });
       painted.textContent = paintedText;
       live.say(
-        msg.t('say', { x: cx, y: cy, color: name, r, g, b, a, i: addr.byte, j: addr.byte + 3, painted: paintedText }),
+        msg.t('say', {
+          x: cx,
+          y: cy,
+          color: name,
+          r,
+          g,
+          b,
+          a,
+          i: addr.byte,
+          j: addr.byte + 3,
+          painted: paintedText,
+        }),
       );
     });
   }

@@ -21,9 +21,9 @@ export const msg = defineMessages(
       'Brute Force: für jede {major}-Spalte den Pixel, dessen Mittelpunkt der idealen Linie am nächsten liegt: {minor} = {minor}0 + m·({major} − {major}0), gerundet.',
     same: 'Beide Linien setzen dieselben {n} Pixel.',
     differ: '{n} Pixel unterscheiden sich (rot durchgekreuzt): alle bei Gleichständen.',
-    why:
-      'Warum gleich: Bresenhams D ist der Abstand des Mittelpunkts zwischen den zwei Kandidaten von der idealen Linie, exakt in ganzen Zahlen. D < 0 (Linie über dem Mittelpunkt) wählt NE, sonst E: das ist genau „der nähere Mittelpunkt“. Nur bei D = 0 (die Linie läuft genau durch den Mittelpunkt) gibt es keinen näheren; Bresenham nimmt dann E, also die Seite des Startpunkts.',
-    tieNote: 'Diese Linie hat {n} Gleichstände (Spalten, in denen die Linie genau halbwegs zwischen zwei Pixelmitten läuft).',
+    why: 'Warum gleich: Bresenhams D ist der Abstand des Mittelpunkts zwischen den zwei Kandidaten von der idealen Linie, exakt in ganzen Zahlen. D < 0 (Linie über dem Mittelpunkt) wählt NE, sonst E: das ist genau „der nähere Mittelpunkt“. Nur bei D = 0 (die Linie läuft genau durch den Mittelpunkt) gibt es keinen näheren; Bresenham nimmt dann E, also die Seite des Startpunkts.',
+    tieNote:
+      'Diese Linie hat {n} Gleichstände (Spalten, in denen die Linie genau halbwegs zwischen zwei Pixelmitten läuft).',
     noTies: 'Diese Linie hat keinen Gleichstand: jede Rundungsregel gibt dieselben Pixel.',
     table: 'Spalte für Spalte',
     colMajor: 'Spalte {major}',
@@ -56,9 +56,9 @@ export const msg = defineMessages(
       'Brute force: for every {major} column the pixel whose centre lies nearest the ideal line: {minor} = {minor}0 + m·({major} − {major}0), rounded.',
     same: 'Both lines set the same {n} pixels.',
     differ: '{n} pixels differ (crossed out in red): all at ties.',
-    why:
-      'Why they agree: Bresenham’s D is the distance of the midpoint between the two candidates from the ideal line, exactly in integers. D < 0 (line above the midpoint) picks NE, otherwise E: that is exactly “the nearer centre”. Only at D = 0 (the line runs right through the midpoint) is neither nearer; Bresenham then takes E, the start point’s side.',
-    tieNote: 'This line has {n} ties (columns where the line runs exactly half-way between two pixel centres).',
+    why: 'Why they agree: Bresenham’s D is the distance of the midpoint between the two candidates from the ideal line, exactly in integers. D < 0 (line above the midpoint) picks NE, otherwise E: that is exactly “the nearer centre”. Only at D = 0 (the line runs right through the midpoint) is neither nearer; Bresenham then takes E, the start point’s side.',
+    tieNote:
+      'This line has {n} ties (columns where the line runs exactly half-way between two pixel centres).',
     noTies: 'This line has no tie: every rounding rule gives the same pixels.',
     table: 'Column by column',
     colMajor: 'Column {major}',

@@ -57,7 +57,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         cell: (c) => fracText(c) + (c.tie ? ` (${msg.t('tie')})` : ''),
         numeric: true,
       },
-      { header: () => msg.t('colBrute'), cell: (c) => fmt(minorOf(p.rounding === 'toStart' ? c.toStart : c.halfUp, c.steep)), numeric: true },
+      {
+        header: () => msg.t('colBrute'),
+        cell: (c) => fmt(minorOf(p.rounding === 'toStart' ? c.toStart : c.halfUp, c.steep)),
+        numeric: true,
+      },
       { header: () => msg.t('colBres'), cell: (c) => fmt(minorOf(bresAt(c), c.steep)), numeric: true },
       { header: () => msg.t('colSame'), cell: (c) => (same(c) ? msg.t('yes') : msg.t('no')) },
     ],
@@ -157,10 +161,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     );
     tieText.textContent = c.ties === 0 ? msg.t('noTies') : msg.t('tieNote', { n: c.ties });
     const nDiff = c.onlyBrute.length;
-    verdict.textContent = nDiff === 0 ? msg.t('same', { n: c.bresenham.length }) : msg.t('differ', { n: nDiff });
+    verdict.textContent =
+      nDiff === 0 ? msg.t('same', { n: c.bresenham.length }) : msg.t('differ', { n: nDiff });
     verdict.classList.toggle('bad', nDiff > 0);
     table.render(c.columns);
-    live.say(msg.t('say', { x0: fmt(p.x0), y0: fmt(p.y0), x1: fmt(p.x1), y1: fmt(p.y1), verdict: verdict.textContent }));
+    live.say(
+      msg.t('say', {
+        x0: fmt(p.x0),
+        y0: fmt(p.y0),
+        x1: fmt(p.x1),
+        y1: fmt(p.y1),
+        verdict: verdict.textContent,
+      }),
+    );
   }
 
   draw();

@@ -49,14 +49,17 @@ export const msg = defineMessages(
     drift:
       'x_inters (fortlaufend addiert) weicht hier vom exakten Schnittpunkt ab: {list}. Die Pixel werden exakt bestimmt.',
     exactX: '{e} exakt {x}',
-    noScanline: 'Das Polygon trifft keine Scanline (alle Ecken zwischen zwei ganzzahligen y): es füllt keinen Pixel.',
-    collapsed: 'Das Polygon ist zusammengefallen (alle Ecken auf einer Geraden): es hat keine Fläche und füllt keinen Pixel.',
+    noScanline:
+      'Das Polygon trifft keine Scanline (alle Ecken zwischen zwei ganzzahligen y): es füllt keinen Pixel.',
+    collapsed:
+      'Das Polygon ist zusammengefallen (alle Ecken auf einer Geraden): es hat keine Fläche und füllt keinen Pixel.',
     tooFew: 'Ein Polygon braucht mindestens 3 Ecken.',
     tooMany: 'Mehr als 12 Ecken sind hier nicht vorgesehen.',
     say: 'Scanline y = {y}: AET {aet}; Pixel {spans}.',
     sayNone: 'keine',
     rule: 'Pixelregel',
-    legend: 'Kräftig: bis zur aktuellen Scanline gefüllt; blass: was noch kommt; grüne Rahmen: Pixel der aktuellen Scanline; Punkte: Schnittpunkte.',
+    legend:
+      'Kräftig: bis zur aktuellen Scanline gefüllt; blass: was noch kommt; grüne Rahmen: Pixel der aktuellen Scanline; Punkte: Schnittpunkte.',
     watchRule:
       'Die Zusammenfassung sagt nur „Intervallgrenzen z.B. immer aufgerundet“. Die App (wie OpenGL und Direct3D) setzt die Pixel x mit x_left ≤ x < x_right, also ⌈x_left⌉ bis ⌈x_right⌉ − 1, und eine Kante zählt für y_lower ≤ y < y_upper: so wird keine Pixelzeile oder -spalte an einer gemeinsamen Kante doppelt gesetzt.',
     watchDrift:
@@ -106,7 +109,8 @@ export const msg = defineMessages(
     span: '[{l}, {r}): pixels ⌈{l}⌉ … ⌈{r}⌉ − 1 = {x0} … {x1}',
     spanEmpty: '[{l}, {r}): no pixel (⌈{l}⌉ > ⌈{r}⌉ − 1)',
     noSpans: 'No pixel is set on this scanline.',
-    drift: 'x_inters (added up step by step) differs from the exact intersection here: {list}. The pixels are decided exactly.',
+    drift:
+      'x_inters (added up step by step) differs from the exact intersection here: {list}. The pixels are decided exactly.',
     exactX: '{e} exactly {x}',
     noScanline: 'The polygon meets no scanline (all vertices between two integer y): it fills no pixel.',
     collapsed: 'The polygon has collapsed (all vertices on one line): it has no area and fills no pixel.',
@@ -115,7 +119,8 @@ export const msg = defineMessages(
     say: 'Scanline y = {y}: AET {aet}; pixels {spans}.',
     sayNone: 'none',
     rule: 'Pixel rule',
-    legend: 'Solid: filled up to the current scanline; faint: still to come; green frames: pixels of the current scanline; dots: intersections.',
+    legend:
+      'Solid: filled up to the current scanline; faint: still to come; green frames: pixels of the current scanline; dots: intersections.',
     watchRule:
       'The summary only says “interval bounds e.g. always rounded up”. The app (like OpenGL and Direct3D) sets the pixels x with x_left ≤ x < x_right, i.e. ⌈x_left⌉ to ⌈x_right⌉ − 1, and an edge counts for y_lower ≤ y < y_upper: so no pixel row or column on a shared edge is set twice.',
     watchDrift:

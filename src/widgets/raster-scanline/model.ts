@@ -1,6 +1,14 @@
 // The "Scanline fill" model: the polygon as a strict URL list, presets, vertex edits as pure functions, and the trace.
 import { custom, type ParamValues } from '../../services/params';
-import { orientSign, scanlineEdgeTable, scanlineSteps, type EdgeTable, type EdgeTableEntry, type Polygon, type ScanlineStep } from '../../core';
+import {
+  orientSign,
+  scanlineEdgeTable,
+  scanlineSteps,
+  type EdgeTable,
+  type EdgeTableEntry,
+  type Polygon,
+  type ScanlineStep,
+} from '../../core';
 
 /** The grid: x 0 … W − 1, y 0 … H − 1. */
 export const W = 16;
@@ -12,11 +20,40 @@ export type Vertex = [number, number];
 
 /** Presets: the lecture's kind of example first (its AET at y = 3 holds BC and DA, its ET then still AB). */
 export const PRESETS = {
-  lecture: [[0, 5], [4, 6], [6, 2], [2, 1]],
-  concave: [[1, 1], [13, 1], [13, 10], [9, 10], [7, 4], [4, 10], [1, 10]],
-  star: [[2, 1], [7, 10], [12, 1], [1, 7], [13, 7]],
-  house: [[2, 1], [11, 1], [11, 6], [6.5, 10], [2, 6]],
-  triangle: [[1, 1], [14, 4], [5, 10]],
+  lecture: [
+    [0, 5],
+    [4, 6],
+    [6, 2],
+    [2, 1],
+  ],
+  concave: [
+    [1, 1],
+    [13, 1],
+    [13, 10],
+    [9, 10],
+    [7, 4],
+    [4, 10],
+    [1, 10],
+  ],
+  star: [
+    [2, 1],
+    [7, 10],
+    [12, 1],
+    [1, 7],
+    [13, 7],
+  ],
+  house: [
+    [2, 1],
+    [11, 1],
+    [11, 6],
+    [6.5, 10],
+    [2, 6],
+  ],
+  triangle: [
+    [1, 1],
+    [14, 4],
+    [5, 10],
+  ],
 } as const satisfies Record<string, ReadonlyArray<readonly [number, number]>>;
 export type PresetName = keyof typeof PRESETS;
 export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
@@ -37,7 +74,8 @@ export function parsePolygon(text: string): { ok: true; value: Vertex[] } | { ok
     if (m === null) return { ok: false, reason: `"${part}" is not a vertex x,y (integers or .5)` };
     const x = Number(m[1]);
     const y = Number(m[2]);
-    if (x > W - 1 || y > H - 1) return { ok: false, reason: `(${x}, ${y}) lies outside 0…${W - 1} × 0…${H - 1}` };
+    if (x > W - 1 || y > H - 1)
+      return { ok: false, reason: `(${x}, ${y}) lies outside 0…${W - 1} × 0…${H - 1}` };
     out.push([x, y]);
   }
   return { ok: true, value: out };

@@ -100,8 +100,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       { header: () => msg.t('colXLower'), cell: (e) => fmt(e.x_lower), numeric: true },
       { header: () => msg.t('colYUpper'), cell: (e) => fmt(e.y_upper), numeric: true },
       { header: () => msg.t('colInvM'), cell: (e) => numText(e.invM, e.invMExact), numeric: true },
-      { header: () => msg.t('colNext'), cell: (e) => (e.next === null ? msg.t('null') : (names.get(e.next) ?? '?')) },
-      { header: () => msg.t('colStatus', { y: currentY() }), cell: (e) => msg.t(`s_${edgeStatus(e, currentY())}`) },
+      {
+        header: () => msg.t('colNext'),
+        cell: (e) => (e.next === null ? msg.t('null') : (names.get(e.next) ?? '?')),
+      },
+      {
+        header: () => msg.t('colStatus', { y: currentY() }),
+        cell: (e) => msg.t(`s_${edgeStatus(e, currentY())}`),
+      },
     ],
     msg.t('et'),
   );
@@ -111,7 +117,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       { header: () => msg.t('colXInters'), cell: (r) => fmt(r.x_inters), numeric: true },
       { header: () => msg.t('colYUpper'), cell: (r) => fmt(r.y_upper), numeric: true },
       { header: () => msg.t('colInvM'), cell: (r) => fmt(r.invM), numeric: true },
-      { header: () => msg.t('colNext'), cell: (r) => (r.next === null ? msg.t('null') : (names.get(r.next) ?? '?')) },
+      {
+        header: () => msg.t('colNext'),
+        cell: (r) => (r.next === null ? msg.t('null') : (names.get(r.next) ?? '?')),
+      },
     ],
     msg.t('aet', { y: 0 }),
   );
@@ -136,8 +145,20 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         current,
         h('p', { class: 'hint' }, msg.t('legend')),
         h('p', { class: 'hint' }, msg.t('editHelp')),
-        h('div', { class: 'button-row' }, addBtn, delBtn, savePngButton(grid.canvas, () => 'scanline.png')),
-        h('section', { class: 'panel', 'aria-label': msg.t('et') }, etTable.el, horizontalText, h('p', { class: 'hint' }, msg.t('vertical'))),
+        h(
+          'div',
+          { class: 'button-row' },
+          addBtn,
+          delBtn,
+          savePngButton(grid.canvas, () => 'scanline.png'),
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('et') },
+          etTable.el,
+          horizontalText,
+          h('p', { class: 'hint' }, msg.t('vertical')),
+        ),
       ),
       h(
         'div',
@@ -157,7 +178,15 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           applyBtn,
         ),
         h('section', { class: 'panel', 'aria-label': msg.t('scanline') }, aetTable.el, changeText),
-        h('section', { class: 'panel', 'aria-label': msg.t('rule') }, spansTitle, spansList, fInters.el, fRule.el, driftText),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('rule') },
+          spansTitle,
+          spansList,
+          fInters.el,
+          fRule.el,
+          driftText,
+        ),
         watchOut(msg.t('watchRule')),
         watchOut(msg.t('watchDrift')),
       ),
@@ -301,20 +330,30 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { poly: formatPolygon(p.poly), y }));
     if (t !== null) {
       for (const s of t.steps) {
-        for (const sp of s.spans) for (let x = sp.x0; x <= sp.x1; x++) grid.setCell(x, sp.y, s.index <= p.s ? SET : PENDING);
+        for (const sp of s.spans)
+          for (let x = sp.x0; x <= sp.x1; x++) grid.setCell(x, sp.y, s.index <= p.s ? SET : PENDING);
       }
     }
     if (st !== undefined) {
       overlays.push({ kind: 'hline', y: st.y, style: 'scan' });
-      for (const sp of st.spans) for (let x = sp.x0; x <= sp.x1; x++) highlights.push({ x, y: sp.y, kind: 'mark' });
+      for (const sp of st.spans)
+        for (let x = sp.x0; x <= sp.x1; x++) highlights.push({ x, y: sp.y, kind: 'mark' });
     }
     overlays.push({ kind: 'polygon', points: p.poly, style: 'edge' });
-    if (st !== undefined) for (const r of st.aet) overlays.push({ kind: 'point', p: [r.x, st.y], style: 'accent' });
-    p.poly.forEach((v, i) => overlays.push({ kind: 'label', at: [v[0] + 0.25, v[1] + 0.25], text: vertexName(i) }));
+    if (st !== undefined)
+      for (const r of st.aet) overlays.push({ kind: 'point', p: [r.x, st.y], style: 'accent' });
+    p.poly.forEach((v, i) =>
+      overlays.push({ kind: 'label', at: [v[0] + 0.25, v[1] + 0.25], text: vertexName(i) }),
+    );
     grid.overlays = overlays;
     grid.highlights = highlights;
     grid.setHandles(
-      p.poly.map((v, i) => ({ id: `v${i}`, x: v[0], y: v[1], label: msg.t('handle', { v: vertexName(i), x: fmt(v[0]), y: fmt(v[1]) }) })),
+      p.poly.map((v, i) => ({
+        id: `v${i}`,
+        x: v[0],
+        y: v[1],
+        label: msg.t('handle', { v: vertexName(i), x: fmt(v[0]), y: fmt(v[1]) }),
+      })),
     );
     grid.render();
 
@@ -369,10 +408,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const drifted = st.aet.filter((r) => r.x_inters !== r.x);
     driftText.hidden = drifted.length === 0;
     driftText.textContent = msg.t('drift', {
-      list: drifted.map((r) => msg.t('exactX', { e: `${r.name}: ${String(r.x_inters)}`, x: numText(r.x, r.xExact) })).join('; '),
+      list: drifted
+        .map((r) => msg.t('exactX', { e: `${r.name}: ${String(r.x_inters)}`, x: numText(r.x, r.xExact) }))
+        .join('; '),
     });
-    const spanText = st.spans.length === 0 ? msg.t('sayNone') : st.spans.map((s) => `${fmt(s.x0)} … ${fmt(s.x1)}`).join(', ');
-    const aetText = st.aet.length === 0 ? msg.t('sayNone') : st.aet.map((r) => `${r.name} ${fmt(r.x_inters)}`).join(', ');
+    const spanText =
+      st.spans.length === 0
+        ? msg.t('sayNone')
+        : st.spans.map((s) => `${fmt(s.x0)} … ${fmt(s.x1)}`).join(', ');
+    const aetText =
+      st.aet.length === 0 ? msg.t('sayNone') : st.aet.map((r) => `${r.name} ${fmt(r.x_inters)}`).join(', ');
     current.textContent = msg.t('say', { y: st.y, aet: aetText, spans: spanText });
     live.say(current.textContent);
   }

@@ -23,7 +23,8 @@ export const msg = defineMessages(
     pairLabel: ' und dem Nachbarn B A D mit D({dx}, {dy})',
     handle: 'Ecke {v} ({x}, {y})',
     probeHandle: 'Probe-Pixel ({x}, {y})',
-    dragHelp: 'Ecken und den Probe-Pixel ziehen oder mit den Pfeiltasten bewegen; der Zeiger über dem Raster bewegt die Probe.',
+    dragHelp:
+      'Ecken und den Probe-Pixel ziehen oder mit den Pfeiltasten bewegen; der Zeiger über dem Raster bewegt die Probe.',
     edges: 'Kantenfunktionen E(x, y) = A·x + B·y + C, innen positiv',
     owned: 'gehört dazu (Kante {kind})',
     notOwned: 'gehört nicht dazu (Kante {kind})',
@@ -35,19 +36,22 @@ export const msg = defineMessages(
     w_ccw: 'gegen den Uhrzeigersinn',
     w_cw: 'im Uhrzeigersinn (alle E negiert, damit innen positiv ist)',
     w_degenerate: 'entartet',
-    degenerate: 'Die Ecken A, B, C liegen auf einer Geraden: das Dreieck hat keine Fläche und überdeckt keinen Pixel.',
-    rule:
-      'Füllregel: ein Pixel zählt, wenn sein Mittelpunkt bei allen drei Kanten E > 0 hat. Liegt er genau auf einer Kante (E = 0), zählt er nur, wenn die Kante eine linke ist (innen Richtung +x) oder eine waagrechte untere (innen Richtung +y). Zwei Dreiecke mit gemeinsamer Kante sehen sie von entgegengesetzten Seiten: genau eines bekommt jeden Pixel darauf.',
-    shared: 'Gemeinsame Kante AB: {n} Pixelmitten genau auf der Kante zwischen A und B; {one} davon setzt Dreieck 1, {two} Dreieck 2, {none} keines. Doppelt gesetzt: {twice}.',
+    degenerate:
+      'Die Ecken A, B, C liegen auf einer Geraden: das Dreieck hat keine Fläche und überdeckt keinen Pixel.',
+    rule: 'Füllregel: ein Pixel zählt, wenn sein Mittelpunkt bei allen drei Kanten E > 0 hat. Liegt er genau auf einer Kante (E = 0), zählt er nur, wenn die Kante eine linke ist (innen Richtung +x) oder eine waagrechte untere (innen Richtung +y). Zwei Dreiecke mit gemeinsamer Kante sehen sie von entgegengesetzten Seiten: genau eines bekommt jeden Pixel darauf.',
+    shared:
+      'Gemeinsame Kante AB: {n} Pixelmitten genau auf der Kante zwischen A und B; {one} davon setzt Dreieck 1, {two} Dreieck 2, {none} keines. Doppelt gesetzt: {twice}.',
     counts: 'Dreieck 1: {n1} Pixel, Dreieck 2: {n2} Pixel, zusammen {n} verschiedene.',
     sharedTitle: 'Gemeinsame Kante AB',
-    sameSide: 'D liegt nicht auf der anderen Seite von AB als C: die beiden Dreiecke überlappen sich, dann werden Pixel doppelt gesetzt. Für Nachbarn D auf die andere Seite ziehen.',
+    sameSide:
+      'D liegt nicht auf der anderen Seite von AB als C: die beiden Dreiecke überlappen sich, dann werden Pixel doppelt gesetzt. Für Nachbarn D auf die andere Seite ziehen.',
     probe: 'Probe-Pixel ({x}, {y})',
     inside: 'innen',
     outside: 'außen',
     insideBoth: 'in Dreieck 1: {a}; in Dreieck 2: {b}',
     baryNone: 'keine baryzentrischen Koordinaten (entartetes Dreieck)',
-    legend: 'Blau: Dreieck 1 (A B C), orange: Dreieck 2 (B A D); grün getönt: E > 0 der gewählten Kante; grüne Rahmen: Pixelmitten genau auf AB; rot gekreuzt: doppelt gesetzt.',
+    legend:
+      'Blau: Dreieck 1 (A B C), orange: Dreieck 2 (B A D); grün getönt: E > 0 der gewählten Kante; grüne Rahmen: Pixelmitten genau auf AB; rot gekreuzt: doppelt gesetzt.',
     say: 'Probe ({x}, {y}): E_AB = {e0}, E_BC = {e1}, E_CA = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
   },
   {
@@ -71,7 +75,8 @@ export const msg = defineMessages(
     pairLabel: ' and the neighbour B A D with D({dx}, {dy})',
     handle: 'Vertex {v} ({x}, {y})',
     probeHandle: 'Probe pixel ({x}, {y})',
-    dragHelp: 'Drag the vertices and the probe pixel or move them with the arrow keys; the pointer over the grid moves the probe.',
+    dragHelp:
+      'Drag the vertices and the probe pixel or move them with the arrow keys; the pointer over the grid moves the probe.',
     edges: 'Edge functions E(x, y) = A·x + B·y + C, positive inside',
     owned: 'owned (a {kind} edge)',
     notOwned: 'not owned (a {kind} edge)',
@@ -84,18 +89,20 @@ export const msg = defineMessages(
     w_cw: 'clockwise (all E negated so that inside is positive)',
     w_degenerate: 'degenerate',
     degenerate: 'The vertices A, B, C lie on one line: the triangle has no area and covers no pixel.',
-    rule:
-      'Fill rule: a pixel counts when its centre has E > 0 for all three edges. When it lies exactly on an edge (E = 0) it counts only if that edge is a left one (inside towards +x) or a horizontal bottom one (inside towards +y). Two triangles sharing an edge see it from opposite sides: exactly one of them gets each pixel on it.',
-    shared: 'Shared edge AB: {n} pixel centres exactly on the edge between A and B; triangle 1 sets {one} of them, triangle 2 {two}, neither {none}. Set twice: {twice}.',
+    rule: 'Fill rule: a pixel counts when its centre has E > 0 for all three edges. When it lies exactly on an edge (E = 0) it counts only if that edge is a left one (inside towards +x) or a horizontal bottom one (inside towards +y). Two triangles sharing an edge see it from opposite sides: exactly one of them gets each pixel on it.',
+    shared:
+      'Shared edge AB: {n} pixel centres exactly on the edge between A and B; triangle 1 sets {one} of them, triangle 2 {two}, neither {none}. Set twice: {twice}.',
     counts: 'Triangle 1: {n1} pixels, triangle 2: {n2} pixels, {n} different ones together.',
     sharedTitle: 'Shared edge AB',
-    sameSide: 'D is not on the other side of AB from C: the two triangles overlap, so pixels are set twice. For neighbours drag D to the other side.',
+    sameSide:
+      'D is not on the other side of AB from C: the two triangles overlap, so pixels are set twice. For neighbours drag D to the other side.',
     probe: 'Probe pixel ({x}, {y})',
     inside: 'inside',
     outside: 'outside',
     insideBoth: 'in triangle 1: {a}; in triangle 2: {b}',
     baryNone: 'no barycentric coordinates (degenerate triangle)',
-    legend: 'Blue: triangle 1 (A B C), orange: triangle 2 (B A D); green tint: E > 0 of the chosen edge; green frames: pixel centres exactly on AB; red cross: set twice.',
+    legend:
+      'Blue: triangle 1 (A B C), orange: triangle 2 (B A D); green tint: E > 0 of the chosen edge; green frames: pixel centres exactly on AB; red cross: set twice.',
     say: 'Probe ({x}, {y}): E_AB = {e0}, E_BC = {e1}, E_CA = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
   },
 );

@@ -61,8 +61,12 @@ export function triangleModel(p: Params): TriangleModel {
 }
 
 /** Edge values, barycentric weights (null for a degenerate triangle) and inside verdict of the probe sample. */
-export function probe(t: TriangleEdges, p: Params): { e: [number, number, number]; bary: [number, number, number] | null } {
+export function probe(
+  t: TriangleEdges,
+  p: Params,
+): { e: [number, number, number]; bary: [number, number, number] | null } {
   const e = t.edges.map((f) => f.A * p.px + f.B * p.py + f.C + 0) as [number, number, number];
-  const bary = t.winding === 'degenerate' ? null : barycentric([p.ax, p.ay], [p.bx, p.by], [p.cx, p.cy], [p.px, p.py]);
+  const bary =
+    t.winding === 'degenerate' ? null : barycentric([p.ax, p.ay], [p.bx, p.by], [p.cx, p.cy], [p.px, p.py]);
   return { e, bary };
 }

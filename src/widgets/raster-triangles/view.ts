@@ -63,11 +63,34 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         grid.el,
         h('p', { class: 'hint' }, msg.t('legend')),
-        h('div', { class: 'button-row' }, savePngButton(grid.canvas, () => 'triangles.png')),
-        h('section', { class: 'panel', 'aria-label': msg.t('probe', { x: '', y: '' }) }, probeTitle, probeText, fBary.el),
-        h('section', { class: 'panel', 'aria-label': msg.t('edges') }, h('h3', {}, msg.t('edges')), windingText, fEdges.el, edgeList),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(grid.canvas, () => 'triangles.png'),
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('probe', { x: '', y: '' }) },
+          probeTitle,
+          probeText,
+          fBary.el,
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('edges') },
+          h('h3', {}, msg.t('edges')),
+          windingText,
+          fEdges.el,
+          edgeList,
+        ),
         h('p', { class: 'note' }, msg.t('rule')),
-        h('section', { class: 'panel', 'aria-label': msg.t('sharedTitle') }, h('h3', {}, msg.t('sharedTitle')), sharedText, countText),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('sharedTitle') },
+          h('h3', {}, msg.t('sharedTitle')),
+          sharedText,
+          countText,
+        ),
       ),
       h('div', { class: 'widget-side' }, controls.el),
     ),
@@ -107,8 +130,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     if (m !== null) {
       const chosen = m.first.edges.find((f) => f.name === p.edge);
       if (chosen !== undefined) {
-        for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (chosen.A * x + chosen.B * y + chosen.C > 0) grid.setCell(x, y, TINT);
-        overlays.push({ kind: 'arrow', from: chosen.from, to: chosen.to, style: 'good', label: `E_${chosen.name}` });
+        for (let y = 0; y < H; y++)
+          for (let x = 0; x < W; x++)
+            if (chosen.A * x + chosen.B * y + chosen.C > 0) grid.setCell(x, y, TINT);
+        overlays.push({
+          kind: 'arrow',
+          from: chosen.from,
+          to: chosen.to,
+          style: 'good',
+          label: `E_${chosen.name}`,
+        });
       }
       for (const [x, y] of m.pixels2) grid.setCell(x, y, SECOND);
       for (const [x, y] of m.pixels1) grid.setCell(x, y, FIRST);
@@ -116,9 +147,30 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       for (const s of m.onShared) highlights.push({ x: s.p[0], y: s.p[1], kind: 'mark' });
     }
     highlights.push({ x: p.px, y: p.py, kind: 'cursor' });
-    overlays.push({ kind: 'polygon', points: [[p.ax, p.ay], [p.bx, p.by], [p.cx, p.cy]], style: 'edge' });
-    if (p.pair) overlays.push({ kind: 'polygon', points: [[p.bx, p.by], [p.ax, p.ay], [p.dx, p.dy]], style: 'muted' });
-    const verts: [string, number, number][] = [['A', p.ax, p.ay], ['B', p.bx, p.by], ['C', p.cx, p.cy]];
+    overlays.push({
+      kind: 'polygon',
+      points: [
+        [p.ax, p.ay],
+        [p.bx, p.by],
+        [p.cx, p.cy],
+      ],
+      style: 'edge',
+    });
+    if (p.pair)
+      overlays.push({
+        kind: 'polygon',
+        points: [
+          [p.bx, p.by],
+          [p.ax, p.ay],
+          [p.dx, p.dy],
+        ],
+        style: 'muted',
+      });
+    const verts: [string, number, number][] = [
+      ['A', p.ax, p.ay],
+      ['B', p.bx, p.by],
+      ['C', p.cx, p.cy],
+    ];
     if (p.pair) verts.push(['D', p.dx, p.dy]);
     for (const [v, x, y] of verts) overlays.push({ kind: 'label', at: [x + 0.25, y + 0.25], text: v });
     grid.highlights = highlights;
@@ -136,16 +188,26 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
     const t = m.first;
     windingText.textContent = msg.t('winding', { w: msg.t(`w_${t.winding}`), a: fmt(t.area2) });
-    fEdges.set(`\\begin{aligned}${t.edges.map((f) => edgeTex(f).replace('=', '&=')).join(' \\\\ ')}\\end{aligned}`);
+    fEdges.set(
+      `\\begin{aligned}${t.edges.map((f) => edgeTex(f).replace('=', '&=')).join(' \\\\ ')}\\end{aligned}`,
+    );
     replace(
       edgeList,
       ...t.edges.map((f) =>
-        h('li', {}, `${f.name}: `, f.owned ? msg.t('owned', { kind: msg.t(`k_${f.kind}`) }) : msg.t('notOwned', { kind: msg.t(`k_${f.kind}`) })),
+        h(
+          'li',
+          {},
+          `${f.name}: `,
+          f.owned
+            ? msg.t('owned', { kind: msg.t(`k_${f.kind}`) })
+            : msg.t('notOwned', { kind: msg.t(`k_${f.kind}`) }),
+        ),
       ),
     );
     const one = m.onShared.filter((s) => s.owner === 1).length;
     const two = m.onShared.filter((s) => s.owner === 2).length;
-    const side = (x: number, y: number): number => Math.sign((p.bx - p.ax) * (y - p.ay) - (p.by - p.ay) * (x - p.ax));
+    const side = (x: number, y: number): number =>
+      Math.sign((p.bx - p.ax) * (y - p.ay) - (p.by - p.ay) * (x - p.ax));
     const opposite = side(p.cx, p.cy) * side(p.dx, p.dy) < 0;
     sharedText.textContent = p.pair
       ? `${msg.t('shared', { n: m.onShared.length, one, two, none: m.onShared.length - one - two, twice: m.twice.length })}${opposite ? '' : ` ${msg.t('sameSide')}`}`

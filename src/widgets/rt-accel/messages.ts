@@ -33,14 +33,16 @@ export const msg = defineMessages(
     compareTitle: 'Vergleich auf derselben Szene',
     colMethod: 'Verfahren',
     plotTitle: 'Arbeit (Tests) je Strahl über der Dreieckszahl n (beide Achsen logarithmisch)',
-    plotLabel: 'Diagramm: Brute Force wächst wie n, die BVH etwa wie log n: bei {n} Dreiecken {b} gegen {v} Tests je Strahl',
+    plotLabel:
+      'Diagramm: Brute Force wächst wie n, die BVH etwa wie log n: bei {n} Dreiecken {b} gegen {v} Tests je Strahl',
     legendBrute: 'Brute Force: n Tests je Strahl, O(p·n)',
     legendBvh: 'BVH (gemessen): Knotenbesuche + Dreieckstests, O(p·log n)',
     boxesOf: '{count} Boxen auf Ebene {level}',
     cellsOf: '{count} Zellen auf Ebene {level}',
     noBoxes: 'Brute Force hat keinen Baum.',
     say: '{accel}: {ms} ms, {tests} Dreieckstests und {nodes} Knotenbesuche je Strahl.',
-    watch: 'Die Zusammenfassung nennt die BVH „eher effizient bei wenigen Objekten“. Umgekehrt: Bei wenigen Dreiecken lohnt sie sich kaum (Aufbau und Knotenbesuche kosten), bei vielen spart sie fast alles; je Strahl O(log n) statt O(n) Tests, nach einem Aufbau in O(n log n). Die Zähler unten zeigen es.',
+    watch:
+      'Die Zusammenfassung nennt die BVH „eher effizient bei wenigen Objekten“. Umgekehrt: Bei wenigen Dreiecken lohnt sie sich kaum (Aufbau und Knotenbesuche kosten), bei vielen spart sie fast alles; je Strahl O(log n) statt O(n) Tests, nach einem Aufbau in O(n log n). Die Zähler unten zeigen es.',
     note: 'Alle drei Verfahren benutzen denselben Dreieckstest; bei gleicher Entfernung gewinnt das Dreieck mit der kleineren Nummer. Darum ist das Bild Pixel für Pixel gleich.',
   },
   {
@@ -74,14 +76,16 @@ export const msg = defineMessages(
     compareTitle: 'Comparison on the same scene',
     colMethod: 'Method',
     plotTitle: 'Work (tests) per ray against the triangle count n (both axes logarithmic)',
-    plotLabel: 'Chart: brute force grows like n, the BVH about like log n: at {n} triangles {b} against {v} tests per ray',
+    plotLabel:
+      'Chart: brute force grows like n, the BVH about like log n: at {n} triangles {b} against {v} tests per ray',
     legendBrute: 'Brute force: n tests per ray, O(p·n)',
     legendBvh: 'BVH (measured): node visits + triangle tests, O(p·log n)',
     boxesOf: '{count} boxes on level {level}',
     cellsOf: '{count} cells on level {level}',
     noBoxes: 'Brute force has no tree.',
     say: '{accel}: {ms} ms, {tests} triangle tests and {nodes} node visits per ray.',
-    watch: 'The summary calls the BVH “rather efficient with few objects”. It is the other way round: with few triangles it hardly pays (building and node visits cost), with many it saves nearly everything; O(log n) instead of O(n) tests per ray, after an O(n log n) build. The counters below show it.',
+    watch:
+      'The summary calls the BVH “rather efficient with few objects”. It is the other way round: with few triangles it hardly pays (building and node visits cost), with many it saves nearly everything; O(log n) instead of O(n) tests per ray, after an O(n log n) build. The counters below show it.',
     note: 'All three methods use the same triangle test; on equal distance the triangle with the lower number wins. So the picture is the same pixel for pixel.',
   },
 );

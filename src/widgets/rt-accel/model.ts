@@ -25,17 +25,34 @@ export function specOf(p: Params): SceneSpec {
 
 /** Camera rays only and no shadows, so that every counted ray is one pixel. */
 export function optionsOf(p: Params): TraceOptions {
-  return { ...DEFAULT_OPTIONS, accel: p.accel, strategy: p.strategy, shadows: false, reflection: false, refraction: false, spp: 1, maxDepth: 0 };
+  return {
+    ...DEFAULT_OPTIONS,
+    accel: p.accel,
+    strategy: p.strategy,
+    shadows: false,
+    reflection: false,
+    refraction: false,
+    spp: 1,
+    maxDepth: 0,
+  };
 }
 
 /** Projects world points into a w × h image of the scene's camera (y down); null behind the eye. */
-export function projector(scene: SceneDesc, w: number, h: number): (x: number, y: number, z: number) => [number, number] | null {
+export function projector(
+  scene: SceneDesc,
+  w: number,
+  h: number,
+): (x: number, y: number, z: number) => [number, number] | null {
   const { eye, target, up, fovY } = scene.camera;
   const nrm = (a: number[]): number[] => {
     const l = Math.hypot(a[0]!, a[1]!, a[2]!);
     return a.map((v) => v / l);
   };
-  const cross = (a: number[], b: number[]): number[] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+  const cross = (a: number[], b: number[]): number[] => [
+    a[1]! * b[2]! - a[2]! * b[1]!,
+    a[2]! * b[0]! - a[0]! * b[2]!,
+    a[0]! * b[1]! - a[1]! * b[0]!,
+  ];
   const W = nrm([eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]]);
   const U = nrm(cross(up, W));
   const V = cross(W, U);
@@ -64,7 +81,10 @@ export interface ScalingPoint {
  * Triangle tests and node visits per ray, measured with the core BVH on tori of growing size (an 16×16 fan of
  * rays at the torus); brute force needs n tests per ray by construction.
  */
-export function measureScaling(counts: readonly number[] = [100, 400, 1600, 6400, 25600], rays = 16): ScalingPoint[] {
+export function measureScaling(
+  counts: readonly number[] = [100, 400, 1600, 6400, 25600],
+  rays = 16,
+): ScalingPoint[] {
   const hit: Hit = { t: 0, triangle: -1 };
   return counts.map((n) => {
     const mesh = torusWithTriangles(n, 1, 0.4);
@@ -78,7 +98,12 @@ export function measureScaling(counts: readonly number[] = [100, 400, 1600, 6400
     }
     const r = bvh.stats.rays || 1;
     // The BVH's work per ray is its node visits plus its triangle tests (the log n is in the visits).
-    return { n: mesh.length / 9, brute: mesh.length / 9, bvh: (bvh.stats.triangleTests + bvh.stats.nodeVisits) / r, nodes: bvh.stats.nodeVisits / r };
+    return {
+      n: mesh.length / 9,
+      brute: mesh.length / 9,
+      bvh: (bvh.stats.triangleTests + bvh.stats.nodeVisits) / r,
+      nodes: bvh.stats.nodeVisits / r,
+    };
   });
 }
 
@@ -86,6 +111,7 @@ export function measureScaling(counts: readonly number[] = [100, 400, 1600, 6400
 export function differingPixels(a: Uint8ClampedArray, b: Uint8ClampedArray): number {
   if (a.length !== b.length) return Math.max(a.length, b.length) / 4;
   let n = 0;
-  for (let k = 0; k < a.length; k += 4) if (a[k] !== b[k] || a[k + 1] !== b[k + 1] || a[k + 2] !== b[k + 2]) n++;
+  for (let k = 0; k < a.length; k += 4)
+    if (a[k] !== b[k] || a[k + 1] !== b[k + 1] || a[k + 2] !== b[k + 2]) n++;
   return n;
 }

@@ -13,7 +13,16 @@ import { DataTable } from '../kit/table';
 import { TracerPool, type RenderResult } from '../rt-tracer/pool';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { differingPixels, measureScaling, optionsOf, params, projector, specOf, type Params, type ScalingPoint } from './model';
+import {
+  differingPixels,
+  measureScaling,
+  optionsOf,
+  params,
+  projector,
+  specOf,
+  type Params,
+  type ScalingPoint,
+} from './model';
 
 type Key = Parameters<typeof msg.t>[0];
 type Config = { accel: Params['accel']; strategy: Params['strategy'] };
@@ -30,8 +39,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('stats'));
   const pool = new TracerPool();
-  const configName = (c: Config): string => (c.accel === 'bvh' ? `${msg.t('a_bvh')}, ${msg.t(`s_${c.strategy}`)}` : msg.t(`a_${c.accel}`));
-  const keyOf = (c: Config, q: Params = p): string => `${q.tris}|${q.res}|${c.accel}|${c.accel === 'bvh' ? c.strategy : ''}`;
+  const configName = (c: Config): string =>
+    c.accel === 'bvh' ? `${msg.t('a_bvh')}, ${msg.t(`s_${c.strategy}`)}` : msg.t(`a_${c.accel}`);
+  const keyOf = (c: Config, q: Params = p): string =>
+    `${q.tris}|${q.res}|${c.accel}|${c.accel === 'bvh' ? c.strategy : ''}`;
   const results = new Map<string, { r: RenderResult; pixels: Uint8ClampedArray }>();
   let queue: Config[] = [];
   let running: Config = { accel: p.accel, strategy: p.strategy };
@@ -46,7 +57,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       if (k === 'level' || k === 'boxes') drawImage();
       else start();
     },
-    (k, c) => (k === 'accel' ? msg.t(`a_${c as Params['accel']}`) : k === 'strategy' ? msg.t(`s_${c as Params['strategy']}`) : c),
+    (k, c) =>
+      k === 'accel'
+        ? msg.t(`a_${c as Params['accel']}`)
+        : k === 'strategy'
+          ? msg.t(`s_${c as Params['strategy']}`)
+          : c,
   );
   const canvas = h('canvas', { class: 'rt-render', role: 'img', 'aria-label': '' });
   const status = h('p', { class: 'rt-status', 'aria-live': 'off' });
@@ -57,9 +73,21 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     [
       { header: () => msg.t('colMethod'), cell: (c) => configName(c) },
       { header: () => msg.t('renderTime'), cell: (c) => cell(c, (r) => `${fmt(r.ms, 0)} ms`), numeric: true },
-      { header: () => msg.t('testsPerRay'), cell: (c) => cell(c, (r) => fmt(r.stats.triangleTests / Math.max(1, r.stats.meshRays), 1)), numeric: true },
-      { header: () => msg.t('nodesPerRay'), cell: (c) => cell(c, (r) => fmt(r.stats.nodeVisits / Math.max(1, r.stats.meshRays), 1)), numeric: true },
-      { header: () => msg.t('buildTime'), cell: (c) => cell(c, (r) => `${fmt(r.buildMs, 1)} ms`), numeric: true },
+      {
+        header: () => msg.t('testsPerRay'),
+        cell: (c) => cell(c, (r) => fmt(r.stats.triangleTests / Math.max(1, r.stats.meshRays), 1)),
+        numeric: true,
+      },
+      {
+        header: () => msg.t('nodesPerRay'),
+        cell: (c) => cell(c, (r) => fmt(r.stats.nodeVisits / Math.max(1, r.stats.meshRays), 1)),
+        numeric: true,
+      },
+      {
+        header: () => msg.t('buildTime'),
+        cell: (c) => cell(c, (r) => `${fmt(r.buildMs, 1)} ms`),
+        numeric: true,
+      },
       { header: () => msg.t('depth'), cell: (c) => cell(c, (r) => String(r.depth)), numeric: true },
     ],
     msg.t('compareTitle'),
@@ -70,7 +98,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     h(
       'div',
       { class: 'widget-body' },
-      h('div', { class: 'widget-figure' }, canvas, status, boxInfo, h('div', { class: 'button-row' }, compareBtn)),
+      h(
+        'div',
+        { class: 'widget-figure' },
+        canvas,
+        status,
+        boxInfo,
+        h('div', { class: 'button-row' }, compareBtn),
+      ),
       h(
         'div',
         { class: 'widget-side' },
@@ -125,7 +160,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   function showStats(r: RenderResult, pixels: Uint8ClampedArray): void {
     const rays = Math.max(1, r.stats.meshRays);
     const brute = results.get(keyOf(CONFIGS[0]!));
-    const same = brute === undefined ? msg.t('sameUnknown') : ((n) => (n === 0 ? msg.t('sameYes') : msg.t('sameNo', { n })))(differingPixels(brute.pixels, pixels));
+    const same =
+      brute === undefined
+        ? msg.t('sameUnknown')
+        : ((n) => (n === 0 ? msg.t('sameYes') : msg.t('sameNo', { n })))(
+            differingPixels(brute.pixels, pixels),
+          );
     const rows: [string, string][] = [
       [msg.t('renderTime'), `${fmt(r.ms, 0)} ms`],
       [msg.t('raysPerSec'), fmt(Math.round((r.stats.rays / Math.max(1, r.ms)) * 1000), 0)],
@@ -139,8 +179,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ];
     facts.replaceChildren(...rows.flatMap(([k, v]) => [h('dt', {}, k), h('dd', {}, v)]));
     status.textContent = `${configName(running)}: ${fmt(r.ms, 0)} ms`;
-    table.render(CONFIGS, CONFIGS.findIndex((c) => keyOf(c) === keyOf(running)));
-    live.say(msg.t('say', { accel: configName(running), ms: fmt(r.ms, 0), tests: fmt(r.stats.triangleTests / rays, 1), nodes: fmt(r.stats.nodeVisits / rays, 1) }));
+    table.render(
+      CONFIGS,
+      CONFIGS.findIndex((c) => keyOf(c) === keyOf(running)),
+    );
+    live.say(
+      msg.t('say', {
+        accel: configName(running),
+        ms: fmt(r.ms, 0),
+        tests: fmt(r.stats.triangleTests / rays, 1),
+        nodes: fmt(r.stats.nodeVisits / rays, 1),
+      }),
+    );
   }
 
   function currentTree(): typeof tree {
@@ -172,8 +222,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     if (sg !== null) present(sg, fb);
     g.imageSmoothingEnabled = false;
     g.drawImage(small, 0, 0, canvas.width, canvas.height);
-    const t = p.boxes ? message.guard(() => currentTree()) ?? null : null;
-    let label = msg.t('image', { accel: configName({ accel: p.accel, strategy: p.strategy }), level: p.level });
+    const t = p.boxes ? (message.guard(() => currentTree()) ?? null) : null;
+    let label = msg.t('image', {
+      accel: configName({ accel: p.accel, strategy: p.strategy }),
+      level: p.level,
+    });
     if (t !== null && p.boxes) {
       const level = Math.min(p.level, t.depth);
       if (boxes?.level !== level) boxes = { level, list: t.nodeBounds(level) };
@@ -181,7 +234,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       g.strokeStyle = cssColour('--accent', '#0b57d0');
       g.lineWidth = 1.2 * dpr;
       for (const b of boxes.list) drawBox(g, proj, b);
-      boxInfo.textContent = msg.t(p.accel === 'kd' ? 'cellsOf' : 'boxesOf', { count: boxes.list.length, level });
+      boxInfo.textContent = msg.t(p.accel === 'kd' ? 'cellsOf' : 'boxesOf', {
+        count: boxes.list.length,
+        level,
+      });
       label += `. ${boxInfo.textContent}`;
     } else boxInfo.textContent = p.accel === 'brute' && p.boxes ? msg.t('noBoxes') : '';
     canvas.setAttribute('aria-label', label);
@@ -247,7 +303,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     g.fillStyle = cssColour('--good', '#146c2e');
     g.fillText(msg.t('legendBvh'), L + 8, 34);
     const last = scaling[scaling.length - 1];
-    if (last !== undefined) plot.setAttribute('aria-label', msg.t('plotLabel', { n: last.n, b: last.brute, v: fmt(last.bvh, 1) }));
+    if (last !== undefined)
+      plot.setAttribute('aria-label', msg.t('plotLabel', { n: last.n, b: last.brute, v: fmt(last.bvh, 1) }));
   }
 
   compareBtn.addEventListener('click', () => {
@@ -274,10 +331,28 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   };
 }
 
-function drawBox(g: CanvasRenderingContext2D, proj: (x: number, y: number, z: number) => [number, number] | null, b: BVHNodeInfo): void {
+function drawBox(
+  g: CanvasRenderingContext2D,
+  proj: (x: number, y: number, z: number) => [number, number] | null,
+  b: BVHNodeInfo,
+): void {
   const c: ([number, number] | null)[] = [];
-  for (let k = 0; k < 8; k++) c.push(proj(k & 1 ? b.max[0] : b.min[0], k & 2 ? b.max[1] : b.min[1], k & 4 ? b.max[2] : b.min[2]));
-  const edges = [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]] as const;
+  for (let k = 0; k < 8; k++)
+    c.push(proj(k & 1 ? b.max[0] : b.min[0], k & 2 ? b.max[1] : b.min[1], k & 4 ? b.max[2] : b.min[2]));
+  const edges = [
+    [0, 1],
+    [2, 3],
+    [4, 5],
+    [6, 7],
+    [0, 2],
+    [1, 3],
+    [4, 6],
+    [5, 7],
+    [0, 4],
+    [1, 5],
+    [2, 6],
+    [3, 7],
+  ] as const;
   g.beginPath();
   for (const [a, bb] of edges) {
     const pa = c[a];

@@ -33,8 +33,10 @@ export const msg = defineMessages(
     whichTangent: 'Diskriminante 0: der Strahl berührt die Kugel.',
     whichNone: 'Keine Wurzel ist > 0: die Kugel liegt hinter dem Auge oder wird verfehlt.',
     discNeg: 'Diskriminante < 0: die Gerade verfehlt die Kugel.',
-    triSetup: 'Das Dreieck steht quer zur Zeichenebene: A und B liegen bei z = −1, C bei z = 1; die Zeichnung zeigt seinen Schnitt mit z = 0 (dick) und seinen Grundriss (dünn).',
-    discSetup: 'Die Scheibe (und das Quadrat) steht senkrecht zur Zeichenebene; man sieht sie als Strecke. Die gestrichelte Linie ist ihre Ebene.',
+    triSetup:
+      'Das Dreieck steht quer zur Zeichenebene: A und B liegen bei z = −1, C bei z = 1; die Zeichnung zeigt seinen Schnitt mit z = 0 (dick) und seinen Grundriss (dünn).',
+    discSetup:
+      'Die Scheibe (und das Quadrat) steht senkrecht zur Zeichenebene; man sieht sie als Strecke. Die gestrichelte Linie ist ihre Ebene.',
     parallel: 'det = 0: Strahl und Ebene sind parallel, kein Treffer.',
     insideTests: 'Innen-Test',
     planeStep: '1. Schnitt mit der Ebene',
@@ -76,8 +78,10 @@ export const msg = defineMessages(
     whichTangent: 'Discriminant 0: the ray touches the sphere.',
     whichNone: 'No root is > 0: the sphere is behind the eye or missed.',
     discNeg: 'Discriminant < 0: the line misses the sphere.',
-    triSetup: 'The triangle stands across the drawing plane: A and B at z = −1, C at z = 1; the figure shows its section with z = 0 (thick) and its footprint (thin).',
-    discSetup: 'The disc (and the square) stands perpendicular to the drawing plane, seen as a segment. The dashed line is its plane.',
+    triSetup:
+      'The triangle stands across the drawing plane: A and B at z = −1, C at z = 1; the figure shows its section with z = 0 (thick) and its footprint (thin).',
+    discSetup:
+      'The disc (and the square) stands perpendicular to the drawing plane, seen as a segment. The dashed line is its plane.',
     parallel: 'det = 0: ray and plane are parallel, no hit.',
     insideTests: 'Inside test',
     planeStep: '1. Hit the plane',

@@ -8,7 +8,17 @@ import { MessageArea } from '../kit/message';
 import { cssColour, Plane2D, type Handle2D } from '../kit/plane2d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { analyse, discOf, hitT, moveHandle, params, triangleOf, type Analysis, type Params, type Shape } from './model';
+import {
+  analyse,
+  discOf,
+  hitT,
+  moveHandle,
+  params,
+  triangleOf,
+  type Analysis,
+  type Params,
+  type Shape,
+} from './model';
 
 type Key = Parameters<typeof msg.t>[0];
 const n = (v: number): string => texNum(v, 3);
@@ -45,7 +55,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         'div',
         { class: 'widget-side' },
         controls.el,
-        h('section', { class: 'panel', 'aria-label': msg.t('calc') }, h('h3', {}, msg.t('calc')), rayF.el, steps, verdict),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('calc') },
+          h('h3', {}, msg.t('calc')),
+          rayF.el,
+          steps,
+          verdict,
+        ),
         h('p', { class: 'note' }, msg.t('note')),
       ),
     ),
@@ -180,7 +197,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     fig.setHandles(handles());
     last = message.guard(() => analyse(p));
     fig.render();
-    setup.textContent = p.shape === 'triangle' ? msg.t('triSetup') : p.shape === 'sphere' ? '' : msg.t('discSetup');
+    setup.textContent =
+      p.shape === 'triangle' ? msg.t('triSetup') : p.shape === 'sphere' ? '' : msg.t('discSetup');
     setup.hidden = p.shape === 'sphere';
     if (last === undefined) {
       replace(steps);
@@ -244,13 +262,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         blocks.push(h('h4', {}, msg.t('insideStep')), f2.el);
       } else if (a.shape === 'square' && a.r.crossings !== null) {
         const c = a.r.crossings;
-        blocks.push(h('h4', {}, msg.t('insideStep')), h('p', {}, msg.t('crossings', { n: c, parity: msg.t(c % 2 === 1 ? 'odd' : 'even') })));
+        blocks.push(
+          h('h4', {}, msg.t('insideStep')),
+          h('p', {}, msg.t('crossings', { n: c, parity: msg.t(c % 2 === 1 ? 'odd' : 'even') })),
+        );
       }
     }
     replace(steps, ...blocks, extra === '' ? null : h('p', {}, extra));
     const t = hitT(a);
     const pt = t === null ? null : [a.e[0] + t * a.d[0], a.e[1] + t * a.d[1], a.e[2] + t * a.d[2]];
-    const result = pt === null || t === null ? msg.t('miss') : msg.t('hitAt', { t: fmt(t), x: fmt(pt[0] ?? 0), y: fmt(pt[1] ?? 0), z: fmt(pt[2] ?? 0) });
+    const result =
+      pt === null || t === null
+        ? msg.t('miss')
+        : msg.t('hitAt', { t: fmt(t), x: fmt(pt[0] ?? 0), y: fmt(pt[1] ?? 0), z: fmt(pt[2] ?? 0) });
     verdict.textContent = result;
     verdict.className = pt === null ? 'rt-verdict miss' : 'rt-verdict hit';
     live.say(msg.t('say', { shape: msg.t(`s_${p.shape}`), result }));

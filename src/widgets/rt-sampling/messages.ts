@@ -13,7 +13,8 @@ export const msg = defineMessages(
     angle: 'Winkel der Kante (Grad)',
     seed: 'Zufallszahl (Seed)',
     pixel: 'Ein Pixel mit seinen Abtastpunkten; die dunkle Fläche ist der Teil der Kante in diesem Pixel',
-    pixelCap: 'Ein Pixel, vergrößert: {n} Abtaststrahlen, {k} davon treffen die dunkle Fläche: Grauwert {c}, exakt {e}.',
+    pixelCap:
+      'Ein Pixel, vergrößert: {n} Abtaststrahlen, {k} davon treffen die dunkle Fläche: Grauwert {c}, exakt {e}.',
     one: '1 Strahl je Pixel (Pixelmitte)',
     many: '{kind}, {n} Strahlen je Pixel',
     oneLabel: 'Die Testfigur mit einem Strahl je Pixel gerendert, vergrößert: treppenförmige Kanten',
@@ -40,7 +41,8 @@ export const msg = defineMessages(
     angle: 'Angle of the edge (degrees)',
     seed: 'Random seed',
     pixel: 'One pixel with its sample points; the dark area is the part of the edge inside this pixel',
-    pixelCap: 'One pixel, enlarged: {n} sample rays, {k} of them hit the dark area: grey value {c}, exact {e}.',
+    pixelCap:
+      'One pixel, enlarged: {n} sample rays, {k} of them hit the dark area: grey value {c}, exact {e}.',
     one: '1 ray per pixel (pixel centre)',
     many: '{kind}, {n} rays per pixel',
     oneLabel: 'The test figure rendered with one ray per pixel, enlarged: staircase edges',

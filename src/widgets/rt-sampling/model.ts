@@ -2,7 +2,13 @@
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { samplePattern, type Sample2, type SamplePatternKind } from '../../core';
 
-export const KINDS = ['regular', 'random', 'jittered', 'rotated', 'poisson'] as const satisfies readonly SamplePatternKind[];
+export const KINDS = [
+  'regular',
+  'random',
+  'jittered',
+  'rotated',
+  'poisson',
+] as const satisfies readonly SamplePatternKind[];
 export const COUNTS = ['1', '4', '9', '16', '25', '36', '64'] as const;
 
 export const params = {
@@ -30,7 +36,12 @@ export function inside(x: number, y: number, angleDeg: number): boolean {
 }
 
 /** Patterns for the pixels: the deterministic kinds once, random kinds a fresh seeded set for each of a few pixels. */
-export function patternsFor(kind: SamplePatternKind, count: number, seed: number, variants = 16): Sample2[][] {
+export function patternsFor(
+  kind: SamplePatternKind,
+  count: number,
+  seed: number,
+  variants = 16,
+): Sample2[][] {
   const det = kind === 'regular' || kind === 'rotated';
   const out: Sample2[][] = [];
   for (let v = 0; v < (det ? 1 : variants); v++) out.push(samplePattern(kind, count, seed * 131 + v));
@@ -38,7 +49,11 @@ export function patternsFor(kind: SamplePatternKind, count: number, seed: number
 }
 
 /** Coverage (share of samples inside the figure) of every pixel, row by row from the top. */
-export function coverage(patterns: readonly Sample2[][], angleDeg: number, out = new Float64Array(IMG_W * IMG_H)): Float64Array {
+export function coverage(
+  patterns: readonly Sample2[][],
+  angleDeg: number,
+  out = new Float64Array(IMG_W * IMG_H),
+): Float64Array {
   for (let j = 0; j < IMG_H; j++) {
     for (let i = 0; i < IMG_W; i++) {
       const k = j * IMG_W + i;

@@ -10,7 +10,18 @@ import { cssColour } from '../kit/plane2d';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { coverage, IMG_H, IMG_W, inside, KINDS, params, patternsFor, referenceCoverage, rmsError, type Params } from './model';
+import {
+  coverage,
+  IMG_H,
+  IMG_W,
+  inside,
+  KINDS,
+  params,
+  patternsFor,
+  referenceCoverage,
+  rmsError,
+  type Params,
+} from './model';
 import type { Sample2 } from '../../core';
 
 type Key = Parameters<typeof msg.t>[0];
@@ -37,7 +48,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     },
     (k, c) => (k === 'kind' ? msg.t(`k_${c as Kind}`) : c),
   );
-  const pixelCanvas = h('canvas', { class: 'rt-pixel', role: 'img', 'aria-label': msg.t('pixel'), width: 280, height: 280 });
+  const pixelCanvas = h('canvas', {
+    class: 'rt-pixel',
+    role: 'img',
+    'aria-label': msg.t('pixel'),
+    width: 280,
+    height: 280,
+  });
   const pixelCap = h('figcaption', {});
   const oneCanvas = h('canvas', { class: 'rt-zoom', role: 'img', 'aria-label': msg.t('oneLabel') });
   const manyCanvas = h('canvas', { class: 'rt-zoom', role: 'img', 'aria-label': '' });
@@ -125,7 +142,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     g.fillStyle = '#9ca3af';
     for (let j = 0; j < N; j++) {
       for (let i = 0; i < N; i++) {
-        if (inside(p.px + (i + 0.5) / N, p.py + (j + 0.5) / N, p.angle)) g.fillRect((i * S) / N, (j * S) / N, S / N + 0.5, S / N + 0.5);
+        if (inside(p.px + (i + 0.5) / N, p.py + (j + 0.5) / N, p.angle))
+          g.fillRect((i * S) / N, (j * S) / N, S / N + 0.5, S / N + 0.5);
       }
     }
     // Strata of the grid-based patterns.
@@ -169,7 +187,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       }
       coverage([[[0.5, 0.5]]], p.angle, covOne);
       coverage(patterns, p.angle, covMany);
-      const rows = KINDS.map((kind) => ({ kind, e: rmsError(coverage(patternsFor(kind, n, p.seed), p.angle), ref) }));
+      const rows = KINDS.map((kind) => ({
+        kind,
+        e: rmsError(coverage(patternsFor(kind, n, p.seed), p.angle), ref),
+      }));
       table.setCaption(msg.t('errorsTitle', { n }));
       table.render(rows, KINDS.indexOf(p.kind));
       return n;
@@ -194,7 +215,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const idx = p.py * IMG_W + p.px;
     const pat = patterns[(p.px * 7 + p.py * 13) % patterns.length] ?? [];
     const { k } = drawPixel(pat);
-    pixelCap.textContent = msg.t('pixelCap', { n: pat.length, k, c: fmt(covMany[idx] ?? 0, 3), e: fmt(ref[idx] ?? 0, 3) });
+    pixelCap.textContent = msg.t('pixelCap', {
+      n: pat.length,
+      k,
+      c: fmt(covMany[idx] ?? 0, 3),
+      e: fmt(ref[idx] ?? 0, 3),
+    });
     live.say(msg.t('say', { kind: kindName, n, e: fmt(en, 4), e1: fmt(e1, 4) }));
   }
 

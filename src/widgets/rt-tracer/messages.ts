@@ -28,10 +28,13 @@ export const msg = defineMessages(
     spp: 'Strahlen je Pixel',
     tx: 'Pixel für den Strahlbaum x',
     ty: 'Pixel für den Strahlbaum y',
-    image: 'Gerenderte Szene: Boden, Wand, Spiegelkugel, Glaskugel, rote Kugel und ein Torus aus {n} Dreiecken',
-    clickHelp: 'Ein Klick auf einen Pixel zeigt seinen Strahlbaum (oder die Regler „Pixel für den Strahlbaum“).',
+    image:
+      'Gerenderte Szene: Boden, Wand, Spiegelkugel, Glaskugel, rote Kugel und ein Torus aus {n} Dreiecken',
+    clickHelp:
+      'Ein Klick auf einen Pixel zeigt seinen Strahlbaum (oder die Regler „Pixel für den Strahlbaum“).',
     statusRun: 'Bild {job}: rendert ({workers} Worker, grob, dann fein) …',
-    statusDone: 'Bild {job}: fertig in {ms} ms, {rays} Strahlen ({shadow} Schattenstrahlen), {rps} Strahlen/s, Aufbau {build} ms.',
+    statusDone:
+      'Bild {job}: fertig in {ms} ms, {rays} Strahlen ({shadow} Schattenstrahlen), {rps} Strahlen/s, Aufbau {build} ms.',
     cancelled: 'Abgebrochen und neu gestartet: {n}',
     tree: 'Strahlbaum von Pixel ({x}, {y})',
     treeEmpty: 'Noch kein Pixel gewählt.',
@@ -78,10 +81,12 @@ export const msg = defineMessages(
     spp: 'Rays per pixel',
     tx: 'Ray-tree pixel x',
     ty: 'Ray-tree pixel y',
-    image: 'Rendered scene: floor, wall, mirror sphere, glass sphere, red sphere and a torus of {n} triangles',
+    image:
+      'Rendered scene: floor, wall, mirror sphere, glass sphere, red sphere and a torus of {n} triangles',
     clickHelp: 'Click a pixel to see its ray tree (or use the “Ray-tree pixel” controls).',
     statusRun: 'Image {job}: rendering ({workers} workers, coarse, then fine) …',
-    statusDone: 'Image {job}: done in {ms} ms, {rays} rays ({shadow} shadow rays), {rps} rays/s, build {build} ms.',
+    statusDone:
+      'Image {job}: done in {ms} ms, {rays} rays ({shadow} shadow rays), {rps} rays/s, build {build} ms.',
     cancelled: 'Cancelled and restarted: {n}',
     tree: 'Ray tree of pixel ({x}, {y})',
     treeEmpty: 'No pixel picked yet.',

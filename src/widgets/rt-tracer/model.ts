@@ -30,7 +30,12 @@ export type Params = ParamValues<typeof params>;
 export const VIEW_ONLY = new Set<keyof Params>(['tx', 'ty']);
 
 export function specOf(p: Params): SceneSpec {
-  return { preset: 'classic', triangles: Number(p.tris), areaLight: p.light === 'area', lightSize: p.lightSize };
+  return {
+    preset: 'classic',
+    triangles: Number(p.tris),
+    areaLight: p.light === 'area',
+    lightSize: p.lightSize,
+  };
 }
 
 export function optionsOf(p: Params): TraceOptions {

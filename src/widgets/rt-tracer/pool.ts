@@ -70,13 +70,30 @@ export class TracerPool {
     this.busy = true;
     this.t0 = performance.now();
     this.acc = {
-      ms: 0, stats: { rays: 0, shadowRays: 0, meshRays: 0, nodeVisits: 0, triangleTests: 0 },
-      buildMs: 0, depth: 0, nodes: 0, triangles: 0, workers: this.workers.length, shared: canShare,
+      ms: 0,
+      stats: { rays: 0, shadowRays: 0, meshRays: 0, nodeVisits: 0, triangleTests: 0 },
+      buildMs: 0,
+      depth: 0,
+      nodes: 0,
+      triangles: 0,
+      workers: this.workers.length,
+      shared: canShare,
     };
     this.workers.forEach((wk, k) => {
       const bands: number[] = [];
       for (let b = k; b < nb; b += this.workers.length) bands.push(b);
-      const m: ToWorker = { type: 'render', job, spec, opts, w, h, bands, band: BAND, steps: [4, 1], shared: this.shared };
+      const m: ToWorker = {
+        type: 'render',
+        job,
+        spec,
+        opts,
+        w,
+        h,
+        bands,
+        band: BAND,
+        steps: [4, 1],
+        shared: this.shared,
+      };
       wk.postMessage(m);
     });
     return job;
@@ -93,7 +110,16 @@ export class TracerPool {
   tree(spec: SceneSpec, opts: TraceOptions, w: number, h: number, x: number, y: number): Promise<RayNode[]> {
     return new Promise((resolve) => {
       this.treeWaiter = resolve;
-      this.workers[0]?.postMessage({ type: 'tree', job: this.job, spec, opts, w, h, x, y } satisfies ToWorker);
+      this.workers[0]?.postMessage({
+        type: 'tree',
+        job: this.job,
+        spec,
+        opts,
+        w,
+        h,
+        x,
+        y,
+      } satisfies ToWorker);
     });
   }
 
@@ -107,13 +133,17 @@ export class TracerPool {
     const fb = this.fb;
     if (fb === null) return;
     if (m.type === 'rows') {
-      const src = m.pixels !== null ? new Uint8ClampedArray(m.pixels) : this.sharedView?.subarray(m.y0 * fb.width * 4, m.y1 * fb.width * 4);
+      const src =
+        m.pixels !== null
+          ? new Uint8ClampedArray(m.pixels)
+          : this.sharedView?.subarray(m.y0 * fb.width * 4, m.y1 * fb.width * 4);
       if (src !== undefined) fb.bytes.set(src, m.y0 * fb.width * 4);
       this.schedule();
     } else if (m.type === 'done') {
       const a = this.acc;
       if (a === null) return;
-      for (const k of ['rays', 'shadowRays', 'meshRays', 'nodeVisits', 'triangleTests'] as const) a.stats[k] += m.stats[k];
+      for (const k of ['rays', 'shadowRays', 'meshRays', 'nodeVisits', 'triangleTests'] as const)
+        a.stats[k] += m.stats[k];
       a.buildMs = Math.max(a.buildMs, m.buildMs);
       a.depth = m.depth;
       a.nodes = m.nodes;

@@ -38,14 +38,25 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         void showTree();
       } else start();
     },
-    (k, c) => (k === 'accel' || k === 'fresnel' || k === 'light' ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key) : c),
+    (k, c) =>
+      k === 'accel' || k === 'fresnel' || k === 'light'
+        ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key)
+        : c,
   );
-  const canvas = h('canvas', { class: 'rt-render', role: 'img', 'aria-label': msg.t('image', { n: p.tris }) });
+  const canvas = h('canvas', {
+    class: 'rt-render',
+    role: 'img',
+    'aria-label': msg.t('image', { n: p.tris }),
+  });
   const status = h('p', { class: 'rt-status', role: 'status' });
   const cancelNote = h('p', { class: 'rt-status rt-cancelled' });
   const treeTitle = h('h3', {}, msg.t('tree', { x: p.tx, y: p.ty }));
   // The list scrolls, so it is focusable (keyboard users can scroll it) and named.
-  const treeList = h('div', { class: 'rt-tree', tabindex: 0, role: 'region', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) }, msg.t('treeEmpty'));
+  const treeList = h(
+    'div',
+    { class: 'rt-tree', tabindex: 0, role: 'region', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) },
+    msg.t('treeEmpty'),
+  );
   const snell = new Formula('', true, msg.t('snell'));
 
   host.append(
@@ -59,7 +70,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         status,
         cancelNote,
         h('p', { class: 'hint' }, msg.t('clickHelp')),
-        h('section', { class: 'panel', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) }, treeTitle, treeList),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) },
+          treeTitle,
+          treeList,
+        ),
       ),
       h(
         'div',
@@ -154,7 +170,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   function describe(n: RayNode): string {
     const parts = [msg.t(`k_${n.kind}`)];
-    if (n.kind === 'shadow') parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: n.object }));
+    if (n.kind === 'shadow')
+      parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: n.object }));
     else parts.push(n.t === null ? msg.t('missRay') : msg.t('hit', { obj: n.object, t: fmt(n.t, 3) }));
     if (n.kind !== 'camera') parts.push(msg.t('weight', { w: fmt(n.weight, 3) }));
     parts.push(msg.t('colour', { r: fmt(n.color[0], 3), g: fmt(n.color[1], 3), b: fmt(n.color[2], 3) }));

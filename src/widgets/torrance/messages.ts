@@ -40,7 +40,8 @@ export const msg = defineMessages(
     specOnly: 'show the specular term only',
     ct: 'Torrance-Sparrow (Cook-Torrance)',
     phong: 'Phong, matched: n_s = {ns}, k_s = {ks}',
-    sphereLabel: '{model}: sphere with the light at {light}° to the viewing direction, roughness {m}, index of refraction {ior}',
+    sphereLabel:
+      '{model}: sphere with the light at {light}° to the viewing direction, roughness {m}, index of refraction {ior}',
     plotD: 'D: the distribution of facet normals over the angle α between n and h',
     plotF: 'F: Fresnel reflectance over the angle of incidence (exact and Schlick)',
     plotG: 'G: geometric attenuation over the viewer angle (light on the other side)',

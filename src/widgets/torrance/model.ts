@@ -16,7 +16,8 @@ export const params = {
 
 export type Params = ParamValues<typeof params>;
 
-export type Action = { type: 'set'; p: Partial<Params> } | { type: 'light'; delta: number } | { type: 'reset' };
+export type Action =
+  { type: 'set'; p: Partial<Params> } | { type: 'light'; delta: number } | { type: 'reset' };
 
 export function reduce(p: Params, a: Action): Params {
   switch (a.type) {
@@ -53,7 +54,19 @@ export function factorsAt(p: Params, probeDeg = p.probe) {
   // Phong with the matched lobe at the same point: ks·max(0, r·v)^ns, r·v = 2(n·l)n_z − l_z.
   const rv = 2 * nl * n[2] - l[2];
   const phong = nl > 0 && rv > 0 ? matchedPhongKs(p.m, p.ior) * rv ** matchedShininess(p.m) : 0;
-  return { nl, nv, nh, vh, D, F, G, brdf, ct: Math.PI * brdf * Math.max(0, nl), phong, alphaDeg: Math.acos(Math.min(1, nh)) / RAD };
+  return {
+    nl,
+    nv,
+    nh,
+    vh,
+    D,
+    F,
+    G,
+    brdf,
+    ct: Math.PI * brdf * Math.max(0, nl),
+    phong,
+    alphaDeg: Math.acos(Math.min(1, nh)) / RAD,
+  };
 }
 
 export interface Curves {
@@ -91,5 +104,11 @@ export function curves(p: Params, out: Curves): Curves {
 }
 
 export function newCurves(): Curves {
-  return { deg: new Float64Array(91), D: new Float64Array(91), Fexact: new Float64Array(91), Fschlick: new Float64Array(91), G: new Float64Array(91) };
+  return {
+    deg: new Float64Array(91),
+    D: new Float64Array(91),
+    Fexact: new Float64Array(91),
+    Fschlick: new Float64Array(91),
+    G: new Float64Array(91),
+  };
 }

@@ -1,7 +1,12 @@
 // The Torrance-Sparrow widget: D, F and G plotted over the angle, and a Cook-Torrance sphere beside a matched Phong sphere.
 import { fmt } from '../../services/i18n';
 import { f0FromIor } from '../../core';
-import { matchedPhongKs, matchedShininess, renderMicrofacetSphere, sphereToPixel } from '../../render/spheres';
+import {
+  matchedPhongKs,
+  matchedShininess,
+  renderMicrofacetSphere,
+  sphereToPixel,
+} from '../../render/spheres';
 import { ColourField, hexToRgb } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
@@ -36,8 +41,12 @@ class AnglePlot {
     this.lines = curveClasses.map((c) => svg('polyline', { class: `ts-curve ${c}` }));
     this.marker = svg('line', { class: 'ts-marker' });
     this.topText = svg('text', { x: 34, y: 24, class: 'ph-small ph-end' }, '1');
-    const ticks = [0, 30, 60, 90].map((d) => svg('text', { x: this.x(d), y: H - 6, class: 'ph-small ph-mid' }, `${d}°`));
-    const leg = legend.map((t, i) => svg('text', { x: 48 + i * 90, y: 12, class: `ph-small ${curveClasses[i] ?? ''}-text` }, t));
+    const ticks = [0, 30, 60, 90].map((d) =>
+      svg('text', { x: this.x(d), y: H - 6, class: 'ph-small ph-mid' }, `${d}°`),
+    );
+    const leg = legend.map((t, i) =>
+      svg('text', { x: 48 + i * 90, y: 12, class: `ph-small ${curveClasses[i] ?? ''}-text` }, t),
+    );
     this.svgEl = svg(
       'svg',
       { viewBox: `0 0 ${W} ${H}`, class: 'ts-plot', role: 'img' },
@@ -100,8 +109,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const f0Note = h('p', { class: 'note' });
 
   const kdField = new ColourField(msg.t('kd'), p.kd, (hex) => dispatch({ type: 'set', p: { kd: hex } }));
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    dispatch({ type: 'set', p: { [key]: typeof value === 'boolean' ? value : Number(value) } }),
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) =>
+      dispatch({ type: 'set', p: { [key]: typeof value === 'boolean' ? value : Number(value) } }),
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetAll'));
   resetBtn.addEventListener('click', () => dispatch({ type: 'reset' }));
@@ -123,7 +136,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         controls.el,
         h('div', { class: 'controls' }, kdField.el),
         h('div', { class: 'button-row' }, resetBtn),
-        h('section', { class: 'panel', 'aria-label': msg.t('factors') }, h('h3', {}, msg.t('factors')), formula.el, values.el),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('factors') },
+          h('h3', {}, msg.t('factors')),
+          formula.el,
+          values.el,
+        ),
         f0Note,
         h('p', { class: 'note' }, msg.t('presenter')),
       ),
@@ -150,7 +169,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       if (kd === undefined) throw new RangeError('kd is not a colour rrggbb');
       const white = { r: 1, g: 1, b: 1 };
       const mat = { kd, ks: white, ka: kd, ia: 0.08, il: p.il, roughness: p.m, ior: p.ior };
-      const light = { kind: 'directional' as const, x: Math.sin(p.light * RAD), y: 0, z: Math.cos(p.light * RAD) };
+      const light = {
+        kind: 'directional' as const,
+        x: Math.sin(p.light * RAD),
+        y: 0,
+        z: Math.cos(p.light * RAD),
+      };
       renderMicrofacetSphere(ct.fb, VIEW, light, mat, 'cook-torrance', p.specOnly);
       renderMicrofacetSphere(ph.fb, VIEW, light, mat, 'phong', p.specOnly);
       ct.present();
@@ -172,7 +196,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ph.setCaption(msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }));
     const labelVars = { light: p.light, m: fmt(p.m, 2), ior: fmt(p.ior, 2) };
     ct.setLabel(msg.t('sphereLabel', { model: msg.t('ct'), ...labelVars }));
-    ph.setLabel(msg.t('sphereLabel', { model: msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }), ...labelVars }));
+    ph.setLabel(
+      msg.t('sphereLabel', { model: msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }), ...labelVars }),
+    );
     const [px, py] = sphereToPixel(ct.fb, VIEW, Math.sin(p.probe * RAD), 0);
     const [lx] = sphereToPixel(ct.fb, VIEW, Math.sin(p.light * RAD) * 1.06, 0);
     for (const m of probeMarks) {
@@ -182,7 +208,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     }
 
     plotD.set(msg.t('plotDLabel', { d0: fmt(data.D[0] ?? 0, 2) }), data.D[0] ?? 1, [data.D], f.alphaDeg);
-    plotF.set(msg.t('plotFLabel', { f0: fmt(f0, 3) }), 1, [data.Fexact, data.Fschlick], Math.acos(Math.min(1, f.vh)) / RAD);
+    plotF.set(
+      msg.t('plotFLabel', { f0: fmt(f0, 3) }),
+      1,
+      [data.Fexact, data.Fschlick],
+      Math.acos(Math.min(1, f.vh)) / RAD,
+    );
     plotG.set(msg.t('plotGLabel'), 1, [data.G], p.probe);
 
     formula.set(
@@ -193,7 +224,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     );
     f0Note.textContent = msg.t('f0Note', { f0: fmt(f0, 4) });
     live.say(
-      msg.t('say', { m: fmt(p.m, 2), ior: fmt(p.ior, 2), light: p.light, D: fmt(f.D), F: fmt(f.F), G: fmt(f.G), ct: fmt(f.ct), ph: fmt(f.phong) }),
+      msg.t('say', {
+        m: fmt(p.m, 2),
+        ior: fmt(p.ior, 2),
+        light: p.light,
+        D: fmt(f.D),
+        F: fmt(f.F),
+        G: fmt(f.G),
+        ct: fmt(f.ct),
+        ph: fmt(f.phong),
+      }),
     );
   }
 

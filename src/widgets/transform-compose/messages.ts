@@ -45,7 +45,8 @@ export const msg = defineMessages(
     cellsCaption: 'M zeilenweise (wie die Vorlesung sie schreibt)',
     cell: 'Zeile {r}, Spalte {c}',
     stepNone: 'Noch kein Faktor: die Einheitsmatrix, das F in Ausgangslage.',
-    stepObject: '{i} von {k} Faktoren: {op} wirkt; das F hat die letzten {i} Faktoren von rechts nach links durchlaufen.',
+    stepObject:
+      '{i} von {k} Faktoren: {op} wirkt; das F hat die letzten {i} Faktoren von rechts nach links durchlaufen.',
     stepAxes: '{i} von {k} Faktoren: {op} bewegt die Achsen; das F sitzt in den bewegten Achsen.',
     convention:
       'Konvention: Spaltenvektoren, p′ = M·p. Im Produkt M = M₁·M₂·…·Mₖ wirkt der letzte Faktor zuerst. gl-matrix speichert spaltenweise: m[0], m[1], m[2] ist die erste Spalte, die Verschiebung steht in m[6], m[7].',
@@ -108,8 +109,7 @@ export const msg = defineMessages(
     stepAxes: '{i} of {k} factors: {op} moves the axes; the F sits in the moved axes.',
     convention:
       'Convention: column vectors, p′ = M·p. In the product M = M₁·M₂·…·Mₖ the last factor acts first. gl-matrix stores column by column: m[0], m[1], m[2] is the first column, the translation sits in m[6], m[7].',
-    readObjectNote:
-      'Fixed axes: the product is read right to left. Mₖ moves the F first, M₁ last.',
+    readObjectNote: 'Fixed axes: the product is read right to left. Mₖ moves the F first, M₁ last.',
     readAxesNote:
       'Moving axes: the same product read left to right. M₁ moves the coordinate frame, M₂ acts in the frame already moved, and so on; at the end the F is drawn in the last frame. Both readings end in the same picture.',
     empty: 'No operations: M is the identity.',

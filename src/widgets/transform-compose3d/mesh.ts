@@ -13,19 +13,45 @@ export interface TaggedMesh {
 }
 
 /** Boxes with flat faces (4 vertices per face, counter-clockwise from outside), each face tagged. */
-function boxes(list: ReadonlyArray<{ box: readonly number[]; tag: (n: readonly number[]) => FaceTag }>): TaggedMesh {
+function boxes(
+  list: ReadonlyArray<{ box: readonly number[]; tag: (n: readonly number[]) => FaceTag }>,
+): TaggedMesh {
   const pos: number[] = [];
   const nrm: number[] = [];
   const idx: number[] = [];
   const tags: FaceTag[] = [];
   // Each face: normal n and in-plane axes a, b with a × b = n.
   const faces: [number[], number[], number[]][] = [
-    [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
-    [[0, 1, 0], [0, 0, 1], [1, 0, 0]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0]],
-    [[0, 0, -1], [0, 1, 0], [1, 0, 0]],
+    [
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+    ],
+    [
+      [0, 1, 0],
+      [0, 0, 1],
+      [1, 0, 0],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+    ],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [0, 0, -1],
+      [0, 1, 0],
+      [1, 0, 0],
+    ],
   ];
   for (const { box, tag } of list) {
     const lo = [box[0] ?? 0, box[2] ?? 0, box[4] ?? 0];
@@ -35,8 +61,14 @@ function boxes(list: ReadonlyArray<{ box: readonly number[]; tag: (n: readonly n
     for (const [n, a, b] of faces) {
       const base = pos.length / 3;
       const t = tag(n);
-      for (const [sa, sb] of [[-1, -1], [1, -1], [1, 1], [-1, 1]] as const) {
-        for (let k = 0; k < 3; k++) pos.push((mid[k] ?? 0) + (half[k] ?? 0) * ((n[k] ?? 0) + sa * (a[k] ?? 0) + sb * (b[k] ?? 0)));
+      for (const [sa, sb] of [
+        [-1, -1],
+        [1, -1],
+        [1, 1],
+        [-1, 1],
+      ] as const) {
+        for (let k = 0; k < 3; k++)
+          pos.push((mid[k] ?? 0) + (half[k] ?? 0) * ((n[k] ?? 0) + sa * (a[k] ?? 0) + sb * (b[k] ?? 0)));
         nrm.push(...n);
         tags.push(t);
       }
@@ -55,7 +87,9 @@ function boxes(list: ReadonlyArray<{ box: readonly number[]; tag: (n: readonly n
 }
 
 export function fMesh(): TaggedMesh {
-  return boxes(F_BOXES.map((box) => ({ box, tag: (n) => (n[2] === 1 ? 'front' : n[2] === -1 ? 'back' : 'side') })));
+  return boxes(
+    F_BOXES.map((box) => ({ box, tag: (n) => (n[2] === 1 ? 'front' : n[2] === -1 ? 'back' : 'side') })),
+  );
 }
 
 /** The world axes from −len to +len as square bars `w` thick, drawn with depth like the F. */

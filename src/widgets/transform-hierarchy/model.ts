@@ -44,11 +44,26 @@ export function armNodes(p: Params): ArmNode[] {
   });
   return [
     make('base', -1, [{ k: 'T', x: p.bx, y: 0 }]),
-    make('upper', 0, [{ k: 'T', x: 0, y: 0.6 }, { k: 'R', deg: p.th1 }]),
-    make('fore', 1, [{ k: 'T', x: LENGTHS.upper, y: 0 }, { k: 'R', deg: p.th2 }]),
-    make('hand', 2, [{ k: 'T', x: LENGTHS.fore, y: 0 }, { k: 'R', deg: p.th3 }]),
-    make('fingerL', 3, [{ k: 'T', x: LENGTHS.palm, y: 0.25 }, { k: 'R', deg: p.grip }]),
-    make('fingerR', 3, [{ k: 'T', x: LENGTHS.palm, y: -0.25 }, { k: 'R', deg: -p.grip }]),
+    make('upper', 0, [
+      { k: 'T', x: 0, y: 0.6 },
+      { k: 'R', deg: p.th1 },
+    ]),
+    make('fore', 1, [
+      { k: 'T', x: LENGTHS.upper, y: 0 },
+      { k: 'R', deg: p.th2 },
+    ]),
+    make('hand', 2, [
+      { k: 'T', x: LENGTHS.fore, y: 0 },
+      { k: 'R', deg: p.th3 },
+    ]),
+    make('fingerL', 3, [
+      { k: 'T', x: LENGTHS.palm, y: 0.25 },
+      { k: 'R', deg: p.grip },
+    ]),
+    make('fingerR', 3, [
+      { k: 'T', x: LENGTHS.palm, y: -0.25 },
+      { k: 'R', deg: -p.grip },
+    ]),
   ];
 }
 
@@ -88,10 +103,40 @@ export function defaultsState(): State {
 
 /** Outline of each node's part in its own frame (x along the link). */
 export const SHAPES: Readonly<Record<NodeId, ReadonlyArray<readonly [number, number]>>> = {
-  base: [[-1, -0.1], [1, -0.1], [0.7, 0.6], [-0.7, 0.6]],
-  upper: [[-0.25, -0.25], [LENGTHS.upper + 0.2, -0.22], [LENGTHS.upper + 0.2, 0.22], [-0.25, 0.25]],
-  fore: [[-0.2, -0.2], [LENGTHS.fore + 0.15, -0.17], [LENGTHS.fore + 0.15, 0.17], [-0.2, 0.2]],
-  hand: [[-0.15, -0.38], [LENGTHS.palm, -0.38], [LENGTHS.palm, 0.38], [-0.15, 0.38]],
-  fingerL: [[0, -0.07], [0.75, -0.05], [0.75, 0.05], [0, 0.07]],
-  fingerR: [[0, -0.07], [0.75, -0.05], [0.75, 0.05], [0, 0.07]],
+  base: [
+    [-1, -0.1],
+    [1, -0.1],
+    [0.7, 0.6],
+    [-0.7, 0.6],
+  ],
+  upper: [
+    [-0.25, -0.25],
+    [LENGTHS.upper + 0.2, -0.22],
+    [LENGTHS.upper + 0.2, 0.22],
+    [-0.25, 0.25],
+  ],
+  fore: [
+    [-0.2, -0.2],
+    [LENGTHS.fore + 0.15, -0.17],
+    [LENGTHS.fore + 0.15, 0.17],
+    [-0.2, 0.2],
+  ],
+  hand: [
+    [-0.15, -0.38],
+    [LENGTHS.palm, -0.38],
+    [LENGTHS.palm, 0.38],
+    [-0.15, 0.38],
+  ],
+  fingerL: [
+    [0, -0.07],
+    [0.75, -0.05],
+    [0.75, 0.05],
+    [0, 0.07],
+  ],
+  fingerR: [
+    [0, -0.07],
+    [0.75, -0.05],
+    [0.75, 0.05],
+    [0, 0.07],
+  ],
 };

@@ -13,7 +13,19 @@ import { savePngButton } from '../kit/savepng';
 import { axisLabels, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { armNodes, NODE_IDS, params, reduce, SHAPES, subtree, type Action, type ArmNode, type NodeId, type NumKey, type State } from './model';
+import {
+  armNodes,
+  NODE_IDS,
+  params,
+  reduce,
+  SHAPES,
+  subtree,
+  type Action,
+  type ArmNode,
+  type NodeId,
+  type NumKey,
+  type State,
+} from './model';
 
 type MsgKey = Parameters<typeof msg.t>[0];
 const MAXV = 8;
@@ -21,7 +33,9 @@ const px = new Float64Array(MAXV);
 const py = new Float64Array(MAXV);
 
 function factorTex(n: ArmNode): string {
-  return n.factors.map((f) => (f.k === 'T' ? `T(${texNum(f.x)}, ${texNum(f.y)})` : `R(${texNum(f.deg)}^\\circ)`)).join('\\,');
+  return n.factors
+    .map((f) => (f.k === 'T' ? `T(${texNum(f.x)}, ${texNum(f.y)})` : `R(${texNum(f.deg)}^\\circ)`))
+    .join('\\,');
 }
 
 function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
@@ -30,12 +44,33 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let worlds: mat3[] = worldMatrices(nodes.map((n) => ({ parent: n.parent, local: n.local })));
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('tree'));
-  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2), 0.7, 520);
+  const scene = new SceneCanvas(
+    msg.t('canvasLabel'),
+    drawScene,
+    (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2),
+    0.7,
+    520,
+  );
 
-  const numTable = { bx: params.bx, th1: params.th1, th2: params.th2, th3: params.th3, grip: params.grip } as const;
-  const numVals = (): Record<NumKey, number> => ({ bx: state.p.bx, th1: state.p.th1, th2: state.p.th2, th3: state.p.th3, grip: state.p.grip });
-  const controls = new ParamControls(numTable, (k) => msg.t(k as MsgKey), numVals(), (key, value) =>
-    dispatch({ type: 'set', key: key, value: Number(value) }),
+  const numTable = {
+    bx: params.bx,
+    th1: params.th1,
+    th2: params.th2,
+    th3: params.th3,
+    grip: params.grip,
+  } as const;
+  const numVals = (): Record<NumKey, number> => ({
+    bx: state.p.bx,
+    th1: state.p.th1,
+    th2: state.p.th2,
+    th3: state.p.th3,
+    grip: state.p.grip,
+  });
+  const controls = new ParamControls(
+    numTable,
+    (k) => msg.t(k as MsgKey),
+    numVals(),
+    (key, value) => dispatch({ type: 'set', key: key, value: Number(value) }),
   );
 
   const treeEl = h('ul', { class: 'scene-tree', 'aria-label': msg.t('tree') });
@@ -45,7 +80,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     replace(treeEl);
     nodes.forEach((n, i) => {
       const name = msg.t(`n_${n.id}` as MsgKey);
-      const b = h('button', { type: 'button', class: 'tree-node', 'aria-pressed': n.id === state.p.sel ? 'true' : 'false', 'data-node': n.id }, name);
+      const b = h(
+        'button',
+        {
+          type: 'button',
+          class: 'tree-node',
+          'aria-pressed': n.id === state.p.sel ? 'true' : 'false',
+          'data-node': n.id,
+        },
+        name,
+      );
       b.addEventListener('click', () => dispatch({ type: 'select', id: n.id }));
       buttons.set(n.id, b);
       const sub = h('ul');
@@ -67,15 +111,29 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         'div',
         { class: 'widget-figure' },
         h('div', { class: 'scene-box' }, scene.canvas),
-        h('div', { class: 'button-row' }, savePngButton(scene.canvas, () => 'hierarchy.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(scene.canvas, () => 'hierarchy.png'),
+        ),
         controls.el,
       ),
       h(
         'div',
         { class: 'widget-side' },
         h('section', { class: 'panel', 'aria-label': msg.t('tree') }, h('h3', {}, msg.t('tree')), treeEl),
-        h('section', { class: 'panel', 'aria-label': msg.t('local') }, h('h3', {}, msg.t('local')), fLocal.el),
-        h('section', { class: 'panel', 'aria-label': msg.t('chain') }, h('h3', {}, msg.t('chain')), fChain.el),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('local') },
+          h('h3', {}, msg.t('local')),
+          fLocal.el,
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('chain') },
+          h('h3', {}, msg.t('chain')),
+          fChain.el,
+        ),
         h('p', { class: 'note' }, msg.t('note')),
         h('p', { class: 'note' }, msg.t('order')),
       ),
@@ -84,7 +142,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     live.el,
   );
 
-  function drawShape(view: View2D, m: ReadonlyMat3, id: NodeId, fill: ReturnType<typeof withAlpha>, edge: ReturnType<typeof withAlpha>): void {
+  function drawShape(
+    view: View2D,
+    m: ReadonlyMat3,
+    id: NodeId,
+    fill: ReturnType<typeof withAlpha>,
+    edge: ReturnType<typeof withAlpha>,
+  ): void {
     const shape = SHAPES[id];
     const n = Math.min(MAXV, shape.length);
     for (let i = 0; i < n; i++) {
@@ -106,7 +170,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const w = worlds[i];
       if (w === undefined) return;
       const on = moving.has(i);
-      drawShape(view, w, n.id, on ? (i === selIndex ? pal.accent : withAlpha(pal.accent, 0.55)) : withAlpha(pal.muted, 0.35), pal.fg);
+      drawShape(
+        view,
+        w,
+        n.id,
+        on ? (i === selIndex ? pal.accent : withAlpha(pal.accent, 0.55)) : withAlpha(pal.muted, 0.35),
+        pal.fg,
+      );
       view.dot(w[6] ?? 0, w[7] ?? 0, 4, pal.fg);
     });
     // The selected node's frame: its x and y axes in world coordinates (the columns of W).
@@ -132,9 +202,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const sub = (id: NodeId): string => `M_{\\text{${msg.t(`n_${id}` as MsgKey)}}}`;
       fLocal.set(`${sub(node.id)} = ${factorTex(node)} = ${texMatrix(mat3Rows(node.local))}`);
       const names = chain.map((k) => sub(nodes[k]?.id ?? 'base')).join('\\,');
-      fChain.set(`\\begin{aligned} W &= ${names} \\\\ &= ${chain.map((k) => texMatrix(mat3Rows(nodes[k]?.local ?? w), 2)).join('')} \\\\ &= ${texMatrix(mat3Rows(w))} \\end{aligned}`);
+      fChain.set(
+        `\\begin{aligned} W &= ${names} \\\\ &= ${chain.map((k) => texMatrix(mat3Rows(nodes[k]?.local ?? w), 2)).join('')} \\\\ &= ${texMatrix(mat3Rows(w))} \\end{aligned}`,
+      );
       for (const [id, b] of buttons) b.setAttribute('aria-pressed', id === state.p.sel ? 'true' : 'false');
-      const moves = [...subtree(nodes, i)].filter((k) => k !== i).map((k) => msg.t(`n_${nodes[k]?.id ?? 'base'}` as MsgKey));
+      const moves = [...subtree(nodes, i)]
+        .filter((k) => k !== i)
+        .map((k) => msg.t(`n_${nodes[k]?.id ?? 'base'}` as MsgKey));
       live.say(
         msg.t('say', {
           node: msg.t(`n_${node.id}` as MsgKey),

@@ -18,21 +18,23 @@ export const msg = defineMessages(
     matrix: 'Matrix M (die letzte Zeile bleibt 0 0 1)',
     cell: 'Zeile {r}, Spalte {c}',
     lastRow: 'Letzte Zeile: 0 0 1 (fest, damit w = 1 bleibt)',
-    canvasLabel: 'Das Gitter und das F vor (grau) und nach der Abbildung (farbig), der Punkt p und sein Bild.',
+    canvasLabel:
+      'Das Gitter und das F vor (grau) und nach der Abbildung (farbig), der Punkt p und sein Bild.',
     handle: 'Punkt p bei ({x}, {y}); Pfeiltasten verschieben um 0.1, mit Umschalt um 1',
     dragHint: 'p auf der Zeichenfläche ziehen oder mit dem Knopf und den Pfeiltasten bewegen.',
     homTitle: 'Homogene Koordinaten',
     readOff: 'Abgelesen: x ↦ A·x + t',
     whyTitle: 'Warum die dritte Koordinate?',
-    why:
-      'Eine 2×2-Matrix lässt den Ursprung fest: A·0 = 0. Eine Verschiebung bewegt ihn aber, also kann keine 2×2-Matrix verschieben. Mit (x, y, 1) wird die dritte Spalte t mit 1 multipliziert und addiert: M·(0, 0, 1) = (t₁, t₂, 1). Die gestrichelte Figur zeigt A allein: Sie hängt immer am Ursprung.',
+    why: 'Eine 2×2-Matrix lässt den Ursprung fest: A·0 = 0. Eine Verschiebung bewegt ihn aber, also kann keine 2×2-Matrix verschieben. Mit (x, y, 1) wird die dritte Spalte t mit 1 multipliziert und addiert: M·(0, 0, 1) = (t₁, t₂, 1). Die gestrichelte Figur zeigt A allein: Sie hängt immer am Ursprung.',
     squareTitle: 'Warum (x², y²) keine Matrix ist',
     square:
       'Jede affine Abbildung ist durch die Bilder von (0, 0), (1, 0) und (0, 1) festgelegt. Für (x², y²) sind das (0, 0), (1, 0), (0, 1): Die einzige mögliche Matrix wäre die Einheitsmatrix. Sie bildet p aber auf p ab, nicht auf (x², y²). Gerade Gitterlinien werden zu Kurven; eine Matrix bildet Geraden immer auf Geraden ab.',
     linearity: 'Linearität verletzt: f(2p) = ({a}, {b}), aber 2·f(p) = ({c}, {d}).',
     sayAffine: 'p = ({x}, {y}) geht nach p′ = ({u}, {v}); der Ursprung geht nach t = ({t1}, {t2}).',
-    saySquare: 'f(p) = ({u}, {v}), die einzige passende Matrix ergäbe ({cx}, {cy}): (x², y²) ist keine Matrix.',
-    sayFits: 'Hier stimmen f(p) und die Matrix zufällig überein (x und y sind 0 oder 1); andere Punkte zeigen den Unterschied.',
+    saySquare:
+      'f(p) = ({u}, {v}), die einzige passende Matrix ergäbe ({cx}, {cy}): (x², y²) ist keine Matrix.',
+    sayFits:
+      'Hier stimmen f(p) und die Matrix zufällig überein (x und y sind 0 oder 1); andere Punkte zeigen den Unterschied.',
     convention: 'Spaltenvektoren, p′ = M·p; gl-matrix speichert M spaltenweise, t steht in m[6], m[7].',
     notAffine: 'Keine Matrix passt: f(p) ≠ M·p.',
     everyMatrix: 'für jede Matrix M',
@@ -63,15 +65,15 @@ export const msg = defineMessages(
     homTitle: 'Homogeneous coordinates',
     readOff: 'Read off: x ↦ A·x + t',
     whyTitle: 'Why the third coordinate?',
-    why:
-      'A 2×2 matrix keeps the origin fixed: A·0 = 0. A translation moves it, so no 2×2 matrix can translate. With (x, y, 1) the third column t is multiplied by 1 and added: M·(0, 0, 1) = (t₁, t₂, 1). The dashed figure shows A alone: it always hangs on the origin.',
+    why: 'A 2×2 matrix keeps the origin fixed: A·0 = 0. A translation moves it, so no 2×2 matrix can translate. With (x, y, 1) the third column t is multiplied by 1 and added: M·(0, 0, 1) = (t₁, t₂, 1). The dashed figure shows A alone: it always hangs on the origin.',
     squareTitle: 'Why (x², y²) is no matrix',
     square:
       'Every affine map is fixed by the images of (0, 0), (1, 0) and (0, 1). For (x², y²) these are (0, 0), (1, 0), (0, 1): the only possible matrix would be the identity. But it maps p to p, not to (x², y²). Straight grid lines become curves; a matrix always maps lines to lines.',
     linearity: 'Linearity fails: f(2p) = ({a}, {b}), but 2·f(p) = ({c}, {d}).',
     sayAffine: 'p = ({x}, {y}) goes to p′ = ({u}, {v}); the origin goes to t = ({t1}, {t2}).',
     saySquare: 'f(p) = ({u}, {v}), the only fitting matrix would give ({cx}, {cy}): (x², y²) is no matrix.',
-    sayFits: 'Here f(p) and the matrix happen to agree (x and y are 0 or 1); other points show the difference.',
+    sayFits:
+      'Here f(p) and the matrix happen to agree (x and y are 0 or 1); other points show the difference.',
     convention: 'Column vectors, p′ = M·p; gl-matrix stores M column by column, t sits in m[6], m[7].',
     notAffine: 'No matrix fits: f(p) ≠ M·p.',
     everyMatrix: 'for every matrix M',

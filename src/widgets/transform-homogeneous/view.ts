@@ -13,7 +13,16 @@ import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/sce
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { F_SHAPE } from '../transform-compose/model';
 import { msg } from './messages';
-import { candidateOf, mapOf, MATRIX_KEYS, params, reduce, type Action, type Params, type State } from './model';
+import {
+  candidateOf,
+  mapOf,
+  MATRIX_KEYS,
+  params,
+  reduce,
+  type Action,
+  type Params,
+  type State,
+} from './model';
 
 type MsgKey = Parameters<typeof msg.t>[0];
 
@@ -41,7 +50,12 @@ function mapF(f: (x: number, y: number) => [number, number]): void {
   }
 }
 
-function drawGrid(view: View2D, f: (x: number, y: number) => [number, number], c: ReturnType<typeof withAlpha>, width: number): void {
+function drawGrid(
+  view: View2D,
+  f: (x: number, y: number) => [number, number],
+  c: ReturnType<typeof withAlpha>,
+  width: number,
+): void {
   for (let g = -GRID; g <= GRID; g++) {
     for (const vertical of [true, false]) {
       for (let k = 0; k < CURVE; k++) {
@@ -59,7 +73,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let state: State = { p: { ...ctx.values } };
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('homTitle'));
-  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr)));
+  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, (c, v, pal, dpr) =>
+    axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr)),
+  );
 
   const sub = { px: params.px, py: params.py, map: params.map, linear: params.linear } as const;
   const controls = new ParamControls(
@@ -87,7 +103,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const legend = h('p', { class: 'hint legend' });
   const fHom = new Formula('', true, msg.t('homTitle'));
   const fRead = new Formula('', true, msg.t('readOff'));
-  const whyPanel = h('section', { class: 'panel', 'aria-label': msg.t('whyTitle') }, h('h3', {}, msg.t('whyTitle')), h('p', {}, msg.t('why')));
+  const whyPanel = h(
+    'section',
+    { class: 'panel', 'aria-label': msg.t('whyTitle') },
+    h('h3', {}, msg.t('whyTitle')),
+    h('p', {}, msg.t('why')),
+  );
   const fSquare = new Formula('', true, msg.t('squareTitle'));
   const linText = h('p', { class: 'linearity' });
   const squarePanel = h(
@@ -113,8 +134,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         box,
         legend,
         h('p', { class: 'hint' }, msg.t('dragHint')),
-        h('div', { class: 'button-row' }, savePngButton(scene.canvas, () => 'homogeneous.png')),
-        h('section', { class: 'panel', 'aria-label': msg.t('homTitle') }, h('h3', {}, msg.t('homTitle')), fHom.el, fRead.el),
+        h(
+          'div',
+          { class: 'button-row' },
+          savePngButton(scene.canvas, () => 'homogeneous.png'),
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('homTitle') },
+          h('h3', {}, msg.t('homTitle')),
+          fHom.el,
+          fRead.el,
+        ),
       ),
       h(
         'div',
@@ -160,7 +191,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   }
   handle.addEventListener('keydown', (e) => {
     const d = e.shiftKey ? 1 : 0.1;
-    const moves: Record<string, [number, number]> = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] };
+    const moves: Record<string, [number, number]> = {
+      ArrowLeft: [-d, 0],
+      ArrowRight: [d, 0],
+      ArrowUp: [0, d],
+      ArrowDown: [0, -d],
+    };
     const m = Object.hasOwn(moves, e.key) ? moves[e.key] : undefined;
     if (m === undefined) return;
     e.preventDefault();
@@ -169,9 +205,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   function worldBox(p: Params): { xmin: number; xmax: number; ymin: number; ymax: number } {
     const f = mapOf(p);
-    let xmin = -4, xmax = 6, ymin = -3.5, ymax = 5;
+    let xmin = -4,
+      xmax = 6,
+      ymin = -3.5,
+      ymax = 5;
     const pts: Array<[number, number]> = [[p.px, p.py], f(p.px, p.py), [0, 0], [1.2, 2], [0, 2], [1.2, 0]];
-    for (const q of [[0, 0], [1.2, 0], [0, 2], [1.2, 2]] as const) pts.push(f(q[0], q[1]));
+    for (const q of [
+      [0, 0],
+      [1.2, 0],
+      [0, 2],
+      [1.2, 2],
+    ] as const)
+      pts.push(f(q[0], q[1]));
     for (const [x, y] of pts) {
       if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
       xmin = Math.min(xmin, x - 0.5);
@@ -255,7 +300,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
             [p.a21, p.a22],
           ])}}_{A}${vec(p.px, p.py)} + \\underbrace{${vec(p.t1, p.t2)}}_{t} = ${vec(u, v)}`,
         );
-        live.say(msg.t('sayAffine', { x: fmt(p.px), y: fmt(p.py), u: fmt(u), v: fmt(v), t1: fmt(p.t1), t2: fmt(p.t2) }));
+        live.say(
+          msg.t('sayAffine', {
+            x: fmt(p.px),
+            y: fmt(p.py),
+            u: fmt(u),
+            v: fmt(v),
+            t1: fmt(p.t1),
+            t2: fmt(p.t2),
+          }),
+        );
       } else {
         fHom.set(`f${vec(p.px, p.py)} = ${vec(u, v)}\\quad (x^2,\\ y^2)`);
         fRead.set(`f(p) \\neq M\\,p \\quad \\text{${msg.t('everyMatrix')}}`);
@@ -268,14 +322,20 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         [m[1] ?? 0, m[4] ?? 0, m[7] ?? 0],
         [0, 0, 1],
       ];
-      const f0 = f(0, 0), f1 = f(1, 0), f2 = f(0, 1);
+      const f0 = f(0, 0),
+        f1 = f(1, 0),
+        f2 = f(0, 1);
       const same = Math.abs(mx - u) < 1e-9 && Math.abs(my - v) < 1e-9;
       fSquare.set(
         `\\begin{aligned} & f(0,0) = (${texNum(f0[0])}, ${texNum(f0[1])}),\\ f(1,0) = (${texNum(f1[0])}, ${texNum(f1[1])}),\\ f(0,1) = (${texNum(f2[0])}, ${texNum(f2[1])}) \\\\ & \\Rightarrow M = ${texMatrix(cand)} \\\\ & M\\,p = ${vec(mx, my)} ${same ? '=' : '\\neq'} f(p) = ${vec(u, v)} \\end{aligned}`,
       );
       const [a, b] = f(2 * p.px, 2 * p.py);
-      linText.textContent = p.map === 'square' ? msg.t('linearity', { a: fmt(a), b: fmt(b), c: fmt(2 * u), d: fmt(2 * v) }) : '';
-      if (p.map === 'square') live.say(same ? msg.t('sayFits') : msg.t('saySquare', { u: fmt(u), v: fmt(v), cx: fmt(mx), cy: fmt(my) }));
+      linText.textContent =
+        p.map === 'square' ? msg.t('linearity', { a: fmt(a), b: fmt(b), c: fmt(2 * u), d: fmt(2 * v) }) : '';
+      if (p.map === 'square')
+        live.say(
+          same ? msg.t('sayFits') : msg.t('saySquare', { u: fmt(u), v: fmt(v), cx: fmt(mx), cy: fmt(my) }),
+        );
     });
     matrixPanel.hidden = p.map !== 'affine';
     legend.textContent = msg.t(p.map === 'affine' ? 'legendAffine' : 'legendSquare');
@@ -296,7 +356,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   }
 
   const onResize = (): void => placeHandle();
-  const ro = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => requestAnimationFrame(onResize));
+  const ro =
+    typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => requestAnimationFrame(onResize));
   ro?.observe(box);
   scene.attach();
   refresh();

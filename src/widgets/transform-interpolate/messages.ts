@@ -15,13 +15,14 @@ export const msg = defineMessages(
     swap: 'Start und Ziel tauschen',
     lerp: 'Lineare Interpolation der Euler-Winkel',
     slerp: 'Slerp der Quaternionen',
-    lerpCanvas: 'Der Quader bei t, wenn die drei Euler-Winkel linear interpoliert werden; die Kurve ist der Weg der Spitze seiner x-Achse.',
-    slerpCanvas: 'Der Quader bei t mit Slerp der Quaternionen; die Kurve ist der Weg der Spitze seiner x-Achse, ein Kreisbogen.',
+    lerpCanvas:
+      'Der Quader bei t, wenn die drei Euler-Winkel linear interpoliert werden; die Kurve ist der Weg der Spitze seiner x-Achse.',
+    slerpCanvas:
+      'Der Quader bei t mit Slerp der Quaternionen; die Kurve ist der Weg der Spitze seiner x-Achse, ein Kreisbogen.',
     turned: 'Von der Start-Orientierung aus gedreht: {deg}°',
     uniform: 'Slerp dreht gleichmäßig: t·θ_gesamt = {deg}°.',
     legend: 'Schwarz: der Weg dieser Methode; grau: der Weg der anderen. Blasse Pfeile: Start und Ziel.',
-    why:
-      'Euler-Winkel lassen sich nicht sinnvoll interpolieren (Vorlesung: „keine Interpolation“): Die Drehung um die Mitte der Winkel ist nicht die Mitte der Drehung, der Weg ist krumm und die Geschwindigkeit ungleichmäßig. Slerp läuft auf dem kürzesten Bogen mit konstanter Winkelgeschwindigkeit.',
+    why: 'Euler-Winkel lassen sich nicht sinnvoll interpolieren (Vorlesung: „keine Interpolation“): Die Drehung um die Mitte der Winkel ist nicht die Mitte der Drehung, der Weg ist krumm und die Geschwindigkeit ungleichmäßig. Slerp läuft auf dem kürzesten Bogen mit konstanter Winkelgeschwindigkeit.',
     say: 't = {t}: Lerp der Winkel hat {l}° gedreht, Slerp {s}° von {total}°.',
     convention: 'q = (w; x, y, z) wie in der Vorlesung (Skalar zuerst), gl-matrix speichert [x, y, z, w].',
   },
@@ -38,13 +39,14 @@ export const msg = defineMessages(
     swap: 'Swap start and end',
     lerp: 'Linear interpolation of the Euler angles',
     slerp: 'Slerp of the quaternions',
-    lerpCanvas: 'The box at t when the three Euler angles are interpolated linearly; the curve is the path of the tip of its x-axis.',
-    slerpCanvas: 'The box at t with slerp of the quaternions; the curve is the path of the tip of its x-axis, an arc of a circle.',
+    lerpCanvas:
+      'The box at t when the three Euler angles are interpolated linearly; the curve is the path of the tip of its x-axis.',
+    slerpCanvas:
+      'The box at t with slerp of the quaternions; the curve is the path of the tip of its x-axis, an arc of a circle.',
     turned: 'Turned from the start orientation: {deg}°',
     uniform: 'Slerp turns evenly: t·θ_total = {deg}°.',
     legend: 'Black: this method’s path; grey: the other one’s. Faint arrows: start and end.',
-    why:
-      'Euler angles do not interpolate well (the lecture: “no interpolation”): the turn by the mean of the angles is not the middle of the turn, the path bends and the speed varies. Slerp runs along the shortest arc at a constant angular speed.',
+    why: 'Euler angles do not interpolate well (the lecture: “no interpolation”): the turn by the mean of the angles is not the middle of the turn, the path bends and the speed varies. Slerp runs along the shortest arc at a constant angular speed.',
     say: 't = {t}: lerp of the angles has turned {l}°, slerp {s}° of {total}°.',
     convention: 'q = (w; x, y, z) as in the lecture (scalar first); gl-matrix stores [x, y, z, w].',
   },

@@ -49,7 +49,9 @@ export type Method = 'lerp' | 'slerp';
 
 /** The orientation at t by either method. */
 export function orientationAt(p: Params, method: Method, t: number): mat4 {
-  return method === 'lerp' ? lerpEuler(startAngles(p), endAngles(p), t) : slerpEuler(startAngles(p), endAngles(p), t).m;
+  return method === 'lerp'
+    ? lerpEuler(startAngles(p), endAngles(p), t)
+    : slerpEuler(startAngles(p), endAngles(p), t).m;
 }
 
 /** The rotation angle (radians) from the start orientation to R: from the trace of R_startᵀ·R. */

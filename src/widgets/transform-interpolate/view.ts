@@ -71,14 +71,29 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   );
 
   const label = (k: string): string => msg.t(k as MsgKey);
-  const onParam = (key: string, value: unknown): void => dispatch({ type: 'set', key: key as Key, value: Number(value) });
+  const onParam = (key: string, value: unknown): void =>
+    dispatch({ type: 'set', key: key as Key, value: Number(value) });
   const startTable = { a1: params.a1, b1: params.b1, c1: params.c1 } as const;
   const endTable = { a2: params.a2, b2: params.b2, c2: params.c2 } as const;
   const tTable = { t: params.t } as const;
-  const startControls = new ParamControls(startTable, label, { a1: state.p.a1, b1: state.p.b1, c1: state.p.c1 }, onParam);
-  const endControls = new ParamControls(endTable, label, { a2: state.p.a2, b2: state.p.b2, c2: state.p.c2 }, onParam);
+  const startControls = new ParamControls(
+    startTable,
+    label,
+    { a1: state.p.a1, b1: state.p.b1, c1: state.p.c1 },
+    onParam,
+  );
+  const endControls = new ParamControls(
+    endTable,
+    label,
+    { a2: state.p.a2, b2: state.p.b2, c2: state.p.c2 },
+    onParam,
+  );
   const tControls = new ParamControls(tTable, label, { t: state.p.t }, onParam);
-  const stepper = new Stepper(T_STEPS + 1, (k) => dispatch({ type: 'set', key: 't', value: k / T_STEPS }, false), Math.round(state.p.t * T_STEPS));
+  const stepper = new Stepper(
+    T_STEPS + 1,
+    (k) => dispatch({ type: 'set', key: 't', value: k / T_STEPS }, false),
+    Math.round(state.p.t * T_STEPS),
+  );
   const swapBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('swap'));
   swapBtn.addEventListener('click', () => dispatch({ type: 'swap' }));
 
@@ -119,8 +134,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       h(
         'div',
         { class: 'compare-row' },
-        h('section', { class: 'panel', 'aria-label': msg.t('start') }, h('h3', {}, msg.t('start')), startControls.el),
-        h('section', { class: 'panel', 'aria-label': msg.t('end') }, h('h3', {}, msg.t('end')), endControls.el),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('start') },
+          h('h3', {}, msg.t('start')),
+          startControls.el,
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('end') },
+          h('h3', {}, msg.t('end')),
+          endControls.el,
+        ),
       ),
       h('div', { class: 'button-row' }, swapBtn),
       h('p', { class: 'note' }, msg.t('why')),
@@ -155,7 +180,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       );
       const { qa, qb, theta } = endQuats(p);
       const q = slerp(qa, qb, p.t);
-      const qs = (v: ArrayLike<number>): string => `(${texNum(v[3] ?? 0)};\\ ${texNum(v[0] ?? 0)}, ${texNum(v[1] ?? 0)}, ${texNum(v[2] ?? 0)})`;
+      const qs = (v: ArrayLike<number>): string =>
+        `(${texNum(v[3] ?? 0)};\\ ${texNum(v[0] ?? 0)}, ${texNum(v[1] ?? 0)}, ${texNum(v[2] ?? 0)})`;
       fSlerp.set(
         `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(theta * DEG, 1)}^\\circ \\\\ q_A &= ${qs(qa)},\\ q_B = ${qs(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${qs(q)} \\end{aligned}`,
       );

@@ -32,22 +32,37 @@ export function setCamera(view: View2D): void {
   camera.set(EYE, ORIGIN, UP, (40 * Math.PI) / 180, view.fb.width, view.fb.height);
 }
 
-function circle(view: View2D, n: readonly [number, number, number], r: number, c: ReturnType<typeof withAlpha>, width: number): void {
+function circle(
+  view: View2D,
+  n: readonly [number, number, number],
+  r: number,
+  c: ReturnType<typeof withAlpha>,
+  width: number,
+): void {
   // Two unit vectors perpendicular to n span the ring's plane.
   const [nx, ny, nz] = n;
   const len = Math.hypot(nx, ny, nz) || 1;
-  const ux = nx / len, uy = ny / len, uz = nz / len;
+  const ux = nx / len,
+    uy = ny / len,
+    uz = nz / len;
   // Pick the coordinate axis least parallel to n.
   const ax = Math.abs(ux) < 0.9 ? 1 : 0;
   const ay = ax === 1 ? 0 : 1;
   // p = a × u, q = u × p
-  let px = ay * uz - 0 * uy, py = 0 * ux - ax * uz, pz = ax * uy - ay * ux;
+  let px = ay * uz - 0 * uy,
+    py = 0 * ux - ax * uz,
+    pz = ax * uy - ay * ux;
   const pl = Math.hypot(px, py, pz) || 1;
-  px /= pl; py /= pl; pz /= pl;
-  const qx = uy * pz - uz * py, qy = uz * px - ux * pz, qz = ux * py - uy * px;
+  px /= pl;
+  py /= pl;
+  pz /= pl;
+  const qx = uy * pz - uz * py,
+    qy = uz * px - ux * pz,
+    qz = ux * py - uy * px;
   for (let i = 0; i < RING; i++) {
     const t = (2 * Math.PI * i) / (RING - 1);
-    const c0 = Math.cos(t) * r, s0 = Math.sin(t) * r;
+    const c0 = Math.cos(t) * r,
+      s0 = Math.sin(t) * r;
     ring[3 * i] = px * c0 + qx * s0;
     ring[3 * i + 1] = py * c0 + qy * s0;
     ring[3 * i + 2] = pz * c0 + qz * s0;
@@ -56,7 +71,12 @@ function circle(view: View2D, n: readonly [number, number, number], r: number, c
 }
 
 /** Draws the whole scene for orientation R (a rotation mat4). */
-export function drawOrientation(view: View2D, pal: ScenePalette, R: ReadonlyMat4, extras: OrientationExtras = {}): void {
+export function drawOrientation(
+  view: View2D,
+  pal: ScenePalette,
+  R: ReadonlyMat4,
+  extras: OrientationExtras = {},
+): void {
   setCamera(view);
   view.clear(pal.bg);
   const dim = withAlpha(pal.muted, 0.55);
@@ -73,8 +93,12 @@ export function drawOrientation(view: View2D, pal: ScenePalette, R: ReadonlyMat4
   }
   if (extras.axis !== undefined) {
     const [x, y, z] = extras.axis;
-    A[0] = -2.4 * x; A[1] = -2.4 * y; A[2] = -2.4 * z;
-    B[0] = 2.4 * x; B[1] = 2.4 * y; B[2] = 2.4 * z;
+    A[0] = -2.4 * x;
+    A[1] = -2.4 * y;
+    A[2] = -2.4 * z;
+    B[0] = 2.4 * x;
+    B[1] = 2.4 * y;
+    B[2] = 2.4 * z;
     camera.line(view, IDENTITY, A, B, pal.fg, 3);
   }
   for (const g of extras.ghosts ?? []) {
@@ -88,7 +112,8 @@ export function drawOrientation(view: View2D, pal: ScenePalette, R: ReadonlyMat4
   camera.arrow(view, R, 0, 0, 1.7, pal.accent, 3);
   for (const p of extras.paths ?? []) {
     // The method's own path strong, the other one faint: both must stay readable where they cross.
-    const c = p.style === 'accent' ? pal.fg : p.style === 'accent2' ? pal.accent2 : withAlpha(pal.muted, 0.35);
+    const c =
+      p.style === 'accent' ? pal.fg : p.style === 'accent2' ? pal.accent2 : withAlpha(pal.muted, 0.35);
     camera.polyline(view, IDENTITY, p.xyz, p.n, c, p.style === 'muted' ? 2 : 3.5);
   }
 }

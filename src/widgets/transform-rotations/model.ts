@@ -19,7 +19,8 @@ export interface State {
   p: Params;
 }
 
-export type Action = { type: 'set'; key: Key; value: number } | { type: 'gimbal'; sign: 1 | -1 } | { type: 'resetEuler' };
+export type Action =
+  { type: 'set'; key: Key; value: number } | { type: 'gimbal'; sign: 1 | -1 } | { type: 'resetEuler' };
 
 export const RAD = Math.PI / 180;
 

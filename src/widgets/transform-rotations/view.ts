@@ -13,7 +13,17 @@ import { SceneCanvas } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { axisNames, drawOrientation } from './draw';
 import { msg } from './messages';
-import { eulerOf, gimbalAxes, gimbalState, params, RAD, reduce, type Action, type Key, type State } from './model';
+import {
+  eulerOf,
+  gimbalAxes,
+  gimbalState,
+  params,
+  RAD,
+  reduce,
+  type Action,
+  type Key,
+  type State,
+} from './model';
 
 type MsgKey = Parameters<typeof msg.t>[0];
 const IDENTITY = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
@@ -41,11 +51,21 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     460,
   );
 
-  const onParam = (key: string, value: unknown): void => dispatch({ type: 'set', key: key as Key, value: Number(value) });
+  const onParam = (key: string, value: unknown): void =>
+    dispatch({ type: 'set', key: key as Key, value: Number(value) });
   const eulerTable = { al: params.al, be: params.be, ga: params.ga } as const;
   const axisTable = { nx: params.nx, ny: params.ny, nz: params.nz, th: params.th } as const;
-  const eulerVals = (): { al: number; be: number; ga: number } => ({ al: state.p.al, be: state.p.be, ga: state.p.ga });
-  const axisVals = (): { nx: number; ny: number; nz: number; th: number } => ({ nx: state.p.nx, ny: state.p.ny, nz: state.p.nz, th: state.p.th });
+  const eulerVals = (): { al: number; be: number; ga: number } => ({
+    al: state.p.al,
+    be: state.p.be,
+    ga: state.p.ga,
+  });
+  const axisVals = (): { nx: number; ny: number; nz: number; th: number } => ({
+    nx: state.p.nx,
+    ny: state.p.ny,
+    nz: state.p.nz,
+    th: state.p.th,
+  });
   const eulerControls = new ParamControls(eulerTable, (k) => msg.t(k as MsgKey), eulerVals(), onParam);
   const axisControls = new ParamControls(axisTable, (k) => msg.t(k as MsgKey), axisVals(), onParam);
 
@@ -78,7 +98,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
             'div',
             { class: 'widget-figure' },
             h('div', { class: 'scene-box' }, eulerScene.canvas),
-            h('div', { class: 'button-row' }, savePngButton(eulerScene.canvas, () => 'euler.png')),
+            h(
+              'div',
+              { class: 'button-row' },
+              savePngButton(eulerScene.canvas, () => 'euler.png'),
+            ),
           ),
           h(
             'div',
@@ -102,7 +126,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
             'div',
             { class: 'widget-figure' },
             h('div', { class: 'scene-box' }, axisScene.canvas),
-            h('div', { class: 'button-row' }, savePngButton(axisScene.canvas, () => 'axis-angle.png')),
+            h(
+              'div',
+              { class: 'button-row' },
+              savePngButton(axisScene.canvas, () => 'axis-angle.png'),
+            ),
             fRod.el,
             watchOut(msg.t('rodriguesWatch')),
           ),
@@ -154,15 +182,33 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       );
       quatTable.replaceChildren(
         h('dt', {}, msg.t('lecture')),
-        h('dd', { 'data-testid': 'quat-lecture' }, `(${fmt(qw, 4)}; ${fmt(qx, 4)}, ${fmt(qy, 4)}, ${fmt(qz, 4)})`),
+        h(
+          'dd',
+          { 'data-testid': 'quat-lecture' },
+          `(${fmt(qw, 4)}; ${fmt(qx, 4)}, ${fmt(qy, 4)}, ${fmt(qz, 4)})`,
+        ),
         h('dt', {}, msg.t('glm')),
-        h('dd', { 'data-testid': 'quat-glm' }, `[${fmt(qx, 4)}, ${fmt(qy, 4)}, ${fmt(qz, 4)}, ${fmt(qw, 4)}]`),
+        h(
+          'dd',
+          { 'data-testid': 'quat-glm' },
+          `[${fmt(qx, 4)}, ${fmt(qy, 4)}, ${fmt(qz, 4)}, ${fmt(qw, 4)}]`,
+        ),
       );
       agree.textContent = msg.t('agree', { d: d < 1e-12 ? '< 10⁻¹²' : d.toExponential(1) });
       live.say(
-        `${msg.t('sayEuler', { a: fmt(p.al), b: fmt(p.be), c: fmt(p.ga), lock: lockSentence })} ${msg.t('sayAxis', {
-          x: fmt(n[0] ?? 0), y: fmt(n[1] ?? 0), z: fmt(n[2] ?? 0), t: fmt(p.th), qw: fmt(qw, 4), qx: fmt(qx, 4), qy: fmt(qy, 4), qz: fmt(qz, 4),
-        })}`,
+        `${msg.t('sayEuler', { a: fmt(p.al), b: fmt(p.be), c: fmt(p.ga), lock: lockSentence })} ${msg.t(
+          'sayAxis',
+          {
+            x: fmt(n[0] ?? 0),
+            y: fmt(n[1] ?? 0),
+            z: fmt(n[2] ?? 0),
+            t: fmt(p.th),
+            qw: fmt(qw, 4),
+            qx: fmt(qx, 4),
+            qy: fmt(qy, 4),
+            qz: fmt(qz, 4),
+          },
+        )}`,
       );
       return true;
     });

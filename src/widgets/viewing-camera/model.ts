@@ -25,17 +25,33 @@ export type Action =
   | { type: 'set'; key: keyof Params; value: number }
   | { type: 'reset' };
 
-const clamp = (v: number, lo: number, hi: number): number => (Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : lo);
+const clamp = (v: number, lo: number, hi: number): number =>
+  Number.isFinite(v) ? Math.max(lo, Math.min(hi, v)) : lo;
 const r2 = (v: number): number => Math.round(v * 100) / 100;
 
 export function reduce(p: Params, a: Action): Params {
   switch (a.type) {
     case 'eye':
-      return { ...p, ex: clamp(r2(a.p[0]), -10, 10), ey: clamp(r2(a.p[1]), -10, 10), ez: clamp(r2(a.p[2]), -10, 10) };
+      return {
+        ...p,
+        ex: clamp(r2(a.p[0]), -10, 10),
+        ey: clamp(r2(a.p[1]), -10, 10),
+        ez: clamp(r2(a.p[2]), -10, 10),
+      };
     case 'target':
-      return { ...p, tx: clamp(r2(a.p[0]), -10, 10), ty: clamp(r2(a.p[1]), -10, 10), tz: clamp(r2(a.p[2]), -10, 10) };
+      return {
+        ...p,
+        tx: clamp(r2(a.p[0]), -10, 10),
+        ty: clamp(r2(a.p[1]), -10, 10),
+        tz: clamp(r2(a.p[2]), -10, 10),
+      };
     case 'upTip':
-      return { ...p, upx: clamp(r2(a.p[0] - p.ex), -5, 5), upy: clamp(r2(a.p[1] - p.ey), -5, 5), upz: clamp(r2(a.p[2] - p.ez), -5, 5) };
+      return {
+        ...p,
+        upx: clamp(r2(a.p[0] - p.ex), -5, 5),
+        upy: clamp(r2(a.p[1] - p.ey), -5, 5),
+        upz: clamp(r2(a.p[2] - p.ez), -5, 5),
+      };
     case 'set': {
       const spec = params[a.key];
       return { ...p, [a.key]: clamp(a.value, spec.min ?? -10, spec.max ?? 10) };

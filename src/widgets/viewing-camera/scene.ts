@@ -15,12 +15,17 @@ let items: Item[] | null = null;
 
 function scene(): Item[] {
   if (items !== null) return items;
-  const t = (x: number, y: number, z: number, s = 1): mat4 => mat4.scale(mat4.create(), mat4.fromTranslation(mat4.create(), [x, y, z]), [s, s, s]);
+  const t = (x: number, y: number, z: number, s = 1): mat4 =>
+    mat4.scale(mat4.create(), mat4.fromTranslation(mat4.create(), [x, y, z]), [s, s, s]);
   items = [
     { mesh: plane(3, 6, 6), model: t(0, -1, 0), color: [0.75, 0.75, 0.72], twoSided: true },
     { mesh: cube(0.8), model: t(0, -0.2, 0), color: [0.9, 0.5, 0.2] },
     { mesh: icosphere(0.7, 2), model: t(1.9, -0.3, -1.2), color: [0.25, 0.55, 0.9] },
-    { mesh: torus(0.6, 0.2, 32, 12), model: mat4.rotateX(mat4.create(), t(-1.8, -0.2, 1), Math.PI / 2.5), color: [0.3, 0.75, 0.4] },
+    {
+      mesh: torus(0.6, 0.2, 32, 12),
+      model: mat4.rotateX(mat4.create(), t(-1.8, -0.2, 1), Math.PI / 2.5),
+      color: [0.3, 0.75, 0.4],
+    },
   ];
   return items;
 }
@@ -39,7 +44,11 @@ const lambert: ShadeHook = (_p, n, c) => {
  * Renders the scene. `inside`, when given, greys out every pixel whose world point it rejects (per pixel,
  * perspective-correct world positions from the pipeline).
  */
-export function drawScene(fb: Framebuffer, camera: Camera, inside?: (x: number, y: number, z: number) => boolean): number {
+export function drawScene(
+  fb: Framebuffer,
+  camera: Camera,
+  inside?: (x: number, y: number, z: number) => boolean,
+): number {
   let pixels = 0;
   for (const it of scene()) {
     const shadePixel: ShadeHook | undefined =

@@ -14,19 +14,30 @@ import { camera, eyeOf, params, reduce, targetOf, upOf, type Action, type Params
 import { drawScene } from './scene';
 
 const vec = (v: readonly number[]): string => v.map((x) => fmt(x, 3)).join(', ');
-const texVec = (v: readonly number[]): string => `\\begin{pmatrix}${v.map((x) => texNum(x)).join('\\\\')}\\end{pmatrix}`;
+const texVec = (v: readonly number[]): string =>
+  `\\begin{pmatrix}${v.map((x) => texNum(x)).join('\\\\')}\\end{pmatrix}`;
 
 function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
   let p: Params = { ...ctx.values };
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('worldLabel'));
-  const world = new View3D({ label: msg.t('worldLabel'), handleHelp: msg.t('handleHelp'), dist: 13, yaw: 1.2, pitch: 0.55, center: [1.5, 0.5, 2] });
+  const world = new View3D({
+    label: msg.t('worldLabel'),
+    handleHelp: msg.t('handleHelp'),
+    dist: 13,
+    yaw: 1.2,
+    pitch: 0.55,
+    center: [1.5, 0.5, 2],
+  });
   const image = new View3D({ label: msg.t('imageLabel'), handleHelp: '', fixed: true });
   const basisEl = h('dl', { class: 'facts' });
   const matrix = new Formula('', true, msg.t('matrix'));
   const vectors = new Formula('', true, msg.t('basis'));
-  const controls = new ParamControls(params, (k) => msg.t(k as Parameters<typeof msg.t>[0]), p, (key, value) =>
-    dispatch({ type: 'set', key, value: Number(value) }),
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    p,
+    (key, value) => dispatch({ type: 'set', key, value: Number(value) }),
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('reset'));
   resetBtn.addEventListener('click', () => dispatch({ type: 'reset' }));
@@ -40,14 +51,30 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         h('figure', { class: 'view3d-figure' }, world.el, h('figcaption', {}, msg.t('world'))),
         h('figure', { class: 'view3d-figure' }, image.el, h('figcaption', {}, msg.t('image'))),
-        h('div', { class: 'button-row' }, resetBtn, savePngButton(image.canvas, () => 'camera-image.png')),
+        h(
+          'div',
+          { class: 'button-row' },
+          resetBtn,
+          savePngButton(image.canvas, () => 'camera-image.png'),
+        ),
         h('p', { class: 'hint' }, msg.t('handleHelp')),
       ),
       h(
         'div',
         { class: 'widget-side' },
-        h('section', { class: 'panel', 'aria-label': msg.t('basis') }, h('h3', {}, msg.t('basis')), vectors.el, basisEl),
-        h('section', { class: 'panel', 'aria-label': msg.t('matrix') }, h('h3', {}, msg.t('matrix')), matrix.el),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('basis') },
+          h('h3', {}, msg.t('basis')),
+          vectors.el,
+          basisEl,
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('matrix') },
+          h('h3', {}, msg.t('matrix')),
+          matrix.el,
+        ),
         h('p', { class: 'note' }, msg.t('convention')),
         watchOut(msg.t('watch')),
         controls.el,
@@ -76,8 +103,18 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const up = upOf(p);
     const cam = camera(p);
     world.setHandles([
-      { id: 'eye', pos: e, label: msg.t('eye', { x: fmt(e[0]), y: fmt(e[1]), z: fmt(e[2]) }), ink: 'accent2' },
-      { id: 'target', pos: t, label: msg.t('target', { x: fmt(t[0]), y: fmt(t[1]), z: fmt(t[2]) }), ink: 'accent' },
+      {
+        id: 'eye',
+        pos: e,
+        label: msg.t('eye', { x: fmt(e[0]), y: fmt(e[1]), z: fmt(e[2]) }),
+        ink: 'accent2',
+      },
+      {
+        id: 'target',
+        pos: t,
+        label: msg.t('target', { x: fmt(t[0]), y: fmt(t[1]), z: fmt(t[2]) }),
+        ink: 'accent',
+      },
       { id: 'up', pos: [e[0] + up[0], e[1] + up[1], e[2] + up[2]], label: msg.t('up'), ink: 'good' },
     ]);
     world.draw = (fb, c, o) => {
@@ -94,7 +131,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         const th = Math.tan((50 * Math.PI) / 360) * d;
         const tw = th * (4 / 3);
         const corner = (sx: number, sy: number): V3 =>
-          [0, 1, 2].map((k) => (e[k] ?? 0) - d * (cam.w[k] ?? 0) + sx * tw * (cam.u[k] ?? 0) + sy * th * (cam.v[k] ?? 0)) as V3;
+          [0, 1, 2].map(
+            (k) => (e[k] ?? 0) - d * (cam.w[k] ?? 0) + sx * tw * (cam.u[k] ?? 0) + sy * th * (cam.v[k] ?? 0),
+          ) as V3;
         const cs = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)];
         cs.forEach((q, i) => {
           o.line(e, q, 'fg', false, 1);

@@ -42,8 +42,10 @@ export const msg = defineMessages(
     'k_out-out': 'außen → außen: nichts',
     'k_in-in': 'innen → innen: P',
     dist: 'd = z + w',
-    codesNote: 'Outcode-Bits in der Reihenfolge der Vorlesung: oben, unten, rechts, links. Fenster x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
-    shNote: 'Sutherland-Hodgman schneidet das ganze Polygon nacheinander an jeder Fensterkante (links, rechts, unten, oben); je Kante S → P entscheidet einer von vier Fällen.',
+    codesNote:
+      'Outcode-Bits in der Reihenfolge der Vorlesung: oben, unten, rechts, links. Fenster x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
+    shNote:
+      'Sutherland-Hodgman schneidet das ganze Polygon nacheinander an jeder Fensterkante (links, rechts, unten, oben); je Kante S → P entscheidet einer von vier Fällen.',
     nearNote:
       'In 3D wird im homogenen Clip-Raum vor der Division geclippt: innen ist z ≥ −w (die Near-Ebene). So wird nie durch ein w ≤ 0 geteilt, und nichts hinter der Kamera erscheint im Bild. Projektion: perspektivisch, fovy 60°, n = {n}, f = 10.',
     nearZ: 'Near n',
@@ -92,8 +94,10 @@ export const msg = defineMessages(
     'k_out-out': 'outside → outside: nothing',
     'k_in-in': 'inside → inside: P',
     dist: 'd = z + w',
-    codesNote: 'Outcode bits in the lecture’s order: top, bottom, right, left. Window x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
-    shNote: 'Sutherland-Hodgman clips the whole polygon against each window edge in turn (left, right, bottom, top); for each edge S → P one of four cases decides.',
+    codesNote:
+      'Outcode bits in the lecture’s order: top, bottom, right, left. Window x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
+    shNote:
+      'Sutherland-Hodgman clips the whole polygon against each window edge in turn (left, right, bottom, top); for each edge S → P one of four cases decides.',
     nearNote:
       'In 3D, clipping happens in homogeneous clip space before the divide: inside is z ≥ −w (the near plane). So nothing is ever divided by w ≤ 0, and nothing behind the camera reaches the image. Projection: perspective, fovy 60°, n = {n}, f = 10.',
     nearZ: 'Near n',

@@ -80,7 +80,8 @@ export type Trace =
   | { mode: 'near'; steps: NearCase[]; P: Float64Array | Float32Array };
 
 export function trace(p: Params): Trace {
-  if (p.mode === 'line') return { mode: 'line', steps: [...cohenSutherlandSteps([p.ax, p.ay], [p.bx, p.by], WINDOW)] };
+  if (p.mode === 'line')
+    return { mode: 'line', steps: [...cohenSutherlandSteps([p.ax, p.ay], [p.bx, p.by], WINDOW)] };
   if (p.mode === 'polygon') return { mode: 'polygon', steps: [...sutherlandHodgmanSteps(p.poly, WINDOW)] };
   const P = perspective(Math.PI / 3, 1, p.nearN, 10) as Float64Array;
   return { mode: 'near', steps: [...nearClipSteps(p.tri.map(([z, y]) => toClip(P, z, y)))], P };
@@ -108,7 +109,12 @@ export function moveHandle(p: Params, id: string, x: number, y: number): Params 
   if (id === 'a') return { ...p, ax: cx(x, 8), ay: cx(y, 6) };
   if (id === 'b') return { ...p, bx: cx(x, 8), by: cx(y, 6) };
   const k = Number(id.slice(1));
-  if (id.startsWith('v')) return { ...p, poly: p.poly.map<P2>((q, i) => (i === k ? [cx(x, 8), cx(y, 6)] : q)) };
-  if (id.startsWith('t')) return { ...p, tri: p.tri.map<P2>((q, i) => (i === k ? [Math.max(-10, Math.min(3, r1(x))), cx(y, 5)] : q)) };
+  if (id.startsWith('v'))
+    return { ...p, poly: p.poly.map<P2>((q, i) => (i === k ? [cx(x, 8), cx(y, 6)] : q)) };
+  if (id.startsWith('t'))
+    return {
+      ...p,
+      tri: p.tri.map<P2>((q, i) => (i === k ? [Math.max(-10, Math.min(3, r1(x))), cx(y, 5)] : q)),
+    };
   return p;
 }

@@ -39,9 +39,12 @@ export class Plot2D {
     window.addEventListener('cgc-theme', this.onTheme);
     // Redraw only when the width changed: the canvas keeps its aspect through CSS (width 100%, height auto),
     // so a redraw never changes the layout and cannot feed back into the observer.
-    this.ro = typeof ResizeObserver === 'function' ? new ResizeObserver(() => {
-      if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
-    }) : null;
+    this.ro =
+      typeof ResizeObserver === 'function'
+        ? new ResizeObserver(() => {
+            if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
+          })
+        : null;
     this.ro?.observe(this.el);
   }
 
@@ -70,7 +73,12 @@ export class Plot2D {
       let b = this.buttons.get(hd.id);
       if (b === undefined) {
         const id = hd.id;
-        b = h('button', { type: 'button', class: `handle3 ink-${hd.ink}`, 'data-handle': id, title: this.help });
+        b = h('button', {
+          type: 'button',
+          class: `handle3 ink-${hd.ink}`,
+          'data-handle': id,
+          title: this.help,
+        });
         b.addEventListener('pointerdown', (e) => {
           e.preventDefault();
           b?.setPointerCapture?.(e.pointerId);
@@ -159,7 +167,11 @@ export class Plot2D {
     const c = this.ctx;
     if (c === null || ps.length === 0) return;
     c.beginPath();
-    ps.forEach((p, i) => (i === 0 ? c.moveTo(this.sx(p[0] ?? 0), this.sy(p[1] ?? 0)) : c.lineTo(this.sx(p[0] ?? 0), this.sy(p[1] ?? 0))));
+    ps.forEach((p, i) =>
+      i === 0
+        ? c.moveTo(this.sx(p[0] ?? 0), this.sy(p[1] ?? 0))
+        : c.lineTo(this.sx(p[0] ?? 0), this.sy(p[1] ?? 0)),
+    );
     c.closePath();
     if (fill) {
       c.fillStyle = inkColor(ink);

@@ -1,6 +1,16 @@
 // The "clipping" widget: Cohen-Sutherland and Sutherland-Hodgman in 2D step by step, then Sutherland-Hodgman against the near plane in clip space.
 import { fmt } from '../../services/i18n';
-import { outcodeBits, OUT_BOTTOM, OUT_LEFT, OUT_RIGHT, OUT_TOP, type ClipEdge, type CohenSutherlandStep, type HodgmanCase, type NearCase } from '../../core';
+import {
+  outcodeBits,
+  OUT_BOTTOM,
+  OUT_LEFT,
+  OUT_RIGHT,
+  OUT_TOP,
+  type ClipEdge,
+  type CohenSutherlandStep,
+  type HodgmanCase,
+  type NearCase,
+} from '../../core';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { LiveRegion } from '../kit/live';
@@ -14,7 +24,12 @@ import { Plot2D } from './plot2d';
 
 type Key = Parameters<typeof msg.t>[0];
 const pt = (p: readonly number[]): string => `(${p.map((v) => fmt(v, 2)).join(', ')})`;
-const EDGE_BIT: Record<number, ClipEdge> = { [OUT_LEFT]: 'left', [OUT_RIGHT]: 'right', [OUT_BOTTOM]: 'bottom', [OUT_TOP]: 'top' };
+const EDGE_BIT: Record<number, ClipEdge> = {
+  [OUT_LEFT]: 'left',
+  [OUT_RIGHT]: 'right',
+  [OUT_BOTTOM]: 'bottom',
+  [OUT_TOP]: 'top',
+};
 
 function csAction(s: CohenSutherlandStep): string {
   if (s.action === 'accept') return msg.t('accept');
@@ -78,7 +93,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     h(
       'div',
       { class: 'widget-body' },
-      h('div', { class: 'widget-figure' }, plot.el, stepper.el, result, h('p', { class: 'hint' }, msg.t('handleHelp'))),
+      h(
+        'div',
+        { class: 'widget-figure' },
+        plot.el,
+        stepper.el,
+        result,
+        h('p', { class: 'hint' }, msg.t('handleHelp')),
+      ),
       h('div', { class: 'widget-side' }, controls.el, note, csTable.el, shTable.el, nearTable.el),
     ),
     message.el,
@@ -107,9 +129,25 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { id: 'b', x: p.bx, y: p.by, label: msg.t('endB', { x: fmt(p.bx), y: fmt(p.by) }), ink: 'accent2' },
       ]);
     } else if (mode === 'polygon') {
-      plot.setHandles(p.poly.map(([x, y], i) => ({ id: `v${i}`, x, y, label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }), ink: 'accent2' })));
+      plot.setHandles(
+        p.poly.map(([x, y], i) => ({
+          id: `v${i}`,
+          x,
+          y,
+          label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }),
+          ink: 'accent2',
+        })),
+      );
     } else {
-      plot.setHandles(p.tri.map(([x, y], i) => ({ id: `t${i}`, x, y, label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }), ink: 'accent2' })));
+      plot.setHandles(
+        p.tri.map(([x, y], i) => ({
+          id: `t${i}`,
+          x,
+          y,
+          label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }),
+          ink: 'accent2',
+        })),
+      );
     }
   }
 
@@ -126,7 +164,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     plot.draw = (pl) => {
       if (tr === undefined) return;
       if (tr.mode !== 'near') {
-        pl.polygon([[WINDOW.xmin, WINDOW.ymin], [WINDOW.xmax, WINDOW.ymin], [WINDOW.xmax, WINDOW.ymax], [WINDOW.xmin, WINDOW.ymax]], 'fg', false);
+        pl.polygon(
+          [
+            [WINDOW.xmin, WINDOW.ymin],
+            [WINDOW.xmax, WINDOW.ymin],
+            [WINDOW.xmax, WINDOW.ymax],
+            [WINDOW.xmin, WINDOW.ymax],
+          ],
+          'fg',
+          false,
+        );
       }
       if (tr.mode === 'line') {
         pl.line([p.ax, p.ay], [p.bx, p.by], 'muted', 1.5, true);
@@ -139,18 +186,41 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         pl.text(s.p1, outcodeBits(s.code1), 'fg');
         if (s.action === 'clip') pl.dot(s.which === 0 ? a : b, 'accent', 5);
         what = csAction(s);
-        result.textContent = s.action === 'reject' ? msg.t('rejected') : s.action === 'accept' ? `${pt(s.p0)} – ${pt(s.p1)}` : '';
+        result.textContent =
+          s.action === 'reject'
+            ? msg.t('rejected')
+            : s.action === 'accept'
+              ? `${pt(s.p0)} – ${pt(s.p1)}`
+              : '';
       } else if (tr.mode === 'polygon') {
         const s = tr.steps[k];
         if (s === undefined) return;
         pl.polygon(s.input, 'muted', false, true);
         pl.polygon(s.output, 'good', true);
-        const ew = { left: [[WINDOW.xmin, -5], [WINDOW.xmin, 5]], right: [[WINDOW.xmax, -5], [WINDOW.xmax, 5]], bottom: [[-8, WINDOW.ymin], [8, WINDOW.ymin]], top: [[-8, WINDOW.ymax], [8, WINDOW.ymax]] }[s.edge];
+        const ew = {
+          left: [
+            [WINDOW.xmin, -5],
+            [WINDOW.xmin, 5],
+          ],
+          right: [
+            [WINDOW.xmax, -5],
+            [WINDOW.xmax, 5],
+          ],
+          bottom: [
+            [-8, WINDOW.ymin],
+            [8, WINDOW.ymin],
+          ],
+          top: [
+            [-8, WINDOW.ymax],
+            [8, WINDOW.ymax],
+          ],
+        }[s.edge];
         pl.line(ew[0] ?? [0, 0], ew[1] ?? [0, 0], 'accent', 2.5);
         for (const c of s.cases) for (const e of c.emitted) pl.dot(e, 'good', 4);
         shTable.render(s.cases.map((c) => ({ ...c, edge: s.edge })));
         what = `${msg.t('edge')} ${msg.t(`e_${s.edge}` as Key)}: ${msg.t('result', { n: s.output.length })}`;
-        result.textContent = s.output.length === 0 ? msg.t('rejected') : msg.t('result', { n: s.output.length });
+        result.textContent =
+          s.output.length === 0 ? msg.t('rejected') : msg.t('result', { n: s.output.length });
       } else {
         const P = tr.P;
         // Near plane z = −n, and the far plane z = −10, in the side view; the camera at the origin.
@@ -161,7 +231,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         pl.dot([0, 0], 'fg', 5);
         pl.text([0, 0], 'e', 'fg');
         pl.polygon(p.tri, 'muted', false, true);
-        const emitted = tr.steps.slice(0, k + 1).flatMap((c) => c.emitted).map((c) => fromClip(P, c));
+        const emitted = tr.steps
+          .slice(0, k + 1)
+          .flatMap((c) => c.emitted)
+          .map((c) => fromClip(P, c));
         if (emitted.length >= 3) pl.polygon(emitted, 'good', true);
         for (const e of emitted) pl.dot(e, 'good', 4);
         const c = tr.steps[k];

@@ -48,10 +48,26 @@ export function spaces(p: Params): Spaces {
   const camera = world.map((q) => [...transformPoint4(V, q)]);
   const clip = camera.map((q) => [...transformPoint4(P, q)]);
   const clipped = clipPolygonNear(clip.map((c) => [c[0] ?? 0, c[1] ?? 0, c[2] ?? 0, c[3] ?? 0]));
-  const div = (c: number[]): number[] => [(c[0] ?? 0) / (c[3] ?? 1), (c[1] ?? 0) / (c[3] ?? 1), (c[2] ?? 0) / (c[3] ?? 1)];
+  const div = (c: number[]): number[] => [
+    (c[0] ?? 0) / (c[3] ?? 1),
+    (c[1] ?? 0) / (c[3] ?? 1),
+    (c[2] ?? 0) / (c[3] ?? 1),
+  ];
   const inFront = (c: number[]): boolean => (c[2] ?? 0) + (c[3] ?? 0) >= 0 && (c[3] ?? 0) > 0;
   const ndc = clip.map((c) => (inFront(c) ? div(c) : null));
   const screen = ndc.map((n) => (n === null ? null : [...ndcToViewport(n, IMG_W, IMG_H)]));
   const clippedScreen = clipped.map((c) => [...ndcToViewport(div(c), IMG_W, IMG_H)]);
-  return { M, V, P, model: TRIANGLE.map((q) => [...q, 1]), world, camera, clip, clipped, ndc, screen, clippedScreen };
+  return {
+    M,
+    V,
+    P,
+    model: TRIANGLE.map((q) => [...q, 1]),
+    world,
+    camera,
+    clip,
+    clipped,
+    ndc,
+    screen,
+    clippedScreen,
+  };
 }

@@ -16,10 +16,23 @@ import { IMG_H, IMG_W, params, spaces, STAGES, type Params, type Spaces } from '
 type Key = Parameters<typeof msg.t>[0];
 const COLORS = Float32Array.from([0.9, 0.25, 0.2, 0.2, 0.7, 0.3, 0.25, 0.4, 0.95]);
 const I4 = mat4.create();
-const list = (v: readonly number[] | null | undefined, n = 4): string => (v == null ? '' : `(${v.slice(0, n).map((x) => fmt(x, 2)).join(', ')})`);
+const list = (v: readonly number[] | null | undefined, n = 4): string =>
+  v == null
+    ? ''
+    : `(${v
+        .slice(0, n)
+        .map((x) => fmt(x, 2))
+        .join(', ')})`;
 const COLS = ['model', 'world', 'camera', 'clip', 'ndc', 'screen'] as const;
 /** The stage index from which each column is filled. */
-const FROM: Record<(typeof COLS)[number], number> = { model: 0, world: 1, camera: 2, clip: 3, ndc: 5, screen: 6 };
+const FROM: Record<(typeof COLS)[number], number> = {
+  model: 0,
+  world: 1,
+  camera: 2,
+  clip: 3,
+  ndc: 5,
+  screen: 6,
+};
 
 interface Row {
   name: string;
@@ -53,11 +66,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     msg.t('tableCaption'),
   );
   const stepper = new Stepper(STAGES.length, () => draw());
-  const controls = new ParamControls(params, (k) => msg.t(k as Key), p, (key, value) => {
-    p = { ...p, [key]: Number(value) };
-    ctx.setParams(p);
-    draw();
-  });
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Key),
+    p,
+    (key, value) => {
+      p = { ...p, [key]: Number(value) };
+      ctx.setParams(p);
+      draw();
+    },
+  );
   const spaceFig = h('figure', { class: 'view3d-figure' }, space.el, h('figcaption', {}, msg.t('viewLabel')));
   const imageFig = h('figure', { class: 'view3d-figure' }, image.el, h('figcaption', {}, msg.t('s_raster')));
 
@@ -117,8 +135,24 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       };
       image.redraw();
     } else {
-      const pts = stage === 'model' ? s.model : stage === 'world' ? s.world : stage === 'camera' ? s.camera : stage === 'clip' ? s.clip : s.clipped;
-      const shown = stage === 'ndc' ? s.clipped.map((c) => [(c[0] ?? 0) / (c[3] ?? 1), (c[1] ?? 0) / (c[3] ?? 1), (c[2] ?? 0) / (c[3] ?? 1)]) : pts;
+      const pts =
+        stage === 'model'
+          ? s.model
+          : stage === 'world'
+            ? s.world
+            : stage === 'camera'
+              ? s.camera
+              : stage === 'clip'
+                ? s.clip
+                : s.clipped;
+      const shown =
+        stage === 'ndc'
+          ? s.clipped.map((c) => [
+              (c[0] ?? 0) / (c[3] ?? 1),
+              (c[1] ?? 0) / (c[3] ?? 1),
+              (c[2] ?? 0) / (c[3] ?? 1),
+            ])
+          : pts;
       space.draw = (fb, cam, o) => {
         if (shown.length >= 3) render(fb, meshOf(shown), I4, cam, { cull: 'none' });
         const L = stage === 'clip' || stage === 'clipping' ? 4 : 1.5;
@@ -127,18 +161,32 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         o.arrow([0, 0, 0], [0, 0, L], 'w', 'z');
         if (stage === 'ndc') {
           const c = [-1, 1];
-          for (const a of c) for (const b of c) {
-            o.line([-1, a, b], [1, a, b], 'muted');
-            o.line([a, -1, b], [a, 1, b], 'muted');
-            o.line([a, b, -1], [a, b, 1], 'muted');
-          }
+          for (const a of c)
+            for (const b of c) {
+              o.line([-1, a, b], [1, a, b], 'muted');
+              o.line([a, -1, b], [a, 1, b], 'muted');
+              o.line([a, b, -1], [a, b, 1], 'muted');
+            }
         }
         if (stage === 'camera') o.label([0, 0, -2], '−z', 'w');
-        shown.forEach((q, i) => o.label([q[0] ?? 0, q[1] ?? 0, q[2] ?? 0], stage === 'clipping' || stage === 'ndc' ? String(i + 1) : ('ABC'[i] ?? ''), 'fg'));
+        shown.forEach((q, i) =>
+          o.label(
+            [q[0] ?? 0, q[1] ?? 0, q[2] ?? 0],
+            stage === 'clipping' || stage === 'ndc' ? String(i + 1) : ('ABC'[i] ?? ''),
+            'fg',
+          ),
+        );
       };
       space.redraw();
     }
-    live.say(msg.t('say', { k: k + 1, n: STAGES.length, stage: msg.t(`s_${stage}` as Key), detail: polygon.textContent }));
+    live.say(
+      msg.t('say', {
+        k: k + 1,
+        n: STAGES.length,
+        stage: msg.t(`s_${stage}` as Key),
+        detail: polygon.textContent,
+      }),
+    );
   }
 
   draw();

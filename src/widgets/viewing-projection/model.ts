@@ -53,7 +53,13 @@ export function pointSpaces(p: Params, kind: Projection): PointSpaces {
   const n = clipToNdc(clip);
   const ndc: [number, number, number] = [n[0] ?? 0, n[1] ?? 0, n[2] ?? 0];
   const s = ndcToViewport(ndc, SCREEN_W, SCREEN_H);
-  return { camera: [p.px, p.py, p.pz, 1], clip, ndc, screen: [s[0] ?? 0, s[1] ?? 0, s[2] ?? 0], inside: insideNdc(ndc) };
+  return {
+    camera: [p.px, p.py, p.pz, 1],
+    clip,
+    ndc,
+    screen: [s[0] ?? 0, s[1] ?? 0, s[2] ?? 0],
+    inside: insideNdc(ndc),
+  };
 }
 
 /** The eight corners of the view volume in camera space: near face then far face (bl, br, tr, tl). */

@@ -43,7 +43,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let p: Params = { ...ctx.values };
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('worldLabel'));
-  const world = new View3D({ label: msg.t('worldLabel'), handleHelp: msg.t('handleHelp'), dist: 20, yaw: 1.05, pitch: 0.45, center: [0, 0, 1] });
+  const world = new View3D({
+    label: msg.t('worldLabel'),
+    handleHelp: msg.t('handleHelp'),
+    dist: 20,
+    yaw: 1.05,
+    pitch: 0.45,
+    center: [0, 0, 1],
+  });
   const persV = new View3D({ label: msg.t('persLabel'), handleHelp: '', fixed: true });
   const orthoV = new View3D({ label: msg.t('orthoLabel'), handleHelp: '', fixed: true });
   const matrix = new Formula('', true, msg.t('matrix'));
@@ -86,8 +93,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         'div',
         { class: 'widget-side' },
         controls.el,
-        h('section', { class: 'panel', 'aria-label': msg.t('matrix') }, h('h3', {}, msg.t('matrix')), matrix.el),
-        h('section', { class: 'panel', 'aria-label': msg.t('coords') }, h('h3', {}, msg.t('coords')), table.el, status),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('matrix') },
+          h('h3', {}, msg.t('matrix')),
+          matrix.el,
+        ),
+        h(
+          'section',
+          { class: 'panel', 'aria-label': msg.t('coords') },
+          h('h3', {}, msg.t('coords')),
+          table.el,
+          status,
+        ),
         h('p', { class: 'note' }, msg.t('convention'), ' ', msg.t('orthoBox')),
         watchOut(msg.t('watch')),
       ),
@@ -122,7 +140,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       return { P, Pp, Po, corners, pt };
     });
     const pw = toWorld([p.px, p.py, p.pz]);
-    world.setHandles([{ id: 'point', pos: pw, label: msg.t('point', { x: fmt(p.px), y: fmt(p.py), z: fmt(p.pz) }), ink: 'accent2' }]);
+    world.setHandles([
+      {
+        id: 'point',
+        pos: pw,
+        label: msg.t('point', { x: fmt(p.px), y: fmt(p.py), z: fmt(p.pz) }),
+        ink: 'accent2',
+      },
+    ]);
     if (ok === undefined) {
       world.draw = (fb, c) => drawScene(fb, c);
       world.redraw();
@@ -144,9 +169,23 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     };
     world.draw = (fb, c, o) => {
       drawScene(fb, c, inside);
-      const edges = [[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4], [0, 4], [1, 5], [2, 6], [3, 7]] as const;
+      const edges = [
+        [0, 1],
+        [1, 2],
+        [2, 3],
+        [3, 0],
+        [4, 5],
+        [5, 6],
+        [6, 7],
+        [7, 4],
+        [0, 4],
+        [1, 5],
+        [2, 6],
+        [3, 7],
+      ] as const;
       for (const [a, b] of edges) o.line(corners[a] ?? EYE, corners[b] ?? EYE, 'accent', false, 2);
-      if (p.proj === 'perspective') for (let k = 0; k < 4; k++) o.line(EYE, corners[k] ?? EYE, 'accent', true, 1);
+      if (p.proj === 'perspective')
+        for (let k = 0; k < 4; k++) o.line(EYE, corners[k] ?? EYE, 'accent', true, 1);
       o.dot(EYE, 'fg', 4);
       o.label(EYE, 'e', 'fg');
       o.arrow(EYE, [0, 0, SCENE_DIST - 1.2], 'w', '−z');
@@ -179,7 +218,16 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const st = pt.ndc === null ? msg.t('behind') : pt.inside ? msg.t('inside') : msg.t('outside');
     status.textContent = st;
     status.dataset.status = pt.ndc === null ? 'behind' : pt.inside ? 'inside' : 'outside';
-    live.say(msg.t('say', { proj: msg.t(p.proj), p: list(pt.camera.slice(0, 3)), c: list(pt.clip), n: list(pt.ndc), s: list(pt.screen), status: st }));
+    live.say(
+      msg.t('say', {
+        proj: msg.t(p.proj),
+        p: list(pt.camera.slice(0, 3)),
+        c: list(pt.clip),
+        n: list(pt.ndc),
+        s: list(pt.screen),
+        status: st,
+      }),
+    );
   }
 
   draw();

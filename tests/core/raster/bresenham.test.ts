@@ -86,7 +86,8 @@ describe('bresenhamLine', () => {
           for (let y1 = -6; y1 <= 6; y1++) {
             const got = JSON.stringify(bresenhamLine(x0, y0, x1, y1));
             const want = JSON.stringify(referenceLine(x0, y0, x1, y1));
-            if (got !== want) expect({ line: [x0, y0, x1, y1], got }).toEqual({ line: [x0, y0, x1, y1], got: want });
+            if (got !== want)
+              expect({ line: [x0, y0, x1, y1], got }).toEqual({ line: [x0, y0, x1, y1], got: want });
             lines++;
           }
     expect(lines).toBe(13 ** 4);
@@ -95,7 +96,9 @@ describe('bresenhamLine', () => {
   it('equals the reference on random long lines', () => {
     fc.assert(
       fc.property(intCoord, intCoord, intCoord, intCoord, (x0, y0, x1, y1) => {
-        expect(JSON.stringify(bresenhamLine(x0, y0, x1, y1))).toBe(JSON.stringify(referenceLine(x0, y0, x1, y1)));
+        expect(JSON.stringify(bresenhamLine(x0, y0, x1, y1))).toBe(
+          JSON.stringify(referenceLine(x0, y0, x1, y1)),
+        );
       }),
       params,
     );
@@ -138,17 +141,43 @@ describe('bresenhamLine', () => {
 
   it('takes only the major step at D == 0, in every octant', () => {
     // (0,0)-(2,1): D0 = dx - 2dy = 0, so the second pixel stays on the start's row.
-    expect(bresenhamLine(0, 0, 2, 1)).toEqual([[0, 0], [1, 0], [2, 1]]);
-    expect(bresenhamLine(2, 1, 0, 0)).toEqual([[0, 0], [1, 0], [2, 1]]);
-    expect(bresenhamLine(0, 0, 2, -1)).toEqual([[0, 0], [1, 0], [2, -1]]);
-    expect(bresenhamLine(0, 0, 1, 2)).toEqual([[0, 0], [0, 1], [1, 2]]);
-    expect(bresenhamLine(0, 0, -1, -2)).toEqual([[-1, -2], [-1, -1], [0, 0]]);
+    expect(bresenhamLine(0, 0, 2, 1)).toEqual([
+      [0, 0],
+      [1, 0],
+      [2, 1],
+    ]);
+    expect(bresenhamLine(2, 1, 0, 0)).toEqual([
+      [0, 0],
+      [1, 0],
+      [2, 1],
+    ]);
+    expect(bresenhamLine(0, 0, 2, -1)).toEqual([
+      [0, 0],
+      [1, 0],
+      [2, -1],
+    ]);
+    expect(bresenhamLine(0, 0, 1, 2)).toEqual([
+      [0, 0],
+      [0, 1],
+      [1, 2],
+    ]);
+    expect(bresenhamLine(0, 0, -1, -2)).toEqual([
+      [-1, -2],
+      [-1, -1],
+      [0, 0],
+    ]);
     expect(bresenhamSteps(0, 0, 2, 1).next().value).toMatchObject({ D: 0, move: 'E' });
   });
 
   it('gives one pixel for a zero-length line', () => {
     expect(bresenhamLine(3, -4, 3, -4)).toEqual([[3, -4]]);
-    expect(bresenhamSetup(3, -4, 3, -4)).toMatchObject({ pixelCount: 1, octant: 1, swappedXY: false, dx: 0, dy: 0 });
+    expect(bresenhamSetup(3, -4, 3, -4)).toMatchObject({
+      pixelCount: 1,
+      octant: 1,
+      swappedXY: false,
+      dx: 0,
+      dy: 0,
+    });
   });
 
   it('rejects non-integer and non-finite end points with a RangeError', () => {
@@ -176,7 +205,10 @@ describe('bresenhamSteps and bresenhamSetup', () => {
           check(s.move === (s.D < 0 ? 'NE' : 'E'), 'move follows the sign of D');
           check(s.DNext === s.D + (s.move === 'NE' ? setup.dDNE : setup.dDE), 'DNext');
           check(s.xNorm === setup.start.x + i, 'xNorm');
-          check(s.x === (setup.swappedXY ? s.yNorm : s.xNorm) && s.y === (setup.swappedXY ? s.xNorm : s.yNorm), 'x, y');
+          check(
+            s.x === (setup.swappedXY ? s.yNorm : s.xNorm) && s.y === (setup.swappedXY ? s.xNorm : s.yNorm),
+            'x, y',
+          );
           check(s.last === (i === steps.length - 1), 'last');
           const next = steps[i + 1];
           if (next !== undefined) {
@@ -207,9 +239,26 @@ describe('bresenhamSteps and bresenhamSetup', () => {
   });
 
   it('reports the normalisation: swap x/y for |m| > 1, swap the ends when x0 > x1, step -1 for m < 0', () => {
-    expect(bresenhamSetup(0, 0, 2, 5)).toMatchObject({ swappedXY: true, swappedEnds: false, yStep: 1, dx: 5, dy: 2 });
-    expect(bresenhamSetup(4, 1, 0, 0)).toMatchObject({ swappedXY: false, swappedEnds: true, yStep: 1, dx: 4, dy: 1 });
-    expect(bresenhamSetup(0, 0, 4, -1)).toMatchObject({ swappedXY: false, swappedEnds: false, yStep: -1, D0: 2 });
+    expect(bresenhamSetup(0, 0, 2, 5)).toMatchObject({
+      swappedXY: true,
+      swappedEnds: false,
+      yStep: 1,
+      dx: 5,
+      dy: 2,
+    });
+    expect(bresenhamSetup(4, 1, 0, 0)).toMatchObject({
+      swappedXY: false,
+      swappedEnds: true,
+      yStep: 1,
+      dx: 4,
+      dy: 1,
+    });
+    expect(bresenhamSetup(0, 0, 4, -1)).toMatchObject({
+      swappedXY: false,
+      swappedEnds: false,
+      yStep: -1,
+      D0: 2,
+    });
     expect(bresenhamSetup(0, 0, -1, 4)).toMatchObject({
       swappedXY: true,
       swappedEnds: false,
@@ -232,11 +281,14 @@ describe('bruteForceLine', () => {
           for (let y1 = -6; y1 <= 6; y1++) {
             const got = JSON.stringify(bruteForceLine(x0, y0, x1, y1));
             const want = JSON.stringify(bresenhamLine(x0, y0, x1, y1));
-            if (got !== want) expect({ line: [x0, y0, x1, y1], got }).toEqual({ line: [x0, y0, x1, y1], got: want });
+            if (got !== want)
+              expect({ line: [x0, y0, x1, y1], got }).toEqual({ line: [x0, y0, x1, y1], got: want });
           }
     fc.assert(
       fc.property(intCoord, intCoord, intCoord, intCoord, (x0, y0, x1, y1) => {
-        expect(JSON.stringify(bruteForceLine(x0, y0, x1, y1))).toBe(JSON.stringify(bresenhamLine(x0, y0, x1, y1)));
+        expect(JSON.stringify(bruteForceLine(x0, y0, x1, y1))).toBe(
+          JSON.stringify(bresenhamLine(x0, y0, x1, y1)),
+        );
       }),
       params,
     );

@@ -12,7 +12,9 @@ describe('lineColumns', () => {
       fc.property(coord, coord, coord, coord, (x0, y0, x1, y1) => {
         const cols = lineColumns(x0, y0, x1, y1);
         expect(cols.map((c) => c.toStart)).toEqual(bruteForceLine(x0, y0, x1, y1));
-        expect(cols.map((c) => sortKey(c.toStart)).sort()).toEqual(bresenhamLine(x0, y0, x1, y1).map(sortKey).sort());
+        expect(cols.map((c) => sortKey(c.toStart)).sort()).toEqual(
+          bresenhamLine(x0, y0, x1, y1).map(sortKey).sort(),
+        );
         const steep = Math.abs(y1 - y0) > Math.abs(x1 - x0);
         for (const c of cols) {
           // The ideal minor coordinate from the two-point form, in floats.

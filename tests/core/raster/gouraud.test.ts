@@ -4,7 +4,11 @@ import fc from 'fast-check';
 import { barycentric, gouraudSteps, orientSign, scanlineFill, type VertexColour } from '../../../src/core';
 
 const v = fc.tuple(fc.integer({ min: 0, max: 20 }), fc.integer({ min: 0, max: 20 }));
-const col = fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }));
+const col = fc.tuple(
+  fc.double({ min: 0, max: 1, noNaN: true }),
+  fc.double({ min: 0, max: 1, noNaN: true }),
+  fc.double({ min: 0, max: 1, noNaN: true }),
+);
 
 describe('gouraudSteps', () => {
   it('on a triangle every pixel gets the barycentric blend of the vertex colours, and the pixels are scanlineFill’s', () => {
@@ -29,7 +33,16 @@ describe('gouraudSteps', () => {
     const red: VertexColour = [1, 0, 0];
     const green: VertexColour = [0, 1, 0];
     const blue: VertexColour = [0, 0, 1];
-    const px = [...gouraudSteps([[0, 0], [8, 0], [0, 8]], [red, green, blue])];
+    const px = [
+      ...gouraudSteps(
+        [
+          [0, 0],
+          [8, 0],
+          [0, 8],
+        ],
+        [red, green, blue],
+      ),
+    ];
     const p = px.find((q) => q.x === 2 && q.y === 4);
     // Edge CA (vertex 2 → 0) at y = 4 is half-way: purple; edge BC at y = 4 is half-way: cyan.
     expect(p?.left.rgb).toEqual([0.5, 0, 0.5]);
@@ -39,7 +52,29 @@ describe('gouraudSteps', () => {
   });
 
   it('refuses a colour list that does not fit', () => {
-    expect(() => [...gouraudSteps([[0, 0], [4, 0], [0, 4]], [[1, 0, 0]])]).toThrow(RangeError);
-    expect(() => [...gouraudSteps([[0, 0], [4, 0], [0, 4]], [[1, 0, 0], [0, 1, 0], [0, NaN, 1]])]).toThrow(RangeError);
+    expect(() => [
+      ...gouraudSteps(
+        [
+          [0, 0],
+          [4, 0],
+          [0, 4],
+        ],
+        [[1, 0, 0]],
+      ),
+    ]).toThrow(RangeError);
+    expect(() => [
+      ...gouraudSteps(
+        [
+          [0, 0],
+          [4, 0],
+          [0, 4],
+        ],
+        [
+          [1, 0, 0],
+          [0, 1, 0],
+          [0, NaN, 1],
+        ],
+      ),
+    ]).toThrow(RangeError);
   });
 });

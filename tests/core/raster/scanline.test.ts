@@ -19,7 +19,17 @@ const quarterPolygon = fc.array(fc.tuple(quarter, quarter), { minLength: 3, maxL
 const real = fc.double({ min: -10, max: 10, noNaN: true, noDefaultInfinity: true });
 const realPolygon = fc.array(fc.tuple(real, real), { minLength: 3, maxLength: 7 });
 // Vertices drawn from a small pool: repeated and shared vertices, collinear runs, self-intersections.
-const pool: Vertex[] = [[0, 0], [4, 0], [4, 4], [0, 4], [2, 2], [2, 6], [-2, 2], [0.5, 3], [3.5, 1]];
+const pool: Vertex[] = [
+  [0, 0],
+  [4, 0],
+  [4, 4],
+  [0, 4],
+  [2, 2],
+  [2, 6],
+  [-2, 2],
+  [0.5, 3],
+  [3.5, 1],
+];
 const poolPolygon = fc.array(fc.constantFrom(...pool), { minLength: 3, maxLength: 10 });
 
 function checkSpans(spans: Span[]): void {
@@ -55,7 +65,14 @@ describe('scanlineFill', () => {
   });
 
   it('fills a 4×3 rectangle with its min edges in and its max edges out', () => {
-    expect(scanlineFill([[0, 0], [4, 0], [4, 3], [0, 3]])).toEqual([
+    expect(
+      scanlineFill([
+        [0, 0],
+        [4, 0],
+        [4, 3],
+        [0, 3],
+      ]),
+    ).toEqual([
       { y: 0, x0: 0, x1: 3 },
       { y: 1, x0: 0, x1: 3 },
       { y: 2, x0: 0, x1: 3 },
@@ -77,16 +94,32 @@ describe('scanlineFill', () => {
   it('merges spans that touch on one row into one', () => {
     // A thin notch between x = 1.55 and 1.65 on row 2 holds no pixel centre: the even-odd spans [0, 1]
     // and [2, 3] touch and become one.
-    const notched: Vertex[] = [[0, 0], [4, 0], [4, 3], [1.7, 3], [1.6, 1], [1.5, 3], [0, 3]];
+    const notched: Vertex[] = [
+      [0, 0],
+      [4, 0],
+      [4, 3],
+      [1.7, 3],
+      [1.6, 1],
+      [1.5, 3],
+      [0, 3],
+    ];
     const row2 = [...scanlineSteps(notched)].find((s) => s.y === 2);
-    expect(row2?.pairs.map((p) => [p.x0, p.x1])).toEqual([[0, 1], [2, 3]]);
+    expect(row2?.pairs.map((p) => [p.x0, p.x1])).toEqual([
+      [0, 1],
+      [2, 3],
+    ]);
     expect(row2?.spans).toEqual([{ y: 2, x0: 0, x1: 3 }]);
     agreesWithReference(notched);
   });
 
   it("keeps the exact pixel where the lecture's incremental x_inters drifts past an integer (pinned)", () => {
     // Edge (0,0)-(12,36): 1/m = 1/3; after 33 additions x_inters = 11.000000000000002, but x is exactly 11.
-    const poly: Vertex[] = [[0, 0], [40, 0], [40, 36], [12, 36]];
+    const poly: Vertex[] = [
+      [0, 0],
+      [40, 0],
+      [40, 36],
+      [12, 36],
+    ];
     const step = [...scanlineSteps(poly)].find((s) => s.y === 33);
     const row = step?.aet.find((r) => r.name === 'DA');
     expect(row?.x_inters).toBe(11.000000000000002);
@@ -98,21 +131,67 @@ describe('scanlineFill', () => {
   });
 
   it('never reports -0 as a pixel coordinate (pinned: Math.ceil(-0.5) is -0)', () => {
-    const spans = scanlineFill([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]);
+    const spans = scanlineFill([
+      [-0.5, -0.5],
+      [0.5, -0.5],
+      [0.5, 0.5],
+      [-0.5, 0.5],
+    ]);
     expect(spans).toEqual([{ y: 0, x0: 0, x1: 0 }]);
     expect(Object.is(spans[0]?.y, 0) && Object.is(spans[0]?.x0, 0)).toBe(true);
-    const step = [...scanlineSteps([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])][0];
+    const step = [
+      ...scanlineSteps([
+        [-0.5, -0.5],
+        [0.5, -0.5],
+        [0.5, 0.5],
+        [-0.5, 0.5],
+      ]),
+    ][0];
     expect(Object.is(step?.y, 0) && Object.is(step?.aet[0]?.xCeil, 0)).toBe(true);
   });
 
   it('gives nothing for a polygon without area, and rejects bad input with a RangeError', () => {
-    expect(scanlineFill([[0, 0], [2, 2], [4, 4]])).toEqual([]);
-    expect(scanlineFill([[0, 0], [5, 0], [2, 0]])).toEqual([]);
-    expect(() => scanlineFill([[0, 0], [1, 1]])).toThrow(RangeError);
+    expect(
+      scanlineFill([
+        [0, 0],
+        [2, 2],
+        [4, 4],
+      ]),
+    ).toEqual([]);
+    expect(
+      scanlineFill([
+        [0, 0],
+        [5, 0],
+        [2, 0],
+      ]),
+    ).toEqual([]);
+    expect(() =>
+      scanlineFill([
+        [0, 0],
+        [1, 1],
+      ]),
+    ).toThrow(RangeError);
     expect(() => scanlineFill([])).toThrow(/at least 3/);
-    expect(() => scanlineFill([[0, 0], [1, NaN], [2, 0]])).toThrow(RangeError);
-    expect(() => scanlineFill([[0, 0], [1, 1], [Infinity, 0]])).toThrow(RangeError);
-    expect(() => [...scanlineSteps([[0, 0], [1, 1]])]).toThrow(RangeError);
+    expect(() =>
+      scanlineFill([
+        [0, 0],
+        [1, NaN],
+        [2, 0],
+      ]),
+    ).toThrow(RangeError);
+    expect(() =>
+      scanlineFill([
+        [0, 0],
+        [1, 1],
+        [Infinity, 0],
+      ]),
+    ).toThrow(RangeError);
+    expect(() => [
+      ...scanlineSteps([
+        [0, 0],
+        [1, 1],
+      ]),
+    ]).toThrow(RangeError);
   });
 });
 
@@ -127,7 +206,9 @@ describe('scanlineSteps and scanlineEdgeTable', () => {
         const ys = poly.map((p) => p[1]);
         const first = Math.ceil(Math.min(...ys));
         const last = Math.ceil(Math.max(...ys)) - 1;
-        expect(steps.map((s) => s.y)).toEqual(Array.from({ length: Math.max(0, last - first + 1) }, (_, i) => first + i));
+        expect(steps.map((s) => s.y)).toEqual(
+          Array.from({ length: Math.max(0, last - first + 1) }, (_, i) => first + i),
+        );
       }),
       params,
     );
@@ -180,7 +261,8 @@ describe('scanlineSteps and scanlineEdgeTable', () => {
           if (prev !== undefined) expect(prev.y_lower <= e.y_lower).toBe(true);
           expect(e.y_lower).toBeLessThan(e.y_upper);
           expect(e.invM).toBeCloseTo((e.x_upper - e.x_lower) / (e.y_upper - e.y_lower), 9);
-          if (e.next !== null) expect(et.edges.find((f) => f.id === e.next)?.firstScanline).toBe(e.firstScanline);
+          if (e.next !== null)
+            expect(et.edges.find((f) => f.id === e.next)?.firstScanline).toBe(e.firstScanline);
         });
       }),
       params,
@@ -188,15 +270,32 @@ describe('scanlineSteps and scanlineEdgeTable', () => {
   });
 
   it('shows 1/m as an exact fraction for integer vertices, 0 for a vertical edge', () => {
-    const et = scanlineEdgeTable([[0, 0], [6, 4], [6, 8], [0, 8]]);
+    const et = scanlineEdgeTable([
+      [0, 0],
+      [6, 4],
+      [6, 8],
+      [0, 8],
+    ]);
     expect(et.integerVertices).toBe(true);
     const ab = et.edges.find((e) => e.name === 'AB');
-    expect(ab).toMatchObject({ y_lower: 0, x_lower: 0, y_upper: 4, invM: 1.5, invMExact: { num: 3, den: 2 } });
+    expect(ab).toMatchObject({
+      y_lower: 0,
+      x_lower: 0,
+      y_upper: 4,
+      invM: 1.5,
+      invMExact: { num: 3, den: 2 },
+    });
     expect(et.edges.find((e) => e.name === 'BC')?.invM).toBe(0);
     expect(et.horizontal.map((h) => h.name)).toEqual(['CD']);
     // AB and DA both enter at y = 0: one ET bucket, AB first (same y_lower and x_lower, smaller id).
     expect(ab?.next).toBe(3);
     expect(et.edges.find((e) => e.name === 'DA')?.next).toBe(null);
-    expect(scanlineEdgeTable([[0, 0.5], [3, 1], [1, 2]]).integerVertices).toBe(false);
+    expect(
+      scanlineEdgeTable([
+        [0, 0.5],
+        [3, 1],
+        [1, 2],
+      ]).integerVertices,
+    ).toBe(false);
   });
 });

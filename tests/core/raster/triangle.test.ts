@@ -70,8 +70,14 @@ describe('rasterizeTriangle', () => {
             for (let i = 0; i < nx; i++) {
               const [p00, p10, p11, p01] = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
               const tris: V[][] = diagonals[j * 5 + i]
-                ? [[p00, p10, p11], [p00, p11, p01]]
-                : [[p00, p10, p01], [p10, p11, p01]];
+                ? [
+                    [p00, p10, p11],
+                    [p00, p11, p01],
+                  ]
+                : [
+                    [p00, p10, p01],
+                    [p10, p11, p01],
+                  ];
               for (const [a, b, c] of tris) {
                 for (const p of rasterizeTriangle(a ?? [0, 0], b ?? [0, 0], c ?? [0, 0])) {
                   const k = `${p[0]},${p[1]}`;
@@ -111,7 +117,11 @@ describe('rasterizeTriangle', () => {
     // Square [0, 2]²: pixels (0, 0), (1, 0), (0, 1), (1, 1); the diagonal (0,0)-(2,2) passes through (1, 1).
     const lower = rasterizeTriangle([0, 0], [2, 0], [2, 2]);
     const upper = rasterizeTriangle([0, 0], [2, 2], [0, 2]);
-    expect(lower).toEqual([[0, 0], [1, 0], [1, 1]]);
+    expect(lower).toEqual([
+      [0, 0],
+      [1, 0],
+      [1, 1],
+    ]);
     expect(upper).toEqual([[0, 1]]);
   });
 
@@ -135,12 +145,15 @@ describe('edgeFunctions, triangleSamples and barycentric', () => {
     fc.assert(
       fc.property(anyV, anyV, anyV, (a, b, c) => {
         const samples = triangleSamples(a, b, c);
-        expect(keys(samples.filter((s) => s.inside).map((s) => [s.x, s.y]))).toEqual(keys(rasterizeTriangle(a, b, c)));
+        expect(keys(samples.filter((s) => s.inside).map((s) => [s.x, s.y]))).toEqual(
+          keys(rasterizeTriangle(a, b, c)),
+        );
         for (const s of samples) {
           const v = s.verdicts;
           if (s.reason === 'interior') expect(v).toEqual(['inside', 'inside', 'inside']);
           if (s.reason === 'outside') expect(v[s.edge ?? -1]).toBe('outside');
-          if (s.reason === 'tie-owned') expect(v.every((x) => x === 'inside' || x === 'on-edge-owned')).toBe(true);
+          if (s.reason === 'tie-owned')
+            expect(v.every((x) => x === 'inside' || x === 'on-edge-owned')).toBe(true);
           if (s.reason === 'tie-not-owned') expect(v[s.edge ?? -1]).toBe('on-edge-not-owned');
         }
       }),
