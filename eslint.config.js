@@ -2,6 +2,7 @@
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
+import { layers } from './eslint.layers.js';
 
 export default tseslint.config(
   { ignores: ['dist/', '.bench-dist/', 'node_modules/', 'playwright-report/', 'test-results/'] },
@@ -30,6 +31,7 @@ export default tseslint.config(
       ],
     },
   },
+  ...layers,
   {
     files: ['**/*.js', '**/*.mjs'],
     ...tseslint.configs.disableTypeChecked,

@@ -1,11 +1,11 @@
 // The "Interpolation depends on the colour model" model: two end colours, a probe t, the gradients and paths in RGB, CMY, HSV.
 import { num, type ParamValues } from '../../services/params';
 import { lerpColor, rgbToHsv, toHex, type ColorSpace, type HSV, type RGB } from '../../core';
-import { hexParam } from '../colour-pickers/model';
+import { rgbParam } from '../kit/colourfield';
 
 export const params = {
-  a: hexParam('#ff0000', 'start'),
-  b: hexParam('#0000ff', 'end'),
+  a: rgbParam('#ff0000', 'start'),
+  b: rgbParam('#0000ff', 'end'),
   t: num(0.5, 0, 1, 'probe', 0.01),
 } as const;
 export type Params = ParamValues<typeof params>;

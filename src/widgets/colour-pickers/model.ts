@@ -1,12 +1,12 @@
 // The "Linked pickers" model: one colour as RGB plus the HSV the picker shows (keeping the hue of a grey), and pure actions.
-import { custom, type ParamValues } from '../../services/params';
+import type { ParamValues } from '../../services/params';
+import { rgbParam } from '../kit/colourfield';
 import {
   cmykToCmy,
   cmyToCmyk,
   cmyToCmykNormalised,
   cmyToRgb,
   hsvToRgb,
-  parseHex,
   rgbToCmy,
   rgbToHsv,
   toHex,
@@ -17,23 +17,8 @@ import {
   type RGB,
 } from '../../core';
 
-/** A colour parameter as six hex digits in the link ("c=336699"); any form parseHex reads is accepted. */
-export function hexParam<K extends string>(def: string, label: K) {
-  return custom<RGB, K>(parseHex(def), label, {
-    parse(text) {
-      try {
-        return { ok: true, value: parseHex(text) };
-      } catch {
-        return { ok: false, reason: 'not a hex colour rrggbb' };
-      }
-    },
-    format: (v) => toHex(v).slice(1),
-    equals: (a, b) => toHex(a) === toHex(b),
-  });
-}
-
 export const params = {
-  c: hexParam('#ff0000', 'colour'),
+  c: rgbParam('#ff0000', 'colour'),
 } as const;
 export type Params = ParamValues<typeof params>;
 

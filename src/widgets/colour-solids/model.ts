@@ -1,10 +1,10 @@
 // The "RGB cube and HSV cone" model: the colour, the shared camera angles, the cut, and where the colour sits in each solid.
 import { bool, num, type ParamValues } from '../../services/params';
 import { rgbToHsv, type HSV, type RGB } from '../../core';
-import { hexParam } from '../colour-pickers/model';
+import { rgbParam } from '../kit/colourfield';
 
 export const params = {
-  c: hexParam('#e07b39', 'colour'),
+  c: rgbParam('#e07b39', 'colour'),
   yaw: num(35, -180, 180, 'yaw', 1),
   pitch: num(28, -10, 85, 'pitch', 1),
   cut: bool(true, 'cut'),

@@ -1,6 +1,6 @@
 // A colour parameter (#rrggbb in the link as "rrggbb") and its labelled colour picker, for reflection coefficients.
 import { custom, type Spec } from '../../services/params';
-import type { RGB } from '../../core';
+import { parseHex, toHex, type RGB } from '../../core';
 import { h, uid } from './dom';
 
 const HEX = /^[0-9a-f]{6}$/;
@@ -31,6 +31,21 @@ export function colour<K extends string>(def: string, label: K): Spec<string, K>
     format: (v) => v,
     equals: (a, b) => a === b,
     coerce: (v) => (HEX.test(v.toLowerCase()) ? v.toLowerCase() : def),
+  });
+}
+
+/** A colour parameter as six hex digits in the link ("c=336699"); any form parseHex reads is accepted. */
+export function rgbParam<K extends string>(def: string, label: K) {
+  return custom<RGB, K>(parseHex(def), label, {
+    parse(text) {
+      try {
+        return { ok: true, value: parseHex(text) };
+      } catch {
+        return { ok: false, reason: 'not a hex colour rrggbb' };
+      }
+    },
+    format: (v) => toHex(v).slice(1),
+    equals: (a, b) => toHex(a) === toHex(b),
   });
 }
 

@@ -10,7 +10,7 @@ import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
 import { cssColour } from '../kit/plane2d';
 import { DataTable } from '../kit/table';
-import { TracerPool, type RenderResult } from '../rt-tracer/pool';
+import { TracerPool, type RenderResult } from '../kit/rtpool';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import {

@@ -12,7 +12,7 @@ import { cssColour } from '../kit/plane2d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import { optionsOf, params, snellNumbers, specOf, VIEW_ONLY, type Params } from './model';
-import { TracerPool } from './pool';
+import { TracerPool } from '../kit/rtpool';
 
 type Key = Parameters<typeof msg.t>[0];
 

@@ -166,17 +166,3 @@ export function coerceOp(op: Op): Op {
       return { k: 'H', dir: op.dir, n: clamp(op.n, LIMITS.H) };
   }
 }
-
-/** The letter F (its orientation shows reflections and rotations), as a polygon in world units. */
-export const F_SHAPE: ReadonlyArray<readonly [number, number]> = [
-  [0, 0],
-  [0.4, 0],
-  [0.4, 0.8],
-  [0.9, 0.8],
-  [0.9, 1.2],
-  [0.4, 1.2],
-  [0.4, 1.6],
-  [1.2, 1.6],
-  [1.2, 2],
-  [0, 2],
-];

@@ -1,6 +1,7 @@
 // The "Matrix composition in 2D" widget: an editable stack of elementary matrices, their product, and the F after
 // each partial product, read right to left (the object moves) or left to right (the axes move).
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
+import { F_SHAPE } from '../kit/fshape';
 import { compose2Steps, mat3Rows, type ComposeStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { withAlpha, type View2D } from '../../render/scene2d';
@@ -17,7 +18,6 @@ import { StepTween } from '../kit/steptween';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import {
-  F_SHAPE,
   kindOf,
   LIMITS,
   MAX_OPS,

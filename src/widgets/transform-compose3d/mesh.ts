@@ -1,6 +1,6 @@
 // The meshes of the 3D composition view: the letter F as three boxes (front, back and side faces told apart) and the world axes as thin bars.
 import type { Mesh } from '../../render/pipeline';
-import { F_SHAPE } from '../transform-compose/model';
+import { F_SHAPE } from '../kit/fshape';
 import { F_BOXES } from './model';
 
 /** Which colour a face gets: the F's front (+z), its back (−z), its sides; an axis bar's axis. */

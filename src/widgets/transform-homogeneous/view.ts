@@ -11,7 +11,7 @@ import { MessageArea } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
-import { F_SHAPE } from '../transform-compose/model';
+import { F_SHAPE } from '../kit/fshape';
 import { msg } from './messages';
 import {
   candidateOf,

@@ -11,7 +11,7 @@ import { MessageArea } from '../kit/message';
 import { SceneCanvas } from '../kit/scene-canvas';
 import { Stepper } from '../kit/stepper';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
-import { axisNames, drawOrientation } from '../transform-rotations/draw';
+import { axisNames, drawOrientation } from '../kit/orientation';
 import { msg } from './messages';
 import {
   endAngles,

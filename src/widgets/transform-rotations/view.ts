@@ -11,7 +11,7 @@ import { MessageArea, watchOut } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { SceneCanvas } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
-import { axisNames, drawOrientation } from './draw';
+import { axisNames, drawOrientation } from '../kit/orientation';
 import { msg } from './messages';
 import {
   eulerOf,

@@ -11,7 +11,7 @@ import { View3D, type V3 } from '../kit/view3d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import { camera, eyeOf, params, reduce, targetOf, upOf, type Action, type Params } from './model';
-import { drawScene } from './scene';
+import { drawScene } from '../../render/viewscene';
 
 const vec = (v: readonly number[]): string => v.map((x) => fmt(x, 3)).join(', ');
 const texVec = (v: readonly number[]): string =>

@@ -8,7 +8,7 @@ import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
 import { DataTable } from '../kit/table';
 import { View3D, type V3 } from '../kit/view3d';
-import { drawScene } from '../viewing-camera/scene';
+import { drawScene } from '../../render/viewscene';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import {

@@ -3,7 +3,7 @@
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { Camera3D } from '../../render/wire3d';
-import type { ScenePalette } from '../kit/scene-canvas';
+import type { ScenePalette } from './scene-canvas';
 
 const IDENTITY = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 const RING = 49;

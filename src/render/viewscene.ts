@@ -1,8 +1,8 @@
 // The small scene the viewing widgets look at (a cube, a sphere, a torus on a floor), rendered with the pipeline.
 import { mat4 } from 'gl-matrix';
-import type { Framebuffer } from '../../render/framebuffer';
-import { cube, icosphere, plane, torus } from '../../render/meshes';
-import { render, type Camera, type Mesh, type ShadeHook } from '../../render/pipeline';
+import type { Framebuffer } from './framebuffer';
+import { cube, icosphere, plane, torus } from './meshes';
+import { render, type Camera, type Mesh, type ShadeHook } from './pipeline';
 
 interface Item {
   mesh: Mesh;
