@@ -9,7 +9,11 @@ import {
   midpointOf,
   octantRange,
   params,
+  model,
+  reduce,
+  derive,
 } from '../../src/widgets/raster-bresenham/model';
+import { bresenhamLine } from '../../src/core';
 
 describe('raster-bresenham model', () => {
   it('the default line is the link-less state and has its pixel count', () => {
@@ -69,5 +73,45 @@ describe('raster-bresenham model', () => {
     expect(params.s.parse('-1').ok).toBe(false);
     expect(params.s.parse('1e3').ok).toBe(false);
     expect(params.s.parse('999')).toEqual({ ok: true, value: 19, clamped: true });
+  });
+});
+
+describe('raster-bresenham reducer and derive', () => {
+  const start = model.init(defaults(params));
+
+  it('moving an end point keeps the frame where it still fits and clamps it otherwise', () => {
+    const atEnd = reduce(start, { type: 'seek', to: 99 });
+    expect(atEnd.s).toBe(frameCount(lineTrace(start)) - 1);
+    const shorter = reduce(atEnd, { type: 'ends', x1: start.x0 + 1, y1: start.y0 });
+    expect(shorter.s).toBe(2); // two pixels: frames 0, 1, 2
+    expect(reduce(shorter, { type: 'ends', x1: shorter.x1 })).toBe(shorter);
+  });
+
+  it('end points are clamped into the grid, as the link parser clamps them', () => {
+    const s = reduce(start, { type: 'ends', x0: 50, y0: -50 });
+    expect([s.x0, s.y0]).toEqual([9, -9]);
+  });
+
+  it('presenter keys step through the frames and reset to the normalisation', () => {
+    const p = model.presenter;
+    expect(p).toBeDefined();
+    if (p === undefined) return;
+    let s = start;
+    for (let i = 0; i < 3; i++) s = reduce(s, p.step(s, 1));
+    expect(s.s).toBe(3);
+    expect(reduce(s, p.reset(s)).s).toBe(0);
+    expect(reduce(start, p.step(start, -1))).toBe(start);
+  });
+
+  it('derive: frame k shows k pixels set, the current one and the D of the trace', () => {
+    const s = reduce(model.init({ x0: 0, y0: 0, x1: 5, y1: 2, s: 0 }), { type: 'seek', to: 3 });
+    const v = derive(s);
+    const line = bresenhamLine(0, 0, 5, 2);
+    expect(v.pixels.map((p) => [p.x, p.y])).toEqual(line);
+    expect(v.pixels.filter((p) => p.set)).toHaveLength(3);
+    expect(v.current).toEqual(line[2]);
+    // D_0 = dx − 2dy = 1 for (5, 2); after E/NE steps the trace's D follows D += dDE or dDNE.
+    expect(v.texSetup).toContain('= {1}');
+    expect(v.count).toBe(7);
   });
 });
