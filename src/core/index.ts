@@ -24,3 +24,6 @@ export * from './rotations';
 export * from './hierarchy';
 export * from './raster/columns';
 export * from './raster/gouraud';
+export * from './visibility';
+export * from './tonemap';
+export * from './stereo';

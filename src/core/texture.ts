@@ -104,8 +104,13 @@ export interface Texture {
   readonly data: Float32Array;
 }
 
-/** How coordinates outside [0, 1] find a texel: clamp to the edge, or repeat the texture. */
-export type Wrap = 'clamp' | 'repeat';
+/**
+ * How coordinates outside [0, 1] find a texel: clamp to the edge, repeat the texture, or mirror it every other
+ * repetition (OpenGL's MIRRORED_REPEAT: texel indices …, 1, 0 | 0, 1, …, n−1 | n−1, …).
+ */
+export type Wrap = 'clamp' | 'repeat' | 'mirror';
+
+export const WRAPS: readonly Wrap[] = ['clamp', 'repeat', 'mirror'];
 
 function positiveInt(name: string, v: number): number {
   requireInt(name, v);
@@ -133,13 +138,19 @@ export function createTexture(
   return { width, height, channels, data: out };
 }
 
-function wrapIndex(i: number, size: number, wrap: Wrap): number {
-  return wrap === 'repeat' ? ((i % size) + size) % size : i < 0 ? 0 : i >= size ? size - 1 : i;
+/** The texel index that index `i` (any integer) reads under `wrap`. */
+export function wrapIndex(i: number, size: number, wrap: Wrap): number {
+  if (wrap === 'repeat') return ((i % size) + size) % size;
+  if (wrap === 'mirror') {
+    const m = ((i % (2 * size)) + 2 * size) % (2 * size);
+    return m < size ? m : 2 * size - 1 - m;
+  }
+  return i < 0 ? 0 : i >= size ? size - 1 : i;
 }
 
 function checkWrap(wrap: Wrap): void {
-  if (wrap !== 'clamp' && wrap !== 'repeat')
-    throw new RangeError(`wrap must be 'clamp' or 'repeat', got ${String(wrap)}`);
+  if (wrap !== 'clamp' && wrap !== 'repeat' && wrap !== 'mirror')
+    throw new RangeError(`wrap must be 'clamp', 'repeat' or 'mirror', got ${String(wrap)}`);
 }
 
 /** The values of texel (i, j) after wrapping the indices. */

@@ -13,6 +13,7 @@ import {
   sampleNearest,
   sampleTrilinear,
   texel,
+  wrapIndex,
 } from '../../src/core';
 
 const SEED = { seed: 42 };
@@ -209,6 +210,28 @@ describe('sampling', () => {
     expect(sampleBilinear(tex, 0, 0.25, 'repeat')).toEqual([0.5]);
   });
 
+  it('mirrors every other repetition (OpenGL MIRRORED_REPEAT): 0 1 2 3 | 3 2 1 0 | 0 1 …', () => {
+    // Written out by hand for a row of four texels, indices −8 … 11.
+    const expected = [0, 1, 2, 3, 3, 2, 1, 0, 0, 1, 2, 3, 3, 2, 1, 0, 0, 1, 2, 3];
+    expect(Array.from({ length: 20 }, (_, k) => wrapIndex(k - 8, 4, 'mirror'))).toEqual(expected);
+    const row = createTexture(4, 1, 1, [10, 20, 30, 40]);
+    // u in (1, 1.25) reads the last texel again, u in (1.75, 2) the first: the mirror image of [0, 1].
+    expect(sampleNearest(row, 1.1, 0.5, 'mirror')).toEqual([40]);
+    expect(sampleNearest(row, 1.9, 0.5, 'mirror')).toEqual([10]);
+    expect(sampleNearest(row, -0.1, 0.5, 'mirror')).toEqual([10]);
+    // At u = 1 bilinear blends texel 3 with its mirror image, texel 3: no seam.
+    expectClose(sampleBilinear(row, 1, 0.5, 'mirror'), [40]);
+    fc.assert(
+      fc.property(fc.double({ min: -3, max: 3, noNaN: true }), (u) => {
+        // Mirroring u about 0 (and about 1) gives the same nearest texel away from texel borders.
+        if (Math.abs(u * 4 - Math.round(u * 4)) < 1e-9) return;
+        expect(sampleNearest(row, -u, 0.5, 'mirror')).toEqual(sampleNearest(row, u, 0.5, 'mirror'));
+        expect(sampleNearest(row, 2 - u, 0.5, 'mirror')).toEqual(sampleNearest(row, u, 0.5, 'mirror'));
+      }),
+      SEED,
+    );
+  });
+
   it('keeps every channel apart', () => {
     const rgb = createTexture(1, 2, 3, [1, 0, 0, 0, 0, 1]);
     expectClose(sampleBilinear(rgb, 0.5, 0.5), [0.5, 0, 0.5]);
@@ -219,7 +242,7 @@ describe('sampling', () => {
     expect(() => createTexture(2, 2, 1, [1, 2, 3])).toThrow(/must hold/);
     expect(() => createTexture(1, 1, 1, [Number.NaN])).toThrow(/data\[0\]/);
     expect(() => sampleNearest(tex, Number.NaN, 0)).toThrow(/u must be a finite number/);
-    expect(() => sampleBilinear(tex, 0, 0, 'mirror' as 'clamp')).toThrow(/wrap/);
+    expect(() => sampleBilinear(tex, 0, 0, 'wrap' as 'clamp')).toThrow(/wrap/);
   });
 });
 
