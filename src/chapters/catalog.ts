@@ -92,6 +92,12 @@ export const catalogMsg = defineMessages(
     'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
     'viewing.pipeline.summary':
       'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
+    'texture.title': 'Texturen',
+    'texture.intro':
+      'Bilder auf Oberflächen: die Parametrisierung (u, v), das Vergrößern mit nächstem Nachbarn oder bilinear, das Verkleinern mit Aliasing, Pixel-Footprint und Mip-Maps, trilinear, und die perspektivisch korrekte Interpolation. Texel (i, j) hat seinen Mittelpunkt bei ((i + ½)/W, (j + ½)/H).',
+    'texture.magnify.title': 'Vergrößern: nächster Nachbar gegen bilinear',
+    'texture.magnify.summary':
+      'Eine kleine Textur beidseitig vergrößert; an einer Sonde die vier Texel, ihre Gewichte und die Summe mit Zahlen, das Beispiel der Vorlesung (alle Gewichte ¼) und die Randbehandlungen Clamp, Repeat und Mirror.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -213,6 +219,12 @@ export const catalogMsg = defineMessages(
     'viewing.pipeline.title': 'The pipeline stage by stage',
     'viewing.pipeline.summary':
       'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
+    'texture.title': 'Textures',
+    'texture.intro':
+      'Pictures on surfaces: the parametrisation (u, v), magnification by nearest neighbour or bilinear interpolation, minification with aliasing, the pixel footprint and mip-maps, trilinear filtering, and perspective-correct interpolation. Texel (i, j) has its centre at ((i + ½)/W, (j + ½)/H).',
+    'texture.magnify.title': 'Magnification: nearest vs bilinear',
+    'texture.magnify.summary':
+      "A small texture enlarged both ways; at a probe the four texels, their weights and the sum with numbers, the lecture's example (every weight ¼) and the wrap modes clamp, repeat and mirror.",
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -319,6 +331,13 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'pipeline', title: 'viewing.pipeline.title', summary: 'viewing.pipeline.summary' },
     ],
     load: () => import('./viewing'),
+  },
+  {
+    id: 'texture',
+    title: 'texture.title',
+    intro: 'texture.intro',
+    widgets: [{ id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' }],
+    load: () => import('./texture'),
   },
   {
     id: 'shading',

@@ -1,0 +1,90 @@
+// The textures chapter as a user meets it: the probe's numbers against independently computed ones, the
+// keyboard, the wrap modes, and the pictures' pixels.
+import type { Page } from '@playwright/test';
+import { sampleBilinear, sampleNearest } from '../src/core';
+import { makePattern } from '../src/render/textures';
+import { expect, test } from './fixtures';
+
+async function english(page: Page, route: string): Promise<void> {
+  await page.goto(route);
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+  await expect(page.locator('.tex-figure canvas').nth(1)).toBeVisible();
+}
+
+/** RGB of the figure's canvas at texture coordinates (u, v) of its window [u0, u1]². */
+async function figureRGB(
+  page: Page,
+  figure: number,
+  u: number,
+  v: number,
+  u0 = 0,
+  u1 = 1,
+): Promise<number[]> {
+  return page
+    .locator('.tex-figure canvas')
+    .nth(figure)
+    .evaluate(
+      (el, [pu, pv, a, b]) => {
+        const c = el as HTMLCanvasElement;
+        const x = Math.round(((pu - a) / (b - a)) * c.width);
+        const y = Math.round(((b - pv) / (b - a)) * c.height);
+        const d = c.getContext('2d')?.getImageData(x, y, 1, 1).data;
+        return d === undefined ? [] : [d[0] ?? 0, d[1] ?? 0, d[2] ?? 0];
+      },
+      [u, v, u0, u1] as const,
+    );
+}
+
+const to8 = (x: number): number => Math.round(Math.min(1, Math.max(0, x)) * 255);
+
+test.describe('Magnification: nearest vs bilinear', () => {
+  test("opens on the lecture's example: four weights of ¼ and the core's bilinear sum", async ({ page }) => {
+    await english(page, '/#/texture/magnify');
+    const rows = page
+      .getByRole('region', { name: 'The four texels of the bilinear interpolation' })
+      .locator('tbody tr');
+    await expect(rows).toHaveCount(5);
+    for (let k = 0; k < 4; k++) await expect(rows.nth(k).locator('td').nth(3)).toHaveText('0.25');
+    await expect(page.getByText("All four weights are ¼, as in the lecture's example.")).toBeVisible();
+    const ref = sampleBilinear(makePattern('noise', 4), 0.5, 0.5, 'repeat');
+    await expect(rows.nth(4).locator('td').nth(4)).toHaveText(
+      ref.map((x) => String(Number(x.toFixed(2)))).join(', '),
+    );
+  });
+
+  test('the probe moves by keyboard; numbers and link follow; the pictures show the samplers', async ({
+    page,
+  }) => {
+    await english(page, '/#/texture/magnify?n=8&pattern=gradient');
+    const probe = page.getByRole('button', { name: /^Probe \(0\.5, 0\.5\)$/ }).first();
+    await probe.focus();
+    for (let k = 0; k < 3; k++) await page.keyboard.press('ArrowRight');
+    await expect(page).toHaveURL(/pu=0\.56/);
+    const tex = makePattern('gradient', 8);
+    const w = sampleBilinear(tex, 0.56, 0.5, 'repeat');
+    const rows = page
+      .getByRole('region', { name: 'The four texels of the bilinear interpolation' })
+      .locator('tbody tr');
+    await expect(rows.nth(4).locator('td').nth(4)).toHaveText(
+      w.map((x) => String(Number(x.toFixed(2)))).join(', '),
+    );
+    // Pixels: nearest shows texel (1, 6) flat at its centre; bilinear at a texel centre shows that texel too,
+    // and between two centres the mean of both.
+    const t16 = sampleNearest(tex, 1.5 / 8, 6.5 / 8);
+    expect(await figureRGB(page, 0, 1.5 / 8, 6.5 / 8)).toEqual(t16.map(to8));
+    const mid = sampleBilinear(tex, 2 / 8, 6.5 / 8, 'repeat').map(to8);
+    const got = await figureRGB(page, 1, 2 / 8, 6.5 / 8);
+    got.forEach((c, k) => expect(Math.abs(c - (mid[k] ?? -99))).toBeLessThanOrEqual(3));
+  });
+
+  test('outside [0, 1] the wrap mode decides: mirror reads the edge texel again', async ({ page }) => {
+    await english(page, '/#/texture/magnify?view=wide&wrap=mirror&pu=1.1&pv=0.1&pattern=uvgrid&n=4');
+    await expect(page.getByText(/Nearest neighbour: texel \(3, 0\)/).first()).toBeVisible();
+    await page.getByLabel('Wrap mode').selectOption('repeat');
+    await expect(page.getByText(/Nearest neighbour: texel \(0, 0\)/).first()).toBeVisible();
+    await expect(page).not.toHaveURL(/wrap=/); // repeat is the default
+    // The pixel at u = 1.1 in the nearest picture is texel (0, 0) of the UV grid.
+    const t00 = sampleNearest(makePattern('uvgrid', 4), 0.1, 0.1).map(to8);
+    expect(await figureRGB(page, 0, 1.1, 0.1, -0.5, 1.5)).toEqual(t00);
+  });
+});

@@ -1,0 +1,7 @@
+// The textures chapter's widgets (loaded lazily).
+import { textureMagnify } from '../widgets/texture-magnify/view';
+import type { WidgetDef } from '../widgets/types';
+
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  magnify: textureMagnify,
+};
