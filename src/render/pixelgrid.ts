@@ -1,7 +1,8 @@
 // The pixel grid: a small framebuffer drawn enlarged, y up as in the lecture's figures, with cell borders, axis
 // labels, highlighted cells, vector overlays and draggable handles (mouse, touch, pen, and arrow keys).
 import { Framebuffer } from './framebuffer';
-import { fitToDevice, present } from './present';
+import { present } from './present';
+import { clamp, FigureSurface, snap, type Palette } from './surface';
 
 export type Pt = readonly [number, number];
 export type OverlayStyle = 'ideal' | 'edge' | 'accent' | 'muted' | 'scan' | 'good' | 'bad';
@@ -39,6 +40,8 @@ export interface GridOptions {
   maxCell?: number;
   /** Help text for handles (keyboard use). */
   handleHelp?: string;
+  /** The file name for "Save as PNG". */
+  png?: () => string;
 }
 
 export type CellPointer = (x: number, y: number, phase: 'down' | 'move' | 'up') => void;
@@ -47,24 +50,6 @@ const MARGIN_LEFT = 34;
 const MARGIN_BOTTOM = 26;
 const MARGIN_TOP = 8;
 const MARGIN_RIGHT = 8;
-
-interface Palette {
-  bg: string;
-  line: string;
-  lineWidth: number;
-  axis: string;
-  fg: string;
-  accent: string;
-  accent2: string;
-  muted: string;
-  good: string;
-  bad: string;
-}
-
-function cssVar(style: CSSStyleDeclaration, name: string, fallback: string): string {
-  const v = style.getPropertyValue(name).trim();
-  return v === '' ? fallback : v;
-}
 
 export class PixelGrid {
   readonly el: HTMLElement;
@@ -80,16 +65,11 @@ export class PixelGrid {
   onHandleMove: ((id: string, x: number, y: number) => void) | null = null;
   onCellPointer: CellPointer | null = null;
 
-  private handles: Handle[] = [];
-  private readonly handleEls = new Map<string, HTMLButtonElement>();
+  private readonly surface: FigureSurface;
   private readonly small: HTMLCanvasElement;
-  private readonly helpId: string;
   private cell = 20;
   private cssW = 0;
   private cssH = 0;
-  private readonly resize: ResizeObserver | null;
-  private readonly onTheme = (): void => this.render();
-  private painting = false;
 
   constructor(private readonly opts: GridOptions) {
     this.cols = opts.cols;
@@ -98,25 +78,37 @@ export class PixelGrid {
     this.y0 = opts.y0 ?? 0;
     this.fb = new Framebuffer(this.cols, this.rows);
     this.small = document.createElement('canvas');
-    this.canvas = document.createElement('canvas');
-    this.canvas.className = 'grid-canvas';
-    this.canvas.setAttribute('role', 'img');
-    this.canvas.setAttribute('aria-label', opts.label);
-    this.helpId = `grid-help-${Math.random().toString(36).slice(2, 9)}`;
-    const help = document.createElement('p');
-    help.id = this.helpId;
-    help.className = 'visually-hidden';
-    help.textContent = opts.handleHelp ?? '';
-    this.el = document.createElement('div');
-    this.el.className = 'pixel-grid';
-    this.el.append(this.canvas, help);
-    this.canvas.addEventListener('pointerdown', (e) => this.cellPointer(e, 'down'));
-    this.canvas.addEventListener('pointermove', (e) => this.cellPointer(e, 'move'));
-    this.canvas.addEventListener('pointerup', (e) => this.cellPointer(e, 'up'));
-    this.canvas.addEventListener('pointercancel', (e) => this.cellPointer(e, 'up'));
-    this.resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(() => this.render());
-    this.resize?.observe(this.el);
-    window.addEventListener('cgc-theme', this.onTheme);
+    this.surface = new FigureSurface({
+      label: opts.label,
+      className: 'pixel-grid',
+      canvasClass: 'grid-canvas',
+      handleClass: 'grid-handle',
+      handleHelp: opts.handleHelp,
+      keyStep: 1,
+      bigStep: 5,
+      png: opts.png,
+      toCss: (p) => this.toCss(p[0] ?? 0, p[1] ?? 0),
+      fromCss: (px, py) => this.fromCss(px, py),
+      // Snapped to the handle's step and kept on the grid.
+      constrain: (p, hd) => {
+        const step = hd.step ?? 1;
+        return [
+          clamp(snap(p[0] ?? 0, step), this.x0, this.x0 + this.cols - 1),
+          clamp(snap(p[1] ?? 0, step), this.y0, this.y0 + this.rows - 1),
+        ];
+      },
+      onHandleMove: (id, p) => this.onHandleMove?.(id, p[0] ?? 0, p[1] ?? 0),
+      onCanvasDrag: (phase, px, py) => {
+        if (this.onCellPointer === null) return;
+        const [fx, fy] = this.fromCss(px, py);
+        const x = Math.round(fx);
+        const y = Math.round(fy);
+        if (this.inGrid(x, y)) this.onCellPointer(x, y, phase);
+      },
+      redraw: () => this.render(),
+    });
+    this.el = this.surface.el;
+    this.canvas = this.surface.canvas;
   }
 
   /** Changes the grid's size or origin (the cell framebuffer is remade only when the size changes). */
@@ -173,143 +165,32 @@ export class PixelGrid {
     return x >= this.x0 && x < this.x0 + this.cols && y >= this.y0 && y < this.y0 + this.rows;
   }
 
-  private cellPointer(e: PointerEvent, phase: 'down' | 'move' | 'up'): void {
-    if (this.onCellPointer === null) return;
-    if (phase === 'down') {
-      this.painting = true;
-      this.canvas.setPointerCapture(e.pointerId);
-    } else if (!this.painting) {
-      return;
-    }
-    if (phase === 'up') this.painting = false;
-    const c = this.cellAt(e.clientX, e.clientY);
-    if (c !== null) this.onCellPointer(c[0], c[1], phase);
-    e.preventDefault();
-  }
-
   /** Replaces the handles; their focusable buttons are kept by id so focus survives a drag or key move. */
   setHandles(handles: Handle[]): void {
-    this.handles = handles;
-    const keep = new Set(handles.map((h) => h.id));
-    for (const [id, el] of this.handleEls) {
-      if (!keep.has(id)) {
-        el.remove();
-        this.handleEls.delete(id);
-      }
-    }
-    for (const hd of handles) {
-      let b = this.handleEls.get(hd.id);
-      if (b === undefined) {
-        b = this.makeHandle(hd.id);
-        this.handleEls.set(hd.id, b);
-        this.el.append(b);
-      }
-      b.setAttribute('aria-label', hd.label);
-    }
-    this.placeHandles();
-  }
-
-  private makeHandle(id: string): HTMLButtonElement {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.className = 'grid-handle';
-    b.dataset.handle = id;
-    b.setAttribute('aria-describedby', this.helpId);
-    const find = (): Handle | undefined => this.handles.find((h) => h.id === id);
-    b.addEventListener('keydown', (e) => {
-      const hd = find();
-      if (hd === undefined) return;
-      const s = (hd.step ?? 1) * (e.shiftKey ? 5 : 1);
-      const d: Record<string, [number, number]> = {
-        ArrowLeft: [-s, 0],
-        ArrowRight: [s, 0],
-        ArrowUp: [0, s],
-        ArrowDown: [0, -s],
-      };
-      const m = Object.hasOwn(d, e.key) ? d[e.key] : undefined;
-      if (m === undefined) return;
-      e.preventDefault();
-      e.stopPropagation();
-      this.moveHandle(hd, hd.x + m[0], hd.y + m[1]);
-    });
-    let dragging = false;
-    b.addEventListener('pointerdown', (e) => {
-      dragging = true;
-      b.setPointerCapture(e.pointerId);
-      b.focus();
-      e.preventDefault();
-    });
-    b.addEventListener('pointermove', (e) => {
-      const hd = find();
-      if (!dragging || hd === undefined) return;
-      const r = this.canvas.getBoundingClientRect();
-      const [fx, fy] = this.fromCss(e.clientX - r.left, e.clientY - r.top);
-      this.moveHandle(hd, fx, fy);
-    });
-    const end = (): void => {
-      dragging = false;
-    };
-    b.addEventListener('pointerup', end);
-    b.addEventListener('pointercancel', end);
-    return b;
-  }
-
-  private moveHandle(hd: Handle, fx: number, fy: number): void {
-    const step = hd.step ?? 1;
-    const snap = (v: number): number => Number((Math.round(v / step) * step).toFixed(6));
-    const x = Math.min(this.x0 + this.cols - 1, Math.max(this.x0, snap(fx)));
-    const y = Math.min(this.y0 + this.rows - 1, Math.max(this.y0, snap(fy)));
-    if (x === hd.x && y === hd.y) return;
-    this.onHandleMove?.(hd.id, x, y);
-  }
-
-  private placeHandles(): void {
-    for (const hd of this.handles) {
-      const b = this.handleEls.get(hd.id);
-      if (b === undefined) continue;
-      const [px, py] = this.toCss(hd.x, hd.y);
-      b.style.left = `${px}px`;
-      b.style.top = `${py}px`;
-    }
-  }
-
-  private palette(): Palette {
-    const s = getComputedStyle(this.el);
-    return {
-      bg: cssVar(s, '--grid-bg', '#ffffff'),
-      line: cssVar(s, '--grid-line', '#b8b8b8'),
-      lineWidth: Number(cssVar(s, '--grid-line-width', '1')) || 1,
-      axis: cssVar(s, '--fg-muted', '#444444'),
-      fg: cssVar(s, '--fg', '#111111'),
-      accent: cssVar(s, '--accent', '#0b57d0'),
-      accent2: cssVar(s, '--accent-2', '#b3261e'),
-      muted: cssVar(s, '--fg-muted', '#666666'),
-      good: cssVar(s, '--good', '#146c2e'),
-      bad: cssVar(s, '--bad', '#b3261e'),
-    };
+    this.surface.setHandles(
+      handles.map((hd) => ({ id: hd.id, pos: [hd.x, hd.y], label: hd.label, step: hd.step })),
+    );
   }
 
   /** Draws cells, grid, labels, highlights and overlays. Cheap enough to call on every input event. */
   render(): void {
-    const avail = this.el.clientWidth || 480;
+    const avail = this.surface.width(480);
     const maxCell = this.opts.maxCell ?? 48;
     const cell = Math.max(8, Math.min(maxCell, Math.floor((avail - MARGIN_LEFT - MARGIN_RIGHT) / this.cols)));
     this.cell = cell;
     this.cssW = MARGIN_LEFT + MARGIN_RIGHT + cell * this.cols;
     this.cssH = MARGIN_TOP + MARGIN_BOTTOM + cell * this.rows;
-    const dpr = fitToDevice(this.canvas, this.cssW, this.cssH);
     this.canvas.dataset.cell = String(cell);
     this.canvas.dataset.left = String(MARGIN_LEFT);
     this.canvas.dataset.top = String(MARGIN_TOP);
     this.canvas.dataset.x0 = String(this.x0);
     this.canvas.dataset.y0 = String(this.y0);
     this.canvas.dataset.rows = String(this.rows);
-    const ctx = this.canvas.getContext('2d');
-    if (ctx === null) return;
-    const p = this.palette();
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const f = this.surface.frame(this.cssW, this.cssH);
+    if (f === null) return;
+    const { ctx, palette: p } = f;
     ctx.clearRect(0, 0, this.cssW, this.cssH);
-    ctx.fillStyle = p.bg;
+    ctx.fillStyle = p.gridBg;
     ctx.fillRect(MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
 
     // Cells: the framebuffer 1:1 into a small canvas, then enlarged without smoothing.
@@ -323,8 +204,8 @@ export class PixelGrid {
     }
 
     // Cell borders.
-    ctx.strokeStyle = p.line;
-    ctx.lineWidth = p.lineWidth;
+    ctx.strokeStyle = p.gridLine;
+    ctx.lineWidth = p.gridLineWidth;
     ctx.beginPath();
     for (let i = 0; i <= this.cols; i++) {
       const x = MARGIN_LEFT + i * cell;
@@ -339,7 +220,7 @@ export class PixelGrid {
     ctx.stroke();
 
     // Integer axis labels at the cell centres (y up).
-    ctx.fillStyle = p.axis;
+    ctx.fillStyle = p.muted;
     const fontPx = Math.max(10, Math.min(14, cell * 0.5));
     ctx.font = `${fontPx}px system-ui, sans-serif`;
     const every = cell < 16 ? 5 : cell < 22 ? 2 : 1;
@@ -365,7 +246,7 @@ export class PixelGrid {
     ctx.clip();
     for (const o of this.overlays) this.drawOverlay(ctx, o, p);
     ctx.restore();
-    this.placeHandles();
+    this.surface.placeHandles();
   }
 
   private colorOf(style: OverlayStyle | undefined, p: Palette): string {
@@ -413,7 +294,7 @@ export class PixelGrid {
     const col = this.colorOf(o.style, p);
     ctx.strokeStyle = col;
     ctx.fillStyle = col;
-    ctx.lineWidth = Math.max(1.5, this.cell * 0.08) * (p.lineWidth > 1 ? 1.5 : 1);
+    ctx.lineWidth = Math.max(1.5, this.cell * 0.08) * (p.gridLineWidth > 1 ? 1.5 : 1);
     ctx.setLineDash([]);
     switch (o.kind) {
       case 'segment': {
@@ -486,7 +367,7 @@ export class PixelGrid {
     ctx.textAlign = 'left';
     ctx.textBaseline = 'bottom';
     ctx.lineWidth = 3;
-    ctx.strokeStyle = p.bg;
+    ctx.strokeStyle = p.gridBg;
     ctx.strokeText(s, x, y);
     ctx.fillStyle = p.fg;
     ctx.fillText(s, x, y);
@@ -494,7 +375,6 @@ export class PixelGrid {
   }
 
   destroy(): void {
-    this.resize?.disconnect();
-    window.removeEventListener('cgc-theme', this.onTheme);
+    this.surface.destroy();
   }
 }

@@ -22,19 +22,3 @@ export function present(
 ): void {
   ctx.putImageData(imageDataOf(fb), dx, dy);
 }
-
-/**
- * Sizes a canvas' backing store to its CSS size times devicePixelRatio, so that it is crisp on a projector
- * and a phone; returns the scale from CSS pixels to device pixels. Only resizes when the size changed.
- */
-export function fitToDevice(canvas: HTMLCanvasElement, cssWidth: number, cssHeight: number): number {
-  const dpr =
-    typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? Math.min(devicePixelRatio, 4) : 1;
-  const w = Math.max(1, Math.round(cssWidth * dpr));
-  const hgt = Math.max(1, Math.round(cssHeight * dpr));
-  if (canvas.width !== w) canvas.width = w;
-  if (canvas.height !== hgt) canvas.height = hgt;
-  canvas.style.width = `${cssWidth}px`;
-  canvas.style.height = `${cssHeight}px`;
-  return dpr;
-}

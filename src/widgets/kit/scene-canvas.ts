@@ -1,6 +1,7 @@
 // A canvas that shows a View2D scene: sized to its box times devicePixelRatio, themed from CSS variables, redrawn on
 // resize and on 'cgc-theme'; thin text labels go on top with canvas 2D after the framebuffer is presented.
-import { fitToDevice, present } from '../../render/present';
+import { present } from '../../render/present';
+import { fitCanvas } from '../../render/surface';
 import { parseColor, View2D, type RGBA } from '../../render/scene2d';
 
 export interface ScenePalette {
@@ -103,7 +104,7 @@ export class SceneCanvas {
     const parent = this.canvas.parentElement;
     const cssW = Math.max(200, Math.floor(parent?.clientWidth ?? 480));
     const cssH = Math.max(160, Math.min(this.maxHeight, Math.round(cssW * this.aspect)));
-    this.dpr = fitToDevice(this.canvas, cssW, cssH);
+    this.dpr = fitCanvas(this.canvas, cssW, cssH).scale;
     this.view.resize(this.canvas.width, this.canvas.height);
     this.draw(this.view, this.palette);
     const ctx = this.canvas.getContext('2d');

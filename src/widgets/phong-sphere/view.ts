@@ -4,7 +4,7 @@ import { renderPhongSphere, sphereToPixel, type PhongTerm } from '../../render/s
 import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h, uid } from '../kit/dom';
-import { DragHandle } from '../kit/draghandle';
+import { DragHandle } from '../../render/surface';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';

@@ -9,7 +9,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
@@ -99,6 +98,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('trace'));
   const grid = new PixelGrid({
+    png: () => 'bresenham.png',
     cols: 2 * R + 1,
     rows: 2 * R + 1,
     x0: -R,
@@ -165,11 +165,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         current,
         h('p', { class: 'hint' }, msg.t('legendCurrent')),
-        h(
-          'div',
-          { class: 'button-row' },
-          savePngButton(grid.canvas, () => 'bresenham.png'),
-        ),
         h('section', { class: 'panel', 'aria-label': msg.t('trace') }, table.el),
       ),
       h(

@@ -9,7 +9,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -28,6 +27,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('pixel'));
   const grid = new PixelGrid({
+    png: () => 'gouraud.png',
     cols: W,
     rows: H,
     label: '',
@@ -64,11 +64,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         h('p', { class: 'current-row' }, swatch, ' ', current),
         h('p', { class: 'hint' }, msg.t('legend')),
-        h(
-          'div',
-          { class: 'button-row' },
-          savePngButton(grid.canvas, () => 'gouraud.png'),
-        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('edges') },

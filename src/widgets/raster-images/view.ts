@@ -9,7 +9,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -30,6 +29,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('cellInfo'));
   const grid = new PixelGrid({
+    png: () => 'raster-image-grid.png',
     cols: state.p.w,
     rows: state.p.h,
     label: msg.t('gridLabel', { w: state.p.w, h: state.p.h }),
@@ -82,13 +82,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         grid.el,
         stepper.el,
-        h(
-          'div',
-          { class: 'button-row' },
-          clearBtn,
-          fillBtn,
-          savePngButton(grid.canvas, () => 'raster-image-grid.png'),
-        ),
+        h('div', { class: 'button-row' }, clearBtn, fillBtn),
         h('p', { class: 'hint' }, msg.t('paintHelp')),
       ),
       h(

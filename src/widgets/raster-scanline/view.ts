@@ -8,7 +8,6 @@ import { h, replace, uid } from '../kit/dom';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
@@ -60,6 +59,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('scanline'));
   const grid = new PixelGrid({
+    png: () => 'scanline.png',
     cols: W,
     rows: H,
     label: msg.t('gridLabel', { poly: formatPolygon(p.poly), y: 0 }),
@@ -145,13 +145,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         current,
         h('p', { class: 'hint' }, msg.t('legend')),
         h('p', { class: 'hint' }, msg.t('editHelp')),
-        h(
-          'div',
-          { class: 'button-row' },
-          addBtn,
-          delBtn,
-          savePngButton(grid.canvas, () => 'scanline.png'),
-        ),
+        h('div', { class: 'button-row' }, addBtn, delBtn),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('et') },

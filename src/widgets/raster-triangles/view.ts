@@ -9,7 +9,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import { H, params, probe, triangleModel, W, type Params, type TriangleModel } from './model';
@@ -32,6 +31,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('probe', { x: p.px, y: p.py }));
   const grid = new PixelGrid({
+    png: () => 'triangles.png',
     cols: W,
     rows: H,
     label: '',
@@ -63,11 +63,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         grid.el,
         h('p', { class: 'hint' }, msg.t('legend')),
-        h(
-          'div',
-          { class: 'button-row' },
-          savePngButton(grid.canvas, () => 'triangles.png'),
-        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('probe', { x: '', y: '' }) },
