@@ -1,7 +1,7 @@
 // The textures chapter as a user meets it: the probe's numbers against independently computed ones, the
 // keyboard, the wrap modes, and the pictures' pixels.
 import type { Page } from '@playwright/test';
-import { sampleBilinear, sampleNearest } from '../src/core';
+import { buildMipChain, sampleBilinear, sampleNearest, sampleTrilinear, texel } from '../src/core';
 import { makePattern } from '../src/render/textures';
 import { expect, test } from './fixtures';
 
@@ -86,5 +86,31 @@ test.describe('Magnification: nearest vs bilinear', () => {
     // The pixel at u = 1.1 in the nearest picture is texel (0, 0) of the UV grid.
     const t00 = sampleNearest(makePattern('uvgrid', 4), 0.1, 0.1).map(to8);
     expect(await figureRGB(page, 0, 1.1, 0.1, -0.5, 1.5)).toEqual(t00);
+  });
+});
+
+test.describe('The mip-map pyramid', () => {
+  test('stepping builds level 1 texel by texel with the ¼-sum; the trilinear numbers are the core’s', async ({
+    page,
+  }) => {
+    await page.goto('/#/texture/mipmap');
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    const chain = buildMipChain(makePattern('noise', 4));
+    const t00 = texel(chain[1]!, 0, 0);
+    await page.getByRole('button', { name: 'Step forward' }).click();
+    await expect(page).toHaveURL(/s=1/);
+    const say = page.locator('.current-pixel');
+    await expect(say).toContainText(
+      'Step 2 of 6: texel (0, 0) of level 1 is ¼ of the sum of the 2×2 block below it on level 0:',
+    );
+    const shown = /\(([\d.]+), ([\d.]+), ([\d.]+)\)\.$/.exec((await say.textContent()) ?? '');
+    expect(shown).not.toBeNull();
+    t00.forEach((x, k) => expect(Math.abs(Number(shown?.[k + 1]) - x)).toBeLessThanOrEqual(0.0011));
+    const tri = sampleTrilinear(chain, 0.3, 0.6, 0.5).map((x) => Number(x.toFixed(3)));
+    await expect(page.getByText(`Equal to the core's trilinear sampler: (${tri.join(', ')}).`)).toBeVisible();
+    // The probe moves by keyboard and the link follows.
+    await page.getByRole('button', { name: /^Probe \(0\.3, 0\.6\) on level 0$/ }).focus();
+    await page.keyboard.press('ArrowUp');
+    await expect(page).toHaveURL(/pv=0\.61/);
   });
 });

@@ -98,6 +98,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Vergrößern: nächster Nachbar gegen bilinear',
     'texture.magnify.summary':
       'Eine kleine Textur beidseitig vergrößert; an einer Sonde die vier Texel, ihre Gewichte und die Summe mit Zahlen, das Beispiel der Vorlesung (alle Gewichte ¼) und die Randbehandlungen Clamp, Repeat und Mirror.',
+    'texture.mipmap.title': 'Die Mip-Map-Pyramide und trilineare Filterung',
+    'texture.mipmap.summary':
+      'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -225,6 +228,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Magnification: nearest vs bilinear',
     'texture.magnify.summary':
       "A small texture enlarged both ways; at a probe the four texels, their weights and the sum with numbers, the lecture's example (every weight ¼) and the wrap modes clamp, repeat and mirror.",
+    'texture.mipmap.title': 'The mip-map pyramid and trilinear filtering',
+    'texture.mipmap.summary':
+      'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -336,7 +342,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'texture',
     title: 'texture.title',
     intro: 'texture.intro',
-    widgets: [{ id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' }],
+    widgets: [
+      { id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' },
+      { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },
+    ],
     load: () => import('./texture'),
   },
   {

@@ -1,7 +1,9 @@
 // The textures chapter's widgets (loaded lazily).
 import { textureMagnify } from '../widgets/texture-magnify/view';
+import { textureMipmap } from '../widgets/texture-mipmap/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   magnify: textureMagnify,
+  mipmap: textureMipmap,
 };
