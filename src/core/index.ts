@@ -24,3 +24,4 @@ export * from './rotations';
 export * from './hierarchy';
 export * from './raster/columns';
 export * from './raster/gouraud';
+export * from './raytrace/slab';
