@@ -12,6 +12,10 @@ import {
   rgbToHsvEx,
 } from './exercises/maths';
 import { scanlineEt, transformOrder, viewingNdc, whichShading } from './exercises/more';
+import { edgeFnEx, gouraudEx, wuEx } from './exercises/rasterplus';
+import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
+import { cameraEx, clipEx } from './exercises/viewingplus';
+import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -21,17 +25,30 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   cmyToCmykEx,
   composeMatrixEx,
   transformOrder,
+  hierarchyEx,
+  quaternionEx,
+  eulerEx,
   bresenhamPixels,
   bresenhamD,
   scanlineEt,
   scanlineAet,
+  wuEx,
+  gouraudEx,
+  edgeFnEx,
   cameraBasisEx,
   viewingNdc,
+  cameraEx,
+  clipEx,
   perspectiveEx,
   phongEx,
   whichShading,
+  torranceEx,
   raySphereEx,
   rayTriangleEx,
+  slabEx,
+  snellEx,
+  supersamplingEx,
+  bvhEx,
 ];
 
 export const EXERCISE_IDS = EXERCISE_TYPES.map((t) => t.id);
