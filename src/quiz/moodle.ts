@@ -1,5 +1,8 @@
 // Moodle XML export: every exercise becomes a Cloze ("embedded answers") question with one blank per field and
-// the worked solution as general feedback; it imports into Moodle's question bank.
+// the worked solution as general feedback; it imports into Moodle's question bank. An exercise's picture is rendered
+// by the app's renderer at export time and embedded as a PNG file of the question.
+import { renderShadingPicture } from '../render/figure';
+import { base64, encodePng } from '../render/png';
 import { expectedText } from './check';
 import type { Exercise, Field } from './types';
 /** The two languages of the app (kept here so the quiz layer imports nothing above it). */
@@ -37,19 +40,40 @@ function blank(f: Field, lang: Lang): string {
   }
 }
 
+/** Side of an exported picture in pixels (stored PNG: about 3 bytes per pixel before base64). */
+export const PICTURE_SIZE = 200;
+
+/** The question's picture as a PNG file: a name unique in the export and the base64 data. */
+function pictureFile(ex: Exercise, index: number): { name: string; data: string } | null {
+  if (ex.figure === undefined) return null;
+  const fb = renderShadingPicture(ex.figure, PICTURE_SIZE);
+  return {
+    name: `figure-${index + 1}-${ex.seed}.png`,
+    data: base64(encodePng(fb.width, fb.height, fb.bytes)),
+  };
+}
+
 function questionXml(ex: Exercise, index: number, lang: Lang): string {
   const tr = (b: { de: string; en: string }): string => (lang === 'de' ? b.de : b.en);
   const rows = ex.fields.map((f) => `<p>${xmlEscape(tr(f.label))}: ${blank(f, lang)}</p>`).join('\n');
   const pixelNote = ex.fields.some((f) => f.kind === 'pixels')
     ? `<p><em>${xmlEscape(lang === 'de' ? 'Pixel genau in der Form (x,y) (x,y) … in der Reihenfolge des Algorithmus.' : 'Pixels exactly as (x,y) (x,y) … in the order of the algorithm.')}</em></p>`
     : '';
-  const html = `<p>${xmlEscape(tr(ex.question))}</p>\n${pixelNote}${rows}`;
+  const pic = pictureFile(ex, index);
+  const alt =
+    lang === 'de' ? 'Bild zur Aufgabe: ein schattiertes Netz' : 'Picture for the exercise: a shaded mesh';
+  const img =
+    pic === null
+      ? ''
+      : `<p><img src="@@PLUGINFILE@@/${pic.name}" alt="${xmlEscape(alt)}" width="${PICTURE_SIZE}" height="${PICTURE_SIZE}"></p>\n`;
+  const html = `<p>${xmlEscape(tr(ex.question))}</p>\n${img}${pixelNote}${rows}`;
+  const file = pic === null ? '' : `<file name="${pic.name}" path="/" encoding="base64">${pic.data}</file>`;
   const feedback = `<ol>${ex.solution.map((s) => `<li>${xmlEscape(tr(s.text))}</li>`).join('')}</ol>`;
   const name = `${tr(ex.title)} – ${ex.type} #${ex.seed} (${lang === 'de' ? 'Stufe' : 'level'} ${ex.level})`;
   return [
     `  <question type="cloze">`,
     `    <name><text>${xmlEscape(`${index + 1}. ${name}`)}</text></name>`,
-    `    <questiontext format="html"><text>${cdata(html)}</text></questiontext>`,
+    `    <questiontext format="html"><text>${cdata(html)}</text>${file}</questiontext>`,
     `    <generalfeedback format="html"><text>${cdata(feedback)}</text></generalfeedback>`,
     `    <penalty>0.3333333</penalty>`,
     `    <hidden>0</hidden>`,
@@ -58,19 +82,15 @@ function questionXml(ex: Exercise, index: number, lang: Lang): string {
   ].join('\n');
 }
 
-/**
- * The whole quiz file, with a category named after the set. Exercises with a picture are left out: the picture
- * is drawn by the app's renderer, which this pure module does not have.
- */
+/** The whole quiz file, with a category named after the set; every exercise, pictures embedded. */
 export function toMoodleXml(exercises: readonly Exercise[], lang: Lang, category: string): string {
-  const plain = exercises.filter((ex) => ex.figure === undefined);
   return [
     '<?xml version="1.0" encoding="UTF-8"?>',
     '<quiz>',
     '  <question type="category">',
     `    <category><text>${xmlEscape(`$course$/${category}`)}</text></category>`,
     '  </question>',
-    ...plain.map((ex, i) => questionXml(ex, i, lang)),
+    ...exercises.map((ex, i) => questionXml(ex, i, lang)),
     '</quiz>',
     '',
   ].join('\n');

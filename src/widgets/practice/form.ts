@@ -2,8 +2,7 @@
 // worked solution that opens step by step. Used by the exercise widget and by exam mode.
 import { getLang } from '../../services/i18n';
 import { checkExercise, type CheckResult, type Exercise, type Field, type ShadingFigure } from '../../quiz';
-import { Framebuffer, packRGBA } from '../../render/framebuffer';
-import { faceNormals, renderMesh, torus, uvSphere } from '../../render/meshshade';
+import { renderShadingPicture } from '../../render/figure';
 import { present } from '../../render/present';
 import { h, replace, uid } from '../kit/dom';
 import { msg } from './messages';
@@ -23,26 +22,7 @@ export function figureCanvas(f: ShadingFigure): HTMLCanvasElement {
     role: 'img',
     'aria-label': msg.t('figureLabel'),
   });
-  const fb = new Framebuffer(FIGURE_SIZE, FIGURE_SIZE);
-  const mesh =
-    f.mesh === 'torus'
-      ? torus(f.detail, Math.max(4, Math.round(f.detail / 2)))
-      : uvSphere(f.detail, 2 * f.detail);
-  const grey = { r: 0.15, g: 0.35, b: 0.8 };
-  renderMesh(
-    fb,
-    mesh,
-    faceNormals(mesh),
-    {
-      yaw: (f.yaw * Math.PI) / 180,
-      pitch: (f.pitch * Math.PI) / 180,
-      extent: f.mesh === 'torus' ? 1.15 : 1.2,
-    },
-    { x: 0.4, y: 0.5, z: 1 },
-    { ka: grey, kd: grey, ks: { r: 1, g: 1, b: 1 }, shininess: f.shininess, ia: 0.25, il: 1 },
-    f.mode,
-    packRGBA(255, 255, 255, 255),
-  );
+  const fb = renderShadingPicture(f, FIGURE_SIZE);
   const ctx = canvas.getContext('2d');
   if (ctx !== null) present(ctx, fb);
   return canvas;

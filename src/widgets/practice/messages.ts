@@ -64,8 +64,8 @@ export const msg = defineMessages(
     setSummary: '{n} Aufgaben erzeugt.',
     category: 'Computergrafik',
     figureLabel: 'Bild zur Aufgabe: ein schattiertes Netz',
-    noFigureInMoodle:
-      'Aufgaben mit Bild (welches Schattierungsverfahren?) fehlen im Moodle-Export; das Arbeitsblatt enthält sie.',
+    moodleHolds:
+      'Die Moodle-Datei enthält alle {n} Aufgaben als Lückentext-Fragen (Cloze), Typen: {types}. Bilder sind als PNG-Datei der Frage eingebettet.',
   },
   {
     type: 'Exercise type',
@@ -127,7 +127,7 @@ export const msg = defineMessages(
     setSummary: '{n} exercises generated.',
     category: 'Computer graphics',
     figureLabel: 'Picture for the exercise: a shaded mesh',
-    noFigureInMoodle:
-      'Exercises with a picture (which shading method?) are left out of the Moodle export; the worksheet has them.',
+    moodleHolds:
+      'The Moodle file holds all {n} exercises as embedded-answer (Cloze) questions, types: {types}. Pictures are embedded as PNG files of the question.',
   },
 );

@@ -194,6 +194,7 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
   const solutions = h('section', { class: 'solution-sheet', 'aria-labelledby': 'sol-title' });
   const moodleBtn = h('button', { type: 'button', class: 'primary' }, msg.t('downloadMoodle'));
   const printBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('printSheet'));
+  const moodleNote = h('p', { class: 'note moodle-note' });
   let exercises: Exercise[] = [];
 
   const set = (next: ParamValues<typeof setParams>): void => {
@@ -217,6 +218,7 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
         controls.el,
         typeChecks(p.types, (ids) => set({ ...p, types: ids })),
         h('div', { class: 'button-row' }, moodleBtn, printBtn),
+        moodleNote,
       ),
       h('div', { class: 'widget-figure' }, sheet, solutions),
     ),
@@ -251,8 +253,10 @@ function mountSets(host: HTMLElement, ctx: WidgetContext<typeof setParams>): Wid
         ),
       ),
     );
-    if (exercises.some((ex) => ex.figure !== undefined))
-      sheet.append(h('p', { class: 'note' }, msg.t('noFigureInMoodle')));
+    if (exercises.length > 0) {
+      const types = [...new Set(exercises.map((ex) => tr(ex.title)))].join('; ');
+      moodleNote.textContent = msg.t('moodleHolds', { n: exercises.length, types });
+    } else moodleNote.textContent = '';
     replace(
       solutions,
       h('h2', { id: 'sol-title' }, msg.t('solutionSheet')),
