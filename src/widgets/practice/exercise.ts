@@ -110,7 +110,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     e.preventDefault();
     if (current === null) return;
     const res = current.check();
-    saveProgress(recordAttempt(loadProgress(), current.ex.type, res.score, current.ex.level));
+    saveProgress(recordAttempt(loadProgress(), current.ex.type, res.score, current.ex.level, Date.now()));
     const pct = Math.round(res.score * 100);
     live.say(
       res.correct

@@ -1,7 +1,7 @@
 // The self-study overview: what is practised, what is weak, the suggested next exercise, export and import.
 import { getLang } from '../../services/i18n';
-import { EXERCISE_IDS, exerciseType } from '../../quiz';
-import { emptyProgress, suggest, summarise, validateProgress } from '../../quiz/progress';
+import { EXERCISE_IDS, EXERCISE_TYPES, exerciseType } from '../../quiz';
+import { dueToday, emptyProgress, suggestDue, summarise, validateProgress } from '../../quiz/progress';
 import { safeParse } from '../../services/storage';
 import { h, replace } from '../kit/dom';
 import { LiveRegion } from '../kit/live';
@@ -12,6 +12,16 @@ import { msg } from './messages';
 import { loadProgress, saveProgress } from './store';
 
 const STATUS = { new: 's_new', weak: 's_weak', practising: 's_practising', strong: 's_strong' } as const;
+const REASON = { wrong: 'r_wrong', review: 'r_review', new: 'r_new', later: 'r_later' } as const;
+const CHAPTER = {
+  colour: 'ch_colour',
+  transform: 'ch_transform',
+  raster: 'ch_raster',
+  viewing: 'ch_viewing',
+  textures: 'ch_textures',
+  shading: 'ch_shading',
+  raytrace: 'ch_raytrace',
+} as const;
 
 function title(id: string): string {
   const t = exerciseType(id);
@@ -24,11 +34,14 @@ function mount(host: HTMLElement): WidgetInstance {
   const info = h('p', { role: 'status' });
   const table = h('table', { class: 'data progress-table' });
   const suggestion = h('p', { class: 'suggestion' });
+  const dueList = h('ul', { class: 'due-today', 'aria-labelledby': 'due-today-label' });
   const exportBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('exportProgress'));
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetProgress'));
   const file = h('input', { type: 'file', accept: 'application/json,.json', id: 'progress-import' });
   host.append(
     suggestion,
+    h('p', { id: 'due-today-label' }, msg.t('dueToday')),
+    dueList,
     h('div', { class: 'table-wrap' }, table),
     h('div', { class: 'button-row' }, exportBtn, resetBtn),
     h('p', {}, h('label', { for: 'progress-import' }, msg.t('importProgress')), ' ', file),
@@ -69,12 +82,27 @@ function mount(host: HTMLElement): WidgetInstance {
         ),
       ),
     );
-    const next = suggest(p, EXERCISE_IDS);
+    const now = Date.now();
+    const next = suggestDue(p, EXERCISE_IDS, now);
     replace(
       suggestion,
       msg.t('suggestion'),
       ' ',
-      next === undefined ? '–' : h('a', { href: exerciseHash(next) }, title(next)),
+      next === undefined ? '–' : h('a', { href: exerciseHash(next.id, next.level) }, title(next.id)),
+      next === undefined
+        ? ''
+        : ` (${msg.t('atLevel', { level: next.level })}, ${msg.t(REASON[next.reason])})`,
+    );
+    const due = dueToday(p, EXERCISE_TYPES, now);
+    replace(
+      dueList,
+      ...Object.entries(due).map(([chapter, count]) =>
+        h(
+          'li',
+          { 'data-chapter': chapter },
+          msg.t('dueCount', { chapter: msg.t(CHAPTER[chapter as keyof typeof CHAPTER]), n: count }),
+        ),
+      ),
     );
     const practised = rows.filter((r) => r.attempts > 0).length;
     live.say(

@@ -150,7 +150,7 @@ function mountExam(host: HTMLElement, ctx: WidgetContext<typeof examParams>): Wi
     for (const f of forms) {
       const res = f.check();
       pts += res.score;
-      progress = recordAttempt(progress, f.ex.type, res.score, f.ex.level);
+      progress = recordAttempt(progress, f.ex.type, res.score, f.ex.level, Date.now());
       f.disable();
       f.reveal(f.ex.solution.length);
       f.el.append(f.result, f.solutionBox);
