@@ -166,7 +166,8 @@ export const slabEx: ExerciseType = {
     const r = rand(seed);
     if (level === 1) {
       const o: [number, number, number] = [r.int(-2, 2), r.int(3, 6), r.int(-2, 2)];
-      const d: [number, number, number] = [r.int(-1, 1), -r.int(1, 2), r.int(-1, 1)];
+      // d_y ≤ −2 and |d_x|, |d_z| ≤ 1: d·n < 0 for each normal below, so the ray is never parallel to the plane.
+      const d: [number, number, number] = [r.int(-1, 1), -r.int(2, 3), r.int(-1, 1)];
       const normal: [number, number, number] = r.pick([
         [0, 1, 0],
         [0, 1, 1],
@@ -384,8 +385,10 @@ export const bvhEx: ExerciseType = {
             leaf(3),
           ];
     const fromRight = r.int(0, 1) === 1;
+    // Aimed near a random circle (so the ray mostly gets into the tree), from the left or the right.
+    const aim = r.pick(circles);
     const o: [number, number] = [fromRight ? 12 : -1, r.int(1, 7)];
-    const d: [number, number] = [fromRight ? -1 : 1, r.pick([-0.5, -0.25, 0.25, 0.5])];
+    const d: [number, number] = [aim[0] - o[0], aim[1] + r.pick([-1.5, -0.5, 0, 0.5, 1.5]) - o[1]];
     const hitObject = (i: number): number | null => {
       const c = circles[i]!;
       const s = sphereDetail([o[0], o[1], 0], [d[0], d[1], 0], [c[0], c[1], 0], 1);

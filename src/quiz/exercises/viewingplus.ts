@@ -185,8 +185,8 @@ export const cameraEx: ExerciseType = {
       return {
         ...base(this, seed, level),
         question: {
-          de: `Kamera bei e = ${v3(eye)}, Blick auf ${v3(target)}, up = (0, 1, 0). ${level === 2 ? 'Gib die x- und z-Komponente von w an und ' : ''}Welche Kamerakoordinaten hat der Weltpunkt ${v3(p)}?`,
-          en: `Camera at e = ${v3(eye)}, looking at ${v3(target)}, up = (0, 1, 0). ${level === 2 ? 'Give the x and z components of w, and ' : ''}What are the camera coordinates of the world point ${v3(p)}?`,
+          de: `Kamera bei e = ${v3(eye)}, Blick auf ${v3(target)}, up = (0, 1, 0). ${level === 2 ? 'Gib die x- und z-Komponente von w an. ' : ''}Welche Kamerakoordinaten hat der Weltpunkt ${v3(p)}?`,
+          en: `Camera at e = ${v3(eye)}, looking at ${v3(target)}, up = (0, 1, 0). ${level === 2 ? 'Give the x and z components of w. ' : ''}What are the camera coordinates of the world point ${v3(p)}?`,
         },
         fields,
         layout: { kind: 'list' },
