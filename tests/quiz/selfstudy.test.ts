@@ -101,11 +101,9 @@ describe('independent references', () => {
   it('raster-gouraud: edge intersections, their intensities and the span blend', () => {
     forSeeds([1, 2, 3], (seed, level) => {
       const ex = gen('raster-gouraud', seed, level);
-      const verts = [...ex.question.en.matchAll(/P\d = \((-?\d+), (-?\d+)\) with I = (\d+(?:\.\d+)?)/g)].map((m) => [
-        Number(m[1]),
-        Number(m[2]),
-        Number(m[3]),
-      ]) as Array<[number, number, number]>;
+      const verts = [...ex.question.en.matchAll(/P\d = \((-?\d+), (-?\d+)\) with I = (\d+(?:\.\d+)?)/g)].map(
+        (m): [number, number, number] => [Number(m[1]), Number(m[2]), Number(m[3])],
+      );
       const [px, py] = nums(/pixel \((-?\d+), (-?\d+)\)/, ex.question.en);
       // Crossings of the row with each edge, half-open in y (lower end in, upper end out).
       const hits: Array<{ x: number; i: number }> = [];
@@ -133,7 +131,7 @@ describe('independent references', () => {
     forSeeds([1, 2, 3], (seed, level) => {
       const ex = gen('raster-edge', seed, level);
       const pts = points(ex.question.en);
-      const [A, B, C, , , R2, M, Pb] = pts as Array<[number, number]>;
+      const [A, B, C, , , R2, M, Pb] = pts;
       // Owned when the interior (the third vertex) lies towards +x of the edge, or above a horizontal edge.
       const owns = (p: [number, number], q: [number, number], third: [number, number]): boolean => {
         if (p[1] === q[1]) return third[1] > p[1];
@@ -278,10 +276,7 @@ describe('independent references', () => {
         });
         return;
       }
-      const [x0, y0, x1, y1] = nums(
-        /P0 = \((-?\d+), (-?\d+)\) to P1 = \((-?\d+), (-?\d+)\)/,
-        ex.question.en,
-      ) as number[];
+      const [x0, y0, x1, y1] = nums(/P0 = \((-?\d+), (-?\d+)\) to P1 = \((-?\d+), (-?\d+)\)/, ex.question.en);
       const code = (x: number, y: number): string =>
         `${y > rect.ymax ? 1 : 0}${y < rect.ymin ? 1 : 0}${x > rect.xmax ? 1 : 0}${x < rect.xmin ? 1 : 0}`;
       const c0 = code(x0!, y0!);
@@ -398,7 +393,7 @@ describe('independent references', () => {
         m[1]!.split(', ').map(Number),
       );
       if (level === 1) {
-        const [o, d, p1, n] = vecs as number[][];
+        const [o, d, p1, n] = vecs;
         const dot = (a: number[], b: number[]): number => a.reduce((s, x, i) => s + x * b[i]!, 0);
         const num = dot(
           p1!.map((x, i) => x - o![i]!),
@@ -409,7 +404,7 @@ describe('independent references', () => {
         close(e.t, num / dot(d!, n!));
         return;
       }
-      const [o, d, lo, hi] = vecs as number[][];
+      const [o, d, lo, hi] = vecs;
       let enter = 0;
       let exit = Infinity;
       ['x', 'y', 'z'].slice(0, o!.length).forEach((ax, i) => {
