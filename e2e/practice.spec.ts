@@ -164,3 +164,109 @@ test('"which shading?" shows a rendered picture and marks the choice', async ({ 
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(page.locator('.result')).toContainText(/Result: (0|100) % right\./);
 });
+
+test('one self-study type per chapter: a wrong field is flagged, the right answers score 100 %', async ({
+  page,
+}) => {
+  const D = Math.PI / 180;
+  // Each case: an exercise link and the right answers computed here from the question text (the lecture's formulas).
+  const cases: Array<{ url: string; answers: (q: string) => Array<[string, number]> }> = [
+    {
+      url: '/#/practice/exercise?type=raster-wu&seed=12',
+      answers: (q) => {
+        const [x0, y0, x1, y1] = (/from \((-?\d+), (-?\d+)\) to \((-?\d+), (-?\d+)\)/.exec(q) ?? [])
+          .slice(1)
+          .map(Number) as [number, number, number, number];
+        const c = Number(/column x = (-?\d+)/.exec(q)?.[1]);
+        const y = y0 + ((c - x0) * (y1 - y0)) / (x1 - x0);
+        const f = y - Math.floor(y);
+        return [
+          ['y_low', Math.floor(y)],
+          ['I(y_low)', 1 - f],
+          ['I(y_low + 1)', f],
+        ];
+      },
+    },
+    {
+      url: '/#/practice/exercise?type=transform-quaternion&seed=3',
+      answers: (q) => {
+        const deg = Number(/rotation by (-?\d+)°/.exec(q)?.[1]);
+        const axis = /about the ([xyz]) axis/.exec(q)?.[1];
+        const s = Math.sin((deg / 2) * D);
+        return [
+          ['w', Math.cos((deg / 2) * D)],
+          ['x', axis === 'x' ? s : 0],
+          ['y', axis === 'y' ? s : 0],
+          ['z', axis === 'z' ? s : 0],
+        ];
+      },
+    },
+    {
+      url: '/#/practice/exercise?type=viewing-camera&level=3&seed=5',
+      answers: (q) => {
+        const [fov, aspect, n, f] = (
+          /fovy = (\d+)°, aspect = ([\d.]+), n = ([\d.]+), f = (\d+)/.exec(q) ?? []
+        )
+          .slice(1)
+          .map(Number) as [number, number, number, number];
+        const cot = 1 / Math.tan((fov / 2) * D);
+        return [
+          ['p11', cot / aspect],
+          ['p22', cot],
+          ['p33', (f + n) / (n - f)],
+          ['p34', (2 * f * n) / (n - f)],
+        ];
+      },
+    },
+    {
+      url: '/#/practice/exercise?type=shading-torrance&seed=8',
+      answers: (q) => {
+        const [n, th] = (/n = ([\d.]+) and the angle θ = (\d+)°/.exec(q) ?? []).slice(1).map(Number) as [
+          number,
+          number,
+        ];
+        const f0 = ((n - 1) / (n + 1)) ** 2;
+        return [
+          ['F0', f0],
+          ['F', f0 + (1 - f0) * (1 - Math.cos(th * D)) ** 5],
+        ];
+      },
+    },
+    {
+      url: '/#/practice/exercise?type=raytrace-snell&seed=2',
+      answers: (q) => {
+        const [n1, n2, t1] = (/\(n1 = ([\d.]+)\).*\(n2 = ([\d.]+)\) at θ1 = (\d+)°/.exec(q) ?? [])
+          .slice(1)
+          .map(Number) as [number, number, number];
+        return [
+          ['θ2 (°)', Math.asin((n1 / n2) * Math.sin(t1 * D)) / D],
+          ['R0', ((n1 - n2) / (n1 + n2)) ** 2],
+        ];
+      },
+    },
+  ];
+  for (const c of cases) {
+    await page.goto(c.url);
+    const answers = c.answers(await page.locator('.question').innerText());
+    for (const [i, [name, v]] of answers.entries())
+      await page
+        .getByRole('textbox', { name, exact: true })
+        .fill(String(i === 0 ? v + 1 : Number(v.toFixed(4))));
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(page.locator('.result')).toContainText('The first wrong step is step');
+    await expect(page.getByRole('textbox', { name: answers[0]![0], exact: true })).toHaveAttribute(
+      'aria-invalid',
+      'true',
+    );
+    await page
+      .getByRole('textbox', { name: answers[0]![0], exact: true })
+      .fill(String(Number(answers[0]![1].toFixed(4))));
+    await page.getByRole('button', { name: 'Check' }).click();
+    await expect(page.locator('.result')).toContainText('All right! Result: 100 % right.');
+  }
+  // Right last time: nothing is due today; the suggestion is a type never tried, at level 1.
+  await page.goto('/#/practice/overview');
+  await expect(page.locator('.due-today li')).toHaveCount(7);
+  await expect(page.locator('.due-today li[data-chapter="raster"]')).toHaveText('Rasterisation: 0');
+  await expect(page.locator('.suggestion')).toContainText('(level 1, new)');
+});
