@@ -53,9 +53,18 @@ function pictureFile(ex: Exercise, index: number): { name: string; data: string 
   };
 }
 
+/** Moodle's NUMERICAL blanks take decimals only: the app's "fractions accepted" becomes "as a decimal". */
+function decimalsOnly(text: string, lang: Lang): string {
+  const say = lang === 'de' ? '(als Dezimalzahl)' : '(as a decimal)';
+  return text.replace(/\((?:Brüche[^()]*(?:erlaubt|akzeptiert)|fractions[^()]*accepted)\)/g, say);
+}
+
 function questionXml(ex: Exercise, index: number, lang: Lang): string {
-  const tr = (b: { de: string; en: string }): string => (lang === 'de' ? b.de : b.en);
+  const tr = (b: { de: string; en: string }): string => decimalsOnly(lang === 'de' ? b.de : b.en, lang);
   const rows = ex.fields.map((f) => `<p>${xmlEscape(tr(f.label))}: ${blank(f, lang)}</p>`).join('\n');
+  const decimalNote = ex.fields.some((f) => f.kind === 'number' && f.fraction === true)
+    ? `<p><em>${xmlEscape(lang === 'de' ? 'Zahlen als Dezimalzahl eingeben (z. B. −0.5 statt −1/2).' : 'Enter numbers as decimals (e.g. −0.5, not −1/2).')}</em></p>`
+    : '';
   const pixelNote = ex.fields.some((f) => f.kind === 'pixels')
     ? `<p><em>${xmlEscape(lang === 'de' ? 'Pixel genau in der Form (x,y) (x,y) … in der Reihenfolge des Algorithmus.' : 'Pixels exactly as (x,y) (x,y) … in the order of the algorithm.')}</em></p>`
     : '';
@@ -66,7 +75,7 @@ function questionXml(ex: Exercise, index: number, lang: Lang): string {
     pic === null
       ? ''
       : `<p><img src="@@PLUGINFILE@@/${pic.name}" alt="${xmlEscape(alt)}" width="${PICTURE_SIZE}" height="${PICTURE_SIZE}"></p>\n`;
-  const html = `<p>${xmlEscape(tr(ex.question))}</p>\n${img}${pixelNote}${rows}`;
+  const html = `<p>${xmlEscape(tr(ex.question))}</p>\n${img}${decimalNote}${pixelNote}${rows}`;
   const file = pic === null ? '' : `<file name="${pic.name}" path="/" encoding="base64">${pic.data}</file>`;
   const feedback = `<ol>${ex.solution.map((s) => `<li>${xmlEscape(tr(s.text))}</li>`).join('')}</ol>`;
   const name = `${tr(ex.title)} – ${ex.type} #${ex.seed} (${lang === 'de' ? 'Stufe' : 'level'} ${ex.level})`;

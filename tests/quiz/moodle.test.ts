@@ -104,6 +104,18 @@ describe('Moodle XML export', () => {
     expect(toMoodleXml([other], 'de', 'x')).not.toBe(xml);
   });
 
+  it('asks for decimals where the app accepts fractions (Moodle NUMERICAL takes decimals only)', () => {
+    const ex = exerciseType('scanline-aet')!.generate(3, 2);
+    expect(ex.question.en).toContain('fractions');
+    const en = toMoodleXml([ex], 'en', 'x');
+    const de = toMoodleXml([ex], 'de', 'x');
+    expect(en).not.toMatch(/fractions[^<]*accepted/);
+    expect(en).toContain('(as a decimal)');
+    expect(en).toContain('Enter numbers as decimals');
+    expect(de).not.toMatch(/Brüche[^<]*erlaubt/);
+    expect(de).toContain('(als Dezimalzahl)');
+  });
+
   it('numerical blanks carry the expected value and tolerance', () => {
     const ex = EXERCISE_TYPES.find((t) => t.id === 'texture-perspective')!.generate(1, 1);
     expect(toMoodleXml([ex], 'en', 'x')).toContain('{1:NUMERICAL:=0.25:0.005}');

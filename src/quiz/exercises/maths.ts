@@ -174,7 +174,8 @@ function randomOp(r: ReturnType<typeof rand>): Op {
     }
     case 2: {
       const sx = r.pick([2, 3, 0.5]);
-      const sy = r.pick([1, 2, -1]);
+      // No negative factors: the lecture keeps reflections as their own operation (case 3 below).
+      const sy = r.pick([1, 2, 0.5]);
       return {
         name: { de: `Skalierung mit (${sx}, ${sy})`, en: `scaling by (${sx}, ${sy})` },
         tex: `S(${sx},${sy})`,
