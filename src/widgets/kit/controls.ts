@@ -1,29 +1,42 @@
 // Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
 import { h, uid } from './dom';
-import { shellMsg } from '../../services/messages';
-import { fmt } from '../../services/i18n';
 import type { ParamTable, ParamValues, Spec } from '../../services/params';
+import { checkTyped, rangeSpec } from './fieldcheck';
 
-/** A slider and a number field for one value; a bad typed value is marked and not passed on. */
+/**
+ * A slider and a number field for one value; a bad typed value is marked, said beside the field and not
+ * passed on. With a parameter's `spec` the field reads its text exactly as the link parser does.
+ */
 export class SliderField {
   readonly el: HTMLElement;
   private readonly range: HTMLInputElement;
   private readonly field: HTMLInputElement;
   private readonly error: HTMLElement;
   private readonly labelEl: HTMLElement;
+  private readonly spec: Spec<number>;
 
   constructor(
     label: string,
-    private readonly min: number,
-    private readonly max: number,
+    min: number,
+    max: number,
     step: number,
     value: number,
     private readonly onChange: (v: number) => void,
+    spec?: Spec<number>,
   ) {
+    this.spec = spec ?? rangeSpec(min, max, step);
     const id = uid('f');
     this.labelEl = h('label', { for: id }, label);
     this.range = h('input', { type: 'range', min, max, step, value, 'aria-label': label, tabindex: -1 });
-    this.field = h('input', { type: 'number', id, min, max, step, value, inputmode: 'decimal' });
+    this.field = h('input', {
+      type: 'number',
+      id,
+      min,
+      max,
+      step,
+      value,
+      inputmode: this.spec.kind === 'int' ? 'numeric' : 'decimal',
+    });
     this.error = h('span', { class: 'field-error', id: `${id}-err`, 'aria-live': 'polite' });
     this.field.setAttribute('aria-describedby', `${id}-err`);
     this.el = h('div', { class: 'slider-field' }, this.labelEl, this.range, this.field, this.error);
@@ -37,15 +50,12 @@ export class SliderField {
   }
 
   private fromField(): void {
-    const text = this.field.value.trim();
-    const v = text === '' ? NaN : Number(text);
-    if (!Number.isFinite(v)) return this.setError(shellMsg.t('invalidNumber'));
-    if (v < this.min || v > this.max) {
-      return this.setError(shellMsg.t('outOfRange', { min: fmt(this.min), max: fmt(this.max) }));
-    }
+    // A field of type number reports '' for text it cannot read (and for "1e", "-"): that is an error too.
+    const r = checkTyped(this.spec, this.field.value);
+    if (!r.ok) return this.setError(r.message);
     this.clearError();
-    this.range.value = String(v);
-    this.onChange(v);
+    this.range.value = String(r.value);
+    this.onChange(r.value);
   }
 
   private setError(text: string): void {
@@ -92,6 +102,7 @@ export class ParamControls<T extends ParamTable> {
           spec.step ?? 1,
           Number(vals[key]),
           emit,
+          spec as Spec<number>,
         );
         this.setters.set(key, (v) => f.set(Number(v)));
         this.el.append(f.el);

@@ -97,6 +97,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     MATRIX_KEYS.map((k) => state.p[k]),
     (values) => dispatch({ type: 'matrix', values }, false),
     (i, j) => `M ${msg.t('cell', { r: i + 1, c: j + 1 })}`,
+    MATRIX_KEYS.map((k) => params[k]),
   );
   const lastRow = h('p', { class: 'hint' }, msg.t('lastRow'));
   const matrixPanel = h('div', { class: 'panel' }, editor.el, lastRow);
