@@ -8,6 +8,7 @@ import { decodeParams, encodeParams, type ParamNotice } from '../services/params
 import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscreen } from './presenter';
 import { formatHash, parseHash, type Location } from './router';
 import { oneOf, storage } from '../services/storage';
+import { onNote, type Note } from '../services/notify';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -45,6 +46,10 @@ export class Shell {
     onLangChange(() => this.relabel());
     this.buildHeader();
     this.route(true);
+    // Said once: a store that refuses writes (full, a private window) keeps everything only for this tab.
+    const exportLink = { href: '#/practice/overview', text: m.t('exportProgressLink') };
+    storage.onRefused(() => this.notice(m.t('sessionOnly'), 'warn', exportLink));
+    onNote((n: Note) => this.notice(n.text, 'warn', n.link));
   }
 
   private buildHeader(): void {
@@ -168,13 +173,19 @@ export class Shell {
     }
   }
 
-  /** A visible, dismissible notice. */
-  notice(text: string, kind: 'info' | 'warn'): void {
+  /** A visible, dismissible notice, with an optional link to act on it. */
+  notice(text: string, kind: 'info' | 'warn', link?: { href: string; text: string }): void {
     const close = h('button', { type: 'button', class: 'notice-close', 'aria-label': m.t('dismiss') }, '×');
     const n = h(
       'div',
       { class: `notice ${kind}`, role: kind === 'warn' ? 'alert' : 'status' },
-      h('span', {}, text),
+      h(
+        'span',
+        {},
+        text,
+        link === undefined ? null : ' ',
+        link === undefined ? null : h('a', { href: link.href }, link.text),
+      ),
       close,
     );
     close.addEventListener('click', () => n.remove());

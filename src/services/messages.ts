@@ -35,6 +35,9 @@ export const shellMsg = defineMessages(
       'Der Link-Parameter „{key}“ lag außerhalb des erlaubten Bereichs und wurde auf {value} gesetzt.',
     paramTooLong: 'Der Link ist zu lang und wurde ignoriert; es gelten die Standardwerte.',
     conventions: 'Konventionen',
+    sessionOnly:
+      'Der Browser nimmt keine Daten an (Speicher voll oder privates Fenster): Fortschritt und Einstellungen bleiben nur erhalten, bis der Tab geschlossen wird.',
+    exportProgressLink: 'Fortschritt exportieren',
     // widget kit
     play: 'Abspielen',
     pause: 'Pause',
@@ -85,6 +88,9 @@ export const shellMsg = defineMessages(
     paramClamped: 'The link parameter “{key}” was out of range and was set to {value}.',
     paramTooLong: 'The link is too long and was ignored; the defaults apply.',
     conventions: 'Conventions',
+    sessionOnly:
+      'The browser does not accept data (storage full or a private window): progress and settings are kept only until the tab is closed.',
+    exportProgressLink: 'Export progress',
     play: 'Play',
     pause: 'Pause',
     stepForward: 'Step forward',

@@ -37,13 +37,26 @@ export class Storage {
   private readonly store: KeyValueStore | null;
   /** What we keep when the real store refuses (full, disabled): the session still behaves. */
   private readonly memory = new Map<string, string>();
+  private refusedOnce = false;
+  private readonly refusedListeners: (() => void)[] = [];
 
   constructor(store: KeyValueStore | null = defaultStore()) {
     this.store = store;
   }
 
-  /** The stored value under `key` if it validates, else `fallback`. Never throws. */
-  get<T>(key: string, validate: Validate<T>, fallback: T): T {
+  /** True once the store refused a write: what was set since lives only as long as this page. */
+  get refused(): boolean {
+    return this.refusedOnce;
+  }
+
+  /** `listener` runs once, at the first refused write (at once if that has happened). */
+  onRefused(listener: () => void): void {
+    if (this.refusedOnce) listener();
+    else this.refusedListeners.push(listener);
+  }
+
+  /** The parsed JSON under `key` (the session's copy first), unvalidated; undefined when absent or corrupt. */
+  read(key: string): unknown {
     let text: string | null | undefined = this.memory.get(key);
     if (text === undefined) {
       try {
@@ -52,8 +65,12 @@ export class Storage {
         text = null;
       }
     }
-    if (text === null || text === undefined) return fallback;
-    const parsed = safeParse(text);
+    return text === null || text === undefined ? undefined : safeParse(text);
+  }
+
+  /** The stored value under `key` if it validates, else `fallback`. Never throws. */
+  get<T>(key: string, validate: Validate<T>, fallback: T): T {
+    const parsed = this.read(key);
     if (parsed === undefined) return fallback;
     try {
       const v = validate(parsed);
@@ -78,6 +95,10 @@ export class Storage {
       return true;
     } catch {
       this.memory.set(key, text);
+      if (!this.refusedOnce) {
+        this.refusedOnce = true;
+        for (const l of this.refusedListeners.splice(0)) l();
+      }
       return false;
     }
   }

@@ -40,6 +40,23 @@ export const msg = defineMessages(
     resetProgress: 'Fortschritt löschen',
     imported: 'Fortschritt importiert: {n} Aufgabentypen.',
     importFailed: 'Die Datei ist kein gültiger Fortschritt dieser App; nichts wurde geändert.',
+    importEmpty:
+      'Die Datei enthält keinen verwendbaren Eintrag ({n} übersprungen); dein Fortschritt bleibt, wie er ist.',
+    importForeign:
+      'Die Datei stammt von einer anderen Version der App (Version {v}) und kann hier nicht gelesen werden; nichts wurde geändert.',
+    importHolds: 'Die Datei enthält {n} Aufgabentypen: {list}.',
+    importSkipped: '{n} Einträge der Datei sind nicht verwendbar und werden übersprungen.',
+    importLoses: 'Ersetzen würde deinen Fortschritt bei {list} verlieren oder verkleinern.',
+    importAsk:
+      'Zusammenführen übernimmt je Aufgabentyp den Eintrag mit mehr Versuchen; Ersetzen übernimmt nur die Datei.',
+    importMerge: 'Zusammenführen',
+    importReplace: 'Ersetzen',
+    importCancel: 'Abbrechen',
+    importCancelled: 'Import abgebrochen; nichts wurde geändert.',
+    merged: 'Fortschritt zusammengeführt: {n} Aufgabentypen aus der Datei übernommen.',
+    attemptsN: '{n} Versuche',
+    foreignStored:
+      'Der gespeicherte Fortschritt stammt von einer anderen Version der App (Version {v}). Er bleibt unverändert; was du jetzt übst, wird nur bis zum Schließen des Tabs gehalten (exportieren ist möglich).',
     progressCaption: 'Dein Fortschritt (nur in diesem Browser gespeichert)',
     overviewSay: '{n} Aufgabentypen geübt, {strong} sicher, {weak} schwach.',
     // exam and sets
@@ -104,6 +121,22 @@ export const msg = defineMessages(
     resetProgress: 'Delete progress',
     imported: 'Progress imported: {n} exercise types.',
     importFailed: 'The file is not a valid progress file of this app; nothing was changed.',
+    importEmpty: 'The file holds no usable entry ({n} skipped); your progress stays as it is.',
+    importForeign:
+      'The file is from another version of the app (version {v}) and cannot be read here; nothing was changed.',
+    importHolds: 'The file holds {n} exercise types: {list}.',
+    importSkipped: '{n} entries of the file are not usable and are skipped.',
+    importLoses: 'Replacing would lose or reduce your progress in {list}.',
+    importAsk:
+      'Merging takes, per exercise type, the entry with more attempts; replacing takes only the file.',
+    importMerge: 'Merge',
+    importReplace: 'Replace',
+    importCancel: 'Cancel',
+    importCancelled: 'Import cancelled; nothing was changed.',
+    merged: 'Progress merged: {n} exercise types taken from the file.',
+    attemptsN: '{n} attempts',
+    foreignStored:
+      'The stored progress is from another version of the app (version {v}). It stays untouched; what you practise now is kept only until the tab is closed (you can export it).',
     progressCaption: 'Your progress (stored in this browser only)',
     overviewSay: '{n} exercise types practised, {strong} confident, {weak} weak.',
     types: 'Exercise types',
