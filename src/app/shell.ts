@@ -9,6 +9,7 @@ import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscree
 import { formatHash, parseHash, type Location } from './router';
 import { oneOf, storage } from '../services/storage';
 import { onNote, type Note } from '../services/notify';
+import { isChunkFailure } from './update';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -21,6 +22,8 @@ interface Mounted {
 export class Shell {
   private readonly header: HTMLElement;
   private readonly notices: HTMLElement;
+  /** The offer of a new build: it stays across pages (route notices do not). */
+  private readonly updateBar: HTMLElement;
   private readonly main: HTMLElement;
   private readonly announcer: HTMLElement;
   private mounted: Mounted | null = null;
@@ -30,9 +33,10 @@ export class Shell {
   constructor(root: HTMLElement) {
     this.header = h('header', { class: 'app-header' });
     this.notices = h('section', { class: 'notices', 'aria-label': m.t('notices') });
+    this.updateBar = h('div', { class: 'notices update-bar' });
     this.main = h('main', { id: 'content', tabindex: -1 });
     this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
-    replace(root, this.header, this.notices, this.main, this.announcer);
+    replace(root, this.header, this.updateBar, this.notices, this.main, this.announcer);
     this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
     // Under 'auto' the CSS follows the system's scheme by itself; the canvases read their colours once per
     // drawing, so tell them when the system switches (e.g. at dusk, or a lecturer's laptop going dark).
@@ -192,6 +196,18 @@ export class Shell {
     this.notices.append(n);
   }
 
+  /** "A new version is available — reload", once, until taken. */
+  offerReload(reload: () => void = () => location.reload()): void {
+    if (this.updateBar.childElementCount > 0) return;
+    this.updateBar.append(this.reloadOffer(reload));
+  }
+
+  private reloadOffer(reload: () => void): HTMLElement {
+    const btn = h('button', { type: 'button' }, m.t('reload'));
+    btn.addEventListener('click', () => reload());
+    return h('div', { class: 'notice info', role: 'status' }, h('span', {}, m.t('newVersion'), ' '), btn);
+  }
+
   private paramNotice(n: ParamNotice): string {
     switch (n.kind) {
       case 'bad':
@@ -333,7 +349,14 @@ export class Shell {
     try {
       mod = await c.load();
     } catch (e) {
-      if (nav === this.navCount)
+      if (nav !== this.navCount) return;
+      // A chunk that is gone (a new build was deployed under this page) is no error to the user: reload.
+      if (isChunkFailure(e) && navigator.onLine)
+        replace(
+          host,
+          this.reloadOffer(() => location.reload()),
+        );
+      else
         replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: String(e) })));
       return;
     }

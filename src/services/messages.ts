@@ -35,6 +35,10 @@ export const shellMsg = defineMessages(
       'Der Link-Parameter „{key}“ lag außerhalb des erlaubten Bereichs und wurde auf {value} gesetzt.',
     paramTooLong: 'Der Link ist zu lang und wurde ignoriert; es gelten die Standardwerte.',
     conventions: 'Konventionen',
+    newVersion: 'Eine neue Version ist verfügbar.',
+    reload: 'Neu laden',
+    framed: 'Diese App läuft nicht eingebettet in einer anderen Seite.',
+    openAlone: 'In einem eigenen Tab öffnen',
     sessionOnly:
       'Der Browser nimmt keine Daten an (Speicher voll oder privates Fenster): Fortschritt und Einstellungen bleiben nur erhalten, bis der Tab geschlossen wird.',
     exportProgressLink: 'Fortschritt exportieren',
@@ -88,6 +92,10 @@ export const shellMsg = defineMessages(
     paramClamped: 'The link parameter “{key}” was out of range and was set to {value}.',
     paramTooLong: 'The link is too long and was ignored; the defaults apply.',
     conventions: 'Conventions',
+    newVersion: 'A new version is available.',
+    reload: 'Reload',
+    framed: 'This app does not run embedded in another page.',
+    openAlone: 'Open it in a tab of its own',
     sessionOnly:
       'The browser does not accept data (storage full or a private window): progress and settings are kept only until the tab is closed.',
     exportProgressLink: 'Export progress',
