@@ -207,6 +207,12 @@ test.describe('solids', () => {
     await page.getByRole('button', { name: 'From above', exact: true }).click();
     await expect(page).toHaveURL(/c=3366cc/);
     for (const solid of ['cube', 'cone']) {
+      // The link is written at once, the picture (with its mark and its label) on the next frame: wait for
+      // the drawing of this colour from above, or the mark of the previous drawing is read (issue 22, 7).
+      await expect(page.locator(`canvas[data-solid="${solid}"]`)).toHaveAttribute(
+        'aria-label',
+        /turned by −90° and tilted by 85°, the colour #3366cc marked/,
+      );
       const { px, visible } = await markPixel(page, solid);
       expect(visible).toBe(true);
       // Pixel-centre sampling moves the surface point by under a pixel: allow a few units per channel.

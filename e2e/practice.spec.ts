@@ -11,6 +11,8 @@ test('a wrong answer is marked and the first wrong step is named; a right one sc
 }) => {
   // Bresenham, first octant: the line in the question is known, so the right pixels can be computed here.
   await page.goto('/#/practice/exercise?type=bresenham-d&level=1&seed=17');
+  // innerText reads once (no retry): wait until the widget has mounted this exercise.
+  await expect(page.locator('.widget[data-ready="true"] .question')).toContainText('after');
   const question = await page.locator('.question').innerText();
   const m = /from \((-?\d+), (-?\d+)\) to \((-?\d+), (-?\d+)\)/.exec(question);
   const k = Number(/after (\d+) step/.exec(question)?.[1]);
@@ -60,6 +62,7 @@ test('the same number gives the same exercise; "next" gives another and updates 
   context,
 }) => {
   await page.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=42');
+  await expect(page.locator('.widget[data-ready="true"] .question')).not.toBeEmpty();
   const q1 = await page.locator('.question').innerText();
   const other = await context.newPage();
   await other.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=42');
@@ -163,4 +166,38 @@ test('"which shading?" shows a rendered picture and marks the choice', async ({ 
   await page.getByLabel('Method').selectOption({ index: 1 });
   await page.getByRole('button', { name: 'Check' }).click();
   await expect(page.locator('.result')).toContainText(/Result: (0|100) % right\./);
+});
+
+test('importing over stored progress shows what the file holds and asks; merging keeps both', async ({
+  page,
+}) => {
+  await page.goto('/#/practice/overview');
+  const rec = (n: number) => ({ attempts: n, correct: n, last: 1, bestLevel: 1 });
+  await page.evaluate(
+    (stored) => localStorage.setItem('cgc:progress', stored),
+    JSON.stringify({ version: 1, skills: { 'colour-cmy-cmyk': rec(3), 'viewing-ndc': rec(2) } }),
+  );
+  await page.reload();
+  const input = page.getByLabel('Import progress (JSON file)');
+  const file = (skills: object) => ({
+    name: 'p.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ version: 1, skills })),
+  });
+  // No usable entry: nothing changes and it says so.
+  await input.setInputFiles(file({ nope: rec(1) }));
+  await expect(page.getByText('The file holds no usable entry (1 skipped)')).toBeVisible();
+  await expect(page.locator('tr[data-skill="viewing-ndc"] td').first()).toHaveText('2');
+  // One type over two: it asks, names what replacing loses, and merging keeps all three.
+  await input.setInputFiles(file({ 'bresenham-pixels': rec(4) }));
+  await expect(page.getByText(/The file holds 1 exercise types: .*\(4 attempts\)/)).toBeVisible();
+  await expect(page.getByText(/Replacing would lose or reduce your progress in/)).toBeVisible();
+  await page.getByRole('button', { name: 'Merge' }).click();
+  await expect(page.getByText('Progress merged: 1 exercise types taken from the file.')).toBeVisible();
+  for (const [id, n] of [
+    ['colour-cmy-cmyk', '3'],
+    ['viewing-ndc', '2'],
+    ['bresenham-pixels', '4'],
+  ])
+    await expect(page.locator(`tr[data-skill="${id}"] td`).first()).toHaveText(n);
 });
