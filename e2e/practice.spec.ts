@@ -198,6 +198,6 @@ test('importing over stored progress shows what the file holds and asks; merging
     ['colour-cmy-cmyk', '3'],
     ['viewing-ndc', '2'],
     ['bresenham-pixels', '4'],
-  ])
+  ] as const)
     await expect(page.locator(`tr[data-skill="${id}"] td`).first()).toHaveText(n);
 });

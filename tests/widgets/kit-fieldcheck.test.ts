@@ -1,17 +1,23 @@
 // Typed values in every number control of every widget: read as the link reads them, never a value the link refuses.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { widgets as raster } from '../../src/chapters/raster';
-import { widgets as colour } from '../../src/chapters/colour';
-import { widgets as transform } from '../../src/chapters/transform';
-import { widgets as viewing } from '../../src/chapters/viewing';
-import { widgets as shading } from '../../src/chapters/shading';
-import { widgets as raytrace } from '../../src/chapters/raytrace';
-import { widgets as practice } from '../../src/chapters/practice';
 import { checkCell, checkTyped, rangeSpec } from '../../src/widgets/kit/fieldcheck';
 import { decodeParams, defaults, encodeParams, int, num, type Spec } from '../../src/services/params';
 
-const chapters = { raster, colour, transform, viewing, shading, raytrace, practice };
+import type { WidgetDef } from '../../src/widgets/types';
+
+// Every chapter module (a new chapter is in the test without editing it), as the shell loads them.
+const modules = import.meta.glob<{ widgets: Readonly<Record<string, WidgetDef>> }>(
+  '../../src/chapters/*.ts',
+  {
+    eager: true,
+  },
+);
+const chapters = Object.fromEntries(
+  Object.entries(modules)
+    .filter(([path]) => !path.endsWith('/catalog.ts'))
+    .map(([path, m]) => [/([^/]+)\.ts$/.exec(path)?.[1] ?? path, m.widgets]),
+);
 
 /** Every int and number parameter of every widget, named by its route and key. */
 const fields: [string, string, Spec<number>, Parameters<typeof encodeParams>[0]][] = [];
@@ -55,6 +61,7 @@ function messageOf(r: ReturnType<typeof checkTyped>): string {
 
 describe('typed values in the number fields', () => {
   it('covers the widgets of every chapter', () => {
+    expect(Object.keys(chapters).length).toBeGreaterThanOrEqual(8);
     expect(new Set(fields.map((f) => f[0].split('/')[0]))).toEqual(new Set(Object.keys(chapters)));
     expect(fields.filter((f) => f[2].kind === 'int').length).toBeGreaterThan(10);
   });
