@@ -97,6 +97,9 @@ export function canvasScale(dpr: number, cssW: number, sizing: Sizing = {}): num
   return Math.max(0.25, Math.min(d, sizing.maxScale ?? 4, byWidth));
 }
 
+/** A software-rendered frame (the 3D views): a frame costs its pixels, so the scale stops at 2 and 1600 px. */
+export const SOFTWARE_FRAME: Sizing = { maxScale: 2, maxWidth: 1600 };
+
 /** The backing store's size in device pixels for a CSS size and a scale (at least 1 × 1). */
 export function backingSize(cssW: number, cssH: number, scale: number): [width: number, height: number] {
   return [Math.max(1, Math.round(cssW * scale)), Math.max(1, Math.round(cssH * scale))];
@@ -295,6 +298,15 @@ export function savePngButton(canvas: HTMLCanvasElement, filename: () => string)
 // ---------------------------------------------------------------------------------------------------------------
 // Handles.
 
+/** Captures a pointer; one that is already gone (or a synthetic event's) cannot be, and that is harmless. */
+function capture(el: Element, pointerId: number): void {
+  try {
+    el.setPointerCapture?.(pointerId);
+  } catch {
+    // InvalidPointerId: nothing to capture.
+  }
+}
+
 interface ButtonInput {
   /** An arrow (or Page) key: the key, and whether Shift was held. Returns whether it used the key. */
   onKey: (key: string, shift: boolean) => boolean;
@@ -315,7 +327,7 @@ function wireHandle(b: HTMLButtonElement, input: ButtonInput): void {
   let pointer: number | null = null;
   b.addEventListener('pointerdown', (e) => {
     pointer = e.pointerId;
-    b.setPointerCapture?.(e.pointerId);
+    capture(b, e.pointerId);
     b.focus();
     e.preventDefault();
   });
@@ -368,7 +380,7 @@ export interface SurfaceOptions {
   /** The PNG's file name; false: no save button (a figure that is a copy of another). */
   png?: (() => string) | false;
   /** A figure position -> CSS px over the canvas, or null to hide the handle (behind a camera). */
-  toCss: (pos: readonly number[]) => readonly [number, number] | null;
+  toCss: (pos: readonly number[]) => readonly number[] | null;
   /** A drag's pointer (CSS px relative to the canvas) -> the handle's new figure position, or null. */
   fromCss: (px: number, py: number, handle: SurfaceHandle) => number[] | null;
   /** Snaps, clamps or rounds a proposed position. */
@@ -512,8 +524,8 @@ export class FigureSurface {
       const at = this.opts.toCss(hd.pos);
       b.hidden = at === null;
       if (at === null) continue;
-      b.style.left = `${at[0]}px`;
-      b.style.top = `${at[1]}px`;
+      b.style.left = `${at[0] ?? 0}px`;
+      b.style.top = `${at[1] ?? 0}px`;
     }
   }
 
@@ -580,8 +592,8 @@ export class FigureSurface {
     };
     c.addEventListener('pointerdown', (e) => {
       e.preventDefault();
-      c.setPointerCapture?.(e.pointerId);
       if (e.pointerType === 'touch') this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      capture(c, e.pointerId);
       if (onZoom !== undefined && this.touches.size === 2) {
         // A second finger: pinch instead of dragging.
         if (this.dragPointer !== null) onCanvasDrag?.('up', ...local(e), e);

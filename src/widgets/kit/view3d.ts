@@ -4,10 +4,18 @@ import { lookAt, perspective } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { projectPoint, projectSegment, type Camera } from '../../render/pipeline';
 import { present } from '../../render/present';
-import { h } from './dom';
+import {
+  FigureSurface,
+  inkOf,
+  round2,
+  SOFTWARE_FRAME,
+  SPACE_KEYS,
+  type Ink,
+  type Palette,
+} from '../../render/surface';
 
+export type { Ink } from '../../render/surface';
 export type V3 = [number, number, number];
-export type Ink = 'fg' | 'muted' | 'accent' | 'accent2' | 'good' | 'u' | 'v' | 'w';
 
 export interface Handle3 {
   id: string;
@@ -24,35 +32,8 @@ export interface Overlay {
   dot(p: ReadonlyVec3, ink: Ink, r?: number): void;
 }
 
-function cssVar(name: string, fallback: string): string {
-  const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  return v === '' ? fallback : v;
-}
-
-export function inkColor(ink: Ink): string {
-  switch (ink) {
-    case 'fg':
-      return cssVar('--fg', '#111111');
-    case 'muted':
-      return cssVar('--fg-muted', '#3f3f46');
-    case 'accent':
-      return cssVar('--accent', '#0b57d0');
-    case 'accent2':
-      return cssVar('--accent-2', '#b3261e');
-    case 'good':
-      return cssVar('--good', '#146c2e');
-    case 'u':
-      return cssVar('--axis-u', '#c62828');
-    case 'v':
-      return cssVar('--axis-v', '#2e7d32');
-    case 'w':
-      return cssVar('--axis-w', '#1565c0');
-  }
-}
-
-/** The background colour of the 3D views as the framebuffer's packed value. */
-export function backgroundPacked(): number {
-  const raw = cssVar('--bg-2', '#f3f4f6');
+/** A CSS colour (#rgb or #rrggbb) as the framebuffer's packed value (the views' background). */
+function packedCss(raw: string): number {
   // The minifier shortens #111111 to #111: expand the three-digit form first.
   const s = /^#[0-9a-f]{3}$/i.test(raw) ? `#${[...raw.slice(1)].map((c) => c + c).join('')}` : raw;
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(s);
@@ -62,12 +43,6 @@ export function backgroundPacked(): number {
     parseInt(m[2] ?? '0', 16) / 255,
     parseInt(m[3] ?? '0', 16) / 255,
   );
-}
-
-/** Device pixels per CSS pixel for a canvas this wide: the screen's ratio, capped so a frame stays cheap. */
-export function backingScale(cssW: number): number {
-  const dpr = typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1;
-  return Math.max(0.25, Math.min(dpr, 2, 1600 / cssW));
 }
 
 export interface View3DOptions {
@@ -81,6 +56,8 @@ export interface View3DOptions {
   dist?: number;
   center?: V3;
   aspect?: number;
+  /** The file name for "Save as PNG". */
+  png?: () => string;
 }
 
 /**
@@ -92,33 +69,21 @@ export interface View3DOptions {
 export class View3D {
   readonly el: HTMLElement;
   readonly canvas: HTMLCanvasElement;
+  private readonly surface: FigureSurface;
   private fb: Framebuffer | null = null;
   private yaw: number;
   private pitch: number;
   private dist: number;
   private readonly center: V3;
   private readonly aspect: number;
-  private handles: Handle3[] = [];
-  private readonly layer: HTMLElement;
-  private buttons = new Map<string, HTMLButtonElement>();
   private fixedCamera: Camera | null = null;
+  /** The camera of the last frame (where the handles are placed). */
+  private cam: Camera | null = null;
   private cssW = 320;
   private cssH = 240;
-  private drag: {
-    id: string | null;
-    x: number;
-    y: number;
-    yaw: number;
-    pitch: number;
-    pointer: number;
-  } | null = null;
-  /** Touch points on the canvas, for the two-finger pinch (zoom). */
-  private readonly touches = new Map<number, { x: number; y: number }>();
-  private pinch: { span: number; dist: number } | null = null;
+  private orbit: { x: number; y: number; yaw: number; pitch: number } | null = null;
   /** The start distance: zoom stays within a quarter and four times it. */
   private readonly dist0: number;
-  private readonly ro: ResizeObserver | null;
-  private readonly onTheme = (): void => this.redraw();
   draw: (fb: Framebuffer, camera: Camera, overlay: Overlay) => void = () => {};
   onHandleMove: (id: string, pos: V3) => void = () => {};
 
@@ -129,40 +94,27 @@ export class View3D {
     this.dist0 = this.dist;
     this.center = opts.center ?? [0, 0, 0];
     this.aspect = opts.aspect ?? 4 / 3;
-    this.canvas = h('canvas', {
-      role: 'img',
-      'aria-label': opts.label,
-      tabindex: opts.fixed === true ? undefined : 0,
+    const orbiting = opts.fixed !== true;
+    this.surface = new FigureSurface({
+      label: opts.label,
+      className: 'view3d',
+      handleClass: 'handle3',
+      keyStep: 0.1,
+      bigStep: 10,
+      keys: SPACE_KEYS,
+      png: opts.png ?? (() => 'view-3d.png'),
+      toCss: (p) => (this.cam === null ? null : projectPoint(this.cam, p, this.cssW, this.cssH)),
+      fromCss: (px, py, hd) => this.unproject(px, py, hd.pos),
+      constrain: (p) => p.map(round2),
+      onHandleMove: (id, p) => this.onHandleMove(id, [p[0] ?? 0, p[1] ?? 0, p[2] ?? 0]),
+      redraw: () => this.redraw(),
+      // Dragging the background orbits; arrow keys on the canvas orbit too.
+      onCanvasDrag: orbiting ? (phase, px, py) => this.orbitDrag(phase, px, py) : undefined,
+      onCanvasKey: orbiting ? (e) => this.orbitKey(e) : undefined,
+      onZoom: orbiting ? (f) => this.zoomBy(1 / f) : undefined,
     });
-    this.layer = h('div', { class: 'view3d-handles' });
-    this.el = h('div', { class: 'view3d' }, this.canvas, this.layer);
-    if (opts.fixed !== true) {
-      this.canvas.addEventListener('pointerdown', (e) => this.down(e, null));
-      this.canvas.addEventListener('keydown', (e) => this.orbitKey(e));
-      // Ctrl + wheel (a trackpad's pinch arrives so too) zooms; a plain wheel keeps scrolling the page.
-      this.canvas.addEventListener(
-        'wheel',
-        (e) => {
-          if (!e.ctrlKey && !e.metaKey) return;
-          e.preventDefault();
-          this.zoomBy(Math.exp(e.deltaY * 0.002));
-        },
-        { passive: false },
-      );
-    }
-    this.canvas.addEventListener('pointermove', (e) => this.move(e));
-    this.canvas.addEventListener('pointerup', (e) => this.up(e));
-    this.canvas.addEventListener('pointercancel', (e) => this.up(e));
-    window.addEventListener('cgc-theme', this.onTheme);
-    // Redraw only when the width changed: the canvas keeps its aspect through CSS (width 100%, height auto),
-    // so a redraw never changes the layout and cannot feed back into the observer.
-    this.ro =
-      typeof ResizeObserver === 'function'
-        ? new ResizeObserver(() => {
-            if (Math.abs((this.el.clientWidth || 0) - this.cssW) > 0.5) this.redraw();
-          })
-        : null;
-    this.ro?.observe(this.el);
+    this.el = this.surface.el;
+    this.canvas = this.surface.canvas;
   }
 
   setCamera(c: Camera | null): void {
@@ -188,70 +140,40 @@ export class View3D {
   }
 
   setHandles(hs: Handle3[]): void {
-    this.handles = hs;
-    const keep = new Set(hs.map((x) => x.id));
-    for (const [id, b] of this.buttons) {
-      if (!keep.has(id)) {
-        b.remove();
-        this.buttons.delete(id);
-      }
-    }
-    for (const hd of hs) {
-      let b = this.buttons.get(hd.id);
-      if (b === undefined) {
-        b = h('button', {
-          type: 'button',
-          class: `handle3 ink-${hd.ink}`,
-          'data-handle': hd.id,
-          title: this.opts.handleHelp,
-        });
-        const id = hd.id;
-        b.addEventListener('pointerdown', (e) => this.down(e, id));
-        b.addEventListener('pointermove', (e) => this.move(e));
-        b.addEventListener('pointerup', () => (this.drag = null));
-        b.addEventListener('keydown', (e) => this.handleKey(e, id));
-        this.buttons.set(hd.id, b);
-        this.layer.append(b);
-      }
-      b.setAttribute('aria-label', `${hd.label}. ${this.opts.handleHelp}`);
-    }
+    const help = this.opts.handleHelp;
+    this.surface.setHandles(
+      hs.map((hd) => ({
+        id: hd.id,
+        pos: hd.pos,
+        label: `${hd.label}. ${help}`,
+        title: help,
+        className: `ink-${hd.ink}`,
+      })),
+    );
   }
 
-  private handleKey(e: KeyboardEvent, id: string): void {
-    const hd = this.handles.find((x) => x.id === id);
-    if (hd === undefined) return;
-    const s = e.shiftKey ? 1 : 0.1;
-    const p: V3 = [...hd.pos];
-    if (e.key === 'ArrowLeft') p[0] -= s;
-    else if (e.key === 'ArrowRight') p[0] += s;
-    else if (e.key === 'ArrowUp') p[2] -= s;
-    else if (e.key === 'ArrowDown') p[2] += s;
-    else if (e.key === 'PageUp') p[1] += s;
-    else if (e.key === 'PageDown') p[1] -= s;
-    else return;
-    e.preventDefault();
-    e.stopPropagation();
-    this.onHandleMove(id, p.map((v) => Math.round(v * 100) / 100) as V3);
-  }
-
-  private orbitKey(e: KeyboardEvent): void {
+  private orbitKey(e: KeyboardEvent): boolean {
     const s = e.shiftKey ? 0.3 : 0.08;
     if (e.key === 'ArrowLeft') this.yaw -= s;
     else if (e.key === 'ArrowRight') this.yaw += s;
     else if (e.key === 'ArrowUp') this.pitch = Math.min(1.5, this.pitch + s);
     else if (e.key === 'ArrowDown') this.pitch = Math.max(-1.5, this.pitch - s);
-    else if (e.key === '+' || e.key === '=') return this.keyZoom(e, 1 / 1.15);
-    else if (e.key === '-' || e.key === '_') return this.keyZoom(e, 1.15);
-    else return;
-    e.preventDefault();
-    e.stopPropagation();
+    else return false;
     this.redraw();
+    return true;
   }
 
-  private keyZoom(e: KeyboardEvent, factor: number): void {
-    e.preventDefault();
-    e.stopPropagation();
-    this.zoomBy(factor);
+  private orbitDrag(phase: 'down' | 'move' | 'up', px: number, py: number): void {
+    if (phase === 'down') this.orbit = { x: px, y: py, yaw: this.yaw, pitch: this.pitch };
+    const o = this.orbit;
+    if (o === null) return;
+    if (phase === 'up') {
+      this.orbit = null;
+      return;
+    }
+    this.yaw = o.yaw - (px - o.x) * 0.01;
+    this.pitch = Math.max(-1.5, Math.min(1.5, o.pitch + (py - o.y) * 0.01));
+    if (phase === 'move') this.redraw();
   }
 
   /** Moves the orbit camera nearer (factor < 1) or farther, within a quarter and four times the start. */
@@ -273,62 +195,8 @@ export class View3D {
     return this.dist;
   }
 
-  private down(e: PointerEvent, id: string | null): void {
-    e.preventDefault();
-    if (id === null && e.pointerType === 'touch') {
-      this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
-      if (this.touches.size === 2) {
-        // A second finger: pinch instead of orbit.
-        this.drag = null;
-        this.pinch = { span: this.span(), dist: this.dist };
-        (e.currentTarget as Element).setPointerCapture?.(e.pointerId);
-        return;
-      }
-    }
-    (e.currentTarget as Element).setPointerCapture?.(e.pointerId);
-    this.drag = { id, x: e.clientX, y: e.clientY, yaw: this.yaw, pitch: this.pitch, pointer: e.pointerId };
-  }
-
-  private span(): number {
-    const [a, b] = [...this.touches.values()];
-    return a === undefined || b === undefined ? 0 : Math.hypot(a.x - b.x, a.y - b.y);
-  }
-
-  private up(e: PointerEvent): void {
-    this.drag = null;
-    this.touches.delete(e.pointerId);
-    if (this.touches.size < 2) this.pinch = null;
-  }
-
-  private move(e: PointerEvent): void {
-    const t = this.touches.get(e.pointerId);
-    if (t !== undefined) {
-      t.x = e.clientX;
-      t.y = e.clientY;
-      const p = this.pinch;
-      if (p !== null) {
-        const span = this.span();
-        if (span > 0 && p.span > 0) this.setDistance((p.dist * p.span) / span);
-        return;
-      }
-    }
-    const d = this.drag;
-    if (d === null || d.pointer !== e.pointerId) return;
-    if (d.id === null) {
-      this.yaw = d.yaw - (e.clientX - d.x) * 0.01;
-      this.pitch = Math.max(-1.5, Math.min(1.5, d.pitch + (e.clientY - d.y) * 0.01));
-      this.redraw();
-      return;
-    }
-    const hd = this.handles.find((x) => x.id === d.id);
-    if (hd === undefined) return;
-    const r = this.canvas.getBoundingClientRect();
-    const p = this.unproject(e.clientX - r.left, e.clientY - r.top, hd.pos);
-    if (p !== null) this.onHandleMove(hd.id, p.map((v) => Math.round(v * 100) / 100) as V3);
-  }
-
   /** The point under CSS pixel (sx, sy) on the plane through `through` that faces the orbit camera. */
-  private unproject(sx: number, sy: number, through: V3): V3 | null {
+  private unproject(sx: number, sy: number, through: readonly number[]): number[] | null {
     const cp = Math.cos(this.pitch);
     const eye: V3 = [
       this.center[0] + this.dist * cp * Math.sin(this.yaw),
@@ -344,22 +212,24 @@ export class View3D {
     const den = d.reduce((acc, dk, k) => acc + dk * (w[k] ?? 0), 0);
     if (Math.abs(den) < 1e-9) return null;
     const s = [0, 1, 2].reduce((acc, k) => acc + ((through[k] ?? 0) - (eye[k] ?? 0)) * (w[k] ?? 0), 0) / den;
-    return [0, 1, 2].map((k) => (eye[k] ?? 0) + s * (d[k] ?? 0)) as V3;
+    return [0, 1, 2].map((k) => (eye[k] ?? 0) + s * (d[k] ?? 0));
   }
 
   redraw(): void {
-    this.cssW = Math.max(120, this.el.clientWidth || 480);
+    this.cssW = Math.max(120, this.surface.width(480));
     this.cssH = this.cssW / this.aspect;
-    const dpr = backingScale(this.cssW);
-    const W = Math.max(1, Math.round(this.cssW * dpr));
-    const H = Math.max(1, Math.round(this.cssH * dpr));
-    if (this.canvas.width !== W) this.canvas.width = W;
-    if (this.canvas.height !== H) this.canvas.height = H;
+    // The canvas keeps its aspect through CSS (width 100%, height auto); a software frame caps the scale.
+    const f = this.surface.frame(this.cssW, this.cssH, { ...SOFTWARE_FRAME, style: 'none' });
+    const W = this.canvas.width;
+    const H = this.canvas.height;
     if (this.fb === null || this.fb.width !== W || this.fb.height !== H) this.fb = new Framebuffer(W, H);
     const fb = this.fb;
-    fb.clear(backgroundPacked());
+    const pal: Palette | null = f?.palette ?? null;
+    fb.clear(packedCss(pal?.bg2 ?? '#f3f4f6'));
+    const colour = (i: Ink): string => (pal === null ? '#000' : inkOf(pal, i));
     const cam = this.camera();
-    const ctx = this.canvas.getContext('2d');
+    const ctx = f?.ctx ?? null;
+    this.cam = cam;
     const overlayCalls: Array<(c: CanvasRenderingContext2D) => void> = [];
     const seg = (a: ReadonlyVec3, b: ReadonlyVec3) => projectSegment(cam, a, b, this.cssW, this.cssH);
     const pt = (p: ReadonlyVec3) => projectPoint(cam, p, this.cssW, this.cssH);
@@ -368,7 +238,7 @@ export class View3D {
         const s = seg(a, b);
         if (s === null) return;
         overlayCalls.push((c) => {
-          c.strokeStyle = inkColor(ink);
+          c.strokeStyle = colour(ink);
           c.lineWidth = width;
           c.setLineDash(dashed ? [5, 4] : []);
           c.beginPath();
@@ -381,7 +251,7 @@ export class View3D {
         const s = seg(from, to);
         if (s === null) return;
         overlayCalls.push((c) => {
-          const col = inkColor(ink);
+          const col = colour(ink);
           c.strokeStyle = col;
           c.fillStyle = col;
           c.lineWidth = 2.5;
@@ -407,7 +277,7 @@ export class View3D {
         const s = pt(p);
         if (s === null) return;
         overlayCalls.push((c) => {
-          c.fillStyle = inkColor(ink);
+          c.fillStyle = colour(ink);
           c.font = '13px system-ui, sans-serif';
           c.fillText(text, s[0] + 6, s[1] - 6);
         });
@@ -416,7 +286,7 @@ export class View3D {
         const s = pt(p);
         if (s === null) return;
         overlayCalls.push((c) => {
-          c.fillStyle = inkColor(ink);
+          c.fillStyle = colour(ink);
           c.beginPath();
           c.arc(s[0] + 0.5, s[1] + 0.5, r, 0, 2 * Math.PI);
           c.fill();
@@ -426,24 +296,11 @@ export class View3D {
     this.draw(fb, cam, overlay);
     if (ctx === null) return;
     present(ctx, fb);
-    ctx.save();
-    ctx.scale(W / this.cssW, H / this.cssH);
-    for (const f of overlayCalls) f(ctx);
-    ctx.restore();
-    for (const hd of this.handles) {
-      const b = this.buttons.get(hd.id);
-      const s = pt(hd.pos);
-      if (b === undefined) continue;
-      b.hidden = s === null;
-      if (s !== null) {
-        b.style.left = `${s[0]}px`;
-        b.style.top = `${s[1]}px`;
-      }
-    }
+    for (const fn of overlayCalls) fn(ctx);
+    this.surface.placeHandles();
   }
 
   destroy(): void {
-    window.removeEventListener('cgc-theme', this.onTheme);
-    this.ro?.disconnect();
+    this.surface.destroy();
   }
 }

@@ -12,7 +12,6 @@ import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
 import { OpStackList, type StackFocus } from '../kit/opstack';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { StepTween } from '../kit/steptween';
 import { View3D, type Overlay, type V3 } from '../kit/view3d';
@@ -216,7 +215,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('stepPanel'));
-  const view = new View3D({ label: msg.t('canvasLabel'), handleHelp: '', ...CAMERA });
+  const view = new View3D({
+    label: msg.t('canvasLabel'),
+    handleHelp: '',
+    png: () => 'composition-3d.png',
+    ...CAMERA,
+  });
   view.draw = drawScene;
   const stepper = new Stepper(1, () => refreshStep());
   const tween = new StepTween(() => view.redraw());
@@ -299,11 +303,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         stepper.el,
         controls.el,
         readNote,
-        h(
-          'div',
-          { class: 'button-row' },
-          savePngButton(view.canvas, () => 'composition-3d.png'),
-        ),
         h(
           'section',
           { class: 'panel', 'aria-label': msg.t('stepPanel') },

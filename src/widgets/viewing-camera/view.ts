@@ -6,7 +6,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { View3D, type V3 } from '../kit/view3d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -22,6 +21,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('worldLabel'));
   const world = new View3D({
+    png: () => 'camera-world.png',
     label: msg.t('worldLabel'),
     handleHelp: msg.t('handleHelp'),
     dist: 13,
@@ -29,7 +29,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     pitch: 0.55,
     center: [1.5, 0.5, 2],
   });
-  const image = new View3D({ label: msg.t('imageLabel'), handleHelp: '', fixed: true });
+  const image = new View3D({
+    label: msg.t('imageLabel'),
+    handleHelp: '',
+    fixed: true,
+    png: () => 'camera-image.png',
+  });
   const basisEl = h('dl', { class: 'facts' });
   const matrix = new Formula('', true, msg.t('matrix'));
   const vectors = new Formula('', true, msg.t('basis'));
@@ -51,12 +56,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         { class: 'widget-figure' },
         h('figure', { class: 'view3d-figure' }, world.el, h('figcaption', {}, msg.t('world'))),
         h('figure', { class: 'view3d-figure' }, image.el, h('figcaption', {}, msg.t('image'))),
-        h(
-          'div',
-          { class: 'button-row' },
-          resetBtn,
-          savePngButton(image.canvas, () => 'camera-image.png'),
-        ),
+        h('div', { class: 'button-row' }, resetBtn),
         h('p', { class: 'hint' }, msg.t('handleHelp')),
       ),
       h(

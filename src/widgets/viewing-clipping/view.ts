@@ -20,7 +20,7 @@ import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import { fromClip, moveHandle, params, trace, WINDOW, type Mode, type Params, type Trace } from './model';
-import { Plot2D } from './plot2d';
+import { Plot2D } from '../kit/plot2d';
 
 type Key = Parameters<typeof msg.t>[0];
 const pt = (p: readonly number[]): string => `(${p.map((v) => fmt(v, 2)).join(', ')})`;
