@@ -35,6 +35,37 @@ test.describe('every route', () => {
       expect(await axeViolations(page)).toEqual([]);
     });
   }
+
+  for (const route of ROUTES.filter((r) => r.split('/').length === 3)) {
+    test(`${route}: every figure has Save as PNG, and a handle moves by keyboard`, async ({ page }) => {
+      await page.goto(`/${route}`);
+      await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
+      // A figure: a picture canvas of figure size (swatches, strips and the octant compass are smaller; an
+      // exercise's picture belongs to its worksheet).
+      const figures = await page
+        .locator('.widget canvas[role="img"]:not(.exercise-figure):visible')
+        .evaluateAll(
+          (cs) => cs.filter((c) => c.clientWidth >= 160 && c.getBoundingClientRect().height >= 140).length,
+        );
+      const saves = page.getByRole('button', { name: /PNG/ });
+      expect(await saves.count()).toBeGreaterThanOrEqual(figures);
+      // Each figure surface has its own button.
+      for (const s of await page.locator('.widget .figure-surface:visible').all())
+        await expect(s.getByRole('button', { name: /PNG/ })).toHaveCount(1);
+      const handle = page.locator('.widget button[data-handle]:visible').first();
+      if ((await handle.count()) === 0) return;
+      const where = (): Promise<string> =>
+        handle.evaluate((b) => `${b.style.left} ${b.style.top} ${b.getAttribute('aria-label') ?? ''}`);
+      const before = await where();
+      await handle.focus();
+      await handle.press('ArrowRight');
+      // A handle at its right limit moves back instead.
+      if ((await where()) === before) await handle.press('ArrowLeft');
+      if ((await where()) === before) await handle.press('ArrowLeft');
+      await expect.poll(where).not.toBe(before);
+      await expect(handle).toBeFocused();
+    });
+  }
 });
 
 test('the page is cross-origin isolated and carries a strict CSP', async ({ page }) => {

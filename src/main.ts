@@ -1,4 +1,6 @@
 // Entry point: styles and the shell.
+import './styles/palette.css';
+import './styles/base.css';
 import './styles.css';
 import { Shell } from './app/shell';
 

@@ -154,7 +154,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'colour-figure-grid' },
-          h('figure', {}, disc, h('figcaption', {}, msg.t('discTitle'))),
+          h(
+            'figure',
+            {},
+            disc,
+            h('figcaption', {}, msg.t('discTitle')),
+            savePngButton(disc, () => 'hue-disc-paths.png'),
+          ),
           h('figure', {}, cube, h('figcaption', {}, msg.t('cubeTitle'))),
         ),
         h('p', { class: 'hint' }, msg.t('legend')),

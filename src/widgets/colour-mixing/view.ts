@@ -111,7 +111,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'colour-figure-grid' },
-          h('figure', {}, canvases.additive, h('figcaption', {}, msg.t('additive'))),
+          h(
+            'figure',
+            {},
+            canvases.additive,
+            h('figcaption', {}, msg.t('additive')),
+            savePngButton(canvases.additive, () => 'additive-mixing.png'),
+          ),
           h('figure', {}, canvases.subtractive, h('figcaption', {}, msg.t('subtractive'))),
         ),
         under,

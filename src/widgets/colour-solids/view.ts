@@ -109,6 +109,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'button-row' },
+          savePngButton(cubeCv, () => `rgb-cube-${toHex(p.c).slice(1)}.png`),
           savePngButton(coneCv, () => `hsv-cone-${toHex(p.c).slice(1)}.png`),
         ),
       ),

@@ -2,6 +2,7 @@
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { h } from './dom';
+import { savePngButton } from './savepng';
 import { svg } from './svg';
 
 export class SphereFigure {
@@ -14,7 +15,7 @@ export class SphereFigure {
   readonly fb: Framebuffer;
   private readonly caption: HTMLElement;
 
-  constructor(size: number, label: string, caption: string, className = '') {
+  constructor(size: number, label: string, caption: string, className = '', png = 'shading.png') {
     this.fb = new Framebuffer(size, size);
     this.canvas = h('canvas', {
       width: size,
@@ -27,7 +28,17 @@ export class SphereFigure {
     this.stage = h('div', { class: 'sf-stage' }, this.canvas);
     this.stage.append(this.overlay);
     this.caption = h('figcaption', {}, caption);
-    this.el = h('figure', { class: `sf-figure ${className}`.trim() }, this.stage, this.caption);
+    this.el = h(
+      'figure',
+      { class: `sf-figure ${className}`.trim() },
+      this.stage,
+      this.caption,
+      h(
+        'div',
+        { class: 'figure-tools' },
+        savePngButton(this.canvas, () => png),
+      ),
+    );
   }
 
   /** Copies the framebuffer into the canvas. */

@@ -4,6 +4,7 @@ import { lookAt, perspective } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { projectPoint, projectSegment, type Camera } from '../../render/pipeline';
 import { present } from '../../render/present';
+import { parseColor } from '../../render/scene2d';
 import {
   FigureSurface,
   inkOf,
@@ -32,17 +33,12 @@ export interface Overlay {
   dot(p: ReadonlyVec3, ink: Ink, r?: number): void;
 }
 
-/** A CSS colour (#rgb or #rrggbb) as the framebuffer's packed value (the views' background). */
+const FALLBACK_BG = { r: 0.95, g: 0.95, b: 0.96, a: 1 };
+
+/** A CSS colour (hex or rgb(), as the palette resolves) as the framebuffer's packed value (the background). */
 function packedCss(raw: string): number {
-  // The minifier shortens #111111 to #111: expand the three-digit form first.
-  const s = /^#[0-9a-f]{3}$/i.test(raw) ? `#${[...raw.slice(1)].map((c) => c + c).join('')}` : raw;
-  const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(s);
-  if (m === null) return packColor(0.95, 0.95, 0.96);
-  return packColor(
-    parseInt(m[1] ?? '0', 16) / 255,
-    parseInt(m[2] ?? '0', 16) / 255,
-    parseInt(m[3] ?? '0', 16) / 255,
-  );
+  const c = parseColor(raw, FALLBACK_BG);
+  return packColor(c.r, c.g, c.b);
 }
 
 export interface View3DOptions {

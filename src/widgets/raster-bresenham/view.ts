@@ -3,6 +3,7 @@ import { bresenhamPseudoCode, type LineStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
+import { fitCanvas } from '../../render/surface';
 import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
@@ -40,11 +41,7 @@ export function choiceLabel(t: LineTrace, s: LineStep): string {
 /** The eight octants around a point, the current one filled, with the line's direction as an arrow (y up). */
 function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: number): void {
   const size = 132;
-  const dpr = window.devicePixelRatio || 1;
-  c.width = Math.round(size * dpr);
-  c.height = Math.round(size * dpr);
-  c.style.width = `${size}px`;
-  c.style.height = `${size}px`;
+  const dpr = fitCanvas(c, size, size).scale;
   const g = c.getContext('2d');
   if (g === null) return;
   const css = getComputedStyle(c);

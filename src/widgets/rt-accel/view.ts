@@ -8,6 +8,8 @@ import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
+import { fitCanvas } from '../../render/surface';
+import { savePngButton } from '../kit/savepng';
 import { cssColour } from '../kit/plane2d';
 import { DataTable } from '../kit/table';
 import { TracerPool, type RenderResult } from '../kit/rtpool';
@@ -104,7 +106,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         canvas,
         status,
         boxInfo,
-        h('div', { class: 'button-row' }, compareBtn),
+        h(
+          'div',
+          { class: 'button-row' },
+          compareBtn,
+          savePngButton(canvas, () => 'bvh-render.png'),
+        ),
       ),
       h(
         'div',
@@ -115,7 +122,13 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ),
     watchOut(msg.t('watch')),
     table.el,
-    h('figure', { class: 'rt-plot-figure' }, plot, h('figcaption', {}, msg.t('plotTitle'))),
+    h(
+      'figure',
+      { class: 'rt-plot-figure' },
+      plot,
+      h('figcaption', {}, msg.t('plotTitle')),
+      savePngButton(plot, () => 'bvh-timings.png'),
+    ),
     h('p', { class: 'note' }, msg.t('note')),
     message.el,
     live.el,
@@ -208,11 +221,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   function drawImage(): void {
     const css = Math.max(160, Math.min(520, canvas.parentElement?.clientWidth ?? 400));
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(css * dpr);
-    canvas.height = Math.round(css * dpr);
-    canvas.style.width = `${css}px`;
-    canvas.style.height = `${css}px`;
+    const dpr = fitCanvas(canvas, css, css).scale;
     const g = canvas.getContext('2d');
     if (g === null) return;
     const small = document.createElement('canvas');
@@ -254,11 +263,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     scaling ??= measureScaling();
     const css = Math.max(260, Math.min(640, plot.parentElement?.clientWidth ?? 480));
     const H = Math.round(css * 0.55);
-    const dpr = window.devicePixelRatio || 1;
-    plot.width = Math.round(css * dpr);
-    plot.height = Math.round(H * dpr);
-    plot.style.width = `${css}px`;
-    plot.style.height = `${H}px`;
+    const dpr = fitCanvas(plot, css, H).scale;
     const g = plot.getContext('2d');
     if (g === null) return;
     g.setTransform(dpr, 0, 0, dpr, 0, 0);

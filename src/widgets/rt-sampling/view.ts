@@ -6,6 +6,8 @@ import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
+import { fitCanvas } from '../../render/surface';
+import { savePngButton } from '../kit/savepng';
 import { cssColour } from '../kit/plane2d';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
@@ -88,11 +90,31 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'rt-side-by-side' },
-          h('figure', {}, oneCanvas, oneCap, oneErr),
-          h('figure', {}, manyCanvas, manyCap, manyErr),
+          h(
+            'figure',
+            {},
+            oneCanvas,
+            oneCap,
+            oneErr,
+            savePngButton(oneCanvas, () => 'one-ray.png'),
+          ),
+          h(
+            'figure',
+            {},
+            manyCanvas,
+            manyCap,
+            manyErr,
+            savePngButton(manyCanvas, () => 'many-rays.png'),
+          ),
         ),
         h('p', { class: 'hint' }, msg.t('pickHelp')),
-        h('figure', { class: 'rt-pixel-figure' }, pixelCanvas, pixelCap),
+        h(
+          'figure',
+          { class: 'rt-pixel-figure' },
+          pixelCanvas,
+          pixelCap,
+          savePngButton(pixelCanvas, () => 'pixel-samples.png'),
+        ),
       ),
       h('div', { class: 'widget-side' }, controls.el, table.el, h('p', { class: 'note' }, msg.t('note'))),
     ),
@@ -115,9 +137,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   function drawZoom(canvas: HTMLCanvasElement, fb: Framebuffer): void {
     const w = Math.max(120, Math.round(canvas.clientWidth || 360));
     const hh = Math.round((w * IMG_H) / IMG_W);
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(w * dpr);
-    canvas.height = Math.round(hh * dpr);
+    const dpr = fitCanvas(canvas, w, hh, { style: 'none' }).scale;
     const sctx = small.getContext('2d');
     const g = canvas.getContext('2d');
     if (sctx === null || g === null) return;

@@ -8,6 +8,8 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
+import { fitCanvas } from '../../render/surface';
+import { savePngButton } from '../kit/savepng';
 import { cssColour } from '../kit/plane2d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -67,6 +69,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         'div',
         { class: 'widget-figure' },
         canvas,
+        h(
+          'div',
+          { class: 'figure-tools' },
+          savePngButton(canvas, () => 'ray-traced.png'),
+        ),
         status,
         cancelNote,
         h('p', { class: 'hint' }, msg.t('clickHelp')),
@@ -125,11 +132,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const small = h('canvas', {});
   function draw(): void {
     const css = Math.max(200, Math.min(560, canvas.parentElement?.clientWidth ?? 480));
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(css * dpr);
-    canvas.height = Math.round(css * dpr);
-    canvas.style.width = `${css}px`;
-    canvas.style.height = `${css}px`;
+    const dpr = fitCanvas(canvas, css, css).scale;
     const g = canvas.getContext('2d');
     if (g === null) return;
     small.width = fb.width;

@@ -8,6 +8,7 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
+import { savePngButton } from '../kit/savepng';
 import { SceneCanvas } from '../kit/scene-canvas';
 import { Stepper } from '../kit/stepper';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
@@ -114,7 +115,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           'figure',
           { class: 'panel' },
           h('figcaption', {}, h('strong', {}, msg.t('lerp'))),
-          h('div', { class: 'scene-box' }, lerpScene.canvas),
+          h(
+            'div',
+            { class: 'scene-box' },
+            lerpScene.canvas,
+            savePngButton(lerpScene.canvas, () => 'lerp.png'),
+          ),
           turnedLerp,
           fLerp.el,
         ),
@@ -122,7 +128,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
           'figure',
           { class: 'panel' },
           h('figcaption', {}, h('strong', {}, msg.t('slerp'))),
-          h('div', { class: 'scene-box' }, slerpScene.canvas),
+          h(
+            'div',
+            { class: 'scene-box' },
+            slerpScene.canvas,
+            savePngButton(slerpScene.canvas, () => 'slerp.png'),
+          ),
           turnedSlerp,
           uniform,
           fSlerp.el,
