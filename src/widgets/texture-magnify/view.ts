@@ -10,7 +10,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { cssColour, Plane2D } from '../kit/plane2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
-import { savePngButton } from '../kit/savepng';
 import { DataTable } from '../kit/table';
 import { msg } from './messages';
 import { model, params, rgbText, windowOf, type Action, type State, type Tap, type View } from './model';
@@ -51,17 +50,16 @@ function textureFigure(io: ViewIO<State, Action>, filter: Filter) {
   };
   /** A plane over the window; made anew when the window changes (the figure's world window is fixed). */
   const makePlane = (): Plane2D => {
-    const pl = new Plane2D({ x0: win.u0, x1: win.u1, y0: win.v0, y1: win.v1 }, title, 0.02);
+    const pl = new Plane2D({ x0: win.u0, x1: win.u1, y0: win.v0, y1: win.v1 }, title, 0.02, {
+      png: () => `texture-${filter}.png`,
+    });
     pl.onHandleMove = (_id, u, v) => io.dispatch({ type: 'probe', u, v });
     pl.onDraw = draw;
     return pl;
   };
   let plane = makePlane();
   const slot = h('div', { class: 'tex-slot' }, plane.el);
-  const save = h('div', { class: 'button-row' });
-  const saveButton = (): HTMLButtonElement => savePngButton(plane.canvas, () => `texture-${filter}.png`);
-  save.append(saveButton());
-  const el = h('figure', { class: 'tex-figure' }, h('figcaption', {}, title), slot, save);
+  const el = h('figure', { class: 'tex-figure' }, h('figcaption', {}, title), slot);
   return {
     el,
     render(v: View, s: State) {
@@ -71,7 +69,6 @@ function textureFigure(io: ViewIO<State, Action>, filter: Filter) {
         plane.destroy();
         plane = makePlane();
         slot.replaceChildren(plane.el);
-        save.replaceChildren(saveButton());
       }
       const u = fmt(s.pu, 2);
       const vv = fmt(s.pv, 2);
