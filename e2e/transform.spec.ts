@@ -25,6 +25,9 @@ async function cssRGBA(page: Page, name: string): Promise<number[]> {
     (n) => getComputedStyle(document.documentElement).getPropertyValue(n).trim(),
     name,
   );
+  // The palette's colours are registered as <color>: they come back resolved, as rgb().
+  const rgb = /^rgb\((\d+), (\d+), (\d+)\)$/.exec(hex);
+  if (rgb !== null) return [Number(rgb[1]), Number(rgb[2]), Number(rgb[3]), 255];
   const m = /^#([0-9a-f]{2})([0-9a-f]{2})([0-9a-f]{2})$/i.exec(hex);
   if (m === null) throw new Error(`unexpected colour ${hex}`);
   return [parseInt(m[1] ?? '0', 16), parseInt(m[2] ?? '0', 16), parseInt(m[3] ?? '0', 16), 255];
