@@ -1,4 +1,6 @@
 // Entry point: styles and the shell (or, inside a frame, only a link to open the app on its own).
+import './styles/palette.css';
+import './styles/base.css';
 import './styles.css';
 import { Shell } from './app/shell';
 import { framedPage, isFramed } from './app/framed';
