@@ -1,4 +1,5 @@
 // The "Antialiased lines" widget: one line aliased and with Wu's antialiasing, intensities per pixel, zoomed and at real size.
+import '../kit/raster.css';
 import type { Pixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';

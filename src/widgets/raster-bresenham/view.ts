@@ -1,4 +1,5 @@
 // The "Bresenham step by step" widget: drag a line in any octant, watch the normalisation, step the loop with D, dDE, dDNE.
+import '../kit/raster.css';
 import { bresenhamPseudoCode, type LineStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';

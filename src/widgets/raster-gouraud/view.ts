@@ -1,4 +1,5 @@
 // The "Gouraud along the scanline" widget: vertex colours blended down the edges and across each span, pixel by pixel.
+import '../kit/raster.css';
 import { orientSign, type GouraudEnd, type GouraudPixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';

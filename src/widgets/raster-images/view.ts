@@ -1,4 +1,5 @@
 // The "Raster images" widget: paint a small framebuffer cell by cell and see where each pixel lives in ImageData.
+import '../kit/raster.css';
 import { pixelAddress } from '../../core';
 import { Framebuffer, packRGBA, unpackRGBA } from '../../render/framebuffer';
 import { PixelGrid } from '../../render/pixelgrid';

@@ -1,4 +1,5 @@
 // The "Brute force vs Bresenham" widget: one line rasterised both ways side by side, differing pixels crossed out.
+import '../kit/raster.css';
 import type { LineColumn, Pixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';

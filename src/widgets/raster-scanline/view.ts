@@ -1,4 +1,5 @@
 // The "Scanline fill" widget: edit a polygon, step scanline by scanline through the lecture's ET and AET, see the spans.
+import '../kit/raster.css';
 import type { AetRow, EdgeTableEntry, Fraction, ScanlineStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';

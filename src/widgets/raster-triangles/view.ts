@@ -1,4 +1,5 @@
 // The "Triangles with edge functions" widget: the 3D pipeline's rasteriser, its edge functions, the fill rule on a shared edge, barycentrics.
+import '../kit/raster.css';
 import type { EdgeFunction, Pixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
