@@ -1,6 +1,11 @@
-// The "Antialiased lines" model: the parameter table, the aliased and the Wu line, and the per-column intensity sums.
+// The "Antialiased lines" model: the parameter table, the aliased and the Wu line, the per-column intensity sums,
+// the pure state machine (init, reduce) and derive.
 import { num, type ParamValues } from '../../services/params';
 import { bresenhamLine, wuLine, type Pixel, type WuPixel } from '../../core';
+import { fmt } from '../../services/i18n';
+import { moveEnds, type EndsAction } from '../kit/ends';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const W = 16;
 export const H = 12;
@@ -45,3 +50,52 @@ export function aaModel(p: Params): AaModel {
   }));
   return { aliased, wu, columns, steep };
 }
+
+/** The state is the link's parameters: the two end points (in half pixels). */
+export type State = Params;
+
+/** An end point moved: dragged, by the keys, or typed. */
+export type Action = EndsAction;
+
+export function reduce(state: State, a: Action): State {
+  return moveEnds(params, state, a);
+}
+
+/** What the view writes: both lines, the intensity labels, the column table and the texts. */
+export interface View extends AaModel {
+  /** The intensity written into each Wu pixel ("0.25" as ".25"), in the order of `wu`. */
+  labels: string[];
+  rounded: string;
+  zero: boolean;
+  gridAliased: string;
+  gridWu: string;
+  say: string;
+}
+
+/** Both lines and their texts (RangeError from the core for end points it refuses). */
+export function derive(p: State): View {
+  const m = aaModel(p);
+  const vals = { x0: fmt(p.x0), y0: fmt(p.y0), x1: fmt(p.x1), y1: fmt(p.y1) };
+  return {
+    ...m,
+    labels: m.wu.map((q) => fmt(q.intensity, 2).replace(/^0\./, '.')),
+    rounded: msg.t('rounded', {
+      x0: fmt(Math.round(p.x0)),
+      y0: fmt(Math.round(p.y0)),
+      x1: fmt(Math.round(p.x1)),
+      y1: fmt(Math.round(p.y1)),
+    }),
+    zero: p.x0 === p.x1 && p.y0 === p.y1,
+    gridAliased: msg.t('gridAliased', vals),
+    gridWu: msg.t('gridWu', vals),
+    say: msg.t('say', { n: m.wu.length, c: m.columns.length, m: m.aliased.length }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+};

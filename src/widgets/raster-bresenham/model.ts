@@ -4,7 +4,9 @@ import { custom, int, type ParamValues } from '../../services/params';
 import { bresenhamSetup, bresenhamSteps, type BresenhamSetup, type LineStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
+import { moveEnds, type EndsAction } from '../kit/ends';
 import type { WidgetModel } from '../kit/runtime';
+import { seekPresenter } from '../kit/seek';
 import { msg } from './messages';
 
 /** The grid spans −R … R on both axes so that all eight octants fit around any start point. */
@@ -89,8 +91,7 @@ export function clampFrame(t: LineTrace, s: number): number {
 }
 
 /** Everything that changes the widget: an end point moved (drag, keys, fields) or the stepper moved. */
-export type Action =
-  { type: 'ends'; x0?: number; y0?: number; x1?: number; y1?: number } | { type: 'seek'; to: number };
+export type Action = EndsAction | { type: 'seek'; to: number };
 
 /** The state is the link's parameters: the two end points and the frame shown. */
 export type State = Params;
@@ -107,16 +108,8 @@ function clampedFrame(p: State, s: number): number {
 export function reduce(state: State, a: Action): State {
   switch (a.type) {
     case 'ends': {
-      const ends = {
-        x0: params.x0.coerce(a.x0 ?? state.x0),
-        y0: params.y0.coerce(a.y0 ?? state.y0),
-        x1: params.x1.coerce(a.x1 ?? state.x1),
-        y1: params.y1.coerce(a.y1 ?? state.y1),
-      };
-      if (ends.x0 === state.x0 && ends.y0 === state.y0 && ends.x1 === state.x1 && ends.y1 === state.y1)
-        return state;
-      const next = { ...state, ...ends };
-      return { ...next, s: clampedFrame(next, state.s) };
+      const next = moveEnds(params, state, a);
+      return next === state ? state : { ...next, s: clampedFrame(next, state.s) };
     }
     case 'seek': {
       const s = clampedFrame(state, a.to);
@@ -269,8 +262,5 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   reduce,
   toParams: (s) => ({ ...s }),
   derive,
-  presenter: {
-    step: (s, d) => ({ type: 'seek', to: s.s + d }),
-    reset: () => ({ type: 'seek', to: 0 }),
-  },
+  presenter: seekPresenter,
 };

@@ -12,6 +12,9 @@ import { watchOut } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
+import { twoColumns } from '../kit/columns';
+import { endsMoved } from '../kit/ends';
+import { setEndHandles } from '../kit/endhandles';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
 import { choiceLabel, model, params, R, type Action, type State, type View } from './model';
@@ -85,8 +88,9 @@ function figure(io: ViewIO<State, Action>) {
     handleHelp: `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`,
     maxCell: 34,
   });
-  grid.onHandleMove = (id, x, y) =>
-    io.dispatch(id === 'start' ? { type: 'ends', x0: x, y0: y } : { type: 'ends', x1: x, y1: y });
+  grid.onHandleMove = (id, x, y) => io.dispatch(endsMoved(id, x, y));
+  const handles = (s: State): void =>
+    setEndHandles(grid, s, (end, x, y) => msg.t(end === 'start' ? 'handleStart' : 'handleEnd', { x, y }));
   const stepper = new Stepper(1, (k) => io.dispatch({ type: 'seek', to: k }));
   let shown: View | null = null;
   const table = new DataTable<LineStep>(
@@ -126,10 +130,7 @@ function figure(io: ViewIO<State, Action>) {
     stepper.setCount(v.count, v.frame);
     grid.canvas.setAttribute('aria-label', v.gridLabel);
     grid.fb.clear(0);
-    grid.setHandles([
-      { id: 'start', x: s.x0, y: s.y0, label: msg.t('handleStart', { x: s.x0, y: s.y0 }) },
-      { id: 'end', x: s.x1, y: s.y1, label: msg.t('handleEnd', { x: s.x1, y: s.y1 }) },
-    ]);
+    handles(s);
     // Pixels already set are solid, the ones still to come faint.
     for (const px of v.pixels) grid.setCell(px.x, px.y, px.set ? SET : PENDING);
     const S = v.trace.setup;
@@ -152,10 +153,7 @@ function figure(io: ViewIO<State, Action>) {
     grid.fb.clear(0);
     grid.highlights = [];
     grid.overlays = [];
-    grid.setHandles([
-      { id: 'start', x: s.x0, y: s.y0, label: msg.t('handleStart', { x: s.x0, y: s.y0 }) },
-      { id: 'end', x: s.x1, y: s.y1, label: msg.t('handleEnd', { x: s.x1, y: s.y1 }) },
-    ]);
+    handles(s);
     grid.render();
   }
 
@@ -258,25 +256,11 @@ function side(io: ViewIO<State, Action>) {
     });
   }
 
-  return { el, render, setControls: (s: State) => controls.set(s) };
+  return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v, s);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail(s) {
-      fig.fail(s);
-      aside.setControls(s);
-    },
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const rasterBresenham = defineModelWidget({ model, liveLabel: () => msg.t('trace'), view });

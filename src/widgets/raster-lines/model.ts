@@ -4,6 +4,7 @@ import { choice, int, type ParamValues } from '../../services/params';
 import { bresenhamLine, lineColumns, type LineColumn, type Pixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
+import { moveEnds, type EndsAction } from '../kit/ends';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
@@ -53,24 +54,12 @@ export function compareLines(p: Params): Comparison {
 export type State = Params;
 
 /** An end point moved (drag, keys, fields) or the tie rule changed. */
-export type Action =
-  | { type: 'ends'; x0?: number; y0?: number; x1?: number; y1?: number }
-  | { type: 'rounding'; rounding: Rounding };
+export type Action = EndsAction | { type: 'rounding'; rounding: Rounding };
 
 export function reduce(state: State, a: Action): State {
   switch (a.type) {
-    case 'ends': {
-      const next = {
-        ...state,
-        x0: params.x0.coerce(a.x0 ?? state.x0),
-        y0: params.y0.coerce(a.y0 ?? state.y0),
-        x1: params.x1.coerce(a.x1 ?? state.x1),
-        y1: params.y1.coerce(a.y1 ?? state.y1),
-      };
-      const same =
-        next.x0 === state.x0 && next.y0 === state.y0 && next.x1 === state.x1 && next.y1 === state.y1;
-      return same ? state : next;
-    }
+    case 'ends':
+      return moveEnds(params, state, a);
     case 'rounding': {
       const rounding = params.rounding.coerce(a.rounding);
       return rounding === state.rounding ? state : { ...state, rounding };

@@ -9,6 +9,9 @@ import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { DataTable } from '../kit/table';
+import { twoColumns } from '../kit/columns';
+import { endsMoved } from '../kit/ends';
+import { setEndHandles } from '../kit/endhandles';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
 import { model, params, R, type Action, type ColumnRow, type Rounding, type State, type View } from './model';
@@ -22,8 +25,7 @@ function figure(io: ViewIO<State, Action>) {
   const gridOpts = { cols: 2 * R + 1, rows: 2 * R + 1, x0: -R, y0: -R, handleHelp: help, maxCell: 26 };
   const gBrute = new PixelGrid({ ...gridOpts, label: msg.t('gridBrute', { ...p }) });
   const gBres = new PixelGrid({ ...gridOpts, label: msg.t('gridBres', { ...p }) });
-  const onMove = (id: string, x: number, y: number): void =>
-    io.dispatch(id === 'start' ? { type: 'ends', x0: x, y0: y } : { type: 'ends', x1: x, y1: y });
+  const onMove = (id: string, x: number, y: number): void => io.dispatch(endsMoved(id, x, y));
   gBrute.onHandleMove = onMove;
   gBres.onHandleMove = onMove;
   let shown: View | null = null;
@@ -66,10 +68,9 @@ function figure(io: ViewIO<State, Action>) {
     g.highlights = only.map(([x, y]): Highlight => ({ x, y, kind: 'diff' }));
     g.overlays = [{ kind: 'segment', a: [s.x0, s.y0], b: [s.x1, s.y1], style: 'edge' }];
     g.canvas.setAttribute('aria-label', label);
-    g.setHandles([
-      { id: 'start', x: s.x0, y: s.y0, label: msg.t('handleStart', { x: s.x0, y: s.y0, grid: name }) },
-      { id: 'end', x: s.x1, y: s.y1, label: msg.t('handleEnd', { x: s.x1, y: s.y1, grid: name }) },
-    ]);
+    setEndHandles(g, s, (end, x, y) =>
+      msg.t(end === 'start' ? 'handleStart' : 'handleEnd', { x, y, grid: name }),
+    );
     g.render();
   }
 
@@ -120,25 +121,11 @@ function side(io: ViewIO<State, Action>) {
     tieText.textContent = v.tieText;
   }
 
-  return { el, render, setControls: (s: State) => controls.set(s) };
+  return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v, s);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail(s) {
-      fig.fail(s);
-      aside.setControls(s);
-    },
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const rasterLines = defineModelWidget({ model, liveLabel: () => msg.t('table'), view });
