@@ -1,5 +1,9 @@
-// The "Raster images" model: the parameter table, the painted cells, and pure actions on them.
+// The "Raster images" model: the parameter table, the painted cells, pure actions on them, and derive (the brush
+// cell's address in ImageData).
 import { choice, custom, defaults, int, type ParamValues } from '../../services/params';
+import { pixelAddress } from '../../core';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 /** The paint palette; index 0 is "empty" (transparent black). Letters a…i encode the cells in a link. */
 export const PALETTE = [
@@ -73,6 +77,8 @@ export type Params = ParamValues<typeof params>;
 export interface State {
   /** Everything the link carries; p.x, p.y is the brush / selected cell in lecture coordinates. */
   p: Params;
+  /** The link's cells did not fit the size and were cut (said until the first action). */
+  cut?: boolean;
 }
 
 export type Action =
@@ -151,3 +157,83 @@ export function defaultsState(): State {
   const p = defaults(params);
   return { p: { ...p, cells: fitCells(p.cells, p.w, p.h).cells } };
 }
+
+/** The state for a link's values: cells fitted to the size, a brush outside a smaller image moved inside it. */
+export function init(values: Params): State {
+  const fitted = fitCells(values.cells, values.w, values.h);
+  const s = reduce({ p: { ...values, cells: fitted.cells } }, { type: 'move', x: values.x, y: values.y });
+  return fitted.changed ? { ...s, cut: true } : s;
+}
+
+/** What the view writes for the brush cell. */
+export interface View {
+  w: number;
+  h: number;
+  cells: readonly number[];
+  x: number;
+  y: number;
+  /** The cell's index in memory order (the stepper's cursor) and its first byte. */
+  pixel: number;
+  byte: number;
+  colour: ColourName;
+  coords: string;
+  row: string;
+  index: string;
+  bytes: string;
+  tex: string;
+  painted: string;
+  cut: boolean;
+  say: string;
+}
+
+/** The brush cell's address in ImageData (RangeError from the core for a cell outside the image). */
+export function derive(s: State): View {
+  const { w, h, cells, x, y } = s.p;
+  const addr = pixelAddress(x, y, w, h);
+  const idx = cells[y * w + x] ?? 0;
+  const [r, g, b, a] = PALETTE[idx]?.rgba ?? [0, 0, 0, 0];
+  const colour = PALETTE[idx]?.name ?? 'empty';
+  const n = cells.reduce((acc, c) => acc + (c !== 0 ? 1 : 0), 0);
+  const painted = msg.t('painted', { n, total: w * h });
+  return {
+    w,
+    h,
+    cells,
+    x,
+    y,
+    pixel: addr.pixel,
+    byte: addr.byte,
+    colour,
+    coords: `(${x}, ${y})`,
+    row: `${h} − 1 − ${y} = ${addr.row}`,
+    index: `4 · (${addr.row} · ${w} + ${x}) = ${addr.byte}`,
+    bytes: `[${addr.byte}…${addr.byte + 3}] = ${r}, ${g}, ${b}, ${a}`,
+    tex: `i = 4\\cdot(\\underbrace{(h-1-y)}_{\\text{row}}\\cdot w + x) = 4\\cdot((${h}-1-${y})\\cdot ${w} + ${x}) = ${addr.byte}`,
+    painted,
+    cut: s.cut === true,
+    say: msg.t('say', {
+      x,
+      y,
+      color: msg.t(`c_${colour}`),
+      r,
+      g,
+      b,
+      a,
+      i: addr.byte,
+      j: addr.byte + 3,
+      painted,
+    }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init,
+  reduce,
+  toParams: (s) => s.p,
+  derive,
+  presenter: {
+    step: (s, d) => ({ type: 'seekIndex', pixel: pixelAddress(s.p.x, s.p.y, s.p.w, s.p.h).pixel + d }),
+    reset: () => ({ type: 'seekIndex', pixel: 0 }),
+  },
+};

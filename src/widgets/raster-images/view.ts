@@ -1,20 +1,18 @@
 // The "Raster images" widget: paint a small framebuffer cell by cell and see where each pixel lives in ImageData.
 import '../kit/raster.css';
-import { pixelAddress } from '../../core';
-import { Framebuffer, packRGBA, unpackRGBA } from '../../render/framebuffer';
+import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { PixelGrid } from '../../render/pixelgrid';
 import { present } from '../../render/present';
 import { shellMsg } from '../../services/messages';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
+import { twoColumns } from '../kit/columns';
 import { Formula } from '../kit/formula';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
-import { fitCells, PALETTE, params, reduce, type Action, type ColourName, type State } from './model';
+import { model, PALETTE, params, type Action, type ColourName, type State, type View } from './model';
 
 const PACKED = PALETTE.map(({ rgba: [r, g, b, a] }) => packRGBA(r, g, b, a));
 
@@ -22,198 +20,141 @@ function colourLabel(name: ColourName): string {
   return msg.t(`c_${name}`);
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  const fitted = fitCells(ctx.values.cells, ctx.values.w, ctx.values.h);
-  let state: State = { p: { ...ctx.values, cells: fitted.cells } };
-  // A brush outside a smaller image moves inside it.
-  state = reduce(state, { type: 'move', x: state.p.x, y: state.p.y });
-
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('cellInfo'));
+/** The paint grid with its brush, the stepper in memory order and the buttons: the figure column. */
+function figure(io: ViewIO<State, Action>) {
+  const p0 = io.state().p;
   const grid = new PixelGrid({
-    cols: state.p.w,
-    rows: state.p.h,
-    label: msg.t('gridLabel', { w: state.p.w, h: state.p.h }),
+    cols: p0.w,
+    rows: p0.h,
+    label: msg.t('gridLabel', { w: p0.w, h: p0.h }),
     handleHelp: `${msg.t('paintHelp')} ${shellMsg.t('handleHelp')}`,
     maxCell: 44,
   });
-  const preview = h('canvas', { class: 'preview', role: 'img', 'aria-label': msg.t('previewLabel') });
-  let previewFb = new Framebuffer(state.p.w, state.p.h);
-
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    state.p,
-    (key, value) => {
-      if (key === 'w' || key === 'h') dispatch({ type: 'resize', [key]: Number(value) });
-      else if (key === 'ink') dispatch({ type: 'ink', ink: value as ColourName });
-      else if (key === 'x') dispatch({ type: 'move', x: Number(value), y: state.p.y });
-      else if (key === 'y') dispatch({ type: 'move', x: state.p.x, y: Number(value) });
-    },
-    (_k, c) => colourLabel(c as ColourName),
-  );
-
-  const stepper = new Stepper(
-    state.p.w * state.p.h,
-    (k) => dispatch({ type: 'seekIndex', pixel: k }, false),
-    pixelAddress(state.p.x, state.p.y, state.p.w, state.p.h).pixel,
-  );
-
-  const info = {
-    coords: h('dd'),
-    row: h('dd'),
-    index: h('dd'),
-    bytes: h('dd'),
-  };
-  const swatch = h('span', { class: 'swatch', 'aria-hidden': 'true' });
-  const formula = new Formula();
-  const painted = h('p', { class: 'painted' });
-
-  const clearBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('clear'));
-  const fillBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('fill'));
-  clearBtn.addEventListener('click', () => dispatch({ type: 'clear' }));
-  fillBtn.addEventListener('click', () => dispatch({ type: 'fill' }));
-
-  host.append(
-    h(
-      'div',
-      { class: 'widget-body' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        grid.el,
-        stepper.el,
-        h(
-          'div',
-          { class: 'button-row' },
-          clearBtn,
-          fillBtn,
-          savePngButton(grid.canvas, () => 'raster-image-grid.png'),
-        ),
-        h('p', { class: 'hint' }, msg.t('paintHelp')),
-      ),
-      h(
-        'div',
-        { class: 'widget-side' },
-        controls.el,
-        h(
-          'section',
-          { class: 'panel', 'aria-label': msg.t('cellInfo') },
-          h('h3', {}, msg.t('cellInfo'), ' ', swatch),
-          h(
-            'dl',
-            { class: 'facts' },
-            h('dt', {}, msg.t('coords')),
-            info.coords,
-            h('dt', {}, msg.t('row')),
-            info.row,
-            h('dt', {}, msg.t('index')),
-            info.index,
-            h('dt', {}, msg.t('bytes')),
-            info.bytes,
-          ),
-          formula.el,
-          painted,
-        ),
-        h('p', { class: 'note' }, msg.t('convention'), ' ', msg.t('walk')),
-        h('figure', { class: 'preview-figure' }, preview, h('figcaption', {}, msg.t('preview'))),
-      ),
-    ),
-    message.el,
-    live.el,
-  );
-  if (fitted.changed) message.show(msg.t('cellsBad'));
-
+  let size = [p0.w, p0.h];
   grid.onCellPointer = (x, y, phase) => {
-    if (phase !== 'up') dispatch({ type: 'paint', x, y });
+    if (phase !== 'up') io.dispatch({ type: 'paint', x, y });
   };
-  grid.onHandleMove = (_id, x, y) => dispatch({ type: 'move', x, y });
-
-  function dispatch(a: Action, syncStepper = true): void {
-    const before = state;
-    state = reduce(state, a);
-    if (state.p !== before.p) ctx.setParams(state.p);
-    if (state.p.w !== before.p.w || state.p.h !== before.p.h) {
-      grid.setSize(state.p.w, state.p.h);
-      grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { w: state.p.w, h: state.p.h }));
-      previewFb = new Framebuffer(state.p.w, state.p.h);
-      stepper.setCount(state.p.w * state.p.h);
-    }
-    controls.set(state.p);
-    if (syncStepper) {
-      const addr = pixelAddress(state.p.x, state.p.y, state.p.w, state.p.h);
-      if (addr.pixel !== stepper.cursor) stepper.setCount(state.p.w * state.p.h, addr.pixel);
-    }
-    draw();
-  }
-
-  function draw(): void {
-    const { w, h: hh, cells, x: cx, y: cy } = state.p;
-    for (let y = 0; y < hh; y++) {
-      for (let x = 0; x < w; x++) {
-        const c = PACKED[cells[y * w + x] ?? 0] ?? 0;
-        grid.setCell(x, y, c);
-        previewFb.set(x, hh - 1 - y, c);
-      }
-    }
-    grid.highlights = [{ x: cx, y: cy, kind: 'cursor' }];
-    grid.setHandles([{ id: 'brush', x: cx, y: cy, label: msg.t('cursorHandle', { x: cx, y: cy }) }]);
-    grid.render();
-    preview.width = w;
-    preview.height = hh;
-    const pctx = preview.getContext('2d');
-    if (pctx !== null) present(pctx, previewFb);
-
-    message.guard(() => {
-      const addr = pixelAddress(cx, cy, w, hh);
-      const idx = cells[cy * w + cx] ?? 0;
-      const [r, g, b, a] = unpackRGBA(PACKED[idx] ?? 0);
-      const name = colourLabel(PALETTE[idx]?.name ?? 'empty');
-      info.coords.textContent = `(${cx}, ${cy})`;
-      info.row.textContent = `${hh} − 1 − ${cy} = ${addr.row}`;
-      info.index.textContent = `4 · (${addr.row} · ${w} + ${cx}) = ${addr.byte}`;
-      info.bytes.textContent = `[${addr.byte}…${addr.byte + 3}] = ${r}, ${g}, ${b}, ${a}`;
-      swatch.className = `swatch swatch-${PALETTE[idx]?.name ?? 'empty'}`;
-      formula.set(
-        `i = 4\\cdot(\\underbrace{(h-1-y)}_{\\text{row}}\\cdot w + x) = 4\\cdot((${hh}-1-${cy})\\cdot ${w} + ${cx}) = ${addr.byte}`,
-      );
-      const n = cells.reduce((acc, c) => acc + (c !== 0 ? 1 : 0), 0);
-      const paintedText = msg.t('painted', { n, total: w * hh });
-      painted.textContent = paintedText;
-      live.say(
-        msg.t('say', {
-          x: cx,
-          y: cy,
-          color: name,
-          r,
-          g,
-          b,
-          a,
-          i: addr.byte,
-          j: addr.byte + 3,
-          painted: paintedText,
-        }),
-      );
-    });
-  }
-
+  grid.onHandleMove = (_id, x, y) => io.dispatch({ type: 'move', x, y });
   // The brush button paints on click (Enter and Space activate it too).
   grid.el.addEventListener('click', (e) => {
     if (e.target instanceof HTMLElement && e.target.dataset.handle === 'brush') {
-      dispatch({ type: 'paint', x: state.p.x, y: state.p.y });
+      const { x, y } = io.state().p;
+      io.dispatch({ type: 'paint', x, y });
     }
   });
+  const stepper = new Stepper(p0.w * p0.h, (k) => io.dispatch({ type: 'seekIndex', pixel: k }));
+  const clearBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('clear'));
+  const fillBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('fill'));
+  clearBtn.addEventListener('click', () => io.dispatch({ type: 'clear' }));
+  fillBtn.addEventListener('click', () => io.dispatch({ type: 'fill' }));
+  const el = h(
+    'div',
+    { class: 'widget-figure' },
+    grid.el,
+    stepper.el,
+    h(
+      'div',
+      { class: 'button-row' },
+      clearBtn,
+      fillBtn,
+      savePngButton(grid.canvas, () => 'raster-image-grid.png'),
+    ),
+    h('p', { class: 'hint' }, msg.t('paintHelp')),
+  );
 
-  draw();
-  return {
-    step: (d) => stepper.dispatch({ type: d > 0 ? 'forward' : 'back' }),
-    reset: () => stepper.dispatch({ type: 'reset' }),
-    destroy: () => {
-      stepper.destroy();
-      grid.destroy();
-      live.destroy();
-    },
-  };
+  /** The cells into the grid (and the preview's framebuffer, canvas rows counting down). */
+  function render(v: View, _s: State, preview?: Framebuffer): void {
+    if (size[0] !== v.w || size[1] !== v.h) {
+      size = [v.w, v.h];
+      grid.setSize(v.w, v.h);
+      grid.canvas.setAttribute('aria-label', msg.t('gridLabel', { w: v.w, h: v.h }));
+    }
+    stepper.setCount(v.w * v.h, v.pixel);
+    for (let y = 0; y < v.h; y++) {
+      for (let x = 0; x < v.w; x++) {
+        const c = PACKED[v.cells[y * v.w + x] ?? 0] ?? 0;
+        grid.setCell(x, y, c);
+        preview?.set(x, v.h - 1 - y, c);
+      }
+    }
+    grid.highlights = [{ x: v.x, y: v.y, kind: 'cursor' }];
+    grid.setHandles([{ id: 'brush', x: v.x, y: v.y, label: msg.t('cursorHandle', { x: v.x, y: v.y }) }]);
+    grid.render();
+  }
+
+  return { el, render, destroy: () => (stepper.destroy(), grid.destroy()) };
 }
 
-export const rasterImages = defineWidget({ params, mount });
+/** The controls, the brush cell's address and the real-size preview: the side column. */
+function side(io: ViewIO<State, Action>) {
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    io.state().p,
+    (key, value) => {
+      const { x, y } = io.state().p;
+      if (key === 'w' || key === 'h') io.dispatch({ type: 'resize', [key]: Number(value) });
+      else if (key === 'ink') io.dispatch({ type: 'ink', ink: value as ColourName });
+      else if (key === 'x') io.dispatch({ type: 'move', x: Number(value), y });
+      else if (key === 'y') io.dispatch({ type: 'move', x, y: Number(value) });
+    },
+    (_k, c) => colourLabel(c as ColourName),
+  );
+  const info = { coords: h('dd'), row: h('dd'), index: h('dd'), bytes: h('dd') };
+  const swatch = h('span', { class: 'swatch', 'aria-hidden': 'true' });
+  const formula = new Formula();
+  const painted = h('p', { class: 'painted' });
+  const preview = h('canvas', { class: 'preview', role: 'img', 'aria-label': msg.t('previewLabel') });
+  const dl = h('dl', { class: 'facts' });
+  for (const k of ['coords', 'row', 'index', 'bytes'] as const) dl.append(h('dt', {}, msg.t(k)), info[k]);
+  const el = h(
+    'div',
+    { class: 'widget-side' },
+    controls.el,
+    h(
+      'section',
+      { class: 'panel', 'aria-label': msg.t('cellInfo') },
+      h('h3', {}, msg.t('cellInfo'), ' ', swatch),
+      dl,
+      formula.el,
+      painted,
+    ),
+    h('p', { class: 'note' }, msg.t('convention'), ' ', msg.t('walk')),
+    h('figure', { class: 'preview-figure' }, preview, h('figcaption', {}, msg.t('preview'))),
+  );
+
+  function render(v: View, s: State, fb: Framebuffer): void {
+    controls.set(s.p);
+    // The link's cells were cut to the size: said until the first action.
+    if (v.cut) io.message.show(msg.t('cellsBad'));
+    preview.width = v.w;
+    preview.height = v.h;
+    const g = preview.getContext('2d');
+    if (g !== null) present(g, fb);
+    for (const k of ['coords', 'row', 'index', 'bytes'] as const) info[k].textContent = v[k];
+    swatch.className = `swatch swatch-${v.colour}`;
+    formula.set(v.tex);
+    painted.textContent = v.painted;
+  }
+
+  return { el, render, fail: (s: State) => controls.set(s.p) };
+}
+
+function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
+  const fig = figure(io);
+  const aside = side(io);
+  let fb = new Framebuffer(1, 1);
+  // The preview's framebuffer follows the image's size; the figure fills it while it draws the grid.
+  const withPreview = (v: View): Framebuffer => {
+    if (fb.width !== v.w || fb.height !== v.h) fb = new Framebuffer(v.w, v.h);
+    return fb;
+  };
+  return twoColumns(
+    host,
+    { el: fig.el, render: (v, s) => fig.render(v, s, withPreview(v)), destroy: fig.destroy },
+    { el: aside.el, render: (v, s) => aside.render(v, s, withPreview(v)), fail: aside.fail },
+    (v) => v.say,
+  );
+}
+
+export const rasterImages = defineModelWidget({ model, liveLabel: () => msg.t('cellInfo'), view });
