@@ -6,7 +6,6 @@ import { PixelGrid, type Overlay } from '../../render/pixelgrid';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -41,6 +40,7 @@ function triangle(grid: PixelGrid, s: State): Overlay[] {
 /** The grid, the stepper, the current pixel and the two interpolations: the figure column. */
 function figure(io: ViewIO<State, Action>) {
   const grid = new PixelGrid({
+    png: () => 'gouraud.png',
     cols: W,
     rows: H,
     label: '',
@@ -68,11 +68,6 @@ function figure(io: ViewIO<State, Action>) {
     stepper.el,
     h('p', { class: 'current-row' }, swatch, ' ', current),
     h('p', { class: 'hint' }, msg.t('legend')),
-    h(
-      'div',
-      { class: 'button-row' },
-      savePngButton(grid.canvas, () => 'gouraud.png'),
-    ),
     h(
       'section',
       { class: 'panel', 'aria-label': msg.t('edges') },

@@ -8,7 +8,6 @@ import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { twoColumns } from '../kit/columns';
 import { Formula } from '../kit/formula';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
@@ -24,6 +23,7 @@ function colourLabel(name: ColourName): string {
 function figure(io: ViewIO<State, Action>) {
   const p0 = io.state().p;
   const grid = new PixelGrid({
+    png: () => 'raster-image-grid.png',
     cols: p0.w,
     rows: p0.h,
     label: msg.t('gridLabel', { w: p0.w, h: p0.h }),
@@ -52,13 +52,7 @@ function figure(io: ViewIO<State, Action>) {
     { class: 'widget-figure' },
     grid.el,
     stepper.el,
-    h(
-      'div',
-      { class: 'button-row' },
-      clearBtn,
-      fillBtn,
-      savePngButton(grid.canvas, () => 'raster-image-grid.png'),
-    ),
+    h('div', { class: 'button-row' }, clearBtn, fillBtn),
     h('p', { class: 'hint' }, msg.t('paintHelp')),
   );
 

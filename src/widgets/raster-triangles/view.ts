@@ -7,7 +7,6 @@ import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { twoColumns } from '../kit/columns';
 import { Formula } from '../kit/formula';
-import { savePngButton } from '../kit/savepng';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
 import { gridLabel, H, model, params, W, type Action, type HandleId, type State, type View } from './model';
@@ -57,6 +56,7 @@ function paintPixels(grid: PixelGrid, v: View, highlights: Highlight[], overlays
 /** The grid with its handles and the probe under the pointer, and the panels: the figure column. */
 function figure(io: ViewIO<State, Action>) {
   const grid = new PixelGrid({
+    png: () => 'triangles.png',
     cols: W,
     rows: H,
     label: '',
@@ -86,11 +86,6 @@ function figure(io: ViewIO<State, Action>) {
     { class: 'widget-figure' },
     grid.el,
     h('p', { class: 'hint' }, msg.t('legend')),
-    h(
-      'div',
-      { class: 'button-row' },
-      savePngButton(grid.canvas, () => 'triangles.png'),
-    ),
     h(
       'section',
       { class: 'panel', 'aria-label': msg.t('probe', { x: '', y: '' }) },
