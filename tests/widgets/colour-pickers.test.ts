@@ -2,7 +2,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { decodeParams, encodeParams } from '../../src/services/params';
-import { derive, params, reduce, stateFrom, type State } from '../../src/widgets/colour-pickers/model';
+import {
+  derive,
+  EXAMPLES,
+  model,
+  params,
+  reduce,
+  stateFrom,
+  type State,
+} from '../../src/widgets/colour-pickers/model';
 
 const start = (): State => stateFrom({ c: { r: 1, g: 0, b: 0 } });
 
@@ -103,5 +111,61 @@ describe('colour-pickers model', () => {
     const bad = decodeParams(params, 'c=%3Cscript%3E');
     expect(bad.values.c).toEqual({ r: 1, g: 0, b: 0 });
     expect(bad.notices[0]).toMatchObject({ kind: 'bad', key: 'c' });
+  });
+
+  it('the link round-trips through the model: toParams → encode → decode → init gives the same colour', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 0xffffff }), (v) => {
+        const hex = v.toString(16).padStart(6, '0');
+        const s = model.init(decodeParams(params, `c=${hex}`).values);
+        const q = encodeParams(params, model.toParams(s));
+        expect(q).toBe(`c=${hex}`);
+        expect(derive(model.init(decodeParams(params, q).values)).hex).toBe(`#${hex}`);
+      }),
+      { seed: 5 },
+    );
+  });
+
+  it('presenter keys walk the lecture’s examples in order, wrap around, and reset to red', () => {
+    const p = model.presenter;
+    if (p === undefined) throw new Error('no presenter');
+    let s = start();
+    s = reduce(s, p.step(s, 1));
+    expect(derive(s).hex).toBe('#000000'); // black first
+    s = reduce(s, p.step(s, 1));
+    expect(derive(s).hex).toBe('#ffffff');
+    s = reduce(s, p.step(s, 1));
+    expect(derive(s).hex).toBe('#ff0000');
+    s = reduce(s, p.step(s, -1));
+    s = reduce(s, p.step(s, -1));
+    expect(derive(s).hex).toBe('#000000');
+    s = reduce(s, p.step(s, -1)); // wraps to the last example, grey
+    expect(s.ex).toBe(EXAMPLES.length - 1);
+    expect(derive(s).hex).toBe('#808080');
+    const r = reduce(s, p.reset(s));
+    expect(r.ex).toBe(-1);
+    expect(derive(r).hex).toBe('#ff0000');
+  });
+
+  it('derive writes the hand-worked numbers into the formulas and the fields (#336699)', () => {
+    const d = derive(reduce(start(), { type: 'rgb', rgb: { r: 0.2, g: 0.4, b: 0.6 } }));
+    // C = 1 − 0.2 = 0.8, K = min(0.8, 0.6, 0.4) = 0.4; Δ = 0.6 − 0.2 = 0.4, sector max = b: h = 210°.
+    expect(d.texCmy).toContain('1-{0.2}');
+    expect(d.texCmy).toContain('{0.8}');
+    expect(d.texCmyk).toContain('=\\min({0.8},{0.6},{0.4})={0.4}');
+    expect(d.texHsv).toContain('\\frac{{0.2}-{0.4}}{{0.4}}+4');
+    expect(d.texHsv).toContain('={210}^\\circ');
+    expect(d.cmyFields).toEqual([0.8, 0.6, 0.4]);
+    expect(d.hsvFields).toEqual([210, 66.7, 60]);
+    expect(d.greyNote).toBe('');
+    expect(d.swatchText).toContain('RGB (51, 102, 153)');
+  });
+
+  it('K = 1 (black): the print form says 0/0 and gives (0, 0, 0, 1); greys get a note', () => {
+    const d = derive(reduce(start(), { type: 'example', name: 'black' }));
+    expect(d.texPrint).toContain('\\tfrac{0}{0}');
+    expect(d.printCells[3]).toMatch(/^1\b/);
+    expect(d.greyNote).not.toBe('');
+    expect(d.say).not.toBe('');
   });
 });

@@ -15,6 +15,8 @@ import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import '../kit/colour.css';
+import './style.css';
 import { msg } from './messages';
 import {
   hueArc,

@@ -13,6 +13,8 @@ import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import '../kit/colour.css';
+import './style.css';
 import { msg } from './messages';
 import { params, place, reduce, type Action, type Params } from './model';
 

@@ -1,6 +1,7 @@
 // A colour field: a hex text input beside the browser's colour picker, validated with the core's parseHex.
 import { parseHex, toHex, type RGB } from '../../core';
 import { h, uid } from './dom';
+import './hexfield.css';
 
 export class HexField {
   readonly el: HTMLElement;
