@@ -1,6 +1,13 @@
-// The "Additive vs subtractive mixing" model: light and ink strengths, disc layout, and the colour of every overlap region.
+// The "Additive vs subtractive mixing" model: light and ink strengths, disc layout, the colour of every overlap
+// region, the pure actions (fields, presets, the spread drag, the presenter) and derive.
 import { num, type ParamValues } from '../../services/params';
+import { fmt } from '../../services/i18n';
 import { cmyToRgb, toHex, type RGB } from '../../core';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
+
+/** The pictures' side in pixels (both are SIZE × SIZE). */
+export const SIZE = 300;
 
 export const params = {
   lr: num(1, 0, 1, 'lightR', 0.01),
@@ -98,3 +105,146 @@ export function regionPoints(size: number, spread: number): Map<number, [number,
   }
   return out;
 }
+
+export type State = Params;
+type Key = keyof Params;
+const KEYS = Object.keys(params) as Key[];
+
+export type Action =
+  /** A field, or the presenter: the given values, each clamped into its range. */
+  | { type: 'set'; patch: Partial<Params> }
+  /** The presets: every light and every ink at one strength. */
+  | { type: 'strength'; value: number }
+  /** A drag at picture pixel (x, y): the discs' distance from the centre follows the pointer's. */
+  | { type: 'drag'; x: number; y: number };
+
+export function reduce(s: State, a: Action): State {
+  let patch: Partial<Params>;
+  switch (a.type) {
+    case 'set':
+      patch = a.patch;
+      break;
+    case 'strength': {
+      const v = a.value;
+      patch = { lr: v, lg: v, lb: v, ic: v, im: v, iy: v };
+      break;
+    }
+    case 'drag': {
+      const d = Math.hypot(a.x - SIZE / 2, a.y - SIZE / 2);
+      patch = { spread: Math.round((d / discLayout(SIZE, s.spread).r) * 100) / 100 };
+      break;
+    }
+  }
+  const next: Params = { ...s };
+  let changed = false;
+  for (const k of KEYS) {
+    const v = params[k].coerce(Object.hasOwn(patch, k) ? (patch[k] ?? s[k]) : s[k]);
+    if (v !== s[k]) changed = true;
+    next[k] = v;
+  }
+  return changed ? next : s;
+}
+
+export function resultName(r: Region): string {
+  const [a, b, c] = r.rgb8;
+  const corner = [a, b, c].every((v) => v === 0 || v === 255);
+  if (!corner) return msg.t('n_mixed');
+  const idx = (a === 255 ? 1 : 0) + (b === 255 ? 2 : 0) + (c === 255 ? 4 : 0);
+  return msg.t(`n_${CORNER_NAMES[idx] ?? 'black'}`);
+}
+const CORNER_NAMES = ['black', 'red', 'green', 'yellow', 'blue', 'magenta', 'cyan', 'white'] as const;
+
+export function regionName(mode: Mode, mask: number): string {
+  const k = `${mode === 'additive' ? 'r' : 's'}${mask}` as Parameters<typeof msg.t>[0];
+  return msg.t(k);
+}
+
+/** A table row: the region with its name and the name of its colour. */
+export interface Row extends Region {
+  name: string;
+  result: string;
+}
+
+/** One picture: the colour of each mask (0 = the ground: black for light, white paper for ink) and its labels. */
+export interface Picture {
+  mode: Mode;
+  /** Index = mask; 0 is the ground. */
+  colours: RGB[];
+  rows: Row[];
+  /** A point inside each non-empty region, with the region's name and whether its label reads dark on it. */
+  labels: Array<{ mask: number; x: number; y: number; name: string; dark: boolean }>;
+}
+
+export interface View {
+  layout: { cx: number[]; cy: number[]; r: number };
+  additive: Picture;
+  subtractive: Picture;
+  texAdd: string;
+  texSub: string;
+  say: string;
+}
+
+function picture(p: Params, mode: Mode, pts: Map<number, [number, number]>): Picture {
+  const ground: RGB = mode === 'additive' ? { r: 0, g: 0, b: 0 } : { r: 1, g: 1, b: 1 };
+  const colours = [ground];
+  for (let m = 1; m < 8; m++) colours.push(regionColour(p, mode, m));
+  const rows = regions(p, mode).map((r) => ({ ...r, name: regionName(mode, r.mask), result: resultName(r) }));
+  const labels = [...pts].map(([mask, [x, y]]) => {
+    const c = colours[mask] ?? ground;
+    return {
+      mask,
+      x,
+      y,
+      name: regionName(mode, mask),
+      dark: 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b > 0.5,
+    };
+  });
+  return { mode, colours, rows, labels };
+}
+
+export function derive(p: State): View {
+  const pts = regionPoints(SIZE, p.spread);
+  const additive = picture(p, 'additive', pts);
+  const subtractive = picture(p, 'subtractive', pts);
+  const n = (v: number): string => fmt(v, 2);
+  const all = (r: Row[]): string => {
+    const last = r[r.length - 1];
+    return last === undefined ? '' : `${last.result} (${last.rgb8.join(', ')})`;
+  };
+  return {
+    layout: discLayout(SIZE, p.spread),
+    additive,
+    subtractive,
+    texAdd: `\\text{RGB}_{R+G+B}=(${n(p.lr)},\\,0,\\,0)+(0,\\,${n(p.lg)},\\,0)+(0,\\,0,\\,${n(p.lb)})=(${n(p.lr)},\\,${n(p.lg)},\\,${n(p.lb)})`,
+    texSub: `\\text{RGB}_{C+M+Y}=(1,1,1)-(${n(p.ic)},\\,${n(p.im)},\\,${n(p.iy)})=(${n(1 - p.ic)},\\,${n(1 - p.im)},\\,${n(1 - p.iy)})`,
+    say: msg.t('say', { add: all(additive.rows), sub: all(subtractive.rows) }),
+  };
+}
+
+/** What is under the pointer at picture pixel (x, y): the region (or the ground) and its colour, as a sentence. */
+export function probe(p: Params, mode: Mode, x: number, y: number): string {
+  const m = maskAt(discLayout(SIZE, p.spread), x, y);
+  const c =
+    m === 0 ? (mode === 'additive' ? { r: 0, g: 0, b: 0 } : { r: 1, g: 1, b: 1 }) : regionColour(p, mode, m);
+  return msg.t('under', {
+    mode: msg.t(mode === 'additive' ? 'modeAdd' : 'modeSub'),
+    region: m === 0 ? msg.t('none') : regionName(mode, m),
+    r: Math.round(c.r * 255),
+    g: Math.round(c.g * 255),
+    b: Math.round(c.b * 255),
+    hex: toHex(c),
+  });
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+  // Presenter steps: the discs move apart and together in tenths.
+  presenter: {
+    step: (s, d) => ({ type: 'set', patch: { spread: Math.round((s.spread + d * 0.1) * 100) / 100 } }),
+    reset: () => ({ type: 'set', patch: { spread: params.spread.default } }),
+  },
+};
