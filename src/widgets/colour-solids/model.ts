@@ -1,7 +1,13 @@
-// The "RGB cube and HSV cone" model: the colour, the shared camera angles, the cut, and where the colour sits in each solid.
+// The "RGB cube and HSV cone" model: the colour, the shared camera angles, the cut, where the colour sits in each
+// solid, and derive (the marks' world points, the formula, the pictures' labels and the live sentence).
 import { bool, num, type ParamValues } from '../../services/params';
-import { rgbToHsv, type HSV, type RGB } from '../../core';
+import { fmt } from '../../services/i18n';
+import { texNum } from '../../services/tex';
+import { parseHex, rgbToHsv, toHex, type HSV, type RGB } from '../../core';
+import { hsvToConePoint } from '../../render/solids';
 import { rgbParam } from '../kit/colourfield';
+import { sameParams, type WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const params = {
   c: rgbParam('#e07b39', 'colour'),
@@ -24,6 +30,11 @@ function wrapYaw(y: number): number {
 }
 
 export function reduce(p: Params, a: Action): Params {
+  const next = step(p, a);
+  return sameParams(params, next, p) ? p : next;
+}
+
+function step(p: Params, a: Action): Params {
   switch (a.type) {
     case 'colour':
       return { ...p, c: a.rgb };
@@ -58,3 +69,91 @@ export function place(p: Params): Placement {
   const hsv = rgbToHsv(p.c);
   return { hsv, cube: [p.c.r, p.c.g, p.c.b], coneRadius: hsv.s * hsv.v, cutAt: p.cut ? hsv.v : 1 };
 }
+
+/** The preset views (degrees): the default three-quarter view, from above, from the side. */
+export const VIEWS = [
+  { id: 'viewFront', yaw: 35, pitch: 28 },
+  { id: 'viewTop', yaw: -90, pitch: 85 },
+  { id: 'viewSide', yaw: 0, pitch: 0 },
+] as const;
+
+/** A picture's accessible name, with the mark in front and with the mark on the far side. */
+export interface SolidLabel {
+  front: string;
+  hidden: string;
+}
+
+export interface View {
+  placement: Placement;
+  /** The marks' world points: the cube's (r, g, b) and the hexcone's point of (h, s, v). */
+  cubePoint: [number, number, number];
+  conePoint: [number, number, number];
+  cubeLabel: SolidLabel;
+  coneLabel: SolidLabel;
+  tex: string;
+  say: string;
+  /** The Save-as-PNG file name. */
+  file: string;
+}
+
+export function derive(p: Params): View {
+  const pl = place(p);
+  const cone = hsvToConePoint(new Float64Array(3), pl.hsv.h, pl.hsv.s, pl.hsv.v);
+  const hex = toHex(p.c);
+  const n = (v: number): string => fmt(v, 3);
+  const cut = p.cut ? msg.t('cutText', { v: n(pl.cutAt) }) : '';
+  const yaw = fmt(p.yaw, 0);
+  const pitch = fmt(p.pitch, 0);
+  const both = (f: (hidden: string) => string): SolidLabel => ({
+    front: f(''),
+    hidden: f(msg.t('hiddenText')),
+  });
+  const t = (v: number): string => texNum(v, 3);
+  return {
+    placement: pl,
+    cubePoint: pl.cube,
+    conePoint: [cone[0] ?? 0, cone[1] ?? 0, cone[2] ?? 0],
+    cubeLabel: both((hidden) =>
+      msg.t('cubeLabel', { cut, yaw, pitch, hex, r: n(p.c.r), g: n(p.c.g), b: n(p.c.b), hidden }),
+    ),
+    coneLabel: both((hidden) =>
+      msg.t('coneLabel', {
+        cut,
+        yaw,
+        pitch,
+        hex,
+        v: n(pl.hsv.v),
+        h: fmt(pl.hsv.h, 1),
+        rho: n(pl.coneRadius),
+        hidden,
+      }),
+    ),
+    tex: `\\begin{gathered}p_{\\text{cube}}=(R,G,B)=(${t(p.c.r)},\\,${t(p.c.g)},\\,${t(p.c.b)})\\\\ p_{\\text{cone}}:\\;V=${t(pl.hsv.v)},\\;H=${t(pl.hsv.h)}^\\circ,\\;S\\cdot V=${t(pl.hsv.s)}\\cdot${t(pl.hsv.v)}=${t(pl.coneRadius)}\\end{gathered}`,
+    say: msg.t('say', {
+      hex,
+      r: n(p.c.r),
+      g: n(p.c.g),
+      b: n(p.c.b),
+      v: n(pl.hsv.v),
+      h: fmt(pl.hsv.h, 1),
+      rho: n(pl.coneRadius),
+    }),
+    file: `hsv-cone-${hex.slice(1)}.png`,
+  };
+}
+
+export const model: WidgetModel<typeof params, Params, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+  presenter: {
+    // Presenter steps turn the solids by 15°; Home goes back to the first view and colour.
+    step: (_s, d) => ({ type: 'rotate', dyaw: 15 * d, dpitch: 0 }),
+    reset: () => ({
+      type: 'set',
+      patch: { yaw: params.yaw.default, pitch: params.pitch.default, c: parseHex('#e07b39') },
+    }),
+  },
+};
