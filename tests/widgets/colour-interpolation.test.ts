@@ -2,8 +2,18 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { hsvToRgb, lerpColor, parseHex, rgbToHsv, toHex, type RGB } from '../../src/core';
-import { hueArc, params, probe, reduce, stripColours } from '../../src/widgets/colour-interpolation/model';
-import { defaults } from '../../src/services/params';
+import {
+  derive,
+  gradients,
+  hueArc,
+  model,
+  params,
+  probe,
+  reduce,
+  STRIP_W,
+  stripColours,
+} from '../../src/widgets/colour-interpolation/model';
+import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 
 const unit = fc.double({ min: 0, max: 1, noNaN: true });
 const rgbArb = fc.record({ r: unit, g: unit, b: unit });
@@ -81,5 +91,61 @@ describe('colour-interpolation model', () => {
     expect([toHex(s.a), toHex(s.b)]).toEqual(['#0000ff', '#ff0000']);
     expect(reduce(p, { type: 't', t: 7 }, parseHex).t).toBe(1);
     expect(reduce(p, { type: 't', t: NaN }, parseHex).t).toBe(0.5);
+  });
+
+  it('the same state comes back when nothing changes', () => {
+    const p = defaults(params);
+    expect(reduce(p, { type: 't', t: 0.5 })).toBe(p);
+    expect(reduce(p, { type: 'preset', id: 'redBlue' })).toBe(p);
+  });
+
+  it('presenter keys walk t in twentieths (from a typed t, from its nearest twentieth); Home is t = 0', () => {
+    const pr = model.presenter;
+    if (pr === undefined) throw new Error('no presenter');
+    const p = defaults(params);
+    const a = reduce(p, pr.step(p, 1));
+    expect(a.t).toBe(0.55);
+    expect(reduce(a, pr.step(a, -1)).t).toBe(0.5);
+    const typed = reduce(p, { type: 't', t: 0.33 });
+    expect(reduce(typed, pr.step(typed, 1)).t).toBe(0.4);
+    const end = reduce(p, { type: 't', t: 1 });
+    expect(reduce(end, pr.step(end, 1))).toBe(end);
+    expect(reduce(a, pr.reset(a)).t).toBe(0);
+  });
+
+  it('the link round-trips through the model', () => {
+    const s = reduce(reduce(defaults(params), { type: 'preset', id: 'magentaGreen' }), {
+      type: 't',
+      t: 0.25,
+    });
+    expect(model.init(decodeParams(params, encodeParams(params, model.toParams(s))).values)).toEqual(s);
+  });
+
+  it('derive: the strips are the core’s lerp, the stepper frame follows t, the formula has the numbers', () => {
+    const p = reduce(defaults(params), { type: 't', t: 0.25 });
+    const v = derive(p);
+    // Column 100 of 401 is t = 0.25: red → blue in RGB is (0.75, 0, 0.25).
+    const rgb = v.gradients.strips[0];
+    expect([rgb?.[300], rgb?.[301], rgb?.[302]]).toEqual([0.75, 0, 0.25]);
+    expect(v.notch).toBe(100);
+    expect(v.frame).toBe(5);
+    expect(derive({ ...p, t: 0.33 }).frame).toBeNull();
+    expect(v.texRgb).toContain('{0.75}');
+    // Red (0°) → blue (240°): the shorter arc is −120°, so h(0.25) = 0 − 30 ≡ 330°.
+    expect(v.texHsv).toContain('({-120}');
+    expect(v.texHsv).toContain('\\equiv{330}');
+    expect(v.rows[2]?.hsv.h).toBeCloseTo(330, 9);
+    // The gradients are reused while only t changes, and the paths sample every (W − 1)/64-th column.
+    expect(derive({ ...p, t: 0.9 }).gradients).toBe(v.gradients);
+    const g = gradients(p.a, p.b);
+    expect(g.pathRgb[3 * 32]).toBe(rgb?.[3 * ((STRIP_W - 1) / 2)]);
+  });
+
+  it('a grey end or ends half a turn apart are explained under the formula', () => {
+    const white = derive(reduce(defaults(params), { type: 'preset', id: 'whiteRed' }));
+    expect(white.arcNote).not.toBe('');
+    const half = derive(reduce(defaults(params), { type: 'preset', id: 'blueYellow' }));
+    expect(half.arcNote).not.toBe('');
+    expect(derive(defaults(params)).arcNote).toBe('');
   });
 });
