@@ -5,6 +5,7 @@ import { Framebuffer, packColor } from '../../render/framebuffer';
 import { projectPoint, projectSegment, type Camera } from '../../render/pipeline';
 import { present } from '../../render/present';
 import { h } from './dom';
+import './view3d.css';
 
 export type V3 = [number, number, number];
 export type Ink = 'fg' | 'muted' | 'accent' | 'accent2' | 'good' | 'u' | 'v' | 'w';

@@ -1,6 +1,11 @@
-// The "camera" model: eye, target and up as parameters, the lecture's basis u, v, w and the viewing matrix.
+// The "camera" model: eye, target and up as parameters, the lecture's basis u, v, w and the viewing matrix; the
+// pure actions (handles, fields, reset) and derive (formulas, facts, the camera's pyramid, the image's camera).
 import { defaults, num, type ParamValues } from '../../services/params';
-import { lookAt } from '../../core';
+import { fmt } from '../../services/i18n';
+import { texMatrix, texNum } from '../../services/tex';
+import { lookAt, perspective } from '../../core';
+import { sameParams, type WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const params = {
   ex: num(4, -10, 10, 'ex', 0.01),
@@ -30,6 +35,11 @@ const clamp = (v: number, lo: number, hi: number): number =>
 const r2 = (v: number): number => Math.round(v * 100) / 100;
 
 export function reduce(p: Params, a: Action): Params {
+  const next = step(p, a);
+  return sameParams(params, next, p) ? p : next;
+}
+
+function step(p: Params, a: Action): Params {
   switch (a.type) {
     case 'eye':
       return {
@@ -93,3 +103,104 @@ export function camera(p: Params): CameraResult | { ok: false; why: 'eye' | 'up'
     return { ok: false, why: 'up' };
   }
 }
+
+/** The image's field of view and aspect (the pyramid drawn at the eye has the same). */
+const FOV = (50 * Math.PI) / 180;
+const ASPECT = 4 / 3;
+/** How far the drawn pyramid reaches in front of the eye. */
+const PYRAMID = 1.2;
+
+export interface View {
+  e: V3;
+  t: V3;
+  /** The tip of the up vector drawn at the eye, e + t_up. */
+  upTip: V3;
+  u: V3;
+  v: V3;
+  w: V3;
+  /** The arrows' tips: e + 1.3·u, e + 1.3·v, e + 1.3·w. */
+  tips: { u: V3; v: V3; w: V3 };
+  /** The camera's viewing pyramid up to distance PYRAMID: the four corners (bl, br, tr, tl). */
+  pyramid: V3[];
+  /** The image's camera. */
+  view: Float64Array | Float32Array;
+  projection: ReturnType<typeof perspective>;
+  /** The facts panel: ‖g‖ and u, v, w as text. */
+  gLength: string;
+  uText: string;
+  vText: string;
+  wText: string;
+  texVectors: string;
+  texMatrix: string;
+  eyeLabel: string;
+  targetLabel: string;
+  say: string;
+}
+
+const vec = (v: readonly number[]): string => v.map((x) => fmt(x, 3)).join(', ');
+const texVec = (v: readonly number[]): string =>
+  `\\begin{pmatrix}${v.map((x) => texNum(x)).join('\\\\')}\\end{pmatrix}`;
+const along = (e: V3, d: V3, s: number): V3 => [e[0] + s * d[0], e[1] + s * d[1], e[2] + s * d[2]];
+
+/** The handles' labels (also shown when there is no camera). */
+export function handleLabels(p: Params): { eye: string; target: string } {
+  return {
+    eye: msg.t('eye', { x: fmt(p.ex), y: fmt(p.ey), z: fmt(p.ez) }),
+    target: msg.t('target', { x: fmt(p.tx), y: fmt(p.ty), z: fmt(p.tz) }),
+  };
+}
+
+/** Everything the widget shows; a RangeError names the degenerate case (eye = target, up zero or parallel to g). */
+export function derive(p: Params): View {
+  const cam = camera(p);
+  if (!cam.ok)
+    throw new RangeError(msg.t('degenerate', { why: msg.t(cam.why === 'eye' ? 'degEye' : 'degUp') }));
+  const e = eyeOf(p);
+  const t = targetOf(p);
+  const up = upOf(p);
+  const th = Math.tan(FOV / 2) * PYRAMID;
+  const tw = th * ASPECT;
+  const corner = (sx: number, sy: number): V3 =>
+    [0, 1, 2].map(
+      (k) => (e[k] ?? 0) - PYRAMID * (cam.w[k] ?? 0) + sx * tw * (cam.u[k] ?? 0) + sy * th * (cam.v[k] ?? 0),
+    ) as V3;
+  const r = cam.rows;
+  const tr = (i: number): number => r[i]?.[3] ?? 0;
+  const labels = handleLabels(p);
+  return {
+    e,
+    t,
+    upTip: along(e, up, 1),
+    u: cam.u,
+    v: cam.v,
+    w: cam.w,
+    tips: { u: along(e, cam.u, 1.3), v: along(e, cam.v, 1.3), w: along(e, cam.w, 1.3) },
+    pyramid: [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)],
+    view: cam.view,
+    projection: perspective(FOV, ASPECT, 0.1, 100),
+    gLength: fmt(Math.hypot(...cam.g), 3),
+    uText: `(${vec(cam.u)})`,
+    vText: `(${vec(cam.v)})`,
+    wText: `(${vec(cam.w)})`,
+    texVectors: `\\begin{gathered} g = ${texVec(cam.g)},\\quad w = -\\frac{g}{\\lVert g\\rVert} = ${texVec(cam.w)} \\\\ u = \\frac{t\\times w}{\\lVert t\\times w\\rVert} = ${texVec(cam.u)},\\quad v = w\\times u = ${texVec(cam.v)}\\end{gathered}`,
+    texMatrix:
+      `\\begin{gathered} V = \\begin{bmatrix} u_x & u_y & u_z & -u\\cdot e\\\\ v_x & v_y & v_z & -v\\cdot e\\\\ w_x & w_y & w_z & -w\\cdot e\\\\ 0&0&0&1\\end{bmatrix} \\\\ = ${texMatrix(r)} \\\\ ` +
+      `-u\\cdot e = ${texNum(tr(0))},\\; -v\\cdot e = ${texNum(tr(1))},\\; -w\\cdot e = ${texNum(tr(2))}\\end{gathered}`,
+    eyeLabel: labels.eye,
+    targetLabel: labels.target,
+    say: msg.t('say', { e: vec(e), t: vec(t), u: vec(cam.u), v: vec(cam.v), w: vec(cam.w) }),
+  };
+}
+
+export const model: WidgetModel<typeof params, Params, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+  // The camera has no steps (→/← change nothing: the same value again); the presenter's Home puts it back.
+  presenter: {
+    step: (s) => ({ type: 'set', key: 'ex', value: s.ex }),
+    reset: () => ({ type: 'reset' }),
+  },
+};

@@ -18,6 +18,7 @@ import { MessageArea } from '../kit/message';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import '../kit/viewing.css';
 import { msg } from './messages';
 import { fromClip, moveHandle, params, trace, WINDOW, type Mode, type Params, type Trace } from './model';
 import { Plot2D } from './plot2d';

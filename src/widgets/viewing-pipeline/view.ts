@@ -10,6 +10,7 @@ import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { View3D } from '../kit/view3d';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import '../kit/viewing.css';
 import { msg } from './messages';
 import { IMG_H, IMG_W, params, spaces, STAGES, type Params, type Spaces } from './model';
 
