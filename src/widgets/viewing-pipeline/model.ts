@@ -1,7 +1,11 @@
-// The "pipeline stage by stage" model: one triangle through model, world, camera, clip, clipping, NDC and screen coordinates.
+// The "pipeline stage by stage" model: one triangle through model, world, camera, clip, clipping, NDC and screen
+// coordinates; the state (the parameters and the stage shown), its actions and derive (the table, the stage's points).
 import { mat4 } from 'gl-matrix';
 import { num, type ParamValues } from '../../services/params';
+import { fmt } from '../../services/i18n';
 import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4 } from '../../core';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const STAGES = ['model', 'world', 'camera', 'clip', 'clipping', 'ndc', 'screen', 'raster'] as const;
 export type Stage = (typeof STAGES)[number];
@@ -71,3 +75,128 @@ export function spaces(p: Params): Spaces {
     clippedScreen,
   };
 }
+
+/** The parameters and the stage shown (0 … STAGES.length − 1; the stepper's cursor, not in the link). */
+export interface State extends Params {
+  stage: number;
+}
+
+export type Action = { type: 'set'; key: keyof Params; value: number } | { type: 'seek'; to: number };
+
+const clampStage = (k: number): number =>
+  Number.isFinite(k) ? Math.max(0, Math.min(STAGES.length - 1, Math.round(k))) : 0;
+
+export function reduce(s: State, a: Action): State {
+  switch (a.type) {
+    case 'set': {
+      const v = params[a.key].coerce(a.value);
+      return v === s[a.key] ? s : { ...s, [a.key]: v };
+    }
+    case 'seek': {
+      const stage = clampStage(a.to);
+      return stage === s.stage ? s : { ...s, stage };
+    }
+  }
+}
+
+type Key = Parameters<typeof msg.t>[0];
+export const COLS = ['model', 'world', 'camera', 'clip', 'ndc', 'screen'] as const;
+/** The stage index from which each column is filled. */
+const FROM: Record<(typeof COLS)[number], number> = {
+  model: 0,
+  world: 1,
+  camera: 2,
+  clip: 3,
+  ndc: 5,
+  screen: 6,
+};
+
+/** A vector as "(x, y, z, w)" with two decimals, its first n entries. */
+export const list = (v: readonly number[] | null | undefined, n = 4): string =>
+  v == null
+    ? ''
+    : `(${v
+        .slice(0, n)
+        .map((x) => fmt(x, 2))
+        .join(', ')})`;
+
+export interface View {
+  sp: Spaces;
+  stage: Stage;
+  k: number;
+  title: string;
+  /** The lighting note shows in the stages where lighting happens (world and camera space). */
+  lighting: boolean;
+  /** The table: per vertex A, B, C its name and one cell per column ('…' for a stage not reached yet). */
+  rows: { name: string; cells: string[] }[];
+  polygon: string;
+  /** Screen and raster stages show the image; the others the stage's points in its own space. */
+  showImage: boolean;
+  /** The points shown in the space view (NDC: the clipped polygon divided by w). */
+  shown: number[][];
+  /** Labels of the shown points: A, B, C, or the clipped polygon's vertex numbers. */
+  pointLabels: string[];
+  /** The screen stage's labels on the image: "A (x, y)". */
+  screenLabels: string[];
+  say: string;
+}
+
+export function derive(s: State): View {
+  const sp = spaces(s);
+  const k = clampStage(s.stage);
+  const stage = STAGES[k] ?? 'model';
+  const n = sp.clipped.length;
+  const polygon = k >= 4 ? msg.t('polygon', { n, t: Math.max(0, n - 2) }) : '';
+  const div = (c: number[]): number[] => [
+    (c[0] ?? 0) / (c[3] ?? 1),
+    (c[1] ?? 0) / (c[3] ?? 1),
+    (c[2] ?? 0) / (c[3] ?? 1),
+  ];
+  const byStage: Record<Stage, number[][]> = {
+    model: sp.model,
+    world: sp.world,
+    camera: sp.camera,
+    clip: sp.clip,
+    clipping: sp.clipped,
+    ndc: sp.clipped.map(div),
+    screen: sp.clipped,
+    raster: sp.clipped,
+  };
+  const shown = byStage[stage];
+  const numbered = stage === 'clipping' || stage === 'ndc';
+  const stageName = msg.t(`s_${stage}` as Key);
+  return {
+    sp,
+    stage,
+    k,
+    title: `${msg.t('stage')} ${k + 1}: ${stageName}`,
+    lighting: stage === 'world' || stage === 'camera',
+    rows: ['A', 'B', 'C'].map((name, i) => ({
+      name,
+      cells: COLS.map((c) => {
+        if (k < FROM[c]) return '…';
+        const v = sp[c][i];
+        if (v === null) return msg.t('clipped');
+        return list(v, c === 'ndc' || c === 'screen' ? 3 : 4);
+      }),
+    })),
+    polygon,
+    showImage: stage === 'screen' || stage === 'raster',
+    shown,
+    pointLabels: shown.map((_q, i) => (numbered ? String(i + 1) : ('ABC'[i] ?? ''))),
+    screenLabels: sp.world.map((_q, i) => `${'ABC'[i] ?? ''} ${list(sp.screen[i], 2)}`),
+    say: msg.t('say', { k: k + 1, n: STAGES.length, stage: stageName, detail: polygon }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values, stage: 0 }),
+  reduce,
+  toParams: ({ rot, tz }) => ({ rot, tz }),
+  derive,
+  presenter: {
+    step: (s, d) => ({ type: 'seek', to: s.stage + d }),
+    reset: () => ({ type: 'seek', to: 0 }),
+  },
+};
