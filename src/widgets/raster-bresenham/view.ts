@@ -8,7 +8,6 @@ import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -76,6 +75,7 @@ function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: numbe
 function figure(io: ViewIO<State, Action>) {
   const p = io.state();
   const grid = new PixelGrid({
+    png: () => 'bresenham.png',
     cols: 2 * R + 1,
     rows: 2 * R + 1,
     x0: -R,
@@ -112,11 +112,6 @@ function figure(io: ViewIO<State, Action>) {
     stepper.el,
     current,
     h('p', { class: 'hint' }, msg.t('legendCurrent')),
-    h(
-      'div',
-      { class: 'button-row' },
-      savePngButton(grid.canvas, () => 'bresenham.png'),
-    ),
     h('section', { class: 'panel', 'aria-label': msg.t('trace') }, table.el),
   );
 
