@@ -2,10 +2,6 @@
 import { fmt } from '../../services/i18n';
 import {
   outcodeBits,
-  OUT_BOTTOM,
-  OUT_LEFT,
-  OUT_RIGHT,
-  OUT_TOP,
   type ClipEdge,
   type CohenSutherlandStep,
   type HodgmanCase,
@@ -13,39 +9,109 @@ import {
 } from '../../core';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/viewing.css';
 import { msg } from './messages';
-import { fromClip, moveHandle, params, trace, WINDOW, type Mode, type Params, type Trace } from './model';
+import {
+  csAction,
+  handlesOf,
+  model,
+  params,
+  pt,
+  WINDOW,
+  type Action,
+  type Mode,
+  type Picture,
+  type State,
+  type View,
+} from './model';
 import { Plot2D } from './plot2d';
 
+type IO = ViewIO<State, Action>;
 type Key = Parameters<typeof msg.t>[0];
-const pt = (p: readonly number[]): string => `(${p.map((v) => fmt(v, 2)).join(', ')})`;
-const EDGE_BIT: Record<number, ClipEdge> = {
-  [OUT_LEFT]: 'left',
-  [OUT_RIGHT]: 'right',
-  [OUT_BOTTOM]: 'bottom',
-  [OUT_TOP]: 'top',
-};
+type Pl = Plot2D;
 
-function csAction(s: CohenSutherlandStep): string {
-  if (s.action === 'accept') return msg.t('accept');
-  if (s.action === 'reject') return msg.t('reject');
-  return msg.t('clip', { which: s.which ?? 0, edge: msg.t(`e_${EDGE_BIT[s.edge ?? 1] ?? 'left'}` as Key) });
+const WINDOW_POLY: [number, number][] = [
+  [WINDOW.xmin, WINDOW.ymin],
+  [WINDOW.xmax, WINDOW.ymin],
+  [WINDOW.xmax, WINDOW.ymax],
+  [WINDOW.xmin, WINDOW.ymax],
+];
+
+/** The near-plane side view: the plane z = −n, the frustum's edges, the eye, the triangle and what was emitted. */
+function drawNear(pl: Pl, s: State, pic: Extract<Picture, { mode: 'near' }>): void {
+  pl.line([-s.nearN, -4], [-s.nearN, 4], 'accent', 2.5);
+  pl.text([-s.nearN, 3.4], 'z = −n', 'accent');
+  pl.line([0, 0], [-10, Math.tan(Math.PI / 6) * 10], 'muted', 1, true);
+  pl.line([0, 0], [-10, -Math.tan(Math.PI / 6) * 10], 'muted', 1, true);
+  pl.dot([0, 0], 'fg', 5);
+  pl.text([0, 0], 'e', 'fg');
+  pl.polygon(s.tri, 'muted', false, true);
+  if (pic.emitted.length >= 3) pl.polygon(pic.emitted, 'good', true);
+  for (const e of pic.emitted) pl.dot(e, 'good', 4);
+  if (pic.current !== null) pl.line(pic.current[0], pic.current[1], 'accent2', 3);
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  let tr: Trace | undefined;
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('plotLabel'));
+function drawPicture(pl: Pl, s: State, pic: Picture): void {
+  if (pic.mode !== 'near') pl.polygon(WINDOW_POLY, 'fg', false);
+  if (pic.mode === 'line') {
+    pl.line([s.ax, s.ay], [s.bx, s.by], 'muted', 1.5, true);
+    const st = pic.step;
+    if (st === undefined) return;
+    if (pic.seg !== null) pl.line(pic.seg[0], pic.seg[1], pic.accepted ? 'good' : 'accent', 3);
+    pl.text(st.p0, outcodeBits(st.code0), 'fg');
+    pl.text(st.p1, outcodeBits(st.code1), 'fg');
+    if (pic.dot !== null) pl.dot(pic.dot, 'accent', 5);
+  } else if (pic.mode === 'polygon') {
+    const st = pic.step;
+    if (st === undefined || pic.edgeLine === null) return;
+    pl.polygon(st.input, 'muted', false, true);
+    pl.polygon(st.output, 'good', true);
+    pl.line(pic.edgeLine[0], pic.edgeLine[1], 'accent', 2.5);
+    for (const c of st.cases) for (const e of c.emitted) pl.dot(e, 'good', 4);
+  } else drawNear(pl, s, pic);
+}
+
+/** The plot with its handles, the stepper and the result: the figure column. */
+function figure(io: IO) {
   const plot = new Plot2D(msg.t('plotLabel'), msg.t('handleHelp'), -8, 8, -5, 5);
-  const note = h('p', { class: 'note' });
+  plot.onHandleMove = (id, x, y) => io.dispatch({ type: 'move', id, x, y });
+  const stepper = new Stepper(1, (k) => io.dispatch({ type: 'seek', to: k }), 0);
   const result = h('p', { class: 'status', 'data-result': '' });
+  const el = h(
+    'div',
+    { class: 'widget-figure' },
+    plot.el,
+    stepper.el,
+    result,
+    h('p', { class: 'hint' }, msg.t('handleHelp')),
+  );
+  function frame(s: State): void {
+    plot.canvas.setAttribute('aria-label', msg.t(s.mode === 'near' ? 'sideLabel' : 'plotLabel'));
+    if (s.mode === 'near') plot.setRange(-10, 4, -4, 4);
+    else plot.setRange(-8, 8, -5, 5);
+    plot.setHandles(handlesOf(s).map((hd) => ({ ...hd, ink: 'accent2' as const })));
+  }
+  function render(v: View, s: State): void {
+    stepper.setCount(v.count, v.k);
+    frame(s);
+    plot.draw = (pl) => drawPicture(pl, s, v.picture);
+    plot.redraw();
+    result.textContent = v.result;
+  }
+  function fail(s: State): void {
+    frame(s);
+    plot.draw = () => {};
+    plot.redraw();
+  }
+  return { el, render, fail, destroy: () => (stepper.destroy(), plot.destroy()) };
+}
+
+/** The fields, the note and the three clippers' tables (one shown): the side column. */
+function side(io: IO) {
+  const note = h('p', { class: 'note' });
   const csTable = new DataTable<CohenSutherlandStep>(
     [
       { header: () => msg.t('step'), cell: (_r, i) => String(i + 1), numeric: true },
@@ -78,201 +144,45 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ],
     msg.t('near'),
   );
-  const stepper = new Stepper(1, () => draw());
   const controls = new ParamControls(
     params,
     (k) => msg.t(k as Key),
-    p,
-    (key, value) => {
-      p = { ...p, [key]: key === 'mode' ? (value as Mode) : Number(value) };
-      rebuild(key === 'mode');
-    },
+    io.state(),
+    (key, value) =>
+      io.dispatch({ type: 'set', key, value: key === 'mode' ? (value as Mode) : Number(value) }),
     (_k, c) => msg.t(c as Key),
   );
-
-  host.append(
-    h(
-      'div',
-      { class: 'widget-body' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        plot.el,
-        stepper.el,
-        result,
-        h('p', { class: 'hint' }, msg.t('handleHelp')),
-      ),
-      h('div', { class: 'widget-side' }, controls.el, note, csTable.el, shTable.el, nearTable.el),
-    ),
-    message.el,
-    live.el,
-  );
-
-  plot.onHandleMove = (id, x, y) => {
-    p = moveHandle(p, id, x, y);
-    rebuild(false);
-  };
-
-  function rebuild(toStart: boolean): void {
-    ctx.setParams(p);
-    controls.set(p);
-    tr = message.guard(() => trace(p));
-    const n = tr?.steps.length ?? 1;
-    // A new input shows the finished result; a new algorithm starts at its first step.
-    stepper.setCount(Math.max(1, n), toStart ? 0 : n - 1);
-    draw();
+  const el = h('div', { class: 'widget-side' }, controls.el, note, csTable.el, shTable.el, nearTable.el);
+  function render(v: View, s: State): void {
+    controls.set(s);
+    csTable.el.hidden = s.mode !== 'line';
+    shTable.el.hidden = s.mode !== 'polygon';
+    nearTable.el.hidden = s.mode !== 'near';
+    const t = v.trace;
+    if (t.mode === 'line') csTable.render(t.steps, v.k);
+    else if (t.mode === 'polygon') shTable.render(v.shRows);
+    else nearTable.render(t.steps, v.k);
+    note.textContent = v.note;
   }
+  return { el, render, controls };
+}
 
-  function handlesFor(mode: Mode): void {
-    if (mode === 'line') {
-      plot.setHandles([
-        { id: 'a', x: p.ax, y: p.ay, label: msg.t('endA', { x: fmt(p.ax), y: fmt(p.ay) }), ink: 'accent2' },
-        { id: 'b', x: p.bx, y: p.by, label: msg.t('endB', { x: fmt(p.bx), y: fmt(p.by) }), ink: 'accent2' },
-      ]);
-    } else if (mode === 'polygon') {
-      plot.setHandles(
-        p.poly.map(([x, y], i) => ({
-          id: `v${i}`,
-          x,
-          y,
-          label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }),
-          ink: 'accent2',
-        })),
-      );
-    } else {
-      plot.setHandles(
-        p.tri.map(([x, y], i) => ({
-          id: `t${i}`,
-          x,
-          y,
-          label: msg.t('vertex', { i: i + 1, x: fmt(x), y: fmt(y) }),
-          ink: 'accent2',
-        })),
-      );
-    }
-  }
-
-  function draw(): void {
-    const k = stepper.cursor;
-    csTable.el.hidden = p.mode !== 'line';
-    shTable.el.hidden = p.mode !== 'polygon';
-    nearTable.el.hidden = p.mode !== 'near';
-    plot.canvas.setAttribute('aria-label', msg.t(p.mode === 'near' ? 'sideLabel' : 'plotLabel'));
-    if (p.mode === 'near') plot.setRange(-10, 4, -4, 4);
-    else plot.setRange(-8, 8, -5, 5);
-    handlesFor(p.mode);
-    let what = '';
-    plot.draw = (pl) => {
-      if (tr === undefined) return;
-      if (tr.mode !== 'near') {
-        pl.polygon(
-          [
-            [WINDOW.xmin, WINDOW.ymin],
-            [WINDOW.xmax, WINDOW.ymin],
-            [WINDOW.xmax, WINDOW.ymax],
-            [WINDOW.xmin, WINDOW.ymax],
-          ],
-          'fg',
-          false,
-        );
-      }
-      if (tr.mode === 'line') {
-        pl.line([p.ax, p.ay], [p.bx, p.by], 'muted', 1.5, true);
-        const s = tr.steps[k];
-        if (s === undefined) return;
-        const a = s.next0 ?? s.p0;
-        const b = s.next1 ?? s.p1;
-        if (s.action !== 'reject') pl.line(a, b, s.action === 'accept' ? 'good' : 'accent', 3);
-        pl.text(s.p0, outcodeBits(s.code0), 'fg');
-        pl.text(s.p1, outcodeBits(s.code1), 'fg');
-        if (s.action === 'clip') pl.dot(s.which === 0 ? a : b, 'accent', 5);
-        what = csAction(s);
-        result.textContent =
-          s.action === 'reject'
-            ? msg.t('rejected')
-            : s.action === 'accept'
-              ? `${pt(s.p0)} – ${pt(s.p1)}`
-              : '';
-      } else if (tr.mode === 'polygon') {
-        const s = tr.steps[k];
-        if (s === undefined) return;
-        pl.polygon(s.input, 'muted', false, true);
-        pl.polygon(s.output, 'good', true);
-        const ew = {
-          left: [
-            [WINDOW.xmin, -5],
-            [WINDOW.xmin, 5],
-          ],
-          right: [
-            [WINDOW.xmax, -5],
-            [WINDOW.xmax, 5],
-          ],
-          bottom: [
-            [-8, WINDOW.ymin],
-            [8, WINDOW.ymin],
-          ],
-          top: [
-            [-8, WINDOW.ymax],
-            [8, WINDOW.ymax],
-          ],
-        }[s.edge];
-        pl.line(ew[0] ?? [0, 0], ew[1] ?? [0, 0], 'accent', 2.5);
-        for (const c of s.cases) for (const e of c.emitted) pl.dot(e, 'good', 4);
-        shTable.render(s.cases.map((c) => ({ ...c, edge: s.edge })));
-        what = `${msg.t('edge')} ${msg.t(`e_${s.edge}` as Key)}: ${msg.t('result', { n: s.output.length })}`;
-        result.textContent =
-          s.output.length === 0 ? msg.t('rejected') : msg.t('result', { n: s.output.length });
-      } else {
-        const P = tr.P;
-        // Near plane z = −n, and the far plane z = −10, in the side view; the camera at the origin.
-        pl.line([-p.nearN, -4], [-p.nearN, 4], 'accent', 2.5);
-        pl.text([-p.nearN, 3.4], 'z = −n', 'accent');
-        pl.line([0, 0], [-10, Math.tan(Math.PI / 6) * 10], 'muted', 1, true);
-        pl.line([0, 0], [-10, -Math.tan(Math.PI / 6) * 10], 'muted', 1, true);
-        pl.dot([0, 0], 'fg', 5);
-        pl.text([0, 0], 'e', 'fg');
-        pl.polygon(p.tri, 'muted', false, true);
-        const emitted = tr.steps
-          .slice(0, k + 1)
-          .flatMap((c) => c.emitted)
-          .map((c) => fromClip(P, c));
-        if (emitted.length >= 3) pl.polygon(emitted, 'good', true);
-        for (const e of emitted) pl.dot(e, 'good', 4);
-        const c = tr.steps[k];
-        if (c !== undefined) {
-          pl.line(fromClip(P, c.s), fromClip(P, c.p), 'accent2', 3);
-          what = msg.t(`k_${c.kind}` as Key);
-        }
-        const all = tr.steps.flatMap((s) => s.emitted);
-        result.textContent = all.length === 0 ? msg.t('rejected') : msg.t('result', { n: all.length });
-      }
-    };
-    plot.redraw();
-    if (tr !== undefined) {
-      if (tr.mode === 'line') csTable.render(tr.steps, k);
-      if (tr.mode === 'near') nearTable.render(tr.steps, k);
-    }
-    note.textContent =
-      p.mode === 'line'
-        ? msg.t('codesNote', { xmin: WINDOW.xmin, xmax: WINDOW.xmax, ymin: WINDOW.ymin, ymax: WINDOW.ymax })
-        : p.mode === 'polygon'
-          ? msg.t('shNote')
-          : msg.t('nearNote', { n: fmt(p.nearN) });
-    live.say(msg.t('say', { mode: msg.t(p.mode), k: k + 1, n: tr?.steps.length ?? 0, what }));
-  }
-
-  rebuild(false);
-  stepper.setCount(tr?.steps.length ?? 1, 0);
-  draw();
+function view(host: HTMLElement, io: IO): WidgetView<State, View> {
+  const fig = figure(io);
+  const aside = side(io);
+  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
   return {
-    step: (d) => stepper.dispatch({ type: d > 0 ? 'forward' : 'back' }),
-    reset: () => stepper.dispatch({ type: 'reset' }),
-    destroy: () => {
-      stepper.destroy();
-      plot.destroy();
-      live.destroy();
+    render(v, s) {
+      fig.render(v, s);
+      aside.render(v, s);
     },
+    announce: (v) => v.say,
+    fail(s) {
+      fig.fail(s);
+      aside.controls.set(s);
+    },
+    destroy: fig.destroy,
   };
 }
 
-export const viewingClipping = defineWidget({ params, mount });
+export const viewingClipping = defineModelWidget({ model, liveLabel: () => msg.t('plotLabel'), view });

@@ -113,8 +113,8 @@ export function reduce(p: Params, a: Action): Params {
   return sameParams(params, out, p) ? p : out;
 }
 
-const clipScratch = vec4.create();
-const pointScratch = vec4.create();
+const clipScratch: vec4 = new Float64Array(4);
+const pointScratch: vec4 = new Float64Array(4);
 
 /** Whether world point (x, y, z) lies in the view volume of P: camera z = z − SCENE_DIST, then −w ≤ x, y, z ≤ w. */
 export function insideVolume(P: ArrayLike<number>, x: number, y: number, z: number): boolean {
