@@ -11,6 +11,7 @@ import { HexField } from '../kit/hexfield';
 import { savePngButton } from '../kit/savepng';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/colour.css';
 import './style.css';
@@ -234,7 +235,7 @@ function figure(io: IO) {
     h('h3', {}, msg.t('pathsTitle')),
     paths.el,
   );
-  function render(v: View): void {
+  function render(v: View, _s: Params): void {
     if (v.frame !== null && stepper.cursor !== v.frame) stepper.setCount(T_STEPS + 1, v.frame);
     strips.render(v);
     paths.render(v);
@@ -306,22 +307,11 @@ function side(io: IO) {
     arcNote.textContent = v.arcNote;
     arcNote.hidden = v.arcNote === '';
   }
-  return { el, render, setFields };
+  return { el, render, fail: setFields };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<Params, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      aside.render(v, s);
-      fig.render(v);
-    },
-    announce: (v) => v.say,
-    fail: (s) => aside.setFields(s),
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const colourInterpolation = defineModelWidget({ model, liveLabel: () => msg.t('probe'), view });

@@ -7,6 +7,7 @@ import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { savePngButton } from '../kit/savepng';
 import { DataTable } from '../kit/table';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/colour.css';
 import { msg } from './messages';
@@ -118,7 +119,7 @@ function figure(io: IO) {
       savePngButton(sub.el, () => 'subtractive-mixing.png'),
     ),
   );
-  function render(v: View): void {
+  function render(v: View, _s: State): void {
     const bg = cssPixel('--border', packRGBA(128, 128, 128));
     add.render(v.additive, v.layout, bg);
     sub.render(v.subtractive, v.layout, bg);
@@ -167,21 +168,11 @@ function side(io: IO) {
     tAdd.render(v.additive.rows);
     tSub.render(v.subtractive.rows);
   }
-  return { el, render, controls };
+  return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail: (s) => aside.controls.set(s),
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const colourMixing = defineModelWidget({ model, liveLabel: () => msg.t('colName'), view });

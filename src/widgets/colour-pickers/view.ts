@@ -18,6 +18,7 @@ import { Formula } from '../kit/formula';
 import { HexField } from '../kit/hexfield';
 import { watchOut } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/colour.css';
 import './style.css';
@@ -269,17 +270,7 @@ function side(io: IO) {
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, Derived> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(d, s) {
-      fig.render(d, s);
-      aside.render(d, s);
-    },
-    announce: (d) => d.say,
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (d) => d.say);
 }
 
 export const colourPickers = defineModelWidget({ model, liveLabel: () => msg.t('colour'), view });

@@ -8,6 +8,7 @@ import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { HexField } from '../kit/hexfield';
 import { savePngButton } from '../kit/savepng';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/colour.css';
 import './style.css';
@@ -197,25 +198,15 @@ function side(io: IO) {
     h('p', { class: 'note' }, msg.t('cutNote')),
     h('p', { class: 'note' }, msg.t('greyNote')),
   );
-  function render(s: Params): void {
+  function fields(s: Params): void {
     hex.set(s.c);
     controls.set(s);
   }
-  return { el, render };
+  return { el, render: (_v: View, s: Params) => fields(s), fail: fields };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<Params, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      aside.render(s);
-      fig.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail: (s) => aside.render(s),
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const colourSolids = defineModelWidget({ model, liveLabel: () => msg.t('colour'), view });

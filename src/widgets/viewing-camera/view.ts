@@ -5,6 +5,7 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { savePngButton } from '../kit/savepng';
 import { View3D, type Handle3 } from '../kit/view3d';
+import { redrawOnResize, twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { drawScene } from '../../render/viewscene';
 import '../kit/viewing.css';
@@ -110,17 +111,14 @@ function figure(io: IO) {
   }
 
   // The views size themselves to their width: redraw on a resize.
-  const onResize = (): void => {
-    const s = io.state();
-    try {
-      render(model.derive(s), s);
-    } catch {
-      fail(s);
-    }
-  };
-  window.addEventListener('resize', onResize);
+  const stop = redrawOnResize(
+    () => io.state(),
+    (s) => model.derive(s),
+    render,
+    fail,
+  );
   const destroy = (): void => {
-    window.removeEventListener('resize', onResize);
+    stop();
     world.destroy();
     image.destroy();
   };
@@ -178,21 +176,7 @@ function side(io: IO) {
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<Params, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body viewing-two' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v, s);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail(s) {
-      fig.fail(s);
-      aside.fail(s);
-    },
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say, 'widget-body viewing-two');
 }
 
 export const viewingCamera = defineModelWidget({ model, liveLabel: () => msg.t('worldLabel'), view });

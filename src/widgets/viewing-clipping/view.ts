@@ -11,6 +11,7 @@ import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/viewing.css';
 import { msg } from './messages';
@@ -164,25 +165,11 @@ function side(io: IO) {
     else nearTable.render(t.steps, v.k);
     note.textContent = v.note;
   }
-  return { el, render, controls };
+  return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v, s);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail(s) {
-      fig.fail(s);
-      aside.controls.set(s);
-    },
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const viewingClipping = defineModelWidget({ model, liveLabel: () => msg.t('plotLabel'), view });

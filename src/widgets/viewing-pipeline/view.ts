@@ -6,6 +6,7 @@ import { ParamControls } from '../kit/controls';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
 import { View3D } from '../kit/view3d';
+import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/viewing.css';
 import { msg } from './messages';
@@ -81,7 +82,7 @@ function figure(io: IO) {
   const spaceFig = h('figure', { class: 'view3d-figure' }, space.el, h('figcaption', {}, msg.t('viewLabel')));
   const imageFig = h('figure', { class: 'view3d-figure' }, image.el, h('figcaption', {}, msg.t('s_raster')));
   const el = h('div', { class: 'widget-figure' }, title, spaceFig, imageFig, stepper.el);
-  function render(v: View): void {
+  function render(v: View, _s: State): void {
     stepper.setCount(STAGES.length, v.k);
     title.textContent = v.title;
     spaceFig.hidden = v.showImage;
@@ -129,22 +130,11 @@ function side(io: IO) {
     table.render(v.rows);
     polygon.textContent = v.polygon;
   }
-  return { el, render, controls };
+  return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail: (s) => aside.controls.set(s),
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
 }
 
 export const viewingPipeline = defineModelWidget({ model, liveLabel: () => msg.t('viewLabel'), view });

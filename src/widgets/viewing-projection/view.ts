@@ -6,6 +6,7 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { DataTable } from '../kit/table';
 import { View3D } from '../kit/view3d';
+import { redrawOnResize, twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { drawScene } from '../../render/viewscene';
 import '../kit/viewing.css';
@@ -112,17 +113,14 @@ function figure(io: IO) {
   }
 
   // The views size themselves to their width: redraw on a resize.
-  const onResize = (): void => {
-    const s = io.state();
-    try {
-      render(model.derive(s), s);
-    } catch {
-      fail(s);
-    }
-  };
-  window.addEventListener('resize', onResize);
+  const stop = redrawOnResize(
+    () => io.state(),
+    (s) => model.derive(s),
+    render,
+    fail,
+  );
   const destroy = (): void => {
-    window.removeEventListener('resize', onResize);
+    stop();
     world.destroy();
     persV.destroy();
     orthoV.destroy();
@@ -171,25 +169,11 @@ function side(io: IO) {
     status.textContent = v.statusText;
     status.dataset.status = v.status;
   }
-  return { el, render, controls };
+  return { el, render, fail: (s: Params) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<Params, View> {
-  const fig = figure(io);
-  const aside = side(io);
-  host.append(h('div', { class: 'widget-body viewing-two' }, fig.el, aside.el));
-  return {
-    render(v, s) {
-      fig.render(v, s);
-      aside.render(v, s);
-    },
-    announce: (v) => v.say,
-    fail(s) {
-      fig.fail(s);
-      aside.controls.set(s);
-    },
-    destroy: fig.destroy,
-  };
+  return twoColumns(host, figure(io), side(io), (v) => v.say, 'widget-body viewing-two');
 }
 
 export const viewingProjection = defineModelWidget({ model, liveLabel: () => msg.t('worldLabel'), view });
