@@ -1,27 +1,28 @@
-// The layout most widget views share: a figure column and a side column, each rendering its part of the view model.
+// The two columns most widget views are made of (the figure, the side panels), joined into one WidgetView.
 import { h } from './dom';
 import type { WidgetView } from './runtime';
 
-/** One column of a view: its element, how it renders, what it clears when derive failed. */
+/** One column of a view: its element and how it renders, fails and ends. */
 export interface Column<S, V> {
   readonly el: HTMLElement;
-  render(vm: V, state: S): void;
-  fail?(state: S): void;
+  render(v: V, s: S): void;
+  fail?(s: S): void;
   destroy?(): void;
 }
 
-/** Puts the figure and the side column into `host` and renders, fails and destroys both in turn. */
+/** Puts the figure and the side column into `host` and renders, fails and ends both. */
 export function twoColumns<S, V>(
   host: HTMLElement,
   figure: Column<S, V>,
   side: Column<S, V>,
-  announce: (vm: V, state: S) => string,
+  announce: (v: V, s: S) => string,
+  bodyClass = 'widget-body',
 ): WidgetView<S, V> {
-  host.append(h('div', { class: 'widget-body' }, figure.el, side.el));
+  host.append(h('div', { class: bodyClass }, figure.el, side.el));
   return {
-    render(vm, s) {
-      figure.render(vm, s);
-      side.render(vm, s);
+    render(v, s) {
+      figure.render(v, s);
+      side.render(v, s);
     },
     announce,
     fail(s) {
@@ -33,4 +34,26 @@ export function twoColumns<S, V>(
       side.destroy?.();
     },
   };
+}
+
+/**
+ * Redraws on a window resize (figures that size themselves to their width): `render` with the derived view
+ * model, `fail` when derive throws. Returns the function that stops listening.
+ */
+export function redrawOnResize<S, V>(
+  state: () => S,
+  derive: (s: S) => V,
+  render: (v: V, s: S) => void,
+  fail: (s: S) => void,
+): () => void {
+  const onResize = (): void => {
+    const s = state();
+    try {
+      render(derive(s), s);
+    } catch {
+      fail(s);
+    }
+  };
+  window.addEventListener('resize', onResize);
+  return () => window.removeEventListener('resize', onResize);
 }

@@ -14,6 +14,7 @@ import {
   type Ink,
   type Palette,
 } from '../../render/surface';
+import './view3d.css';
 
 export type { Ink } from '../../render/surface';
 export type V3 = [number, number, number];
