@@ -4,6 +4,10 @@ import { applyMat3ToPoint, compose2, compose2Steps, mat3Rows } from '../../src/c
 import { decodeParams, encodeParams } from '../../src/services/params';
 import {
   defaultsState,
+  derive,
+  init,
+  model,
+  opAt,
   formatStack,
   MAX_OPS,
   opMatrix,
@@ -36,7 +40,7 @@ function stack(text: string): Op[] {
   return r.value;
 }
 function withStack(text: string): State {
-  return { p: { ...defaultsState().p, stack: stack(text) } };
+  return init({ ...defaultsState().p, stack: stack(text) });
 }
 function close(a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-9): void {
   expect(a.length).toBe(b.length);
@@ -138,7 +142,7 @@ describe('stack actions', () => {
         (ops, a, b) => {
           const from = a % ops.length;
           const to = b % ops.length;
-          const s = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to });
+          const s = reduce(init({ ...defaultsState().p, stack: ops }), { type: 'move', from, to });
           const moved = s.p.stack;
           expect(moved).toHaveLength(ops.length);
           expect(moved[to]).toEqual(ops[from]);
@@ -217,5 +221,78 @@ describe('the composition trace', () => {
       }),
       { seed: 23 },
     );
+  });
+});
+
+describe('the runtime model: cursor, presenter, link, derive', () => {
+  it('a link shows the whole product; seek clamps into 0 … k; every stack change shows the whole product again', () => {
+    let s = init(decodeParams(params, 'stack=T(3,0);R(90)').values);
+    expect(s.cur).toBe(2);
+    s = reduce(s, { type: 'seek', to: 0 });
+    expect(s.cur).toBe(0);
+    expect(reduce(s, { type: 'seek', to: 0 })).toBe(s);
+    expect(reduce(s, { type: 'seek', to: 99 }).cur).toBe(2);
+    expect(reduce(s, { type: 'seek', to: -3 }).cur).toBe(0);
+    expect(reduce(s, { type: 'seek', to: NaN }).cur).toBe(0);
+    expect(reduce(s, { type: 'add', kind: 'Mx' }).cur).toBe(3);
+    expect(reduce(s, { type: 'read', read: 'axes' }).cur).toBe(2);
+    expect(reduce(s, { type: 'read', read: 'object' })).toBe(s);
+    expect(reduce(s, { type: 'clear' }).cur).toBe(0);
+    // The cursor is not in the link: the link of a state round-trips to the same stack and reading.
+    const back = init(decodeParams(params, encodeParams(params, model.toParams(s))).values);
+    expect(formatStack(back.p.stack)).toBe('T(3,0);R(90)');
+    expect(back.p.read).toBe(s.p.read);
+  });
+
+  it('the presenter steps through the trace and resets to the identity', () => {
+    const pres = model.presenter;
+    if (pres === undefined) throw new Error('no presenter');
+    let s = withStack('T(3,0);R(90)');
+    s = reduce(s, pres.reset(s));
+    expect(s.cur).toBe(0);
+    s = reduce(s, pres.step(s, 1));
+    s = reduce(s, pres.step(s, 1));
+    s = reduce(s, pres.step(s, 1));
+    expect(s.cur).toBe(2);
+    expect(reduce(s, pres.step(s, -1)).cur).toBe(1);
+  });
+
+  it('derive: T(3,0)·R(90°) step by step, worked by hand', () => {
+    let s = withStack('T(3,0);R(90)');
+    s = reduce(s, { type: 'seek', to: 1 });
+    const v = derive(s);
+    // One factor acts (object reading): R(90°), which takes the F's top (0, 2) to (−2, 0).
+    expect(v.cur).toBe(1);
+    expect(v.added).toEqual({ k: 'R', deg: 90 });
+    expect(v.stepText).toContain('M2');
+    expect(v.say).toMatch(/\(-2|\(−2/);
+    // The whole product's cells row by row: [[0, −1, 3], [1, 0, 0], [0, 0, 1]].
+    expect(v.cells.map((r) => r.map((c) => Number(c.text.replace('−', '-'))))).toEqual([
+      [0, -1, 3],
+      [1, 0, 0],
+      [0, 0, 1],
+    ]);
+    expect(v.singular).toBe(false);
+    expect(derive(withStack('S(0,1)')).singular).toBe(true);
+    expect(v.items).toHaveLength(2);
+    expect(v.full).toBe(false);
+  });
+
+  it('the box holds every step: T(10,0) reaches x = 10 + the F width', () => {
+    const v = derive(withStack('T(10,0)'));
+    expect(v.fig.xmax).toBeGreaterThanOrEqual(10 + 1.2);
+    expect(v.fig.xmin).toBeLessThanOrEqual(-4);
+  });
+
+  it('the step animation grows each operation from the identity (t = 0) to itself (t = 1)', () => {
+    fc.assert(
+      fc.property(opArb, (op) => {
+        close(opAt(op, 0), [1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-12);
+        close(opAt(op, 1), opMatrix(op), 1e-9);
+      }),
+      { seed: 24 },
+    );
+    // Halfway through a mirror the F is flat: the flip goes through the axis.
+    expect(mat3Rows(opAt({ k: 'M', axis: 'x' }, 0.5))[1]?.[1]).toBe(0);
   });
 });

@@ -5,6 +5,10 @@ import { applyMat4ToPoint, compose3, compose3Steps, mat4Rows } from '../../src/c
 import { decodeParams, encodeParams } from '../../src/services/params';
 import {
   defaultsState,
+  derive,
+  init,
+  model,
+  opAt,
   formatStack,
   MAX_OPS,
   OP_KINDS,
@@ -38,7 +42,7 @@ function stack(text: string): Op[] {
   return r.value;
 }
 function withStack(text: string): State {
-  return { p: { ...defaultsState().p, stack: stack(text) } };
+  return init({ ...defaultsState().p, stack: stack(text) });
 }
 function product(text: string): Float64Array {
   return Float64Array.from(compose3(...stack(text).map(opMatrix)));
@@ -187,7 +191,7 @@ describe('stack actions', () => {
         (ops, a, b) => {
           const from = a % ops.length;
           const to = b % ops.length;
-          const moved = reduce({ p: { ...defaultsState().p, stack: ops } }, { type: 'move', from, to }).p
+          const moved = reduce(init({ ...defaultsState().p, stack: ops }), { type: 'move', from, to }).p
             .stack;
           expect(moved).toHaveLength(ops.length);
           expect(moved[to]).toEqual(ops[from]);
@@ -258,6 +262,43 @@ describe('the composition trace', () => {
         axes.forEach((s, j) => close(s.product, compose3(...ms.slice(0, j)), 1e-9));
       }),
       { seed: 33 },
+    );
+  });
+});
+
+describe('the runtime model: cursor, derive, step animation', () => {
+  it('seek clamps into 0 … k and a stack change shows the whole product', () => {
+    let s = withStack('T(3,0,0);Rz(90)');
+    expect(s.cur).toBe(2);
+    s = reduce(s, { type: 'seek', to: 1 });
+    expect(s.cur).toBe(1);
+    expect(reduce(s, { type: 'seek', to: 7 }).cur).toBe(2);
+    expect(reduce(s, { type: 'remove', index: 0 }).cur).toBe(1);
+    const pres = model.presenter;
+    expect(pres && reduce(s, pres.reset(s)).cur).toBe(0);
+  });
+
+  it('derive: Rz(90°) alone takes the F top (0, 2, 0) to (−2, 0, 0); the cells are T(3,0,0)·Rz(90°) by hand', () => {
+    const v = derive(reduce(withStack('T(3,0,0);Rz(90)'), { type: 'seek', to: 1 }));
+    expect(v.added).toEqual({ k: 'R', axis: 'z', deg: 90 });
+    expect(v.say).toMatch(/\((-|−)2, 0, 0\)/);
+    expect(v.cells.map((r) => r.map((c) => Number(c.text.replace('−', '-'))))).toEqual([
+      [0, -1, 0, 3],
+      [1, 0, 0, 0],
+      [0, 0, 1, 0],
+      [0, 0, 0, 1],
+    ]);
+    expect(derive(withStack('S(1,1,0)')).singular).toBe(true);
+    expect(derive(withStack('Mxy')).detText).toMatch(/(-|−)1/);
+  });
+
+  it('the step animation grows each operation from the identity (t = 0) to itself (t = 1)', () => {
+    fc.assert(
+      fc.property(opArb, (op) => {
+        close(opAt(op, 0), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], 1e-12);
+        close(opAt(op, 1), opMatrix(op), 1e-9);
+      }),
+      { seed: 25 },
     );
   });
 });

@@ -107,7 +107,9 @@ export type StackModelAction<Op, Kind, Preset> =
   | { type: 'edit'; index: number; op: Op }
   | { type: 'preset'; name: Preset }
   | { type: 'clear' }
-  | { type: 'read'; read: Reading };
+  | { type: 'read'; read: Reading }
+  /** The step shown: 0 is the identity, k the whole product. */
+  | { type: 'seek'; to: number };
 
 /**
  * The model of a composition widget from its operations: the stack's strict text form for the link, the
@@ -130,10 +132,12 @@ export function stackModel<Op, Kind extends string, Preset extends string>(
     }),
     read: choice(['object', 'axes'] as const, 'object', 'reading'),
   } as const;
-  type State = { p: ParamValues<typeof params> };
+  /** The link's parameters and the step shown (0 … k; after every change the whole product, k). */
+  type State = { p: ParamValues<typeof params>; cur: number };
+  const whole = (p: ParamValues<typeof params>): State => ({ p, cur: p.stack.length });
   const reduce = (s: State, a: StackModelAction<Op, Kind, Preset>): State => {
     const ops = s.p.stack;
-    const list = (next: readonly Op[]): State => (next === ops ? s : { p: { ...s.p, stack: next.slice() } });
+    const list = (next: readonly Op[]): State => (next === ops ? s : whole({ ...s.p, stack: next.slice() }));
     switch (a.type) {
       case 'add':
         return list(stackAfter(ops, { type: 'add', op: spec.newOp(a.kind) }, spec.maxOps, spec.coerceOp));
@@ -142,14 +146,21 @@ export function stackModel<Op, Kind extends string, Preset extends string>(
       case 'edit':
         return list(stackAfter(ops, a, spec.maxOps, spec.coerceOp));
       case 'preset':
-        return { p: { ...s.p, stack: opsOf(spec.presets[a.name]) } };
+        return whole({ ...s.p, stack: opsOf(spec.presets[a.name]) });
       case 'clear':
-        return { p: { ...s.p, stack: [] } };
+        return whole({ ...s.p, stack: [] });
       case 'read':
-        return { p: { ...s.p, read: a.read } };
+        return a.read === s.p.read ? s : whole({ ...s.p, read: a.read });
+      case 'seek': {
+        const cur = Number.isFinite(a.to) ? Math.max(0, Math.min(ops.length, Math.round(a.to))) : 0;
+        return cur === s.cur ? s : { p: s.p, cur };
+      }
     }
   };
-  const defaultsState = (): State => ({ p: defaults(params) });
+  /** The state for a link's values: the whole product shown. */
+  const init = (values: ParamValues<typeof params>): State =>
+    whole({ ...values, stack: values.stack.slice() });
+  const defaultsState = (): State => init(defaults(params));
   const presetNames = Object.keys(spec.presets) as Preset[];
-  return { parseStack, formatStack, params, reduce, defaultsState, presetNames };
+  return { parseStack, formatStack, params, reduce, init, defaultsState, presetNames };
 }

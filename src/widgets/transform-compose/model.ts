@@ -1,15 +1,25 @@
-// The "Matrix composition in 2D" model: the operation stack, its strict text form for the link, presets and pure actions.
-import type { mat3 } from 'gl-matrix';
-import { reflect2, rotate2, scale2, shear2, translate2 } from '../../core';
-import type { ParamValues } from '../../services/params';
+// The "Matrix composition in 2D" model: the operation stack, its strict text form for the link, presets, pure actions
+// and derive (the kit's composition model with mat3 and the core's 2D builders).
+import { glMatrix, mat3 } from 'gl-matrix';
 import {
-  clampTo,
-  formatNum,
-  inRange,
-  LINK_NUM,
-  stackModel,
-  type StackModelAction,
-} from '../kit/opstack-model';
+  applyMat3ToPoint,
+  compose2Steps,
+  mat3Rows,
+  reflect2,
+  rotate2,
+  scale2,
+  shear2,
+  translate2,
+  type ComposeStep,
+  type Reading,
+} from '../../core';
+import { fmt } from '../../services/i18n';
+import type { ParamValues } from '../../services/params';
+import { texNum } from '../../services/tex';
+import { composeModel, type ComposeView, type MatrixKind } from '../kit/compose-model';
+import { clampTo, formatNum, inRange, LINK_NUM, type StackModelAction } from '../kit/opstack-model';
+import { F_SHAPE } from '../kit/fshape';
+import { msg } from './messages';
 
 /** One elementary transform; angles in degrees (the UI's unit), converted to radians for the core. */
 export type Op =
@@ -38,11 +48,30 @@ export function opMatrix(op: Op): mat3 {
     case 'S':
       return scale2(op.x, op.y);
     case 'R':
-      return rotate2((op.deg * Math.PI) / 180);
+      return rotate2(glMatrix.toRadian(op.deg));
     case 'M':
       return reflect2(op.axis);
     case 'H':
       return shear2(op.dir, op.n);
+  }
+}
+
+/**
+ * The operation a fraction t of the way from the identity (t = 1: opMatrix), for the step animation. A mirror
+ * cannot be reached by turning: the F flips through its axis (a scaling by 1 − 2t).
+ */
+export function opAt(op: Op, t: number): mat3 {
+  switch (op.k) {
+    case 'T':
+      return translate2(t * op.x, t * op.y);
+    case 'S':
+      return scale2(1 + t * (op.x - 1), 1 + t * (op.y - 1));
+    case 'R':
+      return rotate2(glMatrix.toRadian(t * op.deg));
+    case 'M':
+      return op.axis === 'x' ? scale2(1, 1 - 2 * t) : scale2(1 - 2 * t, 1);
+    case 'H':
+      return shear2(op.dir, t * op.n);
   }
 }
 
@@ -134,21 +163,112 @@ export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
 const DEFAULT_STACK = 'T(3,1);R(45);S(1.5,1)';
 
-const model = stackModel({
-  parseOp,
-  formatOp,
-  newOp,
-  coerceOp,
-  maxOps: MAX_OPS,
-  presets: PRESETS,
-  defaultStack: DEFAULT_STACK,
+/** The operation as TeX, e.g. T(3, 1) or R(45°). */
+export function opTex(op: Op): string {
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return `${op.k}(${texNum(op.x)}, ${texNum(op.y)})`;
+    case 'R':
+      return `R(${texNum(op.deg)}^\\circ)`;
+    case 'M':
+      return `M_${op.axis}`;
+    case 'H':
+      return `H_${op.dir}(${texNum(op.n)})`;
+  }
+}
+
+/** The operation in words, e.g. "Rotation 90°". */
+export function opText(op: Op): string {
+  const name = msg.t(`k_${kindOf(op)}`);
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return `${name} (${fmt(op.x)}, ${fmt(op.y)})`;
+    case 'R':
+      return `${name} ${fmt(op.deg)}°`;
+    case 'M':
+      return name;
+    case 'H':
+      return `${name} n = ${fmt(op.n)}`;
+  }
+}
+
+/** The world box the scene shows. */
+export interface Box {
+  xmin: number;
+  xmax: number;
+  ymin: number;
+  ymax: number;
+}
+
+const FRAME: ReadonlyArray<readonly [number, number]> = [
+  [0, 0],
+  [1, 0],
+  [0, 1],
+];
+
+/**
+ * The box that shows every step whole (the F, and in the axes reading the moved frame too): at least a fixed
+ * box, so that small moves do not rescale the picture, at most ±60 so that a huge scaling stays readable.
+ */
+export function sceneBox(steps: readonly ComposeStep<mat3>[], read: Reading): Box {
+  let xmin = -4,
+    xmax = 5,
+    ymin = -3,
+    ymax = 4;
+  const pts = read === 'axes' ? [...F_SHAPE, ...FRAME] : F_SHAPE;
+  for (const s of steps) {
+    for (const p of pts) {
+      const [x = NaN, y = NaN] = applyMat3ToPoint(s.product, [p[0], p[1]]);
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      xmin = Math.min(xmin, x);
+      xmax = Math.max(xmax, x);
+      ymin = Math.min(ymin, y);
+      ymax = Math.max(ymax, y);
+    }
+  }
+  const cap = (v: number): number => Math.max(-60, Math.min(60, v));
+  return { xmin: cap(xmin - 0.7), xmax: cap(xmax + 0.7), ymin: cap(ymin - 0.7), ymax: cap(ymax + 0.7) };
+}
+
+/** mat3 for the shell: the core's trace and rows, gl-matrix's determinant and product. */
+export const MAT3: MatrixKind<mat3> = {
+  steps: compose2Steps,
+  rows: mat3Rows,
+  determinant: (m) => mat3.determinant(m),
+  point: (m, x, y) => Array.from(applyMat3ToPoint(m, [x, y])),
+  create: () => new Float64Array(9),
+  multiply: (out, a, b) => mat3.multiply(out, a, b),
+};
+
+const compose = composeModel({
+  stack: {
+    parseOp,
+    formatOp,
+    newOp,
+    coerceOp,
+    maxOps: MAX_OPS,
+    presets: PRESETS,
+    defaultStack: DEFAULT_STACK,
+  },
+  matrix: MAT3,
+  opMatrix,
+  opAt,
+  opTex,
+  opText,
+  t: (k, v) => msg.t(k, v),
+  label: (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+  kinds: OP_KINDS,
+  figure: sceneBox,
 });
 
 /** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
-export const { parseStack, formatStack, params, reduce, defaultsState } = model;
+export const { parseStack, formatStack, params, reduce, init, defaultsState, derive, model, shell } = compose;
 export type Params = ParamValues<typeof params>;
 export type State = ReturnType<typeof defaultsState>;
 export type Action = StackModelAction<Op, OpKind, PresetName>;
+export type View = ComposeView<Op, mat3, Box>;
 
 const clamp = clampTo;
 

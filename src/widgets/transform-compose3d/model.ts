@@ -1,15 +1,24 @@
-// The "Matrix composition in 3D" model: the 4×4 operation stack, its strict text form for the link, presets and pure actions.
-import type { mat4 } from 'gl-matrix';
-import { reflect3, rotate3, scale3, shear3, translate3, type Axis3, type Plane3 } from '../../core';
-import type { ParamValues } from '../../services/params';
+// The "Matrix composition in 3D" model: the 4×4 operation stack, its strict text form for the link, presets, pure actions
+// and derive (the kit's composition model with mat4 and the core's 3D builders).
+import { glMatrix, mat4 } from 'gl-matrix';
 import {
-  clampTo,
-  formatNum,
-  inRange,
-  LINK_NUM,
-  stackModel,
-  type StackModelAction,
-} from '../kit/opstack-model';
+  applyMat4ToPoint,
+  compose3Steps,
+  mat4Rows,
+  reflect3,
+  rotate3,
+  scale3,
+  shear3,
+  translate3,
+  type Axis3,
+  type Plane3,
+} from '../../core';
+import { fmt } from '../../services/i18n';
+import type { ParamValues } from '../../services/params';
+import { texNum } from '../../services/tex';
+import { composeModel, type ComposeView, type MatrixKind } from '../kit/compose-model';
+import { clampTo, formatNum, inRange, LINK_NUM, type StackModelAction } from '../kit/opstack-model';
+import { msg } from './messages';
 
 /**
  * One elementary transform; angles in degrees (the UI's unit). A shear H_axis tilts the named axis's column:
@@ -60,11 +69,32 @@ export function opMatrix(op: Op): mat4 {
     case 'S':
       return scale3(op.x, op.y, op.z);
     case 'R':
-      return rotate3(op.axis, (op.deg * Math.PI) / 180);
+      return rotate3(op.axis, glMatrix.toRadian(op.deg));
     case 'M':
       return reflect3(op.plane);
     case 'H':
       return shear3(op.axis, op.a, op.b);
+  }
+}
+
+/**
+ * The operation a fraction t of the way from the identity (t = 1: opMatrix), for the step animation. A mirror
+ * cannot be reached by turning: the F flips through the plane (a scaling by 1 − 2t across it).
+ */
+export function opAt(op: Op, t: number): mat4 {
+  switch (op.k) {
+    case 'T':
+      return translate3(t * op.x, t * op.y, t * op.z);
+    case 'S':
+      return scale3(1 + t * (op.x - 1), 1 + t * (op.y - 1), 1 + t * (op.z - 1));
+    case 'R':
+      return rotate3(op.axis, glMatrix.toRadian(t * op.deg));
+    case 'M': {
+      const f = 1 - 2 * t;
+      return op.plane === 'xy' ? scale3(1, 1, f) : op.plane === 'yz' ? scale3(f, 1, 1) : scale3(1, f, 1);
+    }
+    case 'H':
+      return shear3(op.axis, t * op.a, t * op.b);
   }
 }
 
@@ -176,21 +206,77 @@ export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
 const DEFAULT_STACK = 'T(2,0,1);Ry(45);S(1.5,1,1)';
 
-const model = stackModel({
-  parseOp,
-  formatOp,
-  newOp,
-  coerceOp,
-  maxOps: MAX_OPS,
-  presets: PRESETS,
-  defaultStack: DEFAULT_STACK,
+/** The operation as TeX, e.g. T(2, 0, 1), R_y(45°), M_{xy}, H_x(0.5, 0). */
+export function opTex(op: Op): string {
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return `${op.k}(${texNum(op.x)}, ${texNum(op.y)}, ${texNum(op.z)})`;
+    case 'R':
+      return `R_${op.axis}(${texNum(op.deg)}^\\circ)`;
+    case 'M':
+      return `M_{${op.plane}}`;
+    case 'H':
+      return `H_${op.axis}(${texNum(op.a)}, ${texNum(op.b)})`;
+  }
+}
+
+/** The operation in words, e.g. "Rotation about the y-axis 45°". */
+export function opText(op: Op): string {
+  const name = msg.t(`k_${kindOf(op)}`);
+  switch (op.k) {
+    case 'T':
+    case 'S':
+      return `${name} (${fmt(op.x)}, ${fmt(op.y)}, ${fmt(op.z)})`;
+    case 'R':
+      return `${name} ${fmt(op.deg)}°`;
+    case 'M':
+      return name;
+    case 'H': {
+      const [u, v] = shearTargets(op.axis);
+      return `${name} n_${u} = ${fmt(op.a)}, n_${v} = ${fmt(op.b)}`;
+    }
+  }
+}
+
+/** mat4 for the shell: the core's trace and rows, gl-matrix's determinant (of the linear part) and product. */
+export const MAT4: MatrixKind<mat4> = {
+  steps: compose3Steps,
+  rows: mat4Rows,
+  determinant: (m) => mat4.determinant(m),
+  point: (m, x, y) => Array.from(applyMat4ToPoint(m, [x, y, 0])),
+  create: () => new Float64Array(16),
+  multiply: (out, a, b) => mat4.multiply(out, a, b),
+};
+
+const compose = composeModel({
+  stack: {
+    parseOp,
+    formatOp,
+    newOp,
+    coerceOp,
+    maxOps: MAX_OPS,
+    presets: PRESETS,
+    defaultStack: DEFAULT_STACK,
+  },
+  matrix: MAT4,
+  opMatrix,
+  opAt,
+  opTex,
+  opText,
+  t: (k, v) => msg.t(k, v),
+  label: (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+  kinds: OP_KINDS,
+  // The 3D view fits its camera to the steps itself (the fit depends on the user's orbit).
+  figure: () => null,
 });
 
 /** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
-export const { parseStack, formatStack, params, reduce, defaultsState } = model;
+export const { parseStack, formatStack, params, reduce, init, defaultsState, derive, model, shell } = compose;
 export type Params = ParamValues<typeof params>;
 export type State = ReturnType<typeof defaultsState>;
 export type Action = StackModelAction<Op, OpKind, PresetName>;
+export type View = ComposeView<Op, mat4, null>;
 
 /** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
 export function coerceOp(op: Op): Op {

@@ -1,5 +1,6 @@
 // The "Transformation hierarchy" widget: a robot arm as a scene graph, a tree to pick a node, its local matrix and
 // the chain of products that gives its world matrix; turning a parent carries the children along.
+import '../kit/transform.css';
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
 import { mat3Rows, worldMatrices } from '../../core';
 import { fmt } from '../../services/i18n';

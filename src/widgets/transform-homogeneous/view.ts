@@ -1,5 +1,6 @@
 // The "Homogeneous coordinates" widget: (x, y) → (x, y, 1), a 3×3 matrix acting on it, x ↦ A·x + t read off the
 // matrix, why translation needs the third coordinate, and (x², y²) failing to be a matrix.
+import '../kit/transform.css';
 import { fmt } from '../../services/i18n';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { h } from '../kit/dom';

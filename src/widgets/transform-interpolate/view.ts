@@ -1,5 +1,6 @@
 // The "Interpolating rotations" widget: the same two orientations joined by lerp of Euler angles and by slerp of
 // quaternions, side by side, with the path of the box's x-axis tip and the angle turned so far.
+import '../kit/transform.css';
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { eulerXYZ, slerp } from '../../core';
 import { fmt } from '../../services/i18n';

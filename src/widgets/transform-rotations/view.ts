@@ -1,5 +1,6 @@
 // The "Rotations compared" widget: Euler angles with their gimbal rings and gimbal lock, beside axis and angle with
 // Rodrigues' P, I − P and Q, and the same turn as a quaternion in the lecture's and gl-matrix's notation.
+import '../kit/transform.css';
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { axisAngle, mat3Rows, mat4Rows, quatFromAxisAngle, quatToMat4, rodriguesParts } from '../../core';
 import { fmt } from '../../services/i18n';
