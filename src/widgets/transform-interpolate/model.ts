@@ -1,8 +1,12 @@
 // The "Interpolating rotations" model: two orientations as Euler angles, the fraction t, and the paths that lerp of
-// the angles and slerp of the quaternions take between them.
+// the angles and slerp of the quaternions take between them; reduce and derive for the widget runtime.
 import type { mat4, quat } from 'gl-matrix';
-import { eulerXYZ, lerpEuler, quatFromMat4, slerpEuler, type EulerAngles } from '../../core';
+import { eulerXYZ, lerpEuler, quatFromMat4, slerp, slerpEuler, type EulerAngles } from '../../core';
+import { fmt } from '../../services/i18n';
 import { defaults, num, type ParamValues } from '../../services/params';
+import { texNum } from '../../services/tex';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const params = {
   a1: num(0, -180, 180, 'a1', 1),
@@ -19,16 +23,30 @@ export type Key = keyof Params;
 export interface State {
   p: Params;
 }
-export type Action = { type: 'set'; key: Key; value: number } | { type: 'swap' };
+/** A field changed, the two orientations swapped, or the stepper moved to t = to / T_STEPS. */
+export type Action =
+  { type: 'set'; key: Key; value: number } | { type: 'swap' } | { type: 'seek'; to: number };
 
 export const RAD = Math.PI / 180;
 /** The stepper walks t in twentieths. */
 export const T_STEPS = 20;
 
+/** The stepper's frame for t (t in twentieths). */
+export function frameOf(t: number): number {
+  return Math.round(t * T_STEPS);
+}
+
 export function reduce(s: State, a: Action): State {
   switch (a.type) {
-    case 'set':
-      return { p: { ...s.p, [a.key]: params[a.key].coerce(a.value) } };
+    case 'set': {
+      const v = params[a.key].coerce(a.value);
+      return v === s.p[a.key] ? s : { p: { ...s.p, [a.key]: v } };
+    }
+    case 'seek': {
+      const k = Number.isFinite(a.to) ? Math.max(0, Math.min(T_STEPS, Math.round(a.to))) : 0;
+      const t = k / T_STEPS;
+      return t === s.p.t ? s : { p: { ...s.p, t } };
+    }
     case 'swap':
       return { p: { ...s.p, a1: s.p.a2, b1: s.p.b2, c1: s.p.c2, a2: s.p.a1, b2: s.p.b1, c2: s.p.c1 } };
   }
@@ -83,3 +101,65 @@ export function endQuats(p: Params): { qa: quat; qb: quat; theta: number } {
   for (let i = 0; i < 4; i++) d += (qa[i] ?? 0) * (qb[i] ?? 0);
   return { qa, qb, theta: Math.acos(Math.min(1, Math.abs(d))) };
 }
+
+const DEG = 180 / Math.PI;
+
+/** What the two pictures and the panels show for one state. */
+export interface View {
+  lerpR: mat4;
+  slerpR: mat4;
+  lerpPath: Float64Array;
+  slerpPath: Float64Array;
+  /** The start and the end orientation, drawn faintly in both pictures. */
+  ghosts: mat4[];
+  frame: number;
+  turnedLerp: string;
+  turnedSlerp: string;
+  uniform: string;
+  texLerp: string;
+  texSlerp: string;
+  say: string;
+}
+
+/** A quaternion (x, y, z, w) in the lecture's order (w; x, y, z). */
+function texQuat(v: ArrayLike<number>): string {
+  return `(${texNum(v[3] ?? 0)};\\ ${texNum(v[0] ?? 0)}, ${texNum(v[1] ?? 0)}, ${texNum(v[2] ?? 0)})`;
+}
+
+export function derive(s: State): View {
+  const p = s.p;
+  const lerpR = orientationAt(p, 'lerp', p.t);
+  const slerpR = orientationAt(p, 'slerp', p.t);
+  const total = turnedFromStart(p, eulerXYZ(...endAngles(p))) * DEG;
+  const l = turnedFromStart(p, lerpR) * DEG;
+  const sl = turnedFromStart(p, slerpR) * DEG;
+  const ang = (a: number, b: number): string => texNum(a + (b - a) * p.t, 1);
+  const { qa, qb, theta } = endQuats(p);
+  const q = slerp(qa, qb, p.t);
+  return {
+    lerpR,
+    slerpR,
+    lerpPath: tipPath(p, 'lerp'),
+    slerpPath: tipPath(p, 'slerp'),
+    ghosts: [eulerXYZ(...startAngles(p)), eulerXYZ(...endAngles(p))],
+    frame: frameOf(p.t),
+    turnedLerp: msg.t('turned', { deg: fmt(l, 1) }),
+    turnedSlerp: msg.t('turned', { deg: fmt(sl, 1) }),
+    uniform: msg.t('uniform', { deg: fmt(p.t * total, 1) }),
+    texLerp: `(\\alpha,\\beta,\\gamma)(t) = (1-t)\\,(${texNum(p.a1)}, ${texNum(p.b1)}, ${texNum(p.c1)}) + t\\,(${texNum(p.a2)}, ${texNum(p.b2)}, ${texNum(p.c2)}) = (${ang(p.a1, p.a2)}, ${ang(p.b1, p.b2)}, ${ang(p.c1, p.c2)})^\\circ`,
+    texSlerp: `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(theta * DEG, 1)}^\\circ \\\\ q_A &= ${texQuat(qa)},\\ q_B = ${texQuat(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${texQuat(q)} \\end{aligned}`,
+    say: msg.t('say', { t: fmt(p.t, 2), l: fmt(l, 1), s: fmt(sl, 1), total: fmt(total, 1) }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ p: { ...values } }),
+  reduce,
+  toParams: (s) => s.p,
+  derive,
+  presenter: {
+    step: (s, d) => ({ type: 'seek', to: frameOf(s.p.t) + d }),
+    reset: () => ({ type: 'seek', to: 0 }),
+  },
+};
