@@ -142,11 +142,17 @@ export class RayTracer {
   private pixelX = 0;
   private pixelY = 0;
   private sampleK = 0;
-  // Camera basis.
-  private readonly cu: V3;
-  private readonly cv: V3;
-  private readonly cw: V3;
-  private readonly tanHalf: number;
+  // Camera basis (setCamera).
+  private cu: V3 = [1, 0, 0];
+  private cv: V3 = [0, 1, 0];
+  private cw: V3 = [0, 0, 1];
+  private tanHalf = 1;
+  private eye: V3 = [0, 0, 0];
+  /** Sub-pixel position of the sample grid (0.5, 0.5: centred), moved by each accumulation pass. */
+  private jx = 0.5;
+  private jy = 0.5;
+  /** Offsets the area-light jitter per accumulation pass, so that passes average different shadow rays. */
+  private passSeed = 0;
 
   constructor(
     readonly scene: SceneDesc,
@@ -165,13 +171,19 @@ export class RayTracer {
     this.buildMs = this.accel === null ? 0 : now() - t0;
     this.accelDepth = this.accel?.depth ?? 0;
     this.accelNodes = this.accel?.nodeCount ?? 0;
-    const { eye, target, up, fovY } = scene.camera;
+    this.setCamera(scene.camera);
+  }
+
+  /** Moves the camera (an orbit) without rebuilding the acceleration structure. */
+  setCamera(camera: SceneDesc['camera']): void {
+    const { eye, target, up, fovY } = camera;
     const w = norm([eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]]);
     const u = norm(crossV(up, w));
     this.cw = w;
     this.cu = u;
     this.cv = crossV(w, u);
     this.tanHalf = Math.tan((fovY * Math.PI) / 360);
+    this.eye = [eye[0], eye[1], eye[2]];
   }
 
   resetStats(): void {
@@ -386,10 +398,16 @@ export class RayTracer {
           if (L.radius > 0) {
             const k = a * m + b;
             qx +=
-              L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + this.sampleK * 977)) / m) - 1);
+              L.radius *
+              (2 *
+                ((a + hash01(this.pixelX, this.pixelY, k * 2 + (this.sampleK + this.passSeed) * 977)) / m) -
+                1);
             qz +=
               L.radius *
-              (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + this.sampleK * 977)) / m) - 1);
+              (2 *
+                ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + (this.sampleK + this.passSeed) * 977)) /
+                  m) -
+                1);
           }
           const qy = L.pos[1];
           let lx = qx - px;
@@ -546,15 +564,15 @@ export class RayTracer {
     let b = 0;
     this.pixelX = x;
     this.pixelY = y;
-    const { eye } = this.scene.camera;
+    const eye = this.eye;
     const u = this.cu;
     const v = this.cv;
     const wv = this.cw;
     for (let j = 0; j < side; j++) {
       for (let i = 0; i < side; i++) {
         this.sampleK = j * side + i;
-        const sx = ((2 * (x + (i + 0.5) / side)) / w - 1) * this.tanHalf * aspect;
-        const sy = (1 - (2 * (y + (j + 0.5) / side)) / h) * this.tanHalf;
+        const sx = ((2 * (x + (i + this.jx) / side)) / w - 1) * this.tanHalf * aspect;
+        const sy = (1 - (2 * (y + (j + this.jy) / side)) / h) * this.tanHalf;
         const dx = sx * u[0] + sy * v[0] - wv[0];
         const dy = sx * u[1] + sy * v[1] - wv[1];
         const dz = sx * u[2] + sy * v[2] - wv[2];
@@ -573,15 +591,19 @@ export class RayTracer {
 
   /** The ray tree of pixel (x, y) (first sample ray of the pixel's centre): every ray, hit and contribution. */
   rayTree(x: number, y: number, w: number, h: number): RayNode[] {
-    const keep = this.opts.spp;
+    // Asked between the pixels of a render: keep its samples per pixel and its pass's jitter.
+    const keep = [this.opts.spp, this.jx, this.jy, this.passSeed] as const;
     (this.opts as { spp: number }).spp = 1;
+    this.jx = this.jy = 0.5;
+    this.passSeed = 0;
     this.tree = [];
     try {
       this.tracePixel(x, y, w, h);
       return this.tree;
     } finally {
       this.tree = null;
-      (this.opts as { spp: number }).spp = keep;
+      (this.opts as { spp: number }).spp = keep[0];
+      [, this.jx, this.jy, this.passSeed] = keep;
     }
   }
 
@@ -598,24 +620,105 @@ export class RayTracer {
     step = 1,
     originRow = 0,
   ): void {
-    for (let y = y0; y < y1; y += step) {
-      for (let x = 0; x < w; x += step) {
-        const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
-        const R = toByte(c[0]);
-        const G = toByte(c[1]);
-        const B = toByte(c[2]);
-        for (let yy = y; yy < Math.min(y1, y + step); yy++) {
-          for (let xx = x; xx < Math.min(w, x + step); xx++) {
-            const k = ((yy - originRow) * w + xx) * 4;
-            rgba[k] = R;
-            rgba[k + 1] = G;
-            rgba[k + 2] = B;
-            rgba[k + 3] = 255;
-          }
+    this.renderBand({ w, h, y0, y1, rgba, originRow, step, pass: 0, acc: null }, 0, never);
+  }
+
+  /**
+   * Renders blocks [from, …) of a band (row-major, one block per step × step pixels) until the band is done
+   * or stop() says so (asked before every block, so a cancel is seen within one pixel's rays); returns the
+   * next block to render (the band's block count when done). Pass 0 writes the colour (and, at step 1, the
+   * accumulator); pass k ≥ 1 adds one more jittered sample to the accumulator and writes the mean of k + 1.
+   */
+  renderBand(b: BandJob, from: number, stop: () => boolean): number {
+    const { w, h, y0, y1, step, pass, acc } = b;
+    const cols = Math.ceil(w / step);
+    const total = Math.ceil((y1 - y0) / step) * cols;
+    // Pass k's sample position: the Halton (2, 3) point k (pass 0 is the pixel centre).
+    this.jx = pass === 0 ? 0.5 : halton(pass, 2);
+    this.jy = pass === 0 ? 0.5 : halton(pass, 3);
+    this.passSeed = pass * 7919;
+    const inv = 1 / (pass + 1);
+    let k = from;
+    for (; k < total; k++) {
+      if (stop()) break;
+      const y = y0 + Math.floor(k / cols) * step;
+      const x = (k % cols) * step;
+      const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
+      let r = c[0];
+      let g = c[1];
+      let bl = c[2];
+      // A NaN sample enters the sums as 0, so it cannot spread to later passes.
+      if (acc !== null && step === 1) {
+        const a = (y * w + x) * 3;
+        if (pass === 0) {
+          acc[a] = r > 0 ? r : 0;
+          acc[a + 1] = g > 0 ? g : 0;
+          acc[a + 2] = bl > 0 ? bl : 0;
+        } else {
+          const sr = acc[a]! + (r > 0 ? r : 0);
+          const sg = acc[a + 1]! + (g > 0 ? g : 0);
+          const sb = acc[a + 2]! + (bl > 0 ? bl : 0);
+          acc[a] = sr;
+          acc[a + 1] = sg;
+          acc[a + 2] = sb;
+          r = sr * inv;
+          g = sg * inv;
+          bl = sb * inv;
         }
       }
+      fillBlock(b, x, y, toByte(r), toByte(g), toByte(bl));
+    }
+    this.jx = this.jy = 0.5;
+    this.passSeed = 0;
+    return k;
+  }
+}
+
+/** One band of rows to render (see RayTracer.renderBand). */
+export interface BandJob {
+  w: number;
+  h: number;
+  y0: number;
+  y1: number;
+  /** The bytes the band goes to, starting at row originRow. */
+  rgba: Uint8ClampedArray;
+  originRow: number;
+  /** Block size: 1 ray per step × step pixels. */
+  step: number;
+  /** 0: the first image; k ≥ 1: the (k + 1)-th sample of each pixel, averaged in acc. */
+  pass: number;
+  /** Linear colour sums of the whole image (3 floats per pixel), or null. */
+  acc: Float32Array | null;
+}
+
+const never = (): boolean => false;
+
+function fillBlock(b: BandJob, x: number, y: number, R: number, G: number, B: number): void {
+  const { w, y1, step, rgba, originRow } = b;
+  const ye = Math.min(y1, y + step);
+  const xe = Math.min(w, x + step);
+  for (let yy = y; yy < ye; yy++) {
+    for (let xx = x; xx < xe; xx++) {
+      const k = ((yy - originRow) * w + xx) * 4;
+      rgba[k] = R;
+      rgba[k + 1] = G;
+      rgba[k + 2] = B;
+      rgba[k + 3] = 255;
     }
   }
+}
+
+/** The radical inverse of i in base b: a low-discrepancy sequence in (0, 1). */
+export function halton(i: number, b: number): number {
+  let f = 1;
+  let r = 0;
+  let n = i;
+  while (n > 0) {
+    f /= b;
+    r += f * (n % b);
+    n = Math.floor(n / b);
+  }
+  return r;
 }
 
 /** Linear 0…1 to a byte with gamma 2.2 (a NaN becomes 0, so no NaN pixel is ever drawn). */

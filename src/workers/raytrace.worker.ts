@@ -1,64 +1,60 @@
-// A ray-tracing worker: renders its bands of rows progressively (coarse, then fine), checks for cancellation between bands, and answers ray-tree requests.
+// A ray-tracing worker: renders its bands of rows progressively (coarse, fine, then accumulated samples), sees a cancel within a pixel through the shared job counter (or within a few milliseconds without one), and answers ray-tree requests.
 import { RayTracer } from '../render/raytracer';
-import { buildScene, type FromWorker, type RenderRequest, type ToWorker } from '../render/rtjob';
+import { buildScene, cameraOf, type FromWorker, type RenderRequest, type ToWorker } from '../render/rtjob';
+import { runJob, type LoopIO } from './jobloop';
 
 let tracer: RayTracer | null = null;
 let tracerKey = '';
-/** The newest job seen: a band loop stops as soon as a newer one (or a cancel) arrives. */
+/** The newest job seen in a message (without shared memory, the only news of a cancel). */
 let latest = 0;
+let generation: Int32Array | null = null;
+let acc: Float32Array | null = null;
 
 function post(m: FromWorker, transfer: Transferable[] = []): void {
   (self as unknown as { postMessage(m: unknown, t: Transferable[]): void }).postMessage(m, transfer);
 }
 
 function tracerFor(r: { spec: RenderRequest['spec']; opts: RenderRequest['opts'] }): RayTracer {
-  // The acceleration structure depends on the scene and the build choice only; other options change per job.
-  const key = JSON.stringify([r.spec, r.opts.accel, r.opts.strategy]);
+  // The acceleration structure depends on the scene and the build choice only; the camera and the other
+  // options change per job without a rebuild.
+  const { orbit, ...scene } = r.spec;
+  void orbit;
+  const key = JSON.stringify([scene, r.opts.accel, r.opts.strategy]);
   if (tracer === null || key !== tracerKey) {
     tracer = new RayTracer(buildScene(r.spec), r.opts);
     tracerKey = key;
   }
   tracer.opts = r.opts;
+  tracer.setCamera(cameraOf(r.spec, tracer.scene));
   return tracer;
 }
 
-const pause = (): Promise<void> => new Promise((res) => setTimeout(res, 0));
+// A message to ourselves: a yield that lets queued messages in without setTimeout's 4 ms clamp.
+const channel = new MessageChannel();
+let wake: (() => void) | null = null;
+channel.port1.onmessage = () => {
+  const w = wake;
+  wake = null;
+  w?.();
+};
+const io: LoopIO = {
+  current: () => (generation !== null ? Atomics.load(generation, 0) : latest),
+  now: () => performance.now(),
+  pause: () =>
+    new Promise<void>((res) => {
+      wake = res;
+      channel.port2.postMessage(0);
+    }),
+  post,
+};
 
 async function render(r: RenderRequest): Promise<void> {
-  const t0 = performance.now();
   const rt = tracerFor(r);
-  rt.resetStats();
-  const full = r.shared !== null ? new Uint8ClampedArray(r.shared) : null;
-  for (const step of r.steps) {
-    for (const b of r.bands) {
-      if (r.job !== latest) return;
-      const y0 = b * r.band;
-      const y1 = Math.min(r.h, y0 + r.band);
-      if (y0 >= y1) continue;
-      let pixels: ArrayBuffer | null = null;
-      if (full !== null) rt.renderRows(r.w, r.h, y0, y1, full, step);
-      else {
-        // Rows rendered into their own buffer (starting at row y0), then transferred.
-        const rows = new Uint8ClampedArray(r.w * (y1 - y0) * 4);
-        rt.renderRows(r.w, r.h, y0, y1, rows, step, y0);
-        pixels = rows.buffer;
-      }
-      post({ type: 'rows', job: r.job, y0, y1, step, pixels }, pixels === null ? [] : [pixels]);
-      await pause();
-    }
+  if (r.samples > 1) {
+    const n = r.w * r.h * 3;
+    if (acc === null || acc.length !== n) acc = new Float32Array(n);
   }
-  if (r.job !== latest) return;
-  rt.syncStats();
-  post({
-    type: 'done',
-    job: r.job,
-    stats: { ...rt.stats },
-    buildMs: rt.buildMs,
-    depth: rt.accelDepth,
-    nodes: rt.accelNodes,
-    triangles: rt.triangleCount,
-    ms: performance.now() - t0,
-  });
+  await runJob(r, rt, io, r.samples > 1 ? acc : null, performance.now());
 }
 
 self.onmessage = (e: MessageEvent<ToWorker>) => {
@@ -68,8 +64,10 @@ self.onmessage = (e: MessageEvent<ToWorker>) => {
       latest = Math.max(latest, m.job);
     } else if (m.type === 'render') {
       latest = m.job;
+      generation = m.generation !== null ? new Int32Array(m.generation) : null;
       render(m).catch((err: unknown) => post({ type: 'error', job: m.job, message: String(err) }));
     } else {
+      // A separate tracer would build the tree again; the render's own (same scene) answers between pixels.
       const rt = tracerFor(m);
       post({ type: 'tree', job: m.job, nodes: rt.rayTree(m.x, m.y, m.w, m.h) });
     }

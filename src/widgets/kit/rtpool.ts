@@ -1,10 +1,13 @@
-// The page's side of the ray-tracing workers: one worker per core, a job split into row bands, progressive rows into a framebuffer, cancellation by job number.
+// The page's side of the ray-tracing workers: one worker per core, a job split into row bands, progressive rows into a framebuffer, cancellation by a shared job counter (or by message without cross-origin isolation).
 import { Framebuffer } from '../../render/framebuffer';
 import type { RayNode, TraceOptions } from '../../render/raytracer';
 import type { FromWorker, SceneSpec, ToWorker, WorkerStats } from '../../render/rtjob';
 
 export interface RenderResult {
+  /** Wall time from the request to the last worker's 'done' (with the tree build when one was built). */
   ms: number;
+  /** The slowest worker's tracing time, without the build. */
+  traceMs: number;
   stats: WorkerStats;
   buildMs: number;
   depth: number;
@@ -13,6 +16,15 @@ export interface RenderResult {
   workers: number;
   shared: boolean;
 }
+
+/** How a render proceeds: block sizes up to 'done' (the last the finest), then samples to accumulate. */
+export interface RenderPlan {
+  steps: number[];
+  samples: number;
+}
+
+/** Coarse (1 ray per 8 × 8 block), then every pixel; no accumulation. */
+export const PLAN_PLAIN: RenderPlan = { steps: [8, 1], samples: 1 };
 
 const BAND = 8;
 
@@ -25,6 +37,9 @@ export class TracerPool {
   private shared: SharedArrayBuffer | null = null;
   private sharedView: Uint8ClampedArray | null = null;
   private fb: Framebuffer | null = null;
+  /** Int32 [0]: the current job, read by the workers between pixels (null without cross-origin isolation). */
+  private generation: SharedArrayBuffer | null = null;
+  private passes = new Map<number, number>();
   private treeWaiter: ((n: RayNode[]) => void) | null = null;
   private dirty = false;
   private raf = 0;
@@ -32,6 +47,8 @@ export class TracerPool {
   onRows: ((fb: Framebuffer) => void) | null = null;
   onDone: ((r: RenderResult) => void) | null = null;
   onError: ((message: string) => void) | null = null;
+  /** Every worker has finished accumulation pass `pass`: the image has pass + 1 samples per pixel. */
+  onPass: ((pass: number) => void) | null = null;
   /** Whether a job is running. */
   busy = false;
 
@@ -49,9 +66,9 @@ export class TracerPool {
   }
 
   /** Starts a render (cancelling any running one); rows arrive in `fb` progressively. */
-  render(spec: SceneSpec, opts: TraceOptions, fb: Framebuffer): number {
-    this.job++;
-    const job = this.job;
+  render(spec: SceneSpec, opts: TraceOptions, fb: Framebuffer, plan: RenderPlan = PLAN_PLAIN): number {
+    const job = this.next();
+    this.passes.clear();
     const { width: w, height: h } = fb;
     this.fb = fb;
     // SharedArrayBuffer only exists on cross-origin isolated pages (the app's servers send COOP/COEP).
@@ -62,6 +79,7 @@ export class TracerPool {
         this.sharedView = new Uint8ClampedArray(this.shared);
       }
     } else {
+      // A plain static host (no COOP/COEP): rows travel as transferred buffers, a cancel as a message.
       this.shared = null;
       this.sharedView = null;
     }
@@ -71,6 +89,7 @@ export class TracerPool {
     this.t0 = performance.now();
     this.acc = {
       ms: 0,
+      traceMs: 0,
       stats: { rays: 0, shadowRays: 0, meshRays: 0, nodeVisits: 0, triangleTests: 0 },
       buildMs: 0,
       depth: 0,
@@ -91,19 +110,32 @@ export class TracerPool {
         h,
         bands,
         band: BAND,
-        steps: [4, 1],
+        steps: plan.steps,
+        samples: plan.samples,
         shared: this.shared,
+        generation: this.generation,
       };
       wk.postMessage(m);
     });
     return job;
   }
 
-  /** Stops the running job (workers stop after their current band). */
-  cancel(): void {
+  /** The next job number, published to the workers at once (they check it before every pixel). */
+  private next(): number {
     this.job++;
+    const canShare = typeof SharedArrayBuffer === 'function' && globalThis.crossOriginIsolated === true;
+    if (canShare) {
+      this.generation ??= new SharedArrayBuffer(4);
+      Atomics.store(new Int32Array(this.generation), 0, this.job);
+    } else this.generation = null;
+    return this.job;
+  }
+
+  /** Stops the running job within a pixel's rays (without shared memory: within a few ms); the image stays. */
+  cancel(): void {
+    const job = this.next();
     this.busy = false;
-    for (const w of this.workers) w.postMessage({ type: 'cancel', job: this.job } satisfies ToWorker);
+    for (const w of this.workers) w.postMessage({ type: 'cancel', job } satisfies ToWorker);
   }
 
   /** The ray tree of one pixel, computed by the first worker with the same scene and options. */
@@ -145,6 +177,7 @@ export class TracerPool {
       for (const k of ['rays', 'shadowRays', 'meshRays', 'nodeVisits', 'triangleTests'] as const)
         a.stats[k] += m.stats[k];
       a.buildMs = Math.max(a.buildMs, m.buildMs);
+      a.traceMs = Math.max(a.traceMs, m.ms);
       a.depth = m.depth;
       a.nodes = m.nodes;
       a.triangles = m.triangles;
@@ -154,6 +187,13 @@ export class TracerPool {
         this.busy = false;
         this.flush();
         this.onDone?.(a);
+      }
+    } else if (m.type === 'pass') {
+      const n = (this.passes.get(m.pass) ?? 0) + 1;
+      this.passes.set(m.pass, n);
+      if (n === this.workers.length) {
+        this.flush();
+        this.onPass?.(m.pass);
       }
     } else {
       this.busy = false;
