@@ -6,6 +6,7 @@ import {
   buildKdTree,
   intersectBruteForce,
   mulberry32,
+  PACKET_MAX,
   type BVH,
   type Hit,
   type KdTree,
@@ -104,6 +105,130 @@ function traceOurs(bvh: BVH | KdTree, rays: Rays, tOut: Float64Array): number {
     }
   }
   return hits;
+}
+
+/** Scratch of the packet tracer: one block's directions, t and triangles. */
+const pDirs = new Float64Array(3 * PACKET_MAX);
+const pT = new Float64Array(PACKET_MAX);
+const pTri = new Int32Array(PACKET_MAX);
+
+/**
+ * Camera rays (one origin, row-major width × height) in side × side packets, as the browser tracer casts
+ * its primary rays; t into tOut, the triangle into triOut.
+ */
+function traceOursPackets(
+  bvh: BVH,
+  rays: Rays,
+  width: number,
+  side: number,
+  tOut: Float64Array,
+  triOut: Int32Array,
+): number {
+  const { o, d } = rays;
+  const height = rays.count / width;
+  const ox = o[0]!;
+  const oy = o[1]!;
+  const oz = o[2]!;
+  let hits = 0;
+  for (let by = 0; by < height; by += side) {
+    for (let bx = 0; bx < width; bx += side) {
+      let n = 0;
+      for (let y = by; y < Math.min(height, by + side); y++) {
+        for (let x = bx; x < Math.min(width, bx + side); x++) {
+          const k = (y * width + x) * 3;
+          pDirs[3 * n] = d[k]!;
+          pDirs[3 * n + 1] = d[k + 1]!;
+          pDirs[3 * n + 2] = d[k + 2]!;
+          pT[n++] = Infinity;
+        }
+      }
+      bvh.intersectPacket(ox, oy, oz, pDirs, n, pT, pTri);
+      n = 0;
+      for (let y = by; y < Math.min(height, by + side); y++) {
+        for (let x = bx; x < Math.min(width, bx + side); x++) {
+          const r = y * width + x;
+          const hit = pTri[n]! >= 0;
+          tOut[r] = hit ? pT[n]! : -1;
+          triOut[r] = pTri[n++]!;
+          if (hit) hits++;
+        }
+      }
+    }
+  }
+  return hits;
+}
+
+/** Our single-ray hits (t and triangle) for every ray, the reference of the packets. */
+function singleHits(bvh: BVH, rays: Rays, tOut: Float64Array, triOut: Int32Array): void {
+  const hit: Hit = { t: 0, triangle: -1 };
+  const { o, d } = rays;
+  for (let r = 0; r < rays.count; r++) {
+    const k = r * 3;
+    const ok = bvh.intersect(o[k]!, o[k + 1]!, o[k + 2]!, d[k]!, d[k + 1]!, d[k + 2]!, Infinity, hit);
+    tOut[r] = ok ? hit.t : -1;
+    triOut[r] = ok ? hit.triangle : -1;
+  }
+}
+
+/** Packets of side × side camera rays against three-mesh-bvh, checked hit for hit against our single rays. */
+function comparePackets(
+  ours: BVH,
+  theirs: MeshBVH,
+  rays: Rays,
+  width: number,
+  side: number,
+  targetRatio: number,
+): void {
+  const label = `camera rays ${width}x${rays.count / width}, ${side}x${side} packets`;
+  const tOne = new Float64Array(rays.count);
+  const triOne = new Int32Array(rays.count);
+  const tPk = new Float64Array(rays.count);
+  const triPk = new Int32Array(rays.count);
+  const tThree = new Float64Array(rays.count);
+  singleHits(ours, rays, tOne, triOne);
+  traceOursPackets(ours, rays, width, side, tPk, triPk);
+  let same = 0;
+  for (let r = 0; r < rays.count; r++) if (tOne[r] === tPk[r] && triOne[r] === triPk[r]) same++;
+  report(`${label}: same triangle and t as our single rays`, `${same}/${rays.count}`, {
+    ok: same === rays.count,
+    text: 'all equal',
+  });
+  ours.resetStats();
+  traceOursPackets(ours, rays, width, side, tPk, triPk);
+  const st = ours.stats;
+  report(
+    `${label}: work per ray`,
+    `${(st.nodeVisits / st.rays).toFixed(1)} packet node visits, ${(st.triangleTests / st.rays).toFixed(1)} triangle tests`,
+  );
+  const cpuOurs: number[] = [];
+  const cpuThree: number[] = [];
+  const [a, b] = timeInterleaved(
+    [
+      cpuTimed(() => traceOursPackets(ours, rays, width, side, tPk, triPk), cpuOurs),
+      cpuTimed(() => traceThree(theirs, rays, tThree), cpuThree),
+    ],
+    3,
+  );
+  const msOurs = a?.bestMs ?? NaN;
+  const msThree = b?.bestMs ?? NaN;
+  const cOurs = Math.min(...cpuOurs);
+  const cThree = Math.min(...cpuThree);
+  report(
+    `${label}: ours`,
+    `${rate(rays.count, msOurs, 'rays')} (CPU time: ${rate(rays.count, cOurs, 'rays')})`,
+  );
+  report(
+    `${label}: three-mesh-bvh`,
+    `${rate(rays.count, msThree, 'rays')} (CPU time: ${rate(rays.count, cThree, 'rays')})`,
+  );
+  report(`${label}: ours / three-mesh-bvh, wall`, `${(msThree / msOurs).toFixed(2)}x`, {
+    ok: msThree / msOurs >= targetRatio,
+    text: `>= ${targetRatio}x`,
+  });
+  report(`${label}: ours / three-mesh-bvh, CPU`, `${(cThree / cOurs).toFixed(2)}x`, {
+    ok: cThree / cOurs >= targetRatio,
+    text: `>= ${targetRatio}x`,
+  });
 }
 
 function traceThree(bvh: MeshBVH, rays: Rays, tOut: Float64Array): number {
@@ -271,6 +396,8 @@ export function runRaytrace(): void {
   const dist = (radius / Math.sin(fov / 2)) * 1.05;
   const cam = cameraRays(1000, 1000, fov, [c[0] ?? 0, c[1] ?? 0, (c[2] ?? 0) + dist], c);
   compareRays('camera rays 1000x1000', ours, theirs, cam, 2);
+  comparePackets(ours, theirs, cam, 1000, 2, 3);
+  comparePackets(ours, theirs, cam, 1000, 4, 3);
 
   knot.computeBoundingBox();
   const bb = knot.boundingBox;
@@ -284,7 +411,7 @@ export function runRaytrace(): void {
     hi.map((h, k) => h + (pad[k] ?? 0)),
     12345,
   );
-  compareRays('random rays 1M', ours, theirs, rnd, 1.5);
+  compareRays('random rays 1M', ours, theirs, rnd, 2);
 
   // Our k-d tree (not tuned for speed: the lecture's median split) on every tenth camera ray.
   const kdStart = performance.now();

@@ -9,7 +9,7 @@ export * from './shading';
 export * from './texture';
 export * from './raster';
 export * from './raytrace/intersect';
-export { buildBVH } from './raytrace/bvh';
+export { buildBVH, PACKET_MAX } from './raytrace/bvh';
 export type { Accelerator, BVH, BVHNodeInfo, BVHOptions } from './raytrace/bvh';
 export { intersectBruteForce } from './raytrace/soup';
 export type { Hit, TraversalStats } from './raytrace/soup';

@@ -57,8 +57,28 @@ export interface Accelerator {
   nodeBounds(level: number): BVHNodeInfo[];
 }
 
+/** Most rays in one intersectPacket call. */
+export const PACKET_MAX = 16;
+
 /** The BVH's boxes from nodeBounds are padded outwards by 2^-16 (relative). */
-export type BVH = Accelerator;
+export interface BVH extends Accelerator {
+  /**
+   * The nearest hits of n ≤ PACKET_MAX rays from one origin (camera rays of a pixel block): directions
+   * dirs[3i .. 3i + 2]; t[i] is ray i's tMax on entry and its hit's t on return (unchanged on a miss),
+   * tri[i] the hit triangle's soup index or -1. The same hit as intersect gives each ray, found by one walk
+   * of the tree for the whole packet (an interval test of all its rays against each box); a packet whose
+   * directions differ in sign on an axis is traced ray by ray. No allocation.
+   */
+  intersectPacket(
+    ox: number,
+    oy: number,
+    oz: number,
+    dirs: Float64Array,
+    n: number,
+    t: Float64Array,
+    tri: Int32Array,
+  ): void;
+}
 
 // ------------------------------------------------------------------------------------ the node layout
 // One node is 8 32-bit words (32 bytes, two nodes per cache line), read through a Float32Array and a
@@ -112,6 +132,53 @@ const BOX_PAD = 2 ** -16;
 let stackLink = new Int32Array(64);
 let stackCount = new Int32Array(64);
 let stackT = new Float64Array(64);
+
+// Packet scratch: per ray |d| and the nearest hit so far; per axis the packet's range of 1/d (lo, hi).
+const pLen = new Float64Array(PACKET_MAX);
+const pBest = new Float64Array(PACKET_MAX);
+const pTri = new Int32Array(PACKET_MAX);
+const pInv = new Float64Array(6);
+/** Scratch hit for the ray-by-ray fall-back. */
+const oneHit: Hit = { t: 0, triangle: -1 };
+
+/**
+ * The triangles [link, link + count) against every ray of a packet (pBest, pTri updated); returns the
+ * farthest nearest-hit of the packet, the bound beyond which no node can help any of its rays.
+ */
+function packetLeaf(
+  tris: Float32Array,
+  triIndex: Uint32Array,
+  link: number,
+  count: number,
+  ox: number,
+  oy: number,
+  oz: number,
+  dirs: Float64Array,
+  n: number,
+): number {
+  const end = link + count;
+  let far = 0;
+  for (let r = 0; r < n; r++) {
+    const dx = dirs[3 * r]!;
+    const dy = dirs[3 * r + 1]!;
+    const dz = dirs[3 * r + 2]!;
+    const dLen = pLen[r]!;
+    let best = pBest[r]!;
+    let bestTri = pTri[r]!;
+    for (let k = link; k < end; k++) {
+      const t = hitTriangle(tris, k * TRI_WORDS, ox, oy, oz, dx, dy, dz, dLen);
+      // The same rule as intersect: equal t, the lower soup index wins.
+      if (t < best || (t === best && triIndex[k]! < bestTri)) {
+        best = t;
+        bestTri = triIndex[k]!;
+      }
+    }
+    pBest[r] = best;
+    pTri[r] = bestTri;
+    if (best > far) far = best;
+  }
+  return far;
+}
 
 // ------------------------------------------------------------------------------------ the wide layout
 // What the traversal reads: one record per interior node, both children's boxes in the parent (16 words,
@@ -318,6 +385,203 @@ class FlatBVH implements BVH {
     hit.t = best;
     hit.triangle = bestTri;
     return true;
+  }
+
+  intersectPacket(
+    ox: number,
+    oy: number,
+    oz: number,
+    dirs: Float64Array,
+    n: number,
+    t: Float64Array,
+    tri: Int32Array,
+  ): void {
+    if (
+      !Number.isInteger(n) ||
+      n < 0 ||
+      n > PACKET_MAX ||
+      dirs.length < 3 * n ||
+      t.length < n ||
+      tri.length < n
+    )
+      throw new RangeError(`a packet needs 0 <= n <= ${PACKET_MAX} rays and arrays for them, got n = ${n}`);
+    if (this.packetSetup(ox, oy, oz, dirs, n, t)) this.packetWalk(ox, oy, oz, dirs, n);
+    else {
+      // Mixed signs (or an axis-parallel ray): one ray at a time, with the same hits.
+      for (let r = 0; r < n; r++) {
+        pTri[r] = -1;
+        if (this.intersect(ox, oy, oz, dirs[3 * r]!, dirs[3 * r + 1]!, dirs[3 * r + 2]!, t[r]!, oneHit)) {
+          pBest[r] = oneHit.t;
+          pTri[r] = oneHit.triangle;
+        } else pBest[r] = t[r]!;
+      }
+      this.stats.rays -= n; // counted below, like a packet
+    }
+    this.stats.rays += n;
+    for (let r = 0; r < n; r++) {
+      tri[r] = pTri[r]!;
+      if (pTri[r]! >= 0) t[r] = pBest[r]!;
+    }
+  }
+
+  /** Checks the rays, fills the packet scratch; false when the packet must be traced ray by ray. */
+  private packetSetup(
+    ox: number,
+    oy: number,
+    oz: number,
+    dirs: Float64Array,
+    n: number,
+    t: Float64Array,
+  ): boolean {
+    let same = n > 0 && this.nodeCount > 0;
+    pInv[0] = pInv[2] = pInv[4] = Infinity;
+    pInv[1] = pInv[3] = pInv[5] = -Infinity;
+    for (let r = 0; r < n; r++) {
+      const dx = dirs[3 * r]!;
+      const dy = dirs[3 * r + 1]!;
+      const dz = dirs[3 * r + 2]!;
+      checkRay(ox, oy, oz, dx, dy, dz, t[r]!);
+      pLen[r] = Math.sqrt(dx * dx + dy * dy + dz * dz);
+      pBest[r] = t[r]!;
+      pTri[r] = -1;
+      const ix = 1 / dx;
+      const iy = 1 / dy;
+      const iz = 1 / dz;
+      if (ix < pInv[0]!) pInv[0] = ix;
+      if (ix > pInv[1]!) pInv[1] = ix;
+      if (iy < pInv[2]!) pInv[2] = iy;
+      if (iy > pInv[3]!) pInv[3] = iy;
+      if (iz < pInv[4]!) pInv[4] = iz;
+      if (iz > pInv[5]!) pInv[5] = iz;
+    }
+    // One sign per axis and finite inverses, or the interval arithmetic below does not bound the rays.
+    for (let k = 0; k < 6; k += 2) {
+      const lo = pInv[k]!;
+      const hi = pInv[k + 1]!;
+      if (!(lo * hi > 0) || !(hi - lo < Infinity)) same = false;
+    }
+    return same;
+  }
+
+  /**
+   * The packet's walk: the wide records as in intersect, each child box tested once for all rays with the
+   * range of their 1/d (all rays leave from one origin, so an entry distance (plane − o)·(1/d) over the
+   * packet lies between the products with the range's ends). A box that any ray enters passes.
+   */
+  private packetWalk(ox: number, oy: number, oz: number, dirs: Float64Array, n: number): void {
+    const f32 = this.f32;
+    const u32 = this.u32;
+    const wf = this.wf;
+    const wu = this.wu;
+    const stL = stackLink;
+    const stC = stackCount;
+    const stT = stackT;
+    const xa = pInv[0]!;
+    const xb = pInv[1]!;
+    const ya = pInv[2]!;
+    const yb = pInv[3]!;
+    const za = pInv[4]!;
+    const zb = pInv[5]!;
+    const nx = xa < 0 ? 3 : 0;
+    const ny = ya < 0 ? 4 : 1;
+    const nz = za < 0 ? 5 : 2;
+    const fx = 3 - nx;
+    const fy = 5 - ny;
+    const fz = 7 - nz;
+    let far = 0;
+    for (let r = 0; r < n; r++) if (pBest[r]! > far) far = pBest[r]!;
+    let visits = 1;
+    let tests = 0;
+    let sp = 0;
+    let d = 0;
+    let tn = 0;
+    let tf = far;
+    d = f32[nx]! - ox;
+    tn = Math.max(tn, Math.min(d * xa, d * xb));
+    d = f32[fx]! - ox;
+    tf = Math.min(tf, Math.max(d * xa, d * xb));
+    d = f32[ny]! - oy;
+    tn = Math.max(tn, Math.min(d * ya, d * yb));
+    d = f32[fy]! - oy;
+    tf = Math.min(tf, Math.max(d * ya, d * yb));
+    d = f32[nz]! - oz;
+    tn = Math.max(tn, Math.min(d * za, d * zb));
+    d = f32[fz]! - oz;
+    tf = Math.min(tf, Math.max(d * za, d * zb));
+    if (!(tn <= tf)) return;
+    let count = u32[NODE_META]! >>> 2;
+    let link = count > 0 ? u32[NODE_LINK]! : 0;
+    for (;;) {
+      if (count > 0) {
+        tests += count * n;
+        far = packetLeaf(this.tris, this.triIndex, link, count, ox, oy, oz, dirs, n);
+      } else {
+        const b = link * WIDE_WORDS;
+        visits += 2;
+        let tn0 = 0;
+        let tf0 = far;
+        d = wf[b + nx]! - ox;
+        tn0 = Math.max(tn0, Math.min(d * xa, d * xb));
+        d = wf[b + fx]! - ox;
+        tf0 = Math.min(tf0, Math.max(d * xa, d * xb));
+        d = wf[b + ny]! - oy;
+        tn0 = Math.max(tn0, Math.min(d * ya, d * yb));
+        d = wf[b + fy]! - oy;
+        tf0 = Math.min(tf0, Math.max(d * ya, d * yb));
+        d = wf[b + nz]! - oz;
+        tn0 = Math.max(tn0, Math.min(d * za, d * zb));
+        d = wf[b + fz]! - oz;
+        tf0 = Math.min(tf0, Math.max(d * za, d * zb));
+        let tn1 = 0;
+        let tf1 = far;
+        d = wf[b + 6 + nx]! - ox;
+        tn1 = Math.max(tn1, Math.min(d * xa, d * xb));
+        d = wf[b + 6 + fx]! - ox;
+        tf1 = Math.min(tf1, Math.max(d * xa, d * xb));
+        d = wf[b + 6 + ny]! - oy;
+        tn1 = Math.max(tn1, Math.min(d * ya, d * yb));
+        d = wf[b + 6 + fy]! - oy;
+        tf1 = Math.min(tf1, Math.max(d * ya, d * yb));
+        d = wf[b + 6 + nz]! - oz;
+        tn1 = Math.max(tn1, Math.min(d * za, d * zb));
+        d = wf[b + 6 + fz]! - oz;
+        tf1 = Math.min(tf1, Math.max(d * za, d * zb));
+        if (tn0 <= tf0) {
+          if (tn1 <= tf1) {
+            if (tn1 < tn0) {
+              stL[sp] = wu[b + 12]!;
+              stC[sp] = wu[b + 13]!;
+              stT[sp++] = tn0;
+              link = wu[b + 14]!;
+              count = wu[b + 15]!;
+            } else {
+              stL[sp] = wu[b + 14]!;
+              stC[sp] = wu[b + 15]!;
+              stT[sp++] = tn1;
+              link = wu[b + 12]!;
+              count = wu[b + 13]!;
+            }
+          } else {
+            link = wu[b + 12]!;
+            count = wu[b + 13]!;
+          }
+          continue;
+        }
+        if (tn1 <= tf1) {
+          link = wu[b + 14]!;
+          count = wu[b + 15]!;
+          continue;
+        }
+      }
+      // Entries that begin beyond every ray's nearest hit are dropped (a tie may still win).
+      while (sp > 0 && stT[sp - 1]! > far) sp--;
+      if (sp === 0) break;
+      sp--;
+      link = stL[sp]!;
+      count = stC[sp]!;
+    }
+    this.stats.nodeVisits += visits;
+    this.stats.triangleTests += tests;
   }
 
   nodeBounds(level: number): BVHNodeInfo[] {
