@@ -447,12 +447,12 @@ class FlatBVH implements BVH {
       const ix = 1 / dx;
       const iy = 1 / dy;
       const iz = 1 / dz;
-      if (ix < pInv[0]!) pInv[0] = ix;
-      if (ix > pInv[1]!) pInv[1] = ix;
-      if (iy < pInv[2]!) pInv[2] = iy;
-      if (iy > pInv[3]!) pInv[3] = iy;
-      if (iz < pInv[4]!) pInv[4] = iz;
-      if (iz > pInv[5]!) pInv[5] = iz;
+      if (ix < pInv[0]) pInv[0] = ix;
+      if (ix > pInv[1]) pInv[1] = ix;
+      if (iy < pInv[2]) pInv[2] = iy;
+      if (iy > pInv[3]) pInv[3] = iy;
+      if (iz < pInv[4]) pInv[4] = iz;
+      if (iz > pInv[5]) pInv[5] = iz;
     }
     // One sign per axis and finite inverses, or the interval arithmetic below does not bound the rays.
     for (let k = 0; k < 6; k += 2) {
