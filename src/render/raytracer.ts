@@ -6,6 +6,7 @@ import {
   intersectBruteForce,
   schlick,
   type Accelerator,
+  type BVH,
   type Hit,
 } from '../core';
 import { faceNormals } from './soupmeshes';
@@ -62,6 +63,8 @@ export interface TraceOptions {
   fresnel: 'off' | 'schlick' | 'exact';
   /** Rays per pixel (1, 4, 9, …: a regular grid). */
   spp: number;
+  /** Camera rays as 4 × 4 packets through the BVH (the same hits, faster; off: every counter per ray). */
+  packets: boolean;
 }
 
 export const DEFAULT_OPTIONS: TraceOptions = {
@@ -77,6 +80,7 @@ export const DEFAULT_OPTIONS: TraceOptions = {
   maxDepth: 4,
   fresnel: 'schlick',
   spp: 1,
+  packets: true,
 };
 
 /** One ray of a pixel's ray tree. */
@@ -134,6 +138,8 @@ export class RayTracer {
   readonly accelNodes: number;
   readonly triangleCount: number;
   private readonly accel: Accelerator | null;
+  /** The same structure when it is a BVH (it traces packets). */
+  private readonly bvh: BVH | null;
   private readonly normals: Float32Array;
   private readonly mesh: Float32Array;
   /** The colour of the last tracePixel call. */
@@ -169,6 +175,7 @@ export class RayTracer {
           ? buildKdTree(this.mesh)
           : buildBVH(this.mesh, { strategy: opts.strategy });
     this.buildMs = this.accel === null ? 0 : now() - t0;
+    this.bvh = this.accel !== null && opts.accel === 'bvh' ? (this.accel as BVH) : null;
     this.accelDepth = this.accel?.depth ?? 0;
     this.accelNodes = this.accel?.nodeCount ?? 0;
     this.setCamera(scene.camera);
@@ -254,10 +261,18 @@ export class RayTracer {
     }
     if (this.triangleCount > 0) {
       this.stats.meshRays++;
-      const found =
-        this.accel !== null
-          ? this.accel.intersect(ox, oy, oz, dx, dy, dz, best, meshHit)
-          : intersectBruteForce(this.mesh, ox, oy, oz, dx, dy, dz, best, meshHit);
+      let found: boolean;
+      if (preUse) {
+        // A camera ray whose packet found its mesh hit: the nearest triangle below best is that one, if any.
+        preUse = false;
+        found = preTri >= 0 && preT < best;
+        meshHit.t = preT;
+        meshHit.triangle = preTri;
+      } else
+        found =
+          this.accel !== null
+            ? this.accel.intersect(ox, oy, oz, dx, dy, dz, best, meshHit)
+            : intersectBruteForce(this.mesh, ox, oy, oz, dx, dy, dz, best, meshHit);
       if (found && meshHit.t < best) {
         best = meshHit.t;
         hitKind = 3;
@@ -624,55 +639,116 @@ export class RayTracer {
   }
 
   /**
-   * Renders blocks [from, …) of a band (row-major, one block per step × step pixels) until the band is done
-   * or stop() says so (asked before every block, so a cancel is seen within one pixel's rays); returns the
-   * next block to render (the band's block count when done). Pass 0 writes the colour (and, at step 1, the
+   * Renders blocks [from, …) of a band (row-major, one block per step × step pixels; at step 1 with the BVH
+   * and one ray per pixel, PACKET × PACKET tiles of camera rays traced as packets) until the band is done
+   * or stop() says so (asked before every block or tile, so a cancel is seen within a few pixels' rays).
+   * Returns where to resume, or -1 when the band is done. Pass 0 writes the colour (and, at step 1, the
    * accumulator); pass k ≥ 1 adds one more jittered sample to the accumulator and writes the mean of k + 1.
    */
   renderBand(b: BandJob, from: number, stop: () => boolean): number {
-    const { w, h, y0, y1, step, pass, acc } = b;
-    const cols = Math.ceil(w / step);
-    const total = Math.ceil((y1 - y0) / step) * cols;
+    const { w, h, y0, y1, step, pass } = b;
     // Pass k's sample position: the Halton (2, 3) point k (pass 0 is the pixel centre).
     this.jx = pass === 0 ? 0.5 : halton(pass, 2);
     this.jy = pass === 0 ? 0.5 : halton(pass, 3);
     this.passSeed = pass * 7919;
-    const inv = 1 / (pass + 1);
+    const packets =
+      step === 1 && this.bvh !== null && this.opts.packets && Math.round(Math.sqrt(this.opts.spp)) <= 1;
+    const size = packets ? PACKET : step;
+    const cols = Math.ceil(w / size);
+    const total = Math.ceil((y1 - y0) / size) * cols;
     let k = from;
     for (; k < total; k++) {
       if (stop()) break;
-      const y = y0 + Math.floor(k / cols) * step;
-      const x = (k % cols) * step;
-      const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
-      let r = c[0];
-      let g = c[1];
-      let bl = c[2];
-      // A NaN sample enters the sums as 0, so it cannot spread to later passes.
-      if (acc !== null && step === 1) {
-        const a = (y * w + x) * 3;
-        if (pass === 0) {
-          acc[a] = r > 0 ? r : 0;
-          acc[a + 1] = g > 0 ? g : 0;
-          acc[a + 2] = bl > 0 ? bl : 0;
-        } else {
-          const sr = acc[a]! + (r > 0 ? r : 0);
-          const sg = acc[a + 1]! + (g > 0 ? g : 0);
-          const sb = acc[a + 2]! + (bl > 0 ? bl : 0);
-          acc[a] = sr;
-          acc[a + 1] = sg;
-          acc[a + 2] = sb;
-          r = sr * inv;
-          g = sg * inv;
-          bl = sb * inv;
-        }
-      }
-      fillBlock(b, x, y, toByte(r), toByte(g), toByte(bl));
+      const y = y0 + Math.floor(k / cols) * size;
+      const x = (k % cols) * size;
+      if (packets) this.packetTile(b, x, y);
+      else
+        this.writePixel(
+          b,
+          x,
+          y,
+          this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h),
+        );
     }
     this.jx = this.jy = 0.5;
     this.passSeed = 0;
-    return k;
+    return k < total ? k : -1;
+  }
+
+  /** The camera rays of one tile as a packet through the BVH, then each pixel shaded with its mesh hit. */
+  private packetTile(b: BandJob, x0: number, y0: number): void {
+    const { w, h } = b;
+    const xe = Math.min(w, x0 + PACKET);
+    const ye = Math.min(b.y1, y0 + PACKET);
+    const aspect = w / h;
+    const u = this.cu;
+    const v = this.cv;
+    const wv = this.cw;
+    let n = 0;
+    for (let y = y0; y < ye; y++) {
+      for (let x = x0; x < xe; x++) {
+        // The same arithmetic as tracePixel, so that the packet's rays are bit for bit the pixels' rays.
+        const sx = ((2 * (x + (0 + this.jx) / 1)) / w - 1) * this.tanHalf * aspect;
+        const sy = (1 - (2 * (y + (0 + this.jy) / 1)) / h) * this.tanHalf;
+        packetDirs[3 * n] = sx * u[0] + sy * v[0] - wv[0];
+        packetDirs[3 * n + 1] = sx * u[1] + sy * v[1] - wv[1];
+        packetDirs[3 * n + 2] = sx * u[2] + sy * v[2] - wv[2];
+        packetT[n++] = Infinity;
+      }
+    }
+    this.bvh!.intersectPacket(this.eye[0], this.eye[1], this.eye[2], packetDirs, n, packetT, packetTri);
+    n = 0;
+    for (let y = y0; y < ye; y++) {
+      for (let x = x0; x < xe; x++) {
+        // The pixel's first intersect call (its camera ray) takes the packet's mesh hit.
+        preTri = packetTri[n]!;
+        preT = packetT[n++]!;
+        preUse = true;
+        this.writePixel(b, x, y, this.tracePixel(x, y, w, h));
+        preUse = false;
+      }
+    }
+  }
+
+  /** One block's colour into the band (and the accumulator at step 1). */
+  private writePixel(b: BandJob, x: number, y: number, c: V3): void {
+    const { w, step, pass, acc } = b;
+    let r = c[0];
+    let g = c[1];
+    let bl = c[2];
+    // A NaN sample enters the sums as 0, so it cannot spread to later passes.
+    if (acc !== null && step === 1) {
+      const a = (y * w + x) * 3;
+      if (pass === 0) {
+        acc[a] = r > 0 ? r : 0;
+        acc[a + 1] = g > 0 ? g : 0;
+        acc[a + 2] = bl > 0 ? bl : 0;
+      } else {
+        const inv = 1 / (pass + 1);
+        const sr = acc[a]! + (r > 0 ? r : 0);
+        const sg = acc[a + 1]! + (g > 0 ? g : 0);
+        const sb = acc[a + 2]! + (bl > 0 ? bl : 0);
+        acc[a] = sr;
+        acc[a + 1] = sg;
+        acc[a + 2] = sb;
+        r = sr * inv;
+        g = sg * inv;
+        bl = sb * inv;
+      }
+    }
+    fillBlock(b, x, y, toByte(r), toByte(g), toByte(bl));
   }
 }
+
+/** Side of a camera-ray packet (4 × 4 rays: the benchmark's fastest). */
+const PACKET = 4;
+const packetDirs = new Float64Array(3 * PACKET * PACKET);
+const packetT = new Float64Array(PACKET * PACKET);
+const packetTri = new Int32Array(PACKET * PACKET);
+// The packet's mesh hit for the next intersect call (a pixel's camera ray), when preUse.
+let preUse = false;
+let preT = 0;
+let preTri = -1;
 
 /** One band of rows to render (see RayTracer.renderBand). */
 export interface BandJob {

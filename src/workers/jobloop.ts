@@ -66,13 +66,12 @@ export async function runJob(
         pass,
         acc,
       };
-      const total = Math.ceil((y1 - y0) / step) * Math.ceil(r.w / step);
       let next = 0;
       for (;;) {
         sliceEnd = io.now() + SLICE_MS;
         next = rt.renderBand(job, next, stop);
         if (io.current() !== r.job) return false;
-        if (next >= total) break;
+        if (next < 0) break;
         await io.pause();
         if (io.current() !== r.job) return false;
       }

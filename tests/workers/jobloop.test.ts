@@ -16,7 +16,7 @@ function fakeTracer(clock: { t: number; pixels: number }): LoopTracer {
         clock.t += 1;
         clock.pixels++;
       }
-      return k;
+      return k < total ? k : -1;
     },
     resetStats: () => undefined,
     syncStats: () => undefined,
@@ -121,7 +121,7 @@ describe('the worker render loop', () => {
 
 describe('RayTracer.renderBand', () => {
   const scene = classicScene(200, false);
-  const opts = { ...DEFAULT_OPTIONS, spp: 1 };
+  const opts = { ...DEFAULT_OPTIONS, spp: 1, packets: false };
 
   it('a band cut into pieces by stop() gives the same pixels as one piece', () => {
     const w = 24;
@@ -138,11 +138,11 @@ describe('RayTracer.renderBand', () => {
     });
     const whole = new Uint8ClampedArray(w * 24 * 4);
     const rt = new RayTracer(scene, opts);
-    expect(rt.renderBand(job(whole), 0, () => false)).toBe(w * 8);
+    expect(rt.renderBand(job(whole), 0, () => false)).toBe(-1);
     const pieces = new Uint8ClampedArray(w * 24 * 4);
     let next = 0;
     let calls = 0;
-    while (next < w * 8) {
+    while (next >= 0) {
       let budget = 7;
       next = rt.renderBand(job(pieces), next, () => budget-- <= 0);
       calls++;
@@ -150,6 +150,38 @@ describe('RayTracer.renderBand', () => {
     expect(calls).toBe(Math.ceil((w * 8) / 7));
     expect(pieces).toEqual(whole);
   });
+
+  it('camera rays as packets give the same image as one ray at a time (pixels and the mesh counters)', () => {
+    const w = 40;
+    const big = classicScene(3000, false);
+    const one = new Uint8ClampedArray(w * w * 4);
+    const packed = new Uint8ClampedArray(w * w * 4);
+    const a = new RayTracer(big, opts);
+    const b = new RayTracer(big, { ...opts, packets: true });
+    const band = (rgba: Uint8ClampedArray): BandJob => ({
+      w,
+      h: w,
+      y0: 0,
+      y1: w,
+      rgba,
+      originRow: 0,
+      step: 1,
+      pass: 0,
+      acc: null,
+    });
+    // Stopped after every tile: resuming is part of the path.
+    let calls = 0;
+    let next = 0;
+    while (next >= 0) {
+      let budget = 1;
+      next = b.renderBand(band(packed), next, () => budget-- <= 0);
+      calls++;
+    }
+    expect(calls).toBe((w / 4) * (w / 4));
+    a.renderBand(band(one), 0, () => false);
+    expect(packed).toEqual(one);
+    expect(b.stats.meshRays).toBe(a.stats.meshRays);
+  }, 30_000);
 
   it('accumulated passes average their samples: a flat background stays exactly its colour', () => {
     const w = 8;
