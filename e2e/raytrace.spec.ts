@@ -1,6 +1,9 @@
-// The ray-tracing chapter as a user: drag the ray, compare patterns, toggle the BVH (same picture, other counters), click a pixel for its ray tree, cancel a render by changing a control.
+// The ray-tracing chapter as a user: drag the ray, compare patterns, toggle the BVH (same picture, other counters), compare the methods; the tracer at display resolution (coarse first), orbit by dragging, Cancel and Esc, a pixel's ray tree, and the tracer on a plain static host without COOP/COEP.
 import { expect, test } from './fixtures';
 import type { Page } from '@playwright/test';
+import { createServer, type Server } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize } from 'node:path';
 
 async function english(page: Page, route: string): Promise<void> {
   await page.goto(`/#/raytrace/${route}`);
@@ -78,25 +81,207 @@ test('acceleration: toggling the BVH keeps the picture and changes the counters'
   await expect(page.locator('.rt-facts')).toContainText('yes, no pixel differs');
 });
 
-test('ray tracer: clicking a pixel shows its ray tree; a control change cancels and restarts the render', async ({
+test('acceleration: "Compare all" warms up, takes medians, and brute force comes out slowest', async ({
   page,
   errors,
 }) => {
   void errors;
-  await english(page, 'tracer?res=64');
-  const status = page.locator('.rt-status[role="status"]');
-  await expect(status).toHaveText(/Image 1: done/, { timeout: 90_000 });
+  await english(page, 'accel?tris=4000&res=64&boxes=0');
+  const status = page.locator('.rt-status');
+  await expect(status).toHaveText(/BVH.*: \d+ ms/, { timeout: 60_000 });
+  await page.getByRole('button', { name: 'Compare all' }).click();
+  await expect(page.locator('.rt-compare-how')).toContainText('median');
+  const table = page.getByRole('table', { name: 'Comparison on the same scene' });
+  const cells = table.locator('tbody tr td:nth-child(2)');
+  await expect(cells).toHaveCount(4);
+  await expect(async () => {
+    const texts = await cells.allInnerTexts();
+    expect(texts.every((t) => /^\d[\d,.]* ms$/.test(t))).toBe(true);
+  }).toPass({ timeout: 120_000 });
+  const ms = (await cells.allInnerTexts()).map((t) => Number(t.replace(/[^\d.]/g, '')));
+  const [brute = 0, sah = 0, , kd = 0] = ms;
+  // Rows: brute force, BVH SAH, BVH median, k-d tree; the order of the times, not their values.
+  expect(sah).toBeLessThan(brute);
+  expect(kd).toBeLessThan(brute);
+});
+
+/** Records every data-stage the tracer's picture goes through (installed before the page loads). */
+async function recordStages(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { stages: string[] };
+    w.stages = [];
+    new MutationObserver((list) => {
+      for (const m of list) {
+        const t = m.target as Element;
+        if (t.classList.contains('rt-render')) w.stages.push(t.getAttribute('data-stage') ?? '');
+      }
+    }).observe(document, { attributes: true, subtree: true, attributeFilter: ['data-stage'] });
+  });
+}
+
+const stages = (page: Page): Promise<string[]> =>
+  page.evaluate(() => (window as unknown as { stages: string[] }).stages);
+
+test('ray tracer: display resolution, coarse image before the full one, the ray tree of a pixel', async ({
+  page,
+  errors,
+}) => {
+  void errors;
+  await recordStages(page);
+  await english(page, 'tracer?tris=1000');
   const canvas = page.locator('.rt-render');
+  await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+  const size = await canvas.evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    return { w: c.width, h: c.height, css: c.clientWidth, dpr: window.devicePixelRatio };
+  });
+  expect(size.w).toBe(Math.min(1024, Math.round(size.css * size.dpr)));
+  expect(size.h).toBe(size.w);
+  const seen = await stages(page);
+  expect(seen.indexOf('coarse')).toBeGreaterThanOrEqual(0);
+  expect(seen.indexOf('coarse')).toBeLessThan(seen.indexOf('done'));
+  // Supersampling goes on while nothing changes.
+  await expect(canvas).toHaveAttribute('data-stage', 'samples', { timeout: 60_000 });
   const box = await canvas.boundingBox();
   if (box === null) throw new Error('no canvas');
   // The glass sphere sits right of the centre, low in the picture.
   await page.mouse.click(box.x + box.width * 0.55, box.y + box.height * 0.62);
   await expect(page.locator('.rt-tree')).toContainText('Primary ray');
   await expect(page.locator('.rt-tree')).toContainText('Shadow ray');
-  // Start a slow render, then change a control while it runs.
-  await page.getByRole('spinbutton', { name: 'Resolution (pixels per side)' }).fill('300');
-  await expect(status).toHaveText(/Image 2: rendering/);
+});
+
+test('ray tracer: dragging orbits the camera, and the link keeps it', async ({ page, errors }) => {
+  void errors;
+  await english(page, 'tracer?tris=1000');
+  const canvas = page.locator('.rt-render');
+  await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+  const before = await canvasPixels(page, '.rt-render');
+  const box = await canvas.boundingBox();
+  if (box === null) throw new Error('no canvas');
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(box.x + box.width / 2 + 12 * k, box.y + box.height / 2);
+  await page.mouse.up();
+  await expect(page).toHaveURL(/yaw=-/);
+  await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+  const after = await canvasPixels(page, '.rt-render');
+  let changed = 0;
+  for (let k = 0; k < after.length; k += 4) if (after[k] !== before[k]) changed++;
+  expect(changed).toBeGreaterThan(after.length / 4 / 20);
+  const yaw = await page
+    .getByRole('spinbutton', { name: 'Camera: turn about the vertical axis (°)' })
+    .inputValue();
+  expect(Number(yaw)).toBeLessThan(0);
+  // The link opens the same camera.
+  await page.goto(page.url());
+  await expect(page.getByRole('spinbutton', { name: /^(Kamera: Drehung|Camera: turn)/ })).toHaveValue(yaw);
+});
+
+test('ray tracer: Cancel and Esc stop a render and keep what is done', async ({ page, errors }) => {
+  void errors;
+  await english(page, 'tracer?tris=100000&accel=brute');
+  const canvas = page.locator('.rt-render');
+  const status = page.locator('.rt-status[role="status"]');
+  await expect(canvas).toHaveAttribute('data-stage', /coarse|fine/, { timeout: 60_000 });
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  await expect(canvas).toHaveAttribute('data-stage', 'cancelled');
+  await expect(status).toContainText('cancelled, what was rendered stays');
+  await expect(canvas).toHaveAttribute('aria-busy', 'false');
+  // A stopped render sends nothing more: the picture stays as it was.
+  const kept = await canvasPixels(page, '.rt-render');
+  await page.waitForTimeout(700);
+  expect(await canvasPixels(page, '.rt-render')).toEqual(kept);
+  // Esc does the same for the next render.
   await page.getByLabel('Rays per pixel').selectOption('4');
-  await expect(page.locator('.rt-cancelled')).toContainText('Cancelled and restarted: 1');
-  await expect(status).toHaveText(/Image 3: rendering/);
+  await expect(canvas).toHaveAttribute('data-stage', /running|coarse|fine/);
+  await page.keyboard.press('Escape');
+  await expect(canvas).toHaveAttribute('data-stage', 'cancelled');
+});
+
+test('ray tracer: after brute force on 100,000 triangles, the BVH image comes within twice its cold time', async ({
+  page,
+  errors,
+}) => {
+  void errors;
+  test.slow();
+  const canvas = page.locator('.rt-render');
+  // Cold, alone: a fresh page renders with the BVH (workers start, the tree is built).
+  let t0 = Date.now();
+  await english(page, 'tracer?tris=100000&accel=bvh&res=128');
+  await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+  const cold = Date.now() - t0;
+  await page.goto('about:blank');
+  await english(page, 'tracer?tris=100000&accel=brute&res=128');
+  await expect(canvas).toHaveAttribute('data-stage', /running|coarse|fine/);
+  await page.waitForTimeout(500);
+  t0 = Date.now();
+  await page.getByLabel('Acceleration').selectOption('bvh');
+  await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+  expect(Date.now() - t0).toBeLessThan(2 * cold);
+});
+
+/** A plain static server for dist/ without COOP/COEP (like a simple static host); port 0 picks a free one. */
+async function plainServer(): Promise<{ server: Server; url: string }> {
+  const root = join(process.cwd(), 'dist');
+  const types: Record<string, string> = {
+    '.html': 'text/html',
+    '.js': 'text/javascript',
+    '.css': 'text/css',
+    '.json': 'application/json',
+    '.svg': 'image/svg+xml',
+    '.png': 'image/png',
+    '.woff2': 'font/woff2',
+    '.webmanifest': 'application/manifest+json',
+  };
+  const server = createServer((req, res) => {
+    const path = normalize(decodeURIComponent((req.url ?? '/').split('?')[0] ?? '/')).replace(
+      /^(\.\.[/\\])+/,
+      '',
+    );
+    const file = join(root, path.endsWith('/') ? `${path}index.html` : path);
+    readFile(file)
+      .then((body) => {
+        res.writeHead(200, { 'Content-Type': types[extname(file)] ?? 'application/octet-stream' });
+        res.end(body);
+      })
+      .catch(() => {
+        res.writeHead(404);
+        res.end();
+      });
+  });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const addr = server.address();
+  const port = typeof addr === 'object' && addr !== null ? addr.port : 0;
+  return { server, url: `http://127.0.0.1:${port}/` };
+}
+
+test('ray tracer without COOP/COEP (a plain static host): no SharedArrayBuffer, and it still renders', async ({
+  page,
+  errors,
+}) => {
+  void errors;
+  const { server, url } = await plainServer();
+  try {
+    await page.goto(`${url}#/raytrace/tracer?tris=1000`);
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    expect(await page.evaluate(() => globalThis.crossOriginIsolated)).toBe(false);
+    const canvas = page.locator('.rt-render');
+    await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
+    await expect(page.locator('.rt-status[role="status"]')).toHaveText(
+      /Image \d+: (done|\d+ rays per pixel)/,
+    );
+    await expect(page.getByRole('alert')).toHaveCount(0);
+    // Not a blank picture: many distinct colours.
+    const px = await canvasPixels(page, '.rt-render');
+    const colours = new Set<number>();
+    for (let k = 0; k < px.length; k += 16) colours.add(px[k]! * 65536 + px[k + 1]! * 256 + px[k + 2]!);
+    expect(colours.size).toBeGreaterThan(100);
+    // Cancel works without shared memory too (by message).
+    await page.getByLabel('Rays per pixel').selectOption('9');
+    await page.getByRole('button', { name: 'Cancel' }).click();
+    await expect(canvas).toHaveAttribute('data-stage', /cancelled|done|samples/);
+  } finally {
+    await page.close();
+    await new Promise((resolve) => server.close(resolve));
+  }
 });

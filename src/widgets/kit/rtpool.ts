@@ -43,8 +43,9 @@ export class TracerPool {
   private treeWaiter: ((n: RayNode[]) => void) | null = null;
   private dirty = false;
   private raf = 0;
-  /** Called (at most once a frame) when new rows arrived. */
-  onRows: ((fb: Framebuffer) => void) | null = null;
+  /** Called (at most once a frame) when new rows arrived; step: the block size of the newest rows. */
+  onRows: ((fb: Framebuffer, step: number) => void) | null = null;
+  private lastStep = 1;
   onDone: ((r: RenderResult) => void) | null = null;
   onError: ((message: string) => void) | null = null;
   /** Every worker has finished accumulation pass `pass`: the image has pass + 1 samples per pixel. */
@@ -170,6 +171,7 @@ export class TracerPool {
           ? new Uint8ClampedArray(m.pixels)
           : this.sharedView?.subarray(m.y0 * fb.width * 4, m.y1 * fb.width * 4);
       if (src !== undefined) fb.bytes.set(src, m.y0 * fb.width * 4);
+      this.lastStep = m.step;
       this.schedule();
     } else if (m.type === 'done') {
       const a = this.acc;
@@ -210,7 +212,7 @@ export class TracerPool {
   private flush(): void {
     cancelAnimationFrame(this.raf);
     this.dirty = false;
-    if (this.fb !== null) this.onRows?.(this.fb);
+    if (this.fb !== null) this.onRows?.(this.fb, this.lastStep);
   }
 
   destroy(): void {

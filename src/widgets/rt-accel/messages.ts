@@ -31,6 +31,12 @@ export const msg = defineMessages(
     sameUnknown: 'noch kein Brute-Force-Bild dieser Größe',
     compare: 'Alle vergleichen',
     compareTitle: 'Vergleich auf derselben Szene',
+    compareMedian: 'Renderzeit (Median aus 3)',
+    compareHow:
+      'So gemessen: Jedes Verfahren rendert zuerst ein kleines Bild ohne Zeitmessung (dabei wird sein Baum aufgebaut und der JIT warm), dann dreimal das Bild; die Tabelle zeigt den Median. Die Aufbauzeit des Baums ist getrennt gemessen und in der Renderzeit nicht enthalten.',
+    comparing: 'Vergleich läuft: {method}, {what} …',
+    warmUp: 'Aufwärmen',
+    timedRun: 'Messung {k} von 3',
     colMethod: 'Verfahren',
     plotTitle: 'Arbeit (Tests) je Strahl über der Dreieckszahl n (beide Achsen logarithmisch)',
     plotLabel:
@@ -74,6 +80,12 @@ export const msg = defineMessages(
     sameUnknown: 'no brute-force image of this size yet',
     compare: 'Compare all',
     compareTitle: 'Comparison on the same scene',
+    compareMedian: 'Render time (median of 3)',
+    compareHow:
+      'How this is measured: each method first renders a small image untimed (which builds its tree and warms up the JIT), then the image three times; the table shows the median. The tree build is timed apart and not included in the render time.',
+    comparing: 'Comparing: {method}, {what} …',
+    warmUp: 'warm-up',
+    timedRun: 'run {k} of 3',
     colMethod: 'Method',
     plotTitle: 'Work (tests) per ray against the triangle count n (both axes logarithmic)',
     plotLabel:

@@ -34,6 +34,8 @@ export function optionsOf(p: Params): TraceOptions {
     refraction: false,
     spp: 1,
     maxDepth: 0,
+    // One ray at a time, so that the counters are per ray (packets share node visits between rays).
+    packets: false,
   };
 }
 
@@ -106,6 +108,29 @@ export function measureScaling(
     };
   });
 }
+
+/** The median of a list of times (the middle one of three); NaN for none. */
+export function median(xs: readonly number[]): number {
+  if (xs.length === 0) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 === 1 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
+}
+
+/** One render of "Compare all": first an untimed warm-up per method, then three timed renders. */
+export interface CompareRun<C> {
+  config: C;
+  /** 0: the warm-up; 1…3: the timed renders. */
+  round: number;
+}
+
+/** The runs of a comparison, method by method: warm-up, then three timed renders. */
+export function comparePlan<C>(configs: readonly C[], timed = 3): CompareRun<C>[] {
+  return configs.flatMap((config) => Array.from({ length: timed + 1 }, (_, round) => ({ config, round })));
+}
+
+/** Side of the warm-up image: small, so that it costs little, but every worker gets rows. */
+export const WARM_SIDE = 16;
 
 /** How many pixels of two RGBA images differ (0 means the same picture). */
 export function differingPixels(a: Uint8ClampedArray, b: Uint8ClampedArray): number {

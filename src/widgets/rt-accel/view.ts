@@ -14,7 +14,11 @@ import { TracerPool, type RenderResult } from '../kit/rtpool';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
 import {
+  comparePlan,
   differingPixels,
+  median,
+  WARM_SIDE,
+  type CompareRun,
   measureScaling,
   optionsOf,
   params,
@@ -44,8 +48,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const keyOf = (c: Config, q: Params = p): string =>
     `${q.tris}|${q.res}|${c.accel}|${c.accel === 'bvh' ? c.strategy : ''}`;
   const results = new Map<string, { r: RenderResult; pixels: Uint8ClampedArray }>();
-  let queue: Config[] = [];
-  let running: Config = { accel: p.accel, strategy: p.strategy };
+  /** Per method of the comparison: its timed renders (ms, the tree already built) and its build time. */
+  const timings = new Map<string, { times: number[]; buildMs: number }>();
+  let queue: CompareRun<Config>[] = [];
+  let running: CompareRun<Config> | null = null;
+  let shown: Config = { accel: p.accel, strategy: p.strategy };
 
   const controls = new ParamControls(
     params,
@@ -55,7 +62,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       p = { ...p, [k]: v };
       ctx.setParams(p);
       if (k === 'level' || k === 'boxes') drawImage();
-      else start();
+      else {
+        // A changed scene or method ends a comparison: its times would mix two scenes.
+        queue = [];
+        running = null;
+        start();
+      }
     },
     (k, c) =>
       k === 'accel'
@@ -72,7 +84,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const table = new DataTable<Config>(
     [
       { header: () => msg.t('colMethod'), cell: (c) => configName(c) },
-      { header: () => msg.t('renderTime'), cell: (c) => cell(c, (r) => `${fmt(r.ms, 0)} ms`), numeric: true },
+      {
+        header: () => msg.t('compareMedian'),
+        cell: (c) => {
+          const t = timings.get(keyOf(c));
+          return t === undefined || t.times.length < 3 ? '–' : `${fmt(median(t.times), 0)} ms`;
+        },
+        numeric: true,
+      },
       {
         header: () => msg.t('testsPerRay'),
         cell: (c) => cell(c, (r) => fmt(r.stats.triangleTests / Math.max(1, r.stats.meshRays), 1)),
@@ -85,7 +104,10 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       },
       {
         header: () => msg.t('buildTime'),
-        cell: (c) => cell(c, (r) => `${fmt(r.buildMs, 1)} ms`),
+        cell: (c) => {
+          const t = timings.get(keyOf(c));
+          return t === undefined ? cell(c, (r) => `${fmt(r.buildMs, 1)} ms`) : `${fmt(t.buildMs, 1)} ms`;
+        },
         numeric: true,
       },
       { header: () => msg.t('depth'), cell: (c) => cell(c, (r) => String(r.depth)), numeric: true },
@@ -115,6 +137,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ),
     watchOut(msg.t('watch')),
     table.el,
+    h('p', { class: 'hint rt-compare-how' }, msg.t('compareHow')),
     h('figure', { class: 'rt-plot-figure' }, plot, h('figcaption', {}, msg.t('plotTitle'))),
     h('p', { class: 'note' }, msg.t('note')),
     message.el,
@@ -130,29 +153,45 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let boxes: { level: number; list: BVHNodeInfo[] } | null = null;
   let tree: { key: string; nodeBounds(level: number): BVHNodeInfo[]; depth: number } | null = null;
 
+  /** Renders the next comparison run, or else the chosen method at the chosen resolution. */
   function start(): void {
-    running = queue.shift() ?? { accel: p.accel, strategy: p.strategy };
-    if (fb.width !== p.res) fb = new Framebuffer(p.res, p.res);
-    status.textContent = `${msg.t('rendering')} (${configName(running)})`;
+    running = queue.shift() ?? null;
+    const c = running?.config ?? { accel: p.accel, strategy: p.strategy };
+    shown = c;
+    const side = running?.round === 0 ? WARM_SIDE : p.res;
+    if (fb.width !== side) fb = new Framebuffer(side, side);
+    status.textContent =
+      running === null
+        ? `${msg.t('rendering')} (${configName(c)})`
+        : msg.t('comparing', {
+            method: configName(c),
+            what: running.round === 0 ? msg.t('warmUp') : msg.t('timedRun', { k: running.round }),
+          });
     canvas.setAttribute('aria-busy', 'true');
-    pool.render(specOf(p), optionsOf({ ...p, ...running }), fb);
+    pool.render(specOf(p), optionsOf({ ...p, ...c }), fb);
     drawImage();
   }
 
   pool.onRows = () => drawImage();
   pool.onError = (m) => message.show(m);
   pool.onDone = (r) => {
+    const run = running;
+    if (run !== null) {
+      const key = keyOf(run.config);
+      const t = timings.get(key) ?? { times: [], buildMs: r.buildMs };
+      // The warm-up builds the tree (its time is the build's); the timed renders reuse it.
+      if (run.round === 0) timings.set(key, { times: [], buildMs: r.buildMs });
+      else {
+        t.times.push(r.ms);
+        timings.set(key, t);
+        results.set(key, { r, pixels: fb.bytes.slice() });
+      }
+      table.render(CONFIGS);
+      start();
+      return;
+    }
     const copy = fb.bytes.slice();
-    results.set(keyOf(running), { r, pixels: copy });
-    if (queue.length > 0) {
-      start();
-      return;
-    }
-    if (running.accel !== p.accel || (p.accel === 'bvh' && running.strategy !== p.strategy)) {
-      // After a comparison run, show the chosen method again (it is cached, so this is quick to re-render).
-      start();
-      return;
-    }
+    results.set(keyOf(shown), { r, pixels: copy });
     canvas.setAttribute('aria-busy', 'false');
     showStats(r, copy);
   };
@@ -178,14 +217,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       [msg.t('same'), same],
     ];
     facts.replaceChildren(...rows.flatMap(([k, v]) => [h('dt', {}, k), h('dd', {}, v)]));
-    status.textContent = `${configName(running)}: ${fmt(r.ms, 0)} ms`;
+    status.textContent = `${configName(shown)}: ${fmt(r.ms, 0)} ms`;
     table.render(
       CONFIGS,
-      CONFIGS.findIndex((c) => keyOf(c) === keyOf(running)),
+      CONFIGS.findIndex((c) => keyOf(c) === keyOf(shown)),
     );
     live.say(
       msg.t('say', {
-        accel: configName(running),
+        accel: configName(shown),
         ms: fmt(r.ms, 0),
         tests: fmt(r.stats.triangleTests / rays, 1),
         nodes: fmt(r.stats.nodeVisits / rays, 1),
@@ -308,8 +347,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   }
 
   compareBtn.addEventListener('click', () => {
-    queue = CONFIGS.filter((c) => !results.has(keyOf(c)));
-    if (queue.length === 0) return;
+    if (running !== null) return;
+    const todo = CONFIGS.filter((c) => (timings.get(keyOf(c))?.times.length ?? 0) < 3);
+    if (todo.length === 0) return;
+    for (const c of todo) timings.delete(keyOf(c));
+    queue = comparePlan(todo);
     start();
   });
 

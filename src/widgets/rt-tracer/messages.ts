@@ -4,6 +4,18 @@ import { defineMessages } from '../../services/i18n';
 export const msg = defineMessages(
   {
     res: 'Auflösung (Pixel je Seite)',
+    r_display: 'wie angezeigt (Bildschirmpixel)',
+    yaw: 'Kamera: Drehung um die Hochachse (°)',
+    pitch: 'Kamera: Höhe über dem Horizont (°)',
+    dist: 'Kamera: Abstand',
+    cancel: 'Abbrechen',
+    statusCoarse: 'Bild {job}: grober Durchgang (1 Strahl je 8 × 8 Pixel) …',
+    statusFine: 'Bild {job}: jeder Pixel …',
+    statusSamples: 'Bild {job}: {n} Strahlen je Pixel gemittelt (Supersampling, solange nichts sich ändert).',
+    statusCancelled: 'Bild {job}: abgebrochen, das bisher Gerechnete bleibt stehen.',
+    statusDrag: 'Bild {job}: Kamera wird gedreht, nur der grobe Durchgang.',
+    dragHelp:
+      'Ziehen dreht die Kamera um die Szene, Mausrad oder zwei Finger zoomen; Pfeiltasten und +/− auf dem fokussierten Bild ebenso. Esc oder „Abbrechen“ hält das Rendern an.',
     tris: 'Dreiecke im Torus',
     accel: 'Beschleunigung',
     a_brute: 'keine (Brute Force)',
@@ -57,6 +69,18 @@ export const msg = defineMessages(
   },
   {
     res: 'Resolution (pixels per side)',
+    r_display: 'as displayed (screen pixels)',
+    yaw: 'Camera: turn about the vertical axis (°)',
+    pitch: 'Camera: height above the horizon (°)',
+    dist: 'Camera: distance',
+    cancel: 'Cancel',
+    statusCoarse: 'Image {job}: coarse pass (1 ray per 8 × 8 pixels) …',
+    statusFine: 'Image {job}: every pixel …',
+    statusSamples: 'Image {job}: {n} rays per pixel averaged (supersampling while nothing changes).',
+    statusCancelled: 'Image {job}: cancelled, what was rendered stays.',
+    statusDrag: 'Image {job}: turning the camera, coarse pass only.',
+    dragHelp:
+      'Drag to turn the camera around the scene, wheel or two fingers to zoom; arrow keys and +/− on the focused picture as well. Esc or “Cancel” stops the render.',
     tris: 'Triangles in the torus',
     accel: 'Acceleration',
     a_brute: 'none (brute force)',

@@ -1,208 +1,343 @@
-// The "Ray tracer" widget: Whitted ray tracing in workers (progressive, cancellable) with shadows, reflection, refraction, Fresnel and area lights; click a pixel for its ray tree.
+// The "Ray tracer" widget's view: the picture at display resolution from the workers (coarse, fine, then accumulated samples; cancellable by button and Esc), orbit by drag, wheel, pinch or keys, click a pixel for its ray tree.
 import { fmt } from '../../services/i18n';
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import type { RayNode } from '../../render/raytracer';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
-import { Formula, texNum } from '../kit/formula';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
+import { Formula } from '../kit/formula';
 import { cssColour } from '../kit/plane2d';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
-import { msg } from './messages';
-import { optionsOf, params, snellNumbers, specOf, VIEW_ONLY, type Params } from './model';
 import { TracerPool } from '../kit/rtpool';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
+import { msg } from './messages';
+import { MAX_SIDE, model, params, type Action, type State, type View } from './model';
 
 type Key = Parameters<typeof msg.t>[0];
+type IO = ViewIO<State, Action>;
+/** Where a render is: the picture's data-stage attribute (the e2e test reads it), and its status line. */
+type Stage = 'running' | 'coarse' | 'fine' | 'done' | 'samples' | 'cancelled';
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('tree', { x: p.tx, y: p.ty }));
+/** The canvas's CSS size: square, as wide as its column allows. */
+function cssSide(canvas: HTMLCanvasElement): number {
+  return Math.max(200, Math.min(560, canvas.parentElement?.clientWidth ?? 480));
+}
+
+/** Pointer, wheel and keys on the picture: orbit, zoom, pick a pixel (self-contained; no shared surface yet). */
+function orbitInput(canvas: HTMLCanvasElement, io: IO, pick: (e: PointerEvent) => void): () => void {
+  const pointers = new Map<number, { x: number; y: number }>();
+  let moved = false;
+  let travel = 0;
+  let pinch = 0;
+  const spread = (): number => {
+    const [a, b] = [...pointers.values()];
+    return a === undefined || b === undefined ? 0 : Math.hypot(a.x - b.x, a.y - b.y);
+  };
+  const down = (e: PointerEvent): void => {
+    canvas.setPointerCapture(e.pointerId);
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (pointers.size === 1) {
+      moved = false;
+      travel = 0;
+    }
+    pinch = spread();
+  };
+  const move = (e: PointerEvent): void => {
+    const prev = pointers.get(e.pointerId);
+    if (prev === undefined) return;
+    pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    const dx = e.clientX - prev.x;
+    const dy = e.clientY - prev.y;
+    travel += Math.abs(dx) + Math.abs(dy);
+    // A few pixels of jitter are still a click.
+    if (!moved && travel < 4) return;
+    if (!moved) {
+      moved = true;
+      io.dispatch({ type: 'drag', on: true });
+    }
+    if (pointers.size >= 2) {
+      const d = spread();
+      if (pinch > 0 && d > 0) io.dispatch({ type: 'zoom', factor: pinch / d });
+      pinch = d;
+    } else io.dispatch({ type: 'orbit', dyaw: -dx * 0.5, dpitch: dy * 0.3 });
+  };
+  const up = (e: PointerEvent): void => {
+    if (!pointers.delete(e.pointerId)) return;
+    pinch = spread();
+    if (pointers.size > 0) return;
+    if (moved) io.dispatch({ type: 'drag', on: false });
+    else if (e.type === 'pointerup') pick(e);
+  };
+  const wheel = (e: WheelEvent): void => {
+    e.preventDefault();
+    io.dispatch({ type: 'zoom', factor: Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.0015))) });
+  };
+  const key = (e: KeyboardEvent): void => {
+    const a: Action | null =
+      e.key === 'ArrowLeft'
+        ? { type: 'orbit', dyaw: 5, dpitch: 0 }
+        : e.key === 'ArrowRight'
+          ? { type: 'orbit', dyaw: -5, dpitch: 0 }
+          : e.key === 'ArrowUp'
+            ? { type: 'orbit', dyaw: 0, dpitch: 5 }
+            : e.key === 'ArrowDown'
+              ? { type: 'orbit', dyaw: 0, dpitch: -5 }
+              : e.key === '+' || e.key === '='
+                ? { type: 'zoom', factor: 1 / 1.15 }
+                : e.key === '-'
+                  ? { type: 'zoom', factor: 1.15 }
+                  : null;
+    if (a === null) return;
+    e.preventDefault();
+    e.stopPropagation();
+    io.dispatch(a);
+  };
+  canvas.addEventListener('pointerdown', down);
+  canvas.addEventListener('pointermove', move);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+  canvas.addEventListener('wheel', wheel, { passive: false });
+  canvas.addEventListener('keydown', key);
+  return () => {
+    canvas.removeEventListener('wheel', wheel);
+    canvas.removeEventListener('keydown', key);
+  };
+}
+
+/** The ray tree of one pixel as nested lists. */
+function describe(n: RayNode): string {
+  const parts = [msg.t(`k_${n.kind}`)];
+  if (n.kind === 'shadow')
+    parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: n.object }));
+  else parts.push(n.t === null ? msg.t('missRay') : msg.t('hit', { obj: n.object, t: fmt(n.t, 3) }));
+  if (n.kind !== 'camera') parts.push(msg.t('weight', { w: fmt(n.weight, 3) }));
+  parts.push(msg.t('colour', { r: fmt(n.color[0], 3), g: fmt(n.color[1], 3), b: fmt(n.color[2], 3) }));
+  if (n.note !== '') parts.push(msg.t(`n_${n.note}` as Key));
+  return parts.join(', ');
+}
+
+function renderTree(nodes: RayNode[], parent: number): HTMLElement {
+  const ul = h('ul', { class: 'rt-tree-list' });
+  for (const n of nodes) {
+    if (n.parent !== parent) continue;
+    const sw = h('span', { class: 'rt-swatch', 'aria-hidden': 'true' });
+    const c = n.color.map((v) => Math.round(255 * Math.min(1, Math.max(0, v)) ** (1 / 2.2)));
+    sw.style.background = `rgb(${c[0] ?? 0}, ${c[1] ?? 0}, ${c[2] ?? 0})`;
+    const li = h('li', { class: `rt-ray rt-${n.kind}` }, sw, ' ', describe(n));
+    if (nodes.some((m) => m.parent === n.id)) li.append(renderTree(nodes, n.id));
+    ul.append(li);
+  }
+  return ul;
+}
+
+/** The picture, its status, the Cancel button and the ray tree: the figure column and the workers. */
+function figure(io: IO) {
   const pool = new TracerPool();
-  let fb = new Framebuffer(p.res, p.res);
-  let job = 0;
-  let cancelled = 0;
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Key),
-    p,
-    (k, v) => {
-      p = { ...p, [k]: v };
-      p.tx = Math.min(p.tx, p.res - 1);
-      p.ty = Math.min(p.ty, p.res - 1);
-      ctx.setParams(p);
-      if (VIEW_ONLY.has(k)) {
-        draw();
-        void showTree();
-      } else start();
-    },
-    (k, c) =>
-      k === 'accel' || k === 'fresnel' || k === 'light'
-        ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key)
-        : c,
-  );
-  const canvas = h('canvas', {
-    class: 'rt-render',
-    role: 'img',
-    'aria-label': msg.t('image', { n: p.tris }),
-  });
+  const canvas = h('canvas', { class: 'rt-render', role: 'img', tabindex: 0, 'data-stage': 'running' });
   const status = h('p', { class: 'rt-status', role: 'status' });
   const cancelNote = h('p', { class: 'rt-status rt-cancelled' });
-  const treeTitle = h('h3', {}, msg.t('tree', { x: p.tx, y: p.ty }));
+  const cancelBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('cancel'));
+  const treeTitle = h('h3', {}, msg.t('tree', { x: 0, y: 0 }));
   // The list scrolls, so it is focusable (keyboard users can scroll it) and named.
-  const treeList = h(
+  const treeList = h('div', { class: 'rt-tree', tabindex: 0, role: 'region' }, msg.t('treeEmpty'));
+  const el = h(
     'div',
-    { class: 'rt-tree', tabindex: 0, role: 'region', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) },
-    msg.t('treeEmpty'),
+    { class: 'widget-figure' },
+    canvas,
+    status,
+    h('div', { class: 'button-row' }, cancelBtn),
+    cancelNote,
+    h('p', { class: 'hint' }, `${msg.t('dragHelp')} ${msg.t('clickHelp')}`),
+    h('section', { class: 'panel', 'aria-label': msg.t('tree', { x: 0, y: 0 }) }, treeTitle, treeList),
   );
-  const snell = new Formula('', true, msg.t('snell'));
+  let fb = new Framebuffer(1, 1);
+  let vm: View | null = null;
+  let job = 0;
+  let restarts = 0;
+  let stage: Stage = 'running';
+  let renderKey = '';
+  let treeKey = '';
+  let cancels = 0;
+  let treeReq = 0;
 
-  host.append(
-    h(
-      'div',
-      { class: 'widget-body' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        canvas,
-        status,
-        cancelNote,
-        h('p', { class: 'hint' }, msg.t('clickHelp')),
-        h(
-          'section',
-          { class: 'panel', 'aria-label': msg.t('tree', { x: p.tx, y: p.ty }) },
-          treeTitle,
-          treeList,
-        ),
-      ),
-      h(
-        'div',
-        { class: 'widget-side' },
-        controls.el,
-        h('section', { class: 'panel', 'aria-label': msg.t('snell') }, h('h3', {}, msg.t('snell')), snell.el),
-        h('p', { class: 'note' }, msg.t('note')),
-      ),
-    ),
-    message.el,
-    live.el,
-  );
-
-  function start(): void {
-    if (pool.busy) {
-      cancelled++;
-      cancelNote.textContent = msg.t('cancelled', { n: cancelled });
-    }
-    if (fb.width !== p.res) fb = new Framebuffer(p.res, p.res);
-    job = pool.render(specOf(p), optionsOf(p), fb);
-    status.textContent = msg.t('statusRun', { job, workers: pool.size });
-    canvas.setAttribute('aria-busy', 'true');
-    canvas.setAttribute('aria-label', msg.t('image', { n: p.tris }));
-    const { critical, r0 } = snellNumbers(p.ior);
-    snell.set(
-      `n_1 \\sin\\theta_1 = n_2 \\sin\\theta_2,\\quad \\theta_c = \\arcsin\\tfrac{1}{${texNum(p.ior, 2)}} = ${texNum(critical, 1)}^\\circ,\\quad R_0 = \\left(\\tfrac{1-${texNum(p.ior, 2)}}{1+${texNum(p.ior, 2)}}\\right)^2 = ${texNum(r0, 4)},\\quad F_{\\text{Schlick}} = R_0 + (1-R_0)(1-\\cos\\theta)^5`,
-    );
-    draw();
+  function setStage(next: Stage, text: string): void {
+    stage = next;
+    canvas.setAttribute('data-stage', next);
+    canvas.setAttribute('aria-busy', String(next === 'running' || next === 'coarse' || next === 'fine'));
+    status.textContent = text;
   }
 
-  pool.onRows = () => draw();
-  pool.onError = (m) => message.show(m);
-  pool.onDone = (r) => {
-    canvas.setAttribute('aria-busy', 'false');
-    status.textContent = msg.t('statusDone', {
-      job,
-      ms: fmt(r.ms, 0),
-      rays: r.stats.rays,
-      shadow: r.stats.shadowRays,
-      rps: fmt(Math.round((r.stats.rays / Math.max(1, r.ms)) * 1000), 0),
-      build: fmt(r.buildMs, 1),
-    });
+  function start(v: View, s: State): void {
+    if (pool.busy) {
+      restarts++;
+      cancelNote.textContent = msg.t('cancelled', { n: restarts });
+    }
+    if (fb.width !== v.side) fb = new Framebuffer(v.side, v.side);
+    job = pool.render(v.spec, v.opts, fb, v.plan);
+    setStage('running', msg.t(s.dragging ? 'statusDrag' : 'statusCoarse', { job }));
+    canvas.setAttribute('aria-label', msg.t('image', { n: s.tris }));
+  }
+
+  pool.onRows = (_fb, step) => {
+    if (stage === 'running' && step > 1) setStage('coarse', status.textContent ?? '');
+    else if ((stage === 'running' || stage === 'coarse') && step === 1)
+      setStage('fine', msg.t('statusFine', { job }));
     draw();
-    void showTree();
   };
+  pool.onError = (m) => io.message.show(m);
+  pool.onDone = (r) => {
+    setStage(
+      'done',
+      msg.t('statusDone', {
+        job,
+        ms: fmt(r.ms, 0),
+        rays: r.stats.rays,
+        shadow: r.stats.shadowRays,
+        rps: fmt(Math.round((r.stats.rays / Math.max(1, r.ms)) * 1000), 0),
+        build: fmt(r.buildMs, 1),
+      }),
+    );
+    draw();
+  };
+  pool.onPass = (pass) => setStage('samples', msg.t('statusSamples', { job, n: pass + 1 }));
+
+  const cancel = (): void => {
+    if (stage === 'done' || stage === 'cancelled') return;
+    io.dispatch({ type: 'cancel' });
+  };
+  cancelBtn.addEventListener('click', cancel);
+  const onKey = (e: KeyboardEvent): void => {
+    if (e.key === 'Escape' && stage !== 'done' && stage !== 'cancelled') cancel();
+  };
+  document.addEventListener('keydown', onKey);
+
+  const pick = (e: PointerEvent): void => {
+    const r = canvas.getBoundingClientRect();
+    const side = vm?.side ?? 1;
+    io.dispatch({
+      type: 'pick',
+      x: Math.max(0, Math.min(side - 1, Math.floor(((e.clientX - r.left) / r.width) * side))),
+      y: Math.max(0, Math.min(side - 1, Math.floor(((e.clientY - r.top) / r.height) * side))),
+    });
+  };
+  const stopInput = orbitInput(canvas, io, pick);
+
+  // The backing store follows the displayed size × devicePixelRatio (capped): the display resolution.
+  const measure = (): void => {
+    const css = cssSide(canvas);
+    const px = Math.min(MAX_SIDE, Math.round(css * (window.devicePixelRatio || 1)));
+    if (canvas.width !== px) canvas.width = canvas.height = px;
+    canvas.style.width = canvas.style.height = `${css}px`;
+    io.dispatch({ type: 'display', px });
+  };
+  const resize = new ResizeObserver(measure);
+  if (el.parentElement !== null) resize.observe(el);
 
   const small = h('canvas', {});
   function draw(): void {
-    const css = Math.max(200, Math.min(560, canvas.parentElement?.clientWidth ?? 480));
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(css * dpr);
-    canvas.height = Math.round(css * dpr);
-    canvas.style.width = `${css}px`;
-    canvas.style.height = `${css}px`;
     const g = canvas.getContext('2d');
-    if (g === null) return;
-    small.width = fb.width;
-    small.height = fb.height;
-    const sg = small.getContext('2d');
-    if (sg !== null) present(sg, fb);
-    g.imageSmoothingEnabled = false;
-    g.drawImage(small, 0, 0, canvas.width, canvas.height);
+    if (g === null || vm === null) return;
+    if (fb.width === canvas.width) present(g, fb);
+    else {
+      small.width = fb.width;
+      small.height = fb.height;
+      const sg = small.getContext('2d');
+      if (sg !== null) present(sg, fb);
+      g.imageSmoothingEnabled = false;
+      g.drawImage(small, 0, 0, canvas.width, canvas.height);
+    }
     const cell = canvas.width / fb.width;
+    const mark = Math.max(3 * cell, 9);
     g.strokeStyle = cssColour('--accent', '#0b57d0');
-    g.lineWidth = 2 * dpr;
-    g.strokeRect((p.tx - 1) * cell, (p.ty - 1) * cell, 3 * cell, 3 * cell);
+    g.lineWidth = 2 * (window.devicePixelRatio || 1);
+    g.strokeRect((vm.tx + 0.5) * cell - mark / 2, (vm.ty + 0.5) * cell - mark / 2, mark, mark);
   }
 
-  canvas.addEventListener('click', (e) => {
-    const r = canvas.getBoundingClientRect();
-    p = {
-      ...p,
-      tx: Math.max(0, Math.min(p.res - 1, Math.floor(((e.clientX - r.left) / r.width) * p.res))),
-      ty: Math.max(0, Math.min(p.res - 1, Math.floor(((e.clientY - r.top) / r.height) * p.res))),
-    };
-    controls.set(p);
-    ctx.setParams(p);
-    draw();
-    void showTree();
-  });
-
-  let treeReq = 0;
-  async function showTree(): Promise<void> {
+  async function showTree(v: View): Promise<void> {
     const mine = ++treeReq;
-    const nodes = await pool.tree(specOf(p), optionsOf(p), p.res, p.res, p.tx, p.ty);
+    const nodes = await pool.tree(v.spec, v.opts, v.side, v.side, v.tx, v.ty);
     if (mine !== treeReq) return;
-    treeTitle.textContent = msg.t('tree', { x: p.tx, y: p.ty });
+    treeTitle.textContent = msg.t('tree', { x: v.tx, y: v.ty });
     treeList.setAttribute('aria-label', treeTitle.textContent);
     replace(treeList, renderTree(nodes, -1));
-    live.say(msg.t('say', { x: p.tx, y: p.ty, n: nodes.length }));
+    io.live.say(msg.t('say', { x: v.tx, y: v.ty, n: nodes.length }));
   }
 
-  function describe(n: RayNode): string {
-    const parts = [msg.t(`k_${n.kind}`)];
-    if (n.kind === 'shadow')
-      parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: n.object }));
-    else parts.push(n.t === null ? msg.t('missRay') : msg.t('hit', { obj: n.object, t: fmt(n.t, 3) }));
-    if (n.kind !== 'camera') parts.push(msg.t('weight', { w: fmt(n.weight, 3) }));
-    parts.push(msg.t('colour', { r: fmt(n.color[0], 3), g: fmt(n.color[1], 3), b: fmt(n.color[2], 3) }));
-    if (n.note !== '') parts.push(msg.t(`n_${n.note}` as Key));
-    return parts.join(', ');
-  }
-
-  function renderTree(nodes: RayNode[], parent: number): HTMLElement {
-    const ul = h('ul', { class: 'rt-tree-list' });
-    for (const n of nodes) {
-      if (n.parent !== parent) continue;
-      const sw = h('span', { class: 'rt-swatch', 'aria-hidden': 'true' });
-      const c = n.color.map((v) => Math.round(255 * Math.min(1, Math.max(0, v)) ** (1 / 2.2)));
-      sw.style.background = `rgb(${c[0] ?? 0}, ${c[1] ?? 0}, ${c[2] ?? 0})`;
-      const li = h('li', { class: `rt-ray rt-${n.kind}` }, sw, ' ', describe(n));
-      if (nodes.some((m) => m.parent === n.id)) li.append(renderTree(nodes, n.id));
-      ul.append(li);
+  function render(v: View, s: State): void {
+    vm = v;
+    // Nothing is rendered before the canvas has been measured (the display resolution is its size).
+    if (s.display === 0) {
+      measure();
+      return;
     }
-    return ul;
+    if (v.renderKey !== renderKey) {
+      renderKey = v.renderKey;
+      start(v, s);
+    } else if (v.cancels !== cancels) {
+      pool.cancel();
+      setStage('cancelled', msg.t('statusCancelled', { job }));
+    }
+    cancels = v.cancels;
+    if (v.treeKey !== treeKey && !s.dragging) {
+      treeKey = v.treeKey;
+      void showTree(v);
+    }
+    draw();
   }
 
-  window.addEventListener('cgc-theme', draw);
-  live.sayNow(msg.t('clickHelp'));
-  start();
+  const destroy = (): void => {
+    resize.disconnect();
+    stopInput();
+    document.removeEventListener('keydown', onKey);
+    pool.destroy();
+  };
+  return { el, render, destroy, observe: () => resize.observe(el) };
+}
+
+/** The controls, Snell's numbers and the note: the side column. */
+function side(io: IO) {
+  const controls = new ParamControls(
+    params,
+    (k) => msg.t(k as Key),
+    io.state(),
+    (key, value) => io.dispatch({ type: 'set', key, value }),
+    (k, c) =>
+      k === 'res'
+        ? c === 'display'
+          ? msg.t('r_display')
+          : `${c} × ${c}`
+        : k === 'accel' || k === 'fresnel' || k === 'light'
+          ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key)
+          : c,
+  );
+  const snell = new Formula('', true, msg.t('snell'));
+  const el = h(
+    'div',
+    { class: 'widget-side' },
+    controls.el,
+    h('section', { class: 'panel', 'aria-label': msg.t('snell') }, h('h3', {}, msg.t('snell')), snell.el),
+    h('p', { class: 'note' }, msg.t('note')),
+  );
   return {
-    destroy: () => {
-      window.removeEventListener('cgc-theme', draw);
-      pool.destroy();
-      live.destroy();
+    el,
+    render(v: View, s: State): void {
+      controls.set(s);
+      snell.set(v.snellTex);
     },
   };
 }
 
-export const rtTracer = defineWidget({ params, mount });
+function view(host: HTMLElement, io: IO): WidgetView<State, View> {
+  const fig = figure(io);
+  const aside = side(io);
+  host.append(h('div', { class: 'widget-body' }, fig.el, aside.el));
+  fig.observe();
+  return {
+    render(v, s) {
+      aside.render(v, s);
+      fig.render(v, s);
+    },
+    destroy: fig.destroy,
+  };
+}
+
+export const rtTracer = defineModelWidget({ model, liveLabel: () => msg.t('clickHelp'), view });
