@@ -119,6 +119,28 @@ async function recordStages(page: Page): Promise<void> {
   });
 }
 
+/**
+ * Keeps the tracer's pixels in the page (a 560 × 560 canvas is too big to ship to the test and back) and
+ * returns how many pixels differ from the previous snapshot, and how many distinct colours it has.
+ */
+function snapshot(page: Page): Promise<{ changed: number; colours: number; pixels: number }> {
+  return page.locator('.rt-render').evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const px = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? new Uint8ClampedArray(0);
+    const w = window as unknown as { snap?: Uint8ClampedArray };
+    const prev = w.snap;
+    let changed = 0;
+    const colours = new Set<number>();
+    for (let k = 0; k < px.length; k += 4) {
+      if (prev !== undefined && (prev[k] !== px[k] || prev[k + 1] !== px[k + 1] || prev[k + 2] !== px[k + 2]))
+        changed++;
+      colours.add(px[k]! * 65536 + px[k + 1]! * 256 + px[k + 2]!);
+    }
+    w.snap = px;
+    return { changed, colours: colours.size, pixels: px.length / 4 };
+  });
+}
+
 const stages = (page: Page): Promise<string[]> =>
   page.evaluate(() => (window as unknown as { stages: string[] }).stages);
 
@@ -155,7 +177,7 @@ test('ray tracer: dragging orbits the camera, and the link keeps it', async ({ p
   await english(page, 'tracer?tris=1000');
   const canvas = page.locator('.rt-render');
   await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
-  const before = await canvasPixels(page, '.rt-render');
+  await snapshot(page);
   const box = await canvas.boundingBox();
   if (box === null) throw new Error('no canvas');
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -164,16 +186,14 @@ test('ray tracer: dragging orbits the camera, and the link keeps it', async ({ p
   await page.mouse.up();
   await expect(page).toHaveURL(/yaw=-/);
   await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
-  const after = await canvasPixels(page, '.rt-render');
-  let changed = 0;
-  for (let k = 0; k < after.length; k += 4) if (after[k] !== before[k]) changed++;
-  expect(changed).toBeGreaterThan(after.length / 4 / 20);
+  const after = await snapshot(page);
+  expect(after.changed).toBeGreaterThan(after.pixels / 20);
   const yaw = await page
     .getByRole('spinbutton', { name: 'Camera: turn about the vertical axis (°)' })
     .inputValue();
   expect(Number(yaw)).toBeLessThan(0);
   // The link opens the same camera.
-  await page.goto(page.url());
+  await page.reload();
   await expect(page.getByRole('spinbutton', { name: /^(Kamera: Drehung|Camera: turn)/ })).toHaveValue(yaw);
 });
 
@@ -188,9 +208,9 @@ test('ray tracer: Cancel and Esc stop a render and keep what is done', async ({ 
   await expect(status).toContainText('cancelled, what was rendered stays');
   await expect(canvas).toHaveAttribute('aria-busy', 'false');
   // A stopped render sends nothing more: the picture stays as it was.
-  const kept = await canvasPixels(page, '.rt-render');
+  await snapshot(page);
   await page.waitForTimeout(700);
-  expect(await canvasPixels(page, '.rt-render')).toEqual(kept);
+  expect((await snapshot(page)).changed).toBe(0);
   // Esc does the same for the next render.
   await page.getByLabel('Rays per pixel').selectOption('4');
   await expect(canvas).toHaveAttribute('data-stage', /running|coarse|fine/);
@@ -272,10 +292,7 @@ test('ray tracer without COOP/COEP (a plain static host): no SharedArrayBuffer, 
     );
     await expect(page.getByRole('alert')).toHaveCount(0);
     // Not a blank picture: many distinct colours.
-    const px = await canvasPixels(page, '.rt-render');
-    const colours = new Set<number>();
-    for (let k = 0; k < px.length; k += 16) colours.add(px[k]! * 65536 + px[k + 1]! * 256 + px[k + 2]!);
-    expect(colours.size).toBeGreaterThan(100);
+    expect((await snapshot(page)).colours).toBeGreaterThan(100);
     // Cancel works without shared memory too (by message).
     await page.getByLabel('Rays per pixel').selectOption('9');
     await page.getByRole('button', { name: 'Cancel' }).click();
