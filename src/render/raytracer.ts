@@ -6,6 +6,7 @@ import {
   intersectBruteForce,
   schlick,
   type Accelerator,
+  type BVH,
   type Hit,
 } from '../core';
 import { faceNormals } from './soupmeshes';
@@ -62,6 +63,8 @@ export interface TraceOptions {
   fresnel: 'off' | 'schlick' | 'exact';
   /** Rays per pixel (1, 4, 9, …: a regular grid). */
   spp: number;
+  /** Camera rays as 4 × 4 packets through the BVH (the same hits, faster; off: every counter per ray). */
+  packets: boolean;
 }
 
 export const DEFAULT_OPTIONS: TraceOptions = {
@@ -77,6 +80,7 @@ export const DEFAULT_OPTIONS: TraceOptions = {
   maxDepth: 4,
   fresnel: 'schlick',
   spp: 1,
+  packets: true,
 };
 
 /** One ray of a pixel's ray tree. */
@@ -134,6 +138,8 @@ export class RayTracer {
   readonly accelNodes: number;
   readonly triangleCount: number;
   private readonly accel: Accelerator | null;
+  /** The same structure when it is a BVH (it traces packets). */
+  private readonly bvh: BVH | null;
   private readonly normals: Float32Array;
   private readonly mesh: Float32Array;
   /** The colour of the last tracePixel call. */
@@ -142,11 +148,17 @@ export class RayTracer {
   private pixelX = 0;
   private pixelY = 0;
   private sampleK = 0;
-  // Camera basis.
-  private readonly cu: V3;
-  private readonly cv: V3;
-  private readonly cw: V3;
-  private readonly tanHalf: number;
+  // Camera basis (setCamera).
+  private cu: V3 = [1, 0, 0];
+  private cv: V3 = [0, 1, 0];
+  private cw: V3 = [0, 0, 1];
+  private tanHalf = 1;
+  private eye: V3 = [0, 0, 0];
+  /** Sub-pixel position of the sample grid (0.5, 0.5: centred), moved by each accumulation pass. */
+  private jx = 0.5;
+  private jy = 0.5;
+  /** Offsets the area-light jitter per accumulation pass, so that passes average different shadow rays. */
+  private passSeed = 0;
 
   constructor(
     readonly scene: SceneDesc,
@@ -163,15 +175,22 @@ export class RayTracer {
           ? buildKdTree(this.mesh)
           : buildBVH(this.mesh, { strategy: opts.strategy });
     this.buildMs = this.accel === null ? 0 : now() - t0;
+    this.bvh = this.accel !== null && opts.accel === 'bvh' ? (this.accel as BVH) : null;
     this.accelDepth = this.accel?.depth ?? 0;
     this.accelNodes = this.accel?.nodeCount ?? 0;
-    const { eye, target, up, fovY } = scene.camera;
+    this.setCamera(scene.camera);
+  }
+
+  /** Moves the camera (an orbit) without rebuilding the acceleration structure. */
+  setCamera(camera: SceneDesc['camera']): void {
+    const { eye, target, up, fovY } = camera;
     const w = norm([eye[0] - target[0], eye[1] - target[1], eye[2] - target[2]]);
     const u = norm(crossV(up, w));
     this.cw = w;
     this.cu = u;
     this.cv = crossV(w, u);
     this.tanHalf = Math.tan((fovY * Math.PI) / 360);
+    this.eye = [eye[0], eye[1], eye[2]];
   }
 
   resetStats(): void {
@@ -242,10 +261,18 @@ export class RayTracer {
     }
     if (this.triangleCount > 0) {
       this.stats.meshRays++;
-      const found =
-        this.accel !== null
-          ? this.accel.intersect(ox, oy, oz, dx, dy, dz, best, meshHit)
-          : intersectBruteForce(this.mesh, ox, oy, oz, dx, dy, dz, best, meshHit);
+      let found: boolean;
+      if (preUse) {
+        // A camera ray whose packet found its mesh hit: the nearest triangle below best is that one, if any.
+        preUse = false;
+        found = preTri >= 0 && preT < best;
+        meshHit.t = preT;
+        meshHit.triangle = preTri;
+      } else
+        found =
+          this.accel !== null
+            ? this.accel.intersect(ox, oy, oz, dx, dy, dz, best, meshHit)
+            : intersectBruteForce(this.mesh, ox, oy, oz, dx, dy, dz, best, meshHit);
       if (found && meshHit.t < best) {
         best = meshHit.t;
         hitKind = 3;
@@ -386,10 +413,16 @@ export class RayTracer {
           if (L.radius > 0) {
             const k = a * m + b;
             qx +=
-              L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + this.sampleK * 977)) / m) - 1);
+              L.radius *
+              (2 *
+                ((a + hash01(this.pixelX, this.pixelY, k * 2 + (this.sampleK + this.passSeed) * 977)) / m) -
+                1);
             qz +=
               L.radius *
-              (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + this.sampleK * 977)) / m) - 1);
+              (2 *
+                ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + (this.sampleK + this.passSeed) * 977)) /
+                  m) -
+                1);
           }
           const qy = L.pos[1];
           let lx = qx - px;
@@ -546,15 +579,15 @@ export class RayTracer {
     let b = 0;
     this.pixelX = x;
     this.pixelY = y;
-    const { eye } = this.scene.camera;
+    const eye = this.eye;
     const u = this.cu;
     const v = this.cv;
     const wv = this.cw;
     for (let j = 0; j < side; j++) {
       for (let i = 0; i < side; i++) {
         this.sampleK = j * side + i;
-        const sx = ((2 * (x + (i + 0.5) / side)) / w - 1) * this.tanHalf * aspect;
-        const sy = (1 - (2 * (y + (j + 0.5) / side)) / h) * this.tanHalf;
+        const sx = ((2 * (x + (i + this.jx) / side)) / w - 1) * this.tanHalf * aspect;
+        const sy = (1 - (2 * (y + (j + this.jy) / side)) / h) * this.tanHalf;
         const dx = sx * u[0] + sy * v[0] - wv[0];
         const dy = sx * u[1] + sy * v[1] - wv[1];
         const dz = sx * u[2] + sy * v[2] - wv[2];
@@ -573,15 +606,19 @@ export class RayTracer {
 
   /** The ray tree of pixel (x, y) (first sample ray of the pixel's centre): every ray, hit and contribution. */
   rayTree(x: number, y: number, w: number, h: number): RayNode[] {
-    const keep = this.opts.spp;
+    // Asked between the pixels of a render: keep its samples per pixel and its pass's jitter.
+    const keep = [this.opts.spp, this.jx, this.jy, this.passSeed] as const;
     (this.opts as { spp: number }).spp = 1;
+    this.jx = this.jy = 0.5;
+    this.passSeed = 0;
     this.tree = [];
     try {
       this.tracePixel(x, y, w, h);
       return this.tree;
     } finally {
       this.tree = null;
-      (this.opts as { spp: number }).spp = keep;
+      (this.opts as { spp: number }).spp = keep[0];
+      [, this.jx, this.jy, this.passSeed] = keep;
     }
   }
 
@@ -598,24 +635,166 @@ export class RayTracer {
     step = 1,
     originRow = 0,
   ): void {
-    for (let y = y0; y < y1; y += step) {
-      for (let x = 0; x < w; x += step) {
-        const c = this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h);
-        const R = toByte(c[0]);
-        const G = toByte(c[1]);
-        const B = toByte(c[2]);
-        for (let yy = y; yy < Math.min(y1, y + step); yy++) {
-          for (let xx = x; xx < Math.min(w, x + step); xx++) {
-            const k = ((yy - originRow) * w + xx) * 4;
-            rgba[k] = R;
-            rgba[k + 1] = G;
-            rgba[k + 2] = B;
-            rgba[k + 3] = 255;
-          }
-        }
+    this.renderBand({ w, h, y0, y1, rgba, originRow, step, pass: 0, acc: null }, 0, never);
+  }
+
+  /**
+   * Renders blocks [from, …) of a band (row-major, one block per step × step pixels; at step 1 with the BVH
+   * and one ray per pixel, PACKET × PACKET tiles of camera rays traced as packets) until the band is done
+   * or stop() says so (asked before every block or tile, so a cancel is seen within a few pixels' rays).
+   * Returns where to resume, or -1 when the band is done. Pass 0 writes the colour (and, at step 1, the
+   * accumulator); pass k ≥ 1 adds one more jittered sample to the accumulator and writes the mean of k + 1.
+   */
+  renderBand(b: BandJob, from: number, stop: () => boolean): number {
+    const { w, h, y0, y1, step, pass } = b;
+    // Pass k's sample position: the Halton (2, 3) point k (pass 0 is the pixel centre).
+    this.jx = pass === 0 ? 0.5 : halton(pass, 2);
+    this.jy = pass === 0 ? 0.5 : halton(pass, 3);
+    this.passSeed = pass * 7919;
+    const packets =
+      step === 1 && this.bvh !== null && this.opts.packets && Math.round(Math.sqrt(this.opts.spp)) <= 1;
+    const size = packets ? PACKET : step;
+    const cols = Math.ceil(w / size);
+    const total = Math.ceil((y1 - y0) / size) * cols;
+    let k = from;
+    for (; k < total; k++) {
+      if (stop()) break;
+      const y = y0 + Math.floor(k / cols) * size;
+      const x = (k % cols) * size;
+      if (packets) this.packetTile(b, x, y);
+      else
+        this.writePixel(
+          b,
+          x,
+          y,
+          this.tracePixel(Math.min(w - 1, x + (step >> 1)), Math.min(h - 1, y + (step >> 1)), w, h),
+        );
+    }
+    this.jx = this.jy = 0.5;
+    this.passSeed = 0;
+    return k < total ? k : -1;
+  }
+
+  /** The camera rays of one tile as a packet through the BVH, then each pixel shaded with its mesh hit. */
+  private packetTile(b: BandJob, x0: number, y0: number): void {
+    const { w, h } = b;
+    const xe = Math.min(w, x0 + PACKET);
+    const ye = Math.min(b.y1, y0 + PACKET);
+    const aspect = w / h;
+    const u = this.cu;
+    const v = this.cv;
+    const wv = this.cw;
+    let n = 0;
+    for (let y = y0; y < ye; y++) {
+      for (let x = x0; x < xe; x++) {
+        // The same arithmetic as tracePixel, so that the packet's rays are bit for bit the pixels' rays.
+        const sx = ((2 * (x + (0 + this.jx) / 1)) / w - 1) * this.tanHalf * aspect;
+        const sy = (1 - (2 * (y + (0 + this.jy) / 1)) / h) * this.tanHalf;
+        packetDirs[3 * n] = sx * u[0] + sy * v[0] - wv[0];
+        packetDirs[3 * n + 1] = sx * u[1] + sy * v[1] - wv[1];
+        packetDirs[3 * n + 2] = sx * u[2] + sy * v[2] - wv[2];
+        packetT[n++] = Infinity;
+      }
+    }
+    this.bvh!.intersectPacket(this.eye[0], this.eye[1], this.eye[2], packetDirs, n, packetT, packetTri);
+    n = 0;
+    for (let y = y0; y < ye; y++) {
+      for (let x = x0; x < xe; x++) {
+        // The pixel's first intersect call (its camera ray) takes the packet's mesh hit.
+        preTri = packetTri[n]!;
+        preT = packetT[n++]!;
+        preUse = true;
+        this.writePixel(b, x, y, this.tracePixel(x, y, w, h));
+        preUse = false;
       }
     }
   }
+
+  /** One block's colour into the band (and the accumulator at step 1). */
+  private writePixel(b: BandJob, x: number, y: number, c: V3): void {
+    const { w, step, pass, acc } = b;
+    let r = c[0];
+    let g = c[1];
+    let bl = c[2];
+    // A NaN sample enters the sums as 0, so it cannot spread to later passes.
+    if (acc !== null && step === 1) {
+      const a = (y * w + x) * 3;
+      if (pass === 0) {
+        acc[a] = r > 0 ? r : 0;
+        acc[a + 1] = g > 0 ? g : 0;
+        acc[a + 2] = bl > 0 ? bl : 0;
+      } else {
+        const inv = 1 / (pass + 1);
+        const sr = acc[a]! + (r > 0 ? r : 0);
+        const sg = acc[a + 1]! + (g > 0 ? g : 0);
+        const sb = acc[a + 2]! + (bl > 0 ? bl : 0);
+        acc[a] = sr;
+        acc[a + 1] = sg;
+        acc[a + 2] = sb;
+        r = sr * inv;
+        g = sg * inv;
+        bl = sb * inv;
+      }
+    }
+    fillBlock(b, x, y, toByte(r), toByte(g), toByte(bl));
+  }
+}
+
+/** Side of a camera-ray packet (4 × 4 rays: the benchmark's fastest). */
+const PACKET = 4;
+const packetDirs = new Float64Array(3 * PACKET * PACKET);
+const packetT = new Float64Array(PACKET * PACKET);
+const packetTri = new Int32Array(PACKET * PACKET);
+// The packet's mesh hit for the next intersect call (a pixel's camera ray), when preUse.
+let preUse = false;
+let preT = 0;
+let preTri = -1;
+
+/** One band of rows to render (see RayTracer.renderBand). */
+export interface BandJob {
+  w: number;
+  h: number;
+  y0: number;
+  y1: number;
+  /** The bytes the band goes to, starting at row originRow. */
+  rgba: Uint8ClampedArray;
+  originRow: number;
+  /** Block size: 1 ray per step × step pixels. */
+  step: number;
+  /** 0: the first image; k ≥ 1: the (k + 1)-th sample of each pixel, averaged in acc. */
+  pass: number;
+  /** Linear colour sums of the whole image (3 floats per pixel), or null. */
+  acc: Float32Array | null;
+}
+
+const never = (): boolean => false;
+
+function fillBlock(b: BandJob, x: number, y: number, R: number, G: number, B: number): void {
+  const { w, y1, step, rgba, originRow } = b;
+  const ye = Math.min(y1, y + step);
+  const xe = Math.min(w, x + step);
+  for (let yy = y; yy < ye; yy++) {
+    for (let xx = x; xx < xe; xx++) {
+      const k = ((yy - originRow) * w + xx) * 4;
+      rgba[k] = R;
+      rgba[k + 1] = G;
+      rgba[k + 2] = B;
+      rgba[k + 3] = 255;
+    }
+  }
+}
+
+/** The radical inverse of i in base b: a low-discrepancy sequence in (0, 1). */
+export function halton(i: number, b: number): number {
+  let f = 1;
+  let r = 0;
+  let n = i;
+  while (n > 0) {
+    f /= b;
+    r += f * (n % b);
+    n = Math.floor(n / b);
+  }
+  return r;
 }
 
 /** Linear 0…1 to a byte with gamma 2.2 (a NaN becomes 0, so no NaN pixel is ever drawn). */
