@@ -29,7 +29,21 @@ import type { ReadonlyMat4, ReadonlyVec3 } from 'gl-matrix';
 import { clipPolygonPlane, NEAR_PLANE } from '../core/clip';
 import { lookAt } from '../core/viewing';
 import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
-import { fillTriangle, SUBPIXEL, TRIANGLE_COORD_LIMIT, TRIANGLE_VERTEX_STRIDE } from './triangles';
+import {
+  fillTriangle,
+  setupTriangle,
+  SUBPIXEL,
+  TRI,
+  TRI_AREA2,
+  TRI_EDGES,
+  TRI_SWAPPED,
+  TRI_X0,
+  TRI_X1,
+  TRI_Y0,
+  TRI_Y1,
+  TRIANGLE_COORD_LIMIT,
+  TRIANGLE_VERTEX_STRIDE,
+} from './triangles';
 
 export interface Mesh {
   positions: Float32Array;
@@ -471,74 +485,62 @@ function writePixVertex(
 const pixOut = new Float32Array(3);
 
 /**
- * The per-pixel rasteriser: the same snapped edge functions and fill rule as fillTriangle, depth linear in
- * screen space, and the varyings (colour, world position, normal) interpolated perspective-correctly:
- * each vertex carries a/w and 1/w, both linear in screen space, and the pixel's value is their quotient
- * (core perspectiveCorrect). Calls `hook` per covered pixel that passes the depth test.
+ * The per-pixel rasteriser: fillTriangle's set-up (setupTriangle: the same snapped edge functions and fill
+ * rule, so it covers the same pixels), depth linear in screen space, and the varyings (colour, world position,
+ * normal) interpolated perspective-correctly: each vertex carries a/w and 1/w, both linear in screen space,
+ * and the pixel's value is their quotient (core perspectiveCorrect). Calls `hook` per covered pixel that
+ * passes the depth test.
  */
 function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, hook: ShadeHook): number {
   const oa = ia * PSTRIDE;
   let ob = ib * PSTRIDE;
   let oc = ic * PSTRIDE;
-  const snap = (v: number): number => Math.round(v * SUBPIXEL);
-  const xa = snap(pixVerts[oa] ?? 0),
-    ya = snap(pixVerts[oa + 1] ?? 0);
-  let xb = snap(pixVerts[ob] ?? 0),
-    yb = snap(pixVerts[ob + 1] ?? 0);
-  let xc = snap(pixVerts[oc] ?? 0),
-    yc = snap(pixVerts[oc + 1] ?? 0);
-  let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
-  if (area2 === 0 || !Number.isFinite(area2)) return 0;
-  if (area2 < 0) {
-    let t = xb;
-    xb = xc;
-    xc = t;
-    t = yb;
-    yb = yc;
-    yc = t;
-    t = ob;
+  if (setupTriangle(pixVerts, oa, ob, oc, fb.width, fb.height) === 0) return 0;
+  if (TRI[TRI_SWAPPED] === 1) {
+    const t = ob;
     ob = oc;
     oc = t;
-    area2 = -area2;
   }
+  return perspectivePixels(fb, oa, ob, oc, hook);
+}
+
+/** The candidate pixels of the triangle set up in TRI (vertices at pixVerts oa, ob, oc in TRI's order). */
+function perspectivePixels(fb: Framebuffer, oa: number, ob: number, oc: number, hook: ShadeHook): number {
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const y0 = (TRI[TRI_Y0] as number) | 0;
+  const nx = ((TRI[TRI_X1] as number) | 0) - x0;
+  const ny = ((TRI[TRI_Y1] as number) | 0) - y0;
+  const E = TRI_EDGES;
+  const A0 = (TRI[E] as number) * SUBPIXEL,
+    B0 = (TRI[E + 1] as number) * SUBPIXEL,
+    C0 = TRI[E + 2] as number,
+    bias0 = TRI[E + 3] as number;
+  const A1 = (TRI[E + 4] as number) * SUBPIXEL,
+    B1 = (TRI[E + 5] as number) * SUBPIXEL,
+    C1 = TRI[E + 6] as number,
+    bias1 = TRI[E + 7] as number;
+  const A2 = (TRI[E + 8] as number) * SUBPIXEL,
+    B2 = (TRI[E + 9] as number) * SUBPIXEL,
+    C2 = TRI[E + 10] as number,
+    bias2 = TRI[E + 11] as number;
+  const inv = 1 / (TRI[TRI_AREA2] as number);
   const W = fb.width;
-  const H = fb.height;
-  const x0 = Math.max(0, Math.ceil(Math.min(xa, xb, xc) / SUBPIXEL));
-  const x1 = Math.min(W - 1, Math.ceil(Math.max(xa, xb, xc) / SUBPIXEL) - 1);
-  const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
-  const y1 = Math.min(H - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
-  if (x0 > x1 || y0 > y1) return 0;
-  const A0 = yb - yc,
-    B0 = xc - xb,
-    C0 = xb * yc - yb * xc;
-  const A1 = yc - ya,
-    B1 = xa - xc,
-    C1 = xc * ya - yc * xa;
-  const A2 = ya - yb,
-    B2 = xb - xa,
-    C2 = xa * yb - ya * xb;
-  const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
-  const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
-  const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
-  const inv = 1 / area2;
   const color = fb.color;
   const depth = fb.depth;
   let covered = 0;
-  for (let y = y0; y <= y1; y++) {
-    const py = y * SUBPIXEL;
-    for (let x = x0; x <= x1; x++) {
-      const px = x * SUBPIXEL;
-      const e0 = A0 * px + B0 * py + C0;
-      const e1 = A1 * px + B1 * py + C1;
-      const e2 = A2 * px + B2 * py + C2;
+  for (let j = 0; j <= ny; j++) {
+    for (let i = 0; i <= nx; i++) {
+      const e0 = A0 * i + B0 * j + C0;
+      const e1 = A1 * i + B1 * j + C1;
+      const e2 = A2 * i + B2 * j + C2;
       if (e0 + bias0 < 0 || e1 + bias1 < 0 || e2 + bias2 < 0) continue;
       covered++;
       const l0 = e0 * inv,
         l1 = e1 * inv,
         l2 = e2 * inv;
       const z = l0 * (pixVerts[oa + 2] ?? 0) + l1 * (pixVerts[ob + 2] ?? 0) + l2 * (pixVerts[oc + 2] ?? 0);
-      const i = y * W + x;
-      if (!(z < (depth[i] ?? 0))) continue;
+      const p = (y0 + j) * W + x0 + i;
+      if (!(z < (depth[p] ?? 0))) continue;
       const iw = l0 * (pixVerts[oa + 3] ?? 0) + l1 * (pixVerts[ob + 3] ?? 0) + l2 * (pixVerts[oc + 3] ?? 0);
       const q = 1 / iw;
       for (let k = 0; k < 3; k++) {
@@ -559,11 +561,11 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
       const nl = Math.hypot(hookNrm[0] ?? 0, hookNrm[1] ?? 0, hookNrm[2] ?? 0);
       if (nl > 0) for (let k = 0; k < 3; k++) hookNrm[k] = (hookNrm[k] ?? 0) / nl;
       hook(hookPos, hookNrm, pixOut);
-      depth[i] = z;
+      depth[p] = z;
       const r = to8(pixOut[0] ?? 0),
         g = to8(pixOut[1] ?? 0),
         b = to8(pixOut[2] ?? 0);
-      color[i] = LITTLE_ENDIAN
+      color[p] = LITTLE_ENDIAN
         ? 0xff000000 | r | (g << 8) | (b << 16)
         : (r << 24) | (g << 16) | (b << 8) | 0xff;
     }

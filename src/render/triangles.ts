@@ -41,6 +41,109 @@ function channel(v: number | undefined): number {
 }
 
 /**
+ * One triangle's set-up, shared by every triangle rasteriser (fillTriangle here, the pipeline's per-pixel
+ * path, and so the shading widgets that render through the pipeline): written by setupTriangle, read right
+ * after it (a Float64Array, so no heap numbers cross).
+ *   TRI_X0..TRI_Y1  the candidate pixels x0..x1, y0..y1 (inclusive, clipped to the framebuffer)
+ *   TRI_AREA2       twice the area, in subpixels², > 0
+ *   TRI_SWAPPED     1 when b and c were swapped to make the order counter-clockwise, else 0
+ *   TRI_EDGES + 4k  edge k's A, B, C and fill-rule bias: E_k(i, j) = A·i·SUBPIXEL + B·j·SUBPIXEL + C at
+ *                   pixel (x0 + i, y0 + j), positive inside; edge 0 is b→c (the weight of a), edge 1 c→a
+ *                   (of b), edge 2 a→b (of c), in the swapped order. E + bias >= 0 is the fill rule.
+ */
+export const TRI = new Float64Array(18);
+export const TRI_X0 = 0;
+export const TRI_Y0 = 1;
+export const TRI_X1 = 2;
+export const TRI_Y1 = 3;
+export const TRI_AREA2 = 4;
+export const TRI_SWAPPED = 5;
+export const TRI_EDGES = 6;
+
+/**
+ * Snaps the screen triangle at offsets oa, ob, oc of `verts` (x, y there in framebuffer pixels, pixel centres
+ * at integers, y = row) to SUBPIXEL,
+ * and writes its edge functions, fill-rule biases and candidate pixels on a w×h framebuffer into TRI.
+ * Returns 0 when nothing can be covered (zero or NaN area, or no candidate pixel), else 1. The caller checks
+ * the coordinate limit. No loop here: it runs once per triangle before the caller's loop function.
+ */
+export function setupTriangle(
+  verts: ArrayLike<number>,
+  oa: number,
+  ob: number,
+  oc: number,
+  w: number,
+  h: number,
+): number {
+  // Offsets, not coordinates, as arguments: doubles passed to a call that is not inlined are boxed.
+  const xa = Math.round((verts[oa] ?? NaN) * SUBPIXEL);
+  const ya = Math.round((verts[oa + 1] ?? NaN) * SUBPIXEL);
+  let xb = Math.round((verts[ob] ?? NaN) * SUBPIXEL);
+  let yb = Math.round((verts[ob + 1] ?? NaN) * SUBPIXEL);
+  let xc = Math.round((verts[oc] ?? NaN) * SUBPIXEL);
+  let yc = Math.round((verts[oc + 1] ?? NaN) * SUBPIXEL);
+  let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
+  let swapped = 0;
+  if (area2 < 0) {
+    // Make the order counter-clockwise (in the numbers, y taken as up) so that the interior is positive.
+    let t = xb;
+    xb = xc;
+    xc = t;
+    t = yb;
+    yb = yc;
+    yc = t;
+    area2 = -area2;
+    swapped = 1;
+  }
+  if (!(area2 > 0)) return 0;
+  // Pixel centres at integers, min-inclusive and max-exclusive: candidates are ceil(min)..ceil(max) - 1.
+  const x0 = Math.max(0, Math.ceil(Math.min(xa, xb, xc) / SUBPIXEL));
+  const x1 = Math.min(w - 1, Math.ceil(Math.max(xa, xb, xc) / SUBPIXEL) - 1);
+  const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
+  const y1 = Math.min(h - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
+  if (x0 > x1 || y0 > y1) return 0;
+  // E(P) = A·Px + B·Py + C per edge, interior positive; A, B in subpixel units, P in subpixels measured from
+  // the first candidate pixel (x0, y0). The local origin keeps the numbers small: for a triangle of
+  // on-screen size they stay int32, and E at (x0, y0) is just C. The "0 +" tells the JIT that a -0 from a
+  // product (0 times a negative) does not matter: without it V8 deoptimises this function on the first -0.
+  const ox = x0 * SUBPIXEL;
+  const oy = y0 * SUBPIXEL;
+  const lxa = xa - ox;
+  const lya = ya - oy;
+  const lxb = xb - ox;
+  const lyb = yb - oy;
+  const lxc = xc - ox;
+  const lyc = yc - oy;
+  const A0 = lyb - lyc;
+  const B0 = lxc - lxb;
+  const A1 = lyc - lya;
+  const B1 = lxa - lxc;
+  const A2 = lya - lyb;
+  const B2 = lxb - lxa;
+  TRI[TRI_X0] = x0;
+  TRI[TRI_Y0] = y0;
+  TRI[TRI_X1] = x1;
+  TRI[TRI_Y1] = y1;
+  TRI[TRI_AREA2] = area2;
+  TRI[TRI_SWAPPED] = swapped;
+  // The fill rule as a bias on integers: E + bias >= 0 means E > 0, or E == 0 on an owned edge (interior
+  // towards +x, or a horizontal edge with interior towards +y).
+  TRI[TRI_EDGES] = A0;
+  TRI[TRI_EDGES + 1] = B0;
+  TRI[TRI_EDGES + 2] = 0 + lxb * lyc - lyb * lxc;
+  TRI[TRI_EDGES + 3] = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
+  TRI[TRI_EDGES + 4] = A1;
+  TRI[TRI_EDGES + 5] = B1;
+  TRI[TRI_EDGES + 6] = 0 + lxc * lya - lyc * lxa;
+  TRI[TRI_EDGES + 7] = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
+  TRI[TRI_EDGES + 8] = A2;
+  TRI[TRI_EDGES + 9] = B2;
+  TRI[TRI_EDGES + 10] = 0 + lxa * lyb - lya * lxb;
+  TRI[TRI_EDGES + 11] = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
+  return 1;
+}
+
+/**
  * Rasterises the screen-space triangle of vertices ia, ib, ic of `verts` (TRIANGLE_VERTEX_STRIDE floats
  * each: x, y in framebuffer pixels with pixel centres at integers and y = row, z, and r, g, b in [0, 1])
  * into `fb`: a pixel is written where its centre is covered (the CORE_API fill rule on the snapped
@@ -83,62 +186,31 @@ export function fillTriangle(
   )) {
     badVertex(verts, [oa, ob, oc]);
   }
-  const xa = Math.round(fxa * SUBPIXEL);
-  const ya = Math.round(fya * SUBPIXEL);
-  let xb = Math.round(fxb * SUBPIXEL);
-  let yb = Math.round(fyb * SUBPIXEL);
-  let xc = Math.round(fxc * SUBPIXEL);
-  let yc = Math.round(fyc * SUBPIXEL);
-  let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
-  if (area2 === 0) return 0;
-  if (area2 < 0) {
-    // Make the order counter-clockwise (in the numbers, y taken as up) so that the interior is positive.
-    let t = xb;
-    xb = xc;
-    xc = t;
-    t = yb;
-    yb = yc;
-    yc = t;
-    t = ob;
+  if (setupTriangle(verts, oa, ob, oc, fb.width, fb.height) === 0) return 0;
+  if (TRI[TRI_SWAPPED] === 1) {
+    const t = ob;
     ob = oc;
     oc = t;
-    area2 = -area2;
   }
   const w = fb.width;
-  const h = fb.height;
-  // Pixel centres at integers, min-inclusive and max-exclusive: candidates are ceil(min)..ceil(max) - 1.
-  const x0 = Math.max(0, Math.ceil(Math.min(xa, xb, xc) / SUBPIXEL));
-  const x1 = Math.min(w - 1, Math.ceil(Math.max(xa, xb, xc) / SUBPIXEL) - 1);
-  const y0 = Math.max(0, Math.ceil(Math.min(ya, yb, yc) / SUBPIXEL));
-  const y1 = Math.min(h - 1, Math.ceil(Math.max(ya, yb, yc) / SUBPIXEL) - 1);
-  if (x0 > x1 || y0 > y1) return 0;
-
-  // E(P) = A·Px + B·Py + C per edge, interior positive; A, B in subpixel units, P in subpixels measured from
-  // the first candidate pixel (x0, y0). The local origin keeps the numbers small: for a triangle of
-  // on-screen size they stay int32, and E at (x0, y0) is just C. The "0 +" tells the JIT that a -0 from a
-  // product (0 times a negative) does not matter: without it V8 deoptimises this function on the first -0.
-  const ox = x0 * SUBPIXEL;
-  const oy = y0 * SUBPIXEL;
-  const lxa = xa - ox;
-  const lya = ya - oy;
-  const lxb = xb - ox;
-  const lyb = yb - oy;
-  const lxc = xc - ox;
-  const lyc = yc - oy;
-  const A0 = lyb - lyc; // edge b→c (weight of a)
-  const B0 = lxc - lxb;
-  const C0 = 0 + lxb * lyc - lyb * lxc;
-  const A1 = lyc - lya; // edge c→a (weight of b)
-  const B1 = lxa - lxc;
-  const C1 = 0 + lxc * lya - lyc * lxa;
-  const A2 = lya - lyb; // edge a→b (weight of c)
-  const B2 = lxb - lxa;
-  const C2 = 0 + lxa * lyb - lya * lxb;
-  // The fill rule as a bias on integers: E + bias >= 0 means E > 0, or E == 0 on an owned edge (interior
-  // towards +x, or a horizontal edge with interior towards +y).
-  const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
-  const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
-  const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
+  // Int32s for the index arithmetic in fillRows (a double index costs there).
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const x1 = (TRI[TRI_X1] as number) | 0;
+  const y0 = (TRI[TRI_Y0] as number) | 0;
+  const y1 = (TRI[TRI_Y1] as number) | 0;
+  const area2 = TRI[TRI_AREA2] as number;
+  const A0 = TRI[TRI_EDGES] as number;
+  const B0 = TRI[TRI_EDGES + 1] as number;
+  const C0 = TRI[TRI_EDGES + 2] as number;
+  const bias0 = TRI[TRI_EDGES + 3] as number;
+  const A1 = TRI[TRI_EDGES + 4] as number;
+  const B1 = TRI[TRI_EDGES + 5] as number;
+  const C1 = TRI[TRI_EDGES + 6] as number;
+  const bias1 = TRI[TRI_EDGES + 7] as number;
+  const A2 = TRI[TRI_EDGES + 8] as number;
+  const B2 = TRI[TRI_EDGES + 9] as number;
+  const C2 = TRI[TRI_EDGES + 10] as number;
+  const bias2 = TRI[TRI_EDGES + 11] as number;
   const step0 = A0 * SUBPIXEL;
   const step1 = A1 * SUBPIXEL;
   const step2 = A2 * SUBPIXEL;

@@ -1,12 +1,12 @@
 // The "flat vs Gouraud vs Phong shading" widget: one mesh in three views, normals drawn, a difference image on demand.
 import {
-  faceNormals,
   normalSegments,
-  renderMesh,
-  type Mesh,
+  renderShaded,
+  shadedMesh,
   type MeshMaterial,
+  type ShadedMesh,
   type ShadingMode,
-} from '../../render/meshshade';
+} from '../../render/shaded';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { LiveRegion } from '../kit/live';
@@ -55,8 +55,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let segs = new Float32Array(4096 * 4);
 
   let meshKey = '';
-  let mesh: Mesh = buildMesh('sphere', 8);
-  let faceN = faceNormals(mesh);
+  let mesh: ShadedMesh = shadedMesh(buildMesh('sphere', 8));
 
   const controls = new ParamControls(
     params,
@@ -136,10 +135,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   function draw(): void {
     const key = `${p.mesh}:${p.tess}`;
     if (key !== meshKey) {
-      mesh = buildMesh(p.mesh, p.tess);
-      faceN = faceNormals(mesh);
+      mesh = shadedMesh(buildMesh(p.mesh, p.tess));
       meshKey = key;
-      const need = Math.max(mesh.positions.length / 3, mesh.indices.length / 3) * 4;
+      const need = Math.max(mesh.smooth.positions.length / 3, mesh.smooth.indices.length / 3) * 4;
       if (segs.length < need) segs = new Float32Array(need);
     }
     const cam = {
@@ -155,7 +153,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     const ok = message.guard(() => {
       figures.forEach((f, i) => {
         const mode = MODES[i] ?? 'phong';
-        const stats = renderMesh(f.fb, mesh, faceN, cam, light, mat, mode, 0);
+        const stats = renderShaded(f.fb, mesh, cam, light, mat, mode, 0);
         faces = stats.faces;
         f.present();
         const b = brightestPixel(f.fb);

@@ -3,7 +3,8 @@
 import { getLang } from '../../services/i18n';
 import { checkExercise, type CheckResult, type Exercise, type Field, type ShadingFigure } from '../../quiz';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
-import { faceNormals, renderMesh, torus, uvSphere } from '../../render/meshshade';
+import { torus, uvSphere } from '../../render/meshshade';
+import { renderShaded, shadedMesh } from '../../render/shaded';
 import { present } from '../../render/present';
 import { h, replace, uid } from '../kit/dom';
 import { msg } from './messages';
@@ -29,10 +30,9 @@ export function figureCanvas(f: ShadingFigure): HTMLCanvasElement {
       ? torus(f.detail, Math.max(4, Math.round(f.detail / 2)))
       : uvSphere(f.detail, 2 * f.detail);
   const grey = { r: 0.15, g: 0.35, b: 0.8 };
-  renderMesh(
+  renderShaded(
     fb,
-    mesh,
-    faceNormals(mesh),
+    shadedMesh(mesh),
     {
       yaw: (f.yaw * Math.PI) / 180,
       pitch: (f.pitch * Math.PI) / 180,
