@@ -3,6 +3,7 @@ export { requireFinite, requireInt, requireFiniteVec } from './errors';
 export { pixelAddress, pixelAtByte } from './image';
 export type { PixelAddress } from './image';
 export * from './colour';
+export * from './angles';
 export * from './transform';
 export * from './viewing';
 export * from './shading';

@@ -1,4 +1,5 @@
 // Allocation-free drawing for the colour chapter: HSV into scratch, the hue ring with its S-V square, discs, lines and markers.
+import { degToRad, radToDeg } from '../core';
 import { packColor, type Framebuffer } from './framebuffer';
 
 /**
@@ -80,13 +81,13 @@ export function wheelLayout(size: number): WheelLayout {
 
 /** Hue in degrees of the point (x, y) (pixel coordinates, y down); 0° to the right, counter-clockwise. */
 export function hueAtPoint(l: WheelLayout, x: number, y: number): number {
-  const a = (Math.atan2(l.cy - y, x - l.cx) * 180) / Math.PI;
+  const a = radToDeg(Math.atan2(l.cy - y, x - l.cx));
   return a < 0 ? a + 360 : a;
 }
 
 /** The ring's middle at hue `h`. */
 export function huePoint(l: WheelLayout, h: number): [number, number] {
-  const a = (h * Math.PI) / 180;
+  const a = degToRad(h);
   const r = (l.outer + l.inner) / 2;
   return [l.cx + r * Math.cos(a), l.cy - r * Math.sin(a)];
 }
@@ -128,7 +129,7 @@ export function drawWheel(fb: Framebuffer, l: WheelLayout, h: number, bg: number
       const d2 = dx * dx + dy * dy;
       let c = bg;
       if (d2 <= out2 && d2 >= in2) {
-        let a = (Math.atan2(dy, dx) * 180) / Math.PI;
+        let a = radToDeg(Math.atan2(dy, dx));
         if (a < 0) a += 360;
         hsvInto(scratch, a, 1, 1);
         c = packColor(scratch[0] ?? 0, scratch[1] ?? 0, scratch[2] ?? 0);

@@ -25,7 +25,7 @@
 // behind the camera is ever divided by its w. Depth is NDC z mapped to [0, 1] (ndcToViewport's convention:
 // pixel centres at integers, NDC (−1, 1) the top-left corner of pixel (0, 0), y down).
 // Allocation-free per frame: all scratch lives at module scope and grows when a larger mesh comes.
-import type { ReadonlyMat4, ReadonlyVec3 } from 'gl-matrix';
+import { mat3, mat4, vec4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import { clipPolygonPlane, NEAR_PLANE } from '../core/clip';
 import { lookAt } from '../core/viewing';
 import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
@@ -95,8 +95,11 @@ export function makeCamera(
 // Module-scope scratch
 
 const stats: RenderStats = { triangles: 0, culled: 0, rejected: 0, clipped: 0, rasterized: 0, pixels: 0 };
+// P·V and the normal matrix, doubles (gl-matrix works on any array of numbers).
 const PV = new Float64Array(16);
 const NM = new Float64Array(9);
+const clipA = new Float64Array(4);
+const clipB = new Float64Array(4);
 const hookPos = new Float32Array(3);
 const hookNrm = new Float32Array(3);
 const hookCol = new Float32Array(3);
@@ -157,39 +160,16 @@ function code(x: number, y: number, z: number, w: number, g: number): number {
   return c;
 }
 
-function mul4(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): void {
-  for (let c = 0; c < 4; c++) {
-    for (let r = 0; r < 4; r++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += (a[k * 4 + r] ?? 0) * (b[c * 4 + k] ?? 0);
-      out[c * 4 + r] = s;
-    }
-  }
-}
-
-/** The inverse transpose of the model's upper 3×3 (the cofactor matrix; its scale does not matter). */
-function normalMatrix(out: Float64Array, m: ArrayLike<number>): void {
-  const a = m[0] ?? 0,
-    b = m[4] ?? 0,
-    c = m[8] ?? 0; // row 0
-  const d = m[1] ?? 0,
-    e = m[5] ?? 0,
-    f = m[9] ?? 0; // row 1
-  const g = m[2] ?? 0,
-    h = m[6] ?? 0,
-    i = m[10] ?? 0; // row 2
-  // Cofactor matrix C (C = det · M^-T), stored column-major like the rest.
-  out[0] = e * i - f * h;
-  out[3] = -(d * i - f * g);
-  out[6] = d * h - e * g;
-  out[1] = -(b * i - c * h);
-  out[4] = a * i - c * g;
-  out[7] = -(a * h - b * g);
-  out[2] = b * f - c * e;
-  out[5] = -(a * f - c * d);
-  out[8] = a * e - b * d;
-  const det = a * out[0] + b * out[3] + c * out[6];
-  if (det < 0) for (let k = 0; k < 9; k++) out[k] = -(out[k] ?? 0);
+/**
+ * The inverse transpose of the model's upper 3×3, as its cofactor matrix (the transposed adjugate, which is
+ * det · M^-T): its scale does not matter (normals are normalised), it exists for a singular model too, and
+ * a mirroring model (det < 0) has it negated so that normals keep pointing outwards.
+ */
+function normalMatrix(out: mat3, m: ReadonlyMat4): void {
+  mat3.fromMat4(out, m);
+  const det = mat3.determinant(out);
+  mat3.transpose(out, mat3.adjoint(out, out));
+  if (det < 0) mat3.multiplyScalar(out, out, -1);
 }
 
 function requireMat(name: string, m: ArrayLike<number>): void {
@@ -243,7 +223,7 @@ export function render(
   const sy = H / 2;
 
   // Vertex stage: model → world (positions, normals, shading hook), world → clip with P·V.
-  mul4(PV, camera.projection, camera.view);
+  mat4.multiply(PV, camera.projection, camera.view);
   normalMatrix(NM, model);
   const P = mesh.positions;
   const Nn = mesh.normals;
@@ -584,14 +564,12 @@ export function projectPoint(
   W: number,
   H: number,
 ): [number, number, number] | null {
-  mul4(PV, camera.projection, camera.view);
-  const x = p[0] ?? 0,
-    y = p[1] ?? 0,
-    z = p[2] ?? 0;
-  const cx = (PV[0] ?? 0) * x + (PV[4] ?? 0) * y + (PV[8] ?? 0) * z + (PV[12] ?? 0);
-  const cy = (PV[1] ?? 0) * x + (PV[5] ?? 0) * y + (PV[9] ?? 0) * z + (PV[13] ?? 0);
-  const cz = (PV[2] ?? 0) * x + (PV[6] ?? 0) * y + (PV[10] ?? 0) * z + (PV[14] ?? 0);
-  const cw = (PV[3] ?? 0) * x + (PV[7] ?? 0) * y + (PV[11] ?? 0) * z + (PV[15] ?? 0);
+  mat4.multiply(PV, camera.projection, camera.view);
+  vec4.transformMat4(clipA, vec4.set(clipA, p[0] ?? 0, p[1] ?? 0, p[2] ?? 0, 1), PV);
+  const cx = clipA[0] ?? 0,
+    cy = clipA[1] ?? 0,
+    cz = clipA[2] ?? 0,
+    cw = clipA[3] ?? 1;
   if (!(cz + cw >= 0) || !(cw > 0)) return null;
   return [(cx / cw + 1) * (W / 2) - 0.5, (1 - cy / cw) * (H / 2) - 0.5, (cz / cw + 1) / 2];
 }
@@ -607,17 +585,13 @@ export function projectSegment(
   W: number,
   H: number,
 ): [number, number, number, number] | null {
-  mul4(PV, camera.projection, camera.view);
-  const clip = (p: ReadonlyVec3): [number, number, number, number] => {
-    const x = p[0] ?? 0,
-      y = p[1] ?? 0,
-      z = p[2] ?? 0;
-    return [0, 1, 2, 3].map(
-      (r) => (PV[r] ?? 0) * x + (PV[4 + r] ?? 0) * y + (PV[8 + r] ?? 0) * z + (PV[12 + r] ?? 0),
-    ) as [number, number, number, number];
+  mat4.multiply(PV, camera.projection, camera.view);
+  const clip = (p: ReadonlyVec3, out: Float64Array): [number, number, number, number] => {
+    vec4.transformMat4(out, vec4.set(out, p[0] ?? 0, p[1] ?? 0, p[2] ?? 0, 1), PV);
+    return [out[0] ?? 0, out[1] ?? 0, out[2] ?? 0, out[3] ?? 1];
   };
-  let ca = clip(a);
-  let cb = clip(b);
+  let ca = clip(a, clipA);
+  let cb = clip(b, clipB);
   // Clip against z >= -w, and w >= a tiny epsilon (an orthographic camera has w = 1 throughout).
   const da = ca[2] + ca[3];
   const db = cb[2] + cb[3];

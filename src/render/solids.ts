@@ -1,4 +1,5 @@
 // Ray casting the colour solids (the RGB cube and the HSV hexcone) with an orthographic camera; allocation-free per pixel.
+import { degToRad, radToDeg } from '../core';
 import { packColor, type Framebuffer } from './framebuffer';
 import { hsvInto } from './colourpics';
 
@@ -20,8 +21,8 @@ export class OrbitCamera {
 
   /** World z is up (blue for the cube, value for the cone). */
   set(yawDeg: number, pitchDeg: number): void {
-    const y = (yawDeg * Math.PI) / 180;
-    const p = (pitchDeg * Math.PI) / 180;
+    const y = degToRad(yawDeg);
+    const p = degToRad(pitchDeg);
     // w: from the target to the eye.
     const wx = Math.cos(p) * Math.cos(y);
     const wy = Math.cos(p) * Math.sin(y);
@@ -93,7 +94,7 @@ export function hexNorm(x: number, y: number): number {
  * pure hues, s = 1, and the axis the greys). Written into out as [x, y, z].
  */
 export function hsvToConePoint(out: Float64Array, h: number, s: number, v: number): Float64Array {
-  const a = (h * Math.PI) / 180;
+  const a = degToRad(h);
   const cx = Math.cos(a);
   const cy = Math.sin(a);
   const n = hexNorm(cx, cy);
@@ -259,7 +260,7 @@ export function renderCone(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
       }
       if (pz < 0) pz = 0;
       const rad = hexNorm(px, py);
-      let a = (Math.atan2(py, px) * 180) / Math.PI;
+      let a = radToDeg(Math.atan2(py, px));
       if (a < 0) a += 360;
       const s = pz > 1e-9 ? Math.min(1, rad / pz) : 0;
       // Edges: the rim of the top face, and the six slanted edges where two sides meet.
@@ -271,7 +272,7 @@ export function renderCone(fb: Framebuffer, cam: OrbitCamera, cut: number, bg: n
       let slant = false;
       if (face < 6 && rad > 1e-9) {
         const frac = (a / 60) % 1;
-        slant = Math.min(frac, 1 - frac) * 60 * (Math.PI / 180) * rad < edgeW * 0.9;
+        slant = Math.min(frac, 1 - frac) * degToRad(60) * rad < edgeW * 0.9;
       }
       if (rim || slant) color[i] = edge;
       else {

@@ -1,21 +1,9 @@
 // A minimal 3D view for the transformation widgets: a camera from the core's lookAt and perspective, points projected
 // to device pixels, a box drawn with flat-shaded faces (back faces culled, so a convex box needs no sorting) and
 // arrows for axes. Scratch arrays at module scope: a frame allocates nothing.
-import type { ReadonlyMat4, ReadonlyVec3 } from 'gl-matrix';
+import { mat4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
 import { compose3, lookAt, perspective } from '../core';
 import type { RGBA, View2D } from './scene2d';
-
-/** out = a · b for column-major 4×4 (out must not alias a or b). */
-export function mul4Into(out: Float64Array, a: ArrayLike<number>, b: ArrayLike<number>): Float64Array {
-  for (let c = 0; c < 4; c++) {
-    for (let r = 0; r < 4; r++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += (a[k * 4 + r] ?? 0) * (b[c * 4 + k] ?? 0);
-      out[c * 4 + r] = s;
-    }
-  }
-  return out;
-}
 
 const mvp = new Float64Array(16);
 const pt = new Float64Array(3);
@@ -79,13 +67,13 @@ export class Camera3D {
 
   /** Device coordinates of a model point under `model`; [NaN, NaN] behind the camera. */
   toDevice(model: ReadonlyMat4, x: number, y: number, z: number): [number, number] {
-    mul4Into(mvp, this.viewProj, model);
+    mat4.multiply(mvp, this.viewProj, model);
     return this.project(mvp, x, y, z) ? [pt[0] ?? NaN, pt[1] ?? NaN] : [NaN, NaN];
   }
 
   /** A segment between two model points. */
   line(view: View2D, model: ReadonlyMat4, a: ReadonlyVec3, b: ReadonlyVec3, c: RGBA, width = 2): void {
-    mul4Into(mvp, this.viewProj, model);
+    mat4.multiply(mvp, this.viewProj, model);
     if (!this.project(mvp, a[0] ?? 0, a[1] ?? 0, a[2] ?? 0)) return;
     const ax = pt[0] ?? 0;
     const ay = pt[1] ?? 0;
@@ -95,7 +83,7 @@ export class Camera3D {
 
   /** A polyline through n model points packed as x, y, z triples. */
   polyline(view: View2D, model: ReadonlyMat4, xyz: ArrayLike<number>, n: number, c: RGBA, width = 2): void {
-    mul4Into(mvp, this.viewProj, model);
+    mat4.multiply(mvp, this.viewProj, model);
     let px = NaN;
     let py = NaN;
     for (let i = 0; i < n; i++) {
@@ -121,7 +109,7 @@ export class Camera3D {
     axisColors: readonly [RGBA, RGBA, RGBA],
     edge: RGBA,
   ): void {
-    mul4Into(mvp, this.viewProj, model);
+    mat4.multiply(mvp, this.viewProj, model);
     for (let i = 0; i < 8; i++) {
       const ok = this.project(mvp, i & 1 ? hx : -hx, i & 2 ? hy : -hy, i & 4 ? hz : -hz);
       cornerX[i] = ok ? (pt[0] ?? NaN) : NaN;
@@ -160,7 +148,7 @@ export class Camera3D {
 
   /** An arrow from the model origin along `dir` (model units), with a head in device pixels. */
   arrow(view: View2D, model: ReadonlyMat4, dx: number, dy: number, dz: number, c: RGBA, width = 3): void {
-    mul4Into(mvp, this.viewProj, model);
+    mat4.multiply(mvp, this.viewProj, model);
     if (!this.project(mvp, 0, 0, 0)) return;
     const ax = pt[0] ?? 0;
     const ay = pt[1] ?? 0;

@@ -1,8 +1,9 @@
 // Exercises on colour, transformations, viewing, shading, ray tracing and perspective-correct interpolation,
 // each computed by the same core functions the widgets use.
 import {
-  compose2,
   cmyToCmyk,
+  compose2,
+  degToRad,
   hsvToRgb,
   lookAt,
   perspectiveCorrectSteps,
@@ -169,7 +170,7 @@ function randomOp(r: ReturnType<typeof rand>): Op {
           en: `rotation by ${deg}° (counter-clockwise)`,
         },
         tex: `R(${deg}^\\circ)`,
-        m: rotate2((deg * Math.PI) / 180),
+        m: rotate2(degToRad(deg)),
       };
     }
     case 2: {
@@ -304,9 +305,9 @@ export const phongEx: ExerciseType = {
   generate(seed, level) {
     const r = rand(seed);
     const deg = level === 1 ? r.pick([0, 60]) : r.int(0, 80);
-    const a = (deg * Math.PI) / 180;
+    const a = degToRad(deg);
     const viewDeg = level === 1 ? deg : r.int(-60, 60);
-    const b = (viewDeg * Math.PI) / 180;
+    const b = degToRad(viewDeg);
     const ka = r.dec(0.1, 0.3, 1);
     const kd = r.dec(0.4, 0.8, 1);
     const ks = r.dec(0.2, 0.6, 1);

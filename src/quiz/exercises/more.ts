@@ -3,10 +3,11 @@ import {
   applyMat3ToPoint,
   clipToNdc,
   compose2,
+  degToRad,
   perspective,
   rotate2,
-  scanlineEdgeTable,
   scale2,
+  scanlineEdgeTable,
   transformPoint4,
   translate2,
 } from '../../core';
@@ -77,11 +78,7 @@ export const transformOrder: ExerciseType = {
     const s = r.pick([2, 3]);
     const T = translate2(tx, ty);
     const other =
-      level === 1
-        ? rotate2((deg * Math.PI) / 180)
-        : r.int(0, 1) === 0
-          ? rotate2((deg * Math.PI) / 180)
-          : scale2(s, s);
+      level === 1 ? rotate2(degToRad(deg)) : r.int(0, 1) === 0 ? rotate2(degToRad(deg)) : scale2(s, s);
     const otherName = other[0] === s && other[4] === s ? `S(${s})` : `R(${deg}°)`;
     const p: [number, number] = [r.int(1, 2), r.int(0, 2)];
     const trFirst = compose2(other, T); // T acts first
@@ -139,7 +136,7 @@ export const viewingNdc: ExerciseType = {
     const z = -r.int(near + 1, Math.min(far - 1, 9));
     const x = r.int(-3, 3);
     const y = r.int(-3, 3);
-    const P = perspective((fov * Math.PI) / 180, aspect, near, far);
+    const P = perspective(degToRad(fov), aspect, near, far);
     const clip = transformPoint4(P, [x, y, z]);
     const ndc = clipToNdc(clip);
     return {

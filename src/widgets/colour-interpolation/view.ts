@@ -1,6 +1,6 @@
 // The "Interpolation depends on the colour model" widget: one gradient per model, their paths through the spaces, the probe values.
 import { fmt } from '../../services/i18n';
-import { parseHex, rgbToHsv, toHex, type ColorSpace } from '../../core';
+import { type ColorSpace, degToRad, parseHex, radToDeg, rgbToHsv, toHex } from '../../core';
 import { Framebuffer, packColor, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { cssPixel, hsvInto, line, marker, rect } from '../../render/colourpics';
@@ -234,7 +234,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     }
     const s = max > 0 ? d / max : 0;
     const rad = (PLOT / 2 - 6) * s;
-    const a = (hue * Math.PI) / 180;
+    const a = degToRad(hue);
     out[0] = PLOT / 2 + rad * Math.cos(a);
     out[1] = PLOT / 2 - rad * Math.sin(a);
   }
@@ -283,7 +283,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         const s = Math.hypot(dx, dy) / (PLOT / 2 - 6);
         let c = bg;
         if (s <= 1) {
-          let a = (Math.atan2(dy, dx) * 180) / Math.PI;
+          let a = radToDeg(Math.atan2(dy, dx));
           if (a < 0) a += 360;
           hsvInto(hsvS, a, s, 1);
           c = packColor(hsvS[0] ?? 0, hsvS[1] ?? 0, hsvS[2] ?? 0);

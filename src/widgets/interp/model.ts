@@ -1,4 +1,5 @@
 // The "flat vs Gouraud vs Phong shading" model: mesh, tessellation, camera, light, and the lost-highlight preset.
+import { degToRad, radToDeg } from '../../core';
 import { bool, choice, defaults, int, num, type ParamValues } from '../../services/params';
 import { faceNormals, icosahedron, torus, uvSphere, type Mesh } from '../../render/meshshade';
 
@@ -50,13 +51,12 @@ export function reduce(p: Params, a: Action): Params {
       const mesh = icosahedron();
       const fn = faceNormals(mesh);
       const [x, y, z] = [fn[0] ?? 0, fn[1] ?? 0, fn[2] ?? 1];
-      const deg = 180 / Math.PI;
       return {
         ...p,
         mesh: 'ico',
         ns: 100,
-        yaw: Math.round(Math.atan2(x, z) * deg * 10) / 10,
-        pitch: Math.round(Math.asin(y) * deg * 10) / 10,
+        yaw: Math.round(radToDeg(Math.atan2(x, z)) * 10) / 10,
+        pitch: Math.round(radToDeg(Math.asin(y)) * 10) / 10,
         laz: 0,
         lel: 0,
         diff: 'gouraud-phong',
@@ -76,8 +76,8 @@ export function buildMesh(kind: MeshKind, tess: number): Mesh {
 
 /** The direction towards the light in view space from azimuth (about y, 0 = from the viewer) and elevation. */
 export function lightDir(p: Params): { x: number; y: number; z: number } {
-  const a = (p.laz * Math.PI) / 180;
-  const e = (p.lel * Math.PI) / 180;
+  const a = degToRad(p.laz);
+  const e = degToRad(p.lel);
   return { x: Math.cos(e) * Math.sin(a), y: Math.sin(e), z: Math.cos(e) * Math.cos(a) };
 }
 

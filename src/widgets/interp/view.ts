@@ -1,4 +1,5 @@
 // The "flat vs Gouraud vs Phong shading" widget: one mesh in three views, normals drawn, a difference image on demand.
+import { degToRad } from '../../core';
 import {
   normalSegments,
   renderShaded,
@@ -141,8 +142,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       if (segs.length < need) segs = new Float32Array(need);
     }
     const cam = {
-      yaw: (p.yaw * Math.PI) / 180,
-      pitch: (p.pitch * Math.PI) / 180,
+      yaw: degToRad(p.yaw),
+      pitch: degToRad(p.pitch),
       extent: p.mesh === 'torus' ? 1.15 : 1.2,
     };
     const light = lightDir(p);

@@ -1,5 +1,6 @@
 // Drawing an orientation in 3D for the rotation widgets: world axes, a box coloured by its own axes, its axis
 // arrows, optional gimbal rings, a rotation axis and a path; one camera and scratch buffers shared by the views.
+import { degToRad } from '../../core';
 import type { ReadonlyMat4 } from 'gl-matrix';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { Camera3D } from '../../render/wire3d';
@@ -29,7 +30,7 @@ export interface OrientationExtras {
 
 /** Sets the camera for the view's framebuffer (a fixed eye on the diagonal, y up, 40° field of view). */
 export function setCamera(view: View2D): void {
-  camera.set(EYE, ORIGIN, UP, (40 * Math.PI) / 180, view.fb.width, view.fb.height);
+  camera.set(EYE, ORIGIN, UP, degToRad(40), view.fb.width, view.fb.height);
 }
 
 function circle(

@@ -1,6 +1,6 @@
 // The "Phong at one point" model: the parameter table (angles in degrees, colours, n_s, intensities) and pure actions.
 import { defaults, int, num, type ParamValues } from '../../services/params';
-import { phongTerms, type PhongTerms } from '../../core';
+import { degToRad, phongTerms, type PhongTerms, radToDeg } from '../../core';
 import { colour, hexToRgb } from '../kit/colourfield';
 
 export const params = {
@@ -47,13 +47,13 @@ export function reduce(p: Params, a: Action): Params {
 
 /** The unit vector in the diagram's plane at `deg` from the normal (0, 1, 0), as a 3D vector with z = 0. */
 export function dirFromAngle(deg: number): [number, number, number] {
-  const t = (deg * Math.PI) / 180;
+  const t = degToRad(deg);
   return [Math.sin(t), Math.cos(t), 0];
 }
 
 /** The diagram's angle (degrees from the normal, positive to the right) of a direction (x, y). */
 export function angleOf(x: number, y: number): number {
-  return (Math.atan2(x, y) * 180) / Math.PI;
+  return radToDeg(Math.atan2(x, y));
 }
 
 const GREY = (v: number): { r: number; g: number; b: number } => ({ r: v, g: v, b: v });

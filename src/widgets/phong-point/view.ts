@@ -1,4 +1,5 @@
 // The "Phong at one point" widget: drag l and v around a surface point, read each term with its live numbers.
+import { degToRad } from '../../core';
 import { fmt } from '../../services/i18n';
 import type { RGB } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
@@ -262,8 +263,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     // The plot: diffuse is flat in the viewer angle, specular peaks at v = r.
     for (let k = 0; k <= 180; k++) {
       const deg = k - 90;
-      const vx = Math.sin((deg * Math.PI) / 180);
-      const vy = Math.cos((deg * Math.PI) / 180);
+      const vx = Math.sin(degToRad(deg));
+      const vy = Math.cos(degToRad(deg));
       const d = t.r[0] * vx + t.r[1] * vy;
       plotXs[k] = px(deg);
       plotD[k] = py(t.diffuseFactor);

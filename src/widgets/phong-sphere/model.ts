@@ -1,4 +1,5 @@
 // The "three terms on a sphere" model: light type and position, material, and pure actions (move, orbit, reset).
+import { degToRad } from '../../core';
 import { choice, defaults, int, num, type ParamValues } from '../../services/params';
 import { hexToRgb } from '../kit/colourfield';
 import { colour } from '../kit/colourfield';
@@ -41,7 +42,7 @@ export function reduce(p: Params, a: Action): Params {
       return reduce(p, { type: 'moveLight', x: p.lx + a.dx, y: p.ly + a.dy });
     case 'orbit': {
       // Turns the light about the viewing axis: the highlight travels around the sphere.
-      const t = (a.deg * Math.PI) / 180;
+      const t = degToRad(a.deg);
       const c = Math.cos(t);
       const s = Math.sin(t);
       return reduce(p, { type: 'moveLight', x: c * p.lx - s * p.ly, y: s * p.lx + c * p.ly });

@@ -1,5 +1,6 @@
 // One exercise as a form: its question, answer fields in the exercise's layout, marking after a check, and the
 // worked solution that opens step by step. Used by the exercise widget and by exam mode.
+import { degToRad } from '../../core';
 import { getLang } from '../../services/i18n';
 import { checkExercise, type CheckResult, type Exercise, type Field, type ShadingFigure } from '../../quiz';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
@@ -34,8 +35,8 @@ export function figureCanvas(f: ShadingFigure): HTMLCanvasElement {
     fb,
     shadedMesh(mesh),
     {
-      yaw: (f.yaw * Math.PI) / 180,
-      pitch: (f.pitch * Math.PI) / 180,
+      yaw: degToRad(f.yaw),
+      pitch: degToRad(f.pitch),
       extent: f.mesh === 'torus' ? 1.15 : 1.2,
     },
     { x: 0.4, y: 0.5, z: 1 },

@@ -1,6 +1,6 @@
 // The "Antialiasing by supersampling" model: parameters, the test figure (a slanted edge and a disc), and coverage per pixel from a sampling pattern.
 import { choice, int, num, type ParamValues } from '../../services/params';
-import { samplePattern, type Sample2, type SamplePatternKind } from '../../core';
+import { degToRad, type Sample2, samplePattern, type SamplePatternKind } from '../../core';
 
 export const KINDS = [
   'regular',
@@ -28,7 +28,7 @@ export const IMG_H = 16;
 
 /** 1 where the figure is dark at the point (x, y) of the image (pixel (i, j) is the square [i, i+1]×[j, j+1], y down). */
 export function inside(x: number, y: number, angleDeg: number): boolean {
-  const a = (angleDeg * Math.PI) / 180;
+  const a = degToRad(angleDeg);
   // The edge: a line through (6, 15) rising at the angle (in the usual y-up sense), dark below it.
   const along = (x - 6) * Math.sin(a) + (y - 15) * Math.cos(a);
   const disc = (x - 17.3) ** 2 + (y - 6.4) ** 2 < 3.2 ** 2;

@@ -1,4 +1,5 @@
 // The "Ray tracer" model: the parameter table and the scene spec and trace options it gives the workers.
+import { radToDeg } from '../../core';
 import { bool, choice, int, num, type ParamValues } from '../../services/params';
 import type { TraceOptions } from '../../render/raytracer';
 import type { SceneSpec } from '../../render/rtjob';
@@ -57,5 +58,5 @@ export function optionsOf(p: Params): TraceOptions {
 
 /** Snell's law numbers for the glass: critical angle and Schlick's R0 (entering from air). */
 export function snellNumbers(ior: number): { critical: number; r0: number } {
-  return { critical: (Math.asin(1 / ior) * 180) / Math.PI, r0: ((1 - ior) / (1 + ior)) ** 2 };
+  return { critical: radToDeg(Math.asin(1 / ior)), r0: ((1 - ior) / (1 + ior)) ** 2 };
 }

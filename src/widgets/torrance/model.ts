@@ -1,6 +1,14 @@
 // The Torrance-Sparrow model widget: roughness, index of refraction, light and probe angles, and the factor curves.
 import { bool, defaults, int, num, type ParamValues } from '../../services/params';
-import { beckmannD, f0FromIor, fresnelDielectric, geometricAttenuation, schlickFresnel } from '../../core';
+import {
+  beckmannD,
+  degToRad,
+  f0FromIor,
+  fresnelDielectric,
+  geometricAttenuation,
+  radToDeg,
+  schlickFresnel,
+} from '../../core';
 import { matchedPhongKs, matchedShininess } from '../../render/spheres';
 import { colour } from '../kit/colourfield';
 
@@ -30,15 +38,13 @@ export function reduce(p: Params, a: Action): Params {
   }
 }
 
-const RAD = Math.PI / 180;
-
 /**
  * The factors at a point of the sphere's equator at `probeDeg` from the viewer, lit from `lightDeg` in the same
  * plane (l = (sin θl, 0, cos θl), v = (0, 0, 1), n = (sin θp, 0, cos θp)), through the core's D, F, G.
  */
 export function factorsAt(p: Params, probeDeg = p.probe) {
-  const l = [Math.sin(p.light * RAD), 0, Math.cos(p.light * RAD)] as const;
-  const n = [Math.sin(probeDeg * RAD), 0, Math.cos(probeDeg * RAD)] as const;
+  const l = [Math.sin(degToRad(p.light)), 0, Math.cos(degToRad(p.light))] as const;
+  const n = [Math.sin(degToRad(probeDeg)), 0, Math.cos(degToRad(probeDeg))] as const;
   const hx = l[0];
   const hz = l[2] + 1;
   const hl = Math.hypot(hx, hz);
@@ -65,7 +71,7 @@ export function factorsAt(p: Params, probeDeg = p.probe) {
     brdf,
     ct: Math.PI * brdf * Math.max(0, nl),
     phong,
-    alphaDeg: Math.acos(Math.min(1, nh)) / RAD,
+    alphaDeg: radToDeg(Math.acos(Math.min(1, nh))),
   };
 }
 
@@ -82,15 +88,15 @@ export interface Curves {
 export function curves(p: Params, out: Curves): Curves {
   const f0 = f0FromIor(p.ior);
   for (let k = 0; k <= 90; k++) {
-    const t = k * RAD;
+    const t = degToRad(k);
     const c = Math.cos(t);
     out.deg[k] = k;
     out.D[k] = beckmannD(c, p.m);
     out.Fexact[k] = fresnelDielectric(c, p.ior);
     out.Fschlick[k] = schlickFresnel(c, f0);
     // G for the current light and a viewer at k degrees on the opposite side, with n the macro normal.
-    const lx = Math.sin(p.light * RAD);
-    const lz = Math.cos(p.light * RAD);
+    const lx = Math.sin(degToRad(p.light));
+    const lz = Math.cos(degToRad(p.light));
     const vx = -Math.sin(t);
     const vz = c;
     const hx = lx + vx;

@@ -1,6 +1,6 @@
 // The Torrance-Sparrow widget: D, F and G plotted over the angle, and a Cook-Torrance sphere beside a matched Phong sphere.
 import { fmt } from '../../services/i18n';
-import { f0FromIor } from '../../core';
+import { degToRad, f0FromIor, radToDeg } from '../../core';
 import {
   matchedPhongKs,
   matchedShininess,
@@ -21,7 +21,6 @@ import { curves, factorsAt, newCurves, params, reduce, type Action, type Params 
 
 const SIZE = 240;
 const VIEW = { extent: 1.08 };
-const RAD = Math.PI / 180;
 
 /** A small line chart over 0°…90°: up to two curves and a marker line; y from 0 to a settable top. */
 class AnglePlot {
@@ -171,9 +170,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const mat = { kd, ks: white, ka: kd, ia: 0.08, il: p.il, roughness: p.m, ior: p.ior };
       const light = {
         kind: 'directional' as const,
-        x: Math.sin(p.light * RAD),
+        x: Math.sin(degToRad(p.light)),
         y: 0,
-        z: Math.cos(p.light * RAD),
+        z: Math.cos(degToRad(p.light)),
       };
       renderMicrofacetSphere(ct.fb, VIEW, light, mat, 'cook-torrance', p.specOnly);
       renderMicrofacetSphere(ph.fb, VIEW, light, mat, 'phong', p.specOnly);
@@ -199,8 +198,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     ph.setLabel(
       msg.t('sphereLabel', { model: msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }), ...labelVars }),
     );
-    const [px, py] = sphereToPixel(ct.fb, VIEW, Math.sin(p.probe * RAD), 0);
-    const [lx] = sphereToPixel(ct.fb, VIEW, Math.sin(p.light * RAD) * 1.06, 0);
+    const [px, py] = sphereToPixel(ct.fb, VIEW, Math.sin(degToRad(p.probe)), 0);
+    const [lx] = sphereToPixel(ct.fb, VIEW, Math.sin(degToRad(p.light)) * 1.06, 0);
     for (const m of probeMarks) {
       setAttrs(m.c, { cx: px + 0.5, cy: py + 0.5 });
       // The light's direction, drawn as a tick above the sphere at its projected x.
@@ -212,7 +211,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       msg.t('plotFLabel', { f0: fmt(f0, 3) }),
       1,
       [data.Fexact, data.Fschlick],
-      Math.acos(Math.min(1, f.vh)) / RAD,
+      radToDeg(Math.acos(Math.min(1, f.vh))),
     );
     plotG.set(msg.t('plotGLabel'), 1, [data.G], p.probe);
 

@@ -1,7 +1,7 @@
 // The "Transformation hierarchy" model: a robot arm as a scene graph (base → upper arm → forearm → hand → two
 // fingers), each node's local matrix from the parameters, the chain to the selected node and its world matrix.
 import type { mat3 } from 'gl-matrix';
-import { chainOf, compose2, rotate2, translate2, worldMatrices, type SceneNode } from '../../core';
+import { chainOf, compose2, degToRad, rotate2, type SceneNode, translate2, worldMatrices } from '../../core';
 import { choice, defaults, num, type ParamValues } from '../../services/params';
 
 export const NODE_IDS = ['base', 'upper', 'fore', 'hand', 'fingerL', 'fingerR'] as const;
@@ -24,7 +24,6 @@ export interface State {
 export type Action = { type: 'set'; key: NumKey; value: number } | { type: 'select'; id: NodeId };
 
 export const LENGTHS = { upper: 3, fore: 2.4, palm: 0.7 } as const;
-const RAD = Math.PI / 180;
 
 /** Each node's parent and local transform as the lecture writes it: factors as TeX beside the matrix. */
 export interface ArmNode {
@@ -40,7 +39,7 @@ export function armNodes(p: Params): ArmNode[] {
     id,
     parent,
     factors,
-    local: compose2(...factors.map((f) => (f.k === 'T' ? translate2(f.x, f.y) : rotate2(f.deg * RAD)))),
+    local: compose2(...factors.map((f) => (f.k === 'T' ? translate2(f.x, f.y) : rotate2(degToRad(f.deg))))),
   });
   return [
     make('base', -1, [{ k: 'T', x: p.bx, y: 0 }]),

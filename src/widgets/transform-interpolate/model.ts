@@ -1,7 +1,7 @@
 // The "Interpolating rotations" model: two orientations as Euler angles, the fraction t, and the paths that lerp of
 // the angles and slerp of the quaternions take between them.
 import type { mat4, quat } from 'gl-matrix';
-import { eulerXYZ, lerpEuler, quatFromMat4, slerpEuler, type EulerAngles } from '../../core';
+import { degToRad, type EulerAngles, eulerXYZ, lerpEuler, quatFromMat4, slerpEuler } from '../../core';
 import { defaults, num, type ParamValues } from '../../services/params';
 
 export const params = {
@@ -21,7 +21,6 @@ export interface State {
 }
 export type Action = { type: 'set'; key: Key; value: number } | { type: 'swap' };
 
-export const RAD = Math.PI / 180;
 /** The stepper walks t in twentieths. */
 export const T_STEPS = 20;
 
@@ -39,10 +38,10 @@ export function defaultsState(): State {
 }
 
 export function startAngles(p: Params): EulerAngles {
-  return [p.a1 * RAD, p.b1 * RAD, p.c1 * RAD];
+  return [degToRad(p.a1), degToRad(p.b1), degToRad(p.c1)];
 }
 export function endAngles(p: Params): EulerAngles {
-  return [p.a2 * RAD, p.b2 * RAD, p.c2 * RAD];
+  return [degToRad(p.a2), degToRad(p.b2), degToRad(p.c2)];
 }
 
 export type Method = 'lerp' | 'slerp';

@@ -1,7 +1,7 @@
 // The "Interpolating rotations" widget: the same two orientations joined by lerp of Euler angles and by slerp of
 // quaternions, side by side, with the path of the box's x-axis tip and the angle turned so far.
 import type { ReadonlyMat4 } from 'gl-matrix';
-import { eulerXYZ, slerp } from '../../core';
+import { eulerXYZ, radToDeg, slerp } from '../../core';
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
@@ -29,7 +29,6 @@ import {
 } from './model';
 
 type MsgKey = Parameters<typeof msg.t>[0];
-const DEG = 180 / Math.PI;
 
 function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
   let state: State = { p: { ...ctx.values } };
@@ -168,9 +167,9 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     message.guard(() => {
       lerpR = orientationAt(p, 'lerp', p.t);
       slerpR = orientationAt(p, 'slerp', p.t);
-      const total = turnedFromStart(p, eulerXYZ(...endAngles(p))) * DEG;
-      const l = turnedFromStart(p, lerpR) * DEG;
-      const s = turnedFromStart(p, slerpR) * DEG;
+      const total = radToDeg(turnedFromStart(p, eulerXYZ(...endAngles(p))));
+      const l = radToDeg(turnedFromStart(p, lerpR));
+      const s = radToDeg(turnedFromStart(p, slerpR));
       turnedLerp.textContent = msg.t('turned', { deg: fmt(l, 1) });
       turnedSlerp.textContent = msg.t('turned', { deg: fmt(s, 1) });
       uniform.textContent = msg.t('uniform', { deg: fmt(p.t * total, 1) });
@@ -183,7 +182,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       const qs = (v: ArrayLike<number>): string =>
         `(${texNum(v[3] ?? 0)};\\ ${texNum(v[0] ?? 0)}, ${texNum(v[1] ?? 0)}, ${texNum(v[2] ?? 0)})`;
       fSlerp.set(
-        `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(theta * DEG, 1)}^\\circ \\\\ q_A &= ${qs(qa)},\\ q_B = ${qs(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${qs(q)} \\end{aligned}`,
+        `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(radToDeg(theta), 1)}^\\circ \\\\ q_A &= ${qs(qa)},\\ q_B = ${qs(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${qs(q)} \\end{aligned}`,
       );
       live.say(msg.t('say', { t: fmt(p.t, 2), l: fmt(l, 1), s: fmt(s, 1), total: fmt(total, 1) }));
     });

@@ -1,6 +1,6 @@
 // The "Rotations compared" model: Euler angles (with gimbal lock), axis and angle (Rodrigues), and its quaternion.
 import type { mat4 } from 'gl-matrix';
-import { eulerXYZ, gimbalCombined, isGimbalLock, rotate3, compose3 } from '../../core';
+import { compose3, degToRad, eulerXYZ, gimbalCombined, isGimbalLock, rotate3 } from '../../core';
 import { defaults, num, type ParamValues } from '../../services/params';
 
 export const params = {
@@ -22,8 +22,6 @@ export interface State {
 export type Action =
   { type: 'set'; key: Key; value: number } | { type: 'gimbal'; sign: 1 | -1 } | { type: 'resetEuler' };
 
-export const RAD = Math.PI / 180;
-
 export function reduce(s: State, a: Action): State {
   switch (a.type) {
     case 'set':
@@ -40,7 +38,7 @@ export function defaultsState(): State {
 }
 
 export function eulerOf(p: Params): mat4 {
-  return eulerXYZ(p.al * RAD, p.be * RAD, p.ga * RAD);
+  return eulerXYZ(degToRad(p.al), degToRad(p.be), degToRad(p.ga));
 }
 
 /**
@@ -48,8 +46,8 @@ export function eulerOf(p: Params): mat4 {
  * Rx(α)·y (middle ring), then about Rx(α)·Ry(β)·z (inner ring). At β = ±90° the inner axis equals ±x.
  */
 export function gimbalAxes(p: Params): Array<[number, number, number]> {
-  const rx = rotate3('x', p.al * RAD);
-  const rxy = compose3(rx, rotate3('y', p.be * RAD));
+  const rx = rotate3('x', degToRad(p.al));
+  const rxy = compose3(rx, rotate3('y', degToRad(p.be)));
   return [
     [1, 0, 0],
     [rx[4] ?? 0, rx[5] ?? 0, rx[6] ?? 0],
@@ -59,6 +57,9 @@ export function gimbalAxes(p: Params): Array<[number, number, number]> {
 
 /** Gimbal lock at the slider's resolution (β within 0.01° of ±90°), and the one angle that still counts. */
 export function gimbalState(p: Params): { locked: boolean; combined: number | null } {
-  const tol = Math.sin(0.01 * RAD);
-  return { locked: isGimbalLock(p.be * RAD, tol), combined: gimbalCombined(p.al, p.be * RAD, p.ga, tol) };
+  const tol = Math.sin(degToRad(0.01));
+  return {
+    locked: isGimbalLock(degToRad(p.be), tol),
+    combined: gimbalCombined(p.al, degToRad(p.be), p.ga, tol),
+  };
 }

@@ -1,7 +1,15 @@
 // The "Rotations compared" widget: Euler angles with their gimbal rings and gimbal lock, beside axis and angle with
 // Rodrigues' P, I − P and Q, and the same turn as a quaternion in the lecture's and gl-matrix's notation.
 import type { ReadonlyMat4 } from 'gl-matrix';
-import { axisAngle, mat3Rows, mat4Rows, quatFromAxisAngle, quatToMat4, rodriguesParts } from '../../core';
+import {
+  axisAngle,
+  degToRad,
+  mat3Rows,
+  mat4Rows,
+  quatFromAxisAngle,
+  quatToMat4,
+  rodriguesParts,
+} from '../../core';
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
@@ -13,17 +21,7 @@ import { SceneCanvas } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { axisNames, drawOrientation } from '../kit/orientation';
 import { msg } from './messages';
-import {
-  eulerOf,
-  gimbalAxes,
-  gimbalState,
-  params,
-  RAD,
-  reduce,
-  type Action,
-  type Key,
-  type State,
-} from './model';
+import { eulerOf, gimbalAxes, gimbalState, params, reduce, type Action, type Key, type State } from './model';
 
 type MsgKey = Parameters<typeof msg.t>[0];
 const IDENTITY = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
@@ -165,11 +163,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       `R = R_x(${texNum(p.al)}^\\circ)\\,R_y(${texNum(p.be)}^\\circ)\\,R_z(${texNum(p.ga)}^\\circ) = ${texMatrix(mat4Rows(eulerR))}`,
     );
     const axisOk = message.guard(() => {
-      const parts = rodriguesParts([p.nx, p.ny, p.nz], p.th * RAD);
+      const parts = rodriguesParts([p.nx, p.ny, p.nz], degToRad(p.th));
       const n = parts.n;
       unitAxis = [n[0] ?? 0, n[1] ?? 0, n[2] ?? 0];
-      axisR = axisAngle([p.nx, p.ny, p.nz], p.th * RAD);
-      const q = quatFromAxisAngle([p.nx, p.ny, p.nz], p.th * RAD);
+      axisR = axisAngle([p.nx, p.ny, p.nz], degToRad(p.th));
+      const q = quatFromAxisAngle([p.nx, p.ny, p.nz], degToRad(p.th));
       const qm = quatToMat4(q);
       let d = 0;
       for (let i = 0; i < 16; i++) d = Math.max(d, Math.abs((qm[i] ?? 0) - (axisR[i] ?? 0)));

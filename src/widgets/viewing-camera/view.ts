@@ -1,5 +1,5 @@
 // The "camera" widget: drag eye, target and up in a world view; see u, v, w, the viewing matrix and the camera's image.
-import { perspective } from '../../core';
+import { degToRad, perspective } from '../../core';
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
@@ -158,7 +158,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       return;
     }
     message.show(null);
-    image.setCamera({ view: cam.view, projection: perspective((50 * Math.PI) / 180, 4 / 3, 0.1, 100) });
+    image.setCamera({ view: cam.view, projection: perspective(degToRad(50), 4 / 3, 0.1, 100) });
     image.draw = (fb, c) => drawScene(fb, c);
     image.redraw();
     const gl = Math.hypot(...cam.g);

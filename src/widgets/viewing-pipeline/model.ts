@@ -1,7 +1,7 @@
 // The "pipeline stage by stage" model: one triangle through model, world, camera, clip, clipping, NDC and screen coordinates.
 import { mat4 } from 'gl-matrix';
 import { num, type ParamValues } from '../../services/params';
-import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4 } from '../../core';
+import { clipPolygonNear, degToRad, lookAt, ndcToViewport, perspective, transformPoint4 } from '../../core';
 
 export const STAGES = ['model', 'world', 'camera', 'clip', 'clipping', 'ndc', 'screen', 'raster'] as const;
 export type Stage = (typeof STAGES)[number];
@@ -41,7 +41,7 @@ export interface Spaces {
 export function spaces(p: Params): Spaces {
   const M = mat4.create();
   mat4.translate(M, M, [0, 0, p.tz]);
-  mat4.rotateY(M, M, (p.rot * Math.PI) / 180);
+  mat4.rotateY(M, M, degToRad(p.rot));
   const V = lookAt(EYE, [0, 0, 0], [0, 1, 0]).view;
   const P = perspective(Math.PI / 3, IMG_W / IMG_H, 1, 20);
   const world = TRIANGLE.map((q) => [...transformPoint4(M, q)]);

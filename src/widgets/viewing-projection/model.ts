@@ -1,6 +1,14 @@
 // The "projections" model: fov, aspect, near, far and a point; both projection matrices and the point's coordinates in every space.
 import { choice, num, type ParamValues } from '../../services/params';
-import { clipToNdc, insideNdc, ndcToViewport, ortho, perspective, transformPoint4 } from '../../core';
+import {
+  clipToNdc,
+  degToRad,
+  insideNdc,
+  ndcToViewport,
+  ortho,
+  perspective,
+  transformPoint4,
+} from '../../core';
 
 export const PROJECTIONS = ['perspective', 'orthographic'] as const;
 export type Projection = (typeof PROJECTIONS)[number];
@@ -24,7 +32,7 @@ export type Params = ParamValues<typeof params>;
 
 /** The projection matrix of the chosen kind (throws the core's RangeError for near >= far). */
 export function projectionMatrix(p: Params, kind: Projection): Float64Array | Float32Array {
-  const fovY = (p.fov * Math.PI) / 180;
+  const fovY = degToRad(p.fov);
   if (kind === 'perspective') return perspective(fovY, p.aspect, p.near, p.far) as Float64Array;
   const t = SCENE_DIST * Math.tan(fovY / 2);
   const r = t * p.aspect;
@@ -64,7 +72,7 @@ export function pointSpaces(p: Params, kind: Projection): PointSpaces {
 
 /** The eight corners of the view volume in camera space: near face then far face (bl, br, tr, tl). */
 export function volumeCorners(p: Params, kind: Projection): [number, number, number][] {
-  const fovY = (p.fov * Math.PI) / 180;
+  const fovY = degToRad(p.fov);
   const out: [number, number, number][] = [];
   for (const d of [p.near, p.far]) {
     const t = kind === 'perspective' ? d * Math.tan(fovY / 2) : SCENE_DIST * Math.tan(fovY / 2);

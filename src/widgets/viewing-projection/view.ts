@@ -1,6 +1,6 @@
 // The "projections" widget: the orthographic and the perspective view volume from outside, their matrices and a point through clip, NDC and screen.
 import { fmt } from '../../services/i18n';
-import { lookAt } from '../../core';
+import { degToRad, lookAt } from '../../core';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix } from '../kit/formula';
@@ -203,7 +203,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     persV.el.classList.toggle('selected', p.proj === 'perspective');
     orthoV.el.classList.toggle('selected', p.proj === 'orthographic');
 
-    const fovY = (p.fov * Math.PI) / 180;
+    const fovY = degToRad(p.fov);
     const t = p.proj === 'perspective' ? p.near * Math.tan(fovY / 2) : SCENE_DIST * Math.tan(fovY / 2);
     const r = t * p.aspect;
     matrix.set(
