@@ -1,8 +1,18 @@
-// The "flat vs Gouraud vs Phong" model: the lost-highlight preset looks straight at a face, orbiting wraps and clamps, the difference image.
+// The "flat vs Gouraud vs Phong" model: the lost-highlight preset looks straight at a face, orbiting wraps and clamps, the
+// difference image, the reducer's coercion and presenter actions, and derive's three views.
 import { describe, expect, it } from 'vitest';
 import { defaults } from '../../src/services/params';
 import { faceNormals, icosahedron } from '../../src/render/meshshade';
-import { buildMesh, diffImage, lightDir, params, reduce } from '../../src/widgets/interp/model';
+import { unpackRGBA } from '../../src/render/framebuffer';
+import {
+  buildMesh,
+  derive,
+  diffImage,
+  lightDir,
+  model,
+  params,
+  reduce,
+} from '../../src/widgets/interp/model';
 
 const base = defaults(params);
 
@@ -39,5 +49,52 @@ describe('interp model', () => {
     const out = new Uint8ClampedArray(8);
     expect(diffImage(a, b, out, 4)).toEqual({ max: 30, differing: 1 });
     expect(Array.from(out)).toEqual([8, 0, 120, 255, 0, 0, 0, 255]);
+  });
+
+  it('set coerces into the table, reset gives the defaults, the presenter keys orbit by 15°', () => {
+    const p = reduce(base, { type: 'set', p: { tess: 999, ns: -5 } });
+    expect(p.tess).toBe(40);
+    expect(p.ns).toBe(1);
+    expect(reduce(p, { type: 'reset' })).toEqual(base);
+    const step = model.presenter?.step(base, 1);
+    expect(step).toEqual({ type: 'orbit', dyaw: 15, dpitch: 0 });
+    if (step !== undefined) expect(reduce(base, step).yaw).toBe(base.yaw + 15);
+    expect(model.toParams(model.init(base))).toEqual(base);
+  });
+
+  it('derive: flat has at most one colour per visible face, Gouraud many; no difference image by default', () => {
+    const v = derive(base);
+    expect(v.views.map((x) => x.mode)).toEqual(['flat', 'gouraud', 'phong']);
+    expect(v.diff).toBeNull();
+    const colours = (i: number): number => {
+      const fb = v.views[i]?.fb;
+      const seen = new Set<number>();
+      fb?.depth.forEach((d, k) => {
+        if (d !== Infinity) seen.add(fb.color[k] ?? 0);
+      });
+      return seen.size;
+    };
+    const faces = Number(/(\d+) (sichtbare|visible)/.exec(v.views[0]?.label ?? '')?.[1] ?? '0');
+    expect(faces).toBeGreaterThan(20);
+    expect(colours(0)).toBeLessThanOrEqual(faces);
+    expect(colours(1)).toBeGreaterThan(faces);
+    expect(v.views[0]?.normals).toMatch(/^M[\d.-]+ [\d.-]+L/);
+    expect(derive({ ...base, normals: false }).views[0]?.normals).toBe('M0 0');
+  });
+
+  it('derive: the preset keeps the highlight in Phong and loses it in Gouraud, and the difference shows it', () => {
+    const v = derive(reduce(base, { type: 'presetLostHighlight' }));
+    const [, g, ph] = v.views;
+    expect(ph?.peak).toBeGreaterThan(240);
+    expect(g?.peak ?? 255).toBeLessThan((ph?.peak ?? 0) - 60);
+    expect(v.diff).not.toBeNull();
+    let max = 0;
+    v.diff?.fb.color.forEach((c) => (max = Math.max(max, unpackRGBA(c)[0])));
+    expect(max).toBeGreaterThan(100);
+    expect(v.say).toContain(String(ph?.peak));
+  });
+
+  it('derive throws a RangeError for a state the renderer refuses (the runtime shows it)', () => {
+    expect(() => derive({ ...base, ns: 0 })).toThrow(RangeError);
   });
 });

@@ -1,12 +1,24 @@
-// The "flat vs Gouraud vs Phong shading" model: mesh, tessellation, camera, light, and the lost-highlight preset.
+// The "flat vs Gouraud vs Phong shading" model: mesh, tessellation, camera, light, the lost-highlight preset, and derive,
+// which renders the three views and the difference image through the pipeline (render/shaded.ts).
 import { degToRad, radToDeg } from '../../core';
 import { bool, choice, defaults, int, num, type ParamValues } from '../../services/params';
+import { Framebuffer } from '../../render/framebuffer';
 import { faceNormals, icosahedron, torus, uvSphere, type Mesh } from '../../render/meshshade';
+import {
+  normalSegments,
+  renderShaded,
+  shadedMesh,
+  type MeshMaterial,
+  type ShadedMesh,
+  type ShadingMode,
+} from '../../render/shaded';
+import { brightestPixel } from '../kit/spherefigure';
+import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const MESHES = ['sphere', 'torus', 'ico'] as const;
 export type MeshKind = (typeof MESHES)[number];
 export const DIFFS = ['none', 'gouraud-phong', 'flat-gouraud', 'flat-phong'] as const;
-export type DiffKind = (typeof DIFFS)[number];
 
 export const params = {
   mesh: choice(MESHES, 'sphere', 'mesh'),
@@ -35,7 +47,14 @@ const wrap = (d: number): number => {
   return a;
 };
 
-export function reduce(p: Params, a: Action): Params {
+/** The state is the link's parameters; every action's result is coerced into the table's ranges. */
+export type State = Params;
+
+export function reduce(p: State, a: Action): State {
+  return coerceParams(params, step(p, a));
+}
+
+function step(p: Params, a: Action): Params {
   switch (a.type) {
     case 'set':
       return { ...p, ...a.p };
@@ -106,3 +125,119 @@ export function diffImage(
   }
   return { max, differing };
 }
+
+/** The side of each square view, in pixels. */
+export const SIZE = 220;
+export const MODES: readonly ShadingMode[] = ['flat', 'gouraud', 'phong'];
+const MAT: MeshMaterial = {
+  ka: { r: 0.9, g: 0.45, b: 0.1 },
+  kd: { r: 0.9, g: 0.45, b: 0.1 },
+  ks: { r: 0.8, g: 0.8, b: 0.8 },
+  shininess: 40,
+  ia: 0.12,
+  il: 1,
+};
+
+/** One shading view: its pixels, its accessible label, the brightest luma and the normals as an SVG path. */
+export interface ModeView {
+  mode: ShadingMode;
+  fb: Framebuffer;
+  label: string;
+  peak: number;
+  normals: string;
+}
+
+export interface View {
+  views: ModeView[];
+  /** The difference image, when one is asked for. */
+  diff: { fb: Framebuffer; caption: string; label: string; stats: string } | null;
+  say: string;
+}
+
+// The framebuffers and the mesh are reused from one derive to the next (a drag derives every pointer move);
+// the view presents them before the next derive.
+const frames = new Map<ShadingMode | 'diff', Framebuffer>();
+let cached: { key: string; mesh: ShadedMesh; segs: Float32Array } | null = null;
+
+function frame(k: ShadingMode | 'diff'): Framebuffer {
+  let fb = frames.get(k);
+  if (fb === undefined) {
+    fb = new Framebuffer(SIZE, SIZE);
+    frames.set(k, fb);
+  }
+  return fb;
+}
+
+function meshFor(p: Params): { mesh: ShadedMesh; segs: Float32Array } {
+  const key = `${p.mesh}:${p.tess}`;
+  if (cached?.key !== key) {
+    const mesh = shadedMesh(buildMesh(p.mesh, p.tess));
+    const n = Math.max(mesh.smooth.positions.length / 3, mesh.smooth.indices.length / 3);
+    cached = { key, mesh, segs: new Float32Array(n * 4) };
+  }
+  return cached;
+}
+
+/** The normals as one SVG path (M x0 y0 L x1 y1 per segment); 'M0 0' for none. */
+function normalsPath(segs: Float32Array, n: number): string {
+  let d = '';
+  for (let k = 0; k < n; k++) {
+    const c = (i: number): string => (segs[k * 4 + i] ?? 0).toFixed(1);
+    d += `M${c(0)} ${c(1)}L${c(2)} ${c(3)}`;
+  }
+  return d === '' ? 'M0 0' : d;
+}
+
+/** Renders the three views (and the difference image) of a state; RangeError from the renderer for bad input. */
+export function derive(p: State): View {
+  const { mesh, segs } = meshFor(p);
+  const cam = { yaw: degToRad(p.yaw), pitch: degToRad(p.pitch), extent: p.mesh === 'torus' ? 1.15 : 1.2 };
+  const light = lightDir(p);
+  const mat = { ...MAT, shininess: p.ns };
+  const meshName = msg.t(`m_${p.mesh}`);
+  let faces = 0;
+  const views = MODES.map((mode): ModeView => {
+    const fb = frame(mode);
+    const stats = renderShaded(fb, mesh, cam, light, mat, mode, 0);
+    faces = stats.faces;
+    const peak = Math.round(brightestPixel(fb).luma);
+    const n = p.normals ? normalSegments(mesh, cam, mode === 'flat' ? 'face' : 'vertex', 0.18, fb, segs) : 0;
+    return {
+      mode,
+      fb,
+      peak,
+      label: msg.t('viewLabel', { mode: msg.t(mode), mesh: meshName, faces: stats.faces, peak }),
+      normals: normalsPath(segs, n),
+    };
+  });
+  let diff: View['diff'] = null;
+  if (p.diff !== 'none') {
+    const [aName, bName] = p.diff.split('-') as [ShadingMode, ShadingMode];
+    const fb = frame('diff');
+    const r = diffImage(frame(aName).bytes, frame(bName).bytes, fb.bytes);
+    const what = msg.t(`d_${p.diff}`);
+    const stats = msg.t('diffStats', { max: r.max, n: r.differing });
+    diff = { fb, caption: msg.t('diffTitle', { what }), label: msg.t('diffLabel', { what, stats }), stats };
+  }
+  const say = msg.t('say', {
+    mesh: meshName,
+    faces,
+    f: views[0]?.peak ?? 0,
+    g: views[1]?.peak ?? 0,
+    p: views[2]?.peak ?? 0,
+    diff: diff === null ? '' : msg.t('sayDiff', { what: msg.t(`d_${p.diff}`), stats: diff.stats }),
+  });
+  return { views, diff, say };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+  presenter: {
+    step: (_s, d) => ({ type: 'orbit', dyaw: 15 * d, dpitch: 0 }),
+    reset: () => ({ type: 'reset' }),
+  },
+};
