@@ -1,5 +1,7 @@
-// The antialiasing model: supersampling converges to the exact coverage, and one ray per pixel is all-or-nothing.
+// The antialiasing model: supersampling converges to the exact coverage, one ray per pixel is all-or-nothing, and the
+// reducer and derive behind the view.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import {
   coverage,
   IMG_H,
@@ -8,7 +10,13 @@ import {
   patternsFor,
   referenceCoverage,
   rmsError,
+  derive,
+  model,
+  params,
+  reduce,
+  PIXEL_GRID,
 } from '../../src/widgets/rt-sampling/model';
+import { defaults } from '../../src/services/params';
 
 describe('rt-sampling model', () => {
   it('one ray per pixel gives only 0 or 1 (the staircase)', () => {
@@ -37,5 +45,31 @@ describe('rt-sampling model', () => {
     expect(patternsFor('regular', 4, 1)).toHaveLength(1);
     expect(patternsFor('random', 4, 3)).toEqual(patternsFor('random', 4, 3));
     expect(patternsFor('random', 4, 3)).toHaveLength(16);
+  });
+
+  it('picking clamps into the image, set coerces, an unchanged pick keeps the state', () => {
+    const base = defaults(params);
+    expect(reduce(base, { type: 'pick', x: 99.5, y: -3 })).toMatchObject({ px: IMG_W - 1, py: 0 });
+    const same = reduce(base, { type: 'pick', x: base.px + 0.7, y: base.py + 0.2 });
+    expect(same).toBe(base);
+    expect(reduce(base, { type: 'set', p: { seed: 1e9 } }).seed).toBe(9999);
+    expect(model.toParams(model.init(base))).toEqual(base);
+  });
+
+  it('derive: the picked pixel’s samples agree with its coverage, and the table has every kind', () => {
+    const base = defaults(params);
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: IMG_W - 1 }), fc.integer({ min: 0, max: IMG_H - 1 }), (x, y) => {
+        const v = derive(reduce(base, { type: 'pick', x, y }));
+        expect(v.samples.length).toBe(16);
+        expect(v.hits / v.samples.length).toBeCloseTo(v.covPicked, 12);
+        expect(v.pixelMask.length).toBe(PIXEL_GRID * PIXEL_GRID);
+      }),
+      { seed: 7, numRuns: 20 },
+    );
+    const v = derive(base);
+    expect(v.rows.map((r) => r.kind)).toEqual(['regular', 'random', 'jittered', 'rotated', 'poisson']);
+    expect(v.errMany).toBeLessThan(v.errOne);
+    expect(v.strata).toBe(4);
   });
 });

@@ -1,6 +1,8 @@
-// The "Antialiasing by supersampling" model: parameters, the test figure (a slanted edge and a disc), and coverage per pixel from a sampling pattern.
+// The "Antialiasing by supersampling" model: parameters, the test figure (a slanted edge and a disc), coverage per pixel
+// from a sampling pattern, the reducer and derive (every number and mask the view draws).
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { degToRad, type Sample2, samplePattern, type SamplePatternKind } from '../../core';
+import { coerceParams, type WidgetModel } from '../kit/runtime';
 
 export const KINDS = [
   'regular',
@@ -77,3 +79,96 @@ export function rmsError(a: Float64Array, b: Float64Array): number {
   for (let k = 0; k < a.length; k++) s += ((a[k] ?? 0) - (b[k] ?? 0)) ** 2;
   return Math.sqrt(s / a.length);
 }
+
+/** The state is the link's parameters. */
+export type State = Params;
+
+/** A control changed, or a pixel of the zoomed image was picked (image coordinates, clamped into it). */
+export type Action = { type: 'set'; p: Partial<Params> } | { type: 'pick'; x: number; y: number };
+
+export function reduce(s: State, a: Action): State {
+  switch (a.type) {
+    case 'set':
+      return coerceParams(params, { ...s, ...a.p });
+    case 'pick': {
+      const px = Math.max(0, Math.min(IMG_W - 1, Math.floor(a.x)));
+      const py = Math.max(0, Math.min(IMG_H - 1, Math.floor(a.y)));
+      return px === s.px && py === s.py ? s : { ...s, px, py };
+    }
+  }
+}
+
+/** The enlarged pixel: the figure's dark part on a fine grid (row by row), and each sample with its verdict. */
+export const PIXEL_GRID = 70;
+
+export interface View {
+  n: number;
+  /** Coverage of every pixel with one ray (its centre) and with the chosen pattern. */
+  covOne: Float64Array;
+  covMany: Float64Array;
+  rows: Array<{ kind: Kind; e: number }>;
+  selected: number;
+  errOne: number;
+  errMany: number;
+  /** PIXEL_GRID² cells of the picked pixel, 1 where dark. */
+  pixelMask: Uint8Array;
+  samples: Array<{ x: number; y: number; hit: boolean }>;
+  /** Strata lines drawn for the grid-based patterns: the pattern's side, 0 for none. */
+  strata: number;
+  hits: number;
+  covPicked: number;
+  refPicked: number;
+}
+
+type Kind = (typeof KINDS)[number];
+
+// The reference changes only with the angle (1024 samples per pixel): kept from one derive to the next.
+let ref: { angle: number; cov: Float64Array } | null = null;
+
+export function derive(s: State): View {
+  const n = Number(s.spp);
+  if (ref?.angle !== s.angle) ref = { angle: s.angle, cov: referenceCoverage(s.angle) };
+  const patterns = patternsFor(s.kind, n, s.seed);
+  const covOne = coverage([[[0.5, 0.5]]], s.angle);
+  const covMany = coverage(patterns, s.angle);
+  const rows = KINDS.map((kind) => ({
+    kind,
+    e: rmsError(coverage(patternsFor(kind, n, s.seed), s.angle), ref?.cov ?? covMany),
+  }));
+  const pixelMask = new Uint8Array(PIXEL_GRID * PIXEL_GRID);
+  for (let j = 0; j < PIXEL_GRID; j++)
+    for (let i = 0; i < PIXEL_GRID; i++)
+      pixelMask[j * PIXEL_GRID + i] = inside(
+        s.px + (i + 0.5) / PIXEL_GRID,
+        s.py + (j + 0.5) / PIXEL_GRID,
+        s.angle,
+      )
+        ? 1
+        : 0;
+  const pat = patterns[(s.px * 7 + s.py * 13) % patterns.length] ?? [];
+  const samples = pat.map(([x, y]) => ({ x, y, hit: inside(s.px + x, s.py + y, s.angle) }));
+  const idx = s.py * IMG_W + s.px;
+  return {
+    n,
+    covOne,
+    covMany,
+    rows,
+    selected: KINDS.indexOf(s.kind),
+    errOne: rmsError(covOne, ref.cov),
+    errMany: rmsError(covMany, ref.cov),
+    pixelMask,
+    samples,
+    strata: s.kind === 'regular' || s.kind === 'jittered' ? Math.round(Math.sqrt(pat.length)) : 0,
+    hits: samples.filter((x) => x.hit).length,
+    covPicked: covMany[idx] ?? 0,
+    refPicked: ref.cov[idx] ?? 0,
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+};

@@ -4,25 +4,12 @@ import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
 import { cssColour } from '../kit/plane2d';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import {
-  coverage,
-  IMG_H,
-  IMG_W,
-  inside,
-  KINDS,
-  params,
-  patternsFor,
-  referenceCoverage,
-  rmsError,
-  type Params,
-} from './model';
-import type { Sample2 } from '../../core';
+import { IMG_H, IMG_W, KINDS, model, params, PIXEL_GRID, type Action, type State, type View } from './model';
+import './rt-sampling.css';
 
 type Key = Parameters<typeof msg.t>[0];
 type Kind = (typeof KINDS)[number];
@@ -33,19 +20,76 @@ function grey(c: number): number {
   return packRGBA(v, v, v, 255);
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('note'));
+/** An image of coverages, enlarged without smoothing to the canvas's width, the picked pixel outlined. */
+function drawZoom(
+  canvas: HTMLCanvasElement,
+  small: HTMLCanvasElement,
+  fb: Framebuffer,
+  cov: Float64Array,
+  s: State,
+): void {
+  for (let k = 0; k < cov.length; k++) fb.set(k % IMG_W, Math.floor(k / IMG_W), grey(cov[k] ?? 0));
+  const w = Math.max(120, Math.round(canvas.clientWidth || 360));
+  const hh = Math.round((w * IMG_H) / IMG_W);
+  const dpr = window.devicePixelRatio || 1;
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(hh * dpr);
+  const sctx = small.getContext('2d');
+  const g = canvas.getContext('2d');
+  if (sctx === null || g === null) return;
+  present(sctx, fb);
+  g.imageSmoothingEnabled = false;
+  g.drawImage(small, 0, 0, canvas.width, canvas.height);
+  const cell = canvas.width / IMG_W;
+  g.strokeStyle = cssColour('--accent', '#0b57d0');
+  g.lineWidth = 2 * dpr;
+  g.strokeRect(s.px * cell + dpr, s.py * cell + dpr, cell - 2 * dpr, cell - 2 * dpr);
+}
+
+/** The picked pixel enlarged: its dark part, the strata of grid patterns, and each sample (filled = hit). */
+function drawPixel(canvas: HTMLCanvasElement, v: View): void {
+  const g = canvas.getContext('2d');
+  if (g === null) return;
+  const S = canvas.width;
+  const N = PIXEL_GRID;
+  g.fillStyle = '#ffffff';
+  g.fillRect(0, 0, S, S);
+  g.fillStyle = '#9ca3af';
+  for (let j = 0; j < N; j++)
+    for (let i = 0; i < N; i++)
+      if (v.pixelMask[j * N + i] === 1) g.fillRect((i * S) / N, (j * S) / N, S / N + 0.5, S / N + 0.5);
+  if (v.strata > 0) {
+    g.strokeStyle = '#6b7280';
+    g.lineWidth = 1;
+    g.beginPath();
+    for (let k = 1; k < v.strata; k++) {
+      g.moveTo((k * S) / v.strata, 0);
+      g.lineTo((k * S) / v.strata, S);
+      g.moveTo(0, (k * S) / v.strata);
+      g.lineTo(S, (k * S) / v.strata);
+    }
+    g.stroke();
+  }
+  g.strokeStyle = '#111111';
+  g.lineWidth = 2;
+  g.strokeRect(1, 1, S - 2, S - 2);
+  for (const p of v.samples) {
+    g.beginPath();
+    g.arc(p.x * S, p.y * S, 5, 0, 2 * Math.PI);
+    g.fillStyle = p.hit ? '#0b57d0' : '#ffffff';
+    g.fill();
+    g.strokeStyle = p.hit ? '#ffffff' : '#0b57d0';
+    g.lineWidth = 2;
+    g.stroke();
+  }
+}
+
+function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
   const controls = new ParamControls(
     params,
     (k) => msg.t(k as Key),
-    p,
-    (k, v) => {
-      p = { ...p, [k]: v };
-      ctx.setParams(p);
-      render();
-    },
+    io.state(),
+    (k, v) => io.dispatch({ type: 'set', p: { [k]: v } }),
     (k, c) => (k === 'kind' ? msg.t(`k_${c as Kind}`) : c),
   );
   const pixelCanvas = h('canvas', {
@@ -58,7 +102,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const pixelCap = h('figcaption', {});
   const oneCanvas = h('canvas', { class: 'rt-zoom', role: 'img', 'aria-label': msg.t('oneLabel') });
   const manyCanvas = h('canvas', { class: 'rt-zoom', role: 'img', 'aria-label': '' });
-  const oneCap = h('figcaption', {}, msg.t('one'));
   const manyCap = h('figcaption', {});
   const oneErr = h('p', { class: 'rt-err' });
   const manyErr = h('p', { class: 'rt-err' });
@@ -67,17 +110,11 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       { header: () => msg.t('colKind'), cell: (r) => msg.t(`k_${r.kind}`) },
       { header: () => msg.t('colError'), cell: (r) => fmt(r.e, 4), numeric: true },
     ],
-    msg.t('errorsTitle', { n: p.spp }),
+    msg.t('errorsTitle', { n: io.state().spp }),
   );
   const fbOne = new Framebuffer(IMG_W, IMG_H);
   const fbMany = new Framebuffer(IMG_W, IMG_H);
   const small = h('canvas', { width: IMG_W, height: IMG_H });
-  const covOne = new Float64Array(IMG_W * IMG_H);
-  const covMany = new Float64Array(IMG_W * IMG_H);
-  let ref = referenceCoverage(p.angle);
-  let refAngle = p.angle;
-  let patterns: Sample2[][] = [];
-
   host.append(
     h(
       'div',
@@ -88,7 +125,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'rt-side-by-side' },
-          h('figure', {}, oneCanvas, oneCap, oneErr),
+          h('figure', {}, oneCanvas, h('figcaption', {}, msg.t('one')), oneErr),
           h('figure', {}, manyCanvas, manyCap, manyErr),
         ),
         h('p', { class: 'hint' }, msg.t('pickHelp')),
@@ -96,146 +133,51 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       ),
       h('div', { class: 'widget-side' }, controls.el, table.el, h('p', { class: 'note' }, msg.t('note'))),
     ),
-    message.el,
-    live.el,
   );
-
   for (const c of [oneCanvas, manyCanvas]) {
     c.addEventListener('click', (e) => {
       const r = c.getBoundingClientRect();
-      const x = Math.floor(((e.clientX - r.left) / r.width) * IMG_W);
-      const y = Math.floor(((e.clientY - r.top) / r.height) * IMG_H);
-      p = { ...p, px: Math.max(0, Math.min(IMG_W - 1, x)), py: Math.max(0, Math.min(IMG_H - 1, y)) };
-      controls.set(p);
-      ctx.setParams(p);
-      render();
+      io.dispatch({
+        type: 'pick',
+        x: ((e.clientX - r.left) / r.width) * IMG_W,
+        y: ((e.clientY - r.top) / r.height) * IMG_H,
+      });
     });
   }
 
-  function drawZoom(canvas: HTMLCanvasElement, fb: Framebuffer): void {
-    const w = Math.max(120, Math.round(canvas.clientWidth || 360));
-    const hh = Math.round((w * IMG_H) / IMG_W);
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(w * dpr);
-    canvas.height = Math.round(hh * dpr);
-    const sctx = small.getContext('2d');
-    const g = canvas.getContext('2d');
-    if (sctx === null || g === null) return;
-    present(sctx, fb);
-    g.imageSmoothingEnabled = false;
-    g.drawImage(small, 0, 0, canvas.width, canvas.height);
-    const cell = canvas.width / IMG_W;
-    g.strokeStyle = cssColour('--accent', '#0b57d0');
-    g.lineWidth = 2 * dpr;
-    g.strokeRect(p.px * cell + dpr, p.py * cell + dpr, cell - 2 * dpr, cell - 2 * dpr);
-  }
-
-  function drawPixel(pat: readonly Sample2[]): { k: number } {
-    const g = pixelCanvas.getContext('2d');
-    let k = 0;
-    if (g === null) return { k };
-    const S = pixelCanvas.width;
-    g.fillStyle = '#ffffff';
-    g.fillRect(0, 0, S, S);
-    // The dark part of the figure inside this pixel, rasterised finely.
-    const N = 70;
-    g.fillStyle = '#9ca3af';
-    for (let j = 0; j < N; j++) {
-      for (let i = 0; i < N; i++) {
-        if (inside(p.px + (i + 0.5) / N, p.py + (j + 0.5) / N, p.angle))
-          g.fillRect((i * S) / N, (j * S) / N, S / N + 0.5, S / N + 0.5);
-      }
-    }
-    // Strata of the grid-based patterns.
-    const side = Math.round(Math.sqrt(pat.length));
-    if (p.kind === 'regular' || p.kind === 'jittered') {
-      g.strokeStyle = '#6b7280';
-      g.lineWidth = 1;
-      g.beginPath();
-      for (let s = 1; s < side; s++) {
-        g.moveTo((s * S) / side, 0);
-        g.lineTo((s * S) / side, S);
-        g.moveTo(0, (s * S) / side);
-        g.lineTo(S, (s * S) / side);
-      }
-      g.stroke();
-    }
-    g.strokeStyle = '#111111';
-    g.lineWidth = 2;
-    g.strokeRect(1, 1, S - 2, S - 2);
-    for (const [sx, sy] of pat) {
-      const hit = inside(p.px + sx, p.py + sy, p.angle);
-      if (hit) k++;
-      g.beginPath();
-      g.arc(sx * S, sy * S, 5, 0, 2 * Math.PI);
-      g.fillStyle = hit ? '#0b57d0' : '#ffffff';
-      g.fill();
-      g.strokeStyle = hit ? '#ffffff' : '#0b57d0';
-      g.lineWidth = 2;
-      g.stroke();
-    }
-    return { k };
-  }
-
-  function render(): void {
-    const ok = message.guard(() => {
-      const n = Number(p.spp);
-      patterns = patternsFor(p.kind, n, p.seed);
-      if (refAngle !== p.angle) {
-        ref = referenceCoverage(p.angle);
-        refAngle = p.angle;
-      }
-      coverage([[[0.5, 0.5]]], p.angle, covOne);
-      coverage(patterns, p.angle, covMany);
-      const rows = KINDS.map((kind) => ({
-        kind,
-        e: rmsError(coverage(patternsFor(kind, n, p.seed), p.angle), ref),
-      }));
-      table.setCaption(msg.t('errorsTitle', { n }));
-      table.render(rows, KINDS.indexOf(p.kind));
-      return n;
-    });
-    if (ok === undefined) return;
-    const n = ok;
-    for (let k = 0; k < covOne.length; k++) {
-      const x = k % IMG_W;
-      const y = (k - x) / IMG_W;
-      fbOne.set(x, y, grey(covOne[k] ?? 0));
-      fbMany.set(x, y, grey(covMany[k] ?? 0));
-    }
-    drawZoom(oneCanvas, fbOne);
-    drawZoom(manyCanvas, fbMany);
-    const kindName = msg.t(`k_${p.kind}`);
-    manyCap.textContent = msg.t('many', { kind: kindName, n });
-    manyCanvas.setAttribute('aria-label', msg.t('manyLabel', { kind: kindName, n }));
-    const e1 = rmsError(covOne, ref);
-    const en = rmsError(covMany, ref);
-    oneErr.textContent = msg.t('error', { e: fmt(e1, 4) });
-    manyErr.textContent = msg.t('error', { e: fmt(en, 4) });
-    const idx = p.py * IMG_W + p.px;
-    const pat = patterns[(p.px * 7 + p.py * 13) % patterns.length] ?? [];
-    const { k } = drawPixel(pat);
+  let last: { v: View; s: State } | null = null;
+  function render(v: View, s: State): void {
+    last = { v, s };
+    controls.set(s);
+    table.setCaption(msg.t('errorsTitle', { n: v.n }));
+    table.render(v.rows, v.selected);
+    drawZoom(oneCanvas, small, fbOne, v.covOne, s);
+    drawZoom(manyCanvas, small, fbMany, v.covMany, s);
+    const kindName = msg.t(`k_${s.kind}`);
+    manyCap.textContent = msg.t('many', { kind: kindName, n: v.n });
+    manyCanvas.setAttribute('aria-label', msg.t('manyLabel', { kind: kindName, n: v.n }));
+    oneErr.textContent = msg.t('error', { e: fmt(v.errOne, 4) });
+    manyErr.textContent = msg.t('error', { e: fmt(v.errMany, 4) });
+    drawPixel(pixelCanvas, v);
     pixelCap.textContent = msg.t('pixelCap', {
-      n: pat.length,
-      k,
-      c: fmt(covMany[idx] ?? 0, 3),
-      e: fmt(ref[idx] ?? 0, 3),
+      n: v.samples.length,
+      k: v.hits,
+      c: fmt(v.covPicked, 3),
+      e: fmt(v.refPicked, 3),
     });
-    live.say(msg.t('say', { kind: kindName, n, e: fmt(en, 4), e1: fmt(e1, 4) }));
   }
-
-  const onResize = (): void => render();
+  // The zoomed images follow the canvas's width.
+  const onResize = (): void => {
+    if (last !== null) render(last.v, last.s);
+  };
   window.addEventListener('resize', onResize);
-  window.addEventListener('cgc-theme', onResize);
-  live.sayNow(msg.t('note'));
-  render();
   return {
-    destroy: () => {
-      window.removeEventListener('resize', onResize);
-      window.removeEventListener('cgc-theme', onResize);
-      live.destroy();
-    },
+    render,
+    announce: (v, s) =>
+      msg.t('say', { kind: msg.t(`k_${s.kind}`), n: v.n, e: fmt(v.errMany, 4), e1: fmt(v.errOne, 4) }),
+    fail: (s) => controls.set(s),
+    destroy: () => window.removeEventListener('resize', onResize),
   };
 }
 
-export const rtSampling = defineWidget({ params, mount });
+export const rtSampling = defineModelWidget({ model, liveLabel: () => msg.t('note'), view });
