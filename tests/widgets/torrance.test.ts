@@ -2,7 +2,16 @@
 import { describe, expect, it } from 'vitest';
 import { defaults } from '../../src/services/params';
 import { cookTorrance, f0FromIor } from '../../src/core';
-import { curves, factorsAt, newCurves, params, reduce } from '../../src/widgets/torrance/model';
+import {
+  curves,
+  derive,
+  factorsAt,
+  model,
+  newCurves,
+  params,
+  reduce,
+} from '../../src/widgets/torrance/model';
+import { unpackRGBA } from '../../src/render/framebuffer';
 
 const base = defaults(params);
 
@@ -56,5 +65,28 @@ describe('torrance model', () => {
   it('the light angle steps stay in 0…85', () => {
     expect(reduce({ ...base, light: 83 }, { type: 'light', delta: 5 }).light).toBe(85);
     expect(reduce({ ...base, light: 2 }, { type: 'light', delta: -5 }).light).toBe(0);
+  });
+
+  it('set coerces and takes kd as RGB, reset gives the defaults, the presenter keys move the light by 5°', () => {
+    const base = defaults(params);
+    const p = reduce(base, { type: 'set', p: { m: 7, kd: { r: 1, g: 0, b: 0 } } });
+    expect(p.m).toBe(1);
+    expect(p.kd).toEqual({ r: 1, g: 0, b: 0 });
+    expect(reduce(p, { type: 'reset' })).toEqual(base);
+    const step = model.presenter?.step(base, -1);
+    expect(step).toEqual({ type: 'light', delta: -5 });
+    expect(model.toParams(model.init(base))).toEqual(base);
+  });
+
+  it('derive: the values shown are the factors at the probe; a red kd makes the diffuse part red', () => {
+    const base = defaults(params);
+    const f = factorsAt(base);
+    const v = derive({ ...base, kd: { r: 1, g: 0, b: 0 } });
+    expect(v.plots.D.marker).toBeCloseTo(f.alphaDeg, 12);
+    expect(v.plots.G.marker).toBe(base.probe);
+    expect(v.values).toContain('\\alpha');
+    // The sphere's centre faces the viewer: lit mostly diffusely there, so red dominates.
+    const [r, g] = unpackRGBA(v.ct.color[(v.ct.height >> 1) * v.ct.width + (v.ct.width >> 1)] ?? 0);
+    expect(r).toBeGreaterThan(g);
   });
 });

@@ -1,4 +1,5 @@
-// The Torrance-Sparrow model widget: roughness, index of refraction, light and probe angles, and the factor curves.
+// The Torrance-Sparrow model widget: roughness, index of refraction, light and probe angles, the factor curves, and derive
+// (both spheres rendered, the factors at the probe, the formulas and the labels).
 import { bool, defaults, int, num, type ParamValues } from '../../services/params';
 import {
   beckmannD,
@@ -9,8 +10,18 @@ import {
   radToDeg,
   schlickFresnel,
 } from '../../core';
-import { matchedPhongKs, matchedShininess } from '../../render/spheres';
-import { colour } from '../kit/colourfield';
+import { fmt } from '../../services/i18n';
+import { texNum } from '../../services/tex';
+import { Framebuffer } from '../../render/framebuffer';
+import {
+  matchedPhongKs,
+  matchedShininess,
+  renderMicrofacetSphere,
+  sphereToPixel,
+} from '../../render/spheres';
+import { rgbParam } from '../kit/colourfield';
+import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const params = {
   m: num(0.2, 0.05, 1, 'roughness', 0.01),
@@ -18,7 +29,7 @@ export const params = {
   light: int(40, 0, 85, 'lightAngle'),
   probe: int(60, 0, 89, 'probeAngle'),
   il: num(2, 0, 5, 'il', 0.1),
-  kd: colour('1e3a8a', 'kd'),
+  kd: rgbParam('1e3a8a', 'kd'),
   specOnly: bool(false, 'specOnly'),
 } as const;
 
@@ -27,10 +38,13 @@ export type Params = ParamValues<typeof params>;
 export type Action =
   { type: 'set'; p: Partial<Params> } | { type: 'light'; delta: number } | { type: 'reset' };
 
-export function reduce(p: Params, a: Action): Params {
+/** The state is the link's parameters. */
+export type State = Params;
+
+export function reduce(p: State, a: Action): State {
   switch (a.type) {
     case 'set':
-      return { ...p, ...a.p };
+      return coerceParams(params, { ...p, ...a.p });
     case 'light':
       return { ...p, light: Math.max(0, Math.min(85, Math.round(p.light + a.delta))) };
     case 'reset':
@@ -118,3 +132,100 @@ export function newCurves(): Curves {
     G: new Float64Array(91),
   };
 }
+
+/** The side of each sphere view in pixels, and the visible half-width in sphere radii. */
+export const SIZE = 240;
+const VIEW = { extent: 1.08 };
+
+export interface View {
+  /** Cook-Torrance and the matched Phong sphere (framebuffers reused from one derive to the next). */
+  ct: Framebuffer;
+  ph: Framebuffer;
+  ctLabel: string;
+  phLabel: string;
+  phCaption: string;
+  /** The probe point and the light's tick above the sphere, in framebuffer pixels. */
+  probe: [number, number];
+  lightX: number;
+  curves: Curves;
+  plots: {
+    D: { label: string; top: number; marker: number };
+    F: { label: string; marker: number };
+    G: { label: string; marker: number };
+  };
+  formula: string;
+  values: string;
+  f0Note: string;
+  say: string;
+}
+
+const scratch = { ct: new Framebuffer(SIZE, SIZE), ph: new Framebuffer(SIZE, SIZE), curves: newCurves() };
+
+const FORMULA =
+  '\\begin{aligned}f_s &= \\frac{D\\,F\\,G}{4\\,(n\\cdot l)(n\\cdot v)},\\quad D = \\frac{e^{-\\tan^2\\alpha/m^2}}{\\pi m^2\\cos^4\\alpha}\\\\ G &= \\min\\Big(1, \\frac{2(n\\cdot h)(n\\cdot v)}{v\\cdot h}, \\frac{2(n\\cdot h)(n\\cdot l)}{v\\cdot h}\\Big)\\end{aligned}';
+
+export function derive(p: State): View {
+  const white = { r: 1, g: 1, b: 1 };
+  const mat = { kd: p.kd, ks: white, ka: p.kd, ia: 0.08, il: p.il, roughness: p.m, ior: p.ior };
+  const light = {
+    kind: 'directional' as const,
+    x: Math.sin(degToRad(p.light)),
+    y: 0,
+    z: Math.cos(degToRad(p.light)),
+  };
+  renderMicrofacetSphere(scratch.ct, VIEW, light, mat, 'cook-torrance', p.specOnly);
+  renderMicrofacetSphere(scratch.ph, VIEW, light, mat, 'phong', p.specOnly);
+  const data = curves(p, scratch.curves);
+  const f = factorsAt(p);
+  const ns = matchedShininess(p.m);
+  const ks = matchedPhongKs(p.m, p.ior);
+  const f0 = f0FromIor(p.ior);
+  const phName = msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) });
+  const labelVars = { light: p.light, m: fmt(p.m, 2), ior: fmt(p.ior, 2) };
+  const [px, py] = sphereToPixel(scratch.ct, VIEW, Math.sin(degToRad(p.probe)), 0);
+  const [lx] = sphereToPixel(scratch.ct, VIEW, Math.sin(degToRad(p.light)) * 1.06, 0);
+  return {
+    ct: scratch.ct,
+    ph: scratch.ph,
+    ctLabel: msg.t('sphereLabel', { model: msg.t('ct'), ...labelVars }),
+    phLabel: msg.t('sphereLabel', { model: phName, ...labelVars }),
+    phCaption: phName,
+    probe: [px, py],
+    lightX: lx,
+    curves: data,
+    plots: {
+      D: {
+        label: msg.t('plotDLabel', { d0: fmt(data.D[0] ?? 0, 2) }),
+        top: data.D[0] ?? 1,
+        marker: f.alphaDeg,
+      },
+      F: { label: msg.t('plotFLabel', { f0: fmt(f0, 3) }), marker: radToDeg(Math.acos(Math.min(1, f.vh))) },
+      G: { label: msg.t('plotGLabel'), marker: p.probe },
+    },
+    formula: FORMULA,
+    values: `\\begin{aligned}\\alpha &= ${texNum(f.alphaDeg, 1)}^\\circ,\\ n\\cdot l = ${texNum(f.nl)},\\ n\\cdot v = ${texNum(f.nv)},\\ v\\cdot h = ${texNum(f.vh)}\\\\ D &= ${texNum(f.D)},\\quad F = ${texNum(f.F, 4)},\\quad G = ${texNum(f.G)}\\\\ f_s &= ${texNum(f.brdf, 4)},\\quad \\pi f_s (n\\cdot l) = ${texNum(f.ct, 4)}\\ \\text{vs. Phong}\\ ${texNum(f.phong, 4)}\\end{aligned}`,
+    f0Note: msg.t('f0Note', { f0: fmt(f0, 4) }),
+    say: msg.t('say', {
+      m: fmt(p.m, 2),
+      ior: fmt(p.ior, 2),
+      light: p.light,
+      D: fmt(f.D),
+      F: fmt(f.F),
+      G: fmt(f.G),
+      ct: fmt(f.ct),
+      ph: fmt(f.phong),
+    }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ ...values }),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+  presenter: {
+    step: (_s, d) => ({ type: 'light', delta: 5 * d }),
+    reset: () => ({ type: 'reset' }),
+  },
+};

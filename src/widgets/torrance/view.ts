@@ -1,26 +1,23 @@
 // The Torrance-Sparrow widget: D, F and G plotted over the angle, and a Cook-Torrance sphere beside a matched Phong sphere.
 import { fmt } from '../../services/i18n';
-import { degToRad, f0FromIor, radToDeg } from '../../core';
-import {
-  matchedPhongKs,
-  matchedShininess,
-  renderMicrofacetSphere,
-  sphereToPixel,
-} from '../../render/spheres';
-import { ColourField, hexToRgb } from '../kit/colourfield';
+import { parseHex, toHex } from '../../core';
+import type { Framebuffer } from '../../render/framebuffer';
+import { present } from '../../render/present';
+import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
-import { Formula, texNum } from '../kit/formula';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
+import { Formula } from '../kit/formula';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { SphereFigure } from '../kit/spherefigure';
 import { points, setAttrs, svg } from '../kit/svg';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
-import { curves, factorsAt, newCurves, params, reduce, type Action, type Params } from './model';
+import { model, params, SIZE, type Action, type State, type View } from './model';
+import './torrance.css';
 
-const SIZE = 240;
-const VIEW = { extent: 1.08 };
+function show(f: SphereFigure, fb: Framebuffer): void {
+  const ctx = f.canvas.getContext('2d');
+  if (ctx !== null) present(ctx, fb);
+}
 
 /** A small line chart over 0°…90°: up to two curves and a marker line; y from 0 to a settable top. */
 class AnglePlot {
@@ -86,12 +83,7 @@ class AnglePlot {
   }
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('factors'));
-  const data = newCurves();
-
+function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
   const ct = new SphereFigure(SIZE, msg.t('ct'), msg.t('ct'), 'ts-ct');
   const ph = new SphereFigure(SIZE, msg.t('ct'), '', 'ts-phong');
   const probeMarks = [ct, ph].map((f) => {
@@ -106,17 +98,19 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const formula = new Formula('', true, msg.t('factors'));
   const values = new Formula('', true, msg.t('factors'));
   const f0Note = h('p', { class: 'note' });
-
-  const kdField = new ColourField(msg.t('kd'), p.kd, (hex) => dispatch({ type: 'set', p: { kd: hex } }));
+  const hex = (s: State): string => toHex(s.kd).slice(1);
+  const kdField = new ColourField(msg.t('kd'), hex(io.state()), (v) =>
+    io.dispatch({ type: 'set', p: { kd: parseHex(v) } }),
+  );
   const controls = new ParamControls(
     params,
     (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    p,
+    io.state(),
     (key, value) =>
-      dispatch({ type: 'set', p: { [key]: typeof value === 'boolean' ? value : Number(value) } }),
+      io.dispatch({ type: 'set', p: { [key]: typeof value === 'boolean' ? value : Number(value) } }),
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetAll'));
-  resetBtn.addEventListener('click', () => dispatch({ type: 'reset' }));
+  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
 
   host.append(
     h(
@@ -146,102 +140,42 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h('p', { class: 'note' }, msg.t('presenter')),
       ),
     ),
-    message.el,
-    live.el,
   );
 
-  function dispatch(a: Action): void {
-    const next = reduce(p, a);
-    for (const key of Object.keys(params) as (keyof Params)[]) {
-      (next as Record<string, unknown>)[key] = params[key].coerce(next[key] as never);
-    }
-    p = next;
-    ctx.setParams(p);
-    controls.set(p);
-    kdField.set(p.kd);
-    draw();
-  }
-
-  function draw(): void {
-    const ok = message.guard(() => {
-      const kd = hexToRgb(p.kd);
-      if (kd === undefined) throw new RangeError('kd is not a colour rrggbb');
-      const white = { r: 1, g: 1, b: 1 };
-      const mat = { kd, ks: white, ka: kd, ia: 0.08, il: p.il, roughness: p.m, ior: p.ior };
-      const light = {
-        kind: 'directional' as const,
-        x: Math.sin(degToRad(p.light)),
-        y: 0,
-        z: Math.cos(degToRad(p.light)),
-      };
-      renderMicrofacetSphere(ct.fb, VIEW, light, mat, 'cook-torrance', p.specOnly);
-      renderMicrofacetSphere(ph.fb, VIEW, light, mat, 'phong', p.specOnly);
-      ct.present();
-      ph.present();
-      curves(p, data);
-      return factorsAt(p);
-    });
-    if (ok === undefined) {
+  return {
+    render(v, s) {
+      controls.set(s);
+      kdField.set(hex(s));
+      show(ct, v.ct);
+      show(ph, v.ph);
+      ph.setCaption(v.phCaption);
+      ct.setLabel(v.ctLabel);
+      ph.setLabel(v.phLabel);
+      const [px, py] = v.probe;
+      const lx = v.lightX;
+      for (const m of probeMarks) {
+        setAttrs(m.c, { cx: px + 0.5, cy: py + 0.5 });
+        // The light's direction, drawn as a tick above the sphere at its projected x.
+        setAttrs(m.light, {
+          d: `M${lx + 0.5} 4L${lx + 0.5} 18M${lx - 5.5} 12L${lx + 0.5} 18L${lx + 6.5} 12`,
+        });
+      }
+      plotD.set(v.plots.D.label, v.plots.D.top, [v.curves.D], v.plots.D.marker);
+      plotF.set(v.plots.F.label, 1, [v.curves.Fexact, v.curves.Fschlick], v.plots.F.marker);
+      plotG.set(v.plots.G.label, 1, [v.curves.G], v.plots.G.marker);
+      formula.set(v.formula);
+      values.set(v.values);
+      f0Note.textContent = v.f0Note;
+    },
+    announce: (v) => v.say,
+    fail(s) {
+      controls.set(s);
       for (const f of [ct, ph]) {
         f.fb.clear(0);
         f.present();
       }
-      return;
-    }
-    const f = ok;
-    const ns = matchedShininess(p.m);
-    const ks = matchedPhongKs(p.m, p.ior);
-    const f0 = f0FromIor(p.ior);
-    ph.setCaption(msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }));
-    const labelVars = { light: p.light, m: fmt(p.m, 2), ior: fmt(p.ior, 2) };
-    ct.setLabel(msg.t('sphereLabel', { model: msg.t('ct'), ...labelVars }));
-    ph.setLabel(
-      msg.t('sphereLabel', { model: msg.t('phong', { ns: fmt(ns, 1), ks: fmt(ks, 3) }), ...labelVars }),
-    );
-    const [px, py] = sphereToPixel(ct.fb, VIEW, Math.sin(degToRad(p.probe)), 0);
-    const [lx] = sphereToPixel(ct.fb, VIEW, Math.sin(degToRad(p.light)) * 1.06, 0);
-    for (const m of probeMarks) {
-      setAttrs(m.c, { cx: px + 0.5, cy: py + 0.5 });
-      // The light's direction, drawn as a tick above the sphere at its projected x.
-      setAttrs(m.light, { d: `M${lx + 0.5} 4L${lx + 0.5} 18M${lx - 5.5} 12L${lx + 0.5} 18L${lx + 6.5} 12` });
-    }
-
-    plotD.set(msg.t('plotDLabel', { d0: fmt(data.D[0] ?? 0, 2) }), data.D[0] ?? 1, [data.D], f.alphaDeg);
-    plotF.set(
-      msg.t('plotFLabel', { f0: fmt(f0, 3) }),
-      1,
-      [data.Fexact, data.Fschlick],
-      radToDeg(Math.acos(Math.min(1, f.vh))),
-    );
-    plotG.set(msg.t('plotGLabel'), 1, [data.G], p.probe);
-
-    formula.set(
-      `\\begin{aligned}f_s &= \\frac{D\\,F\\,G}{4\\,(n\\cdot l)(n\\cdot v)},\\quad D = \\frac{e^{-\\tan^2\\alpha/m^2}}{\\pi m^2\\cos^4\\alpha}\\\\ G &= \\min\\Big(1, \\frac{2(n\\cdot h)(n\\cdot v)}{v\\cdot h}, \\frac{2(n\\cdot h)(n\\cdot l)}{v\\cdot h}\\Big)\\end{aligned}`,
-    );
-    values.set(
-      `\\begin{aligned}\\alpha &= ${texNum(f.alphaDeg, 1)}^\\circ,\\ n\\cdot l = ${texNum(f.nl)},\\ n\\cdot v = ${texNum(f.nv)},\\ v\\cdot h = ${texNum(f.vh)}\\\\ D &= ${texNum(f.D)},\\quad F = ${texNum(f.F, 4)},\\quad G = ${texNum(f.G)}\\\\ f_s &= ${texNum(f.brdf, 4)},\\quad \\pi f_s (n\\cdot l) = ${texNum(f.ct, 4)}\\ \\text{vs. Phong}\\ ${texNum(f.phong, 4)}\\end{aligned}`,
-    );
-    f0Note.textContent = msg.t('f0Note', { f0: fmt(f0, 4) });
-    live.say(
-      msg.t('say', {
-        m: fmt(p.m, 2),
-        ior: fmt(p.ior, 2),
-        light: p.light,
-        D: fmt(f.D),
-        F: fmt(f.F),
-        G: fmt(f.G),
-        ct: fmt(f.ct),
-        ph: fmt(f.phong),
-      }),
-    );
-  }
-
-  draw();
-  return {
-    step: (d) => dispatch({ type: 'light', delta: 5 * d }),
-    reset: () => dispatch({ type: 'reset' }),
-    destroy: () => live.destroy(),
+    },
   };
 }
 
-export const torrance = defineWidget({ params, mount });
+export const torrance = defineModelWidget({ model, liveLabel: () => msg.t('factors'), view });
