@@ -4,11 +4,12 @@ import fc from 'fast-check';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 import { params, reduce, terms, wrapDeg, type Params } from '../../src/widgets/phong-point/model';
 
+const WHITE = { r: 1, g: 1, b: 1 };
 const base: Params = {
   ...defaults(params),
-  ka: 'ffffff',
-  kd: 'ffffff',
-  ks: 'ffffff',
+  ka: WHITE,
+  kd: WHITE,
+  ks: WHITE,
   ia: 0.5,
   il: 1,
   ns: 10,
@@ -75,10 +76,11 @@ describe('phong-point model', () => {
   });
 
   it('colours travel through the link; a bad colour falls back to the default', () => {
-    const q = encodeParams(params, { ...base, kd: 'ff8800' });
-    expect(decodeParams(params, q).values.kd).toBe('ff8800');
+    const q = encodeParams(params, { ...base, kd: { r: 1, g: 0x88 / 255, b: 0 } });
+    expect(q).toContain('kd=ff8800');
+    expect(decodeParams(params, q).values.kd).toEqual({ r: 1, g: 0x88 / 255, b: 0 });
     const bad = decodeParams(params, 'kd=red&ks=12345g');
-    expect(bad.values.kd).toBe(params.kd.default);
+    expect(bad.values.kd).toEqual(params.kd.default);
     expect(bad.notices.map((n) => n.kind)).toEqual(['bad', 'bad']);
   });
 });

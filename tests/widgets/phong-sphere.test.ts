@@ -1,7 +1,7 @@
 // The "three terms on a sphere" model: light moves and orbits stay in range; the predicted highlight is the half vector.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { defaults } from '../../src/services/params';
+import { decodeParams, defaults } from '../../src/services/params';
 import { phongTerms } from '../../src/core';
 import { EXTENT, highlightNormal, materialOf, params, reduce } from '../../src/widgets/phong-sphere/model';
 
@@ -51,7 +51,10 @@ describe('phong-sphere model', () => {
     expect(highlightNormal(0, 0, -1)).toBeUndefined();
   });
 
-  it('a bad colour in the state makes materialOf throw a RangeError (shown by the widget)', () => {
-    expect(() => materialOf({ ...base, kd: 'zz' })).toThrow(RangeError);
+  it('a bad colour in the link falls back to the default, and materialOf takes the state’s colours', () => {
+    const bad = decodeParams(params, 'kd=zz');
+    expect(bad.values.kd).toEqual(params.kd.default);
+    expect(bad.notices.map((n) => n.kind)).toEqual(['bad']);
+    expect(materialOf(base).kd).toEqual(params.kd.default);
   });
 });

@@ -1,38 +1,7 @@
-// A colour parameter (#rrggbb in the link as "rrggbb") and its labelled colour picker, for reflection coefficients.
-import { custom, type Spec } from '../../services/params';
+// The one colour parameter (RGB in the state, "rrggbb" in the link) and its labelled colour picker.
+import { custom } from '../../services/params';
 import { parseHex, toHex, type RGB } from '../../core';
 import { h, uid } from './dom';
-
-const HEX = /^[0-9a-f]{6}$/;
-
-/** Parses "rrggbb" (lower or upper case) to an RGB in [0, 1]; undefined when it is not exactly that. */
-export function hexToRgb(text: string): RGB | undefined {
-  const t = text.toLowerCase();
-  if (!HEX.test(t)) return undefined;
-  const v = Number.parseInt(t, 16);
-  return { r: ((v >> 16) & 255) / 255, g: ((v >> 8) & 255) / 255, b: (v & 255) / 255 };
-}
-
-export function rgbToHex(c: RGB): string {
-  const b = (v: number): string =>
-    Math.max(0, Math.min(255, Math.round(v * 255)))
-      .toString(16)
-      .padStart(2, '0');
-  return `${b(c.r)}${b(c.g)}${b(c.b)}`;
-}
-
-/** A colour parameter whose value is the six hex digits (lower case). */
-export function colour<K extends string>(def: string, label: K): Spec<string, K> {
-  return custom<string, K>(def, label, {
-    parse(text) {
-      const t = text.toLowerCase();
-      return HEX.test(t) ? { ok: true, value: t } : { ok: false, reason: 'not six hex digits rrggbb' };
-    },
-    format: (v) => v,
-    equals: (a, b) => a === b,
-    coerce: (v) => (HEX.test(v.toLowerCase()) ? v.toLowerCase() : def),
-  });
-}
 
 /** A colour parameter as six hex digits in the link ("c=336699"); any form parseHex reads is accepted. */
 export function rgbParam<K extends string>(def: string, label: K) {
@@ -49,22 +18,23 @@ export function rgbParam<K extends string>(def: string, label: K) {
   });
 }
 
-/** A labelled <input type="color"> that reports six lower-case hex digits. */
+/** A labelled <input type="color"> for an RGB value (the picker's own six digits, rounded to bytes). */
 export class ColourField {
   readonly el: HTMLElement;
   private readonly input: HTMLInputElement;
 
-  constructor(label: string, value: string, onChange: (hex: string) => void) {
+  constructor(label: string, value: RGB, onChange: (c: RGB) => void) {
     const id = uid('col');
-    this.input = h('input', { type: 'color', id, value: `#${value}` });
+    this.input = h('input', { type: 'color', id, value: toHex(value) });
     this.input.addEventListener('input', () => {
-      const v = this.input.value.replace('#', '').toLowerCase();
-      if (HEX.test(v)) onChange(v);
+      // The browser's colour input always reports a valid '#rrggbb'.
+      onChange(parseHex(this.input.value));
     });
     this.el = h('div', { class: 'colour-field' }, h('label', { for: id }, label), this.input);
   }
 
-  set(hex: string): void {
-    if (this.input.value !== `#${hex}`) this.input.value = `#${hex}`;
+  set(c: RGB): void {
+    const v = toHex(c);
+    if (this.input.value !== v) this.input.value = v;
   }
 }

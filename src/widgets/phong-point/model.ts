@@ -1,15 +1,15 @@
 // The "Phong at one point" model: the parameter table (angles in degrees, colours, n_s, intensities) and pure actions.
 import { defaults, int, num, type ParamValues } from '../../services/params';
 import { degToRad, phongTerms, type PhongTerms, radToDeg } from '../../core';
-import { colour, hexToRgb } from '../kit/colourfield';
+import { rgbParam } from '../kit/colourfield';
 
 export const params = {
   // Angles from the normal in the diagram's plane, positive towards the right; beyond ±90° is behind the surface.
   light: int(40, -180, 180, 'lightAngle'),
   viewer: int(-25, -180, 180, 'viewerAngle'),
-  ka: colour('3366cc', 'ka'),
-  kd: colour('3b82f6', 'kd'),
-  ks: colour('ffffff', 'ks'),
+  ka: rgbParam('3366cc', 'ka'),
+  kd: rgbParam('3b82f6', 'kd'),
+  ks: rgbParam('ffffff', 'ks'),
   ns: int(20, 1, 256, 'ns'),
   ia: num(0.25, 0, 1, 'ia', 0.05),
   il: num(1, 0, 2, 'il', 0.05),
@@ -60,16 +60,13 @@ const GREY = (v: number): { r: number; g: number; b: number } => ({ r: v, g: v, 
 
 /** The core's Phong terms for the widget's setup: the normal is (0, 1, 0). */
 export function terms(p: Params, viewerDeg = p.viewer): PhongTerms {
-  const bad = (k: string): never => {
-    throw new RangeError(`${k} is not a colour rrggbb`);
-  };
   return phongTerms({
     normal: [0, 1, 0],
     toLight: dirFromAngle(p.light),
     toViewer: dirFromAngle(viewerDeg),
-    ka: hexToRgb(p.ka) ?? bad('ka'),
-    kd: hexToRgb(p.kd) ?? bad('kd'),
-    ks: hexToRgb(p.ks) ?? bad('ks'),
+    ka: p.ka,
+    kd: p.kd,
+    ks: p.ks,
     shininess: p.ns,
     ambient: GREY(p.ia),
     light: GREY(p.il),

@@ -4,7 +4,7 @@ import { fmt } from '../../services/i18n';
 import type { RGB } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { present } from '../../render/present';
-import { ColourField, hexToRgb } from '../kit/colourfield';
+import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h, uid } from '../kit/dom';
 import { DragHandle } from '../kit/draghandle';
@@ -149,7 +149,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   const colourFields = (['ka', 'kd', 'ks'] as const).map((k) => ({
     key: k,
-    field: new ColourField(msg.t(k), p[k], (hex) => dispatch({ type: 'set', p: { [k]: hex } })),
+    field: new ColourField(msg.t(k), p[k], (c) => dispatch({ type: 'set', p: { [k]: c } })),
   }));
   const controls = new ParamControls(
     params,
@@ -240,14 +240,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     fDots.set(
       `\\begin{aligned}n\\cdot l &= \\cos(${p.light}^\\circ) = ${texNum(nl)}\\\\ r &= 2(n\\cdot l)\\,n - l = (${texNum(t.r[0])},\\,${texNum(t.r[1])})\\\\ r\\cdot v &= ${texNum(rv)}\\end{aligned}`,
     );
-    fA.set(`L_a = k_a\\cdot I_a = ${texRgb(hexRgb(p.ka))}\\cdot ${texNum(p.ia, 2)} = ${texRgb(t.ambient)}`);
+    fA.set(`L_a = k_a\\cdot I_a = ${texRgb(p.ka)}\\cdot ${texNum(p.ia, 2)} = ${texRgb(t.ambient)}`);
     fD.set(
-      `\\begin{aligned}L_d &= k_d\\cdot I\\cdot ${clampTex(nl, 'n\\cdot l')}\\\\ &= ${texRgb(hexRgb(p.kd))}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.diffuseFactor)} = ${texRgb(t.diffuse)}\\end{aligned}`,
+      `\\begin{aligned}L_d &= k_d\\cdot I\\cdot ${clampTex(nl, 'n\\cdot l')}\\\\ &= ${texRgb(p.kd)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.diffuseFactor)} = ${texRgb(t.diffuse)}\\end{aligned}`,
     );
     fS.set(
       nl <= 0
         ? `L_s = 0 \\quad (n\\cdot l = ${texNum(nl)} \\le 0:\\ \\text{${msg.t('behind')}})`
-        : `\\begin{aligned}L_s &= k_s\\cdot I\\cdot ${clampTex(rv, 'r\\cdot v')}^{${p.ns}}\\\\ &= ${texRgb(hexRgb(p.ks))}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.specularFactor, 4)} = ${texRgb(t.specular)}\\end{aligned}`,
+        : `\\begin{aligned}L_s &= k_s\\cdot I\\cdot ${clampTex(rv, 'r\\cdot v')}^{${p.ns}}\\\\ &= ${texRgb(p.ks)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.specularFactor, 4)} = ${texRgb(t.specular)}\\end{aligned}`,
     );
     fSum.set(`L = L_a + L_d + L_s = ${texRgb(t.color)}`);
     const vals = [t.ambient, t.diffuse, t.specular, t.color];
@@ -296,10 +296,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     reset: () => dispatch({ type: 'reset' }),
     destroy: () => live.destroy(),
   };
-}
-
-function hexRgb(hex: string): RGB {
-  return hexToRgb(hex) ?? { r: 0, g: 0, b: 0 };
 }
 
 export const phongPoint = defineWidget({ params, mount });

@@ -1,8 +1,7 @@
 // The "three terms on a sphere" model: light type and position, material, and pure actions (move, orbit, reset).
 import { degToRad } from '../../core';
 import { choice, defaults, int, num, type ParamValues } from '../../services/params';
-import { hexToRgb } from '../kit/colourfield';
-import { colour } from '../kit/colourfield';
+import { rgbParam } from '../kit/colourfield';
 import type { PhongMaterial, SphereLight } from '../../render/spheres';
 
 /** Half the view's width in sphere radii: the light can sit a little outside the sphere's silhouette. */
@@ -14,9 +13,9 @@ export const params = {
   ly: num(0.8, -EXTENT, EXTENT, 'lightY', 0.01),
   lz: num(2, -3, 3, 'lightZ', 0.05),
   ns: int(30, 1, 256, 'ns'),
-  ka: colour('b91c1c', 'ka'),
-  kd: colour('dc2626', 'kd'),
-  ks: colour('ffffff', 'ks'),
+  ka: rgbParam('b91c1c', 'ka'),
+  kd: rgbParam('dc2626', 'kd'),
+  ks: rgbParam('ffffff', 'ks'),
   ia: num(0.2, 0, 1, 'ia', 0.05),
   il: num(1, 0, 2, 'il', 0.05),
 } as const;
@@ -59,12 +58,7 @@ export function lightOf(p: Params): SphereLight {
 }
 
 export function materialOf(p: Params): PhongMaterial {
-  const c = (hex: string, k: string): { r: number; g: number; b: number } => {
-    const v = hexToRgb(hex);
-    if (v === undefined) throw new RangeError(`${k} is not a colour rrggbb`);
-    return v;
-  };
-  return { ka: c(p.ka, 'ka'), kd: c(p.kd, 'kd'), ks: c(p.ks, 'ks'), shininess: p.ns, ia: p.ia, il: p.il };
+  return { ka: p.ka, kd: p.kd, ks: p.ks, shininess: p.ns, ia: p.ia, il: p.il };
 }
 
 /**

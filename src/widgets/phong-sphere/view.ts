@@ -102,7 +102,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const kindNote = h('p', { class: 'note' });
   const colourFields = (['ka', 'kd', 'ks'] as const).map((k) => ({
     key: k,
-    field: new ColourField(msg.t(k), p[k], (hex) => dispatch({ type: 'set', p: { [k]: hex } })),
+    field: new ColourField(msg.t(k), p[k], (c) => dispatch({ type: 'set', p: { [k]: c } })),
   }));
   const controls = new ParamControls(
     params,

@@ -1,6 +1,5 @@
 // The Torrance-Sparrow widget: D, F and G plotted over the angle, and a Cook-Torrance sphere beside a matched Phong sphere.
 import { fmt } from '../../services/i18n';
-import { parseHex, toHex } from '../../core';
 import type { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { ColourField } from '../kit/colourfield';
@@ -98,9 +97,8 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const formula = new Formula('', true, msg.t('factors'));
   const values = new Formula('', true, msg.t('factors'));
   const f0Note = h('p', { class: 'note' });
-  const hex = (s: State): string => toHex(s.kd).slice(1);
-  const kdField = new ColourField(msg.t('kd'), hex(io.state()), (v) =>
-    io.dispatch({ type: 'set', p: { kd: parseHex(v) } }),
+  const kdField = new ColourField(msg.t('kd'), io.state().kd, (kd) =>
+    io.dispatch({ type: 'set', p: { kd } }),
   );
   const controls = new ParamControls(
     params,
@@ -145,7 +143,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   return {
     render(v, s) {
       controls.set(s);
-      kdField.set(hex(s));
+      kdField.set(s.kd);
       show(ct, v.ct);
       show(ph, v.ph);
       ph.setCaption(v.phCaption);
