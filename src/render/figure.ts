@@ -1,6 +1,8 @@
 // An exercise's shading picture drawn by the shading widgets' renderer, for the practice page and for exports.
+import { degToRad } from '../core/angles';
 import { Framebuffer, packRGBA } from './framebuffer';
-import { faceNormals, renderMesh, torus, uvSphere } from './meshshade';
+import { torus, uvSphere } from './meshshade';
+import { renderShaded, shadedMesh } from './shaded';
 
 /** What "which shading method?" shows (the quiz's ShadingFigure has this shape). */
 export interface ShadingPicture {
@@ -20,13 +22,12 @@ export function renderShadingPicture(f: ShadingPicture, size: number): Framebuff
       ? torus(f.detail, Math.max(4, Math.round(f.detail / 2)))
       : uvSphere(f.detail, 2 * f.detail);
   const blue = { r: 0.15, g: 0.35, b: 0.8 };
-  renderMesh(
+  renderShaded(
     fb,
-    mesh,
-    faceNormals(mesh),
+    shadedMesh(mesh),
     {
-      yaw: (f.yaw * Math.PI) / 180,
-      pitch: (f.pitch * Math.PI) / 180,
+      yaw: degToRad(f.yaw),
+      pitch: degToRad(f.pitch),
       extent: f.mesh === 'torus' ? 1.15 : 1.2,
     },
     { x: 0.4, y: 0.5, z: 1 },

@@ -1,4 +1,5 @@
 // The messages between the page and the ray-tracing workers, and the scene spec both sides build the same scene from.
+import { degToRad } from '../core';
 import type { RayNode, SceneDesc, TraceOptions, V3 } from './raytracer';
 import { classicScene, meshScene } from './rtscenes';
 
@@ -26,8 +27,8 @@ export function cameraOf(s: SceneSpec, scene: SceneDesc): SceneDesc['camera'] {
   const o = s.orbit;
   if (o === undefined) return scene.camera;
   const { target } = scene.camera;
-  const yaw = (o.yaw * Math.PI) / 180;
-  const pitch = (Math.max(-89, Math.min(89, o.pitch)) * Math.PI) / 180;
+  const yaw = degToRad(o.yaw);
+  const pitch = degToRad(Math.max(-89, Math.min(89, o.pitch)));
   const eye: V3 = [
     target[0] + o.dist * Math.sin(yaw) * Math.cos(pitch),
     target[1] + o.dist * Math.sin(pitch),

@@ -13,12 +13,12 @@ import {
   sphereDetail,
   traversalSteps,
   type TreeNode,
+  degToRad,
+  radToDeg,
 } from '../../core';
 import { base, num } from '../fields';
 import { n, rand } from '../random';
 import type { Bi, Exercise, ExerciseType, Field, Level, SolutionStep } from '../types';
-
-const DEG = Math.PI / 180;
 
 export const torranceEx: ExerciseType = {
   id: 'shading-torrance',
@@ -32,7 +32,7 @@ export const torranceEx: ExerciseType = {
     const ior = r.pick([1.33, 1.5, 2, 2.4]);
     const theta = level === 1 ? r.pick([0, 60, 90]) : r.pick([30, 45, 60, 75, 80]);
     const f0 = f0FromIor(ior);
-    const F = schlickFresnel(Math.cos(theta * DEG), f0);
+    const F = schlickFresnel(Math.cos(degToRad(theta)), f0);
     const fields: Field[] = [num('f0', 'F0', f0, 0.002, 0), num('F', 'F', F, 0.003, 1)];
     const solution: SolutionStep[] = [
       {
@@ -43,8 +43,8 @@ export const torranceEx: ExerciseType = {
       },
       {
         text: {
-          de: `Schlick: F = F0 + (1 − F0)(1 − cos θ)⁵ mit cos ${theta}° = ${n(Math.cos(theta * DEG))}: F = ${n(F)}.`,
-          en: `Schlick: F = F0 + (1 − F0)(1 − cos θ)⁵ with cos ${theta}° = ${n(Math.cos(theta * DEG))}: F = ${n(F)}.`,
+          de: `Schlick: F = F0 + (1 − F0)(1 − cos θ)⁵ mit cos ${theta}° = ${n(Math.cos(degToRad(theta)))}: F = ${n(F)}.`,
+          en: `Schlick: F = F0 + (1 − F0)(1 − cos θ)⁵ with cos ${theta}° = ${n(Math.cos(degToRad(theta)))}: F = ${n(F)}.`,
         },
       },
     ];
@@ -52,7 +52,7 @@ export const torranceEx: ExerciseType = {
     if (level >= 2) {
       const m = r.pick(level === 2 ? [0.3, 0.5] : [0.2, 0.3, 0.4, 0.6]);
       const alpha = r.pick(level === 2 ? [0, 20, 30] : [10, 15, 25, 35, 40]);
-      const c = Math.cos(alpha * DEG);
+      const c = Math.cos(degToRad(alpha));
       const D = beckmannD(c, m);
       const tan2 = (1 - c * c) / (c * c);
       fields.push(num('D', 'D', D, Math.max(0.01, 0.005 * D), 2));
@@ -97,10 +97,10 @@ export const snellEx: ExerciseType = {
     let b = r.pick(MEDIA.filter((m) => m !== a && (level > 1 || m.n > a.n)));
     if (b === undefined) b = MEDIA[2]!;
     const theta1 = r.pick([20, 30, 45, 60, 70]);
-    const d: [number, number, number] = [Math.sin(theta1 * DEG), -Math.cos(theta1 * DEG), 0];
+    const d: [number, number, number] = [Math.sin(degToRad(theta1)), -Math.cos(degToRad(theta1)), 0];
     const t = refract(d, [0, 1, 0], a.n / b.n);
-    const sin2 = (a.n / b.n) * Math.sin(theta1 * DEG);
-    const theta2 = t === null ? 0 : Math.acos(Math.min(1, -(t[1] ?? 0))) / DEG;
+    const sin2 = (a.n / b.n) * Math.sin(degToRad(theta1));
+    const theta2 = t === null ? 0 : radToDeg(Math.acos(Math.min(1, -(t[1] ?? 0))));
     const r0 = schlick(1, a.n, b.n);
     const fields: Field[] = [];
     if (level > 1)
@@ -128,16 +128,16 @@ export const snellEx: ExerciseType = {
       solution: [
         {
           text: {
-            de: `Snell: sin θ2 = n1/n2 · sin θ1 = ${n(a.n / b.n)} · ${n(Math.sin(theta1 * DEG))} = ${n(sin2)}${sin2 > 1 ? ' > 1: Totalreflexion (kein gebrochener Strahl).' : ' ≤ 1: Brechung.'}`,
-            en: `Snell: sin θ2 = n1/n2 · sin θ1 = ${n(a.n / b.n)} · ${n(Math.sin(theta1 * DEG))} = ${n(sin2)}${sin2 > 1 ? ' > 1: total internal reflection (no refracted ray).' : ' ≤ 1: refraction.'}`,
+            de: `Snell: sin θ2 = n1/n2 · sin θ1 = ${n(a.n / b.n)} · ${n(Math.sin(degToRad(theta1)))} = ${n(sin2)}${sin2 > 1 ? ' > 1: Totalreflexion (kein gebrochener Strahl).' : ' ≤ 1: Brechung.'}`,
+            en: `Snell: sin θ2 = n1/n2 · sin θ1 = ${n(a.n / b.n)} · ${n(Math.sin(degToRad(theta1)))} = ${n(sin2)}${sin2 > 1 ? ' > 1: total internal reflection (no refracted ray).' : ' ≤ 1: refraction.'}`,
           },
         },
         {
           text:
             t === null
               ? {
-                  de: `Der Grenzwinkel ist arcsin(n2/n1) = ${n(Math.asin(b.n / a.n) / DEG)}° < ${theta1}°.`,
-                  en: `The critical angle is arcsin(n2/n1) = ${n(Math.asin(b.n / a.n) / DEG)}° < ${theta1}°.`,
+                  de: `Der Grenzwinkel ist arcsin(n2/n1) = ${n(radToDeg(Math.asin(b.n / a.n)))}° < ${theta1}°.`,
+                  en: `The critical angle is arcsin(n2/n1) = ${n(radToDeg(Math.asin(b.n / a.n)))}° < ${theta1}°.`,
                 }
               : {
                   de: `θ2 = arcsin(${n(sin2)}) = ${n(theta2)}°.`,

@@ -17,12 +17,12 @@ import {
   translate2,
   worldMatrices,
   type SceneNode,
+  degToRad,
+  radToDeg,
 } from '../../core';
 import { base, num } from '../fields';
 import { n, rand } from '../random';
 import type { Exercise, ExerciseType, Field, Level, SolutionStep } from '../types';
-
-const DEG = Math.PI / 180;
 
 export const hierarchyEx: ExerciseType = {
   id: 'transform-hierarchy',
@@ -40,7 +40,7 @@ export const hierarchyEx: ExerciseType = {
       const ty = r.int(-3, 4);
       const deg = r.pick([0, 90, -90, 180]);
       const s = level === 3 && i === 1 ? r.pick([2, 0.5]) : 1;
-      const local = compose2(translate2(tx, ty), rotate2(deg * DEG), scale2(s, s));
+      const local = compose2(translate2(tx, ty), rotate2(degToRad(deg)), scale2(s, s));
       const tex = `T(${tx}, ${ty})·R(${deg}°)${s === 1 ? '' : `·S(${s})`}`;
       return { local, tex };
     });
@@ -107,7 +107,7 @@ export const quaternionEx: ExerciseType = {
     const axis = r.pick(AXES);
     if (level < 3) {
       const deg = r.pick([60, 90, 120, 180, -90]);
-      const q = quatFromAxisAngle(axis.v, deg * DEG);
+      const q = quatFromAxisAngle(axis.v, degToRad(deg));
       const [x = 0, y = 0, z = 0, w = 0] = q;
       const fields: Field[] = [
         num('w', 'w', w, 0.005, 0),
@@ -152,12 +152,12 @@ export const quaternionEx: ExerciseType = {
     const a = r.pick([0, 30, 60]);
     const b = a + r.pick([60, 90, 120, 150]);
     const t = r.pick([0.25, 0.5, 0.75]);
-    const qa = quatFromAxisAngle(axis.v, a * DEG);
-    const qb = quatFromAxisAngle(axis.v, b * DEG);
+    const qa = quatFromAxisAngle(axis.v, degToRad(a));
+    const qb = quatFromAxisAngle(axis.v, degToRad(b));
     const dot = Array.from(qa).reduce((s, v, i) => s + v * (qb[i] ?? 0), 0);
-    const omega = Math.acos(Math.min(1, dot)) / DEG;
+    const omega = radToDeg(Math.acos(Math.min(1, dot)));
     const qt = slerp(qa, qb, t);
-    const turned = quatAngle(qt) / DEG;
+    const turned = radToDeg(quatAngle(qt));
     return {
       ...base(this, seed, level),
       question: {
@@ -208,14 +208,14 @@ export const eulerEx: ExerciseType = {
     const alpha = r.pick(set);
     const beta = r.int(0, 2) === 0 ? r.pick([90, -90]) : r.pick(set);
     const gamma = r.pick(set);
-    const M = mat4Rows(eulerXYZ(alpha * DEG, beta * DEG, gamma * DEG));
+    const M = mat4Rows(eulerXYZ(degToRad(alpha), degToRad(beta), degToRad(gamma)));
     const i = r.int(0, 2);
     const j = r.int(0, 2);
     const entry = M[i]?.[j] ?? 0;
-    const lock = isGimbalLock(beta * DEG);
-    const combined = gimbalCombined(alpha * DEG, beta * DEG, gamma * DEG);
+    const lock = isGimbalLock(degToRad(beta));
+    const combined = gimbalCombined(degToRad(alpha), degToRad(beta), degToRad(gamma));
     const cs = (d: number): string =>
-      `cos ${d}° = ${n(Math.cos(d * DEG))}, sin ${d}° = ${n(Math.sin(d * DEG))}`;
+      `cos ${d}° = ${n(Math.cos(degToRad(d)))}, sin ${d}° = ${n(Math.sin(degToRad(d)))}`;
     const rows = M.slice(0, 3)
       .map(
         (row) =>
@@ -262,12 +262,12 @@ export const eulerEx: ExerciseType = {
         {
           text: lock
             ? {
-                de: `cos β = 0: Rx und Rz drehen um dieselbe Achse, nur α ${beta > 0 ? '+' : '−'} γ = ${n((combined ?? 0) / DEG)}° zählt – Gimbal Lock, ein Freiheitsgrad fehlt.`,
-                en: `cos β = 0: Rx and Rz turn about the same axis, only α ${beta > 0 ? '+' : '−'} γ = ${n((combined ?? 0) / DEG)}° matters – gimbal lock, one degree of freedom is lost.`,
+                de: `cos β = 0: Rx und Rz drehen um dieselbe Achse, nur α ${beta > 0 ? '+' : '−'} γ = ${n(radToDeg(combined ?? 0))}° zählt – Gimbal Lock, ein Freiheitsgrad fehlt.`,
+                en: `cos β = 0: Rx and Rz turn about the same axis, only α ${beta > 0 ? '+' : '−'} γ = ${n(radToDeg(combined ?? 0))}° matters – gimbal lock, one degree of freedom is lost.`,
               }
             : {
-                de: `cos β = ${n(Math.cos(beta * DEG))} ≠ 0: kein Gimbal Lock (der tritt nur bei β = ±90° auf).`,
-                en: `cos β = ${n(Math.cos(beta * DEG))} ≠ 0: no gimbal lock (that happens only at β = ±90°).`,
+                de: `cos β = ${n(Math.cos(degToRad(beta)))} ≠ 0: kein Gimbal Lock (der tritt nur bei β = ±90° auf).`,
+                en: `cos β = ${n(Math.cos(degToRad(beta)))} ≠ 0: no gimbal lock (that happens only at β = ±90°).`,
               },
         },
       ],

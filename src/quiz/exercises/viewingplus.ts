@@ -1,6 +1,7 @@
 // Viewing self-study: Cohen-Sutherland outcodes and verdict, one Sutherland-Hodgman pass, a point in camera
 // coordinates and the projection matrix's entries, from the core functions the clipping and camera widgets use.
 import {
+  degToRad,
   cohenSutherlandSteps,
   lookAt,
   outcodeBits,
@@ -216,7 +217,7 @@ export const cameraEx: ExerciseType = {
     const aspect = r.pick([1, 1.5, 2]);
     const near = r.pick([0.5, 1, 2]);
     const far = r.pick([10, 50, 100]);
-    const P = perspective((fov * Math.PI) / 180, aspect, near, far);
+    const P = perspective(degToRad(fov), aspect, near, far);
     // gl-matrix is column-major: entry (row i, column j) is P[4 j + i].
     const at = (i: number, j: number): number => P[4 * j + i] ?? 0;
     const f = 1 / Math.tan((fov * Math.PI) / 360);

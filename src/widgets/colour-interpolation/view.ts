@@ -1,4 +1,5 @@
 // The "Interpolation depends on the colour model" widget: one gradient per model, their paths through the spaces, the probe values.
+import { degToRad } from '../../core';
 import { fmt } from '../../services/i18n';
 import { Framebuffer, packColor, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
@@ -61,7 +62,7 @@ function discXY(out: Float64Array, r: number, g: number, b: number): void {
   }
   const s = max > 0 ? d / max : 0;
   const rad = (PLOT / 2 - 6) * s;
-  const a = (hue * Math.PI) / 180;
+  const a = degToRad(hue);
   out[0] = PLOT / 2 + rad * Math.cos(a);
   out[1] = PLOT / 2 - rad * Math.sin(a);
 }

@@ -1,9 +1,10 @@
 // The "Phong at one point" widget: drag l and v around a surface point, read each term with its live numbers.
+import { degToRad } from '../../core';
 import { fmt } from '../../services/i18n';
 import type { RGB } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { present } from '../../render/present';
-import { ColourField, hexToRgb } from '../kit/colourfield';
+import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h, uid } from '../kit/dom';
 import { DragHandle } from '../../render/surface';
@@ -148,7 +149,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
 
   const colourFields = (['ka', 'kd', 'ks'] as const).map((k) => ({
     key: k,
-    field: new ColourField(msg.t(k), p[k], (hex) => dispatch({ type: 'set', p: { [k]: hex } })),
+    field: new ColourField(msg.t(k), p[k], (c) => dispatch({ type: 'set', p: { [k]: c } })),
   }));
   const controls = new ParamControls(
     params,
@@ -239,14 +240,14 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     fDots.set(
       `\\begin{aligned}n\\cdot l &= \\cos(${p.light}^\\circ) = ${texNum(nl)}\\\\ r &= 2(n\\cdot l)\\,n - l = (${texNum(t.r[0])},\\,${texNum(t.r[1])})\\\\ r\\cdot v &= ${texNum(rv)}\\end{aligned}`,
     );
-    fA.set(`L_a = k_a\\cdot I_a = ${texRgb(hexRgb(p.ka))}\\cdot ${texNum(p.ia, 2)} = ${texRgb(t.ambient)}`);
+    fA.set(`L_a = k_a\\cdot I_a = ${texRgb(p.ka)}\\cdot ${texNum(p.ia, 2)} = ${texRgb(t.ambient)}`);
     fD.set(
-      `\\begin{aligned}L_d &= k_d\\cdot I\\cdot ${clampTex(nl, 'n\\cdot l')}\\\\ &= ${texRgb(hexRgb(p.kd))}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.diffuseFactor)} = ${texRgb(t.diffuse)}\\end{aligned}`,
+      `\\begin{aligned}L_d &= k_d\\cdot I\\cdot ${clampTex(nl, 'n\\cdot l')}\\\\ &= ${texRgb(p.kd)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.diffuseFactor)} = ${texRgb(t.diffuse)}\\end{aligned}`,
     );
     fS.set(
       nl <= 0
         ? `L_s = 0 \\quad (n\\cdot l = ${texNum(nl)} \\le 0:\\ \\text{${msg.t('behind')}})`
-        : `\\begin{aligned}L_s &= k_s\\cdot I\\cdot ${clampTex(rv, 'r\\cdot v')}^{${p.ns}}\\\\ &= ${texRgb(hexRgb(p.ks))}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.specularFactor, 4)} = ${texRgb(t.specular)}\\end{aligned}`,
+        : `\\begin{aligned}L_s &= k_s\\cdot I\\cdot ${clampTex(rv, 'r\\cdot v')}^{${p.ns}}\\\\ &= ${texRgb(p.ks)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.specularFactor, 4)} = ${texRgb(t.specular)}\\end{aligned}`,
     );
     fSum.set(`L = L_a + L_d + L_s = ${texRgb(t.color)}`);
     const vals = [t.ambient, t.diffuse, t.specular, t.color];
@@ -262,8 +263,8 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     // The plot: diffuse is flat in the viewer angle, specular peaks at v = r.
     for (let k = 0; k <= 180; k++) {
       const deg = k - 90;
-      const vx = Math.sin((deg * Math.PI) / 180);
-      const vy = Math.cos((deg * Math.PI) / 180);
+      const vx = Math.sin(degToRad(deg));
+      const vy = Math.cos(degToRad(deg));
       const d = t.r[0] * vx + t.r[1] * vy;
       plotXs[k] = px(deg);
       plotD[k] = py(t.diffuseFactor);
@@ -295,10 +296,6 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     reset: () => dispatch({ type: 'reset' }),
     destroy: () => live.destroy(),
   };
-}
-
-function hexRgb(hex: string): RGB {
-  return hexToRgb(hex) ?? { r: 0, g: 0, b: 0 };
 }
 
 export const phongPoint = defineWidget({ params, mount });

@@ -1,7 +1,16 @@
 // The "Interpolating rotations" model: two orientations as Euler angles, the fraction t, and the paths that lerp of
 // the angles and slerp of the quaternions take between them; reduce and derive for the widget runtime.
 import type { mat4, quat } from 'gl-matrix';
-import { eulerXYZ, lerpEuler, quatFromMat4, slerp, slerpEuler, type EulerAngles } from '../../core';
+import {
+  eulerXYZ,
+  lerpEuler,
+  quatFromMat4,
+  slerp,
+  slerpEuler,
+  type EulerAngles,
+  degToRad,
+  radToDeg,
+} from '../../core';
 import { fmt } from '../../services/i18n';
 import { defaults, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
@@ -27,7 +36,6 @@ export interface State {
 export type Action =
   { type: 'set'; key: Key; value: number } | { type: 'swap' } | { type: 'seek'; to: number };
 
-export const RAD = Math.PI / 180;
 /** The stepper walks t in twentieths. */
 export const T_STEPS = 20;
 
@@ -57,10 +65,10 @@ export function defaultsState(): State {
 }
 
 export function startAngles(p: Params): EulerAngles {
-  return [p.a1 * RAD, p.b1 * RAD, p.c1 * RAD];
+  return [degToRad(p.a1), degToRad(p.b1), degToRad(p.c1)];
 }
 export function endAngles(p: Params): EulerAngles {
-  return [p.a2 * RAD, p.b2 * RAD, p.c2 * RAD];
+  return [degToRad(p.a2), degToRad(p.b2), degToRad(p.c2)];
 }
 
 export type Method = 'lerp' | 'slerp';
@@ -102,8 +110,6 @@ export function endQuats(p: Params): { qa: quat; qb: quat; theta: number } {
   return { qa, qb, theta: Math.acos(Math.min(1, Math.abs(d))) };
 }
 
-const DEG = 180 / Math.PI;
-
 /** What the two pictures and the panels show for one state. */
 export interface View {
   lerpR: mat4;
@@ -130,9 +136,9 @@ export function derive(s: State): View {
   const p = s.p;
   const lerpR = orientationAt(p, 'lerp', p.t);
   const slerpR = orientationAt(p, 'slerp', p.t);
-  const total = turnedFromStart(p, eulerXYZ(...endAngles(p))) * DEG;
-  const l = turnedFromStart(p, lerpR) * DEG;
-  const sl = turnedFromStart(p, slerpR) * DEG;
+  const total = radToDeg(turnedFromStart(p, eulerXYZ(...endAngles(p))));
+  const l = radToDeg(turnedFromStart(p, lerpR));
+  const sl = radToDeg(turnedFromStart(p, slerpR));
   const ang = (a: number, b: number): string => texNum(a + (b - a) * p.t, 1);
   const { qa, qb, theta } = endQuats(p);
   const q = slerp(qa, qb, p.t);
@@ -147,7 +153,7 @@ export function derive(s: State): View {
     turnedSlerp: msg.t('turned', { deg: fmt(sl, 1) }),
     uniform: msg.t('uniform', { deg: fmt(p.t * total, 1) }),
     texLerp: `(\\alpha,\\beta,\\gamma)(t) = (1-t)\\,(${texNum(p.a1)}, ${texNum(p.b1)}, ${texNum(p.c1)}) + t\\,(${texNum(p.a2)}, ${texNum(p.b2)}, ${texNum(p.c2)}) = (${ang(p.a1, p.a2)}, ${ang(p.b1, p.b2)}, ${ang(p.c1, p.c2)})^\\circ`,
-    texSlerp: `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(theta * DEG, 1)}^\\circ \\\\ q_A &= ${texQuat(qa)},\\ q_B = ${texQuat(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${texQuat(q)} \\end{aligned}`,
+    texSlerp: `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(radToDeg(theta), 1)}^\\circ \\\\ q_A &= ${texQuat(qa)},\\ q_B = ${texQuat(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${texQuat(q)} \\end{aligned}`,
     say: msg.t('say', { t: fmt(p.t, 2), l: fmt(l, 1), s: fmt(sl, 1), total: fmt(total, 1) }),
   };
 }

@@ -3,7 +3,7 @@
 import { defaults, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
-import { lookAt, perspective } from '../../core';
+import { lookAt, perspective, degToRad } from '../../core';
 import { sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
@@ -105,7 +105,7 @@ export function camera(p: Params): CameraResult | { ok: false; why: 'eye' | 'up'
 }
 
 /** The image's field of view and aspect (the pyramid drawn at the eye has the same). */
-const FOV = (50 * Math.PI) / 180;
+const FOV = degToRad(50);
 const ASPECT = 4 / 3;
 /** How far the drawn pyramid reaches in front of the eye. */
 const PYRAMID = 1.2;

@@ -3,7 +3,7 @@
 import { mat4 } from 'gl-matrix';
 import { num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
-import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4 } from '../../core';
+import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4, degToRad } from '../../core';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
@@ -45,7 +45,7 @@ export interface Spaces {
 export function spaces(p: Params): Spaces {
   const M = mat4.create();
   mat4.translate(M, M, [0, 0, p.tz]);
-  mat4.rotateY(M, M, (p.rot * Math.PI) / 180);
+  mat4.rotateY(M, M, degToRad(p.rot));
   const V = lookAt(EYE, [0, 0, 0], [0, 1, 0]).view;
   const P = perspective(Math.PI / 3, IMG_W / IMG_H, 1, 20);
   const world = TRIANGLE.map((q) => [...transformPoint4(M, q)]);

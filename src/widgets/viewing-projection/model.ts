@@ -4,7 +4,15 @@ import { vec4 } from 'gl-matrix';
 import { choice, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix } from '../../services/tex';
-import { clipToNdc, insideNdc, ndcToViewport, ortho, perspective, transformPoint4 } from '../../core';
+import {
+  clipToNdc,
+  insideNdc,
+  ndcToViewport,
+  ortho,
+  perspective,
+  transformPoint4,
+  degToRad,
+} from '../../core';
 import { sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
@@ -30,7 +38,7 @@ export type Params = ParamValues<typeof params>;
 
 /** The projection matrix of the chosen kind (throws the core's RangeError for near >= far). */
 export function projectionMatrix(p: Params, kind: Projection): Float64Array | Float32Array {
-  const fovY = (p.fov * Math.PI) / 180;
+  const fovY = degToRad(p.fov);
   if (kind === 'perspective') return perspective(fovY, p.aspect, p.near, p.far) as Float64Array;
   const t = SCENE_DIST * Math.tan(fovY / 2);
   const r = t * p.aspect;
@@ -70,7 +78,7 @@ export function pointSpaces(p: Params, kind: Projection): PointSpaces {
 
 /** The eight corners of the view volume in camera space: near face then far face (bl, br, tr, tl). */
 export function volumeCorners(p: Params, kind: Projection): [number, number, number][] {
-  const fovY = (p.fov * Math.PI) / 180;
+  const fovY = degToRad(p.fov);
   const out: [number, number, number][] = [];
   for (const d of [p.near, p.far]) {
     const t = kind === 'perspective' ? d * Math.tan(fovY / 2) : SCENE_DIST * Math.tan(fovY / 2);
@@ -166,7 +174,7 @@ export function pointLabel(p: Params): string {
 export function derive(p: Params): View {
   const P = projectionMatrix(p, p.proj);
   const pt = pointSpaces(p, p.proj);
-  const fovY = (p.fov * Math.PI) / 180;
+  const fovY = degToRad(p.fov);
   const t = p.proj === 'perspective' ? p.near * Math.tan(fovY / 2) : SCENE_DIST * Math.tan(fovY / 2);
   const r = t * p.aspect;
   const status = pt.ndc === null ? 'behind' : pt.inside ? 'inside' : 'outside';
