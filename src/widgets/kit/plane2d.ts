@@ -75,6 +75,14 @@ export class Plane2D {
     this.canvas = this.surface.canvas;
   }
 
+  /** Shows another world window (the next render fits it into the canvas). */
+  setWindow(win: { x0: number; x1: number; y0: number; y1: number }): void {
+    this.map.x0 = win.x0;
+    this.map.x1 = win.x1;
+    this.map.y0 = win.y0;
+    this.map.y1 = win.y1;
+  }
+
   toX(x: number): number {
     return this.map.toX(x);
   }

@@ -48,27 +48,19 @@ function textureFigure(io: ViewIO<State, Action>, filter: Filter) {
     if (filter === 'nearest') drawNearestCell(g, p, v);
     else drawTaps(g, p, v.taps, v.tex.width, v.tex.height);
   };
-  /** A plane over the window; made anew when the window changes (the figure's world window is fixed). */
-  const makePlane = (): Plane2D => {
-    const pl = new Plane2D({ x0: win.u0, x1: win.u1, y0: win.v0, y1: win.v1 }, title, 0.02, {
-      png: () => `texture-${filter}.png`,
-    });
-    pl.onHandleMove = (_id, u, v) => io.dispatch({ type: 'probe', u, v });
-    pl.onDraw = draw;
-    return pl;
-  };
-  let plane = makePlane();
-  const slot = h('div', { class: 'tex-slot' }, plane.el);
-  const el = h('figure', { class: 'tex-figure' }, h('figcaption', {}, title), slot);
+  const plane = new Plane2D({ x0: win.u0, x1: win.u1, y0: win.v0, y1: win.v1 }, title, 0.02, {
+    png: () => `texture-${filter}.png`,
+  });
+  plane.onHandleMove = (_id, u, v) => io.dispatch({ type: 'probe', u, v });
+  plane.onDraw = draw;
+  const el = h('figure', { class: 'tex-figure' }, h('figcaption', {}, title), plane.el);
   return {
     el,
     render(v: View, s: State) {
       shown = v;
       if (v.win.u0 !== win.u0) {
         win = v.win;
-        plane.destroy();
-        plane = makePlane();
-        slot.replaceChildren(plane.el);
+        plane.setWindow({ x0: win.u0, x1: win.u1, y0: win.v0, y1: win.v1 });
       }
       const u = fmt(s.pu, 2);
       const vv = fmt(s.pv, 2);
