@@ -2,6 +2,7 @@
 import './styles/palette.css';
 import './styles/base.css';
 import './styles.css';
+import './styles/stage.css';
 import { Shell } from './app/shell';
 import { framedPage, isFramed } from './app/framed';
 import { watchUpdates } from './app/update';

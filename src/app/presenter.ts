@@ -1,15 +1,29 @@
 // Presenter mode: the key map (a pure function, so it can be tested without a DOM) and the switch itself.
 import { storage } from '../services/storage';
 
-export type PresenterCommand = 'toggle' | 'leave' | 'fullscreen' | 'forward' | 'back' | 'reset';
+export type PresenterCommand =
+  | 'toggle'
+  | 'leave'
+  | 'fullscreen'
+  | 'forward'
+  | 'back'
+  | 'reset'
+  | 'blackout'
+  | 'help'
+  | 'drawer'
+  | 'draw'
+  | 'undo';
 
 /** Where the key was pressed: in a text-like field, on a button-like control, or elsewhere. */
 export type KeyTarget = 'field' | 'control' | 'other';
 
 /**
  * What a key does. P toggles presenter mode anywhere outside a field; in presenter mode → / Space / PageDown
- * step forward, ← / PageUp step back, Home resets, F toggles fullscreen, Esc leaves. Keys a focused control
- * needs for itself (arrows and Home in fields, Space on buttons) are left to it.
+ * step forward, ← / PageUp step back, Home resets, F toggles fullscreen, B or . blacks the screen out (as
+ * presentation software and remotes do), ? shows the keys, O opens or closes the side panels, D switches the
+ * pen on or off, Z undoes the last stroke, Esc leaves (the shell first closes what is open: the help, the
+ * black-out, the pen). Keys a focused control needs for itself (arrows and Home in fields, Space on buttons)
+ * are left to it.
  */
 export function presenterCommand(
   key: string,
@@ -36,6 +50,21 @@ export function presenterCommand(
       return 'back';
     case 'Home':
       return 'reset';
+    case 'b':
+    case 'B':
+    case '.':
+      return 'blackout';
+    case '?':
+      return 'help';
+    case 'o':
+    case 'O':
+      return 'drawer';
+    case 'd':
+    case 'D':
+      return 'draw';
+    case 'z':
+    case 'Z':
+      return 'undo';
     default:
       return null;
   }

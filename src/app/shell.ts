@@ -10,6 +10,7 @@ import { formatHash, parseHash, type Location } from './router';
 import { oneOf, storage } from '../services/storage';
 import { onNote, type Note } from '../services/notify';
 import { isChunkFailure } from './update';
+import { Stage } from './stage';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -26,6 +27,7 @@ export class Shell {
   private readonly updateBar: HTMLElement;
   private readonly main: HTMLElement;
   private readonly announcer: HTMLElement;
+  private readonly stage: Stage;
   private mounted: Mounted | null = null;
   private renderedKey = '';
   private navCount = 0;
@@ -37,6 +39,11 @@ export class Shell {
     this.main = h('main', { id: 'content', tabindex: -1 });
     this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
     replace(root, this.header, this.updateBar, this.notices, this.main, this.announcer);
+    this.stage = new Stage(
+      root,
+      () => this.pageKey(),
+      (t) => (this.announcer.textContent = t),
+    );
     this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
     // Under 'auto' the CSS follows the system's scheme by itself; the canvases read their colours once per
     // drawing, so tell them when the system switches (e.g. at dusk, or a lecturer's laptop going dark).
@@ -135,8 +142,18 @@ export class Shell {
     window.dispatchEvent(new Event('cgc-theme'));
   }
 
+  /** The page the pen's strokes belong to: the widget (or page) and its step. */
+  private pageKey(): string {
+    const w = this.mounted;
+    return w === null ? parseHash(location.hash).path : `${w.key}#${w.instance.at?.() ?? 0}`;
+  }
+
   private presenter(on: boolean): void {
+    if (!on) this.stage.leave();
     setPresenter(on);
+    // A widget with steps starts at step 0 on the projector, so the first → is the first step.
+    if (on) this.mounted?.instance.reset?.();
+    this.stage.pen.redraw();
     document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
     this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
   }
@@ -150,20 +167,33 @@ export class Shell {
     });
     if (cmd === null) return;
     e.preventDefault();
+    // On the stage the page never scrolls (a step may move focus or grow a table).
+    if (isPresenter()) requestAnimationFrame(() => window.scrollTo(0, 0));
     const w = this.mounted?.instance;
     switch (cmd) {
       case 'toggle':
         return this.presenter(!isPresenter());
       case 'leave':
-        return this.presenter(false);
+        return this.stage.closeTop() ? undefined : this.presenter(false);
       case 'fullscreen':
         return toggleFullscreen();
       case 'forward':
-        return w?.step?.(1);
       case 'back':
-        return w?.step?.(-1);
+        w?.step?.(cmd === 'forward' ? 1 : -1);
+        return this.stage.pen.redraw();
       case 'reset':
-        return w?.reset?.();
+        w?.reset?.();
+        return this.stage.pen.redraw();
+      case 'blackout':
+        return this.stage.toggleBlackout();
+      case 'help':
+        return this.stage.setHelp(true);
+      case 'drawer':
+        return this.stage.toggleDrawer();
+      case 'draw':
+        return this.stage.pen.setOn(!this.stage.pen.active);
+      case 'undo':
+        return this.stage.pen.undo();
     }
   }
 
@@ -259,6 +289,7 @@ export class Shell {
 
   /** After a language switch: the header and the page again, the widget with its transient state. */
   private relabel(): void {
+    this.stage.relabel();
     document.documentElement.lang = getLang();
     this.buildHeader();
     this.notices.setAttribute('aria-label', m.t('notices'));
@@ -382,6 +413,9 @@ export class Shell {
           },
         });
         this.mounted = { key: `${c.id}/${w.id}`, instance };
+        // Opened on the projector (not a remount after a language switch): at step 0.
+        if (isPresenter() && saved === undefined) instance.reset?.();
+        this.stage.pen.redraw();
         host.dataset.ready = 'true';
       } catch (e) {
         replace(

@@ -1,8 +1,10 @@
 // The pixel grid: a small framebuffer drawn enlarged, y up as in the lecture's figures, with cell borders, axis
 // labels, highlighted cells, vector overlays and draggable handles (mouse, touch, pen, and arrow keys).
-import { Framebuffer } from './framebuffer';
+import { liftToContrast } from './contrast';
+import { Framebuffer, unpackRGBA } from './framebuffer';
+import { parseColor } from './scene2d';
 import { present } from './present';
-import { clamp, FigureSurface, snap, type Palette } from './surface';
+import { canvasFont, clamp, FigureSurface, readPalette, snap, type Palette } from './surface';
 
 export type Pt = readonly [number, number];
 export type OverlayStyle = 'ideal' | 'edge' | 'accent' | 'muted' | 'scan' | 'good' | 'bad';
@@ -46,8 +48,9 @@ export interface GridOptions {
 
 export type CellPointer = (x: number, y: number, phase: 'down' | 'move' | 'up') => void;
 
-const MARGIN_LEFT = 34;
-const MARGIN_BOTTOM = 26;
+// The left and bottom margins hold the axis labels: they grow with the canvas font scale (presenter mode).
+const MARGIN_LEFT_1 = 34;
+const MARGIN_BOTTOM_1 = 26;
 const MARGIN_TOP = 8;
 const MARGIN_RIGHT = 8;
 
@@ -58,6 +61,11 @@ export class PixelGrid {
   fb: Framebuffer;
   cols: number;
   rows: number;
+  private marginLeft = MARGIN_LEFT_1;
+  /** The cells as the projector shows them (faint colours lifted to the palette's contrast), reused. */
+  private liftedFb: Framebuffer | null = null;
+  private readonly liftCache = new Map<number, number>();
+  private liftKey = '';
   x0: number;
   y0: number;
   highlights: Highlight[] = [];
@@ -139,7 +147,7 @@ export class PixelGrid {
   /** CSS-pixel position (relative to the canvas) of the lecture point (x, y). */
   toCss(x: number, y: number): [number, number] {
     return [
-      MARGIN_LEFT + (x - this.x0 + 0.5) * this.cell,
+      this.marginLeft + (x - this.x0 + 0.5) * this.cell,
       MARGIN_TOP + (this.y0 + this.rows - 1 - y + 0.5) * this.cell,
     ];
   }
@@ -147,7 +155,7 @@ export class PixelGrid {
   /** Lecture coordinates (unrounded) of a CSS-pixel position relative to the canvas. */
   fromCss(px: number, py: number): [number, number] {
     return [
-      (px - MARGIN_LEFT) / this.cell - 0.5 + this.x0,
+      (px - this.marginLeft) / this.cell - 0.5 + this.x0,
       this.y0 + this.rows - 1 - ((py - MARGIN_TOP) / this.cell - 0.5),
     ];
   }
@@ -174,6 +182,9 @@ export class PixelGrid {
 
   /** Draws cells, grid, labels, highlights and overlays. Cheap enough to call on every input event. */
   render(): void {
+    const fontScale = readPalette(this.el).fontScale;
+    const MARGIN_LEFT = (this.marginLeft = Math.round(MARGIN_LEFT_1 * fontScale));
+    const MARGIN_BOTTOM = Math.round(MARGIN_BOTTOM_1 * fontScale);
     const avail = this.surface.width(480);
     const maxCell = this.opts.maxCell ?? 48;
     const cell = Math.max(8, Math.min(maxCell, Math.floor((avail - MARGIN_LEFT - MARGIN_RIGHT) / this.cols)));
@@ -198,7 +209,7 @@ export class PixelGrid {
     if (this.small.height !== this.rows) this.small.height = this.rows;
     const sctx = this.small.getContext('2d');
     if (sctx !== null) {
-      present(sctx, this.fb);
+      present(sctx, p.cellContrast > 1 ? this.lifted(p) : this.fb);
       ctx.imageSmoothingEnabled = false;
       ctx.drawImage(this.small, MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
     }
@@ -221,9 +232,9 @@ export class PixelGrid {
 
     // Integer axis labels at the cell centres (y up).
     ctx.fillStyle = p.muted;
-    const fontPx = Math.max(10, Math.min(14, cell * 0.5));
-    ctx.font = `${fontPx}px system-ui, sans-serif`;
-    const every = cell < 16 ? 5 : cell < 22 ? 2 : 1;
+    ctx.font = canvasFont(p, Math.max(12.5, Math.min(14, cell * 0.5)));
+    // Every label, every second or every fifth: as many as fit side by side at this font size.
+    const every = cell < 16 * p.fontScale ? 5 : cell < 22 * p.fontScale ? 2 : 1;
     ctx.textAlign = 'center';
     ctx.textBaseline = 'top';
     for (let x = this.x0; x < this.x0 + this.cols; x++) {
@@ -353,17 +364,47 @@ export class PixelGrid {
         const [, y] = this.toCss(this.x0, o.y);
         ctx.setLineDash([8, 5]);
         ctx.beginPath();
-        ctx.moveTo(MARGIN_LEFT, y);
-        ctx.lineTo(MARGIN_LEFT + this.cols * this.cell, y);
+        ctx.moveTo(this.marginLeft, y);
+        ctx.lineTo(this.marginLeft + this.cols * this.cell, y);
         ctx.stroke();
         break;
       }
     }
   }
 
+  /** The framebuffer with every colour lifted to the palette's cell contrast over the grid's ground. */
+  private lifted(p: Palette): Framebuffer {
+    const src = this.fb;
+    let dst = this.liftedFb;
+    if (dst === null || dst.width !== src.width || dst.height !== src.height) {
+      dst = new Framebuffer(src.width, src.height);
+      this.liftedFb = dst;
+    }
+    const key = `${p.gridBg}|${p.cellContrast}`;
+    if (key !== this.liftKey) {
+      this.liftCache.clear();
+      this.liftKey = key;
+    }
+    const bg = parseColor(p.gridBg, { r: 0, g: 0, b: 0, a: 1 });
+    const ground: [number, number, number] = [bg.r * 255, bg.g * 255, bg.b * 255];
+    const from = src.color;
+    const to = dst.color;
+    for (let i = 0; i < from.length; i++) {
+      const c = from[i] ?? 0;
+      let out = this.liftCache.get(c);
+      if (out === undefined) {
+        const [r, g, b, a] = unpackRGBA(c);
+        out = liftToContrast(r, g, b, a, ground, p.cellContrast);
+        this.liftCache.set(c, out);
+      }
+      to[i] = out;
+    }
+    return dst;
+  }
+
   private text(ctx: CanvasRenderingContext2D, s: string, x: number, y: number, p: Palette): void {
     ctx.save();
-    ctx.font = `600 ${Math.max(12, Math.min(16, this.cell * 0.5))}px system-ui, sans-serif`;
+    ctx.font = canvasFont(p, Math.max(12.5, Math.min(16, this.cell * 0.5)), '600');
     ctx.textAlign = 'left';
     ctx.textBaseline = 'bottom';
     ctx.lineWidth = 3;

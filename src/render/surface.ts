@@ -178,6 +178,15 @@ export interface Palette {
   axisU: string;
   axisV: string;
   axisW: string;
+  /** Canvas text is this many times its desk size (presenter mode: large enough to read from the back). */
+  fontScale: number;
+  /** The least contrast a cell colour gets against the grid's ground (presenter mode: 4.5; else 0, as drawn). */
+  cellContrast: number;
+}
+
+/** A canvas font of `px` CSS pixels at the palette's scale (labels, ticks, numbers in cells, legends). */
+export function canvasFont(p: Palette, px: number, weight = ''): string {
+  return `${weight === '' ? '' : `${weight} `}${Math.round(px * p.fontScale)}px system-ui, sans-serif`;
 }
 
 /** The palette's named inks, as the figures' overlays and handles name them. */
@@ -229,6 +238,8 @@ export function readPalette(el: Element = document.documentElement): Palette {
     axisU: v('--axis-u', '#c62828'),
     axisV: v('--axis-v', '#2e7d32'),
     axisW: v('--axis-w', '#1565c0'),
+    fontScale: Math.max(0.5, Math.min(4, Number(v('--canvas-font-scale', '1')) || 1)),
+    cellContrast: Math.max(0, Math.min(21, Number(v('--cell-min-contrast', '0')) || 0)),
   };
 }
 

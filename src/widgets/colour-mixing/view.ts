@@ -1,4 +1,5 @@
 // The "Additive vs subtractive mixing" widget: three light discs beside three ink discs, every overlap region read out.
+import { canvasFont, readPalette } from '../../render/surface';
 import { Framebuffer, packColor, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { cssPixel } from '../../render/colourpics';
@@ -76,7 +77,7 @@ function mixCanvas(io: IO, mode: Mode, under: HTMLElement) {
     if (c2d === null) return;
     present(c2d, fb);
     // Thin labels on the regions (text only; the picture itself is the framebuffer's).
-    c2d.font = '600 13px system-ui, sans-serif';
+    c2d.font = canvasFont(readPalette(cv), 13, '600');
     c2d.textAlign = 'center';
     c2d.textBaseline = 'middle';
     for (const l of pic.labels) {

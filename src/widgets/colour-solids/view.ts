@@ -1,4 +1,5 @@
 // The "RGB cube and HSV cone" widget: both colour solids ray-cast in software, rotatable together, the colour marked in each.
+import { canvasFont, readPalette } from '../../render/surface';
 import { Framebuffer, packRGBA } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { cssPixel, marker, ringMarker } from '../../render/colourpics';
@@ -106,7 +107,7 @@ function solid(io: IO, kind: 'cube' | 'cone', helpId: string, span: number, cent
     const c2d = cv.getContext('2d');
     if (c2d === null) return;
     present(c2d, fb);
-    c2d.font = '600 13px system-ui, sans-serif';
+    c2d.font = canvasFont(readPalette(cv), 13, '600');
     c2d.textAlign = 'center';
     c2d.textBaseline = 'middle';
     c2d.fillStyle = getComputedStyle(document.documentElement).getPropertyValue('--fg').trim() || '#000';

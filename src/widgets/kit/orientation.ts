@@ -123,7 +123,7 @@ export function drawOrientation(
 export function axisNames(ctx: CanvasRenderingContext2D, pal: ScenePalette, dpr: number): void {
   ctx.save();
   ctx.fillStyle = pal.css.muted;
-  ctx.font = `${Math.round(13 * dpr)}px system-ui, sans-serif`;
+  ctx.font = `${Math.round(13 * dpr * pal.fontScale)}px system-ui, sans-serif`;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
   const names = ['x', 'y', 'z'];

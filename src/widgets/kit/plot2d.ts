@@ -1,6 +1,6 @@
 // A small 2D plot (the clipping widget's): a Plane2D with the page's background, a faint unit grid, handles in
 // the palette's inks and drawing helpers in world coordinates.
-import { inkOf, SOFTWARE_FRAME, type Frame, type Ink } from '../../render/surface';
+import { canvasFont, inkOf, SOFTWARE_FRAME, type Frame, type Ink } from '../../render/surface';
 import { Plane2D } from './plane2d';
 
 export interface Handle2 {
@@ -16,6 +16,7 @@ export class Plot2D extends Plane2D {
   draw: (plot: Plot2D) => void = () => {};
   override onHandleMove: (id: string, x: number, y: number) => void = () => {};
   private frameInk: (ink: Ink) => string = () => '#000';
+  private font = '13px system-ui, sans-serif';
 
   constructor(
     label: string,
@@ -73,6 +74,7 @@ export class Plot2D extends Plane2D {
   protected override background(f: Frame): void {
     const c = f.ctx;
     this.frameInk = (ink) => inkOf(f.palette, ink);
+    this.font = canvasFont(f.palette, 13);
     c.fillStyle = f.palette.bg;
     c.fillRect(0, 0, this.cssW, this.cssH);
     c.strokeStyle = f.palette.muted;
@@ -141,7 +143,7 @@ export class Plot2D extends Plane2D {
     const c = this.ctx;
     if (c === null) return;
     c.fillStyle = this.frameInk(ink);
-    c.font = '13px system-ui, sans-serif';
+    c.font = this.font;
     c.fillText(s, this.sx(p[0] ?? 0) + 7, this.sy(p[1] ?? 0) - 7);
   }
 }

@@ -207,6 +207,11 @@ export function defineModelWidget<T extends ParamTable, S, A, V>(spec: WidgetSpe
     return {
       step: presenter === undefined ? undefined : (d) => store.dispatch(presenter.step(store.state, d)),
       reset: presenter === undefined ? undefined : () => store.dispatch(presenter.reset(store.state)),
+      // The stepping models keep their cursor as `s` (kit/seek.ts); other widgets have one page.
+      at: () => {
+        const cursor = (store.state as { readonly s?: unknown }).s;
+        return typeof cursor === 'number' ? cursor : 0;
+      },
       save: (): Saved => ({ [SAVED]: model, state: store.state }),
       destroy: () => {
         window.removeEventListener('cgc-theme', onTheme);

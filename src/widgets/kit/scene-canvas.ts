@@ -15,6 +15,8 @@ export interface ScenePalette {
   bad: RGBA;
   /** The same colours as CSS strings, for the label overlay. */
   css: { fg: string; muted: string; accent: string; accent2: string; good: string; bg: string };
+  /** Canvas text scale (presenter mode: larger). */
+  fontScale: number;
 }
 
 const BLACK: RGBA = { r: 0, g: 0, b: 0, a: 1 };
@@ -34,6 +36,7 @@ function readPalette(el: Element): ScenePalette {
     good: v('--good', '#146c2e'),
   };
   return {
+    fontScale: Number(v('--canvas-font-scale', '1')) || 1,
     bg: parseColor(css.bg, BLACK),
     line: parseColor(v('--grid-line', '#a1a1aa'), BLACK),
     fg: parseColor(css.fg, BLACK),
@@ -140,7 +143,7 @@ export function axisLabels(
   const v = view.visible();
   ctx.save();
   ctx.fillStyle = pal.css.muted;
-  ctx.font = `${Math.round(11 * dpr)}px system-ui, sans-serif`;
+  ctx.font = `${Math.round(11 * dpr * pal.fontScale)}px system-ui, sans-serif`;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (let x = Math.ceil(v.xmin / step) * step; x <= v.xmax; x += step) {

@@ -48,7 +48,20 @@ export class DataTable<R> {
     );
     replace(this.body, ...trs);
     const cur = trs[current];
-    if (cur !== undefined && typeof cur.scrollIntoView === 'function')
-      cur.scrollIntoView({ block: 'nearest' });
+    if (cur !== undefined) scrollWithin(this.el, cur);
   }
+}
+
+/**
+ * Scrolls `box` (and only it: never the page or a column around it) so that `row` is inside it. A stepping
+ * lecturer's picture must stay where it is while the current row of a long trace follows the step.
+ */
+export function scrollWithin(box: HTMLElement, row: HTMLElement): void {
+  if (box.clientHeight === 0 || box.scrollHeight <= box.clientHeight) return;
+  const r = row.getBoundingClientRect();
+  const b = box.getBoundingClientRect();
+  const top = r.top - b.top + box.scrollTop;
+  const bottom = r.bottom - b.top + box.scrollTop;
+  if (top < box.scrollTop) box.scrollTop = top;
+  else if (bottom > box.scrollTop + box.clientHeight) box.scrollTop = bottom - box.clientHeight;
 }

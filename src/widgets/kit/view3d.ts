@@ -6,6 +6,7 @@ import { projectPoint, projectSegment, type Camera } from '../../render/pipeline
 import { present } from '../../render/present';
 import { parseColor } from '../../render/scene2d';
 import {
+  canvasFont,
   FigureSurface,
   inkOf,
   round2,
@@ -265,7 +266,7 @@ export class View3D {
           c.closePath();
           c.fill();
           if (label !== undefined) {
-            c.font = 'bold 14px system-ui, sans-serif';
+            c.font = pal === null ? 'bold 14px system-ui, sans-serif' : canvasFont(pal, 14, 'bold');
             c.fillText(label, s[2] + 6, s[3] - 6);
           }
         });
@@ -275,7 +276,7 @@ export class View3D {
         if (s === null) return;
         overlayCalls.push((c) => {
           c.fillStyle = colour(ink);
-          c.font = '13px system-ui, sans-serif';
+          c.font = pal === null ? '13px system-ui, sans-serif' : canvasFont(pal, 13);
           c.fillText(text, s[0] + 6, s[1] - 6);
         });
       },

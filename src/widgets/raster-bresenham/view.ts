@@ -4,7 +4,7 @@ import { bresenhamPseudoCode, type LineStep } from '../../core';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
-import { fitCanvas } from '../../render/surface';
+import { canvasFont, fitCanvas, readPalette } from '../../render/surface';
 import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
@@ -50,7 +50,7 @@ function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: numbe
     g.stroke();
     const am = (-(k - 0.5) * Math.PI) / 4;
     g.fillStyle = k === octant ? col('--bg', '#ffffff') : col('--fg', '#111111');
-    g.font = '600 14px system-ui, sans-serif';
+    g.font = canvasFont(readPalette(c), 14, '600');
     g.textAlign = 'center';
     g.textBaseline = 'middle';
     g.fillText(String(k), cx + Math.cos(am) * r * 0.68, cy + Math.sin(am) * r * 0.68);

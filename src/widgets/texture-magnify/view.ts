@@ -1,5 +1,6 @@
 // The "Magnification: nearest vs bilinear" widget: one small texture enlarged both ways side by side, a probe
 // whose four texels, weights and sum are worked out with numbers, and the wrap modes outside [0, 1].
+import { canvasFont, readPalette } from '../../render/surface';
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { drawTexture, type Filter } from '../../render/texsample';
@@ -138,7 +139,7 @@ function drawTaps(g: CanvasRenderingContext2D, p: Plane2D, taps: readonly Tap[],
   });
   g.closePath();
   g.stroke();
-  g.font = '600 13px system-ui, sans-serif';
+  g.font = canvasFont(readPalette(g.canvas), 13, '600');
   const base = taps[0];
   for (const t of taps) {
     const [x, y] = at(t);

@@ -1,6 +1,6 @@
 // The "mip-map pyramid" widget: the levels side by side, built by the box filter texel by texel with the
 // lecture's ¼-sum in numbers, the memory series towards 4/3, and a trilinear lookup at a probe.
-import { FigureSurface, type Frame } from '../../render/surface';
+import { canvasFont, FigureSurface, type Frame } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
 import { h } from '../kit/dom';
@@ -46,7 +46,7 @@ const css = (c: readonly number[]): string =>
 function drawPyramid(f: Frame, L: Layout, v: View): void {
   const { ctx: g, palette: pal } = f;
   g.clearRect(0, 0, L.width, L.height);
-  g.font = '600 13px system-ui, sans-serif';
+  g.font = canvasFont(pal, 13, '600');
   g.textBaseline = 'bottom';
   let built = 0;
   v.chain.forEach((tex, l) => {

@@ -83,7 +83,7 @@ function figure(current: () => mat3): ComposeFigure<View> {
   const ghostLabels = (c: CanvasRenderingContext2D, view: View2D, pal: ScenePalette, dpr: number): void => {
     if (vm === null) return;
     c.save();
-    c.font = `bold ${Math.round(13 * dpr)}px system-ui, sans-serif`;
+    c.font = `bold ${Math.round(13 * dpr * pal.fontScale)}px system-ui, sans-serif`;
     c.textAlign = 'center';
     c.textBaseline = 'middle';
     const placed: Array<[number, number]> = [];
