@@ -1,6 +1,6 @@
 // The presenter's pen: strokes drawn over the page on an overlay canvas, kept per widget step, never in the link.
 import { fitCanvas } from '../render/surface';
-import { shellMsg as m } from '../services/messages';
+import { stageMsg as m } from './stage-messages';
 import { h } from '../widgets/kit/dom';
 
 export type PenTool = 'pen' | 'highlighter' | 'eraser';

@@ -4,13 +4,13 @@ import { h, replace } from '../widgets/kit/dom';
 import type { WidgetInstance } from '../widgets/types';
 import { getLang, LANGS, onLangChange, setLang } from '../services/i18n';
 import { shellMsg as m } from '../services/messages';
-import { decodeParams, encodeParams, type ParamNotice } from '../services/params';
+import type { ParamNotice } from '../services/params';
 import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscreen } from './presenter';
 import { formatHash, parseHash, type Location } from './router';
 import { oneOf, storage } from '../services/storage';
 import { onNote, type Note } from '../services/notify';
 import { isChunkFailure } from './update';
-import { Stage } from './stage';
+import type { Stage } from './stage';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -27,7 +27,10 @@ export class Shell {
   private readonly updateBar: HTMLElement;
   private readonly main: HTMLElement;
   private readonly announcer: HTMLElement;
-  private readonly stage: Stage;
+  private readonly root: HTMLElement;
+  /** The presenter's stage extras (black-out, help, pen): loaded the first time presenter mode is on. */
+  private stage: Stage | null = null;
+  private stageLoading: Promise<Stage> | null = null;
   private mounted: Mounted | null = null;
   private renderedKey = '';
   private navCount = 0;
@@ -39,11 +42,7 @@ export class Shell {
     this.main = h('main', { id: 'content', tabindex: -1 });
     this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
     replace(root, this.header, this.updateBar, this.notices, this.main, this.announcer);
-    this.stage = new Stage(
-      root,
-      () => this.pageKey(),
-      (t) => (this.announcer.textContent = t),
-    );
+    this.root = root;
     this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
     // Under 'auto' the CSS follows the system's scheme by itself; the canvases read their colours once per
     // drawing, so tell them when the system switches (e.g. at dusk, or a lecturer's laptop going dark).
@@ -51,7 +50,10 @@ export class Shell {
       if (document.documentElement.dataset.theme === undefined) window.dispatchEvent(new Event('cgc-theme'));
     });
     document.documentElement.lang = getLang();
-    if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) setPresenter(true);
+    if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) {
+      setPresenter(true);
+      void this.loadStage();
+    }
     window.addEventListener('hashchange', () => this.route(false));
     window.addEventListener('keydown', (e) => this.onKey(e));
     onLangChange(() => this.relabel());
@@ -148,12 +150,31 @@ export class Shell {
     return w === null ? parseHash(location.hash).path : `${w.key}#${w.instance.at?.() ?? 0}`;
   }
 
+  /** Loads the stage extras once (they are not needed off the projector, so not in the first page's JS). */
+  private loadStage(): Promise<Stage> {
+    this.stageLoading ??= import('./stage').then(({ Stage }) => {
+      this.stage = new Stage(
+        this.root,
+        () => this.pageKey(),
+        (t) => (this.announcer.textContent = t),
+      );
+      return this.stage;
+    });
+    return this.stageLoading;
+  }
+
+  /** Runs `act` on the stage, loading it first if need be. */
+  private onStage(act: (s: Stage) => void): void {
+    if (this.stage !== null) act(this.stage);
+    else void this.loadStage().then(act);
+  }
+
   private presenter(on: boolean): void {
-    if (!on) this.stage.leave();
+    if (!on) this.stage?.leave();
     setPresenter(on);
     // A widget with steps starts at step 0 on the projector, so the first → is the first step.
     if (on) this.mounted?.instance.reset?.();
-    this.stage.pen.redraw();
+    if (on) this.onStage((s) => s.pen.redraw());
     document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
     this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
   }
@@ -174,26 +195,26 @@ export class Shell {
       case 'toggle':
         return this.presenter(!isPresenter());
       case 'leave':
-        return this.stage.closeTop() ? undefined : this.presenter(false);
+        return this.stage?.closeTop() === true ? undefined : this.presenter(false);
       case 'fullscreen':
         return toggleFullscreen();
       case 'forward':
       case 'back':
         w?.step?.(cmd === 'forward' ? 1 : -1);
-        return this.stage.pen.redraw();
+        return this.stage?.pen.redraw();
       case 'reset':
         w?.reset?.();
-        return this.stage.pen.redraw();
+        return this.stage?.pen.redraw();
       case 'blackout':
-        return this.stage.toggleBlackout();
+        return this.onStage((s) => s.toggleBlackout());
       case 'help':
-        return this.stage.setHelp(true);
+        return this.onStage((s) => s.setHelp(true));
       case 'drawer':
-        return this.stage.toggleDrawer();
+        return this.onStage((s) => s.toggleDrawer());
       case 'draw':
-        return this.stage.pen.setOn(!this.stage.pen.active);
+        return this.onStage((s) => s.pen.setOn(!s.pen.active));
       case 'undo':
-        return this.stage.pen.undo();
+        return this.stage?.pen.undo();
     }
   }
 
@@ -289,7 +310,7 @@ export class Shell {
 
   /** After a language switch: the header and the page again, the widget with its transient state. */
   private relabel(): void {
-    this.stage.relabel();
+    this.stage?.relabel();
     document.documentElement.lang = getLang();
     this.buildHeader();
     this.notices.setAttribute('aria-label', m.t('notices'));
@@ -397,6 +418,8 @@ export class Shell {
       replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: w.id })));
       return;
     }
+    const { decodeParams, encodeParams } = await import('../services/params');
+    if (nav !== this.navCount) return;
     const { values, notices } = decodeParams(def.params, loc.query);
     for (const n of notices) this.notice(this.paramNotice(n), 'warn');
     const mountWith = (saved: unknown): void => {
@@ -415,7 +438,7 @@ export class Shell {
         this.mounted = { key: `${c.id}/${w.id}`, instance };
         // Opened on the projector (not a remount after a language switch): at step 0.
         if (isPresenter() && saved === undefined) instance.reset?.();
-        this.stage.pen.redraw();
+        this.stage?.pen.redraw();
         host.dataset.ready = 'true';
       } catch (e) {
         replace(

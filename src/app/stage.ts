@@ -1,5 +1,5 @@
 // The presenter stage's extras: the black-out, the key help, the side-panel drawer and the pen over the page.
-import { shellMsg as m } from '../services/messages';
+import { stageMsg as m } from './stage-messages';
 import { h } from '../widgets/kit/dom';
 import { Pen } from './pen';
 
