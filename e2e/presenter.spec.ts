@@ -167,3 +167,84 @@ test('the pen draws with the mouse and with touch, undo and clear, kept per step
   await page.keyboard.press('Escape');
   await expect(page.locator('html')).not.toHaveClass(/presenter/);
 });
+
+test('a lecture sequence of three setups: built, exported, imported in a fresh context, stepped to its end', async ({
+  page,
+  browser,
+}) => {
+  test.setTimeout(120_000);
+  const setups = ['#/raster/bresenham?x0=0&y0=0&x1=3&y1=1', '#/colour/pickers', '#/raster/scanline'];
+  for (const s of setups) {
+    await page.goto(`/${s}`);
+    await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
+    await page.getByRole('button', { name: /Add to sequence|Zum Ablauf hinzufügen/ }).click();
+  }
+  await page.goto('/#/sequence');
+  await expect(page.locator('.sequence-entry')).toHaveCount(3);
+  await page.getByLabel(/Note on 1|Notiz zu 1/).fill('Erst die Normalisierung');
+  await page.getByLabel(/Note on 1|Notiz zu 1/).blur();
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: /Export|exportieren/ }).click();
+  const file = await (await download).path();
+
+  // A fresh browser context (another lecturer's laptop): import, with a hostile entry added to the file.
+  const fs = await import('node:fs');
+  const json = JSON.parse(fs.readFileSync(file, 'utf8')) as { entries: { link: string }[] };
+  expect(json.entries.map((e) => e.link)).toEqual(setups);
+  json.entries.splice(1, 0, { link: 'javascript:alert(1)' }, { link: '#/removed/widget' });
+  const ctx = await browser.newContext();
+  const p2 = await ctx.newPage();
+  const errors: string[] = [];
+  p2.on('pageerror', (e) => errors.push(e.message));
+  await p2.goto('/#/sequence');
+  await p2.locator('#seq-import').setInputFiles({
+    name: 'sequence.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(json)),
+  });
+  await expect(p2.locator('.sequence-entry')).toHaveCount(5);
+  await expect(p2.locator('.sequence-entry textarea').first()).toHaveValue('Erst die Normalisierung');
+  await p2.getByRole('button', { name: /^(Present|Präsentieren)$/ }).click();
+  await expect(p2.locator('html')).toHaveClass(/presenter/);
+  await expect(p2).toHaveURL(/#\/raster\/bresenham/);
+  await expect(p2.locator('.widget[data-ready="true"]')).toBeVisible();
+  // Through Bresenham's steps, then on: the two broken entries are named and skipped.
+  for (let i = 0; i < 8 && !/colour/.test(p2.url()); i++) {
+    await p2.keyboard.press('PageDown');
+    await p2.waitForTimeout(150);
+  }
+  await expect(p2).toHaveURL(/#\/colour\/pickers/);
+  await expect(p2.getByRole('alert').filter({ hasText: /javascript/ })).toBeVisible();
+  await expect(p2.getByRole('alert').filter({ hasText: /removed\/widget/ })).toBeVisible();
+  for (let i = 0; i < 40 && !/scanline/.test(p2.url()); i++) await p2.keyboard.press('PageDown');
+  await expect(p2).toHaveURL(/#\/raster\/scanline/);
+  for (let i = 0; i < 40; i++) await p2.keyboard.press('PageDown');
+  await expect(
+    p2.getByRole('status').filter({ hasText: /End of the sequence|Ende des Ablaufs/ }),
+  ).toBeVisible();
+  // PageUp goes back to the previous setup.
+  for (let i = 0; i < 40 && /scanline/.test(p2.url()); i++) await p2.keyboard.press('PageUp');
+  await expect(p2).toHaveURL(/#\/colour\/pickers/);
+  expect(errors).toEqual([]);
+  await ctx.close();
+});
+
+test('a sequence shared as one link is offered, taken, and a broken link is refused with a notice', async ({
+  page,
+}) => {
+  await page.goto('/#/raster/bresenham');
+  await page.getByRole('button', { name: /Add to sequence|Zum Ablauf hinzufügen/ }).click();
+  await page.goto('/#/sequence');
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.getByRole('button', { name: /Copy as a link|Als Link kopieren/ }).click();
+  const url = await page.evaluate(() => navigator.clipboard.readText());
+  expect(url).toMatch(/#\/sequence\?s=[A-Za-z0-9_-]+$/);
+  await page.getByRole('button', { name: /Remove all|Alles entfernen/ }).click();
+  await expect(page.locator('.sequence-entry')).toHaveCount(0);
+  await page.goto(url);
+  await page.getByRole('button', { name: /Use it|Übernehmen/ }).click();
+  await expect(page.locator('.sequence-entry')).toHaveCount(1);
+  await page.goto('/#/sequence?s=%3Cscript%3E');
+  await expect(page.getByRole('alert').filter({ hasText: /broken|beschädigt/ })).toBeVisible();
+  expect(await axeViolations(page)).toEqual([]);
+});

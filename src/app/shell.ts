@@ -31,6 +31,9 @@ export class Shell {
   /** The presenter's stage extras (black-out, help, pen): loaded the first time presenter mode is on. */
   private stage: Stage | null = null;
   private stageLoading: Promise<Stage> | null = null;
+  /** The lecture sequence being presented: the index of the entry shown, or null. */
+  private playing: number | null = null;
+  private readonly pending: [string, 'info' | 'warn'][] = [];
   private mounted: Mounted | null = null;
   private renderedKey = '';
   private navCount = 0;
@@ -127,6 +130,7 @@ export class Shell {
         h('label', { for: 'theme-select' }, m.t('theme')),
         themeSel,
         copyBtn,
+        h('a', { href: '#/sequence', class: 'sequence-link' }, m.t('sequenceLink')),
         presenterBtn,
       ),
       leave,
@@ -171,6 +175,7 @@ export class Shell {
 
   private presenter(on: boolean): void {
     if (!on) this.stage?.leave();
+    if (!on) this.playing = null;
     setPresenter(on);
     // A widget with steps starts at step 0 on the projector, so the first → is the first step.
     if (on) this.mounted?.instance.reset?.();
@@ -199,9 +204,14 @@ export class Shell {
       case 'fullscreen':
         return toggleFullscreen();
       case 'forward':
-      case 'back':
-        w?.step?.(cmd === 'forward' ? 1 : -1);
+      case 'back': {
+        const d = cmd === 'forward' ? 1 : -1;
+        const before = w?.at?.();
+        w?.step?.(d);
+        // In a lecture sequence, past the widget's last (or first) step comes the next (previous) setup.
+        if (this.playing !== null && (w?.step === undefined || w.at?.() === before)) void this.advance(d);
         return this.stage?.pen.redraw();
+      }
       case 'reset':
         w?.reset?.();
         return this.stage?.pen.redraw();
@@ -216,6 +226,64 @@ export class Shell {
       case 'undo':
         return this.stage?.pen.undo();
     }
+  }
+
+  /** "Add to sequence" on a widget's page: the setup with its link and a small picture. */
+  private addToSequenceButton(): HTMLElement {
+    const b = h('button', { type: 'button', class: 'secondary add-to-sequence' }, m.t('addToSequence'));
+    b.addEventListener('click', () => {
+      void import('./sequence-page').then((p) =>
+        p.addCurrent({ notice: (t, k) => this.notice(t, k), present: () => undefined }),
+      );
+    });
+    return b;
+  }
+
+  private async sequencePage(loc: Location): Promise<void> {
+    const nav = this.navCount;
+    const page = await import('./sequence-page');
+    if (nav !== this.navCount) return;
+    this.title(page.pageTitle());
+    page.sequencePage(this.main, loc.query, {
+      notice: (t, k) => this.notice(t, k),
+      present: (i) => void this.present(i),
+    });
+  }
+
+  /** Starts presenting the stored sequence at entry `from` (or the first openable one after it). */
+  private async present(from: number): Promise<void> {
+    const { loadSequence } = await import('./sequence-page');
+    const seq = loadSequence();
+    this.playing = from - 1;
+    if (!isPresenter()) this.presenter(true);
+    if (seq.entries.length > 0) await this.advance(1);
+  }
+
+  /** Moves the sequence on by `d`, skipping (and naming) entries that cannot be opened. */
+  private async advance(d: 1 | -1): Promise<void> {
+    if (this.playing === null) return;
+    const page = await import('./sequence-page');
+    const seq = page.loadSequence();
+    const next = page.next(seq, this.playing, d);
+    if (next === null) {
+      // Said once, however often the remote is pressed at the end.
+      const text = page.edgeText(d);
+      if (![...this.notices.children].some((n) => n.textContent?.includes(text) === true))
+        this.notice(text, 'info');
+      return;
+    }
+    for (const i of next.skipped) {
+      const e = seq.entries[i];
+      const text = e === undefined ? null : page.entryNotice(e, i);
+      if (text !== null) this.pending.push([text, 'warn']);
+    }
+    this.playing = next.index;
+    this.pending.push([page.nowAtText(next.index, seq.entries.length), 'info']);
+    const link = seq.entries[next.index]?.link ?? '#/';
+    if (location.hash === link) {
+      this.renderedKey = '';
+      this.route(false);
+    } else location.hash = link;
   }
 
   private async copyLink(): Promise<void> {
@@ -289,6 +357,8 @@ export class Shell {
     this.renderedKey = key;
     this.unmount();
     this.notices.replaceChildren();
+    // Notices about the way here (a lecture sequence skipping a broken entry) outlive the clearing.
+    for (const [text, kind] of this.pending.splice(0)) this.notice(text, kind);
     this.render(loc, first, undefined);
   }
 
@@ -297,6 +367,8 @@ export class Shell {
     const found = loc.path === '/' ? null : findRoute(loc.path);
     if (loc.path === '/') {
       this.home();
+    } else if (loc.path === '/sequence') {
+      void this.sequencePage(loc);
     } else if (found === null) {
       this.notice(m.t('notFound', { path: loc.path === '/?' ? '…' : loc.path }), 'warn');
       this.home();
@@ -395,6 +467,7 @@ export class Shell {
       this.breadcrumb(c),
       h('h1', { id: 'widget-title', tabindex: -1 }, catalogMsg.t(w.title)),
       h('p', { class: 'lead' }, catalogMsg.t(w.summary)),
+      this.addToSequenceButton(),
       host,
     );
     let mod: Awaited<ReturnType<ChapterEntry['load']>>;
