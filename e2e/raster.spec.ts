@@ -232,6 +232,30 @@ test.describe('Scanline fill with ET and AET', () => {
     await expect(page).toHaveURL(/poly=1%2C1%3B12%2C1%3B12%2C9%3B1%2C9/);
   });
 
+  test('at y = 3 the AET-order watch-out is marked; every formula fits its box at 1366 and 390 px', async ({
+    page,
+  }) => {
+    await english(page, '/#/raster/scanline');
+    const watch = page.locator('.watch-out', { hasText: 'BC before DA' });
+    await expect(watch).toBeVisible();
+    await expect(watch).not.toHaveClass(/current/);
+    const fwd = page.getByRole('button', { name: 'Step forward' });
+    await fwd.click();
+    await fwd.click();
+    await expect(watch).toHaveClass(/current/);
+    await expect(watch).toContainText('DA (xinters = 1) comes before BC');
+    await expect(watch.locator('sub').first()).toHaveText('inters');
+    for (const width of [1366, 390]) {
+      await page.setViewportSize({ width, height: 900 });
+      const over = await page
+        .locator('.formula')
+        .evaluateAll((els) =>
+          els.filter((e) => e.scrollWidth > e.clientWidth + 1).map((e) => e.getAttribute('aria-label')),
+        );
+      expect(over, `formulas wider than their box at ${width} px`).toEqual([]);
+    }
+  });
+
   test('bad input: a malformed list is refused, a collapsed polygon says so', async ({ page }) => {
     await english(page, '/#/raster/scanline');
     const field = page.getByRole('textbox', { name: /Vertices/ });

@@ -1,6 +1,7 @@
 // The one colour parameter (RGB in the state, "rrggbb" in the link) and its labelled colour picker.
 import { custom } from '../../services/params';
 import { parseHex, toHex, type RGB } from '../../core';
+import { rich } from './richtext';
 import { h, uid } from './dom';
 
 /** A colour parameter as six hex digits in the link ("c=336699"); any form parseHex reads is accepted. */
@@ -30,7 +31,7 @@ export class ColourField {
       // The browser's colour input always reports a valid '#rrggbb'.
       onChange(parseHex(this.input.value));
     });
-    this.el = h('div', { class: 'colour-field' }, h('label', { for: id }, label), this.input);
+    this.el = h('div', { class: 'colour-field' }, h('label', { for: id }, ...rich(label)), this.input);
   }
 
   set(c: RGB): void {

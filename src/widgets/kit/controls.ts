@@ -2,6 +2,7 @@
 import { h, uid } from './dom';
 import type { ParamTable, ParamValues, Spec } from '../../services/params';
 import { checkTyped, rangeSpec } from './fieldcheck';
+import { plain, rich } from './richtext';
 
 /**
  * A slider and a number field for one value; a bad typed value is marked, said beside the field and not
@@ -26,8 +27,17 @@ export class SliderField {
   ) {
     this.spec = spec ?? rangeSpec(min, max, step);
     const id = uid('f');
-    this.labelEl = h('label', { for: id }, label);
-    this.range = h('input', { type: 'range', min, max, step, value, 'aria-label': label, tabindex: -1 });
+    // The label may mark subscripts ("n_{s}"): shown as <sub>, said without the marks.
+    this.labelEl = h('label', { for: id }, ...rich(label));
+    this.range = h('input', {
+      type: 'range',
+      min,
+      max,
+      step,
+      value,
+      'aria-label': plain(label),
+      tabindex: -1,
+    });
     this.field = h('input', {
       type: 'number',
       id,
@@ -110,7 +120,7 @@ export class ParamControls<T extends ParamTable> {
         const box = h('input', { type: 'checkbox', checked: vals[key] === true });
         box.addEventListener('change', () => emit(box.checked));
         this.setters.set(key, (v) => (box.checked = v === true));
-        this.el.append(h('label', { class: 'check' }, box, ` ${label}`));
+        this.el.append(h('label', { class: 'check' }, box, ' ', ...rich(label)));
       } else {
         const id = uid('c');
         const sel = h(
@@ -122,7 +132,7 @@ export class ParamControls<T extends ParamTable> {
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));
-        this.el.append(h('div', { class: 'select-field' }, h('label', { for: id }, label), sel));
+        this.el.append(h('div', { class: 'select-field' }, h('label', { for: id }, ...rich(label)), sel));
       }
     }
   }

@@ -1,5 +1,6 @@
 // The message area: shows a core RangeError (or any problem) as a clear sentence inside the widget.
 import { h } from './dom';
+import { rich } from './richtext';
 import { shellMsg } from '../../services/messages';
 
 export class MessageArea {
@@ -41,7 +42,7 @@ export class MessageArea {
   }
 }
 
-/** An "Achtung / Watch out" note where the lecture summary's form differs from the correct one. */
+/** An "Achtung / Watch out" note where the lecture summary's form differs from the correct one (`_{…}` marks subscripts). */
 export function watchOut(text: string): HTMLElement {
-  return h('aside', { class: 'watch-out' }, h('strong', {}, `${shellMsg.t('watchOut')}: `), text);
+  return h('aside', { class: 'watch-out' }, h('strong', {}, `${shellMsg.t('watchOut')}: `), ...rich(text));
 }

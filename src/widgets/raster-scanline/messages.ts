@@ -62,6 +62,8 @@ export const msg = defineMessages(
       'Kräftig: bis zur aktuellen Scanline gefüllt; blass: was noch kommt; grüne Rahmen: Pixel der aktuellen Scanline; Punkte: Schnittpunkte.',
     watchRule:
       'Die Zusammenfassung sagt nur „Intervallgrenzen z.B. immer aufgerundet“. Die App (wie OpenGL und Direct3D) setzt die Pixel x mit x_left ≤ x < x_right, also ⌈x_left⌉ bis ⌈x_right⌉ − 1, und eine Kante zählt für y_lower ≤ y < y_upper: so wird keine Pixelzeile oder -spalte an einer gemeinsamen Kante doppelt gesetzt.',
+    watchAet:
+      'Die Zusammenfassung listet die AET bei y = 3 mit BC vor DA. Nach ihrer eigenen Regel („aufsteigend nach x_{inters} sortiert“) kommt DA (x_{inters} = 1) vor BC (x_{inters} = 5.5), und Next von DA zeigt auf BC: so sortiert die App.',
     watchDrift:
       'x_inters += 1/m wie in der Vorlesung summiert Rundungsfehler auf (etwa bei 1/m = 1/3). Die Tabelle zeigt den Wert der Vorlesung; welche Pixel gesetzt werden, rechnet die App exakt.',
   },
@@ -123,6 +125,8 @@ export const msg = defineMessages(
       'Solid: filled up to the current scanline; faint: still to come; green frames: pixels of the current scanline; dots: intersections.',
     watchRule:
       'The summary only says “interval bounds e.g. always rounded up”. The app (like OpenGL and Direct3D) sets the pixels x with x_left ≤ x < x_right, i.e. ⌈x_left⌉ to ⌈x_right⌉ − 1, and an edge counts for y_lower ≤ y < y_upper: so no pixel row or column on a shared edge is set twice.',
+    watchAet:
+      'The summary lists the AET at y = 3 with BC before DA. By its own rule (“sorted by x_{inters}, ascending”) DA (x_{inters} = 1) comes before BC (x_{inters} = 5.5), and DA’s Next points to BC: that is the app’s order.',
     watchDrift:
       'x_inters += 1/m as in the lecture adds up rounding errors (for instance with 1/m = 1/3). The table shows the lecture’s value; which pixels are set the app computes exactly.',
   },

@@ -1,14 +1,22 @@
-// The "Scanline fill" model: the polygon as a strict URL list, presets, vertex edits as pure functions, and the trace.
+// The "Scanline fill" model: the polygon as a strict URL list, presets, vertex edits as pure functions, the trace,
+// the widget's state machine (init, reduce) and derive, which computes every table, formula and sentence a scanline shows.
 import { custom, type ParamValues } from '../../services/params';
 import {
   orientSign,
   scanlineEdgeTable,
   scanlineSteps,
+  type AetRow,
   type EdgeTable,
   type EdgeTableEntry,
+  type Fraction,
   type Polygon,
   type ScanlineStep,
 } from '../../core';
+import { fmt } from '../../services/i18n';
+import { texNum } from '../../services/tex';
+import type { WidgetModel } from '../kit/runtime';
+import { seekPresenter } from '../kit/seek';
+import { msg } from './messages';
 
 /** The grid: x 0 … W − 1, y 0 … H − 1. */
 export const W = 16;
@@ -191,3 +199,301 @@ export function edgeStatus(e: EdgeTableEntry, y: number): EdgeStatus {
   if (y > e.lastScanline) return 'done';
   return 'active';
 }
+
+/** The polygon's preset name, or 'custom' when it matches none. */
+export function presetOf(poly: readonly Vertex[]): PresetName | 'custom' {
+  const text = formatPolygon(poly);
+  return PRESET_NAMES.find((n) => formatPolygon(presetPolygon(n)) === text) ?? 'custom';
+}
+
+/** Why an edit was refused (shown beside the buttons until the next action). */
+export type Notice = 'tooMany' | 'tooFew' | null;
+
+/**
+ * The link's polygon and scanline, plus what the editor needs across a language switch: the selected
+ * vertex (the one "add" and "delete" act on), a refused edit, and the reason a typed list was refused.
+ */
+export interface State {
+  poly: Vertex[];
+  s: number;
+  selected: number;
+  notice: Notice;
+  fieldError: string | null;
+}
+
+export type Action =
+  | { type: 'seek'; to: number }
+  | { type: 'preset'; name: string }
+  | { type: 'apply'; text: string }
+  | { type: 'move'; i: number; x: number; y: number }
+  | { type: 'select'; i: number }
+  | { type: 'add' }
+  | { type: 'delete'; i?: number }
+  /** A click on the canvas at grid coordinates (x, y): a vertex on the nearest edge, if one is near. */
+  | { type: 'insertAt'; x: number; y: number };
+
+/** The number of scanlines of a polygon (1 when it has none or the core refuses it: one empty frame). */
+function scanCount(poly: Polygon): number {
+  try {
+    return isCollapsed(poly) ? 1 : Math.max(1, scanTrace(poly).steps.length);
+  } catch {
+    return 1;
+  }
+}
+
+const clampIndex = (i: number, n: number): number => Math.max(0, Math.min(n - 1, Math.round(i)));
+
+/** A new polygon: the selection and the scanline kept where they still exist. */
+function withPoly(state: State, poly: Vertex[], selected = state.selected): State {
+  return {
+    poly,
+    s: clampIndex(state.s, scanCount(poly)),
+    selected: clampIndex(selected, poly.length),
+    notice: null,
+    fieldError: null,
+  };
+}
+
+export function init(values: Params): State {
+  const poly = values.poly.map((v) => [v[0], v[1]] as Vertex);
+  return { poly, s: clampIndex(values.s, scanCount(poly)), selected: 0, notice: null, fieldError: null };
+}
+
+export function reduce(state: State, a: Action): State {
+  switch (a.type) {
+    case 'seek': {
+      const s = clampIndex(a.to, scanCount(state.poly));
+      return s === state.s && state.notice === null ? state : { ...state, s, notice: null };
+    }
+    case 'preset': {
+      const name = PRESET_NAMES.find((n) => n === a.name);
+      return name === undefined ? state : withPoly(state, presetPolygon(name));
+    }
+    case 'apply': {
+      const r = parsePolygon(a.text.trim());
+      return r.ok ? withPoly(state, r.value) : { ...state, notice: null, fieldError: r.reason };
+    }
+    case 'move': {
+      if (!(a.i >= 0 && a.i < state.poly.length)) return state;
+      return withPoly(state, moveVertex(state.poly, a.i, a.x, a.y), a.i);
+    }
+    case 'select': {
+      const i = clampIndex(a.i, state.poly.length);
+      return i === state.selected ? state : { ...state, selected: i, notice: null };
+    }
+    case 'add': {
+      if (state.poly.length >= MAX_VERTICES) return { ...state, notice: 'tooMany' };
+      const at = edgeMidpoint(state.poly, state.selected);
+      return withPoly(state, insertVertex(state.poly, state.selected, at), state.selected + 1);
+    }
+    case 'delete': {
+      if (state.poly.length <= MIN_VERTICES) return { ...state, notice: 'tooFew' };
+      const i = clampIndex(a.i ?? state.selected, state.poly.length);
+      return withPoly(state, deleteVertex(state.poly, i), i);
+    }
+    case 'insertAt': {
+      const i = nearestEdge(state.poly, a.x, a.y);
+      if (i < 0) return state;
+      if (state.poly.length >= MAX_VERTICES) return { ...state, notice: 'tooMany' };
+      return withPoly(state, insertVertex(state.poly, i, [Math.round(a.x), Math.round(a.y)]), i + 1);
+    }
+  }
+}
+
+export function toParams(state: State): Params {
+  return { poly: state.poly, s: state.s };
+}
+
+/** 1/m or x as the lecture writes it (a decimal), with the exact fraction where three decimals are not exact. */
+export function numText(v: number, f: Fraction | null): string {
+  if (f === null || f.den === 1 || 1000 % f.den === 0) return fmt(v);
+  return `${fmt(v)} (${fmt(f.num)}/${f.den})`;
+}
+
+/** A number as a term after an operator: negative ones in parentheses. */
+function texTerm(v: number): string {
+  return v < 0 ? `(${texNum(v)})` : texNum(v);
+}
+
+/** The editor's side of the view: it depends on the state only, so it shows also when derive fails. */
+export interface EditorView {
+  preset: PresetName | 'custom';
+  polyText: string;
+  fieldError: string;
+  addText: string;
+  deleteText: string;
+  canAdd: boolean;
+  canDelete: boolean;
+  notice: string;
+  handles: { id: string; x: number; y: number; label: string }[];
+  labels: { at: [number, number]; text: string }[];
+  gridLabel: (y: number) => string;
+}
+
+export function editorView(state: State): EditorView {
+  const v = vertexName(state.selected);
+  return {
+    preset: presetOf(state.poly),
+    polyText: formatPolygon(state.poly),
+    fieldError: state.fieldError === null ? '' : msg.t('polyBad', { reason: state.fieldError }),
+    addText: msg.t('addVertex', { v }),
+    deleteText: msg.t('deleteVertex', { v }),
+    canAdd: state.poly.length < MAX_VERTICES,
+    canDelete: state.poly.length > MIN_VERTICES,
+    notice: state.notice === null ? '' : msg.t(state.notice),
+    handles: state.poly.map((p, i) => ({
+      id: `v${i}`,
+      x: p[0],
+      y: p[1],
+      label: msg.t('handle', { v: vertexName(i), x: fmt(p[0]), y: fmt(p[1]) }),
+    })),
+    labels: state.poly.map((p, i) => ({ at: [p[0] + 0.25, p[1] + 0.25], text: vertexName(i) })),
+    gridLabel: (y) => msg.t('gridLabel', { poly: formatPolygon(state.poly), y }),
+  };
+}
+
+/** One ET row as the table shows it: the row, its "Next" name and its state at the current scanline. */
+export interface EtRowView {
+  e: EdgeTableEntry;
+  next: string;
+  status: string;
+}
+
+/** One AET row as the table shows it. */
+export interface AetRowView {
+  r: AetRow;
+  next: string;
+}
+
+/** Everything one scanline shows. */
+export interface View {
+  editor: EditorView;
+  trace: ScanTrace;
+  step: ScanlineStep;
+  count: number;
+  y: number;
+  gridLabel: string;
+  et: EtRowView[];
+  statusHeader: string;
+  aet: AetRowView[];
+  aetCaption: string;
+  horizontal: string;
+  change: string;
+  spansTitle: string;
+  spans: string[];
+  texInters: string;
+  texRule: string;
+  drift: string;
+  /** The watch-out on the summary's AET at y = 3 applies to this frame (the lecture's polygon there). */
+  aetOrderHere: boolean;
+  say: string;
+}
+
+function spanTexts(st: ScanlineStep): string[] {
+  if (st.pairs.length === 0) return [msg.t('noSpans')];
+  return st.pairs.map((q) =>
+    q.empty
+      ? msg.t('spanEmpty', { l: fmt(q.x_left), r: fmt(q.x_right) })
+      : msg.t('span', { l: fmt(q.x_left), r: fmt(q.x_right), x0: fmt(q.x0), x1: fmt(q.x1) }),
+  );
+}
+
+/** How each x_inters came about: computed on entry, or the previous value plus 1/m (one line each). */
+function intersTex(t: ScanTrace, st: ScanlineStep): string {
+  const prev = t.steps[st.index - 1];
+  const lines = st.aet.map((r) => {
+    const e = t.et.edges.find((q) => q.id === r.edge);
+    const before = prev?.aet.find((q) => q.edge === r.edge);
+    const name = `\\text{${r.name}}`;
+    if (before === undefined || e === undefined) {
+      const xl = e?.x_lower ?? r.x;
+      const yl = e?.y_lower ?? st.y;
+      // Two lines: the rule, then the numbers (one line runs past a narrow box).
+      return (
+        `x_{${name}} &= x_{lower} + (y - y_{lower})\\cdot\\tfrac{1}{m} \\\\ ` +
+        `&= ${texNum(xl)} + (${texNum(st.y)} - ${texNum(yl)})\\cdot ${texTerm(r.invM)} = ${texNum(r.x_inters)}`
+      );
+    }
+    return `x_{${name}} &= x_{${name}} + \\tfrac{1}{m} = ${texNum(before.x_inters)} + ${texTerm(r.invM)} = ${texNum(r.x_inters)}`;
+  });
+  return lines.length > 0 ? `\\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}` : '';
+}
+
+/** The fill rule for the first span with pixels: the interval on one line, the pixels it gives on the next. */
+export function ruleTex(st: ScanlineStep): string {
+  const q = st.pairs.find((x) => !x.empty) ?? st.pairs[0];
+  if (q === undefined) {
+    return `\\begin{aligned} & x_{left} \\le x < x_{right} \\\\ \\iff\\ & \\lceil x_{left}\\rceil \\le x \\le \\lceil x_{right}\\rceil - 1 \\end{aligned}`;
+  }
+  return (
+    `\\begin{aligned} & ${texNum(q.x_left)} \\le x < ${texNum(q.x_right)} \\\\ ` +
+    `\\iff\\ & \\lceil ${texNum(q.x_left)}\\rceil = ${texNum(q.x0)} \\le x \\le \\lceil ${texNum(q.x_right)}\\rceil - 1 = ${texNum(q.x1)} \\end{aligned}`
+  );
+}
+
+/** The lecture's polygon at y = 3: where the summary prints its AET with BC before DA. */
+export function isSummaryAetFrame(poly: readonly Vertex[], st: ScanlineStep): boolean {
+  return presetOf(poly) === 'lecture' && st.y === 3;
+}
+
+/** Everything the current scanline shows (an Error for a polygon that fills nothing, RangeError from the core). */
+export function derive(state: State): View {
+  if (isCollapsed(state.poly)) throw new Error(msg.t('collapsed'));
+  const t = scanTrace(state.poly);
+  const st = t.steps[clampIndex(state.s, t.steps.length)];
+  if (st === undefined) throw new Error(msg.t('noScanline'));
+  const names = new Map<number, string>(t.et.edges.map((e) => [e.id, e.name]));
+  const nameOf = (id: number | null): string => (id === null ? msg.t('null') : (names.get(id) ?? '?'));
+  const nameList = (ids: number[]): string => ids.map((i) => nameOf(i)).join(', ');
+  const changes: string[] = [];
+  if (st.entered.length > 0) changes.push(msg.t('entered', { list: nameList(st.entered) }));
+  if (st.removed.length > 0) changes.push(msg.t('removed', { list: nameList(st.removed) }));
+  const drifted = st.aet.filter((r) => r.x_inters !== r.x);
+  const spanText =
+    st.spans.length === 0 ? msg.t('sayNone') : st.spans.map((s) => `${fmt(s.x0)} … ${fmt(s.x1)}`).join(', ');
+  const aetText =
+    st.aet.length === 0 ? msg.t('sayNone') : st.aet.map((r) => `${r.name} ${fmt(r.x_inters)}`).join(', ');
+  const editor = editorView(state);
+  return {
+    editor,
+    trace: t,
+    step: st,
+    count: t.steps.length,
+    y: st.y,
+    gridLabel: editor.gridLabel(st.y),
+    et: t.et.edges.map((e) => ({ e, next: nameOf(e.next), status: msg.t(`s_${edgeStatus(e, st.y)}`) })),
+    statusHeader: msg.t('colStatus', { y: st.y }),
+    aet: st.aet.map((r) => ({ r, next: nameOf(r.next) })),
+    aetCaption: msg.t('aet', { y: st.y }),
+    horizontal:
+      t.et.horizontal.length === 0
+        ? msg.t('noHorizontal')
+        : msg.t('horizontal', { list: t.et.horizontal.map((e) => `${e.name} (y = ${fmt(e.y)})`).join(', ') }),
+    change: changes.length > 0 ? changes.join(' ') : msg.t('noChange'),
+    spansTitle: msg.t('spans', { y: st.y }),
+    spans: spanTexts(st),
+    texInters: intersTex(t, st),
+    texRule: ruleTex(st),
+    drift:
+      drifted.length === 0
+        ? ''
+        : msg.t('drift', {
+            list: drifted
+              .map((r) =>
+                msg.t('exactX', { e: `${r.name}: ${String(r.x_inters)}`, x: numText(r.x, r.xExact) }),
+              )
+              .join('; '),
+          }),
+    aetOrderHere: isSummaryAetFrame(state.poly, st),
+    say: msg.t('say', { y: st.y, aet: aetText, spans: spanText }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init,
+  reduce,
+  toParams,
+  derive,
+  presenter: seekPresenter,
+};
