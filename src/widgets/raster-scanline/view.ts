@@ -138,17 +138,9 @@ function figure(io: ViewIO<State, Action>) {
   const etPanel = h('section', { class: 'panel', 'aria-label': msg.t('et') }, et.el, horizontalText);
   etPanel.append(h('p', { class: 'hint' }, msg.t('vertical')));
   const edit = h('div', { class: 'button-row' }, addBtn, delBtn);
-  const el = h(
-    'div',
-    { class: 'widget-figure' },
-    grid.el,
-    stepper.el,
-    current,
-    ...hints,
-    edit,
-    notice,
-    etPanel,
-  );
+  // The grid and its stepper first, then how to edit, then the edge table.
+  const el = h('div', { class: 'widget-figure' }, grid.el, stepper.el, current);
+  el.append(...hints, edit, notice, etPanel);
 
   function editor(ed: EditorView): void {
     addBtn.textContent = ed.addText;
