@@ -90,8 +90,23 @@ test.describe('Phong at one point', () => {
     await expect(vals.nth(1)).toHaveText('(0, 0, 0)');
     await expect(vals.nth(2)).toHaveText('(0, 0, 0)');
     await expect(page.locator('.live')).toContainText('behind the surface');
-    await expect(page.locator('.watch-out').first()).toContainText('k_ambient · I_ambient');
+    await expect(page.locator('.watch-out').first()).toContainText('kambient · Iambient');
+    await expect(page.locator('.watch-out').first().locator('sub').first()).toHaveText('ambient');
     await expect(page.locator('.watch-out').nth(1)).toContainText('r = 2(n·l)n − l');
+  });
+
+  test('labels show real subscripts: no raw _ or ^ between letters outside the formulas', async ({
+    page,
+  }) => {
+    const text = await page.locator('.widget-body').evaluate((el) => {
+      const c = el.cloneNode(true) as HTMLElement;
+      for (const k of c.querySelectorAll('.katex')) k.remove();
+      return c.textContent ?? '';
+    });
+    expect(text).not.toMatch(/[A-Za-z)][_^][A-Za-z]/);
+    await expect(page.getByText('Shininess').locator('sub')).toHaveText('s');
+    await expect(page.getByRole('spinbutton', { name: 'Shininess ns' })).toHaveValue('20');
+    await expect(page.locator('.ph-plot-s-text .ph-script')).toHaveText(['n', 's']);
   });
 
   test('dragging the viewer handle with the mouse turns v', async ({ page }) => {
@@ -139,6 +154,25 @@ test.describe('The three terms on a sphere', () => {
     const s = await canvasStats(page, '.ps-sum canvas');
     expect(s.col).toBeLessThan(s.w / 2);
     expect(Math.abs(s.row - s.w / 2)).toBeLessThan(s.w / 8);
+  });
+
+  test('the ambient watch-out gives a reason that tells the product from the sum; labels have real subscripts', async ({
+    page,
+  }) => {
+    const watch = page.locator('.watch-out', { hasText: 'kambient · Iambient' });
+    await expect(watch).toContainText('the sum can exceed 1');
+    await expect(watch).toContainText('half as bright');
+    const text = await page.locator('.widget-body').evaluate((el) => {
+      const c = el.cloneNode(true) as HTMLElement;
+      for (const k of c.querySelectorAll('.katex')) k.remove();
+      return c.textContent ?? '';
+    });
+    expect(text).not.toMatch(/[A-Za-z)][_^][A-Za-z]/);
+    // The reason holds on screen: half the ambient light, half the ambient sphere's colour.
+    const ambient = async (): Promise<number> => (await canvasStats(page, '.ps-ambient canvas')).luma;
+    const before = await ambient();
+    await page.getByRole('spinbutton', { name: 'Ambient light Iambient' }).fill('0.1');
+    await expect.poll(ambient).toBeLessThan(before);
   });
 
   test('ambient is one flat colour, diffuse is shaded; a directional light predicts the highlight at h', async ({

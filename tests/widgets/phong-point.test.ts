@@ -2,7 +2,20 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
-import { params, reduce, terms, wrapDeg, type Params } from '../../src/widgets/phong-point/model';
+import { setLang } from '../../src/services/i18n';
+import { msg } from '../../src/widgets/phong-point/messages';
+import { msg as sphereMsg } from '../../src/widgets/phong-sphere/messages';
+import {
+  DIAGRAM,
+  derive,
+  model,
+  params,
+  plotX,
+  reduce,
+  terms,
+  wrapDeg,
+  type Params,
+} from '../../src/widgets/phong-point/model';
 
 const WHITE = { r: 1, g: 1, b: 1 };
 const base: Params = {
@@ -82,5 +95,65 @@ describe('phong-point model', () => {
     const bad = decodeParams(params, 'kd=red&ks=12345g');
     expect(bad.values.kd).toEqual(params.kd.default);
     expect(bad.notices.map((n) => n.kind)).toEqual(['bad', 'bad']);
+  });
+});
+
+describe('phong-point runtime model', () => {
+  it('set actions are coerced into the table: n_s 999 → 256, I_a −1 → 0, a fractional angle rounds', () => {
+    const p = reduce(base, { type: 'set', p: { ns: 999, ia: -1, light: 12.4 } });
+    expect([p.ns, p.ia, p.light]).toEqual([256, 0, 12]);
+    expect(reduce(base, { type: 'set', p: { il: NaN } }).il).toBe(params.il.default);
+  });
+
+  it('presenter → turns the viewer by 10° (wrapping at 180°), Home resets everything', () => {
+    const pr = model.presenter;
+    if (pr === undefined) throw new Error('no presenter');
+    const s = reduce(base, pr.step(base, 1));
+    expect(s.viewer).toBe(base.viewer + 10);
+    const edge = { ...base, viewer: 175 };
+    expect(reduce(edge, pr.step(edge, 1)).viewer).toBe(-175);
+    expect(reduce(s, pr.reset(s))).toEqual(defaults(params));
+  });
+
+  it('the link round-trips every parameter', () => {
+    const s = reduce(base, { type: 'set', p: { light: -33, viewer: 71, ns: 7, ia: 0.35 } });
+    expect(model.init(decodeParams(params, encodeParams(params, model.toParams(s))).values)).toEqual(s);
+  });
+
+  it('derive places the handles on the circle: light straight up at (0.5, (OY − R)/H); a light from behind says so', () => {
+    setLang('en');
+    const v = derive({ ...base, light: 0, viewer: 90 });
+    expect(v.lightAt[0]).toBeCloseTo(0.5, 12);
+    expect(v.lightAt[1]).toBeCloseTo((DIAGRAM.OY - DIAGRAM.R) / DIAGRAM.H, 12);
+    expect(v.viewerAt[0]).toBeCloseTo((DIAGRAM.OX + DIAGRAM.R) / DIAGRAM.W, 12);
+    expect(v.viewerAt[1]).toBeCloseTo(DIAGRAM.OY / DIAGRAM.H, 12);
+    const b = derive({ ...base, light: 120 });
+    expect(b.behind).toBe(true);
+    expect(b.texSpecular).toContain('L_s = 0');
+    expect(b.say).toContain('behind the surface');
+    expect(b.swatches[3].r).toBeCloseTo(0.5, 12);
+  });
+
+  it('the plotted specular curve peaks at the mirror angle (viewer = −light), the diffuse one is flat', () => {
+    const v = derive({ ...base, light: 30 });
+    const pts = v.plotSpecular.split(' ').map((q) => q.split(',').map(Number) as [number, number]);
+    // SVG y grows downwards: the peak is the smallest y.
+    const peak = pts.reduce((a, b) => (b[1] < a[1] ? b : a));
+    expect(peak[0]).toBeCloseTo(plotX(-30), 0);
+    expect(new Set(v.plotDiffuse.split(' ').map((q) => q.split(',')[1])).size).toBe(1);
+  });
+});
+
+describe('Phong labels: no raw _ or ^ (issue 21.6)', () => {
+  // Subscripts are marked _{…} (shown as <sub>); a bare "n_s", "I_in" or "…)^n_s" would show the raw mark.
+  const raw = /[A-Za-z0-9)][_^](?!\{)/;
+  it('neither Phong widget has a bare _ or ^ in its catalogue, in either language', () => {
+    for (const cat of [msg, sphereMsg]) {
+      for (const [key, text] of [...Object.entries(cat.de), ...Object.entries(cat.en)]) {
+        expect(text, key).not.toMatch(raw);
+      }
+    }
+    setLang('en');
+    expect(msg.t('ns')).toBe('Shininess n_{s}');
   });
 });

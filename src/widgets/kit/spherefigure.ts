@@ -4,6 +4,7 @@ import { present } from '../../render/present';
 import { h } from './dom';
 import { savePngButton } from './savepng';
 import { svg } from './svg';
+import './shading.css';
 
 export class SphereFigure {
   readonly el: HTMLElement;

@@ -1,30 +1,33 @@
 // The "Phong at one point" widget: drag l and v around a surface point, read each term with its live numbers.
-import { degToRad } from '../../core';
-import { fmt } from '../../services/i18n';
-import type { RGB } from '../../core';
+import '../kit/shading.css';
+import './style.css';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { present } from '../../render/present';
+import { DragHandle } from '../../render/surface';
 import { ColourField } from '../kit/colourfield';
+import { twoColumns } from '../kit/columns';
 import { ParamControls } from '../kit/controls';
 import { h, uid } from '../kit/dom';
-import { DragHandle } from '../../render/surface';
-import { Formula, texNum } from '../kit/formula';
-import { LiveRegion } from '../kit/live';
-import { MessageArea, watchOut } from '../kit/message';
-import { points, setAttrs, svg } from '../kit/svg';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
+import { Formula } from '../kit/formula';
+import { watchOut } from '../kit/message';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
+import { setAttrs, svg } from '../kit/svg';
 import { msg } from './messages';
-import { angleOf, dirFromAngle, params, reduce, terms, type Action, type Params } from './model';
+import {
+  angleOf,
+  DIAGRAM,
+  model,
+  params,
+  PLOT,
+  plotX,
+  plotY,
+  textRgb,
+  type Action,
+  type Params,
+  type View,
+} from './model';
 
-// Diagram geometry (SVG user units): the surface point at (OX, OY), arrows of length R.
-const W = 400;
-const H = 250;
-const OX = 200;
-const OY = 170;
-const R = 130;
-
-const texRgb = (c: RGB): string => `(${texNum(c.r, 2)},\\,${texNum(c.g, 2)},\\,${texNum(c.b, 2)})`;
-const textRgb = (c: RGB): string => `(${fmt(c.r, 2)}, ${fmt(c.g, 2)}, ${fmt(c.b, 2)})`;
+const { W, H, OX, OY, R } = DIAGRAM;
 
 /** An arrow from the surface point along (x, y) (diagram units, y up): its shaft and head. */
 function arrow(
@@ -52,18 +55,15 @@ function arrow(
   };
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('terms'));
-  const helpId = uid('help');
-
-  // --- the diagram
-  const nArrow = arrow('ph-n', 'n');
-  const lArrow = arrow('ph-l', 'l');
-  const rArrow = arrow('ph-r', 'r');
-  const vArrow = arrow('ph-v', 'v');
-  const diagram = svg(
+/** The surface point with n, l, r, v and the two handles that turn l and v (drag or arrow keys). */
+function diagram(io: ViewIO<Params, Action>, helpId: string) {
+  const arrows = {
+    n: arrow('ph-n', 'n'),
+    l: arrow('ph-l', 'l'),
+    r: arrow('ph-r', 'r'),
+    v: arrow('ph-v', 'v'),
+  };
+  const pic = svg(
     'svg',
     { viewBox: `0 0 ${W} ${H}`, class: 'ph-diagram', role: 'img', 'aria-label': msg.t('diagram') },
     svg('rect', { x: 0, y: OY, width: W, height: H - OY, class: 'ph-behind' }),
@@ -71,231 +71,192 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     svg('text', { x: 24, y: OY - 8, class: 'ph-small' }, msg.t('surface')),
     svg('text', { x: 24, y: H - 12, class: 'ph-small' }, msg.t('behind')),
     svg('circle', { cx: OX, cy: OY, r: R, class: 'ph-circle' }),
-    nArrow.g,
-    rArrow.g,
-    lArrow.g,
-    vArrow.g,
+    arrows.n.g,
+    arrows.r.g,
+    arrows.l.g,
+    arrows.v.g,
     svg('circle', { cx: OX, cy: OY, r: 4, class: 'ph-point' }),
   );
-  const stage = h('div', { class: 'ph-stage' });
-  stage.append(diagram);
-  const angleFromDrag = (fx: number, fy: number): number => angleOf(fx * W - OX, OY - fy * H);
-  const lightHandle = new DragHandle(stage, {
-    label: '',
-    describedBy: helpId,
-    className: 'ph-handle-l',
-    onDrag: (fx, fy) => dispatch({ type: 'light', deg: angleFromDrag(fx, fy) }),
-    onKey: (dx, dy, big) =>
-      dispatch({ type: 'light', deg: p.light + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
-  });
-  const viewerHandle = new DragHandle(stage, {
-    label: '',
-    describedBy: helpId,
-    className: 'ph-handle-v',
-    onDrag: (fx, fy) => dispatch({ type: 'viewer', deg: angleFromDrag(fx, fy) }),
-    onKey: (dx, dy, big) =>
-      dispatch({ type: 'viewer', deg: p.viewer + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) }),
-  });
+  const stage = h('div', { class: 'ph-stage' }, pic);
+  const fromDrag = (fx: number, fy: number): number => angleOf(fx * W - OX, OY - fy * H);
+  // The handle input (pointer capture, keys) is the figure surface's DragHandle; the turn is an action.
+  const turn = (type: 'light' | 'viewer', className: string): DragHandle =>
+    new DragHandle(stage, {
+      label: '',
+      describedBy: helpId,
+      className,
+      onDrag: (fx, fy) => io.dispatch({ type, deg: fromDrag(fx, fy) }),
+      onKey: (dx, dy, big) => {
+        const now = type === 'light' ? io.state().light : io.state().viewer;
+        io.dispatch({ type, deg: now + (dx !== 0 ? dx : -dy) * (big ? 10 : 1) });
+      },
+    });
+  const lightHandle = turn('light', 'ph-handle-l');
+  const viewerHandle = turn('viewer', 'ph-handle-v');
 
-  // --- the viewer-dependence plot: factors over the viewer angle −90°…90°
-  const PW = 400;
-  const PH = 150;
-  const px = (deg: number): number => 40 + ((deg + 90) / 180) * (PW - 60);
-  const py = (v: number): number => PH - 25 - v * (PH - 45);
+  function render(v: View): void {
+    arrows.n.set(0, 1);
+    arrows.l.set(v.l[0], v.l[1]);
+    arrows.v.set(v.v[0], v.v[1]);
+    arrows.r.set(v.t.r[0], v.t.r[1]);
+    arrows.r.g.classList.toggle('ph-off', v.behind);
+    lightHandle.place(v.lightAt[0], v.lightAt[1]);
+    viewerHandle.place(v.viewerAt[0], v.viewerAt[1]);
+    lightHandle.setLabel(v.lightLabel);
+    viewerHandle.setLabel(v.viewerLabel);
+  }
+  return { el: stage, render };
+}
+
+/** "max(0, r·v)" with the exponent n_s raised, in SVG (no <sup> there: shifted tspans). */
+function specularLegend(): SVGTextElement {
+  return svg(
+    'text',
+    { x: 160, y: 14, class: 'ph-small ph-plot-s-text' },
+    'max(0, r·v)',
+    svg('tspan', { dy: -5, class: 'ph-script' }, 'n'),
+    svg('tspan', { dy: 3, class: 'ph-script ph-script-2' }, 's'),
+  );
+}
+
+/** The viewer-dependence plot: the diffuse and specular factors over the viewer angle −90° … 90°. */
+function viewerPlot() {
   const diffLine = svg('polyline', { class: 'ph-plot-d' });
   const specLine = svg('polyline', { class: 'ph-plot-s' });
   const nowLine = svg('line', { class: 'ph-plot-now' });
-  const axisTicks: SVGElement[] = [];
-  for (const d of [-90, -45, 0, 45, 90]) {
-    axisTicks.push(svg('text', { x: px(d), y: PH - 8, class: 'ph-small ph-mid' }, `${d}°`));
-  }
-  const plot = svg(
+  const ticks = [-90, -45, 0, 45, 90].map((d) =>
+    svg('text', { x: plotX(d), y: PLOT.H - 8, class: 'ph-small ph-mid' }, `${d}°`),
+  );
+  const el = svg(
     'svg',
-    { viewBox: `0 0 ${PW} ${PH}`, class: 'ph-plot', role: 'img', 'aria-label': msg.t('plotLabel') },
-    svg('line', { x1: 40, y1: py(0), x2: PW - 20, y2: py(0), class: 'ph-axis' }),
-    svg('line', { x1: 40, y1: py(0), x2: 40, y2: py(1), class: 'ph-axis' }),
-    svg('text', { x: 34, y: py(1) + 4, class: 'ph-small ph-end' }, '1'),
-    svg('text', { x: 34, y: py(0) + 4, class: 'ph-small ph-end' }, '0'),
-    ...axisTicks,
+    { viewBox: `0 0 ${PLOT.W} ${PLOT.H}`, class: 'ph-plot', role: 'img', 'aria-label': msg.t('plotLabel') },
+    svg('line', { x1: 40, y1: plotY(0), x2: PLOT.W - 20, y2: plotY(0), class: 'ph-axis' }),
+    svg('line', { x1: 40, y1: plotY(0), x2: 40, y2: plotY(1), class: 'ph-axis' }),
+    svg('text', { x: 34, y: plotY(1) + 4, class: 'ph-small ph-end' }, '1'),
+    svg('text', { x: 34, y: plotY(0) + 4, class: 'ph-small ph-end' }, '0'),
+    ...ticks,
     diffLine,
     specLine,
     nowLine,
     svg('text', { x: 48, y: 14, class: 'ph-small ph-plot-d-text' }, 'max(0, n·l)'),
-    svg('text', { x: 160, y: 14, class: 'ph-small ph-plot-s-text' }, 'max(0, r·v)^n_s'),
+    specularLegend(),
   );
-  const plotXs = new Float64Array(181);
-  const plotD = new Float64Array(181);
-  const plotS = new Float64Array(181);
+  function render(v: View): void {
+    setAttrs(diffLine, { points: v.plotDiffuse });
+    setAttrs(specLine, { points: v.plotSpecular });
+    setAttrs(nowLine, { x1: v.nowX, x2: v.nowX, y1: plotY(0), y2: plotY(1.05) });
+    nowLine.classList.toggle('ph-off', !v.nowShown);
+  }
+  return { el, render };
+}
 
-  // --- the numbers
-  const fDots = new Formula('', true, msg.t('terms'));
-  const fA = new Formula('', true, msg.t('ambient'));
-  const fD = new Formula('', true, msg.t('diffuse'));
-  const fS = new Formula('', true, msg.t('specular'));
-  const fSum = new Formula('', true, msg.t('sum'));
-  // The four colours as one small framebuffer (one pixel per term), shown enlarged.
-  const swatchFb = new Framebuffer(4, 1);
-  const swatchCanvas = h('canvas', {
+/** The diagram, its help and the viewer plot: the figure column. */
+function figure(io: ViewIO<Params, Action>) {
+  const helpId = uid('help');
+  const dia = diagram(io, helpId);
+  const plot = viewerPlot();
+  const el = h(
+    'div',
+    { class: 'widget-figure' },
+    dia.el,
+    h('p', { class: 'hint', id: helpId }, msg.t('handleHelp')),
+    h('h3', {}, msg.t('plotTitle')),
+    plot.el,
+    h('p', { class: 'note' }, msg.t('plotNote')),
+  );
+  return {
+    el,
+    render(v: View): void {
+      dia.render(v);
+      plot.render(v);
+    },
+  };
+}
+
+/** The four terms as colour swatches (one framebuffer pixel each, shown enlarged) with their numbers. */
+function swatches() {
+  const fb = new Framebuffer(4, 1);
+  const canvas = h('canvas', {
     width: 4,
     height: 1,
     class: 'ph-swatch-canvas',
     role: 'img',
     'aria-label': msg.t('terms'),
   });
-  const swatchEls = (['ambient', 'diffuse', 'specular', 'sum'] as const).map((k) => {
+  const items = (['ambient', 'diffuse', 'specular', 'sum'] as const).map((k) => {
     const val = h('span', { class: 'ph-swatch-val' });
     return { val, el: h('div', { class: 'ph-swatch-item' }, h('span', {}, msg.t(k)), val) };
   });
+  const list = h('div', { class: 'ph-swatches' }, ...items.map((s) => s.el));
+  function render(v: View): void {
+    v.swatches.forEach((c, i) => {
+      fb.set(i, 0, packColor(c.r, c.g, c.b));
+      const item = items[i];
+      if (item !== undefined) item.val.textContent = textRgb(c);
+    });
+    const ctx = canvas.getContext('2d');
+    if (ctx !== null) present(ctx, fb);
+    canvas.setAttribute('aria-label', v.swatchLabel);
+  }
+  return { els: [canvas, list], render };
+}
 
-  const colourFields = (['ka', 'kd', 'ks'] as const).map((k) => ({
+/** The terms with their formulas, the watch-outs and the controls: the side column. */
+function side(io: ViewIO<Params, Action>) {
+  const sw = swatches();
+  const f = {
+    dots: new Formula('', true, msg.t('terms')),
+    a: new Formula('', true, msg.t('ambient')),
+    d: new Formula('', true, msg.t('diffuse')),
+    s: new Formula('', true, msg.t('specular')),
+    sum: new Formula('', true, msg.t('sum')),
+  };
+  const p0 = io.state();
+  const colours = (['ka', 'kd', 'ks'] as const).map((k) => ({
     key: k,
-    field: new ColourField(msg.t(k), p[k], (c) => dispatch({ type: 'set', p: { [k]: c } })),
+    field: new ColourField(msg.t(k), p0[k], (c) => io.dispatch({ type: 'set', p: { [k]: c } })),
   }));
   const controls = new ParamControls(
     params,
     (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    p,
-    (key, value) => dispatch({ type: 'set', p: { [key]: Number(value) } }),
+    p0,
+    (key, value) => io.dispatch({ type: 'set', p: { [key]: Number(value) } }),
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('resetAll'));
-  resetBtn.addEventListener('click', () => dispatch({ type: 'reset' }));
-
-  host.append(
+  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
+  const el = h(
+    'div',
+    { class: 'widget-side' },
     h(
-      'div',
-      { class: 'widget-body' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        stage,
-        h('p', { class: 'hint', id: helpId }, msg.t('handleHelp')),
-        h('h3', {}, msg.t('plotTitle')),
-        plot,
-        h('p', { class: 'note' }, msg.t('plotNote')),
-      ),
-      h(
-        'div',
-        { class: 'widget-side' },
-        h(
-          'section',
-          { class: 'panel', 'aria-label': msg.t('terms') },
-          h('h3', {}, msg.t('terms')),
-          swatchCanvas,
-          h('div', { class: 'ph-swatches' }, ...swatchEls.map((s) => s.el)),
-          fDots.el,
-          fA.el,
-          fD.el,
-          fS.el,
-          fSum.el,
-        ),
-        watchOut(msg.t('watchAmbient')),
-        watchOut(msg.t('watchR')),
-        controls.el,
-        h('div', { class: 'controls' }, ...colourFields.map((c) => c.field.el)),
-        h('div', { class: 'button-row' }, resetBtn),
-        h('p', { class: 'note' }, msg.t('note'), ' ', msg.t('presenter')),
-      ),
+      'section',
+      { class: 'panel', 'aria-label': msg.t('terms') },
+      h('h3', {}, msg.t('terms')),
+      ...sw.els,
+      ...Object.values(f).map((x) => x.el),
     ),
-    message.el,
-    live.el,
+    watchOut(msg.t('watchAmbient')),
+    watchOut(msg.t('watchR')),
+    controls.el,
+    h('div', { class: 'controls' }, ...colours.map((c) => c.field.el)),
+    h('div', { class: 'button-row' }, resetBtn),
+    h('p', { class: 'note' }, msg.t('note'), ' ', msg.t('presenter')),
   );
 
-  function dispatch(a: Action): void {
-    const next = reduce(p, a);
-    // Coerce through the table (clamping, rounding) so a value from a drag is a valid link value.
-    for (const key of Object.keys(params) as (keyof Params)[]) {
-      const spec = params[key];
-      (next as Record<string, unknown>)[key] = spec.coerce(next[key] as never);
-    }
-    p = next;
-    ctx.setParams(p);
+  function render(v: View, p: Params): void {
     controls.set(p);
-    for (const c of colourFields) c.field.set(p[c.key]);
-    draw();
+    for (const c of colours) c.field.set(p[c.key]);
+    sw.render(v);
+    f.dots.set(v.texDots);
+    f.a.set(v.texAmbient);
+    f.d.set(v.texDiffuse);
+    f.s.set(v.texSpecular);
+    f.sum.set(v.texSum);
   }
-
-  function draw(): void {
-    const l = dirFromAngle(p.light);
-    const v = dirFromAngle(p.viewer);
-    nArrow.set(0, 1);
-    lArrow.set(l[0], l[1]);
-    vArrow.set(v[0], v[1]);
-    lightHandle.place((OX + l[0] * R) / W, (OY - l[1] * R) / H);
-    viewerHandle.place((OX + v[0] * R) / W, (OY - v[1] * R) / H);
-    lightHandle.setLabel(msg.t('lightHandle', { deg: p.light }));
-    viewerHandle.setLabel(msg.t('viewerHandle', { deg: p.viewer }));
-
-    const t = message.guard(() => terms(p));
-    if (t === undefined) return;
-    rArrow.set(t.r[0], t.r[1]);
-    rArrow.g.classList.toggle('ph-off', t.nDotL <= 0);
-
-    // Dots, with the clamping visible where it bites.
-    const nl = t.nDotL;
-    const rv = t.rDotV;
-    const clampTex = (x: number, what: string): string =>
-      x < 0
-        ? `\\underbrace{\\max(0,\\,${what})}_{${texNum(x)}\\,<\\,0\\ \\Rightarrow\\ 0}`
-        : `\\max(0,\\,${what})`;
-    fDots.set(
-      `\\begin{aligned}n\\cdot l &= \\cos(${p.light}^\\circ) = ${texNum(nl)}\\\\ r &= 2(n\\cdot l)\\,n - l = (${texNum(t.r[0])},\\,${texNum(t.r[1])})\\\\ r\\cdot v &= ${texNum(rv)}\\end{aligned}`,
-    );
-    fA.set(`L_a = k_a\\cdot I_a = ${texRgb(p.ka)}\\cdot ${texNum(p.ia, 2)} = ${texRgb(t.ambient)}`);
-    fD.set(
-      `\\begin{aligned}L_d &= k_d\\cdot I\\cdot ${clampTex(nl, 'n\\cdot l')}\\\\ &= ${texRgb(p.kd)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.diffuseFactor)} = ${texRgb(t.diffuse)}\\end{aligned}`,
-    );
-    fS.set(
-      nl <= 0
-        ? `L_s = 0 \\quad (n\\cdot l = ${texNum(nl)} \\le 0:\\ \\text{${msg.t('behind')}})`
-        : `\\begin{aligned}L_s &= k_s\\cdot I\\cdot ${clampTex(rv, 'r\\cdot v')}^{${p.ns}}\\\\ &= ${texRgb(p.ks)}\\cdot ${texNum(p.il, 2)}\\cdot ${texNum(t.specularFactor, 4)} = ${texRgb(t.specular)}\\end{aligned}`,
-    );
-    fSum.set(`L = L_a + L_d + L_s = ${texRgb(t.color)}`);
-    const vals = [t.ambient, t.diffuse, t.specular, t.color];
-    swatchEls.forEach((s, i) => {
-      const c = vals[i] ?? { r: 0, g: 0, b: 0 };
-      swatchFb.set(i, 0, packColor(c.r, c.g, c.b));
-      s.val.textContent = textRgb(c);
-    });
-    const sctx = swatchCanvas.getContext('2d');
-    if (sctx !== null) present(sctx, swatchFb);
-    swatchCanvas.setAttribute('aria-label', `${msg.t('terms')}: ${vals.map(textRgb).join(', ')}`);
-
-    // The plot: diffuse is flat in the viewer angle, specular peaks at v = r.
-    for (let k = 0; k <= 180; k++) {
-      const deg = k - 90;
-      const vx = Math.sin(degToRad(deg));
-      const vy = Math.cos(degToRad(deg));
-      const d = t.r[0] * vx + t.r[1] * vy;
-      plotXs[k] = px(deg);
-      plotD[k] = py(t.diffuseFactor);
-      plotS[k] = py(nl > 0 && d > 0 ? d ** p.ns : 0);
-    }
-    setAttrs(diffLine, { points: points(plotXs, plotD) });
-    setAttrs(specLine, { points: points(plotXs, plotS) });
-    const vd = Math.max(-90, Math.min(90, p.viewer));
-    setAttrs(nowLine, { x1: px(vd), x2: px(vd), y1: py(0), y2: py(1.05) });
-    nowLine.classList.toggle('ph-off', Math.abs(p.viewer) > 90);
-
-    live.say(
-      msg.t('say', {
-        l: p.light,
-        v: p.viewer,
-        nl: fmt(nl),
-        rv: fmt(rv),
-        a: textRgb(t.ambient),
-        d: textRgb(t.diffuse),
-        s: textRgb(t.specular),
-        sum: textRgb(t.color),
-      }) + (nl <= 0 ? msg.t('sayClamped') : ''),
-    );
-  }
-
-  draw();
-  return {
-    step: (d) => dispatch({ type: 'viewer', deg: p.viewer + 10 * d }),
-    reset: () => dispatch({ type: 'reset' }),
-    destroy: () => live.destroy(),
-  };
+  return { el, render, fail: (p: Params) => controls.set(p) };
 }
 
-export const phongPoint = defineWidget({ params, mount });
+function view(host: HTMLElement, io: ViewIO<Params, Action>): WidgetView<Params, View> {
+  return twoColumns(host, figure(io), side(io), (v) => v.say);
+}
+
+export const phongPoint = defineModelWidget({ model, liveLabel: () => msg.t('terms'), view });
