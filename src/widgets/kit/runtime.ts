@@ -217,3 +217,10 @@ export function defineModelWidget<T extends ParamTable, S, A, V>(spec: WidgetSpe
   };
   return { params: model.params, mount } as WidgetDef;
 }
+
+/** A model whose state is its link's parameters: `init` and `toParams` copy them, the rest is the widget's. */
+export function paramsModel<T extends ParamTable, A, V>(
+  m: Omit<WidgetModel<T, ParamValues<T>, A, V>, 'init' | 'toParams'>,
+): WidgetModel<T, ParamValues<T>, A, V> {
+  return { ...m, init: (values) => ({ ...values }), toParams: (s) => ({ ...s }) };
+}

@@ -5,7 +5,7 @@ import { degToRad, phongTerms, type PhongTerms, radToDeg, type RGB } from '../..
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { rgbParam } from '../kit/colourfield';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, paramsModel, type WidgetModel } from '../kit/runtime';
 import { points } from '../kit/svg';
 import { msg } from './messages';
 
@@ -195,15 +195,13 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, Params, Action, View> = {
+export const model: WidgetModel<typeof params, Params, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (p) => ({ ...p }),
   derive,
   presenter: {
     // → / ← turn the viewer by 10°, Home resets everything.
     step: (p, d) => ({ type: 'viewer', deg: p.viewer + 10 * d }),
     reset: () => ({ type: 'reset' }),
   },
-};
+});

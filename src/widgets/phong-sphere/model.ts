@@ -1,8 +1,21 @@
-// The "three terms on a sphere" model: light type and position, material, and pure actions (move, orbit, reset).
+// The "three terms on a sphere" model: light type and position, material, pure actions (move, orbit, reset) and
+// derive, which renders the four spheres and finds the brightest pixel, the predicted highlight and the sentence.
 import { degToRad } from '../../core';
+import { fmt } from '../../services/i18n';
 import { choice, defaults, int, num, type ParamValues } from '../../services/params';
+import { texNum } from '../../services/tex';
+import { Framebuffer } from '../../render/framebuffer';
+import {
+  renderPhongSphere,
+  sphereToPixel,
+  type PhongMaterial,
+  type PhongTerm,
+  type SphereLight,
+} from '../../render/spheres';
 import { rgbParam } from '../kit/colourfield';
-import type { PhongMaterial, SphereLight } from '../../render/spheres';
+import { coerceParams, paramsModel, type WidgetModel } from '../kit/runtime';
+import { brightestPixel } from '../kit/spherefigure';
+import { msg } from './messages';
 
 /** Half the view's width in sphere radii: the light can sit a little outside the sphere's silhouette. */
 export const EXTENT = 1.6;
@@ -47,7 +60,8 @@ export function reduce(p: Params, a: Action): Params {
       return reduce(p, { type: 'moveLight', x: c * p.lx - s * p.ly, y: s * p.lx + c * p.ly });
     }
     case 'set':
-      return { ...p, ...a.p };
+      // Brought into the table's ranges: a value from a field is a valid link value.
+      return coerceParams(params, { ...p, ...a.p });
     case 'reset':
       return defaults(params);
   }
@@ -75,3 +89,95 @@ export function highlightNormal(lx: number, ly: number, lz: number): [number, nu
   if (!(hl > 1e-9)) return undefined;
   return [hx / hl, hy / hl, hz / hl];
 }
+
+/** Each sphere view is SIZE × SIZE pixels. */
+export const SIZE = 200;
+const VIEW = { extent: EXTENT };
+export const TERMS: readonly PhongTerm[] = ['ambient', 'diffuse', 'specular', 'sum'];
+// The four pictures, reused from frame to frame (no allocation per drag).
+const frames = TERMS.map(() => new Framebuffer(SIZE, SIZE));
+
+/** What the view writes: the four pictures, the light's marker and handle, the highlight facts and the formula. */
+export interface View {
+  /** Ambient, diffuse, specular, sum (framebuffers owned by the model, valid until the next derive). */
+  frames: readonly Framebuffer[];
+  labels: string[];
+  /** The light's marker in framebuffer pixels (centre of its pixel), drawn faint when behind the sphere. */
+  marker: [number, number];
+  behind: boolean;
+  handleLabel: string;
+  /** The brightest pixel of the sum (its centre in pixels), or null when the sum is all dark. */
+  bright: [number, number] | null;
+  brightText: string;
+  /** The predicted highlight n = h as an SVG cross (path), or null for a point light. */
+  predicted: string | null;
+  predictedText: string;
+  kindNote: string;
+  tex: string;
+  say: string;
+}
+
+function formulaTex(p: Params): string {
+  const l = `${texNum(p.lx, 2)},\\,${texNum(p.ly, 2)},\\,${texNum(p.lz, 2)}`;
+  return p.kind === 'directional'
+    ? `l = \\frac{(${l})}{\\lVert\\cdot\\rVert},\\quad L = k_a I_a + k_d I \\max(0, n\\cdot l) + k_s I \\max(0, r\\cdot v)^{${p.ns}}`
+    : `l(p) = \\frac{L_{pos} - p}{\\lVert L_{pos} - p\\rVert},\\ L_{pos} = (${l}),\\quad n_s = ${p.ns}`;
+}
+
+/** Where a directional light's highlight should be: a small cross at n = h (null for a point light or l = −v). */
+function predictedCross(p: Params, fb: Framebuffer): { d: string | null; text: string } {
+  const hn = p.kind === 'directional' ? highlightNormal(p.lx, p.ly, p.lz) : undefined;
+  if (hn === undefined) return { d: null, text: msg.t('none') };
+  const [hx, hy] = sphereToPixel(fb, VIEW, hn[0], hn[1]);
+  const cx = hx + 0.5;
+  const cy = hy + 0.5;
+  return {
+    d: `M${cx - 7} ${cy}L${cx + 7} ${cy}M${cx} ${cy - 7}L${cx} ${cy + 7}`,
+    text: `h = (${fmt(hn[0], 2)}, ${fmt(hn[1], 2)}, ${fmt(hn[2], 2)})`,
+  };
+}
+
+/** Renders the four terms and reads off the highlight (RangeError from the renderer for bad input). */
+export function derive(p: Params): View {
+  const light = lightOf(p);
+  const mat = materialOf(p);
+  frames.forEach((fb, i) => renderPhongSphere(fb, VIEW, light, mat, TERMS[i] ?? 'sum', 0));
+  const sum = frames[3] ?? new Framebuffer(SIZE, SIZE);
+  const kind = msg.t(p.kind === 'point' ? 'k_point' : 'k_directional');
+  const where = { kind, x: fmt(p.lx, 2), y: fmt(p.ly, 2), z: fmt(p.lz, 2) };
+  const [mx, my] = sphereToPixel(sum, VIEW, p.lx, p.ly);
+  const b = brightestPixel(sum);
+  // The brightest pixel's centre in sphere coordinates (x right, y up, radius 1).
+  const s = (2 * EXTENT) / SIZE;
+  const bx = (b.col + 0.5 - SIZE / 2) * s;
+  const by = (SIZE / 2 - (b.row + 0.5)) * s;
+  const pred = predictedCross(p, sum);
+  return {
+    frames,
+    labels: TERMS.map((t) => msg.t('viewLabel', { term: msg.t(t), ...where })),
+    marker: [mx + 0.5, my + 0.5],
+    behind: p.lz < 0,
+    handleLabel: msg.t('lightHandle', where),
+    bright: b.col < 0 ? null : [b.col + 0.5, b.row + 0.5],
+    brightText:
+      b.col < 0
+        ? msg.t('none')
+        : msg.t('highlightAt', { col: b.col, row: b.row, x: fmt(bx, 2), y: fmt(by, 2) }),
+    predicted: pred.d,
+    predictedText: pred.text,
+    kindNote: msg.t(p.kind) + (p.lz < 0 ? ` ${msg.t('behindNote')}` : ''),
+    tex: formulaTex(p),
+    say: msg.t('say', { ...where, hx: fmt(bx, 2), hy: fmt(by, 2) }),
+  };
+}
+
+export const model: WidgetModel<typeof params, Params, Action, View> = paramsModel({
+  params,
+  reduce,
+  derive,
+  presenter: {
+    // → / ← turn the light about the viewing axis by 30°, Home resets everything.
+    step: (_p, d) => ({ type: 'orbit', deg: 30 * d }),
+    reset: () => ({ type: 'reset' }),
+  },
+});
