@@ -221,8 +221,27 @@ export function render(
   guardL[3] = guardR[3] = guardB[3] = guardT[3] = G;
   const sx = W / 2;
   const sy = H / 2;
+  transformVertices(mesh, nv, model, camera, base, shade, G, sx, sy);
+  drawTriangles(fb, mesh.indices, nv, cull, shadePixel, sx, sy);
+  return stats;
+}
 
-  // Vertex stage: model → world (positions, normals, shading hook), world → clip with P·V.
+/**
+ * The vertex stage: model → world (positions, normals, the shading hook), world → clip with P·V, the outcode
+ * against the near and far planes and the guard band `G`, and for vertices inside, the divide and viewport.
+ * Fills vClip, vAttr, vCode and vScreen for vertices 0 … nv − 1.
+ */
+function transformVertices(
+  mesh: Mesh,
+  nv: number,
+  model: ReadonlyMat4,
+  camera: Camera,
+  base: readonly [number, number, number],
+  shade: ShadeHook | undefined,
+  G: number,
+  sx: number,
+  sy: number,
+): void {
   mat4.multiply(PV, camera.projection, camera.view);
   normalMatrix(NM, model);
   const P = mesh.positions;
@@ -334,9 +353,21 @@ export function render(
       vScreen[s + 5] = b;
     }
   }
+}
 
-  // Triangle stage.
-  const I = mesh.indices;
+/**
+ * The triangle stage: trivial reject, culling and rasterisation of the triangles inside; the others are
+ * clipped (drawClipped). Counts into `stats`; a RangeError for an index past the vertices.
+ */
+function drawTriangles(
+  fb: Framebuffer,
+  I: Uint32Array,
+  nv: number,
+  cull: 'none' | 'back' | 'front',
+  shadePixel: ShadeHook | undefined,
+  sx: number,
+  sy: number,
+): void {
   const nt = I.length / 3;
   for (let t = 0; t < nt; t++) {
     const ia = I[t * 3] ?? 0;
@@ -377,60 +408,76 @@ export function render(
       }
       continue;
     }
-    // Clipping: Sutherland-Hodgman against every plane that one of the vertices is outside of.
-    stats.clipped++;
-    loadClipVertex(0, ia);
-    loadClipVertex(1, ib);
-    loadClipVertex(2, ic);
-    let n = 3;
-    let src = polyA;
-    let dst = polyB;
-    const mask = ca | cb | cc;
-    for (let k = 0; k < 6 && n > 0; k++) {
-      if ((mask & (1 << k)) === 0) continue;
-      n = clipPolygonPlane(src, n, CSTRIDE, planes[k] ?? NEAR_PLANE, dst);
-      const tmp = src;
-      src = dst;
-      dst = tmp;
-    }
-    if (n < 3) continue;
-    // Divide and map to the viewport (w >= a positive bound now: the near plane is z >= -w with w = -z_eye).
-    let area = 0;
-    for (let k = 0; k < n; k++) {
-      const o = k * CSTRIDE;
-      const w = src[o + 3] ?? 1;
-      const s = k * TRIANGLE_VERTEX_STRIDE;
-      polyScreen[s] = ((src[o] ?? 0) / w + 1) * sx - 0.5;
-      polyScreen[s + 1] = (1 - (src[o + 1] ?? 0) / w) * sy - 0.5;
-      polyScreen[s + 2] = ((src[o + 2] ?? 0) / w + 1) * 0.5;
-      polyScreen[s + 3] = src[o + 4] ?? 0;
-      polyScreen[s + 4] = src[o + 5] ?? 0;
-      polyScreen[s + 5] = src[o + 6] ?? 0;
-      if (shadePixel !== undefined) writePixVertex(k, o, src, o + 4, src, sx, sy);
-    }
-    if (cull !== 'none') {
-      for (let k = 1; k + 1 < n; k++) {
-        const s0 = 0,
-          s1 = k * TRIANGLE_VERTEX_STRIDE,
-          s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
-        const x0 = polyScreen[s0] ?? 0,
-          y0 = polyScreen[s0 + 1] ?? 0;
-        area +=
-          ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) -
-          ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
-      }
-      if (cull === 'back' ? area >= 0 : area <= 0) {
-        stats.culled++;
-        continue;
-      }
-    }
+    drawClipped(fb, ia, ib, ic, ca | cb | cc, cull, shadePixel, sx, sy);
+  }
+}
+
+/**
+ * One triangle that crosses a clip plane: Sutherland-Hodgman against every plane in `mask` (a vertex is
+ * outside of it), then the divide, culling of the whole polygon and its fan into the rasteriser.
+ */
+function drawClipped(
+  fb: Framebuffer,
+  ia: number,
+  ib: number,
+  ic: number,
+  mask: number,
+  cull: 'none' | 'back' | 'front',
+  shadePixel: ShadeHook | undefined,
+  sx: number,
+  sy: number,
+): void {
+  // Clipping: Sutherland-Hodgman against every plane that one of the vertices is outside of.
+  stats.clipped++;
+  loadClipVertex(0, ia);
+  loadClipVertex(1, ib);
+  loadClipVertex(2, ic);
+  let n = 3;
+  let src = polyA;
+  let dst = polyB;
+  for (let k = 0; k < 6 && n > 0; k++) {
+    if ((mask & (1 << k)) === 0) continue;
+    n = clipPolygonPlane(src, n, CSTRIDE, planes[k] ?? NEAR_PLANE, dst);
+    const tmp = src;
+    src = dst;
+    dst = tmp;
+  }
+  if (n < 3) return;
+  // Divide and map to the viewport (w >= a positive bound now: the near plane is z >= -w with w = -z_eye).
+  let area = 0;
+  for (let k = 0; k < n; k++) {
+    const o = k * CSTRIDE;
+    const w = src[o + 3] ?? 1;
+    const s = k * TRIANGLE_VERTEX_STRIDE;
+    polyScreen[s] = ((src[o] ?? 0) / w + 1) * sx - 0.5;
+    polyScreen[s + 1] = (1 - (src[o + 1] ?? 0) / w) * sy - 0.5;
+    polyScreen[s + 2] = ((src[o + 2] ?? 0) / w + 1) * 0.5;
+    polyScreen[s + 3] = src[o + 4] ?? 0;
+    polyScreen[s + 4] = src[o + 5] ?? 0;
+    polyScreen[s + 5] = src[o + 6] ?? 0;
+    if (shadePixel !== undefined) writePixVertex(k, o, src, o + 4, src, sx, sy);
+  }
+  if (cull !== 'none') {
     for (let k = 1; k + 1 < n; k++) {
-      stats.rasterized++;
-      if (shadePixel === undefined) stats.pixels += fillTriangle(fb, polyScreen, 0, k, k + 1);
-      else stats.pixels += fillPerspective(fb, 0, k, k + 1, shadePixel);
+      const s0 = 0,
+        s1 = k * TRIANGLE_VERTEX_STRIDE,
+        s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
+      const x0 = polyScreen[s0] ?? 0,
+        y0 = polyScreen[s0 + 1] ?? 0;
+      area +=
+        ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) -
+        ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
+    }
+    if (cull === 'back' ? area >= 0 : area <= 0) {
+      stats.culled++;
+      return;
     }
   }
-  return stats;
+  for (let k = 1; k + 1 < n; k++) {
+    stats.rasterized++;
+    if (shadePixel === undefined) stats.pixels += fillTriangle(fb, polyScreen, 0, k, k + 1);
+    else stats.pixels += fillPerspective(fb, 0, k, k + 1, shadePixel);
+  }
 }
 
 function loadClipVertex(slot: number, i: number): void {
