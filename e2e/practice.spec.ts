@@ -183,10 +183,11 @@ test('one self-study type per chapter: a wrong field is flagged, the right answe
         const c = Number(/column x = (-?\d+)/.exec(q)?.[1]);
         const y = y0 + ((c - x0) * (y1 - y0)) / (x1 - x0);
         const f = y - Math.floor(y);
+        // The labels write y_low with a real subscript: the accessible name is "ylow".
         return [
-          ['y_low', Math.floor(y)],
-          ['I(y_low)', 1 - f],
-          ['I(y_low + 1)', f],
+          ['ylow', Math.floor(y)],
+          ['I(ylow)', 1 - f],
+          ['I(ylow + 1)', f],
         ];
       },
     },

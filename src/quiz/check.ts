@@ -1,6 +1,6 @@
 // Checking answers: numbers with a tolerance (fractions like −1/2 accepted), choices, pixel sets; partial
 // credit, the wrong fields marked, and the first wrong step of the worked solution named.
-import type { Exercise, Field } from './types';
+import type { Exercise, Field, Mistake } from './types';
 
 /** Reads a number as a student types it: "0.5", "0,5", "−1/2", "-3", "1e-3", "2 1/2" is not accepted. */
 export function parseNumber(text: string): number | null {
@@ -95,12 +95,28 @@ export function checkExercise(ex: Exercise, responses: Readonly<Record<string, s
   );
   const score = fields.length === 0 ? 0 : fields.reduce((a, r) => a + r.score, 0) / fields.length;
   const wrong = fields.map((r) => r.wrongStep).filter((s): s is number => s !== null);
+  const correct = fields.every((r) => r.correct);
+  const slip = correct ? undefined : ex.mistakes?.find((m) => matches(ex, m, responses));
   return {
     score,
-    correct: fields.every((r) => r.correct),
+    correct,
     fields,
-    firstWrongStep: wrong.length === 0 ? null : Math.min(...wrong),
+    firstWrongStep: slip !== undefined ? slip.step : wrong.length === 0 ? null : Math.min(...wrong),
   };
+}
+
+/** True when every field the mistake names was answered with the mistake's value (within the field's tolerance). */
+function matches(ex: Exercise, m: Mistake, responses: Readonly<Record<string, string>>): boolean {
+  return Object.entries(m.values).every(([id, want]) => {
+    const f = ex.fields.find((x) => x.id === id);
+    const v = parseNumber(Object.hasOwn(responses, id) ? (responses[id] ?? '') : '');
+    return f !== undefined && f.kind === 'number' && v !== null && Math.abs(v - want) <= f.tol;
+  });
+}
+
+/** The number a solution step is shown with (its list starts at the exercise's first step number). */
+export function stepNumber(ex: Exercise, index: number): number {
+  return index + (ex.firstStep ?? 1);
 }
 
 /** The expected answer written as a student would type it (for "show solution" and for tests). */

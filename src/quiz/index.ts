@@ -57,6 +57,16 @@ export function exerciseType(id: string): ExerciseType | undefined {
   return EXERCISE_TYPES.find((t) => t.id === id);
 }
 
-export { checkExercise, expectedText, parseNumber, parsePixels } from './check';
+export { checkExercise, expectedText, parseNumber, parsePixels, stepNumber } from './check';
 export type { CheckResult, FieldResult } from './check';
-export type { Bi, Exercise, ExerciseType, Field, Layout, Level, ShadingFigure, SolutionStep } from './types';
+export type {
+  Bi,
+  Exercise,
+  ExerciseType,
+  Field,
+  Layout,
+  Level,
+  Mistake,
+  ShadingFigure,
+  SolutionStep,
+} from './types';

@@ -16,7 +16,7 @@ export type Field =
 export type Layout =
   | { kind: 'list' }
   | { kind: 'matrix'; rows: number; cols: number }
-  | { kind: 'table'; columns: Bi[]; rows: string[][] };
+  | { kind: 'table'; columns: Bi[]; rows: string[][]; rowLabels?: string[] };
 
 export interface SolutionStep {
   text: Bi;
@@ -48,6 +48,16 @@ export interface Exercise {
   fields: Field[];
   layout: Layout;
   solution: SolutionStep[];
+  /** The number of the solution's first step: 0 where it is a set-up before the trace's step 1 (Bresenham). */
+  firstStep?: 0 | 1;
+  /** Known mistakes: when the answers equal one of these, the first wrong step is the mistake's step. */
+  mistakes?: Mistake[];
+}
+
+/** A wrong answer worth naming: the values of some number fields that a known slip gives, and its step. */
+export interface Mistake {
+  values: Readonly<Record<string, number>>;
+  step: number;
 }
 
 export type Level = 1 | 2 | 3;

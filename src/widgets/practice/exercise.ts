@@ -1,47 +1,51 @@
 // The exercise widget: a generated exercise from (type, level, seed) in the link, answer fields, checking with
 // the wrong fields marked and the first wrong step of the worked solution pointed out, and progress.
-import { choice, int, type ParamValues } from '../../services/params';
-import { EXERCISE_IDS, exerciseType } from '../../quiz';
+import './style.css';
+import { exerciseType } from '../../quiz';
 import { recordAttempt } from '../../quiz/progress';
 import { h, replace } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
-import { LiveRegion } from '../kit/live';
-import { MessageArea } from '../kit/message';
-import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
-import { bi, ExerciseForm } from './form';
+import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
+import { bi, marking } from './common';
+import { exerciseOf, model, params, type Action, type State, type View } from './exercise-model';
+import { ExerciseForm } from './form';
 import { msg } from './messages';
 import { loadProgress, saveProgress } from './store';
 
-const firstId = EXERCISE_IDS[0] ?? 'bresenham-pixels';
+export { exerciseHash } from './exercise-model';
 
-export const params = {
-  type: choice(EXERCISE_IDS, firstId, 'type'),
-  level: int(1, 1, 3, 'level'),
-  seed: int(1, 1, 999999, 'seed'),
-} as const;
-
-type Params = ParamValues<typeof params>;
-
-/** The next exercise number for "next exercise": a different seed, the same type and level. */
-export function nextSeed(seed: number): number {
-  return ((seed * 7919 + 104729) % 999999) + 1;
+function controlsOf(io: ViewIO<State, Action>): ParamControls<typeof params> {
+  return new ParamControls(
+    params,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
+    io.state(),
+    (key, value) => io.dispatch({ type: 'param', key, value }),
+    (_k, c) => {
+      const t = exerciseType(c);
+      return t === undefined ? c : bi(t.title);
+    },
+  );
 }
 
-export function levelOf(v: number): 1 | 2 | 3 {
-  return v <= 1 ? 1 : v >= 3 ? 3 : 2;
+/** Checks the typed answers and records the attempt in the stored progress. */
+function check(io: ViewIO<State, Action>): void {
+  io.dispatch({ type: 'check' });
+  const s = io.state();
+  let ex;
+  try {
+    ex = exerciseOf(s);
+  } catch {
+    return;
+  }
+  const m = marking(ex, s.answers);
+  saveProgress(recordAttempt(loadProgress(), ex.type, m.result.score, ex.level, Date.now()));
 }
 
-function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInstance {
-  let p: Params = { ...ctx.values };
-  const message = new MessageArea();
-  const live = new LiveRegion(msg.t('answer'));
+function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
+  const controls = controlsOf(io);
   const slot = h('div', { class: 'exercise-slot' });
   const checkBtn = h('button', { type: 'submit', class: 'primary' }, msg.t('check'));
-  const solBtn = h(
-    'button',
-    { type: 'button', class: 'secondary', 'aria-expanded': 'false' },
-    msg.t('showSolution'),
-  );
+  const solBtn = h('button', { type: 'button', class: 'secondary', 'aria-expanded': 'false' });
   const nextBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('next'));
   const form = h(
     'form',
@@ -50,23 +54,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     h('div', { class: 'button-row' }, checkBtn, solBtn, nextBtn),
   );
   const resultSlot = h('div');
-  let current: ExerciseForm | null = null;
-
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    p,
-    (key, value) => {
-      p = { ...p, [key]: params[key].coerce(value as never) };
-      ctx.setParams(p);
-      build();
-    },
-    (_k, c) => {
-      const t = exerciseType(c);
-      return t === undefined ? c : bi(t.title);
-    },
-  );
-
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    check(io);
+  });
+  solBtn.addEventListener('click', () => io.dispatch({ type: 'toggleSolution' }));
+  nextBtn.addEventListener('click', () => io.dispatch({ type: 'next' }));
   host.append(
     h(
       'div',
@@ -74,81 +67,32 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
       h('div', { class: 'widget-side' }, controls.el),
       h('div', { class: 'widget-figure' }, form, resultSlot),
     ),
-    message.el,
-    live.el,
   );
+  let current: { key: string; form: ExerciseForm } | null = null;
 
-  function build(): void {
-    const type = exerciseType(p.type);
-    const ex = message.guard(() => type?.generate(p.seed, levelOf(p.level)));
-    current = ex === undefined ? null : new ExerciseForm(ex);
-    if (current === null) {
+  return {
+    render(v, s) {
+      controls.set(s);
+      if (current?.key !== v.key) {
+        const f = new ExerciseForm(v.ex, (id, value) => io.dispatch({ type: 'answer', id, value }));
+        current = { key: v.key, form: f };
+        replace(slot, f.el);
+        replace(resultSlot, f.result, f.solutionBox);
+      }
+      const f = current.form;
+      f.setAnswers(s.answers);
+      f.mark(v.marking);
+      f.reveal(v.shown);
+      solBtn.textContent = v.allShown ? msg.t('hideSolution') : msg.t('showSolution');
+      solBtn.setAttribute('aria-expanded', String(v.allShown));
+    },
+    announce: (v) => v.say,
+    fail() {
+      current = null;
       slot.replaceChildren();
       resultSlot.replaceChildren();
-      return;
-    }
-    replace(slot, current.el);
-    replace(resultSlot, current.result, current.solutionBox);
-    syncSolutionButton();
-    live.say(bi(current.ex.question));
-  }
-
-  function syncSolutionButton(): void {
-    const all = current !== null && current.shown === current.ex.solution.length;
-    solBtn.textContent = all ? msg.t('hideSolution') : msg.t('showSolution');
-    solBtn.setAttribute('aria-expanded', String(all));
-  }
-
-  function reveal(k: number): void {
-    if (current === null) return;
-    const shown = current.reveal(k);
-    syncSolutionButton();
-    live.say(msg.t('stepsShown', { k: shown, n: current.ex.solution.length }));
-  }
-
-  form.addEventListener('submit', (e) => {
-    e.preventDefault();
-    if (current === null) return;
-    const res = current.check();
-    saveProgress(recordAttempt(loadProgress(), current.ex.type, res.score, current.ex.level, Date.now()));
-    const pct = Math.round(res.score * 100);
-    live.say(
-      res.correct
-        ? msg.t('allRight')
-        : `${msg.t('score', { pct })}${res.firstWrongStep !== null ? ` ${msg.t('firstWrong', { k: res.firstWrongStep + 1 })}` : ''}`,
-    );
-  });
-  solBtn.addEventListener('click', () =>
-    reveal(
-      current !== null && current.shown === current.ex.solution.length
-        ? 0
-        : (current?.ex.solution.length ?? 0),
-    ),
-  );
-  nextBtn.addEventListener('click', () => {
-    p = { ...p, seed: nextSeed(p.seed) };
-    controls.set(p);
-    ctx.setParams(p);
-    build();
-  });
-
-  build();
-  return {
-    // Presenter keys walk through the worked solution one step at a time.
-    step: (d) => reveal((current?.shown ?? 0) + d),
-    reset: () => reveal(0),
-    destroy: () => live.destroy(),
+    },
   };
 }
 
-export const exerciseWidget = defineWidget({ params, mount });
-
-/** For the overview: a link to practise one type at a level. */
-export function exerciseHash(type: string, level = 1, seed = 1): string {
-  const q = new URLSearchParams();
-  if (type !== firstId) q.set('type', type);
-  if (level !== 1) q.set('level', String(level));
-  if (seed !== 1) q.set('seed', String(seed));
-  const s = q.toString();
-  return `#/practice/exercise${s === '' ? '' : `?${s}`}`;
-}
+export const exerciseWidget = defineModelWidget({ model, liveLabel: () => msg.t('answer'), view });
