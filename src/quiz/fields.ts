@@ -21,3 +21,8 @@ export function base(
 ): Pick<Exercise, 'type' | 'seed' | 'level' | 'title'> {
   return { type: t.id, seed, level, title: t.title };
 }
+
+/** The name of vertex i of a polygon (A, B, C, …), as the core's edge names (AB, BC, …) use it. */
+export function vertexLetter(i: number): string {
+  return String.fromCharCode(65 + (i % 26));
+}

@@ -4,6 +4,7 @@
 import { renderShadingPicture } from '../render/figure';
 import { base64, encodePng } from '../render/png';
 import { expectedText } from './check';
+import { richHtml } from './subscripts';
 import type { Exercise, Field } from './types';
 /** The two languages of the app (kept here so the quiz layer imports nothing above it). */
 type Lang = 'de' | 'en';
@@ -61,7 +62,9 @@ function decimalsOnly(text: string, lang: Lang): string {
 
 function questionXml(ex: Exercise, index: number, lang: Lang): string {
   const tr = (b: { de: string; en: string }): string => decimalsOnly(lang === 'de' ? b.de : b.en, lang);
-  const rows = ex.fields.map((f) => `<p>${xmlEscape(tr(f.label))}: ${blank(f, lang)}</p>`).join('\n');
+  // Moodle's question text is HTML: "k_a", "x_inters" become real subscripts there too.
+  const html = (b: { de: string; en: string }): string => richHtml(tr(b), xmlEscape);
+  const rows = ex.fields.map((f) => `<p>${html(f.label)}: ${blank(f, lang)}</p>`).join('\n');
   const decimalNote = ex.fields.some((f) => f.kind === 'number' && f.fraction === true)
     ? `<p><em>${xmlEscape(lang === 'de' ? 'Zahlen als Dezimalzahl eingeben (z. B. −0.5 statt −1/2).' : 'Enter numbers as decimals (e.g. −0.5, not −1/2).')}</em></p>`
     : '';
@@ -75,14 +78,15 @@ function questionXml(ex: Exercise, index: number, lang: Lang): string {
     pic === null
       ? ''
       : `<p><img src="@@PLUGINFILE@@/${pic.name}" alt="${xmlEscape(alt)}" width="${PICTURE_SIZE}" height="${PICTURE_SIZE}"></p>\n`;
-  const html = `<p>${xmlEscape(tr(ex.question))}</p>\n${img}${decimalNote}${pixelNote}${rows}`;
+  const text = `<p>${html(ex.question)}</p>\n${img}${decimalNote}${pixelNote}${rows}`;
   const file = pic === null ? '' : `<file name="${pic.name}" path="/" encoding="base64">${pic.data}</file>`;
-  const feedback = `<ol>${ex.solution.map((s) => `<li>${xmlEscape(tr(s.text))}</li>`).join('')}</ol>`;
+  // Numbered as the app numbers the steps (a set-up may be step 0).
+  const feedback = `<ol start="${ex.firstStep ?? 1}">${ex.solution.map((s) => `<li>${html(s.text)}</li>`).join('')}</ol>`;
   const name = `${tr(ex.title)} – ${ex.type} #${ex.seed} (${lang === 'de' ? 'Stufe' : 'level'} ${ex.level})`;
   return [
     `  <question type="cloze">`,
     `    <name><text>${xmlEscape(`${index + 1}. ${name}`)}</text></name>`,
-    `    <questiontext format="html"><text>${cdata(html)}</text>${file}</questiontext>`,
+    `    <questiontext format="html"><text>${cdata(text)}</text>${file}</questiontext>`,
     `    <generalfeedback format="html"><text>${cdata(feedback)}</text></generalfeedback>`,
     `    <penalty>0.3333333</penalty>`,
     `    <hidden>0</hidden>`,

@@ -88,9 +88,11 @@ describe('exercises agree with independent computations', () => {
       expect(xs.length % 2).toBe(0);
       expect([...xs].sort((a, b) => a - b)).toEqual(xs);
       const y = Number(/y_scan = (-?\d+)/.exec(ex.question.en)?.[1]);
-      const pts = [...ex.question.en.matchAll(/P\d = \((-?\d+), (-?\d+)\)/g)].map(
+      // The vertices are named A, B, C, … as the edges AB, BC, … are.
+      const pts = [...ex.question.en.matchAll(/\b[A-Z] = \((-?\d+), (-?\d+)\)/g)].map(
         (m) => [Number(m[1]), Number(m[2])] as [number, number],
       );
+      expect(pts.length).toBe(5);
       const spans = scanlineFill(pts).filter((s) => s.y === y);
       // Every span starts at the ceiling of a left x_inters.
       for (const s of spans) expect(xs.some((x) => Math.ceil(x) === s.x0)).toBe(true);

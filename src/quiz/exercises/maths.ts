@@ -203,12 +203,26 @@ export const composeMatrixEx: ExerciseType = {
     const ops = Array.from({ length: level + 1 }, () => randomOp(r));
     // "First A, then B" is the product B·A: the last factor acts first (column vectors).
     const product = compose2(...[...ops].reverse().map((o) => o.m));
+    // The slip the order step is about: the factors multiplied in the order they are applied.
+    const swapped = compose2(...ops.map((o) => o.m));
+    const at = (m: ArrayLike<number>, i: number, j: number): number => m[j * 3 + i] ?? 0;
     const fields: Field[] = [];
+    const slip: Record<string, number> = {};
     for (let i = 0; i < 3; i++) {
-      for (let j = 0; j < 3; j++)
-        fields.push(num(`m${i}${j}`, `M[${i + 1},${j + 1}]`, product[j * 3 + i] ?? 0, 1e-6, ops.length));
+      for (let j = 0; j < 3; j++) {
+        // Each entry comes from multiplying out (the last step); the order step is named only for the slip.
+        fields.push(num(`m${i}${j}`, `M[${i + 1},${j + 1}]`, at(product, i, j), 1e-6, ops.length + 1));
+        slip[`m${i}${j}`] = at(swapped, i, j);
+      }
     }
+    const differs = fields.some(
+      (f) => f.kind === 'number' && Math.abs(f.expected - (slip[f.id] ?? 0)) > 1e-6,
+    );
     const order = ops.map((o) => o.name);
+    // The solution is plain text (its M_x gets a real subscript): a degree sign instead of the TeX one.
+    const plain = (o: Op): string => o.tex.replace(/\^\\circ/g, '°');
+    const factors = [...ops].reverse().map(plain).join(' · ');
+    const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => n(at(product, i, j))).join('  ')).join('; ');
     return {
       ...base(this, seed, level),
       question: {
@@ -220,23 +234,25 @@ export const composeMatrixEx: ExerciseType = {
       solution: [
         ...ops.map((o, i) => ({
           text: {
-            de: `Schritt ${i + 1}: ${o.name.de} = ${o.tex}.`,
-            en: `Step ${i + 1}: ${o.name.en} = ${o.tex}.`,
+            de: `Schritt ${i + 1}: ${o.name.de} = ${plain(o)}.`,
+            en: `Step ${i + 1}: ${o.name.en} = ${plain(o)}.`,
           },
         })),
         {
           text: {
-            de: `Der zuerst angewandte Faktor steht rechts: M = ${[...ops]
-              .reverse()
-              .map((o) => o.tex)
-              .join(' · ')}.`,
-            en: `The factor applied first stands on the right: M = ${[...ops]
-              .reverse()
-              .map((o) => o.tex)
-              .join(' · ')}.`,
+            de: `Der zuerst angewandte Faktor steht rechts: M = ${factors}.`,
+            en: `The factor applied first stands on the right: M = ${factors}.`,
+          },
+        },
+        {
+          text: {
+            de: `Ausmultipliziert (Zeile für Zeile): M = (${rows}).`,
+            en: `Multiplied out (row by row): M = (${rows}).`,
           },
         },
       ],
+      // Only an answer that is the product in the other order is an order mistake.
+      mistakes: differs ? [{ values: slip, step: ops.length }] : [],
     };
   },
 };
@@ -325,17 +341,33 @@ export const phongEx: ExerciseType = {
       ambient: grey(1),
       light: grey(1),
     });
+    // The viewer's side as drawn by toViewer = (−sin b, cos b, 0): b > 0 is the −x side, b < 0 the light's side.
+    const viewer =
+      viewDeg === 0
+        ? {
+            de: 'der Betrachter steht senkrecht über dem Punkt (in Richtung der Normalen)',
+            en: 'the viewer is straight above the point (along the normal)',
+          }
+        : viewDeg > 0
+          ? {
+              de: `der Betrachter steht unter ${viewDeg}° zur Normalen auf der anderen Seite (−x)`,
+              en: `the viewer stands at ${viewDeg}° to the normal on the other side (−x)`,
+            }
+          : {
+              de: `der Betrachter steht unter ${-viewDeg}° zur Normalen auf derselben Seite wie das Licht (+x)`,
+              en: `the viewer stands at ${-viewDeg}° to the normal on the same side as the light (+x)`,
+            };
     return {
       ...base(this, seed, level),
       question: {
-        de: `Normale n = (0, 1, 0). Das Licht fällt unter ${deg}° zur Normalen ein (Richtung zum Licht in der xy-Ebene, +x-Seite), der Betrachter steht unter ${viewDeg}° auf der anderen Seite (−x). k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Berechne die drei Phong-Terme und die Summe.`,
-        en: `Normal n = (0, 1, 0). The light comes in at ${deg}° to the normal (direction to the light in the xy plane, +x side), the viewer stands at ${viewDeg}° on the other side (−x). k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Compute the three Phong terms and their sum.`,
+        de: `Normale n = (0, 1, 0). Das Licht fällt unter ${deg}° zur Normalen ein (Richtung zum Licht in der xy-Ebene, +x-Seite), ${viewer.de}. k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Berechne die drei Phong-Terme und die Summe.`,
+        en: `Normal n = (0, 1, 0). The light comes in at ${deg}° to the normal (direction to the light in the xy plane, +x side), ${viewer.en}. k_a = ${ka}, k_d = ${kd}, k_s = ${ks}, n_s = ${ns}, I_a = I = 1. Compute the three Phong terms and their sum.`,
       },
       fields: [
-        num('a', 'ambient', p.ambient.r, 0.005, 0),
-        num('d', 'diffuse', p.diffuse.r, 0.005, 1),
-        num('s', 'specular', p.specular.r, 0.005, 2),
-        num('sum', 'sum', p.color.r, 0.01, 3),
+        { ...num('a', 'ambient', p.ambient.r, 0.005, 0), label: { de: 'ambient', en: 'ambient' } },
+        { ...num('d', 'diffuse', p.diffuse.r, 0.005, 1), label: { de: 'diffus', en: 'diffuse' } },
+        { ...num('s', 'specular', p.specular.r, 0.005, 2), label: { de: 'spekular', en: 'specular' } },
+        { ...num('sum', 'sum', p.color.r, 0.01, 3), label: { de: 'Summe', en: 'sum' } },
       ],
       layout: { kind: 'list' },
       solution: [

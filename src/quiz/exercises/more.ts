@@ -12,7 +12,7 @@ import {
   translate2,
 } from '../../core';
 import { n, rand } from '../random';
-import { base, num } from '../fields';
+import { base, num, vertexLetter } from '../fields';
 import type { Exercise, ExerciseType, Field, Level } from '../types';
 
 export const scanlineEt: ExerciseType = {
@@ -38,12 +38,12 @@ export const scanlineEt: ExerciseType = {
       fields.push({ ...num(`m${i}`, `${e.name}: 1/m`, e.invM, 0.01, i), fraction: true } as Field);
       rows.push([`yl${i}`, `xl${i}`, `yu${i}`, `m${i}`]);
     });
-    const vs = poly.map(([x, y], i) => `P${i} = (${x}, ${y})`).join(', ');
+    const vs = poly.map(([x, y], i) => `${vertexLetter(i)} = (${x}, ${y})`).join(', ');
     return {
       ...base(this, seed, level),
       question: {
-        de: `Polygon ${vs} (Kanten P0P1, P1P2, …, zurück zu P0). Fülle die Kantentabelle aus, sortiert nach y_lower (dann x_lower); waagrechte Kanten entfallen. Reihenfolge der Zeilen: ${et.edges.map((e) => e.name).join(', ')}.`,
-        en: `Polygon ${vs} (edges P0P1, P1P2, …, back to P0). Fill in the edge table, sorted by y_lower (then x_lower); horizontal edges are left out. Row order: ${et.edges.map((e) => e.name).join(', ')}.`,
+        de: `Polygon ${vs} (Kanten AB, BC, …, zurück zu A). Fülle die Kantentabelle aus, sortiert nach y_lower (dann x_lower); waagrechte Kanten entfallen. Reihenfolge der Zeilen: ${et.edges.map((e) => e.name).join(', ')}.`,
+        en: `Polygon ${vs} (edges AB, BC, …, back to A). Fill in the edge table, sorted by y_lower (then x_lower); horizontal edges are left out. Row order: ${et.edges.map((e) => e.name).join(', ')}.`,
       },
       fields,
       layout: {
@@ -55,6 +55,7 @@ export const scanlineEt: ExerciseType = {
           { de: '1/m', en: '1/m' },
         ],
         rows,
+        rowLabels: et.edges.map((e) => e.name),
       },
       solution: et.edges.map((e) => ({
         text: {

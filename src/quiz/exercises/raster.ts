@@ -1,7 +1,8 @@
 // Rasterisation exercises: Bresenham's pixels and D, and the scanline AET, from the core traces.
 import { bresenhamSetup, bresenhamSteps, scanlineEdgeTable, scanlineSteps } from '../../core';
+import { ordinal } from '../../services/ordinal';
 import { n, rand } from '../random';
-import { base } from '../fields';
+import { base, vertexLetter } from '../fields';
 import type { Exercise, ExerciseType, Field, Level, SolutionStep } from '../types';
 
 function lineFor(seed: number, level: Level): [number, number, number, number] {
@@ -35,18 +36,19 @@ function setupSteps(x0: number, y0: number, x1: number, y1: number): SolutionSte
   return [
     {
       text: {
-        de: `Oktant ${s.octant}. Normalisierung: ${normText}. Dann dx = ${s.dx}, dy = ${s.dy}, D = dx − 2·dy = ${s.D0}, dDE = −2·dy = ${s.dDE}, dDNE = 2·(dx − dy) = ${s.dDNE}.`,
-        en: `Octant ${s.octant}. Normalisation: ${normText}. Then dx = ${s.dx}, dy = ${s.dy}, D = dx − 2·dy = ${s.D0}, dDE = −2·dy = ${s.dDE}, dDNE = 2·(dx − dy) = ${s.dDNE}.`,
+        de: `Schritt 0: Oktant ${s.octant}. Normalisierung: ${normText}. Dann dx = ${s.dx}, dy = ${s.dy}, D = dx − 2·dy = ${s.D0}, dDE = −2·dy = ${s.dDE}, dDNE = 2·(dx − dy) = ${s.dDNE}.`,
+        en: `Step 0: octant ${s.octant}. Normalisation: ${normText}. Then dx = ${s.dx}, dy = ${s.dy}, D = dx − 2·dy = ${s.D0}, dDE = −2·dy = ${s.dDE}, dDNE = 2·(dx − dy) = ${s.dDNE}.`,
       },
     },
   ];
 }
 
+/** Trace step k (1, 2, …) sets the k-th pixel: the same number as in the solution list (the set-up is step 0). */
 function traceSteps(x0: number, y0: number, x1: number, y1: number): SolutionStep[] {
   return [...bresenhamSteps(x0, y0, x1, y1)].map((st) => ({
     text: {
-      de: `Schritt ${st.index}: Pixel (${st.x}, ${st.y}), D = ${st.D} → ${st.move === 'NE' ? 'D < 0: Neben- und Hauptachse (NE)' : 'D ≥ 0: nur Hauptachse (E)'}, D = ${st.DNext}.`,
-      en: `Step ${st.index}: pixel (${st.x}, ${st.y}), D = ${st.D} → ${st.move === 'NE' ? 'D < 0: minor and major axis (NE)' : 'D ≥ 0: major axis only (E)'}, D = ${st.DNext}.`,
+      de: `Schritt ${st.index + 1}: Pixel (${st.x}, ${st.y}), D = ${st.D} → ${st.move === 'NE' ? 'D < 0: Neben- und Hauptachse (NE)' : 'D ≥ 0: nur Hauptachse (E)'}, D = ${st.DNext}.`,
+      en: `Step ${st.index + 1}: pixel (${st.x}, ${st.y}), D = ${st.D} → ${st.move === 'NE' ? 'D < 0: minor and major axis (NE)' : 'D ≥ 0: major axis only (E)'}, D = ${st.DNext}.`,
     },
   }));
 }
@@ -76,6 +78,7 @@ export const bresenhamPixels: ExerciseType = {
       fields: [field],
       layout: { kind: 'list' },
       solution,
+      firstStep: 0,
     };
   },
 };
@@ -93,12 +96,13 @@ export const bresenhamD: ExerciseType = {
     return {
       ...base(this, seed, level),
       question: {
-        de: `Linie von (${x0}, ${y0}) nach (${x1}, ${y1}) mit dem Bresenham-Algorithmus der Vorlesung (D = dx − 2·dy zu Beginn, D < 0: Schritt in beiden Achsen). Welchen Wert hat D nach ${k} Schritt(en), also nach der Entscheidung beim ${k}. gesetzten Pixel?`,
-        en: `Line from (${x0}, ${y0}) to (${x1}, ${y1}) with the lecture's Bresenham algorithm (D = dx − 2·dy at the start, D < 0: step on both axes). What is D after ${k} step(s), i.e. after the decision at the ${k}th pixel set?`,
+        de: `Linie von (${x0}, ${y0}) nach (${x1}, ${y1}) mit dem Bresenham-Algorithmus der Vorlesung (D = dx − 2·dy zu Beginn, D < 0: Schritt in beiden Achsen). Welchen Wert hat D nach ${k} ${k === 1 ? 'Schritt' : 'Schritten'}, also nach der Entscheidung beim ${ordinal(k, 'de')} gesetzten Pixel?`,
+        en: `Line from (${x0}, ${y0}) to (${x1}, ${y1}) with the lecture's Bresenham algorithm (D = dx − 2·dy at the start, D < 0: step on both axes). What is D after ${k} ${k === 1 ? 'step' : 'steps'}, i.e. after the decision at the ${ordinal(k, 'en')} pixel set?`,
       },
       fields: [{ id: 'D', label: { de: 'D', en: 'D' }, kind: 'number', expected, tol: 0, step: k }],
       layout: { kind: 'list' },
       solution: [...setupSteps(x0, y0, x1, y1), ...traceSteps(x0, y0, x1, y1).slice(0, k)],
+      firstStep: 0,
     };
   },
 };
@@ -172,7 +176,9 @@ export const scanlineAet: ExerciseType = {
       });
       layoutRows.push([`x${i}`, `u${i}`, `m${i}`]);
     });
-    const vs = poly.map(([x, yy], i) => `P${i} = (${x}, ${yy})`).join(', ');
+    // One naming throughout: vertices A, B, C, … and edges AB, BC, … as the core's edge table names them.
+    const vs = poly.map(([x, yy], i) => `${vertexLetter(i)} = (${x}, ${yy})`).join(', ');
+    const nameOf = (id: number): string => et.edges.find((e) => e.id === id)?.name ?? String(id);
     const etText = et.edges
       .map(
         (e) =>
@@ -188,16 +194,16 @@ export const scanlineAet: ExerciseType = {
       },
       ...steps.slice(0, stepIndex + 1).map((s) => ({
         text: {
-          de: `y = ${s.y}: AET = ${s.aet.map((a) => `${a.name} (x_inters = ${n(a.x)}, y_upper = ${a.y_upper})`).join(', ') || '∅'}${s.entered.length > 0 ? `; neu: ${s.entered.join(', ')}` : ''}.`,
-          en: `y = ${s.y}: AET = ${s.aet.map((a) => `${a.name} (x_inters = ${n(a.x)}, y_upper = ${a.y_upper})`).join(', ') || '∅'}${s.entered.length > 0 ? `; entered: ${s.entered.join(', ')}` : ''}.`,
+          de: `y = ${s.y}: AET = ${s.aet.map((a) => `${a.name} (x_inters = ${n(a.x)}, y_upper = ${a.y_upper})`).join(', ') || '∅'}${s.entered.length > 0 ? `; neu: ${s.entered.map(nameOf).join(', ')}` : ''}.`,
+          en: `y = ${s.y}: AET = ${s.aet.map((a) => `${a.name} (x_inters = ${n(a.x)}, y_upper = ${a.y_upper})`).join(', ') || '∅'}${s.entered.length > 0 ? `; entered: ${s.entered.map(nameOf).join(', ')}` : ''}.`,
         },
       })),
     ];
     return {
       ...base(this, seed, level),
       question: {
-        de: `Polygon ${vs} (Kanten P0P1, P1P2, …). Gib die aktive Kantentabelle bei y_scan = ${y} an, sortiert nach x_inters (Brüche wie −1/2 sind erlaubt).`,
-        en: `Polygon ${vs} (edges P0P1, P1P2, …). Give the active edge table at y_scan = ${y}, sorted by x_inters (fractions such as −1/2 are accepted).`,
+        de: `Polygon ${vs} (Kanten AB, BC, … zurück zu A). Gib die aktive Kantentabelle bei y_scan = ${y} an, sortiert nach x_inters (Brüche wie −1/2 sind erlaubt).`,
+        en: `Polygon ${vs} (edges AB, BC, … back to A). Give the active edge table at y_scan = ${y}, sorted by x_inters (fractions such as −1/2 are accepted).`,
       },
       fields,
       layout: {
@@ -208,6 +214,7 @@ export const scanlineAet: ExerciseType = {
           { de: '1/m', en: '1/m' },
         ],
         rows: layoutRows,
+        rowLabels: rows.map((row) => row.name),
       },
       solution,
     };

@@ -127,9 +127,8 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
     },
     announce(v, s) {
       if (s.phase === 'done') return v.summary;
-      return s.phase === 'running' && (v.left === 300 || v.left === 60)
-        ? msg.t('timeWarn', { min: v.left / 60 })
-        : '';
+      if (s.phase !== 'running') return '';
+      return v.left === 300 ? msg.t('timeWarn', { min: 5 }) : v.left === 60 ? msg.t('timeWarnOne') : '';
     },
     destroy: stopTimer,
   };

@@ -82,7 +82,8 @@ export const msg = defineMessages(
     examIntro:
       'Prüfungsmodus: {count} Aufgaben, {minutes} Minuten. Die Lösungen bleiben bis zur Abgabe verborgen; nach Ablauf der Zeit wird automatisch abgegeben.',
     timeLeft: 'Verbleibende Zeit: {time}',
-    timeWarn: 'Noch {min} Minute(n).',
+    timeWarn: 'Noch {min} Minuten.',
+    timeWarnOne: 'Noch 1 Minute.',
     examDone: 'Abgegeben: {pts} von {max} Punkten ({pct} %).',
     timeUp: 'Die Zeit ist abgelaufen.',
     handedIn: 'Abgegeben – die Uhr ist angehalten (verbleibende Zeit {time}).',
@@ -176,7 +177,8 @@ export const msg = defineMessages(
     examIntro:
       'Exam mode: {count} exercises, {minutes} minutes. The solutions stay hidden until you hand in; when the time is up, it hands in by itself.',
     timeLeft: 'Time left: {time}',
-    timeWarn: '{min} minute(s) left.',
+    timeWarn: '{min} minutes left.',
+    timeWarnOne: '1 minute left.',
     examDone: 'Handed in: {pts} of {max} points ({pct} %).',
     timeUp: 'Time is up.',
     handedIn: 'Handed in – the clock is stopped ({time} left).',
