@@ -308,3 +308,110 @@ test('importing over stored progress shows what the file holds and asks; merging
   ] as const)
     await expect(page.locator(`tr[data-skill="${id}"] td`).first()).toHaveText(n);
 });
+
+// Issue 21 items 2, 4, 6, 8, 12–15 and issue 18 item 17, as a student and a lecturer see them.
+test('at 390 px the exercise page does not scroll sideways; in a matrix a "✗ wrong" keeps its row in line', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.goto('/#/practice/exercise?type=transform-compose&level=2&seed=4');
+  await expect(page.locator('.widget[data-ready="true"] .answer-matrix')).toBeVisible();
+  const width = () => page.evaluate(() => document.documentElement.scrollWidth);
+  expect(await width()).toBeLessThanOrEqual(390);
+  // The identity: some entries right, some wrong.
+  for (const i of [1, 2, 3])
+    for (const j of [1, 2, 3])
+      await page.getByRole('textbox', { name: `M[${i},${j}]`, exact: true }).fill(i === j ? '1' : '0');
+  await page.getByRole('button', { name: 'Check' }).click();
+  await expect(page.locator('.answer-matrix .mark.bad').first()).toBeVisible();
+  expect(await width()).toBeLessThanOrEqual(390);
+  const tops = await page
+    .locator('.answer-matrix input')
+    .evaluateAll((els) => els.map((e) => Math.round(e.getBoundingClientRect().top)));
+  for (const row of [0, 3, 6]) expect(new Set(tops.slice(row, row + 3)).size).toBe(1);
+  // The identity is not the product in the other order: no order mistake is named.
+  await expect(page.locator('.first-wrong')).toContainText('Multiplied out');
+  await expect(page.locator('.first-wrong')).not.toContainText('factor applied first');
+});
+
+test('the progress table shows every exercise type with its number heads over the numbers', async ({
+  page,
+}) => {
+  await page.goto('/#/practice/overview');
+  const rows = page.locator('.progress-table tbody tr');
+  await expect(rows).toHaveCount(29);
+  // Nothing is scrolled away inside the table's box: the last type is on the page.
+  const wrap = await page
+    .locator('.progress-wrap')
+    .evaluate((el) => ({ scroll: el.scrollHeight, client: el.clientHeight }));
+  expect(wrap.scroll).toBeLessThanOrEqual(wrap.client + 1);
+  const right = (sel: string) =>
+    page.locator(sel).evaluate((el) => Math.round(el.getBoundingClientRect().right - 0));
+  const textRight = (sel: string) =>
+    page.locator(sel).evaluate((el) => {
+      const r = document.createRange();
+      r.selectNodeContents(el);
+      return Math.round(r.getBoundingClientRect().right);
+    });
+  for (const col of [2, 3]) {
+    const head = `.progress-table thead th:nth-child(${col})`;
+    const cell = `.progress-table tbody tr:first-child td:nth-child(${col})`;
+    expect(await right(head)).toBe(await right(cell));
+    expect(Math.abs((await textRight(head)) - (await textRight(cell)))).toBeLessThanOrEqual(1);
+  }
+});
+
+test('exercise texts show real subscripts, German labels, visible edge names and ordinals', async ({
+  page,
+}) => {
+  await page.goto('/#/practice/exercise?type=shading-phong&level=2&seed=4');
+  const question = page.locator('.widget[data-ready="true"] .question');
+  await expect(question.locator('sub').first()).toBeVisible();
+  // Nowhere on the widget (question, labels, live region) a raw "_" or "^" between letters.
+  await expect(page.locator('.widget .live')).toContainText('Normal n');
+  expect(await page.locator('.widget').innerText()).not.toMatch(/[A-Za-z0-9)]\s*[_^]\s*[A-Za-z0-9{]/);
+  await page.goto('/#/practice/exercise?type=scanline-aet&level=3&seed=1');
+  await expect(page.locator('.answer-table thead th').first()).toHaveText('Edge');
+  const heads = page.locator('.answer-table tbody th');
+  await expect(heads.first()).toHaveText(/^[A-E]{2}$/);
+  await expect(page.locator('.question')).toContainText('Polygon A = (');
+  await page.getByRole('button', { name: 'Show solution' }).click();
+  await expect(page.locator('.solution')).toContainText(/entered: [A-E]{2}/);
+  await page.goto('/#/practice/exercise?type=bresenham-d&level=2&seed=5');
+  await expect(page.locator('.question')).toContainText(
+    /after (1 step|\d+ steps), i\.e\. after the decision at the \d+(st|nd|rd|th) pixel/,
+  );
+  // The set-up is step 0 of the list, as it is of the trace.
+  expect(await page.locator('ol.solution').getAttribute('start')).toBe('0');
+  await page.getByLabel(/^(Sprache|Language)$/).selectOption('de');
+  await page.goto('/#/practice/exercise?type=shading-phong&level=2&seed=4');
+  for (const name of ['ambient', 'diffus', 'spekular', 'Summe'])
+    await expect(page.getByRole('textbox', { name, exact: true })).toBeVisible();
+});
+
+test('after handing in, the exam clock stops and says "handed in"; a mixed exam spans chapters', async ({
+  page,
+}) => {
+  await page.goto('/#/practice/exam?count=2&minutes=5&seed=3');
+  await page.getByRole('button', { name: 'Start the exam' }).click();
+  await expect(page.locator('.exercise')).toHaveCount(2);
+  const titles = await page.locator('.exercise h3').allInnerTexts();
+  // Not the first two types of the list (both colour).
+  expect(titles.filter((t) => /HSV|CMY/.test(t)).length).toBeLessThan(2);
+  await page.getByRole('button', { name: 'Hand in' }).click();
+  const clock = page.locator('.exam-clock');
+  await expect(clock).toHaveText(/^Handed in – the clock is stopped \([45]:\d\d left\)\.$/);
+  const first = await clock.innerText();
+  await page.waitForTimeout(1500);
+  await expect(clock).toHaveText(first);
+  await expect(page.getByText(/^Time left/)).toHaveCount(0);
+});
+
+test('the Moodle note is beside its button and not on the printed sheet', async ({ page }) => {
+  await page.goto('/#/practice/sets?types=shading-which,viewing-ndc&variants=1');
+  const note = page.locator('.moodle-note');
+  await expect(note).toContainText('Pictures are embedded as PNG files');
+  await page.emulateMedia({ media: 'print' });
+  await expect(note).toBeHidden();
+  await expect(page.locator('.worksheet canvas.exercise-figure')).toBeVisible();
+});

@@ -52,3 +52,10 @@ export function richHtml(text: string, escape: (s: string) => string): string {
       .join('');
   return html(richText(text));
 }
+
+/** The text as it is read out (live regions): a script's content after a space, without the marks ("y_scan" → "y scan"). */
+export function plainText(text: string): string {
+  const flat = (parts: Rich[]): string =>
+    parts.map((p) => (typeof p === 'string' ? p : ` ${flat('sub' in p ? p.sub : p.sup)}`)).join('');
+  return flat(richText(text));
+}

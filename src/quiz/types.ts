@@ -16,7 +16,7 @@ export type Field =
 export type Layout =
   | { kind: 'list' }
   | { kind: 'matrix'; rows: number; cols: number }
-  | { kind: 'table'; columns: Bi[]; rows: string[][]; rowLabels?: string[] };
+  | { kind: 'table'; columns: Bi[]; rows: string[][]; rowLabels?: string[]; rowHead?: Bi };
 
 export interface SolutionStep {
   text: Bi;

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { checkExercise, exerciseType, stepNumber, type Exercise } from '../../src/quiz';
 import { toMoodleXml } from '../../src/quiz/moodle';
-import { richHtml, richText } from '../../src/quiz/subscripts';
+import { plainText, richHtml, richText } from '../../src/quiz/subscripts';
 import { ordinal } from '../../src/services/ordinal';
 
 const gen = (id: string, seed: number, level: 1 | 2 | 3): Exercise => exerciseType(id)!.generate(seed, level);
@@ -205,6 +205,7 @@ describe('sub- and superscripts in exercise texts', () => {
     expect(richText('max(0, r·v)^n_s')).toEqual(['max(0, r·v)', { sup: ['n', { sub: ['s'] }] }]);
     expect(richText('10^-3')).toEqual(['10', { sup: ['-3'] }]);
     expect(richText('Answer: ____ and a _b')).toEqual(['Answer: ____ and a _b']);
+    expect(plainText('at y_scan = 1, k_a·I_a')).toBe('at y scan = 1, k a·I a');
   });
 
   it('no raw "_" or "^" between letters in any exercise text once split', () => {

@@ -56,6 +56,7 @@ export const scanlineEt: ExerciseType = {
         ],
         rows,
         rowLabels: et.edges.map((e) => e.name),
+        rowHead: { de: 'Kante', en: 'Edge' },
       },
       solution: et.edges.map((e) => ({
         text: {

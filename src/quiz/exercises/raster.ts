@@ -215,6 +215,7 @@ export const scanlineAet: ExerciseType = {
         ],
         rows: layoutRows,
         rowLabels: rows.map((row) => row.name),
+        rowHead: { de: 'Kante', en: 'Edge' },
       },
       solution,
     };

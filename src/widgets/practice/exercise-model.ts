@@ -2,6 +2,7 @@
 // the solution steps shown in the state; derive generates the exercise and marks the checked answers.
 import { choice, int, type ParamValues } from '../../services/params';
 import { EXERCISE_IDS, exerciseType, type Exercise } from '../../quiz';
+import { plainText } from '../../quiz/subscripts';
 import type { WidgetModel } from '../kit/runtime';
 import { bi, levelOf, marking, nextSeed, type Marking } from './common';
 import { msg } from './messages';
@@ -104,7 +105,7 @@ export function derive(s: State): View {
   const m = s.checked === null ? null : marking(ex, s.checked);
   const total = ex.solution.length;
   const shown = Math.min(s.shown, total);
-  let say = bi(ex.question);
+  let say = plainText(bi(ex.question));
   if (m !== null) {
     const pct = Math.round(m.result.score * 100);
     say = m.result.correct

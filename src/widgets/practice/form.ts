@@ -87,7 +87,7 @@ export class ExerciseForm {
         h(
           'tr',
           {},
-          h('th', { scope: 'col' }, '#'),
+          h('th', { scope: 'col' }, layout.rowHead === undefined ? '#' : bi(layout.rowHead)),
           ...layout.columns.map((c) => h('th', { scope: 'col' }, ...rich(bi(c)))),
         ),
       ),
