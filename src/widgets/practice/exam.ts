@@ -3,13 +3,12 @@
 import './style.css';
 import { recordAttempt } from '../../quiz/progress';
 import { h, replace } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { model, params, type Action, type State, type View } from './exam-model';
 import { ExerciseForm } from './form';
 import { msg } from './messages';
 import { loadProgress, saveProgress } from './store';
-import { typeChecks } from './typechecks';
+import { setupControls } from './typechecks';
 
 /** Records every exercise of a handed-in exam in the stored progress. */
 function record(v: View): void {
@@ -22,19 +21,12 @@ function record(v: View): void {
 }
 
 function setupPanel(io: ViewIO<State, Action>) {
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'param', key, value }),
-  );
-  const checks = typeChecks((ids) => io.dispatch({ type: 'types', ids }));
-  const el = h('div', { class: 'widget-side' }, controls.el, checks.el);
+  const controls = setupControls(params, io.state(), (a) => io.dispatch(a));
+  const el = h('div', { class: 'widget-side' }, ...controls.els);
   return {
     el,
     render(s: State): void {
       controls.set(s);
-      checks.set(s.types);
       el.hidden = s.phase === 'running';
     },
   };

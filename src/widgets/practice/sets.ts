@@ -5,14 +5,13 @@ import { getLang } from '../../services/i18n';
 import { expectedText, type Exercise } from '../../quiz';
 import { toMoodleXml } from '../../quiz/moodle';
 import { h, replace, uid } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
 import { rich } from '../kit/rich';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { bi } from './common';
 import { figureCanvas, solutionList } from './form';
 import { msg } from './messages';
 import { model, params, type Action, type State, type View } from './sets-model';
-import { typeChecks } from './typechecks';
+import { setupControls } from './typechecks';
 
 function sheetItem(ex: Exercise): HTMLElement {
   return h(
@@ -54,13 +53,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const printBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('printSheet'));
   const moodleNote = h('p', { class: 'note moodle-note' });
   let exercises: Exercise[] = [];
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'param', key, value }),
-  );
-  const checks = typeChecks((ids) => io.dispatch({ type: 'types', ids }));
+  const controls = setupControls(params, io.state(), (a) => io.dispatch(a));
   moodleBtn.addEventListener('click', () => download(exercises));
   printBtn.addEventListener('click', () => window.print());
   host.append(
@@ -70,8 +63,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
       h(
         'div',
         { class: 'widget-side sets-controls' },
-        controls.el,
-        checks.el,
+        ...controls.els,
         h('div', { class: 'button-row' }, moodleBtn, printBtn),
         moodleNote,
       ),
@@ -96,12 +88,11 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   return {
     render(v, s) {
       controls.set(s);
-      checks.set(s.types);
       write(v.exercises, v.moodleNote);
     },
     announce: (v) => msg.t('setSummary', { n: v.exercises.length }),
     fail(s) {
-      checks.set(s.types);
+      controls.set(s);
       write([], '');
     },
   };
