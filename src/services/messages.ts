@@ -14,7 +14,7 @@ export const shellMsg = defineMessages(
     themeDark: 'dunkel',
     presenter: 'Präsentationsmodus',
     presenterOn:
-      'Präsentationsmodus an: → / Leertaste / Bild↓ vor, ← / Bild↑ zurück, Pos1 zurücksetzen, F Vollbild, Esc verlassen.',
+      'Präsentationsmodus an: → / Leertaste / Bild↓ vor, ← / Bild↑ zurück, Pos1 zurücksetzen, B schwarz, D Stift, F Vollbild, ? alle Tasten, Esc verlassen.',
     presenterOff: 'Präsentationsmodus aus.',
     leavePresenter: 'Präsentationsmodus verlassen',
     copyLink: 'Link kopieren',
@@ -72,7 +72,7 @@ export const shellMsg = defineMessages(
     themeDark: 'dark',
     presenter: 'Presenter mode',
     presenterOn:
-      'Presenter mode on: → / Space / PageDown step forward, ← / PageUp step back, Home resets, F fullscreen, Esc leaves.',
+      'Presenter mode on: → / Space / PageDown step forward, ← / PageUp step back, Home resets, B black screen, D pen, F fullscreen, ? all keys, Esc leaves.',
     presenterOff: 'Presenter mode off.',
     leavePresenter: 'Leave presenter mode',
     copyLink: 'Copy link',
