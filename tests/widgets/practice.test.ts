@@ -257,5 +257,6 @@ describe('sets model', () => {
     ]);
     expect(sets.reduce(s, { type: 'param', key: 'variants', value: 99 }).variants).toBe(20);
     expect(defaults(sets.params).types).toEqual(EXERCISE_IDS);
+    expect(defaults(sets.params).variants).toBe(1);
   });
 });

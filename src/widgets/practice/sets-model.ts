@@ -33,7 +33,8 @@ export function makeSet(types: readonly string[], count: number, level: number, 
 
 export const params = {
   types: typeList,
-  variants: int(3, 1, 20, 'variants'),
+  // One of each type by default: the whole catalogue three times over (87 exercises) is no worksheet.
+  variants: int(1, 1, 20, 'variants'),
   level: int(2, 1, 3, 'level'),
   seed: int(1, 1, 999999, 'seed'),
 } as const;

@@ -67,7 +67,13 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
         h('div', { class: 'button-row' }, moodleBtn, printBtn),
         moodleNote,
       ),
-      h('div', { class: 'widget-figure' }, sheet, solutions),
+      // Focusable: in presenter mode this column scrolls, and it holds nothing else to focus.
+      h(
+        'div',
+        { class: 'widget-figure', tabindex: 0, role: 'region', 'aria-label': msg.t('sheets') },
+        sheet,
+        solutions,
+      ),
     ),
   );
   const write = (list: Exercise[], note: string): void => {
