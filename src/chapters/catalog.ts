@@ -101,6 +101,12 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'Die Mip-Map-Pyramide und trilineare Filterung',
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
+    'visibility.title': 'Sichtbarkeit und Transparenz',
+    'visibility.intro':
+      'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment, Back-Face-Culling und Alpha-Blending, bei dem die Reihenfolge zählt. Jede Ansicht nennt ihre Tiefenkonvention.',
+    'visibility.zbuffer.title': 'Der Z-Buffer Schritt für Schritt',
+    'visibility.zbuffer.summary':
+      'Farb- und Tiefenpuffer eines 16 × 12-Rasters Pixel für Pixel: ankommendes z, gespeichertes z, der Test und sein Ausgang, in der Form der Zusammenfassung und in der von OpenGL.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -231,6 +237,12 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'The mip-map pyramid and trilinear filtering',
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
+    'visibility.title': 'Visibility and transparency',
+    'visibility.intro':
+      'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment, back-face culling, and alpha blending, where the order matters. Every view states its depth convention.',
+    'visibility.zbuffer.title': 'The z-buffer step by step',
+    'visibility.zbuffer.summary':
+      'Colour and depth buffer of a 16 × 12 grid pixel by pixel: incoming z, stored z, the test and its outcome, in the summary’s form and in OpenGL’s.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -347,6 +359,13 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },
     ],
     load: () => import('./texture'),
+  },
+  {
+    id: 'visibility',
+    title: 'visibility.title',
+    intro: 'visibility.intro',
+    widgets: [{ id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' }],
+    load: () => import('./visibility'),
   },
   {
     id: 'shading',

@@ -1,0 +1,7 @@
+// The visibility and transparency chapter's widgets (loaded lazily).
+import { visibilityZbuffer } from '../widgets/visibility-zbuffer/view';
+import type { WidgetDef } from '../widgets/types';
+
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  zbuffer: visibilityZbuffer,
+};
