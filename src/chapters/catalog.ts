@@ -107,6 +107,9 @@ export const catalogMsg = defineMessages(
     'visibility.zbuffer.title': 'Der Z-Buffer Schritt für Schritt',
     'visibility.zbuffer.summary':
       'Farb- und Tiefenpuffer eines 16 × 12-Rasters Pixel für Pixel: ankommendes z, gespeichertes z, der Test und sein Ausgang, in der Form der Zusammenfassung und in der von OpenGL.',
+    'visibility.backface.title': 'Back-Face-Culling',
+    'visibility.backface.summary':
+      'Ein Prisma von oben mit Normalen, Vektor zum Auge und Blickrichtung; je Wand die Vorzeichen von n · v, n · d und n · g, der Umlaufsinn im Bild und der Fall, in dem eine feste Blickrichtung falsch verwirft.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -243,6 +246,9 @@ export const catalogMsg = defineMessages(
     'visibility.zbuffer.title': 'The z-buffer step by step',
     'visibility.zbuffer.summary':
       'Colour and depth buffer of a 16 × 12 grid pixel by pixel: incoming z, stored z, the test and its outcome, in the summary’s form and in OpenGL’s.',
+    'visibility.backface.title': 'Back-face culling',
+    'visibility.backface.summary':
+      'A prism from above with normals, the vector to the eye and the viewing direction; per wall the signs of n · v, n · d and n · g, the winding on screen, and the case where one fixed viewing direction culls wrongly.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -364,7 +370,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'visibility',
     title: 'visibility.title',
     intro: 'visibility.intro',
-    widgets: [{ id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' }],
+    widgets: [
+      { id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' },
+      { id: 'backface', title: 'visibility.backface.title', summary: 'visibility.backface.summary' },
+    ],
     load: () => import('./visibility'),
   },
   {

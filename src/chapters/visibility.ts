@@ -1,7 +1,9 @@
 // The visibility and transparency chapter's widgets (loaded lazily).
+import { visibilityBackface } from '../widgets/visibility-backface/view';
 import { visibilityZbuffer } from '../widgets/visibility-zbuffer/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   zbuffer: visibilityZbuffer,
+  backface: visibilityBackface,
 };
