@@ -110,6 +110,9 @@ export const catalogMsg = defineMessages(
     'visibility.backface.title': 'Back-Face-Culling',
     'visibility.backface.summary':
       'Ein Prisma von oben mit Normalen, Vektor zum Auge und Blickrichtung; je Wand die Vorzeichen von n · v, n · d und n · g, der Umlaufsinn im Bild und der Fall, in dem eine feste Blickrichtung falsch verwirft.',
+    'visibility.blending.title': 'Alpha-Blending: die Reihenfolge zählt',
+    'visibility.blending.summary':
+      'Drei durchsichtige Schichten in änderbarer Reihenfolge, P = (1 − α)·B + α·O an einer Sonde mit Zahlen, das Ergebnis jeder Reihenfolge und vormultipliziertes „over“, das assoziativ ist.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -249,6 +252,9 @@ export const catalogMsg = defineMessages(
     'visibility.backface.title': 'Back-face culling',
     'visibility.backface.summary':
       'A prism from above with normals, the vector to the eye and the viewing direction; per wall the signs of n · v, n · d and n · g, the winding on screen, and the case where one fixed viewing direction culls wrongly.',
+    'visibility.blending.title': 'Alpha blending: the order matters',
+    'visibility.blending.summary':
+      'Three transparent layers in a changeable order, P = (1 − α)·B + α·O at a probe with numbers, the result of every order, and premultiplied “over”, which is associative.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -373,6 +379,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' },
       { id: 'backface', title: 'visibility.backface.title', summary: 'visibility.backface.summary' },
+      { id: 'blending', title: 'visibility.blending.title', summary: 'visibility.blending.summary' },
     ],
     load: () => import('./visibility'),
   },

@@ -1,4 +1,5 @@
 // The visibility and transparency chapter's widgets (loaded lazily).
+import { visibilityBlending } from '../widgets/visibility-blending/view';
 import { visibilityBackface } from '../widgets/visibility-backface/view';
 import { visibilityZbuffer } from '../widgets/visibility-zbuffer/view';
 import type { WidgetDef } from '../widgets/types';
@@ -6,4 +7,5 @@ import type { WidgetDef } from '../widgets/types';
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   zbuffer: visibilityZbuffer,
   backface: visibilityBackface,
+  blending: visibilityBlending,
 };
