@@ -104,6 +104,9 @@ export const catalogMsg = defineMessages(
     'visibility.title': 'Sichtbarkeit und Transparenz',
     'visibility.intro':
       'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment, Back-Face-Culling und Alpha-Blending, bei dem die Reihenfolge zählt. Jede Ansicht nennt ihre Tiefenkonvention.',
+    'visibility.painter.title': 'Der Maleralgorithmus und wo er versagt',
+    'visibility.painter.summary':
+      'Polygone von hinten nach vorn gemalt, nach fernstem, nächstem oder mittlerem Abstand sortiert; zyklische Überlappung, Durchdringung und überlappende Tiefenbereiche als Vorlagen, die falschen Pixel gegen den Z-Buffer gezählt, und das Teilen (BSP), das es richtet.',
     'visibility.zbuffer.title': 'Der Z-Buffer Schritt für Schritt',
     'visibility.zbuffer.summary':
       'Farb- und Tiefenpuffer eines 16 × 12-Rasters Pixel für Pixel: ankommendes z, gespeichertes z, der Test und sein Ausgang, in der Form der Zusammenfassung und in der von OpenGL.',
@@ -246,6 +249,9 @@ export const catalogMsg = defineMessages(
     'visibility.title': 'Visibility and transparency',
     'visibility.intro':
       'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment, back-face culling, and alpha blending, where the order matters. Every view states its depth convention.',
+    'visibility.painter.title': 'The painter’s algorithm and where it fails',
+    'visibility.painter.summary':
+      'Polygons painted back to front, sorted by farthest, nearest or mean distance; cyclic overlap, piercing and overlapping depth ranges as presets, the wrong pixels counted against the z-buffer, and splitting (BSP), which puts it right.',
     'visibility.zbuffer.title': 'The z-buffer step by step',
     'visibility.zbuffer.summary':
       'Colour and depth buffer of a 16 × 12 grid pixel by pixel: incoming z, stored z, the test and its outcome, in the summary’s form and in OpenGL’s.',
@@ -377,6 +383,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     title: 'visibility.title',
     intro: 'visibility.intro',
     widgets: [
+      { id: 'painter', title: 'visibility.painter.title', summary: 'visibility.painter.summary' },
       { id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' },
       { id: 'backface', title: 'visibility.backface.title', summary: 'visibility.backface.summary' },
       { id: 'blending', title: 'visibility.blending.title', summary: 'visibility.blending.summary' },

@@ -1,10 +1,12 @@
 // The visibility and transparency chapter's widgets (loaded lazily).
 import { visibilityBlending } from '../widgets/visibility-blending/view';
 import { visibilityBackface } from '../widgets/visibility-backface/view';
+import { visibilityPainter } from '../widgets/visibility-painter/view';
 import { visibilityZbuffer } from '../widgets/visibility-zbuffer/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
+  painter: visibilityPainter,
   zbuffer: visibilityZbuffer,
   backface: visibilityBackface,
   blending: visibilityBlending,
