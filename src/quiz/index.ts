@@ -15,6 +15,7 @@ import { scanlineEt, transformOrder, viewingNdc, whichShading } from './exercise
 import { edgeFnEx, gouraudEx, wuEx } from './exercises/rasterplus';
 import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
 import { cameraEx, clipEx } from './exercises/viewingplus';
+import { backfaceEx, blendingEx, zbufferEx } from './exercises/visibility';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
 import type { ExerciseType } from './types';
 
@@ -40,6 +41,9 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   cameraEx,
   clipEx,
   perspectiveEx,
+  zbufferEx,
+  backfaceEx,
+  blendingEx,
   phongEx,
   whichShading,
   torranceEx,
