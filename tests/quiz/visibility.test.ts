@@ -50,7 +50,7 @@ describe('visibility exercises', () => {
       const nv = nrm[0]! * (e[0]! - a[0]!) + nrm[1]! * (e[1]! - a[1]!) + nrm[2]! * (e[2]! - a[2]!);
       const get = (id: string) => ex.fields.find((f) => f.id === id);
       expect([get('nx'), get('ny'), get('nz')].map((f) => (f?.kind === 'number' ? f.expected : NaN))).toEqual(
-        nrm,
+        nrm.map((x) => x + 0),
       );
       expect(get('nv')).toMatchObject({ expected: nv });
       expect(get('verdict')).toMatchObject({ expected: nv > 0 ? 0 : 1 });
@@ -69,9 +69,10 @@ describe('visibility exercises', () => {
         const a = alphas[i]!;
         p = p.map((x, k) => (1 - a) * x + a * o[k]!);
       });
-      ['r', 'g', 'b'].forEach((id, k) =>
-        expect(ex.fields.find((f) => f.id === id)).toMatchObject({ expected: expect.closeTo(p[k]!, 12) }),
-      );
+      ['r', 'g', 'b'].forEach((id, k) => {
+        const f = ex.fields.find((x) => x.id === id);
+        expect(f?.kind === 'number' ? f.expected : NaN).toBeCloseTo(p[k]!, 12);
+      });
     }
   });
 });
