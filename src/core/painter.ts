@@ -159,7 +159,10 @@ export function splitPolygon(
 }
 
 /** A polygon's place in the side of a plane: entirely on one side, in it, or across it. */
-function classify(p: DepthPolygon, plane: readonly number[]): 'positive' | 'negative' | 'coplanar' | 'spanning' {
+function classify(
+  p: DepthPolygon,
+  plane: readonly number[],
+): 'positive' | 'negative' | 'coplanar' | 'spanning' {
   let pos = false;
   let neg = false;
   for (const v of p) {

@@ -178,5 +178,10 @@ export function zBuffer(
   convention: DepthConvention,
   range: DepthRange,
 ): ZBufferResult {
-  return zBufferAfter([...zBufferSteps(triangles, width, height, convention, range)], width, height, convention);
+  return zBufferAfter(
+    [...zBufferSteps(triangles, width, height, convention, range)],
+    width,
+    height,
+    convention,
+  );
 }

@@ -114,7 +114,8 @@ describe('zBuffer', () => {
         const steps = [...zBufferSteps(tris, W, H, 'opengl', RANGE)];
         const covered = tris.reduce(
           (n, t) =>
-            n + rasterizeTriangle(t.a, t.b, t.c).filter(([x, y]) => x >= 0 && y >= 0 && x < W && y < H).length,
+            n +
+            rasterizeTriangle(t.a, t.b, t.c).filter(([x, y]) => x >= 0 && y >= 0 && x < W && y < H).length,
           0,
         );
         expect(steps.length).toBe(covered);
