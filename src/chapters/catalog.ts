@@ -101,6 +101,21 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'Die Mip-Map-Pyramide und trilineare Filterung',
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
+    'tonemap.title': 'Tonemapping',
+    'tonemap.intro':
+      'Eine Szene hat viel mehr Helligkeitsumfang als ein Bildschirm: globale Operatoren bilden jede Leuchtdichte mit derselben Kurve ab, lokale passen sie der Umgebung jedes Pixels an. Alle Werte sind linear (sRGB-Primärvalenzen), L = 0,2126 R + 0,7152 G + 0,0722 B.',
+    'tonemap.problem.title': 'Das Problem: Dynamikumfang',
+    'tonemap.problem.summary':
+      'Das Histogramm der Leuchtdichte auf log₁₀-Achse mit dem darstellbaren Bereich, Belichtung und Abschneiden bei 1, die Anteile abgeschnittener und schwarzer Pixel und die Zahlen an einer Sonde.',
+    'tonemap.global.title': 'Globale Operatoren und ihre Kurven',
+    'tonemap.global.summary':
+      'Belichtung, Gamma und sRGB, Drago (logarithmisch), Reinhard mit Schlüssel a und L_white, eine Filmkurve (ACES): jede Kurve neben ihrem Bild, die Sonde durch die Formel gerechnet, auf Leuchtdichte gegen je Kanal.',
+    'tonemap.local.title': 'Lokale Operatoren',
+    'tonemap.local.summary':
+      'Reinhards Abwedeln und Nachbelichten (die gewählte Skala als Bild) und Durand und Dorseys Basis/Detail-Zerlegung mit bilateralem Filter, daneben eine Gauß-Basis mit Halos.',
+    'tonemap.compare.title': 'Global gegen lokal',
+    'tonemap.compare.summary':
+      'Dasselbe Bild global und lokal abgebildet nebeneinander, mit dem erhaltenen lokalen Kontrast als Zahl und der Rechenzeit.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -231,6 +246,21 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'The mip-map pyramid and trilinear filtering',
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
+    'tonemap.title': 'Tone mapping',
+    'tonemap.intro':
+      'A scene has far more dynamic range than a screen: global operators map every luminance through one curve, local ones adapt it to each pixel’s neighbourhood. All values are linear (sRGB primaries), L = 0.2126 R + 0.7152 G + 0.0722 B.',
+    'tonemap.problem.title': 'The problem: dynamic range',
+    'tonemap.problem.summary':
+      'The luminance histogram on a log₁₀ axis with the display’s range, exposure and clipping at 1, the shares of clipped and crushed pixels, and the numbers at a probe.',
+    'tonemap.global.title': 'Global operators and their curves',
+    'tonemap.global.summary':
+      'Exposure, gamma and sRGB, Drago (logarithmic), Reinhard with the key a and L_white, a filmic curve (ACES): each curve beside its image, the probe worked through the formula, on luminance against per channel.',
+    'tonemap.local.title': 'Local operators',
+    'tonemap.local.summary':
+      'Reinhard’s dodging and burning (the chosen scale as an image) and Durand and Dorsey’s base/detail split with a bilateral filter, beside a Gaussian base with its halos.',
+    'tonemap.compare.title': 'Global against local',
+    'tonemap.compare.summary':
+      'The same image mapped globally and locally side by side, with the local contrast kept as a number and the time each took.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -347,6 +377,13 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },
     ],
     load: () => import('./texture'),
+  },
+  {
+    id: 'tonemap',
+    title: 'tonemap.title',
+    intro: 'tonemap.intro',
+    widgets: [{ id: 'problem', title: 'tonemap.problem.title', summary: 'tonemap.problem.summary' }],
+    load: () => import('./tonemap'),
   },
   {
     id: 'shading',

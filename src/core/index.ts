@@ -28,4 +28,5 @@ export * from './raster/gouraud';
 export * from './raytrace/slab';
 export * from './visibility';
 export * from './tonemap';
+export * from './tonemap-local';
 export * from './stereo';

@@ -257,3 +257,357 @@ export function writeRGBE(image: HdrImage): Uint8Array {
   }
   return Uint8Array.from(out);
 }
+
+// ---------------------------------------------------------------------------------------------------------------
+// Global operators: each a scalar curve (for the plots and the probe) and one image loop that uses the same curve.
+
+/** Exposure and clamp: L·k cut at 1 (k = 2^EV, the linear scaling a camera does). */
+export function exposureClamp(L: number, k: number): number {
+  const x = L * k;
+  return x >= 1 ? 1 : x > 0 ? x : 0;
+}
+
+/** The plain gamma display encoding x^(1/γ) on [0, 1] (γ = 2.2 is the CRT convention sRGB approximates). */
+export function gammaEncode(x: number, gamma: number): number {
+  const c = x <= 0 ? 0 : x >= 1 ? 1 : x;
+  return Math.pow(c, 1 / gamma);
+}
+
+/**
+ * Drago et al.'s logarithmic operator (2003) with the display's maximum L_dmax = 100 cd/m²:
+ * Ld = log(L + 1) / (log10(Lmax + 1) · log(2 + 8 (L / Lmax)^(log b / log ½))); Lmax maps to 1.
+ */
+export function dragoLog(L: number, Lmax: number, bias: number): number {
+  if (!(L > 0)) return 0;
+  const t = Math.pow(L / Lmax, Math.log(bias) / Math.log(0.5));
+  const d = Math.log(L + 1) / (Math.log10(Lmax + 1) * Math.log(2 + 8 * t));
+  return d >= 1 ? 1 : d;
+}
+
+/** Narkowicz's fit of the ACES filmic curve: x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14), clamped to [0, 1]. */
+export function acesFilmic(x: number): number {
+  if (!(x > 0)) return 0;
+  const y = (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+  return y >= 1 ? 1 : y;
+}
+
+export const GLOBAL_OPERATORS = ['clamp', 'drago', 'reinhard', 'reinhardWhite', 'aces'] as const;
+export type GlobalOperator = (typeof GLOBAL_OPERATORS)[number];
+export const ENCODINGS = ['srgb', 'gamma', 'linear'] as const;
+export type Encoding = (typeof ENCODINGS)[number];
+
+/** The settings of a global operator; `k` (= 2^EV) scales the input of every operator but Reinhard's. */
+export interface GlobalParams {
+  op: GlobalOperator;
+  /** Exposure as a factor, k = 2^EV. */
+  k: number;
+  /** Reinhard's key a (0.18 is "middle grey"). */
+  key: number;
+  /** The image's log-average luminance (Reinhard) and its largest luminance (Drago). */
+  logAverage: number;
+  Lmax: number;
+  /** Reinhard's extended form: the (scaled) luminance that maps to white. */
+  white: number;
+  /** Drago's bias b (0.85 in the paper). */
+  bias: number;
+  encoding: Encoding;
+  gamma: number;
+}
+
+/** Checks a parameter set once (the image loops trust it). */
+export function checkGlobalParams(p: GlobalParams): void {
+  if (!(GLOBAL_OPERATORS as readonly string[]).includes(p.op))
+    throw new RangeError(`unknown operator ${p.op}`);
+  if (!(ENCODINGS as readonly string[]).includes(p.encoding))
+    throw new RangeError(`unknown encoding ${p.encoding}`);
+  for (const [name, v] of [
+    ['k', p.k],
+    ['key', p.key],
+    ['logAverage', p.logAverage],
+    ['Lmax', p.Lmax],
+    ['white', p.white],
+    ['gamma', p.gamma],
+  ] as const) {
+    requireFinite(name, v);
+    if (v <= 0) throw new RangeError(`${name} must be positive, got ${v}`);
+  }
+  requireFinite('bias', p.bias);
+  if (p.bias <= 0 || p.bias >= 1) throw new RangeError(`bias must lie in (0, 1), got ${p.bias}`);
+}
+
+/** The operator's curve: world luminance (or one channel) in, linear display value in [0, 1] out. */
+export function operatorCurve(L: number, p: GlobalParams): number {
+  switch (p.op) {
+    case 'clamp':
+      return exposureClamp(L, p.k);
+    case 'drago':
+      return dragoLog(L * p.k, p.Lmax * p.k, p.bias);
+    case 'reinhard':
+      return reinhardGlobal(L > 0 ? L : 0, p.key, p.logAverage);
+    case 'reinhardWhite': {
+      const d = reinhardGlobal(L > 0 ? L : 0, p.key, p.logAverage, p.white);
+      return d >= 1 ? 1 : d;
+    }
+    case 'aces':
+      return acesFilmic(L * p.k);
+  }
+}
+
+/** The display encoding of a linear display value (sRGB, x^(1/γ) or none), in [0, 1]. */
+export function encodeDisplay(x: number, p: Pick<GlobalParams, 'encoding' | 'gamma'>): number {
+  if (p.encoding === 'srgb') return srgbEncode(x);
+  if (p.encoding === 'gamma') return gammaEncode(x, p.gamma);
+  return x <= 0 ? 0 : x >= 1 ? 1 : x;
+}
+
+/** The whole curve the plots draw: operator, then display encoding. */
+export function displayCurve(L: number, p: GlobalParams): number {
+  return encodeDisplay(operatorCurve(L, p), p);
+}
+
+// The encoding as a byte table over linear [0, 1]: 16384 steps keep the steep start of sRGB within a byte.
+const ENC_N = 16384;
+const encLut = new Uint8Array(ENC_N + 1);
+let encKey = '';
+
+function encodingLut(p: Pick<GlobalParams, 'encoding' | 'gamma'>): Uint8Array {
+  const key = `${p.encoding}/${p.gamma}`;
+  if (key !== encKey) {
+    for (let i = 0; i <= ENC_N; i++) encLut[i] = Math.round(255 * encodeDisplay((i + 0.5) / ENC_N, p));
+    encLut[0] = Math.round(255 * encodeDisplay(0, p));
+    encKey = key;
+  }
+  return encLut;
+}
+
+/** One linear display value to its byte through the table (0 for NaN). */
+function encByte(lut: Uint8Array, x: number): number {
+  if (!(x > 0)) return lut[0]!;
+  return x >= 1 ? lut[ENC_N]! : lut[(x * ENC_N) | 0]!;
+}
+
+/** How a curve is applied: to luminance with RGB rescaled (hue kept), or to each channel on its own. */
+export type ApplyMode = 'luminance' | 'channel';
+
+const OP_CODE: Record<GlobalOperator, number> = {
+  clamp: 0,
+  drago: 1,
+  reinhard: 2,
+  reinhardWhite: 3,
+  aces: 4,
+};
+// The operator's numbers for the loop, so that it reads a typed array instead of an object.
+const opNum = new Float64Array(8);
+
+/** The operator inline (the image loop's copy of operatorCurve, tested against it). */
+function curveFast(code: number, L: number): number {
+  if (!(L > 0)) return 0;
+  if (code === 2 || code === 3) {
+    const Lm = opNum[1]! * L;
+    const d = code === 2 ? Lm / (1 + Lm) : (Lm * (1 + Lm * opNum[2]!)) / (1 + Lm);
+    return d >= 1 ? 1 : d;
+  }
+  const x = L * opNum[0]!;
+  if (code === 0) return x >= 1 ? 1 : x;
+  if (code === 4) {
+    const y = (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+    return y >= 1 ? 1 : y;
+  }
+  const t = Math.pow(x / opNum[3]!, opNum[4]!);
+  const d = Math.log(x + 1) / (opNum[5]! * Math.log(2 + 8 * t));
+  return d >= 1 ? 1 : d;
+}
+
+function mapLuminance(
+  out: Uint8ClampedArray,
+  rgb: Float32Array,
+  n: number,
+  code: number,
+  lut: Uint8Array,
+): void {
+  for (let i = 0, o = 0; i < n; i++, o += 4) {
+    const r = rgb[3 * i]!;
+    const g = rgb[3 * i + 1]!;
+    const b = rgb[3 * i + 2]!;
+    const L = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    const s = L > 0 ? curveFast(code, L) / L : 0;
+    out[o] = encByte(lut, r * s);
+    out[o + 1] = encByte(lut, g * s);
+    out[o + 2] = encByte(lut, b * s);
+    out[o + 3] = 255;
+  }
+}
+
+function mapChannels(
+  out: Uint8ClampedArray,
+  rgb: Float32Array,
+  n: number,
+  code: number,
+  lut: Uint8Array,
+): void {
+  for (let i = 0, o = 0; i < n; i++, o += 4) {
+    out[o] = encByte(lut, curveFast(code, rgb[3 * i]!));
+    out[o + 1] = encByte(lut, curveFast(code, rgb[3 * i + 1]!));
+    out[o + 2] = encByte(lut, curveFast(code, rgb[3 * i + 2]!));
+    out[o + 3] = 255;
+  }
+}
+
+/**
+ * A global operator over a whole image into RGBA bytes (4 per pixel, `out` at least 4·n long): the curve on the
+ * luminance with R, G, B scaled by Ld / L (a channel above 1 is clipped), or on each channel. Allocation-free.
+ */
+export function tonemapGlobal(
+  out: Uint8ClampedArray,
+  rgb: Float32Array,
+  p: GlobalParams,
+  mode: ApplyMode,
+): void {
+  checkGlobalParams(p);
+  const n = Math.floor(rgb.length / 3);
+  if (out.length < 4 * n) throw new RangeError(`out must hold ${4 * n} bytes, got ${out.length}`);
+  opNum[0] = p.k;
+  opNum[1] = p.key / p.logAverage;
+  opNum[2] = 1 / (p.white * p.white);
+  opNum[3] = p.Lmax * p.k;
+  opNum[4] = Math.log(p.bias) / Math.log(0.5);
+  opNum[5] = Math.log10(p.Lmax * p.k + 1);
+  const lut = encodingLut(p);
+  if (mode === 'luminance') mapLuminance(out, rgb, n, OP_CODE[p.op], lut);
+  else mapChannels(out, rgb, n, OP_CODE[p.op], lut);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// What an HDR image holds: its luminance range, histogram and what a display range clips or crushes.
+
+/** Smallest positive, largest and log-average luminance, and the count of black (L = 0) pixels. */
+export interface HdrStats {
+  minPositive: number;
+  max: number;
+  logAverage: number;
+  zeros: number;
+  pixels: number;
+}
+
+export function hdrStats(rgb: Float32Array): HdrStats {
+  const n = rgb.length / 3;
+  let minPositive = Infinity;
+  let max = 0;
+  let zeros = 0;
+  for (let i = 0; i < n; i++) {
+    const L = 0.2126 * rgb[3 * i]! + 0.7152 * rgb[3 * i + 1]! + 0.0722 * rgb[3 * i + 2]!;
+    if (L > 0) {
+      if (L < minPositive) minPositive = L;
+      if (L > max) max = L;
+    } else zeros++;
+  }
+  return {
+    minPositive: minPositive === Infinity ? 0 : minPositive,
+    max,
+    logAverage: logAverageLuminance(rgb),
+    zeros,
+    pixels: n,
+  };
+}
+
+/** Counts of pixels per bin of log10 L over [lo, hi); pixels below lo (and L = 0) or at/above hi apart. */
+export interface Histogram {
+  lo: number;
+  hi: number;
+  counts: number[];
+  below: number;
+  above: number;
+}
+
+export function luminanceHistogram(rgb: Float32Array, bins: number, lo: number, hi: number): Histogram {
+  if (!Number.isInteger(bins) || bins < 1 || bins > 4096)
+    throw new RangeError(`bins must be 1 … 4096, got ${bins}`);
+  requireFinite('lo', lo);
+  requireFinite('hi', hi);
+  if (!(hi > lo)) throw new RangeError(`the histogram needs lo < hi, got ${lo} and ${hi}`);
+  const counts = new Array<number>(bins).fill(0);
+  let below = 0;
+  let above = 0;
+  const scale = bins / (hi - lo);
+  const n = rgb.length / 3;
+  for (let i = 0; i < n; i++) {
+    const L = 0.2126 * rgb[3 * i]! + 0.7152 * rgb[3 * i + 1]! + 0.0722 * rgb[3 * i + 2]!;
+    const e = L > 0 ? Math.log10(L) : -Infinity;
+    if (e < lo) below++;
+    else if (e >= hi) above++;
+    else {
+      const b = Math.min(bins - 1, Math.floor((e - lo) * scale));
+      counts[b] = (counts[b] ?? 0) + 1;
+    }
+  }
+  return { lo, hi, counts, below, above };
+}
+
+/**
+ * The luminance range linear scaling by k shows on an 8-bit display: from the luminance whose encoded value
+ * rounds to the first step above black, (½ / 255 decoded) / k, to 1 / k where it clips.
+ */
+export function displayRange(
+  k: number,
+  p: Pick<GlobalParams, 'encoding' | 'gamma'>,
+): { lo: number; hi: number } {
+  requireFinite('k', k);
+  if (k <= 0) throw new RangeError(`k must be positive, got ${k}`);
+  const y = 0.5 / 255;
+  const lin = p.encoding === 'srgb' ? srgbDecode(y) : p.encoding === 'gamma' ? Math.pow(y, p.gamma) : y;
+  return { lo: lin / k, hi: 1 / k };
+}
+
+/** The shares of pixels whose luminance clips (k·L ≥ 1) and whose display byte is 0 (crushed to black). */
+export function clipShares(
+  rgb: Float32Array,
+  k: number,
+  p: Pick<GlobalParams, 'encoding' | 'gamma'>,
+): { clipped: number; crushed: number } {
+  const { lo, hi } = displayRange(k, p);
+  const n = rgb.length / 3;
+  if (n === 0) return { clipped: 0, crushed: 0 };
+  let clipped = 0;
+  let crushed = 0;
+  for (let i = 0; i < n; i++) {
+    const L = 0.2126 * rgb[3 * i]! + 0.7152 * rgb[3 * i + 1]! + 0.0722 * rgb[3 * i + 2]!;
+    if (L >= hi) clipped++;
+    else if (!(L >= lo)) crushed++;
+  }
+  return { clipped: clipped / n, crushed: crushed / n };
+}
+
+/** An HDR image scaled down by a box filter so that neither side exceeds `maxSide` (the image itself if it fits). */
+export function downscaleHdr(img: HdrImage, maxSide: number): HdrImage {
+  const { width: w, height: h, data } = img;
+  if (w <= maxSide && h <= maxSide) return img;
+  const f = Math.max(w, h) / maxSide;
+  const W = Math.max(1, Math.round(w / f));
+  const H = Math.max(1, Math.round(h / f));
+  const out = new Float32Array(W * H * 3);
+  for (let Y = 0; Y < H; Y++) {
+    const y0 = Math.floor((Y * h) / H);
+    const y1 = Math.max(y0 + 1, Math.floor(((Y + 1) * h) / H));
+    for (let X = 0; X < W; X++) {
+      const x0 = Math.floor((X * w) / W);
+      const x1 = Math.max(x0 + 1, Math.floor(((X + 1) * w) / W));
+      let r = 0;
+      let g = 0;
+      let b = 0;
+      for (let y = y0; y < y1; y++) {
+        for (let x = x0; x < x1; x++) {
+          const i = (y * w + x) * 3;
+          r += data[i]!;
+          g += data[i + 1]!;
+          b += data[i + 2]!;
+        }
+      }
+      const inv = 1 / ((y1 - y0) * (x1 - x0));
+      const o = (Y * W + X) * 3;
+      out[o] = r * inv;
+      out[o + 1] = g * inv;
+      out[o + 2] = b * inv;
+    }
+  }
+  return { width: W, height: H, data: out };
+}

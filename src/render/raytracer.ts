@@ -623,6 +623,25 @@ export class RayTracer {
   }
 
   /**
+   * Renders rows y0 ≤ y < y1 of a w × h image as linear radiance (3 floats per pixel, row 0 at the top, no
+   * clamping: the tone-mapping chapter's HDR input). The same rays and colours renderRows turns into bytes with
+   * toByte; a NaN or negative sample becomes 0.
+   */
+  renderRadiance(w: number, h: number, out: Float32Array, y0 = 0, y1 = h): Float32Array {
+    if (out.length < w * h * 3) throw new RangeError(`out must hold ${w * h * 3} floats, got ${out.length}`);
+    for (let y = y0; y < y1; y++) {
+      for (let x = 0; x < w; x++) {
+        const c = this.tracePixel(x, y, w, h);
+        const o = (y * w + x) * 3;
+        out[o] = c[0] > 0 ? c[0] : 0;
+        out[o + 1] = c[1] > 0 ? c[1] : 0;
+        out[o + 2] = c[2] > 0 ? c[2] : 0;
+      }
+    }
+    return out;
+  }
+
+  /**
    * Renders rows y0 ≤ y < y1 of a w × h image into rgba (the whole image's bytes). step > 1 is the coarse
    * pass: one ray per step × step block, copied into the block. originRow: the row rgba starts at.
    */

@@ -1,0 +1,7 @@
+// The tone-mapping chapter's widgets (loaded lazily).
+import { tonemapProblem } from '../widgets/tonemap-problem/view';
+import type { WidgetDef } from '../widgets/types';
+
+export const widgets: Readonly<Record<string, WidgetDef>> = {
+  problem: tonemapProblem,
+};

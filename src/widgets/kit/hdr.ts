@@ -1,0 +1,157 @@
+// The tone-mapping widgets' shared model parts: the HDR source (built-in or a loaded .hdr file), the probe pixel
+// and numbers across many decades as text and TeX.
+import { hdrStats, readRGBE, type HdrImage, type HdrStats } from '../../core';
+import { builtinImage, fitFileImage, HDR_SOURCES, type HdrSource } from '../../render/hdrsources';
+import { choice, int, num } from '../../services/params';
+import { hdrMsg } from './hdr-messages';
+
+/** The parameters every tone-mapping widget has: the source, the room's sun and the probe (u right, v up). */
+export const sourceParams = {
+  source: choice(HDR_SOURCES, 'room', 'source'),
+  sun: int(1, 0, 3, 'sun'),
+  pu: num(0.5, 0, 1, 'pu', 0.005),
+  pv: num(0.3, 0, 1, 'pv', 0.005),
+} as const;
+
+export interface LoadedFile {
+  name: string;
+  img: HdrImage;
+}
+
+/** What a widget's state holds about its source beside the link's parameters. */
+export interface SourceState {
+  source: HdrSource;
+  sun: number;
+  pu: number;
+  pv: number;
+  file: LoadedFile | null;
+  /** The last sentence about the file (loaded, scaled, failed, none yet), '' for none. */
+  fileNote: string;
+  fileFailed: boolean;
+}
+
+export type SourceAction = { type: 'file'; name: string; bytes: Uint8Array };
+
+/** The state's source fields for link values (a link asking for 'file' has no file yet: the room, with a note). */
+export function initSource(v: { source: HdrSource; sun: number; pu: number; pv: number }): SourceState {
+  const noFile = v.source === 'file';
+  return {
+    source: noFile ? 'room' : v.source,
+    sun: v.sun,
+    pu: v.pu,
+    pv: v.pv,
+    file: null,
+    fileNote: noFile ? hdrMsg.t('noFile') : '',
+    fileFailed: false,
+  };
+}
+
+/** Reads a file into the state: parsed, scaled down when larger than 2048², or refused with the previous image kept. */
+export function loadFile<S extends SourceState>(s: S, name: string, bytes: Uint8Array): S {
+  const short = name.length > 80 ? `${name.slice(0, 77)}…` : name;
+  try {
+    const raw = readRGBE(bytes);
+    const { img, scaledFrom } = fitFileImage(raw);
+    hdrStats(img.data); // throws for a negative or non-finite pixel
+    const fileNote =
+      scaledFrom === null
+        ? hdrMsg.t('fileLoaded', { name: short, w: img.width, h: img.height })
+        : hdrMsg.t('fileScaled', {
+            name: short,
+            W: scaledFrom[0],
+            H: scaledFrom[1],
+            w: img.width,
+            h: img.height,
+          });
+    return { ...s, source: 'file', file: { name: short, img }, fileNote, fileFailed: false };
+  } catch (e) {
+    const reason = e instanceof Error ? e.message : String(e);
+    return { ...s, fileNote: hdrMsg.t('fileFailed', { name: short, reason }), fileFailed: true };
+  }
+}
+
+/** A choice of source: 'file' only once a file is loaded (otherwise the state stays as it is). */
+export function setSource<S extends SourceState>(s: S, source: HdrSource): S {
+  if (source === 'file' && s.file === null) return { ...s, fileNote: hdrMsg.t('noFile') };
+  return { ...s, source, fileNote: source === 'file' ? s.fileNote : s.fileFailed ? s.fileNote : '' };
+}
+
+/** The image the state shows. */
+export function sourceImage(s: SourceState): HdrImage {
+  if (s.source === 'file' && s.file !== null) return s.file.img;
+  return builtinImage(s.source === 'file' ? 'room' : s.source, s.sun);
+}
+
+const statsCache = new WeakMap<HdrImage, HdrStats>();
+
+/** The image's luminance statistics (kept per image). */
+export function statsOf(img: HdrImage): HdrStats {
+  let st = statsCache.get(img);
+  if (st === undefined) {
+    st = hdrStats(img.data);
+    statsCache.set(img, st);
+  }
+  return st;
+}
+
+/** The probe's pixel: x right, y down from the top row (as the image is stored). */
+export function probePixel(img: HdrImage, pu: number, pv: number): { x: number; y: number; i: number } {
+  const x = Math.min(img.width - 1, Math.max(0, Math.floor(pu * img.width)));
+  const y = Math.min(img.height - 1, Math.max(0, Math.floor((1 - pv) * img.height)));
+  return { x, y, i: y * img.width + x };
+}
+
+/** The probe's linear radiance (R, G, B). */
+export function probeRgb(img: HdrImage, i: number): [number, number, number] {
+  return [img.data[3 * i] ?? 0, img.data[3 * i + 1] ?? 0, img.data[3 * i + 2] ?? 0];
+}
+
+function parts(v: number, digits: number): { m: string; e: number } | null {
+  if (v === 0 || !Number.isFinite(v)) return null;
+  const a = Math.abs(v);
+  if (a >= 1e-3 && a < 1e4) return null;
+  const e = Math.floor(Math.log10(a));
+  let m = v / Math.pow(10, e);
+  let ee = e;
+  if (Math.abs(Number(m.toFixed(digits - 1))) >= 10) {
+    m /= 10;
+    ee += 1;
+  }
+  return { m: m.toFixed(digits - 1), e: ee };
+}
+
+const SUP: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** A number of any size with `digits` significant digits: 0.0414, 12.3, 4.14·10⁻⁴, 1.20·10⁵. */
+export function sig(v: number, digits = 3): string {
+  const p = parts(v, digits);
+  if (p === null) {
+    if (v === 0) return '0';
+    const d = Math.max(0, digits - 1 - Math.floor(Math.log10(Math.abs(v))));
+    return Number(v.toFixed(d)).toString().replace('-', '−');
+  }
+  const e = String(p.e)
+    .split('')
+    .map((c) => SUP[c] ?? c)
+    .join('');
+  return `${p.m.replace('-', '−')}·10${e}`;
+}
+
+/** The same as TeX. */
+export function texSig(v: number, digits = 3): string {
+  const p = parts(v, digits);
+  if (p === null) return `{${sig(v, digits).replace('−', '-')}}`;
+  return `{${p.m}\\cdot 10^{${p.e}}}`;
+}
