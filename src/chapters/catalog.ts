@@ -382,7 +382,10 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     id: 'tonemap',
     title: 'tonemap.title',
     intro: 'tonemap.intro',
-    widgets: [{ id: 'problem', title: 'tonemap.problem.title', summary: 'tonemap.problem.summary' }],
+    widgets: [
+      { id: 'problem', title: 'tonemap.problem.title', summary: 'tonemap.problem.summary' },
+      { id: 'global', title: 'tonemap.global.title', summary: 'tonemap.global.summary' },
+    ],
     load: () => import('./tonemap'),
   },
   {

@@ -365,25 +365,28 @@ export function displayCurve(L: number, p: GlobalParams): number {
   return encodeDisplay(operatorCurve(L, p), p);
 }
 
-// The encoding as a byte table over linear [0, 1]: 16384 steps keep the steep start of sRGB within a byte.
+// The encoding as byte tables over linear [0, 1]: 16384 steps, and as many again over [0, 1/256) where sRGB and
+// above all x^(1/γ) rise steeply, keep every byte within one of the exact rounding.
 const ENC_N = 16384;
+const LOW = 256;
 const encLut = new Uint8Array(ENC_N + 1);
+const encLow = new Uint8Array(ENC_N);
 let encKey = '';
 
-function encodingLut(p: Pick<GlobalParams, 'encoding' | 'gamma'>): Uint8Array {
+function encodingLut(p: Pick<GlobalParams, 'encoding' | 'gamma'>): void {
   const key = `${p.encoding}/${p.gamma}`;
-  if (key !== encKey) {
-    for (let i = 0; i <= ENC_N; i++) encLut[i] = Math.round(255 * encodeDisplay((i + 0.5) / ENC_N, p));
-    encLut[0] = Math.round(255 * encodeDisplay(0, p));
-    encKey = key;
-  }
-  return encLut;
+  if (key === encKey) return;
+  for (let i = 0; i <= ENC_N; i++) encLut[i] = Math.round(255 * encodeDisplay((i + 0.5) / ENC_N, p));
+  for (let i = 0; i < ENC_N; i++) encLow[i] = Math.round(255 * encodeDisplay((i + 0.5) / (ENC_N * LOW), p));
+  encLow[0] = Math.round(255 * encodeDisplay(0, p));
+  encKey = key;
 }
 
-/** One linear display value to its byte through the table (0 for NaN). */
-function encByte(lut: Uint8Array, x: number): number {
-  if (!(x > 0)) return lut[0]!;
-  return x >= 1 ? lut[ENC_N]! : lut[(x * ENC_N) | 0]!;
+/** One linear display value to its byte through the tables (0 for NaN). */
+function encByte(x: number): number {
+  if (!(x > 0)) return encLow[0]!;
+  if (x < 1 / LOW) return encLow[(x * (ENC_N * LOW)) | 0]!;
+  return x >= 1 ? encLut[ENC_N]! : encLut[(x * ENC_N) | 0]!;
 }
 
 /** How a curve is applied: to luminance with RGB rescaled (hue kept), or to each channel on its own. */
@@ -418,37 +421,25 @@ function curveFast(code: number, L: number): number {
   return d >= 1 ? 1 : d;
 }
 
-function mapLuminance(
-  out: Uint8ClampedArray,
-  rgb: Float32Array,
-  n: number,
-  code: number,
-  lut: Uint8Array,
-): void {
+function mapLuminance(out: Uint8ClampedArray, rgb: Float32Array, n: number, code: number): void {
   for (let i = 0, o = 0; i < n; i++, o += 4) {
     const r = rgb[3 * i]!;
     const g = rgb[3 * i + 1]!;
     const b = rgb[3 * i + 2]!;
     const L = 0.2126 * r + 0.7152 * g + 0.0722 * b;
     const s = L > 0 ? curveFast(code, L) / L : 0;
-    out[o] = encByte(lut, r * s);
-    out[o + 1] = encByte(lut, g * s);
-    out[o + 2] = encByte(lut, b * s);
+    out[o] = encByte(r * s);
+    out[o + 1] = encByte(g * s);
+    out[o + 2] = encByte(b * s);
     out[o + 3] = 255;
   }
 }
 
-function mapChannels(
-  out: Uint8ClampedArray,
-  rgb: Float32Array,
-  n: number,
-  code: number,
-  lut: Uint8Array,
-): void {
+function mapChannels(out: Uint8ClampedArray, rgb: Float32Array, n: number, code: number): void {
   for (let i = 0, o = 0; i < n; i++, o += 4) {
-    out[o] = encByte(lut, curveFast(code, rgb[3 * i]!));
-    out[o + 1] = encByte(lut, curveFast(code, rgb[3 * i + 1]!));
-    out[o + 2] = encByte(lut, curveFast(code, rgb[3 * i + 2]!));
+    out[o] = encByte(curveFast(code, rgb[3 * i]!));
+    out[o + 1] = encByte(curveFast(code, rgb[3 * i + 1]!));
+    out[o + 2] = encByte(curveFast(code, rgb[3 * i + 2]!));
     out[o + 3] = 255;
   }
 }
@@ -472,9 +463,9 @@ export function tonemapGlobal(
   opNum[3] = p.Lmax * p.k;
   opNum[4] = Math.log(p.bias) / Math.log(0.5);
   opNum[5] = Math.log10(p.Lmax * p.k + 1);
-  const lut = encodingLut(p);
-  if (mode === 'luminance') mapLuminance(out, rgb, n, OP_CODE[p.op], lut);
-  else mapChannels(out, rgb, n, OP_CODE[p.op], lut);
+  encodingLut(p);
+  if (mode === 'luminance') mapLuminance(out, rgb, n, OP_CODE[p.op]);
+  else mapChannels(out, rgb, n, OP_CODE[p.op]);
 }
 
 // ---------------------------------------------------------------------------------------------------------------

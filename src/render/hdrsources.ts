@@ -32,7 +32,7 @@ export function rampImage(width = 384, height = 96): HdrImage {
 
 /**
  * A grey card (18 %) with a white (90 %) and a black (3 %) patch, lit with irradiance 1, in a dim room (0.005 …
- * 0.02), beside a lamp of radiance 2000 with a glow falling off as 1/r²: about seven decades.
+ * 0.02), beside a lamp of radiance 2000 with a glow falling off as 1/r²: almost five decades (the black patch 0.03 to the lamp).
  */
 export function greyCardImage(width = 320, height = 200): HdrImage {
   const data = new Float32Array(width * height * 3);

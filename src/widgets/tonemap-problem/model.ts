@@ -169,12 +169,12 @@ export function derive(s: State): View {
     displayHi: range.hi,
     probe: { x, y, rgb, L, kL, d, byte },
     texL:
-      `L = 0.2126\\,R + 0.7152\\,G + 0.0722\\,B = 0.2126 \\cdot ${texSig(rgb[0])} + 0.7152 \\cdot ${texSig(rgb[1])}` +
-      ` + 0.0722 \\cdot ${texSig(rgb[2])} = ${texSig(L, 4)}`,
+      `\\begin{aligned} L &= 0.2126\\,R + 0.7152\\,G + 0.0722\\,B \\\\ &= 0.2126 \\cdot ${texSig(rgb[0])} + 0.7152 \\cdot ${texSig(rgb[1])}` +
+      ` + 0.0722 \\cdot ${texSig(rgb[2])} \\\\ &= ${texSig(L, 4)} \\end{aligned}`,
     texDisplay:
-      `k\\,L = 2^{${fmt(s.ev, 1).replace('−', '-')}} \\cdot ${texSig(L, 4)} = ${texSig(kL, 4)},\\quad ` +
-      `\\min(1, k L) = ${texSig(lin, 4)},\\quad V = \\mathrm{sRGB}(${texSig(lin, 4)}) = ${branch} = ${texSig(d, 4)}` +
-      ` \\;\\to\\; \\text{Byte } ${byte}`,
+      `\\begin{aligned} k\\,L &= 2^{${fmt(s.ev, 1).replace('−', '-')}} \\cdot ${texSig(L, 4)} = ${texSig(kL, 4)} \\\\ ` +
+      `\\min(1, k L) &= ${texSig(lin, 4)} \\\\ V = \\mathrm{sRGB}(${texSig(lin, 4)}) &= ${branch} = ${texSig(d, 4)}` +
+      ` \\;\\to\\; \\text{Byte } ${byte} \\end{aligned}`,
     pictureLabel: msg.t('pictureLabel', { source: sourceName, w: img.width, h: img.height, k: sig(k), x, y }),
     probeLabel: hdrMsg.t('probe', { x, y }),
     say: msg.t('say', {

@@ -33,7 +33,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
     label,
     io.state(),
     (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (key, c) => hdrMsg.t(`${key}.${c}` as Parameters<typeof hdrMsg.t>[0]),
+    (_key, c) => hdrMsg.t(`source.${c}` as Parameters<typeof hdrMsg.t>[0]),
   );
   const file = new FileInput((name, bytes) => io.dispatch({ type: 'file', name, bytes }));
   const numbers = numbersList();
