@@ -1,0 +1,100 @@
+// The dynamic-range widget's model: the probe's numbers on the ramp against its closed form, the clipped share
+// against the count of ramp columns, the link, clamping, and a loaded or broken .hdr file.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { srgbEncode, writeRGBE } from '../../src/core';
+import { decodeParams, defaults, encodeParams } from '../../src/services/params';
+import { derive, model, params, reduce } from '../../src/widgets/tonemap-problem/model';
+
+const start = model.init(defaults(params));
+const ramp = reduce(start, { type: 'set', values: { source: 'ramp' } });
+
+describe('tonemap-problem model', () => {
+  it('the probe on the ramp: L = 10^(−3 + 6 (x + ½)/384), V = sRGB(min(1, kL))', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -6, max: 6, noNaN: true }),
+        (u, ev) => {
+          const s = reduce(ramp, { type: 'set', values: { pu: u, pv: 0.9, ev } });
+          const v = derive(s);
+          const x = Math.min(383, Math.floor(s.pu * 384));
+          const L = Math.pow(10, -3 + (6 * (x + 0.5)) / 384);
+          expect(v.probe.x).toBe(x);
+          expect(v.probe.L / L).toBeCloseTo(1, 5);
+          const k = Math.pow(2, s.ev);
+          expect(v.probe.d).toBeCloseTo(srgbEncode(Math.min(1, k * L)), 5);
+          expect(v.probe.byte).toBe(Math.round(255 * v.probe.d));
+        },
+      ),
+      { seed: 5, numRuns: 40 },
+    );
+  });
+
+  it('the clipped share is the share of ramp columns with k·L ≥ 1, and moves with the exposure', () => {
+    for (const ev of [-3, 0, 2.5, 6]) {
+      const v = derive(reduce(ramp, { type: 'set', values: { ev } }));
+      const k = Math.pow(2, ev);
+      let cols = 0;
+      for (let x = 0; x < 384; x++) if (k * Math.pow(10, -3 + (6 * (x + 0.5)) / 384) >= 1) cols++;
+      expect(v.clipped).toBeCloseTo(cols / 384, 6);
+    }
+    expect(derive(reduce(ramp, { type: 'set', values: { ev: 4 } })).clipped).toBeGreaterThan(
+      derive(ramp).clipped,
+    );
+  });
+
+  it('round-trips its link and clamps hostile values', () => {
+    const s = reduce(ramp, { type: 'set', values: { ev: 3.3, pu: 0.25, pv: 0.75, sun: 2 } });
+    const q = encodeParams(params, model.toParams(s));
+    const back = model.init(decodeParams(params, q).values);
+    expect(model.toParams(back)).toEqual(model.toParams(s));
+    const bad = decodeParams(params, 'ev=1e9&pu=-4&source=<script>&sun=NaN');
+    const b = model.init(bad.values);
+    expect(b.ev).toBe(12);
+    expect(b.pu).toBe(0);
+    expect(b.source).toBe('room');
+    expect(bad.notices.length).toBeGreaterThan(0);
+    expect(reduce(s, { type: 'set', values: { ev: Number.NaN } }).ev).toBe(0);
+    expect(reduce(s, { type: 'set', values: { ev: 3.3 } })).toBe(s);
+  });
+
+  it('a link asking for a file shows the room with a note; choosing "file" without one keeps the source', () => {
+    const s = model.init({ ...defaults(params), source: 'file' });
+    expect(s.source).toBe('room');
+    expect(s.fileNote).not.toBe('');
+    const t = reduce(ramp, { type: 'set', values: { source: 'file' } });
+    expect(t.source).toBe('ramp');
+  });
+
+  it('loads a .hdr file, and keeps the previous image when a file is broken', () => {
+    const w = 16;
+    const h = 8;
+    const data = new Float32Array(w * h * 3).map((_, i) => (i % 5) * 10 + 0.5);
+    const file = writeRGBE({ width: w, height: h, data });
+    const s = reduce(start, { type: 'file', name: 'test.hdr', bytes: file });
+    expect(s.source).toBe('file');
+    expect(s.fileFailed).toBe(false);
+    expect(derive(s).picture.width).toBe(16);
+    const broken = reduce(s, { type: 'file', name: 'broken.hdr', bytes: file.subarray(0, 60) });
+    expect(broken.fileFailed).toBe(true);
+    expect(broken.fileNote).toMatch(/broken\.hdr/);
+    expect(broken.file).toBe(s.file);
+    expect(derive(broken).picture.width).toBe(16);
+    const junk = reduce(s, { type: 'file', name: 'x.exr', bytes: new Uint8Array([1, 2, 3]) });
+    expect(junk.fileNote).toMatch(/RADIANCE/);
+  });
+
+  it('scales a file larger than 2048 × 2048 down, with a message', () => {
+    const w = 2100;
+    const h = 10;
+    const data = new Float32Array(w * h * 3).fill(1);
+    const s = reduce(start, {
+      type: 'file',
+      name: 'wide.hdr',
+      bytes: writeRGBE({ width: w, height: h, data }),
+    });
+    expect(s.file?.img.width).toBe(2048);
+    expect(s.fileNote).toMatch(/2100/);
+  });
+});
