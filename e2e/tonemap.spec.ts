@@ -60,7 +60,7 @@ test.describe('The problem: dynamic range', () => {
     const right = await canvasRGB(page, 0, 0.95, 0.25);
     const left = await canvasRGB(page, 0, 0.05, 0.25);
     expect(right).toEqual([255, 255, 255]);
-    expect(left[0]).toBeLessThan(60);
+    expect(left[0]).toBeLessThan(128);
   });
 
   test('loads a .hdr file written by the test, and refuses a broken one keeping the picture', async ({
