@@ -385,6 +385,8 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'problem', title: 'tonemap.problem.title', summary: 'tonemap.problem.summary' },
       { id: 'global', title: 'tonemap.global.title', summary: 'tonemap.global.summary' },
+      { id: 'local', title: 'tonemap.local.title', summary: 'tonemap.local.summary' },
+      { id: 'compare', title: 'tonemap.compare.title', summary: 'tonemap.compare.summary' },
     ],
     load: () => import('./tonemap'),
   },

@@ -26,12 +26,9 @@ export class PictureFigure {
   private readonly image = document.createElement('canvas');
   private size: [number, number] = [1, 1];
   private marker = true;
+  private readonly caption: HTMLElement;
 
-  constructor(
-    title: string,
-    png: string,
-    onProbe: ((pu: number, pv: number) => void) | null,
-  ) {
+  constructor(title: string, png: string, onProbe: ((pu: number, pv: number) => void) | null) {
     this.plane = new Plane2D({ x0: 0, x1: 1, y0: 0, y1: 1 }, title, 1, { png: () => png, bigStep: 8 });
     this.plane.onHandleMove = (_id, x, y) =>
       onProbe?.(Math.min(1, Math.max(0, x / this.size[0])), Math.min(1, Math.max(0, y / this.size[1])));
@@ -41,8 +38,14 @@ export class PictureFigure {
       g.imageSmoothingEnabled = p.pxPerUnit < 1;
       g.drawImage(this.image, p.toX(0), p.toY(hh), p.toX(w) - p.toX(0), p.toY(0) - p.toY(hh));
     };
-    this.el = h('figure', { class: 'hdr-figure' }, h('figcaption', {}, title), this.plane.el);
+    this.caption = h('figcaption', {}, title);
+    this.el = h('figure', { class: 'hdr-figure' }, this.caption, this.plane.el);
     this.marker = onProbe !== null;
+  }
+
+  /** A new caption (a widget whose figures change their role). */
+  setTitle(title: string): void {
+    if (this.caption.textContent !== title) this.caption.textContent = title;
   }
 
   /** Shows the picture; the probe at (u, v) (fractions of the width and height, v up) with its label. */

@@ -1,0 +1,56 @@
+// Strings of the "Global against local" widget.
+import { defineMessages } from '../../services/i18n';
+
+export const msg = defineMessages(
+  {
+    local: 'Lokaler Operator',
+    'local.bilateral': 'Basis/Detail (bilateral)',
+    'local.dodge': 'Abwedeln und Nachbelichten',
+    key: 'Schlüssel a (beide Reinhard-Formen)',
+    contrast: 'Zielkontrast der Basis (… : 1)',
+    radius: 'Umgebung für den lokalen Kontrast: Radius r (Pixel)',
+    pu: 'Sonde x (Anteil der Breite)',
+    pv: 'Sonde y (Anteil der Höhe, nach oben)',
+    globalTitle: 'Global: Reinhard',
+    localTitle: 'Lokal: {name}',
+    pictureLabel: '{title}, {w} × {h} Pixel; Sonde bei Pixel ({x}, {y}).',
+    table: 'Lokaler Kontrast und Zeit',
+    colImage: 'Bild',
+    colContrast: 'lokaler Kontrast C',
+    colKept: 'erhalten',
+    colMs: 'Zeit (ms)',
+    rowInput: 'HDR-Eingabe',
+    rowGlobal: 'global (Reinhard)',
+    rowLocal: 'lokal',
+    measure:
+      'C ist der Mittelwert von |log₁₀ L − Mittel von log₁₀ L im (2r+1)²-Quadrat| über alle Pixel: wie stark sich ein Pixel von seiner Umgebung abhebt. Für die Ausgabe zählt die angezeigte (lineare) Leuchtdichte nach dem Abschneiden.',
+    timeNote:
+      'Die Zeiten sind im Browser gemessen, auf {w} × {h} Pixeln; sie schwanken mit der Last des Rechners.',
+    say: 'Lokaler Kontrast: Eingabe {in}, global {g} ({gk} erhalten), lokal {l} ({lk} erhalten); Zeit global {tg} ms, lokal {tl} ms.',
+  },
+  {
+    local: 'Local operator',
+    'local.bilateral': 'Base/detail (bilateral)',
+    'local.dodge': 'Dodging and burning',
+    key: 'Key a (both Reinhard forms)',
+    contrast: 'Target contrast of the base (… : 1)',
+    radius: 'Neighbourhood for the local contrast: radius r (pixels)',
+    pu: 'Probe x (share of the width)',
+    pv: 'Probe y (share of the height, upwards)',
+    globalTitle: 'Global: Reinhard',
+    localTitle: 'Local: {name}',
+    pictureLabel: '{title}, {w} × {h} pixels; probe at pixel ({x}, {y}).',
+    table: 'Local contrast and time',
+    colImage: 'Image',
+    colContrast: 'local contrast C',
+    colKept: 'kept',
+    colMs: 'Time (ms)',
+    rowInput: 'HDR input',
+    rowGlobal: 'global (Reinhard)',
+    rowLocal: 'local',
+    measure:
+      'C is the mean of |log₁₀ L − the mean of log₁₀ L over the (2r+1)² square| over all pixels: how much a pixel stands out from its neighbourhood. For the output, the displayed (linear) luminance after clipping counts.',
+    timeNote: 'The times are measured in the browser on {w} × {h} pixels; they vary with the machine’s load.',
+    say: 'Local contrast: input {in}, global {g} ({gk} kept), local {l} ({lk} kept); time global {tg} ms, local {tl} ms.',
+  },
+);
