@@ -16,6 +16,7 @@ import { edgeFnEx, gouraudEx, wuEx } from './exercises/rasterplus';
 import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
 import { cameraEx, clipEx } from './exercises/viewingplus';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
+import { exposureEx, reinhardEx, whichCurveEx } from './exercises/tonemap';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -40,6 +41,9 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   cameraEx,
   clipEx,
   perspectiveEx,
+  reinhardEx,
+  exposureEx,
+  whichCurveEx,
   phongEx,
   whichShading,
   torranceEx,
