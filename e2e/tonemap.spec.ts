@@ -120,3 +120,31 @@ test.describe('Global operators and their curves', () => {
     expect(gOverR(chan)).toBeGreaterThan(gOverR(lum) + 0.05);
   });
 });
+
+test.describe('Local operators', () => {
+  test('the Gaussian base makes a halo beside the lamp that the bilateral base does not', async ({
+    page,
+  }) => {
+    await english(page, '/#/tonemap/local?source=card&pu=0.67&pv=0.58');
+    await expect(page.locator('.current-pixel')).toContainText('With a Gaussian base: detail');
+    // Just left of the lamp: the Gaussian result is darker there (its base took in the lamp) than the bilateral one.
+    const bil = await canvasRGB(page, 0, 0.66, 0.42);
+    const gau = await canvasRGB(page, 1, 0.66, 0.42);
+    expect((gau[0] ?? 0) + 8).toBeLessThan(bil[0] ?? 0);
+    await page.getByRole('combobox', { name: 'Method' }).selectOption('dodge');
+    await expect(page.getByText('Chosen scale s_m per pixel (dark: small, bright: large)')).toBeVisible();
+    await expect(page).toHaveURL(/method=dodge/);
+  });
+});
+
+test.describe('Global against local', () => {
+  test('the table gives the local contrast of input, global and local output and the times', async ({
+    page,
+  }) => {
+    await english(page, '/#/tonemap/compare?source=ramp');
+    const rows = page.getByRole('region', { name: 'Local contrast and time' }).locator('tbody tr');
+    await expect(rows).toHaveCount(3);
+    await expect(rows.nth(1).locator('td').nth(2)).toHaveText(/^\d+ %$/);
+    await expect(rows.nth(2).locator('td').nth(3)).toHaveText(/^\d+$/);
+  });
+});

@@ -100,7 +100,8 @@ export interface View {
   pictures: { title: string; pic: Picture }[];
   working: string;
   tex: string;
-  probe: { x: number; y: number };
+  /** At the probe: the detail layer with the bilateral and with the Gaussian base (NaN for dodging). */
+  probe: { x: number; y: number; detail: number; detailGauss: number };
   probeLabel: string;
   labels: string[];
   say: string;
@@ -180,6 +181,8 @@ export function derive(s: State): View {
   };
   let tex: string;
   let say: string;
+  let detail = Number.NaN;
+  let detailGauss = Number.NaN;
   if (s.method === 'bilateral') {
     const { bil, gau } = bilateralOf(img, s);
     pics.push({ title: msg.t('bilResult'), pic: { width: w, height: h, bytes: mapped(bil.Ld) } });
@@ -194,6 +197,8 @@ export function derive(s: State): View {
     const b = bil.base[i] ?? 0;
     const d = bil.detail[i] ?? 0;
     const Ld = bil.Ld[i] ?? 0;
+    detail = d;
+    detailGauss = gau.detail[i] ?? 0;
     tex =
       `\\begin{aligned} \\log_{10} L &= ${texSig(l, 4)},\\; B = \\mathrm{bilateral}(\\log_{10} L) = ${texSig(b, 4)},\\; D = \\log_{10} L - B = ${texSig(d, 4)} \\\\ ` +
       `c &= \\frac{\\log_{10} ${texSig(s.contrast)}}{B_{max} - B_{min}} = \\frac{${texSig(Math.log10(s.contrast), 4)}}{${texSig(bil.baseMax, 3)} - (${texSig(bil.baseMin, 3)})} = ${texSig(bil.factor, 4)} \\\\ ` +
@@ -247,7 +252,7 @@ export function derive(s: State): View {
         ? msg.t('working', { w, h })
         : hdrMsg.t('workingSize', { w, h, W: full.width, H: full.height }),
     tex,
-    probe: { x, y },
+    probe: { x, y, detail, detailGauss },
     probeLabel,
     labels: pics.map((p) => msg.t('pictureLabel', { title: p.title, w, h, x, y })),
     say,
