@@ -30,4 +30,5 @@ export * from './visibility';
 export * from './zbuffer';
 export * from './painter';
 export * from './tonemap';
+export * from './tonemap-local';
 export * from './stereo';

@@ -17,6 +17,7 @@ import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
 import { cameraEx, clipEx } from './exercises/viewingplus';
 import { backfaceEx, blendingEx, zbufferEx } from './exercises/visibility';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
+import { exposureEx, reinhardEx, whichCurveEx } from './exercises/tonemap';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -44,6 +45,9 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   zbufferEx,
   backfaceEx,
   blendingEx,
+  reinhardEx,
+  exposureEx,
+  whichCurveEx,
   phongEx,
   whichShading,
   torranceEx,

@@ -65,7 +65,17 @@ export type Level = 1 | 2 | 3;
 export interface ExerciseType {
   id: string;
   /** The chapter (skill group) it practises. */
-  chapter: 'colour' | 'transform' | 'raster' | 'viewing' | 'textures' | 'visibility' | 'shading' | 'raytrace';
+  chapter:
+    | 'colour'
+    | 'transform'
+    | 'raster'
+    | 'viewing'
+    | 'textures'
+    | 'visibility'
+    | 'tonemap'
+    | 'vr'
+    | 'shading'
+    | 'raytrace';
   title: Bi;
   generate(seed: number, level: Level): Exercise;
 }

@@ -21,6 +21,7 @@ const CHAPTER = {
   viewing: 'ch_viewing',
   textures: 'ch_textures',
   visibility: 'ch_visibility',
+  tonemap: 'ch_tonemap',
   shading: 'ch_shading',
   raytrace: 'ch_raytrace',
 } as const;
