@@ -29,3 +29,5 @@ export * from './raytrace/slab';
 export * from './visibility';
 export * from './tonemap';
 export * from './stereo';
+export * from './anaglyph';
+export * from './latency';

@@ -80,3 +80,94 @@ export function vergenceAngle(ipd: number, distance: number): number {
   if (distance <= 0) throw new RangeError(`distance must be positive, got ${distance}`);
   return 2 * Math.atan(ipd / (2 * distance));
 }
+
+export type Eye = 'left' | 'right';
+export type V3 = readonly [number, number, number];
+
+/**
+ * Where a world point lands in one eye's image: NDC x and y (y up, [−1, 1] across the image) and the clip w
+ * (the point's depth in front of that eye). Null when the point is not in front of the eye (w ≤ 0).
+ */
+export function stereoProject(
+  eye: Eye,
+  p: StereoParams,
+  point: V3,
+): { x: number; y: number; w: number } | null {
+  const { view, projection } = stereoCamera(eye, p);
+  const m = mat4.multiply(mat4.create(), projection, view);
+  const [x, y, z] = point;
+  requireFinite('point x', x);
+  requireFinite('point y', y);
+  requireFinite('point z', z);
+  const cx = (m[0] ?? 0) * x + (m[4] ?? 0) * y + (m[8] ?? 0) * z + (m[12] ?? 0);
+  const cy = (m[1] ?? 0) * x + (m[5] ?? 0) * y + (m[9] ?? 0) * z + (m[13] ?? 0);
+  const cw = (m[3] ?? 0) * x + (m[7] ?? 0) * y + (m[11] ?? 0) * z + (m[15] ?? 0);
+  if (!(cw > 0)) return null;
+  return { x: cx / cw, y: cy / cw, w: cw };
+}
+
+/**
+ * The corners of the window both eyes share in 'off-axis' mode: the symmetric head frustum's cross-section at
+ * z = −convergence, in the order bottom-left, bottom-right, top-right, top-left.
+ */
+export function screenWindow(p: StereoParams): [number, number, number][] {
+  check(p);
+  const halfH = p.convergence * Math.tan(p.fovY / 2);
+  const halfW = halfH * p.aspect;
+  const z = -p.convergence;
+  return [
+    [-halfW, -halfH, z],
+    [halfW, -halfH, z],
+    [halfW, halfH, z],
+    [-halfW, halfH, z],
+  ];
+}
+
+/**
+ * Parallax of a world point between the two images, in pixels of a `widthPx × heightPx` image: horizontal
+ * x_right − x_left and vertical y_left − y_right (y up). Off-axis gives vertical 0 everywhere; toe-in gives
+ * vertical parallax off the image's centre lines (the keystone). Null when the point is behind either eye.
+ */
+export function stereoParallaxPx(
+  p: StereoParams,
+  point: V3,
+  widthPx: number,
+  heightPx: number,
+): { horizontal: number; vertical: number } | null {
+  requireFinite('widthPx', widthPx);
+  requireFinite('heightPx', heightPx);
+  if (!(widthPx > 0 && heightPx > 0)) throw new RangeError('the image size must be positive');
+  const l = stereoProject('left', p, point);
+  const r = stereoProject('right', p, point);
+  if (l === null || r === null) return null;
+  return { horizontal: ((r.x - l.x) * widthPx) / 2, vertical: ((l.y - r.y) * heightPx) / 2 };
+}
+
+/**
+ * The distances at which the vergence angle differs from the screen's by `maxAngle` (radians; the "1° rule"
+ * uses 1°): objects between `near` and `far` are comfortable to fuse. `far` is Infinity where even parallel
+ * lines of sight stay within the limit.
+ */
+export function comfortRange(
+  ipd: number,
+  screenDistance: number,
+  maxAngle: number,
+): { near: number; far: number } {
+  requireFinite('maxAngle', maxAngle);
+  if (!(maxAngle > 0 && maxAngle < Math.PI / 2))
+    throw new RangeError(`maxAngle must lie in (0, π/2), got ${maxAngle}`);
+  const screen = vergenceAngle(ipd, screenDistance);
+  if (ipd === 0) return { near: 0, far: Infinity };
+  const toDistance = (angle: number): number => ipd / (2 * Math.tan(angle / 2));
+  const near = screen + maxAngle >= Math.PI ? 0 : toDistance(screen + maxAngle);
+  const far = screen - maxAngle <= 0 ? Infinity : toDistance(screen - maxAngle);
+  return { near, far };
+}
+
+/** The vergence–accommodation conflict in dioptres: |1/D_object − 1/D_screen| (the eye focuses on the screen). */
+export function accommodationConflict(screenDistance: number, objectDistance: number): number {
+  requireFinite('screenDistance', screenDistance);
+  requireFinite('objectDistance', objectDistance);
+  if (screenDistance <= 0 || objectDistance <= 0) throw new RangeError('distances must be positive');
+  return Math.abs(1 / objectDistance - 1 / screenDistance);
+}
