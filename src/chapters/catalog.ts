@@ -101,6 +101,15 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'Die Mip-Map-Pyramide und trilineare Filterung',
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
+    'vr.title': 'Virtuelle Realität und Stereo',
+    'vr.intro':
+      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
+    'vr.stereo.title': 'Stereo-Rendering: zwei Kameras',
+    'vr.stereo.summary':
+      'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
+    'vr.methods.title': '3D-Brillen und andere Verfahren',
+    'vr.methods.summary':
+      'Was jedes Auge bekommt: Anaglyph (Farb-, Halbfarb- und Dubois-Matrizen, Geisterbild je Auge), Polarisation (Zeilen verschränkt), Shutter (Zeitachse, doppelte Bildrate), HMD, nebeneinander.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -231,6 +240,15 @@ export const catalogMsg = defineMessages(
     'texture.mipmap.title': 'The mip-map pyramid and trilinear filtering',
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
+    'vr.title': 'Virtual reality and stereo',
+    'vr.intro':
+      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, tracking and latency. The scene is in metres, the head looks down −z.',
+    'vr.stereo.title': 'Stereo rendering: two cameras',
+    'vr.stereo.summary':
+      "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
+    'vr.methods.title': '3D glasses and other methods',
+    'vr.methods.summary':
+      'What each eye gets: anaglyph (colour, half-colour and Dubois matrices, the ghost per eye), polarisation (rows interleaved), shutter (timeline, double frame rate), HMD, side by side.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -347,6 +365,16 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },
     ],
     load: () => import('./texture'),
+  },
+  {
+    id: 'vr',
+    title: 'vr.title',
+    intro: 'vr.intro',
+    widgets: [
+      { id: 'stereo', title: 'vr.stereo.title', summary: 'vr.stereo.summary' },
+      { id: 'methods', title: 'vr.methods.title', summary: 'vr.methods.summary' },
+    ],
+    load: () => import('./vr'),
   },
   {
     id: 'shading',
