@@ -108,6 +108,9 @@ export const catalogMsg = defineMessages(
     'vr.stereo.summary':
       'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
     'vr.methods.title': '3D-Brillen und andere Verfahren',
+    'vr.parallax.title': 'Parallaxe und Bildschirm',
+    'vr.parallax.summary':
+      'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_Bildschirm / D_Objekt) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
     'vr.methods.summary':
       'Was jedes Auge bekommt: Anaglyph (Farb-, Halbfarb- und Dubois-Matrizen, Geisterbild je Auge), Polarisation (Zeilen verschränkt), Shutter (Zeitachse, doppelte Bildrate), HMD, nebeneinander.',
     'shading.title': 'Beleuchtung und Schattierung',
@@ -247,6 +250,9 @@ export const catalogMsg = defineMessages(
     'vr.stereo.summary':
       "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
     'vr.methods.title': '3D glasses and other methods',
+    'vr.parallax.title': 'Parallax and the screen',
+    'vr.parallax.summary':
+      'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_screen / D_object) with numbers, the comfort range and vergence against accommodation.',
     'vr.methods.summary':
       'What each eye gets: anaglyph (colour, half-colour and Dubois matrices, the ghost per eye), polarisation (rows interleaved), shutter (timeline, double frame rate), HMD, side by side.',
     'shading.title': 'Lighting and shading',
@@ -373,6 +379,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'stereo', title: 'vr.stereo.title', summary: 'vr.stereo.summary' },
       { id: 'methods', title: 'vr.methods.title', summary: 'vr.methods.summary' },
+      { id: 'parallax', title: 'vr.parallax.title', summary: 'vr.parallax.summary' },
     ],
     load: () => import('./vr'),
   },

@@ -1,9 +1,11 @@
 // The virtual reality chapter's widgets (loaded lazily).
 import { vrMethods } from '../widgets/vr-methods/view';
+import { vrParallax } from '../widgets/vr-parallax/view';
 import { vrStereo } from '../widgets/vr-stereo/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   stereo: vrStereo,
   methods: vrMethods,
+  parallax: vrParallax,
 };

@@ -1,0 +1,83 @@
+// Strings of the "parallax and the screen" widget.
+import { defineMessages } from '../../services/i18n';
+
+export const msg = defineMessages(
+  {
+    ipd: 'Augenabstand IPD (mm)',
+    ds: 'Bildschirmabstand D_Bildschirm (m)',
+    dobj: 'Objektabstand D_Objekt (m)',
+    limit: 'Komfortgrenze |Δβ| (°)',
+    screenSub: 'Bildschirm',
+    objectSub: 'Objekt',
+    positive: 'positiv (hinter dem Bildschirm)',
+    zero: 'null (auf dem Bildschirm)',
+    negative: 'negativ (vor dem Bildschirm, gekreuzt)',
+    inside: 'im Komfortbereich',
+    outside: 'außerhalb des Komfortbereichs',
+    topLabel:
+      'Draufsicht, seitlich zehnfach gestreckt: die Augen links, der Bildschirm, das Objekt, die Sehstrahlen und wo sie den Bildschirm treffen',
+    topCaption: 'Von oben: Tiefe nach rechts (m), seitlich 10-fach gestreckt; grün der Komfortbereich',
+    chartLabel: 'Die Bildschirmparallaxe p gegen den Objektabstand, mit dem Komfortbereich und dem Objekt',
+    chartX: 'Objektabstand D_Objekt (m)',
+    chartY: 'Parallaxe p (mm)',
+    objectHandle: 'Objekt in {d} m Abstand',
+    screenHandle: 'Bildschirm in {d} m Abstand',
+    handleHelp: 'Ziehen oder mit den Pfeiltasten verschieben; Umschalt für große Schritte.',
+    leftEye: 'L',
+    rightEye: 'R',
+    screen: 'Bildschirm',
+    object: 'Objekt',
+    parallaxTitle: 'Bildschirmparallaxe',
+    signText: 'Die Parallaxe ist {sign}: p = {p} mm.',
+    comfortTitle: 'Komfortbereich',
+    comfortText:
+      'Mit |Δβ| ≤ {limit}° zur Bildschirm-Vergenz lassen sich Objekte von {near} m bis {far} m bequem verschmelzen; das Objekt ist {state}.',
+    vaTitle: 'Vergenz gegen Akkommodation',
+    vaText:
+      'Die Augen richten sich auf das Objekt aus (Vergenz {vo} dpt = 1/{d} m), fokussieren aber auf den Bildschirm (Akkommodation {vs} dpt = 1/{ds} m): Konflikt {c} dpt.',
+    vaNote:
+      'Das ist das „Fokus nicht möglich“ der Zusammenfassung: am Bildschirm und im HMD bleibt der Fokus auf der Anzeige, wo immer das Objekt zu liegen scheint.',
+    far: 'unendlich',
+    reset: 'Zurücksetzen',
+    say: 'Objekt in {d} m, Bildschirm in {ds} m: Parallaxe {p} mm, {sign}; {comfort}; Vergenz-Akkommodations-Konflikt {c} dpt.',
+  },
+  {
+    ipd: 'Interocular distance IPD (mm)',
+    ds: 'Screen distance D_screen (m)',
+    dobj: 'Object distance D_object (m)',
+    limit: 'Comfort limit |Δβ| (°)',
+    screenSub: 'screen',
+    objectSub: 'object',
+    positive: 'positive (behind the screen)',
+    zero: 'zero (on the screen)',
+    negative: 'negative (in front of the screen, crossed)',
+    inside: 'inside the comfort range',
+    outside: 'outside the comfort range',
+    topLabel:
+      'Top view, stretched ten times sideways: the eyes on the left, the screen, the object, the lines of sight and where they meet the screen',
+    topCaption: 'From above: depth to the right (m), sideways stretched 10 times; green the comfort range',
+    chartLabel: 'The screen parallax p against the object distance, with the comfort range and the object',
+    chartX: 'Object distance D_object (m)',
+    chartY: 'Parallax p (mm)',
+    objectHandle: 'Object at {d} m',
+    screenHandle: 'Screen at {d} m',
+    handleHelp: 'Drag, or move with the arrow keys; Shift for big steps.',
+    leftEye: 'L',
+    rightEye: 'R',
+    screen: 'screen',
+    object: 'object',
+    parallaxTitle: 'Screen parallax',
+    signText: 'The parallax is {sign}: p = {p} mm.',
+    comfortTitle: 'Comfort range',
+    comfortText:
+      "With |Δβ| ≤ {limit}° from the screen's vergence, objects from {near} m to {far} m are easy to fuse; the object is {state}.",
+    vaTitle: 'Vergence against accommodation',
+    vaText:
+      'The eyes converge on the object (vergence {vo} D = 1/{d} m) but focus on the screen (accommodation {vs} D = 1/{ds} m): a conflict of {c} D.',
+    vaNote:
+      'This is the summary\'s "focus is not possible": on a screen and in an HMD the focus stays on the display, wherever the object seems to be.',
+    far: 'infinity',
+    reset: 'Reset',
+    say: 'Object at {d} m, screen at {ds} m: parallax {p} mm, {sign}; {comfort}; vergence–accommodation conflict {c} D.',
+  },
+);
