@@ -43,7 +43,8 @@ describe('vr-parallax model', () => {
     const v = derive(reduce(start, { type: 'set', values: { limit: 1.5, ds: 1.5 } }));
     const beta = (d: number): number => (2 * Math.atan(0.063 / (2 * d)) * 180) / Math.PI;
     expect(beta(v.comfort.near) - beta(1.5)).toBeCloseTo(1.5, 9);
-    expect(v.comfort.far).toBe(Infinity);
+    expect(beta(1.5) - beta(v.comfort.far)).toBeCloseTo(1.5, 9);
+    expect(derive(reduce(start, { type: 'set', values: { ds: 4 } })).comfort.far).toBe(Infinity);
     // The curve is the formula at every sample.
     v.curveD.forEach((d, i) => expect(v.curveP[i]).toBeCloseTo(63 * (1 - 1.5 / d), 9));
   });
