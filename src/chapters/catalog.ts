@@ -111,6 +111,9 @@ export const catalogMsg = defineMessages(
     'vr.parallax.title': 'Parallaxe und Bildschirm',
     'vr.parallax.summary':
       'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_Bildschirm / D_Objekt) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
+    'vr.latency.title': 'Tracking und Latenz',
+    'vr.latency.summary':
+      'Motion-to-Photon-Latenz = Tracking + Rendering + Display, das Bild hängt um ω · Latenz hinterher; Vorhersage mit ω und mit ω und α, der Fehler über der Zeit mit Spitzenwert; die Sensoren.',
     'vr.methods.summary':
       'Was jedes Auge bekommt: Anaglyph (Farb-, Halbfarb- und Dubois-Matrizen, Geisterbild je Auge), Polarisation (Zeilen verschränkt), Shutter (Zeitachse, doppelte Bildrate), HMD, nebeneinander.',
     'shading.title': 'Beleuchtung und Schattierung',
@@ -253,6 +256,9 @@ export const catalogMsg = defineMessages(
     'vr.parallax.title': 'Parallax and the screen',
     'vr.parallax.summary':
       'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_screen / D_object) with numbers, the comfort range and vergence against accommodation.',
+    'vr.latency.title': 'Tracking and latency',
+    'vr.latency.summary':
+      'Motion-to-photon latency = tracking + rendering + display, the image lags by ω · latency; prediction with ω and with ω and α, the error over time with its peak; the sensors.',
     'vr.methods.summary':
       'What each eye gets: anaglyph (colour, half-colour and Dubois matrices, the ghost per eye), polarisation (rows interleaved), shutter (timeline, double frame rate), HMD, side by side.',
     'shading.title': 'Lighting and shading',
@@ -380,6 +386,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'stereo', title: 'vr.stereo.title', summary: 'vr.stereo.summary' },
       { id: 'methods', title: 'vr.methods.title', summary: 'vr.methods.summary' },
       { id: 'parallax', title: 'vr.parallax.title', summary: 'vr.parallax.summary' },
+      { id: 'latency', title: 'vr.latency.title', summary: 'vr.latency.summary' },
     ],
     load: () => import('./vr'),
   },

@@ -1,4 +1,5 @@
 // The virtual reality chapter's widgets (loaded lazily).
+import { vrLatency } from '../widgets/vr-latency/view';
 import { vrMethods } from '../widgets/vr-methods/view';
 import { vrParallax } from '../widgets/vr-parallax/view';
 import { vrStereo } from '../widgets/vr-stereo/view';
@@ -8,4 +9,5 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   stereo: vrStereo,
   methods: vrMethods,
   parallax: vrParallax,
+  latency: vrLatency,
 };
