@@ -16,6 +16,7 @@ import { edgeFnEx, gouraudEx, wuEx } from './exercises/rasterplus';
 import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
 import { cameraEx, clipEx } from './exercises/viewingplus';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
+import { glassesEx, latencyErrorEx, screenParallaxEx } from './exercises/vr';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -40,6 +41,9 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   cameraEx,
   clipEx,
   perspectiveEx,
+  screenParallaxEx,
+  latencyErrorEx,
+  glassesEx,
   phongEx,
   whichShading,
   torranceEx,

@@ -55,7 +55,7 @@ export type Level = 1 | 2 | 3;
 export interface ExerciseType {
   id: string;
   /** The chapter (skill group) it practises. */
-  chapter: 'colour' | 'transform' | 'raster' | 'viewing' | 'textures' | 'shading' | 'raytrace';
+  chapter: 'colour' | 'transform' | 'raster' | 'viewing' | 'textures' | 'vr' | 'shading' | 'raytrace';
   title: Bi;
   generate(seed: number, level: Level): Exercise;
 }

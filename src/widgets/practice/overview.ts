@@ -21,6 +21,7 @@ const CHAPTER = {
   raster: 'ch_raster',
   viewing: 'ch_viewing',
   textures: 'ch_textures',
+  vr: 'ch_vr',
   shading: 'ch_shading',
   raytrace: 'ch_raytrace',
 } as const;
