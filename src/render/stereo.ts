@@ -4,7 +4,7 @@
 import { mat4 } from 'gl-matrix';
 import type { Mat3Rows } from '../core/anaglyph';
 import { stereoCamera, type StereoParams } from '../core/stereo';
-import { packRGBA, type Framebuffer } from './framebuffer';
+import { LITTLE_ENDIAN, packRGBA, type Framebuffer } from './framebuffer';
 import { cube, icosphere, plane, torus } from './meshes';
 import { render, type Camera, type Mesh, type ShadeHook } from './pipeline';
 
@@ -95,34 +95,89 @@ function requireSame(a: Framebuffer, b: Framebuffer, what: string): void {
 const to8 = (v: number): number => (v > 0 ? (v < 255 ? Math.round(v) : 255) : 0);
 
 // Matrices and the filter as numbers in a module array, read by the loop without property lookups.
-const MIX = new Float64Array(9 + 9 + 3 + 2);
+const MIX = new Float64Array(9 + 9 + 3 + 1);
 
-function mixLoop(out: Uint8ClampedArray, a: Uint8ClampedArray, b: Uint8ClampedArray | null, n: number): void {
+// The loops read the matrices into locals first (no typed-array lookups per pixel) and have no rare branch
+// inside: the two-image mix and the one-image filter/ghost are separate functions (docs: hot loops and the JIT).
+function mixTwoLoop(out: Uint32Array, a: Uint32Array, b: Uint32Array, n: number): void {
   const m = MIX;
-  const gain = m[21] ?? 1;
-  const abs = (m[22] ?? 0) > 0;
+  const a0 = m[0]!,
+    a1 = m[1]!,
+    a2 = m[2]!,
+    a3 = m[3]!,
+    a4 = m[4]!,
+    a5 = m[5]!,
+    a6 = m[6]!,
+    a7 = m[7]!,
+    a8 = m[8]!;
+  const b0 = m[9]!,
+    b1 = m[10]!,
+    b2 = m[11]!,
+    b3 = m[12]!,
+    b4 = m[13]!,
+    b5 = m[14]!;
+  const b6 = m[15]!,
+    b7 = m[16]!,
+    b8 = m[17]!;
+  const fr = m[18]!,
+    fg = m[19]!,
+    fb = m[20]!;
+  // Packed pixels, little-endian (r in the low byte; mixInto takes the byte path otherwise).
+  for (let i = 0; i < n; i++) {
+    const pa = a[i]!;
+    const pb = b[i]!;
+    const ar = pa & 255,
+      ag = (pa >>> 8) & 255,
+      ab = (pa >>> 16) & 255;
+    const br = pb & 255,
+      bg = (pb >>> 8) & 255,
+      bb = (pb >>> 16) & 255;
+    // The display clamps what it shows; then the filter passes its share.
+    const r = clamp255(a0 * ar + a1 * ag + a2 * ab + b0 * br + b1 * bg + b2 * bb) * fr;
+    const g = clamp255(a3 * ar + a4 * ag + a5 * ab + b3 * br + b4 * bg + b5 * bb) * fg;
+    const bl = clamp255(a6 * ar + a7 * ag + a8 * ab + b6 * br + b7 * bg + b8 * bb) * fb;
+    out[i] = (0xff000000 | ((bl + 0.5) << 16) | ((g + 0.5) << 8) | (r + 0.5)) >>> 0;
+  }
+}
+
+const clamp255 = (v: number): number => (v > 0 ? (v < 255 ? v : 255) : 0);
+
+/** The same mix on bytes, for a big-endian platform. */
+function mixTwoBytes(out: Uint8ClampedArray, a: Uint8ClampedArray, b: Uint8ClampedArray, n: number): void {
+  const m = MIX;
   for (let i = 0; i < n; i += 4) {
-    const ar = a[i] ?? 0;
-    const ag = a[i + 1] ?? 0;
-    const ab = a[i + 2] ?? 0;
-    let r = (m[0] ?? 0) * ar + (m[1] ?? 0) * ag + (m[2] ?? 0) * ab;
-    let g = (m[3] ?? 0) * ar + (m[4] ?? 0) * ag + (m[5] ?? 0) * ab;
-    let bl = (m[6] ?? 0) * ar + (m[7] ?? 0) * ag + (m[8] ?? 0) * ab;
-    if (b !== null) {
-      const br = b[i] ?? 0;
-      const bg = b[i + 1] ?? 0;
-      const bb = b[i + 2] ?? 0;
-      r += (m[9] ?? 0) * br + (m[10] ?? 0) * bg + (m[11] ?? 0) * bb;
-      g += (m[12] ?? 0) * br + (m[13] ?? 0) * bg + (m[14] ?? 0) * bb;
-      bl += (m[15] ?? 0) * br + (m[16] ?? 0) * bg + (m[17] ?? 0) * bb;
+    for (let c = 0; c < 3; c++) {
+      let v = 0;
+      for (let k = 0; k < 3; k++) v += m[3 * c + k]! * a[i + k]! + m[9 + 3 * c + k]! * b[i + k]!;
+      out[i + c] = to8(v) * m[18 + c]!;
     }
-    // The display clamps what it shows; then the filter passes its share of each channel.
-    r = to8(abs ? Math.abs(r) * gain : r) * (m[18] ?? 1);
-    g = to8(abs ? Math.abs(g) * gain : g) * (m[19] ?? 1);
-    bl = to8(abs ? Math.abs(bl) * gain : bl) * (m[20] ?? 1);
-    out[i] = r;
-    out[i + 1] = g;
-    out[i + 2] = bl;
+    out[i + 3] = 255;
+  }
+}
+
+function mixOneLoop(out: Uint8ClampedArray, a: Uint8ClampedArray, n: number): void {
+  const m = MIX;
+  const a0 = m[0]!,
+    a1 = m[1]!,
+    a2 = m[2]!,
+    a3 = m[3]!,
+    a4 = m[4]!,
+    a5 = m[5]!,
+    a6 = m[6]!,
+    a7 = m[7]!,
+    a8 = m[8]!;
+  const fr = m[18]!,
+    fg = m[19]!,
+    fb = m[20]!;
+  const gain = m[21]!;
+  // Ghost images show |M·c|·gain; a plain filter has gain 1 and the sums are never negative then.
+  for (let i = 0; i < n; i += 4) {
+    const ar = a[i]!,
+      ag = a[i + 1]!,
+      ab = a[i + 2]!;
+    out[i] = to8(Math.abs(a0 * ar + a1 * ag + a2 * ab) * gain) * fr;
+    out[i + 1] = to8(Math.abs(a3 * ar + a4 * ag + a5 * ab) * gain) * fg;
+    out[i + 2] = to8(Math.abs(a6 * ar + a7 * ag + a8 * ab) * gain) * fb;
     out[i + 3] = 255;
   }
 }
@@ -131,8 +186,9 @@ const IDENTITY: Mat3Rows = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 const ZERO: Mat3Rows = [0, 0, 0, 0, 0, 0, 0, 0, 0];
 
 /**
- * out = filter ⊙ clamp(Ma · a + Mb · b) per pixel (b may be null). With `ghost` the sum's absolute value times
- * `gain` is shown instead (a ghost image: what leaks through, brightened). out may be a or b.
+ * out = filter ⊙ clamp(Ma · a + Mb · b) per pixel. With b null: out = filter ⊙ clamp(|Ma · a| · gain), where
+ * `ghost` gives the gain (a ghost image: what leaks through, brightened; the absolute value shows Dubois'
+ * negative terms too). out may be a or b.
  */
 export function mixInto(
   out: Framebuffer,
@@ -149,8 +205,9 @@ export function mixInto(
   MIX.set(mb ?? ZERO, 9);
   MIX.set(filter, 18);
   MIX[21] = ghost?.gain ?? 1;
-  MIX[22] = ghost === null ? 0 : 1;
-  mixLoop(out.bytes, a.bytes, b?.bytes ?? null, out.bytes.length);
+  if (b === null) mixOneLoop(out.bytes, a.bytes, out.bytes.length);
+  else if (LITTLE_ENDIAN) mixTwoLoop(out.color, a.color, b.color, out.color.length);
+  else mixTwoBytes(out.bytes, a.bytes, b.bytes, out.bytes.length);
 }
 
 /** The anaglyph out = M_L · left + M_R · right (clamped). */
