@@ -4,6 +4,7 @@ import { run as raster } from './raster';
 import { runRaytrace } from './raytrace';
 import { runWorkers } from './rtworkers';
 import { runTonemap } from './tonemap';
+import { runVr } from './vr';
 
 export interface Suite {
   name: string;
@@ -16,4 +17,5 @@ export const suites: Suite[] = [
   { name: 'pipeline', run: pipeline },
   { name: 'workers', run: runWorkers },
   { name: 'tonemap', run: runTonemap },
+  { name: 'vr', run: runVr },
 ];

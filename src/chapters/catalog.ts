@@ -131,6 +131,21 @@ export const catalogMsg = defineMessages(
     'tonemap.compare.title': 'Global gegen lokal',
     'tonemap.compare.summary':
       'Dasselbe Bild global und lokal abgebildet nebeneinander, mit dem erhaltenen lokalen Kontrast als Zahl und der Rechenzeit.',
+    'vr.title': 'Virtuelle Realität und Stereo',
+    'vr.intro':
+      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
+    'vr.stereo.title': 'Stereo-Rendering: zwei Kameras',
+    'vr.stereo.summary':
+      'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
+    'vr.methods.title': '3D-Brillen und andere Verfahren',
+    'vr.parallax.title': 'Parallaxe und Bildschirm',
+    'vr.parallax.summary':
+      'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_Bildschirm / D_Objekt) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
+    'vr.latency.title': 'Tracking und Latenz',
+    'vr.latency.summary':
+      'Motion-to-Photon-Latenz = Tracking + Rendering + Display, das Bild hängt um ω · Latenz hinterher; Vorhersage mit ω und mit ω und α, der Fehler über der Zeit mit Spitzenwert; die Sensoren.',
+    'vr.methods.summary':
+      'Was jedes Auge bekommt: Anaglyph (Farb-, Halbfarb- und Dubois-Matrizen, Geisterbild je Auge), Polarisation (Zeilen verschränkt), Shutter (Zeitachse, doppelte Bildrate), HMD, nebeneinander.',
     'shading.title': 'Beleuchtung und Schattierung',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
@@ -291,6 +306,21 @@ export const catalogMsg = defineMessages(
     'tonemap.compare.title': 'Global against local',
     'tonemap.compare.summary':
       'The same image mapped globally and locally side by side, with the local contrast kept as a number and the time each took.',
+    'vr.title': 'Virtual reality and stereo',
+    'vr.intro':
+      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, tracking and latency. The scene is in metres, the head looks down −z.',
+    'vr.stereo.title': 'Stereo rendering: two cameras',
+    'vr.stereo.summary':
+      "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
+    'vr.methods.title': '3D glasses and other methods',
+    'vr.parallax.title': 'Parallax and the screen',
+    'vr.parallax.summary':
+      'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_screen / D_object) with numbers, the comfort range and vergence against accommodation.',
+    'vr.latency.title': 'Tracking and latency',
+    'vr.latency.summary':
+      'Motion-to-photon latency = tracking + rendering + display, the image lags by ω · latency; prediction with ω and with ω and α, the error over time with its peak; the sensors.',
+    'vr.methods.summary':
+      'What each eye gets: anaglyph (colour, half-colour and Dubois matrices, the ghost per eye), polarisation (rows interleaved), shutter (timeline, double frame rate), HMD, side by side.',
     'shading.title': 'Lighting and shading',
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
@@ -431,6 +461,18 @@ export const CHAPTERS: readonly ChapterEntry[] = [
       { id: 'compare', title: 'tonemap.compare.title', summary: 'tonemap.compare.summary' },
     ],
     load: () => import('./tonemap'),
+  },
+  {
+    id: 'vr',
+    title: 'vr.title',
+    intro: 'vr.intro',
+    widgets: [
+      { id: 'stereo', title: 'vr.stereo.title', summary: 'vr.stereo.summary' },
+      { id: 'methods', title: 'vr.methods.title', summary: 'vr.methods.summary' },
+      { id: 'parallax', title: 'vr.parallax.title', summary: 'vr.parallax.summary' },
+      { id: 'latency', title: 'vr.latency.title', summary: 'vr.latency.summary' },
+    ],
+    load: () => import('./vr'),
   },
   {
     id: 'shading',

@@ -32,3 +32,5 @@ export * from './painter';
 export * from './tonemap';
 export * from './tonemap-local';
 export * from './stereo';
+export * from './anaglyph';
+export * from './latency';

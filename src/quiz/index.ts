@@ -18,6 +18,7 @@ import { cameraEx, clipEx } from './exercises/viewingplus';
 import { backfaceEx, blendingEx, zbufferEx } from './exercises/visibility';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
 import { exposureEx, reinhardEx, whichCurveEx } from './exercises/tonemap';
+import { glassesEx, latencyErrorEx, screenParallaxEx } from './exercises/vr';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -48,6 +49,9 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   reinhardEx,
   exposureEx,
   whichCurveEx,
+  screenParallaxEx,
+  latencyErrorEx,
+  glassesEx,
   phongEx,
   whichShading,
   torranceEx,

@@ -22,6 +22,7 @@ const CHAPTER = {
   textures: 'ch_textures',
   visibility: 'ch_visibility',
   tonemap: 'ch_tonemap',
+  vr: 'ch_vr',
   shading: 'ch_shading',
   raytrace: 'ch_raytrace',
 } as const;
