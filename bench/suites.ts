@@ -3,6 +3,7 @@ import { run as pipeline } from './pipeline';
 import { run as raster } from './raster';
 import { runRaytrace } from './raytrace';
 import { runWorkers } from './rtworkers';
+import { run as texture } from './texture';
 
 export interface Suite {
   name: string;
@@ -14,4 +15,5 @@ export const suites: Suite[] = [
   { name: 'raytrace', run: runRaytrace },
   { name: 'pipeline', run: pipeline },
   { name: 'workers', run: runWorkers },
+  { name: 'texture', run: texture },
 ];

@@ -281,7 +281,13 @@ export function mipLevel(
     requireFinite(name, v);
   positiveInt('width', width);
   positiveInt('height', height);
-  const rho = Math.max(Math.hypot(dudx * width, dvdx * height), Math.hypot(dudy * width, dvdy * height));
+  // sqrt of the sum of squares rather than Math.hypot: the textured pipeline computes λ per 2×2 quad the
+  // same way (hypot is not inlined by V8 and boxes its arguments), so both agree to the last bit.
+  const ax = dudx * width;
+  const ay = dvdx * height;
+  const bx = dudy * width;
+  const by = dvdy * height;
+  const rho = Math.max(Math.sqrt(ax * ax + ay * ay), Math.sqrt(bx * bx + by * by));
   return rho > 0 ? Math.log2(rho) : -Infinity;
 }
 
