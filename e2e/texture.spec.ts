@@ -1,7 +1,14 @@
 // The textures chapter as a user meets it: the probe's numbers against independently computed ones, the
 // keyboard, the wrap modes, and the pictures' pixels.
 import type { Page } from '@playwright/test';
-import { buildMipChain, sampleBilinear, sampleNearest, sampleTrilinear, texel } from '../src/core';
+import {
+  buildMipChain,
+  perspectiveCorrect,
+  sampleBilinear,
+  sampleNearest,
+  sampleTrilinear,
+  texel,
+} from '../src/core';
 import { makePattern } from '../src/render/textures';
 import { expect, test } from './fixtures';
 
@@ -112,5 +119,74 @@ test.describe('The mip-map pyramid', () => {
     await page.getByRole('button', { name: /^Probe \(0\.3, 0\.6\) on level 0$/ }).focus();
     await page.keyboard.press('ArrowUp');
     await expect(page).toHaveURL(/pv=0\.61/);
+  });
+});
+
+test.describe('Perspective-correct vs affine', () => {
+  test("steps through the lecture's example with every intermediate row; the watch-out is there", async ({
+    page,
+  }) => {
+    await page.goto('/#/texture/perspective');
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    await expect(page.getByText('Farbwerte homogenisieren', { exact: false })).toBeVisible();
+    const rows = page.getByRole('region', { name: 'Vertices and homogenised vertices' }).locator('tbody tr');
+    await expect(rows).toHaveCount(3);
+    const fwd = page.getByRole('button', { name: 'Step forward' });
+    await fwd.click();
+    await expect(page).toHaveURL(/s=1/);
+    const h = (r: number) => rows.nth(r).locator('td').nth(4);
+    await expect(h(0)).toHaveText('(0, 0, 1)');
+    await expect(h(1)).toHaveText('(0, 1/2, 1/2)');
+    await expect(h(2)).toHaveText('(1/2, 0, 1/2)');
+    await fwd.click();
+    await expect(rows.nth(0).locator('td').nth(5)).toHaveText('1/3');
+    await fwd.click();
+    await expect(rows).toHaveCount(4);
+    await expect(h(3)).toHaveText('(1/6, 1/6, 2/3)');
+    await fwd.click();
+    await expect(page.getByText('Perspective-correct: (u, v) = (1/4, 1/4).', { exact: false })).toBeVisible();
+    await expect(page.locator('.current-pixel')).toContainText(
+      '(u, v) = (1/4, 1/4); affine it would be (1/3, 1/3)',
+    );
+  });
+
+  test('editing a depth changes the result to the core’s; a head-on quad has no warp, a tilted one has', async ({
+    page,
+  }) => {
+    await page.goto('/#/texture/perspective?s=4&tilt=0');
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    await expect(page.getByText(/^0 of \d+ pixels \(0 %\) differ/)).toBeVisible();
+    const zb = page.getByRole('spinbutton', { name: 'B: depth z' });
+    await zb.fill('4');
+    await zb.press('Enter');
+    await expect(page).toHaveURL(/zb=4/);
+    const want = perspectiveCorrect(
+      [1 / 3, 1 / 3, 1 / 3],
+      [
+        [0, 0],
+        [0, 1],
+        [1, 0],
+      ],
+      [1, 4, 2],
+    );
+    // (0, 1/4 · 1/3 …): 2/7 and 1/7 for z = (1, 4, 2).
+    expect(want.map((x) => x.toFixed(6))).toEqual([(2 / 7).toFixed(6), (1 / 7).toFixed(6)]);
+    await expect(page.getByText('Perspective-correct: (u, v) = (2/7, 1/7).', { exact: false })).toBeVisible();
+    await page.getByRole('spinbutton', { name: 'Tilt of the quad (degrees)' }).fill('70');
+    await page.getByRole('spinbutton', { name: 'Tilt of the quad (degrees)' }).press('Enter');
+    const diff = page.locator('.persp-diff');
+    await expect(diff).not.toHaveText(/^0 of/);
+    // The difference image has bright pixels; the two pictures differ in their pixels.
+    const lit = await page
+      .locator('.persp-quad canvas')
+      .nth(2)
+      .evaluate((el) => {
+        const c = el as HTMLCanvasElement;
+        const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 0; d !== undefined && i < d.length; i += 4) if ((d[i] ?? 0) > 60) n++;
+        return n;
+      });
+    expect(lit).toBeGreaterThan(200);
   });
 });

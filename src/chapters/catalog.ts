@@ -98,6 +98,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Vergrößern: nächster Nachbar gegen bilinear',
     'texture.magnify.summary':
       'Eine kleine Textur beidseitig vergrößert; an einer Sonde die vier Texel, ihre Gewichte und die Summe mit Zahlen, das Beispiel der Vorlesung (alle Gewichte ¼) und die Randbehandlungen Clamp, Repeat und Mirror.',
+    'texture.perspective.title': 'Perspektivisch korrekt gegen affin',
+    'texture.perspective.summary':
+      'Das Beispiel der Vorlesung in seinen vier Schritten (homogenisieren, baryzentrisch, summieren, dehomogenisieren), editierbar, und ein geneigtes Viereck affin und korrekt mit Differenzbild.',
     'texture.mipmap.title': 'Die Mip-Map-Pyramide und trilineare Filterung',
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
@@ -228,6 +231,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Magnification: nearest vs bilinear',
     'texture.magnify.summary':
       "A small texture enlarged both ways; at a probe the four texels, their weights and the sum with numbers, the lecture's example (every weight ¼) and the wrap modes clamp, repeat and mirror.",
+    'texture.perspective.title': 'Perspective-correct vs affine',
+    'texture.perspective.summary':
+      "The lecture's worked example in its four steps (homogenise, barycentric, sum, dehomogenise), editable, and a tilted quad mapped affinely and correctly with a difference image.",
     'texture.mipmap.title': 'The mip-map pyramid and trilinear filtering',
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
@@ -344,6 +350,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'texture.intro',
     widgets: [
       { id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' },
+      { id: 'perspective', title: 'texture.perspective.title', summary: 'texture.perspective.summary' },
       { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },
     ],
     load: () => import('./texture'),

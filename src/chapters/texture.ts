@@ -1,9 +1,11 @@
 // The textures chapter's widgets (loaded lazily).
 import { textureMagnify } from '../widgets/texture-magnify/view';
 import { textureMipmap } from '../widgets/texture-mipmap/view';
+import { texturePerspective } from '../widgets/texture-perspective/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   magnify: textureMagnify,
+  perspective: texturePerspective,
   mipmap: textureMipmap,
 };

@@ -16,6 +16,7 @@ import { edgeFnEx, gouraudEx, wuEx } from './exercises/rasterplus';
 import { eulerEx, hierarchyEx, quaternionEx } from './exercises/transformplus';
 import { cameraEx, clipEx } from './exercises/viewingplus';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
+import { bilinearEx, boxFilterEx, mipLevelEx, nearestTexelEx } from './exercises/texture';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -39,7 +40,11 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   viewingNdc,
   cameraEx,
   clipEx,
+  nearestTexelEx,
+  bilinearEx,
   perspectiveEx,
+  boxFilterEx,
+  mipLevelEx,
   phongEx,
   whichShading,
   torranceEx,

@@ -501,25 +501,42 @@ export const perspectiveEx: ExerciseType = {
     const w: [number, number, number] = level === 3 ? [0.5, 0.25, 0.25] : [1 / 3, 1 / 3, 1 / 3];
     const s = perspectiveCorrectSteps(w, uv, z);
     const [u, v] = s.result;
+    const names = ['A', 'B', 'C'];
     return {
       ...base(this, seed, level),
       question: {
         de: `Dreieck mit A (z = ${z[0]}, uv = (${uv[0].join(', ')})), B (z = ${z[1]}, uv = (${uv[1].join(', ')})), C (z = ${z[2]}, uv = (${uv[2].join(', ')})). Ein Pixel hat die baryzentrischen Gewichte (${w.map((x) => n(x, 3)).join(', ')}). Welche Texturkoordinaten (u, v) ergibt die perspektivisch korrekte Interpolation?`,
         en: `Triangle with A (z = ${z[0]}, uv = (${uv[0].join(', ')})), B (z = ${z[1]}, uv = (${uv[1].join(', ')})), C (z = ${z[2]}, uv = (${uv[2].join(', ')})). A pixel has barycentric weights (${w.map((x) => n(x, 3)).join(', ')}). Which texture coordinates (u, v) does perspective-correct interpolation give?`,
       },
-      fields: [num('u', 'u', u ?? NaN, 0.005, 1, true), num('v', 'v', v ?? NaN, 0.005, 1, true)],
+      fields: [num('u', 'u', u ?? NaN, 0.005, 3, true), num('v', 'v', v ?? NaN, 0.005, 3, true)],
       layout: { kind: 'list' },
       solution: [
         {
           text: {
-            de: 'Interpoliere uv/z und 1/z mit den Gewichten (nicht uv selbst).',
-            en: 'Interpolate uv/z and 1/z with the weights (not uv itself).',
+            de: `1. Schritt: (u, v) zu (u, v, 1) erweitern und durch z teilen: ${names
+              .map((nm, k) => `${nm}′ = (${(s.homogenised[k] ?? []).map((x) => n(x)).join(', ')})`)
+              .join(', ')}.`,
+            en: `Step 1: extend (u, v) to (u, v, 1) and divide by z: ${names
+              .map((nm, k) => `${nm}′ = (${(s.homogenised[k] ?? []).map((x) => n(x)).join(', ')})`)
+              .join(', ')}.`,
           },
         },
         {
           text: {
-            de: `Ergebnis: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) nach Division durch die interpolierte 1/z.`,
-            en: `Result: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}) after dividing by the interpolated 1/z.`,
+            de: `2. Schritt: die baryzentrischen Koordinaten sind gegeben, (α, β, γ) = (${w.map((x) => n(x)).join(', ')}).`,
+            en: `Step 2: the barycentric coordinates are given, (α, β, γ) = (${w.map((x) => n(x)).join(', ')}).`,
+          },
+        },
+        {
+          text: {
+            de: `3. Schritt: α A′ + β B′ + γ C′ = (${s.sum.map((x) => n(x)).join(', ')}) – interpoliert werden u/z, v/z und 1/z, nicht u und v selbst.`,
+            en: `Step 3: α A′ + β B′ + γ C′ = (${s.sum.map((x) => n(x)).join(', ')}) – it is u/z, v/z and 1/z that are interpolated, not u and v.`,
+          },
+        },
+        {
+          text: {
+            de: `4. Schritt: durch den letzten Eintrag (das interpolierte 1/z = ${n(s.sum[2] ?? NaN)}) teilen: (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}).`,
+            en: `Step 4: divide by the last entry (the interpolated 1/z = ${n(s.sum[2] ?? NaN)}): (u, v) = (${n(u ?? NaN)}, ${n(v ?? NaN)}).`,
           },
         },
       ],
