@@ -6,7 +6,7 @@ import { degToRad, perspective, type Texture } from '../../core';
 import { Framebuffer, packRGBA, unpackRGBA } from '../../render/framebuffer';
 import { makeCamera } from '../../render/pipeline';
 import { present } from '../../render/present';
-import { FigureSurface } from '../../render/surface';
+import { canvasFont, FigureSurface, readPalette } from '../../render/surface';
 import { renderTextured, type TexMesh } from '../../render/texpipe';
 import { makePattern } from '../../render/textures';
 import { fmt } from '../../services/i18n';
@@ -56,7 +56,7 @@ function triangleFigure(io: ViewIO<State, Action>) {
     g.lineWidth = 2;
     g.strokeStyle = cssColour('--accent', '#0b57d0');
     g.stroke();
-    g.font = '600 13px system-ui, sans-serif';
+    g.font = canvasFont(readPalette(g.canvas), 13, '600');
     g.fillStyle = cssColour('--fg', '#111');
     for (const q of v.verts) {
       g.textAlign = 'left';
