@@ -98,6 +98,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Vergrößern: nächster Nachbar gegen bilinear',
     'texture.magnify.summary':
       'Eine kleine Textur beidseitig vergrößert; an einer Sonde die vier Texel, ihre Gewichte und die Summe mit Zahlen, das Beispiel der Vorlesung (alle Gewichte ¼) und die Randbehandlungen Clamp, Repeat und Mirror.',
+    'texture.minify.title': 'Verkleinern: Aliasing und Pixel-Footprint',
+    'texture.minify.summary':
+      'Ein Schachbrettboden bis zum Horizont mit nächstem Nachbarn, bilinear, Mip-Map und trilinear gegen eine 16×16-Referenz, Fehlerbilder mit RMS; ein Pixel anklicken zeigt seinen Footprint und λ.',
     'texture.perspective.title': 'Perspektivisch korrekt gegen affin',
     'texture.perspective.summary':
       'Das Beispiel der Vorlesung in seinen vier Schritten (homogenisieren, baryzentrisch, summieren, dehomogenisieren), editierbar, und ein geneigtes Viereck affin und korrekt mit Differenzbild.',
@@ -231,6 +234,9 @@ export const catalogMsg = defineMessages(
     'texture.magnify.title': 'Magnification: nearest vs bilinear',
     'texture.magnify.summary':
       "A small texture enlarged both ways; at a probe the four texels, their weights and the sum with numbers, the lecture's example (every weight ¼) and the wrap modes clamp, repeat and mirror.",
+    'texture.minify.title': 'Minification: aliasing and the pixel footprint',
+    'texture.minify.summary':
+      'A checkerboard floor to the horizon with nearest, bilinear, mip-map and trilinear against a 16×16 reference, error images with RMS; click a pixel for its footprint and λ.',
     'texture.perspective.title': 'Perspective-correct vs affine',
     'texture.perspective.summary':
       "The lecture's worked example in its four steps (homogenise, barycentric, sum, dehomogenise), editable, and a tilted quad mapped affinely and correctly with a difference image.",
@@ -349,6 +355,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     title: 'texture.title',
     intro: 'texture.intro',
     widgets: [
+      { id: 'minify', title: 'texture.minify.title', summary: 'texture.minify.summary' },
       { id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' },
       { id: 'perspective', title: 'texture.perspective.title', summary: 'texture.perspective.summary' },
       { id: 'mipmap', title: 'texture.mipmap.title', summary: 'texture.mipmap.summary' },

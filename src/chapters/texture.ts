@@ -1,11 +1,13 @@
 // The textures chapter's widgets (loaded lazily).
 import { textureMagnify } from '../widgets/texture-magnify/view';
+import { textureMinify } from '../widgets/texture-minify/view';
 import { textureMipmap } from '../widgets/texture-mipmap/view';
 import { texturePerspective } from '../widgets/texture-perspective/view';
 import type { WidgetDef } from '../widgets/types';
 
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   magnify: textureMagnify,
+  minify: textureMinify,
   perspective: texturePerspective,
   mipmap: textureMipmap,
 };

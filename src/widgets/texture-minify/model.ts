@@ -1,0 +1,124 @@
+// The "minification, aliasing and the pixel footprint" model: the floor scene's parameters and a probe pixel;
+// derive finds the pixel's footprint in texture space (render/texfloor: its corners and the pipeline's 2×2
+// differences), λ by core mipLevel, and the level(s) each method reads there. The view renders the pictures.
+import { type Texture } from '../../core';
+import { floorScene, pixelFootprint, type FloorScene, type PixelFootprint } from '../../render/texfloor';
+import { TEX_FILTERS, type TexFilter } from '../../render/texpipe';
+import { makePattern, PATTERNS } from '../../render/textures';
+import { fmt } from '../../services/i18n';
+import { choice, int, num, type ParamValues } from '../../services/params';
+import { texNum } from '../../services/tex';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
+
+/** The pictures' size in pixels (each method and the reference). */
+export const IMG_W = 160;
+export const IMG_H = 100;
+export const SIZES = ['8', '16', '32', '64'] as const;
+export const ZOOMS = ['1', '2', '3'] as const;
+
+export const params = {
+  pattern: choice(PATTERNS, 'checker', 'pattern'),
+  n: choice(SIZES, '16', 'size'),
+  repeat: int(40, 4, 120, 'repeat'),
+  height: num(1.2, 0.3, 4, 'height', 0.1),
+  px: int(80, 0, IMG_W - 1, 'px'),
+  py: int(60, 0, IMG_H - 1, 'py'),
+  zoom: choice(ZOOMS, '2', 'zoom'),
+} as const;
+
+export type Params = ParamValues<typeof params>;
+export type State = Params;
+
+export type Action = { type: 'set'; values: Partial<Params> } | { type: 'pick'; x: number; y: number };
+
+const KEYS = Object.keys(params) as (keyof Params)[];
+
+function coerce(s: State): State {
+  const out = {} as Record<string, unknown>;
+  for (const k of KEYS) out[k] = (params[k].coerce as (v: unknown) => unknown)(s[k]);
+  return out as State;
+}
+
+export function reduce(s: State, a: Action): State {
+  const next =
+    a.type === 'set'
+      ? coerce({ ...s, ...a.values })
+      : coerce({ ...s, px: Math.floor(a.x), py: Math.floor(a.y) });
+  return KEYS.every((k) => next[k] === s[k]) ? s : next;
+}
+
+/** What one method reads at the probe pixel. */
+export interface MethodAt {
+  filter: TexFilter;
+  /** The level(s) read and the blend between them (trilinear), or one level. */
+  levels: number[];
+  fraction: number;
+}
+
+export interface View {
+  scene: FloorScene;
+  tex: Texture;
+  key: string;
+  px: number;
+  py: number;
+  zoom: number;
+  fp: PixelFootprint | null;
+  rho: number;
+  methods: MethodAt[];
+  texFootprint: string;
+  say: string;
+}
+
+let cache: { key: string; scene: FloorScene; tex: Texture } | null = null;
+
+export function derive(s: State): View {
+  const n = Number(s.n);
+  const key = `${s.pattern}/${n}/${s.repeat}/${s.height}`;
+  if (cache?.key !== key) {
+    cache = { key, scene: floorScene(IMG_W, IMG_H, s.height, s.repeat), tex: makePattern(s.pattern, n) };
+  }
+  const { scene, tex } = cache;
+  const fp = pixelFootprint(scene, s.px, s.py, n, n);
+  const top = Math.log2(n);
+  const lam = fp === null ? 0 : fp.lambda;
+  const l = Math.max(0, Math.min(top, Number.isFinite(lam) ? lam : 0));
+  const l0 = Math.floor(l);
+  const methods: MethodAt[] = TEX_FILTERS.map((filter) =>
+    filter === 'trilinear'
+      ? { filter, levels: l0 < top ? [l0, l0 + 1] : [l0], fraction: l - l0 }
+      : filter === 'mipmap'
+        ? { filter, levels: [Math.round(l)], fraction: 0 }
+        : { filter, levels: [0], fraction: 0 },
+  );
+  const rho = fp === null ? 0 : Math.pow(2, fp.lambda);
+  const texFootprint =
+    fp === null
+      ? ''
+      : `\\begin{aligned} \\tfrac{\\partial u}{\\partial x} &= ${texNum(fp.dudx, 4)}, & \\tfrac{\\partial v}{\\partial x} &= ${texNum(fp.dvdx, 4)}, & ` +
+        `\\tfrac{\\partial u}{\\partial y} &= ${texNum(fp.dudy, 4)}, & \\tfrac{\\partial v}{\\partial y} &= ${texNum(fp.dvdy, 4)} \\\\ ` +
+        `\\rho &= \\max\\!\\big(\\lVert (\\tfrac{\\partial u}{\\partial x} W, \\tfrac{\\partial v}{\\partial x} H)\\rVert,\\ \\lVert (\\tfrac{\\partial u}{\\partial y} W, \\tfrac{\\partial v}{\\partial y} H)\\rVert\\big) = ${texNum(rho, 3)}\\ \\text{${msg.t('texels')}}, & ` +
+        `\\lambda &= \\log_2 \\rho = ${texNum(fp.lambda, 3)} \\end{aligned}`;
+  const say =
+    fp === null
+      ? msg.t('saySky', { x: s.px, y: s.py })
+      : msg.t('say', {
+          x: s.px,
+          y: s.py,
+          u: fmt(fp.centre[0], 3),
+          v: fmt(fp.centre[1], 3),
+          rho: fmt(rho, 2),
+          lambda: fmt(fp.lambda, 2),
+          l0,
+          f: fmt(l - l0, 2),
+        });
+  return { scene, tex, key, px: s.px, py: s.py, zoom: Number(s.zoom), fp, rho, methods, texFootprint, say };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => coerce(values),
+  reduce,
+  toParams: (s) => ({ ...s }),
+  derive,
+};
