@@ -190,3 +190,55 @@ test.describe('Perspective-correct vs affine', () => {
     expect(lit).toBeGreaterThan(200);
   });
 });
+
+test.describe('Minification: aliasing and the pixel footprint', () => {
+  const lambdaOf = async (page: Page): Promise<number> => {
+    const text = ((await page.locator('.current-pixel').textContent()) ?? '').replace(/−/g, '-');
+    return Number(/λ = (-?[\d.]+)/.exec(text)?.[1] ?? NaN);
+  };
+
+  test('λ of a pixel near the horizon is larger than near the camera; a click picks a pixel', async ({
+    page,
+  }) => {
+    await page.goto('/#/texture/minify?py=98');
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    await expect(page.locator('.current-pixel')).toContainText('Pixel (80, 98) sees');
+    const near = await lambdaOf(page);
+    await page.getByRole('spinbutton', { name: 'Pixel y' }).fill('56');
+    await expect(page.locator('.current-pixel')).toContainText('Pixel (80, 56) sees');
+    const far = await lambdaOf(page);
+    expect(far).toBeGreaterThan(near + 1);
+    await expect(page.getByRole('region', { name: 'Which level each method reads' })).toContainText(
+      'Trilinear',
+    );
+    // Clicking the reference picture at its pixel (20, 90) (2× enlarged) picks that pixel.
+    const canvas = page.locator('.minify-image canvas').first();
+    const box = await canvas.boundingBox();
+    if (box === null) throw new Error('no canvas');
+    await page.mouse.click(box.x + 20 * 2 + 1, box.y + 90 * 2 + 1);
+    await expect(page).toHaveURL(/px=20/);
+    await expect(page).toHaveURL(/py=90/);
+    // The pixel button moves by keyboard: up is the row above.
+    await page.getByRole('button', { name: 'Pixel (20, 90)' }).focus();
+    await page.keyboard.press('ArrowUp');
+    await expect(page).toHaveURL(/py=89/);
+  });
+
+  test('every method has an RMS against the reference; trilinear is closer than nearest', async ({
+    page,
+  }) => {
+    await page.goto('/#/texture/minify?repeat=80');
+    await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
+    const rms = page.locator('.minify-figure .minify-rms');
+    await expect(rms.nth(1)).toContainText('RMS error');
+    const values = (await rms.allTextContents())
+      .filter((t) => t !== '')
+      .map((t) => Number(/RMS error ([\d.]+)/.exec(t)?.[1] ?? NaN));
+    // Methods in order nearest, bilinear, mip-map, trilinear (pictures, then error images).
+    expect(values).toHaveLength(8);
+    expect(values[3]).toBeLessThan(values[0]!);
+    // The sky above the horizon: a pixel there has no footprint.
+    await page.getByRole('spinbutton', { name: 'Pixel y' }).fill('2');
+    await expect(page.getByText('This pixel shows the sky')).toBeVisible();
+  });
+});
