@@ -315,3 +315,41 @@ export function sampleTrilinear(
   const b = sampleBilinear(t1, u, v, wrap);
   return a.map((x, k) => x + f * ((b[k] ?? 0) - x));
 }
+
+/**
+ * The texture resampled to w × h by the box filter: each new texel is the mean of the old texels whose centres
+ * fall in its cell (the area average when shrinking); a cell that holds no old centre (when enlarging) takes
+ * the old texel under its own centre.
+ */
+export function resampleTexture(tex: Texture, w: number, h: number): Texture {
+  positiveInt('w', w);
+  positiveInt('h', h);
+  const c = tex.channels;
+  const sum = new Float64Array(w * h * c);
+  const count = new Uint32Array(w * h);
+  for (let j = 0; j < tex.height; j++) {
+    const tj = Math.floor(((j + 0.5) * h) / tex.height);
+    for (let i = 0; i < tex.width; i++) {
+      const ti = Math.floor(((i + 0.5) * w) / tex.width);
+      const t = tj * w + ti;
+      count[t] = (count[t] ?? 0) + 1;
+      for (let k = 0; k < c; k++)
+        sum[t * c + k] = (sum[t * c + k] ?? 0) + (tex.data[(j * tex.width + i) * c + k] ?? 0);
+    }
+  }
+  const data = new Float32Array(w * h * c);
+  for (let j = 0; j < h; j++) {
+    for (let i = 0; i < w; i++) {
+      const t = j * w + i;
+      const n = count[t] ?? 0;
+      if (n > 0) {
+        for (let k = 0; k < c; k++) data[t * c + k] = (sum[t * c + k] ?? 0) / n;
+      } else {
+        const si = Math.min(tex.width - 1, Math.floor(((i + 0.5) * tex.width) / w));
+        const sj = Math.min(tex.height - 1, Math.floor(((j + 0.5) * tex.height) / h));
+        for (let k = 0; k < c; k++) data[t * c + k] = tex.data[(sj * tex.width + si) * c + k] ?? 0;
+      }
+    }
+  }
+  return { width: w, height: h, channels: c, data };
+}

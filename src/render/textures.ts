@@ -54,3 +54,13 @@ export function makePattern(p: Pattern, n: number, m = n): Texture {
   }
   return createTexture(n, m, 3, data);
 }
+
+const imageIds = new WeakMap<Texture, number>();
+let nextImageId = 1;
+/** A cache key for a texture object (an own image): the same object keeps its key. */
+export function imageKey(t: Texture | null): string {
+  if (t === null) return '';
+  let id = imageIds.get(t);
+  if (id === undefined) imageIds.set(t, (id = nextImageId++));
+  return `img${id}`;
+}

@@ -2,6 +2,7 @@
 // runs the core's samplers and returns the four texels, their weights and the sums the panel shows.
 import {
   bilinearWeights,
+  resampleTexture,
   sampleBilinear,
   sampleNearest,
   texel,
@@ -10,7 +11,7 @@ import {
   type Texture,
   type Wrap,
 } from '../../core';
-import { makePattern, PATTERNS, type Pattern } from '../../render/textures';
+import { imageKey, makePattern, PATTERNS, type Pattern } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
@@ -30,11 +31,13 @@ export const params = {
 } as const;
 
 export type Params = ParamValues<typeof params>;
-export type State = Params;
+/** The parameters, and an own image (not in the link) that replaces the pattern while it is set. */
+export type State = Params & { image: Texture | null };
 
 export type Action =
   | { type: 'set'; values: Partial<Params> }
   | { type: 'probe'; u: number; v: number }
+  | { type: 'image'; image: Texture | null }
   /** The lecture's example: the probe halfway between four texel centres (every weight ¼). */
   | { type: 'lecture' };
 
@@ -55,6 +58,7 @@ function clampProbe(s: State): State {
 
 function coerce(s: State): State {
   return clampProbe({
+    image: s.image,
     pattern: params.pattern.coerce(s.pattern),
     n: params.n.coerce(s.n),
     wrap: params.wrap.coerce(s.wrap),
@@ -65,14 +69,18 @@ function coerce(s: State): State {
 }
 
 function same(a: State, b: State): boolean {
-  return (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
+  return a.image === b.image && (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
 }
 
 export function reduce(s: State, a: Action): State {
   let next: State;
   switch (a.type) {
     case 'set':
-      next = coerce({ ...s, ...a.values });
+      // Choosing a pattern puts the pattern back in place of an own image.
+      next = coerce({ ...s, ...a.values, image: a.values.pattern !== undefined ? null : s.image });
+      break;
+    case 'image':
+      next = { ...s, image: a.image };
       break;
     case 'probe':
       next = coerce({ ...s, pu: a.u, pv: a.v });
@@ -101,6 +109,8 @@ export interface Tap {
 export interface View {
   tex: Texture;
   pattern: Pattern;
+  /** Which texture is shown (the pattern, or an own image's key): the pictures redraw when it changes. */
+  texKey: string;
   wrap: Wrap;
   win: { u0: number; u1: number; v0: number; v1: number };
   u: number;
@@ -124,10 +134,11 @@ export interface View {
 
 let cache: { key: string; tex: Texture } | null = null;
 
-/** The pattern texture (kept while pattern and size stay the same). */
-function textureOf(p: Pattern, n: number): Texture {
-  const key = `${p}/${n}`;
-  if (cache?.key !== key) cache = { key, tex: makePattern(p, n) };
+/** The pattern texture, or the own image box-filtered to n × n (kept while they and the size stay the same). */
+function textureOf(p: Pattern, n: number, image: Texture | null): Texture {
+  const key = `${image === null ? p : imageKey(image)}/${n}`;
+  if (cache?.key !== key)
+    cache = { key, tex: image === null ? makePattern(p, n) : resampleTexture(image, n, n) };
   return cache.tex;
 }
 
@@ -135,7 +146,7 @@ const rgbText = (c: readonly number[]): string => c.map((x) => fmt(x, 2)).join('
 const texRgb = (c: readonly number[]): string => `(${c.map((x) => texNum(x, 2)).join(',\\,')})`;
 
 export function derive(s: State): View {
-  const tex = textureOf(s.pattern, s.n);
+  const tex = textureOf(s.pattern, s.n, s.image);
   const bw = bilinearWeights(tex.width, tex.height, s.pu, s.pv);
   const taps: Tap[] = bw.taps.map((t) => ({
     i: t.i,
@@ -164,6 +175,7 @@ export function derive(s: State): View {
   return {
     tex,
     pattern: s.pattern,
+    texKey: s.image === null ? s.pattern : imageKey(s.image),
     wrap: s.wrap,
     win: windowOf(s.view),
     u: s.pu,
@@ -216,8 +228,8 @@ export { rgbText };
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerce({ ...values, image: null }),
   reduce,
-  toParams: (s) => ({ ...s }),
+  toParams: ({ image: _image, ...p }) => p,
   derive,
 };

@@ -9,6 +9,7 @@ import { shellMsg } from '../../services/messages';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
+import { ImagePicker } from '../kit/imagefile';
 import { cssColour, Plane2D } from '../kit/plane2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
@@ -31,7 +32,7 @@ function textureFigure(io: ViewIO<State, Action>, filter: Filter) {
     if (shown === null) return;
     const v = shown;
     const side = Math.ceil(IMAGE_SIDE / v.tex.width) * v.tex.width * (win.u1 - win.u0);
-    const key = `${v.pattern}/${v.tex.width}/${v.wrap}/${win.u0}`;
+    const key = `${v.texKey}/${v.tex.width}/${v.wrap}/${win.u0}`;
     if (fb === null || fb.width !== side || key !== imageKey) {
       if (fb === null || fb.width !== side) fb = new Framebuffer(side, side);
       drawTexture(fb, v.tex, win, filter, v.wrap);
@@ -232,23 +233,27 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   lecture.addEventListener('click', () => io.dispatch({ type: 'lecture' }));
   const numbers = numbersPanel();
   const say = h('p', { class: 'current-pixel' });
+  const figureColumn = h(
+    'div',
+    { class: 'widget-figure' },
+    h('div', { class: 'tex-pair' }, near.el, bil.el),
+    say,
+    h('p', { class: 'hint' }, `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`),
+    h('p', { class: 'hint' }, msg.t('compare')),
+    numbers.el,
+  );
+  // An own image is box-filtered down to the chosen size: it stays a small texture whose texels one can count.
+  const picker = new ImagePicker((image) => io.dispatch({ type: 'image', image }), figureColumn);
   host.append(
     h(
       'div',
       { class: 'widget-body tex-magnify' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        h('div', { class: 'tex-pair' }, near.el, bil.el),
-        say,
-        h('p', { class: 'hint' }, `${msg.t('dragHelp')} ${shellMsg.t('handleHelp')}`),
-        h('p', { class: 'hint' }, msg.t('compare')),
-        numbers.el,
-      ),
+      figureColumn,
       h(
         'div',
         { class: 'widget-side' },
         controls.el,
+        picker.el,
         h('div', { class: 'button-row' }, lecture),
         h('p', { class: 'note' }, msg.t('convention')),
         h('p', { class: 'hint' }, msg.t('wrapNote')),

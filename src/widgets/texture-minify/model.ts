@@ -1,10 +1,10 @@
 // The "minification, aliasing and the pixel footprint" model: the floor scene's parameters and a probe pixel;
 // derive finds the pixel's footprint in texture space (render/texfloor: its corners and the pipeline's 2×2
 // differences), λ by core mipLevel, and the level(s) each method reads there. The view renders the pictures.
-import { type Texture } from '../../core';
+import { resampleTexture, type Texture } from '../../core';
 import { floorScene, pixelFootprint, type FloorScene, type PixelFootprint } from '../../render/texfloor';
 import { TEX_FILTERS, type TexFilter } from '../../render/texpipe';
-import { makePattern, PATTERNS } from '../../render/textures';
+import { imageKey, makePattern, PATTERNS } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
@@ -28,24 +28,30 @@ export const params = {
 } as const;
 
 export type Params = ParamValues<typeof params>;
-export type State = Params;
+/** The parameters, and an own image (not in the link) that replaces the pattern while it is set. */
+export type State = Params & { image: Texture | null };
 
-export type Action = { type: 'set'; values: Partial<Params> } | { type: 'pick'; x: number; y: number };
+export type Action =
+  | { type: 'set'; values: Partial<Params> }
+  | { type: 'pick'; x: number; y: number }
+  | { type: 'image'; image: Texture | null };
 
 const KEYS = Object.keys(params) as (keyof Params)[];
 
 function coerce(s: State): State {
-  const out = {} as Record<string, unknown>;
+  const out = { image: s.image } as Record<string, unknown>;
   for (const k of KEYS) out[k] = (params[k].coerce as (v: unknown) => unknown)(s[k]);
   return out as State;
 }
 
 export function reduce(s: State, a: Action): State {
-  const next =
-    a.type === 'set'
-      ? coerce({ ...s, ...a.values })
-      : coerce({ ...s, px: Math.floor(a.x), py: Math.floor(a.y) });
-  return KEYS.every((k) => next[k] === s[k]) ? s : next;
+  let next: State;
+  if (a.type === 'set')
+    // Choosing a pattern puts the pattern back in place of an own image.
+    next = coerce({ ...s, ...a.values, image: a.values.pattern !== undefined ? null : s.image });
+  else if (a.type === 'image') next = { ...s, image: a.image };
+  else next = coerce({ ...s, px: Math.floor(a.x), py: Math.floor(a.y) });
+  return next.image === s.image && KEYS.every((k) => next[k] === s[k]) ? s : next;
 }
 
 /** What one method reads at the probe pixel. */
@@ -74,9 +80,10 @@ let cache: { key: string; scene: FloorScene; tex: Texture } | null = null;
 
 export function derive(s: State): View {
   const n = Number(s.n);
-  const key = `${s.pattern}/${n}/${s.repeat}/${s.height}`;
+  const key = `${s.image === null ? s.pattern : imageKey(s.image)}/${n}/${s.repeat}/${s.height}`;
   if (cache?.key !== key) {
-    cache = { key, scene: floorScene(IMG_W, IMG_H, s.height, s.repeat), tex: makePattern(s.pattern, n) };
+    const tex = s.image === null ? makePattern(s.pattern, n) : resampleTexture(s.image, n, n);
+    cache = { key, scene: floorScene(IMG_W, IMG_H, s.height, s.repeat), tex };
   }
   const { scene, tex } = cache;
   const fp = pixelFootprint(scene, s.px, s.py, n, n);
@@ -117,8 +124,8 @@ export function derive(s: State): View {
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerce({ ...values, image: null }),
   reduce,
-  toParams: (s) => ({ ...s }),
+  toParams: ({ image: _image, ...p }) => p,
   derive,
 };

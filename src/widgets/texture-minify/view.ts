@@ -13,6 +13,7 @@ import { shellMsg } from '../../services/messages';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
+import { ImagePicker } from '../kit/imagefile';
 import { cssColour, Plane2D } from '../kit/plane2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
@@ -223,38 +224,50 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
     (key, c) => msg.t(`${key}.${c}` as MsgKey),
   );
   const say = h('p', { class: 'current-pixel' });
+  const figureColumn = h(
+    'div',
+    { class: 'widget-figure' },
+    h('h3', {}, msg.t('imagesTitle')),
+    h('div', { class: 'minify-grid' }, ref.el, ...images.map((i) => i.el)),
+    h('p', { class: 'hint' }, msg.t('pickHelp')),
+    say,
+    h('h3', {}, msg.t('errorsTitle')),
+    h('div', { class: 'minify-grid' }, ...errors.map((i) => i.el)),
+    h(
+      'section',
+      { class: 'panel', 'aria-label': msg.t('footprintTitle') },
+      h('h3', {}, msg.t('footprintTitle')),
+      sky,
+      fpFig.el,
+      formula.el,
+      h('p', { class: 'hint' }, msg.t('footprintNote')),
+      table.el,
+    ),
+  );
+  let imageName = '';
+  const picker = new ImagePicker((image, name) => {
+    imageName = name;
+    io.dispatch({ type: 'image', image });
+  }, figureColumn);
   host.append(
     h(
       'div',
       { class: 'widget-body tex-minify' },
+      figureColumn,
       h(
         'div',
-        { class: 'widget-figure' },
-        h('h3', {}, msg.t('imagesTitle')),
-        h('div', { class: 'minify-grid' }, ref.el, ...images.map((i) => i.el)),
-        h('p', { class: 'hint' }, msg.t('pickHelp')),
-        say,
-        h('h3', {}, msg.t('errorsTitle')),
-        h('div', { class: 'minify-grid' }, ...errors.map((i) => i.el)),
-        h(
-          'section',
-          { class: 'panel', 'aria-label': msg.t('footprintTitle') },
-          h('h3', {}, msg.t('footprintTitle')),
-          sky,
-          fpFig.el,
-          formula.el,
-          h('p', { class: 'hint' }, msg.t('footprintNote')),
-          table.el,
-        ),
+        { class: 'widget-side' },
+        controls.el,
+        picker.el,
+        h('p', { class: 'note' }, msg.t('aliasNote')),
       ),
-      h('div', { class: 'widget-side' }, controls.el, h('p', { class: 'note' }, msg.t('aliasNote'))),
     ),
   );
   return {
     render(v, s) {
       controls.set(s);
       pics.update(v);
-      const pattern = msg.t(`pattern.${s.pattern}` as MsgKey);
+      const pattern = s.image === null ? msg.t(`pattern.${s.pattern}` as MsgKey) : imageName;
       const label = (what: string): string =>
         msg.t('imageLabel', { what, pattern, w: IMG_W, h: IMG_H, x: v.px, y: v.py });
       ref.update(pics.reference, v, label(msg.t('reference')));

@@ -1,7 +1,14 @@
 // The "mip-map pyramid" model: a power-of-two texture, its levels built by the box filter one texel at a time
 // (the stepper), the memory the levels cost, and a trilinear lookup at a probe with both bilinear samples.
-import { buildMipChain, sampleBilinear, sampleTrilinear, texel, type Texture } from '../../core';
-import { makePattern, PATTERNS, type Pattern } from '../../render/textures';
+import {
+  buildMipChain,
+  resampleTexture,
+  sampleBilinear,
+  sampleTrilinear,
+  texel,
+  type Texture,
+} from '../../core';
+import { imageKey, makePattern, PATTERNS, type Pattern } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { choice, custom, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
@@ -33,12 +40,14 @@ export const params = {
 } as const;
 
 export type Params = ParamValues<typeof params>;
-export type State = Params;
+/** The parameters, and an own image (not in the link) that replaces the pattern while it is set. */
+export type State = Params & { image: Texture | null };
 
 export type Action =
   | { type: 'set'; values: Partial<Params> }
   | { type: 'seek'; to: number }
-  | { type: 'probe'; u: number; v: number };
+  | { type: 'probe'; u: number; v: number }
+  | { type: 'image'; image: Texture | null };
 
 /** Texels of the levels above 0 for a side n: (n/2)² + (n/4)² + … + 1. */
 export function builtTexels(n: number): number {
@@ -53,6 +62,7 @@ function coerce(s: State): State {
   const n = params.n.coerce(s.n);
   const side = Number(n);
   return {
+    image: s.image,
     pattern: params.pattern.coerce(s.pattern),
     n,
     s: Math.min(params.s.coerce(s.s), builtTexels(side)),
@@ -64,16 +74,19 @@ function coerce(s: State): State {
 }
 
 function same(a: State, b: State): boolean {
-  return (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
+  return a.image === b.image && (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
 }
 
 export function reduce(s: State, a: Action): State {
   const next =
-    a.type === 'set'
-      ? coerce({ ...s, ...a.values })
-      : a.type === 'seek'
-        ? coerce({ ...s, s: Math.max(0, Math.round(a.to)) })
-        : coerce({ ...s, pu: Math.round(a.u * 100) / 100, pv: Math.round(a.v * 100) / 100 });
+    a.type === 'image'
+      ? { ...s, image: a.image }
+      : a.type === 'set'
+        ? // Choosing a pattern puts the pattern back in place of an own image.
+          coerce({ ...s, ...a.values, image: a.values.pattern !== undefined ? null : s.image })
+        : a.type === 'seek'
+          ? coerce({ ...s, s: Math.max(0, Math.round(a.to)) })
+          : coerce({ ...s, pu: Math.round(a.u * 100) / 100, pv: Math.round(a.v * 100) / 100 });
   return same(next, s) ? s : next;
 }
 
@@ -116,10 +129,11 @@ export interface View {
 let cache: { key: string; chain: Texture[]; steps: BoxStep[] } | null = null;
 
 /** The chain and its construction steps, level by level, row by row (kept while the texture stays). */
-function pyramid(p: Pattern, n: number): { chain: Texture[]; steps: BoxStep[] } {
-  const key = `${p}/${n}`;
+function pyramid(p: Pattern, n: number, image: Texture | null): { chain: Texture[]; steps: BoxStep[] } {
+  const key = `${image === null ? p : imageKey(image)}/${n}`;
   if (cache?.key === key) return cache;
-  const chain = buildMipChain(makePattern(p, n));
+  // An own image is box-filtered to n × n first: level 0 stays small enough to follow texel by texel.
+  const chain = buildMipChain(image === null ? makePattern(p, n) : resampleTexture(image, n, n));
   const steps: BoxStep[] = [];
   for (let level = 1; level < chain.length; level++) {
     const below = chain[level - 1];
@@ -160,7 +174,7 @@ function memoryTex(n: number): { tex: string; ratio: number } {
 
 export function derive(s: State): View {
   const n = sizeOf(s);
-  const { chain, steps } = pyramid(s.pattern, n);
+  const { chain, steps } = pyramid(s.pattern, n, s.image);
   const frame = Math.min(s.s, steps.length);
   const current = frame >= 1 ? steps[frame - 1] : undefined;
   const top = chain.length - 1;
@@ -227,9 +241,9 @@ export function derive(s: State): View {
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerce({ ...values, image: null }),
   reduce,
-  toParams: (s) => ({ ...s }),
+  toParams: ({ image: _image, ...p }) => p,
   derive,
   presenter: {
     step: (s, d) => ({ type: 'seek', to: s.s + d }),

@@ -6,6 +6,7 @@ import { shellMsg } from '../../services/messages';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
+import { ImagePicker } from '../kit/imagefile';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { Stepper } from '../kit/stepper';
 import { model, params, type Action, type State, type View } from './model';
@@ -215,12 +216,14 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   );
   const say = h('p', { class: 'current-pixel' });
   const info = panels();
+  const figureColumn = h('div', { class: 'widget-figure' }, fig.el, stepper.el, say, info.el);
+  const picker = new ImagePicker((image) => io.dispatch({ type: 'image', image }), figureColumn);
   host.append(
     h(
       'div',
       { class: 'widget-body tex-mipmap' },
-      h('div', { class: 'widget-figure' }, fig.el, stepper.el, say, info.el),
-      h('div', { class: 'widget-side' }, controls.el),
+      figureColumn,
+      h('div', { class: 'widget-side' }, controls.el, picker.el),
     ),
   );
   return {

@@ -64,6 +64,7 @@ export const msg = defineMessages(
     watchOut:
       'Die Zusammenfassung schreibt im 1. Schritt „Farbwerte homogenisieren“. Gemeint sind hier die Texturkoordinaten: (u, v) wird zu (u, v, 1) erweitert und durch z geteilt. Mit Farben (oder jedem anderen Attribut) geht es genauso – aber die Texturkoordinaten werden interpoliert, nicht die Farben der Textur.',
     affineTex: 'affin:',
+    ownImage: 'einem eigenen Bild',
     quadTitle: 'Ein geneigtes Viereck mit Textur',
     affineTitle: 'Affin (u, v linear im Bildschirm)',
     correctTitle: 'Perspektivisch korrekt (u/z, v/z, 1/z)',
@@ -140,6 +141,7 @@ export const msg = defineMessages(
     watchOut:
       'In step 1 the summary says “Farbwerte homogenisieren” (homogenise the colour values). Here it is the texture coordinates that are homogenised: (u, v) becomes (u, v, 1) and is divided by z. Colours (or any other attribute) work the same way – but it is the texture coordinates that are interpolated, not the texture’s colours.',
     affineTex: 'affine:',
+    ownImage: 'your own image',
     quadTitle: 'A tilted textured quad',
     affineTitle: 'Affine (u, v linear on the screen)',
     correctTitle: 'Perspective-correct (u/z, v/z, 1/z)',

@@ -1,7 +1,7 @@
 // The "perspective-correct vs affine" model: a screen triangle with a depth and (u, v) per vertex and a point P;
 // derive runs the core's barycentric weights and perspectiveCorrectSteps (the lecture's four steps) and the
 // affine interpolation beside it; the tilted quad's pictures are rendered by the view from the same state.
-import { affineInterpolate, barycentric, perspectiveCorrectSteps } from '../../core';
+import { affineInterpolate, barycentric, perspectiveCorrectSteps, type Texture } from '../../core';
 import { PATTERNS } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { choice, custom, int, num, type ParamValues } from '../../services/params';
@@ -49,32 +49,38 @@ export const params = {
 } as const;
 
 export type Params = ParamValues<typeof params>;
-export type State = Params;
+/** The parameters, and an own image (not in the link) for the quad while it is set. */
+export type State = Params & { image: Texture | null };
 export type VertexId = 'a' | 'b' | 'c' | 'p';
 
 export type Action =
   | { type: 'set'; values: Partial<Params> }
   | { type: 'move'; id: VertexId; x: number; y: number }
   | { type: 'seek'; to: number }
+  | { type: 'image'; image: Texture | null }
   /** The lecture's example: A(0,0,1)(0,0), B(2,5,2)(0,1), C(4,1,2)(1,0), P = (2, 2). */
   | { type: 'lecture' };
 
 const KEYS = Object.keys(params) as (keyof Params)[];
 
 function coerce(s: State): State {
-  const out = {} as Record<string, unknown>;
+  const out = { image: s.image } as Record<string, unknown>;
   for (const k of KEYS) out[k] = (params[k].coerce as (v: unknown) => unknown)(s[k]);
   return out as State;
 }
 
-const same = (a: State, b: State): boolean => KEYS.every((k) => a[k] === b[k]);
+const same = (a: State, b: State): boolean => a.image === b.image && KEYS.every((k) => a[k] === b[k]);
 const r1 = (x: number): number => Math.round(x * 10) / 10;
 
 export function reduce(s: State, a: Action): State {
   let next: State;
   switch (a.type) {
     case 'set':
-      next = coerce({ ...s, ...a.values });
+      // Choosing a pattern puts the pattern back in place of an own image.
+      next = coerce({ ...s, ...a.values, image: a.values.pattern !== undefined ? null : s.image });
+      break;
+    case 'image':
+      next = { ...s, image: a.image };
       break;
     case 'move': {
       const x = r1(a.x);
@@ -95,7 +101,7 @@ export function reduce(s: State, a: Action): State {
       break;
     case 'lecture': {
       const d = model.init(defaultsOf());
-      next = { ...d, s: s.s, tilt: s.tilt, pattern: s.pattern };
+      next = { ...d, s: s.s, tilt: s.tilt, pattern: s.pattern, image: s.image };
       break;
     }
   }
@@ -159,6 +165,7 @@ export interface View {
   tex: string[];
   tilt: number;
   pattern: State['pattern'];
+  image: Texture | null;
   say: string;
 }
 
@@ -241,15 +248,16 @@ export function derive(s: State): View {
     tex,
     tilt: s.tilt,
     pattern: s.pattern,
+    image: s.image,
     say,
   };
 }
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerce({ ...values, image: null }),
   reduce,
-  toParams: (s) => ({ ...s }),
+  toParams: ({ image: _image, ...p }) => p,
   derive,
   presenter: {
     step: (s, d) => ({ type: 'seek', to: s.s + d }),

@@ -2,18 +2,19 @@
 // four steps with every intermediate row, and a tilted textured quad rendered affinely and perspective-correctly
 // by the textured pipeline, with their difference image.
 import { mat4 } from 'gl-matrix';
-import { degToRad, perspective, type Texture } from '../../core';
+import { degToRad, perspective, resampleTexture, type Texture } from '../../core';
 import { Framebuffer, packRGBA, unpackRGBA } from '../../render/framebuffer';
 import { makeCamera } from '../../render/pipeline';
 import { present } from '../../render/present';
 import { canvasFont, FigureSurface, readPalette } from '../../render/surface';
 import { renderTextured, type TexMesh } from '../../render/texpipe';
-import { makePattern } from '../../render/textures';
+import { imageKey, makePattern } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
+import { ImagePicker } from '../kit/imagefile';
 import { cssColour, Plane2D } from '../kit/plane2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { Stepper } from '../kit/stepper';
@@ -304,9 +305,11 @@ function quadPanel() {
   return {
     el,
     render(v: View) {
-      if (tex?.key !== v.pattern) tex = { key: v.pattern, tex: makePattern(v.pattern, 8) };
-      pics.update(v.tilt, tex.tex, `${v.tilt}/${v.pattern}`);
-      const pattern = msg.t(`pattern.${v.pattern}` as MsgKey);
+      const key = v.image === null ? v.pattern : imageKey(v.image);
+      if (tex?.key !== key)
+        tex = { key, tex: v.image === null ? makePattern(v.pattern, 8) : resampleTexture(v.image, 128, 128) };
+      pics.update(v.tilt, tex.tex, `${v.tilt}/${key}`);
+      const pattern = v.image === null ? msg.t(`pattern.${v.pattern}` as MsgKey) : msg.t('ownImage');
       figs.forEach((f, k) =>
         f.update(msg.t('quadLabel', { what: titles[k] ?? '', pattern, tilt: v.tilt, w: QW, h: QH })),
       );
@@ -352,6 +355,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const lecture = h('button', { type: 'button' }, msg.t('lecture'));
   lecture.addEventListener('click', () => io.dispatch({ type: 'lecture' }));
   const say = h('p', { class: 'current-pixel' });
+  const picker = new ImagePicker((image) => io.dispatch({ type: 'image', image }), quad.el);
   host.append(
     h(
       'div',
@@ -377,6 +381,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
           msg.t('watchOut'),
         ),
         ...controls.map((c) => c.el),
+        picker.el,
       ),
     ),
   );
