@@ -9,6 +9,7 @@ import {
   sampleTrilinear,
   texel,
 } from '../src/core';
+import { encodePng } from '../src/render/png';
 import { makePattern } from '../src/render/textures';
 import { expect, test } from './fixtures';
 
@@ -240,5 +241,53 @@ test.describe('Minification: aliasing and the pixel footprint', () => {
     // The sky above the horizon: a pixel there has no footprint.
     await page.getByRole('spinbutton', { name: 'Pixel y' }).fill('2');
     await expect(page.getByText('This pixel shows the sky')).toBeVisible();
+  });
+});
+
+test.describe('Your own image', () => {
+  test('a PNG becomes the texture (scaled down with a message); a non-image is refused and the texture stays', async ({
+    page,
+  }) => {
+    await english(page, '/#/texture/magnify?pattern=checker&n=4');
+    // A 2048×4 PNG, all red: scaled down to 1024×2, then box-filtered to the widget's 4×4.
+    const w = 2048;
+    const h = 4;
+    const rgba = new Uint8Array(w * h * 4);
+    for (let i = 0; i < w * h; i++) rgba.set([255, 0, 0, 255], i * 4);
+    const png = Buffer.from(encodePng(w, h, rgba));
+    const input = page.getByLabel(/^Your own image/);
+    await input.setInputFiles({ name: 'red.png', mimeType: 'image/png', buffer: png });
+    await expect(page.getByRole('status').filter({ hasText: 'red.png' })).toContainText(
+      'scaled down from 2048×4 to 1024×2',
+    );
+    await expect.poll(() => figureRGB(page, 0, 0.6, 0.6)).toEqual([255, 0, 0]);
+    // Not an image: a message, and the red texture stays.
+    await input.setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
+    await expect(
+      page.getByText('“notes.txt” is not an image (PNG, JPEG or WebP): the previous texture stays.'),
+    ).toBeVisible();
+    expect(await figureRGB(page, 0, 0.6, 0.6)).toEqual([255, 0, 0]);
+    // A file that claims to be a PNG but is not one fails to decode, with its own message.
+    await input.setInputFiles({
+      name: 'broken.png',
+      mimeType: 'image/png',
+      buffer: Buffer.from('not a png'),
+    });
+    await expect(page.getByText('“broken.png” could not be read as an image')).toBeVisible();
+    // Dropped on the figures: the same path.
+    const dt = await page.evaluateHandle(
+      (bytes) => {
+        const d = new DataTransfer();
+        d.items.add(new File([new Uint8Array(bytes)], 'dropped.png', { type: 'image/png' }));
+        return d;
+      },
+      Array.from(encodePng(2, 2, new Uint8Array(16).fill(255))),
+    );
+    await page.locator('.widget-figure').dispatchEvent('drop', { dataTransfer: dt });
+    await expect(page.getByRole('status').filter({ hasText: 'dropped.png' })).toContainText('loaded (2×2)');
+    await expect.poll(() => figureRGB(page, 0, 0.6, 0.6)).toEqual([255, 255, 255]);
+    // Back to the pattern.
+    await page.getByRole('button', { name: 'Use the pattern again' }).click();
+    await expect.poll(() => figureRGB(page, 0, 0.6, 0.6)).not.toEqual([255, 255, 255]);
   });
 });
