@@ -552,8 +552,8 @@ function texturedPixels(fb: Framebuffer): number {
     clipSpan(A0, c0);
     clipSpan(A1, c1);
     clipSpan(A2, c2);
-    const i0 = (SPAN[0]) | 0;
-    const i1 = (SPAN[1]) | 0;
+    const i0 = SPAN[0] | 0;
+    const i1 = SPAN[1] | 0;
     const zRow = zB * j + zC;
     const qRow = qB * j + qC;
     const uRow = uB * j + uC;

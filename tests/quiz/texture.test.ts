@@ -21,7 +21,12 @@ function grid(q: string): number[][][] {
   for (const m of q.matchAll(/j = (\d): ((?:\(?[\d.]+(?:, [\d.]+)*\)?(?:, )?)+)/g)) {
     const j = Number(m[1]);
     const cells = (m[2] ?? '').match(/\([^)]*\)|[\d.]+/g) ?? [];
-    out[j] = cells.map((c) => c.replace(/[()]|\.$/g, '').split(', ').map(Number));
+    out[j] = cells.map((c) =>
+      c
+        .replace(/[()]|\.$/g, '')
+        .split(', ')
+        .map(Number),
+    );
   }
   return out;
 }
