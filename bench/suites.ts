@@ -5,6 +5,7 @@ import { runRaytrace } from './raytrace';
 import { runWorkers } from './rtworkers';
 import { runTonemap } from './tonemap';
 import { runVr } from './vr';
+import { run as texture } from './texture';
 
 export interface Suite {
   name: string;
@@ -18,4 +19,5 @@ export const suites: Suite[] = [
   { name: 'workers', run: runWorkers },
   { name: 'tonemap', run: runTonemap },
   { name: 'vr', run: runVr },
+  { name: 'texture', run: texture },
 ];

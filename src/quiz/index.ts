@@ -19,6 +19,7 @@ import { backfaceEx, blendingEx, zbufferEx } from './exercises/visibility';
 import { bvhEx, slabEx, snellEx, supersamplingEx, torranceEx } from './exercises/optics';
 import { exposureEx, reinhardEx, whichCurveEx } from './exercises/tonemap';
 import { glassesEx, latencyErrorEx, screenParallaxEx } from './exercises/vr';
+import { bilinearEx, boxFilterEx, mipLevelEx, nearestTexelEx } from './exercises/texture';
 import type { ExerciseType } from './types';
 
 /** In the lecture's order of chapters. */
@@ -42,6 +43,8 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   viewingNdc,
   cameraEx,
   clipEx,
+  nearestTexelEx,
+  bilinearEx,
   perspectiveEx,
   zbufferEx,
   backfaceEx,
@@ -52,6 +55,8 @@ export const EXERCISE_TYPES: readonly ExerciseType[] = [
   screenParallaxEx,
   latencyErrorEx,
   glassesEx,
+  boxFilterEx,
+  mipLevelEx,
   phongEx,
   whichShading,
   torranceEx,
