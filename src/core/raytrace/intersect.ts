@@ -340,3 +340,72 @@ export function polygonDetail(o: vec3, d: vec3, vertices: readonly vec3[], tMin 
 export function intersectPolygon(o: vec3, d: vec3, vertices: readonly vec3[], tMin = 0): number | null {
   return polygonDetail(o, d, vertices, tMin).t;
 }
+
+// ------------------------------------------------------------------------------------------ line (2D)
+
+/** The 2D ray e + t d against the segment P + s (Q − P): the lecture's "set the vectors equal, solve". */
+export interface SegmentDetail {
+  /** The 2×2 system's matrix [d, P − Q] (rows), unknowns (t, s). */
+  matrix: [[number, number], [number, number]];
+  /** Its right-hand side P − e. */
+  rhs: [number, number];
+  det: number;
+  /** det with the first column replaced by the right-hand side (Cramer's rule for t). */
+  detT: number;
+  /** det with the second column replaced (for s). */
+  detS: number;
+  /** |det| tiny: ray and line are parallel, no single crossing. */
+  parallel: boolean;
+  t: number | null;
+  s: number | null;
+  /** s within [0, 1]: the crossing lies on the segment. */
+  onSegment: boolean;
+  /** t > tMin and on the segment. */
+  hit: boolean;
+  /** e + t d when hit, else null. */
+  point: [number, number] | null;
+}
+
+function read2(name: string, v: ArrayLike<number>): [number, number] {
+  if (v.length !== 2) throw new RangeError(`${name} must be a 2-vector, got length ${v.length}`);
+  return [requireFinite(`${name}[0]`, v[0] ?? NaN), requireFinite(`${name}[1]`, v[1] ?? NaN)];
+}
+
+/**
+ * A 2D ray against a line segment: e + t d = P + s (Q − P), i.e. [d, P − Q] (t, s)ᵀ = P − e, solved by
+ * Cramer's rule; a hit needs t > tMin and 0 ≤ s ≤ 1. A zero d or P = Q is a RangeError.
+ */
+export function segmentDetail(
+  e: ArrayLike<number>,
+  d: ArrayLike<number>,
+  p: ArrayLike<number>,
+  q: ArrayLike<number>,
+  tMin = 0,
+): SegmentDetail {
+  const [ex, ey] = read2('e', e);
+  const [dx, dy] = read2('d', d);
+  const [px, py] = read2('p', p);
+  const [qx, qy] = read2('q', q);
+  readTMin(tMin);
+  if (dx === 0 && dy === 0) throw new RangeError('d must not be the zero vector');
+  const ux = px - qx;
+  const uy = py - qy;
+  if (ux === 0 && uy === 0) throw new RangeError('the segment needs two different end points');
+  const rx = px - ex;
+  const ry = py - ey;
+  const det = dx * uy - dy * ux;
+  const detT = rx * uy - ry * ux;
+  const detS = dx * ry - dy * rx;
+  const parallel = !(Math.abs(det) > PARALLEL_EPS * Math.hypot(dx, dy) * Math.hypot(ux, uy));
+  const matrix: SegmentDetail['matrix'] = [
+    [dx, ux],
+    [dy, uy],
+  ];
+  const rhs: [number, number] = [rx, ry];
+  const t = parallel ? null : detT / det;
+  const s = parallel ? null : detS / det;
+  const onSegment = s !== null && s >= 0 && s <= 1;
+  const hit = onSegment && t !== null && t > tMin;
+  const point: [number, number] | null = hit ? [ex + t * dx, ey + t * dy] : null;
+  return { matrix, rhs, det, detT, detS, parallel, t, s, onSegment, hit, point };
+}

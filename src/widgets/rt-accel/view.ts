@@ -1,4 +1,6 @@
 // The "Acceleration" widget: the same mesh scene rendered by brute force, BVH (SAH or median) and k-d tree in workers, with the counters, the boxes level by level and O(n) against O(log n).
+import '../kit/raytrace.css';
+import './style.css';
 import { fmt } from '../../services/i18n';
 import { buildBVH, buildKdTree, type BVHNodeInfo } from '../../core';
 import { Framebuffer } from '../../render/framebuffer';

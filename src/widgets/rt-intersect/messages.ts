@@ -8,6 +8,19 @@ export const msg = defineMessages(
     s_triangle: 'Dreieck (Cramersche Regel)',
     s_disc: 'Ebene, dann Kreisscheibe',
     s_square: 'Ebene, dann Polygon (Quadrat)',
+    s_line: 'Strecke in 2D (Gleichungssystem)',
+    hLineP: 'Strecke, Ende P bei ({x}, {y}); zieht die ganze Strecke',
+    hLineQ: 'Strecke, Ende Q bei ({x}, {y})',
+    hitAt2: 'Treffer bei t = {t}, Punkt ({x}, {y}).',
+    lineSetup:
+      'Strahl und Strecke liegen beide in der Zeichenebene (2D): Vektoren gleichsetzen, e + t·d = P + s·(Q − P), und das Gleichungssystem für t und s lösen.',
+    parallelLine: 'det = 0: Strahl und Gerade sind parallel, kein einzelner Schnittpunkt.',
+    onSegment: 'Liegt der Schnittpunkt auf der Strecke?',
+    centreName: 'Mittelpunkt',
+    unitYes:
+      'Hier ist |d| = 1, also ist der Koeffizient vor t² gleich d·d = 1, wie in der Vorlesung (a = 1).',
+    unitNo:
+      'Der Koeffizient vor t² ist d·d = {a}: er ist nur für ein d der Länge 1 gleich 1 (die Vorlesung setzt a = 1). Hier ist |d| = {len}, d = Zielpunkt − e ist nicht normiert.',
     ex: 'Auge x',
     ey: 'Auge y',
     ax: 'Zielpunkt x',
@@ -53,6 +66,18 @@ export const msg = defineMessages(
     s_triangle: 'Triangle (Cramer’s rule)',
     s_disc: 'Plane, then disc',
     s_square: 'Plane, then polygon (square)',
+    s_line: 'Line segment in 2D (linear system)',
+    hLineP: 'Segment, end P at ({x}, {y}); drags the whole segment',
+    hLineQ: 'Segment, end Q at ({x}, {y})',
+    hitAt2: 'Hit at t = {t}, point ({x}, {y}).',
+    lineSetup:
+      'Ray and segment both lie in the drawing plane (2D): set the vectors equal, e + t·d = P + s·(Q − P), and solve the linear system for t and s.',
+    parallelLine: 'det = 0: ray and line are parallel, no single crossing.',
+    onSegment: 'Is the crossing on the segment?',
+    centreName: 'centre',
+    unitYes: 'Here |d| = 1, so the coefficient of t² is d·d = 1, as in the lecture (a = 1).',
+    unitNo:
+      'The coefficient of t² is d·d = {a}: it is 1 only for a d of length 1 (the lecture sets a = 1). Here |d| = {len}; d = aim point − e is not normalised.',
     ex: 'Eye x',
     ey: 'Eye y',
     ax: 'Aim point x',

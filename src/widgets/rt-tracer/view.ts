@@ -1,4 +1,6 @@
 // The "Ray tracer" widget's view: the picture at display resolution from the workers (coarse, fine, then accumulated samples; cancellable by button and Esc), orbit by drag, wheel, pinch or keys, click a pixel for its ray tree.
+import '../kit/raytrace.css';
+import './style.css';
 import { fmt } from '../../services/i18n';
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
