@@ -3,6 +3,18 @@ import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {
+    slabTitle: 'Der AABB-Slab-Test: Baustein der BVH',
+    slabIntro:
+      'Jeder Knotenbesuch der BVH (und jede Zelle des k-d-Baums) ist ein Slab-Test gegen eine achsenparallele Box (AABB, Axis Aligned Bounding Box): je Achse die zwei Ebenen der Box schneiden, die Intervalle [t₀, t₁] schneiden. Hier der mittlere Kamerastrahl gegen die Box der Wurzel:',
+    tEnter: 'ein',
+    tExit: 'aus',
+    slabHit: 'Das Intervall ist nicht leer: der Strahl trifft die Box, die Kinder werden besucht.',
+    slabMiss: 'Das Intervall ist leer: der Strahl verfehlt die Box, ihr ganzer Teilbaum entfällt.',
+    structureTitle: 'BVH und k-d-Baum auf demselben Torus',
+    bvhStructure:
+      'BVH: Auf Ebene {level} überlappen sich die Boxen von {overlapping} der {pairs} Geschwisterpaare (mehrere Boxen decken denselben Raum ab). Jedes Dreieck liegt in genau einem Blatt: {refs} Einträge für {n} Dreiecke.',
+    kdStructure:
+      'k-d-Baum: Auf Ebene {level} überlappen sich die Zellen von {overlapping} der {pairs} Geschwisterpaare (eine Ebene teilt den Raum). Dafür liegen Dreiecke, die eine Teilungsebene schneidet, in mehreren Zellen: {refs} Einträge für {n} Dreiecke, {per} je Dreieck.',
     accel: 'Verfahren',
     a_brute: 'Brute Force (jedes Dreieck)',
     a_bvh: 'BVH (Hüllkörperhierarchie)',
@@ -52,6 +64,18 @@ export const msg = defineMessages(
     note: 'Alle drei Verfahren benutzen denselben Dreieckstest; bei gleicher Entfernung gewinnt das Dreieck mit der kleineren Nummer. Darum ist das Bild Pixel für Pixel gleich.',
   },
   {
+    slabTitle: 'The AABB slab test: the building block of the BVH',
+    slabIntro:
+      'Every node visit of the BVH (and every cell of the k-d tree) is a slab test against an axis-aligned box (AABB, axis aligned bounding box): per axis, cut the ray with the box’s two planes, then intersect the intervals [t₀, t₁]. Here the camera’s central ray against the root’s box:',
+    tEnter: 'enter',
+    tExit: 'exit',
+    slabHit: 'The interval is not empty: the ray meets the box, its children are visited.',
+    slabMiss: 'The interval is empty: the ray misses the box, its whole subtree is skipped.',
+    structureTitle: 'BVH and k-d tree on the same torus',
+    bvhStructure:
+      'BVH: on level {level} the boxes of {overlapping} of the {pairs} sibling pairs overlap (several boxes cover the same space). Every triangle is in exactly one leaf: {refs} references for {n} triangles.',
+    kdStructure:
+      'k-d tree: on level {level} the cells of {overlapping} of the {pairs} sibling pairs overlap (a plane splits the space). Instead, triangles cut by a split plane are in several cells: {refs} references for {n} triangles, {per} per triangle.',
     accel: 'Method',
     a_brute: 'Brute force (every triangle)',
     a_bvh: 'BVH (bounding volume hierarchy)',
