@@ -101,6 +101,11 @@ export interface RayNode {
   color: V3;
   /** Explanation key: 'tir' for total internal reflection, 'maxDepth', 'acne', … */
   note: string;
+  /**
+   * Where this ray's hit spawned reflection or refraction rays: the unit normal facing the ray that built
+   * them, and the refractive indices on the ray's side (n1) and the far side (n2).
+   */
+  surface?: { normal: V3; n1: number; n2: number };
 }
 
 export interface TracerStats {
@@ -313,7 +318,6 @@ export class RayTracer {
     this.stats.rays++;
     const o3 = depth * 3;
     const found = this.intersect(ox, oy, oz, dx, dy, dz, Infinity);
-    const sc = this.scene;
     const node =
       this.tree === null
         ? -1
@@ -330,233 +334,266 @@ export class RayTracer {
             note: '',
           });
     if (!found) {
-      col[o3] = sc.background[0];
-      col[o3 + 1] = sc.background[1];
-      col[o3 + 2] = sc.background[2];
-      this.finish(node, o3);
-      return;
-    }
-    const t = hitT;
-    const kindHit = hitKind;
-    const idx = hitIndex;
-    const px = ox + t * dx;
-    const py = oy + t * dy;
-    const pz = oz + t * dz;
-    let nx: number;
-    let ny: number;
-    let nz: number;
-    let matIndex: number;
-    if (kindHit === 1) {
-      const s = sc.spheres[idx]!;
-      nx = (px - s.c[0]) / s.r;
-      ny = (py - s.c[1]) / s.r;
-      nz = (pz - s.c[2]) / s.r;
-      matIndex = s.m;
-    } else if (kindHit === 2) {
-      const p = sc.planes[idx]!;
-      const l = Math.hypot(p.n[0], p.n[1], p.n[2]);
-      nx = p.n[0] / l;
-      ny = p.n[1] / l;
-      nz = p.n[2] / l;
-      matIndex = p.m;
+      const bg = this.scene.background;
+      col[o3] = bg[0];
+      col[o3 + 1] = bg[1];
+      col[o3 + 2] = bg[2];
     } else {
-      nx = this.normals[idx * 3]!;
-      ny = this.normals[idx * 3 + 1]!;
-      nz = this.normals[idx * 3 + 2]!;
-      matIndex = sc.meshMaterial;
-    }
-    const mat = sc.materials[matIndex] ?? sc.materials[0]!;
-    const dl = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    const ux = dx / dl;
-    const uy = dy / dl;
-    const uz = dz / dl;
-    // Entering (d·n < 0) or leaving the object; the shading normal faces the incoming ray.
-    let cosI = -(ux * nx + uy * ny + uz * nz);
-    const entering = cosI > 0;
-    if (!entering) {
-      nx = -nx;
-      ny = -ny;
-      nz = -nz;
-      cosI = -cosI;
-    }
-    let cr = mat.color[0];
-    let cg = mat.color[1];
-    let cb = mat.color[2];
-    if (mat.color2 !== undefined && kindHit === 2) {
+      const sc = this.scene;
+      const t = hitT;
+      const px = ox + t * dx;
+      const py = oy + t * dy;
+      const pz = oz + t * dz;
+      let nx: number;
+      let ny: number;
+      let nz: number;
+      let matIndex: number;
+      if (hitKind === 1) {
+        const s = sc.spheres[hitIndex]!;
+        nx = (px - s.c[0]) / s.r;
+        ny = (py - s.c[1]) / s.r;
+        nz = (pz - s.c[2]) / s.r;
+        matIndex = s.m;
+      } else if (hitKind === 2) {
+        const p = sc.planes[hitIndex]!;
+        const l = Math.hypot(p.n[0], p.n[1], p.n[2]);
+        nx = p.n[0] / l;
+        ny = p.n[1] / l;
+        nz = p.n[2] / l;
+        matIndex = p.m;
+      } else {
+        nx = this.normals[hitIndex * 3]!;
+        ny = this.normals[hitIndex * 3 + 1]!;
+        nz = this.normals[hitIndex * 3 + 2]!;
+        matIndex = sc.meshMaterial;
+      }
+      const mat = sc.materials[matIndex] ?? sc.materials[0]!;
+      const dl = Math.sqrt(dx * dx + dy * dy + dz * dz);
+      const ux = dx / dl;
+      const uy = dy / dl;
+      const uz = dz / dl;
+      // Entering (d·n < 0) or leaving the object; the shading normal faces the incoming ray.
+      let cosI = -(ux * nx + uy * ny + uz * nz);
+      const entering = cosI > 0;
+      if (!entering) {
+        nx = -nx;
+        ny = -ny;
+        nz = -nz;
+        cosI = -cosI;
+      }
       // A checkerboard in world x, z (the floor).
-      if ((Math.floor(px) + Math.floor(pz)) % 2 !== 0) {
-        cr = mat.color2[0];
-        cg = mat.color2[1];
-        cb = mat.color2[2];
-      }
-    }
-    const o = this.opts;
-    // Local illumination: ambient + Phong per light, each light's share seen through its shadow rays.
-    let lr = sc.ambient * cr;
-    let lg = sc.ambient * cg;
-    let lb = sc.ambient * cb;
-    const off = o.shadowOffset;
-    const sx = px + off * nx;
-    const sy = py + off * ny;
-    const sz = pz + off * nz;
-    for (let li = 0; li < sc.lights.length; li++) {
-      const L = sc.lights[li]!;
-      const m = L.radius > 0 && o.shadows ? Math.max(1, o.lightSamples) : 1;
-      let seen = 0;
-      let dr = 0;
-      let dsp = 0;
-      for (let a = 0; a < m; a++) {
-        for (let b = 0; b < m; b++) {
-          // A stratified point on the square light (its centre for a point light).
-          let qx = L.pos[0];
-          let qz = L.pos[2];
-          if (L.radius > 0) {
-            const k = a * m + b;
-            qx +=
-              L.radius *
-              (2 *
-                ((a + hash01(this.pixelX, this.pixelY, k * 2 + (this.sampleK + this.passSeed) * 977)) / m) -
-                1);
-            qz +=
-              L.radius *
-              (2 *
-                ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + (this.sampleK + this.passSeed) * 977)) /
-                  m) -
-                1);
-          }
-          const qy = L.pos[1];
-          let lx = qx - px;
-          let ly = qy - py;
-          let lz = qz - pz;
-          const dist = Math.sqrt(lx * lx + ly * ly + lz * lz);
-          lx /= dist;
-          ly /= dist;
-          lz /= dist;
-          const ndl = nx * lx + ny * ly + nz * lz;
-          if (ndl <= 0) continue;
-          let vis = 1;
-          if (o.shadows) {
-            this.stats.rays++;
-            this.stats.shadowRays++;
-            const blocked = this.intersect(sx, sy, sz, qx - sx, qy - sy, qz - sz, 1);
-            // A transparent blocker still lets some light through (a cheap stand-in for caustics).
-            if (blocked) {
-              const bm = this.blockerMaterial();
-              vis = o.refraction ? bm.transparency * 0.8 : 0;
+      const c =
+        mat.color2 !== undefined && hitKind === 2 && (Math.floor(px) + Math.floor(pz)) % 2 !== 0
+          ? mat.color2
+          : mat.color;
+      // Local illumination: ambient + Phong per light, each light's share seen through its shadow rays.
+      const o = this.opts;
+      const cr = c[0];
+      const cg = c[1];
+      const cb = c[2];
+      let lr = sc.ambient * cr;
+      let lg = sc.ambient * cg;
+      let lb = sc.ambient * cb;
+      const off = o.shadowOffset;
+      const sx = px + off * nx;
+      const sy = py + off * ny;
+      const sz = pz + off * nz;
+      for (let li = 0; li < sc.lights.length; li++) {
+        const L = sc.lights[li]!;
+        const m = L.radius > 0 && o.shadows ? Math.max(1, o.lightSamples) : 1;
+        let dr = 0;
+        let dsp = 0;
+        for (let a = 0; a < m; a++) {
+          for (let b = 0; b < m; b++) {
+            // A stratified point on the square light (its centre for a point light).
+            let qx = L.pos[0];
+            let qz = L.pos[2];
+            if (L.radius > 0) {
+              const k = a * m + b;
+              const seed = (this.sampleK + this.passSeed) * 977;
+              qx += L.radius * (2 * ((a + hash01(this.pixelX, this.pixelY, k * 2 + seed)) / m) - 1);
+              qz += L.radius * (2 * ((b + hash01(this.pixelY, this.pixelX, k * 2 + 1 + seed)) / m) - 1);
             }
-            if (this.tree !== null) {
-              this.record({
-                parent: node,
-                kind: 'shadow',
-                depth: depth + 1,
-                origin: [sx, sy, sz],
-                dir: [qx - sx, qy - sy, qz - sz],
-                t: blocked ? hitT : null,
-                object: blocked ? this.objectName(hitKind, hitIndex) : '',
-                weight: 1 / (m * m),
-                color: [vis * L.color[0], vis * L.color[1], vis * L.color[2]],
-                note: blocked && hitT * dist < 1e-3 ? 'acne' : '',
-              });
+            const qy = L.pos[1];
+            let lx = qx - px;
+            let ly = qy - py;
+            let lz = qz - pz;
+            const dist = Math.sqrt(lx * lx + ly * ly + lz * lz);
+            lx /= dist;
+            ly /= dist;
+            lz /= dist;
+            const ndl = nx * lx + ny * ly + nz * lz;
+            if (ndl <= 0) continue;
+            let vis = 1;
+            if (o.shadows) {
+              this.stats.rays++;
+              this.stats.shadowRays++;
+              const blocked = this.intersect(sx, sy, sz, qx - sx, qy - sy, qz - sz, 1);
+              // A transparent blocker still lets some light through (a cheap stand-in for caustics).
+              if (blocked) vis = o.refraction ? this.blockerMaterial().transparency * 0.8 : 0;
+              if (this.tree !== null)
+                this.recordShadow(sx, sy, sz, qx, qy, qz, dist, L.color, m, depth, node, blocked, vis);
             }
+            dr += vis * ndl;
+            // Phong: (r·v)^n with r the light reflected at n.
+            const rdl = 2 * ndl;
+            const rv = -((rdl * nx - lx) * ux + (rdl * ny - ly) * uy + (rdl * nz - lz) * uz);
+            if (rv > 0) dsp += vis * rv ** mat.shininess;
           }
-          seen += vis;
-          dr += vis * ndl;
-          // Phong: (r·v)^n with r the light reflected at n.
-          const rdl = 2 * ndl;
-          const rx = rdl * nx - lx;
-          const ry = rdl * ny - ly;
-          const rz = rdl * nz - lz;
-          const rv = -(rx * ux + ry * uy + rz * uz);
-          if (rv > 0) dsp += vis * rv ** mat.shininess;
         }
+        const inv = 1 / (m * m);
+        lr += L.color[0] * (mat.kd * cr * dr + mat.ks * dsp) * inv;
+        lg += L.color[1] * (mat.kd * cg * dr + mat.ks * dsp) * inv;
+        lb += L.color[2] * (mat.kd * cb * dr + mat.ks * dsp) * inv;
       }
-      const inv = 1 / (m * m);
-      void seen;
-      lr += L.color[0] * (mat.kd * cr * dr + mat.ks * dsp) * inv;
-      lg += L.color[1] * (mat.kd * cg * dr + mat.ks * dsp) * inv;
-      lb += L.color[2] * (mat.kd * cb * dr + mat.ks * dsp) * inv;
+      col[o3] = lr;
+      col[o3 + 1] = lg;
+      col[o3 + 2] = lb;
+      // Only mirrors and glass spawn secondary rays (a diffuse hit skips the call).
+      if (mat.reflect > 0 || mat.transparency > 0)
+        this.secondary(mat, px, py, pz, nx, ny, nz, ux, uy, uz, cosI, entering, depth, node);
     }
-    let r = lr;
-    let g = lg;
-    let b = lb;
+    this.finish(node, o3);
+  }
+
+  /** The ray tree's record of one shadow ray from s to the light point q (only while recording). */
+  private recordShadow(
+    sx: number,
+    sy: number,
+    sz: number,
+    qx: number,
+    qy: number,
+    qz: number,
+    dist: number,
+    light: V3,
+    m: number,
+    depth: number,
+    node: number,
+    blocked: boolean,
+    vis: number,
+  ): void {
+    this.record({
+      parent: node,
+      kind: 'shadow',
+      depth: depth + 1,
+      origin: [sx, sy, sz],
+      dir: [qx - sx, qy - sy, qz - sz],
+      t: blocked ? hitT : null,
+      object: blocked ? this.objectName(hitKind, hitIndex) : '',
+      weight: 1 / (m * m),
+      color: [vis * light[0], vis * light[1], vis * light[2]],
+      note: blocked && hitT * dist < 1e-3 ? 'acne' : '',
+    });
+  }
+
+  /**
+   * Reflection and refraction at the hit p (normal n facing the ray u, cos θi, entering or leaving): Snell's
+   * direction or total internal reflection, Fresnel's mix, the secondary rays traced one level deeper and
+   * added to col[depth*3..], which holds the local colour.
+   */
+  private secondary(
+    mat: Material,
+    px: number,
+    py: number,
+    pz: number,
+    nx: number,
+    ny: number,
+    nz: number,
+    ux: number,
+    uy: number,
+    uz: number,
+    cosI: number,
+    entering: boolean,
+    depth: number,
+    node: number,
+  ): void {
+    const o = this.opts;
     const kt = o.refraction ? mat.transparency : 0;
     const kr = o.reflection ? mat.reflect * o.reflectScale : 0;
-    if (depth + 1 <= o.maxDepth && depth + 1 < MAX_DEPTH && (kr > 0 || kt > 0)) {
-      const ior = o.ior > 0 && mat.transparency > 0 ? o.ior : mat.ior;
-      const n1 = entering ? 1 : ior;
-      const n2 = entering ? ior : 1;
-      let kReflect = kr;
-      let kRefract = kt;
-      let tir = false;
-      // Snell: refracted direction, or total internal reflection.
-      const eta = n1 / n2;
-      const sin2 = eta * eta * (1 - cosI * cosI);
-      if (kt > 0) {
-        if (sin2 > 1) tir = true;
-        if (o.fresnel !== 'off') {
-          // The lecture's water: reflection and refraction mixed by the Fresnel term F.
-          const F = tir
-            ? 1
-            : o.fresnel === 'schlick'
-              ? schlick(Math.min(1, cosI), n1, n2)
-              : fresnelExact(Math.min(1, cosI), n1, n2);
-          kReflect = kt * F + kr * (1 - kt);
-          kRefract = kt * (1 - F);
-        } else if (tir) {
-          kReflect += kt;
-          kRefract = 0;
-        }
+    if (kr <= 0 && kt <= 0) return;
+    if (!(depth + 1 <= o.maxDepth && depth + 1 < MAX_DEPTH)) {
+      if (this.tree !== null && node >= 0) this.tree[node]!.note = 'maxDepth';
+      return;
+    }
+    const ior = o.ior > 0 && mat.transparency > 0 ? o.ior : mat.ior;
+    const n1 = entering ? 1 : ior;
+    const n2 = entering ? ior : 1;
+    let kReflect = kr;
+    let kRefract = kt;
+    let tir = false;
+    // Snell: refracted direction, or total internal reflection.
+    const eta = n1 / n2;
+    const sin2 = eta * eta * (1 - cosI * cosI);
+    if (kt > 0) {
+      if (sin2 > 1) tir = true;
+      if (o.fresnel !== 'off') {
+        // The lecture's water: reflection and refraction mixed by the Fresnel term F.
+        const c = Math.min(1, cosI);
+        const F = tir ? 1 : o.fresnel === 'schlick' ? schlick(c, n1, n2) : fresnelExact(c, n1, n2);
+        kReflect = kt * F + kr * (1 - kt);
+        kRefract = kt * (1 - F);
+      } else if (tir) {
+        kReflect += kt;
+        kRefract = 0;
       }
-      const local = 1 - Math.min(1, kr + kt);
-      r *= local;
-      g *= local;
-      b *= local;
-      const o1 = (depth + 1) * 3;
-      if (kReflect > 0) {
-        const k2 = 2 * cosI;
-        this.trace(
-          px + 1e-4 * nx,
-          py + 1e-4 * ny,
-          pz + 1e-4 * nz,
-          ux + k2 * nx,
-          uy + k2 * ny,
-          uz + k2 * nz,
-          depth + 1,
-          'reflection',
-          kReflect,
-          node,
-        );
-        r += kReflect * col[o1]!;
-        g += kReflect * col[o1 + 1]!;
-        b += kReflect * col[o1 + 2]!;
-      }
-      if (kRefract > 0 && !tir) {
-        const cos2 = Math.sqrt(1 - sin2);
-        const k = eta * cosI - cos2;
-        this.trace(
-          px - 1e-4 * nx,
-          py - 1e-4 * ny,
-          pz - 1e-4 * nz,
-          eta * ux + k * nx,
-          eta * uy + k * ny,
-          eta * uz + k * nz,
-          depth + 1,
-          'refraction',
-          kRefract,
-          node,
-        );
-        r += kRefract * col[o1]!;
-        g += kRefract * col[o1 + 1]!;
-        b += kRefract * col[o1 + 2]!;
-      }
-      if (tir && this.tree !== null && node >= 0) this.tree[node]!.note = 'tir';
-    } else if ((kr > 0 || kt > 0) && this.tree !== null && node >= 0) {
-      this.tree[node]!.note = 'maxDepth';
+    }
+    const o3 = depth * 3;
+    const local = 1 - Math.min(1, kr + kt);
+    let r = col[o3]! * local;
+    let g = col[o3 + 1]! * local;
+    let b = col[o3 + 2]! * local;
+    const o1 = (depth + 1) * 3;
+    if (kReflect > 0) {
+      const k2 = 2 * cosI;
+      const rx = ux + k2 * nx;
+      const ry = uy + k2 * ny;
+      const rz = uz + k2 * nz;
+      this.trace(
+        px + 1e-4 * nx,
+        py + 1e-4 * ny,
+        pz + 1e-4 * nz,
+        rx,
+        ry,
+        rz,
+        depth + 1,
+        'reflection',
+        kReflect,
+        node,
+      );
+      r += kReflect * col[o1]!;
+      g += kReflect * col[o1 + 1]!;
+      b += kReflect * col[o1 + 2]!;
+    }
+    if (kRefract > 0 && !tir) {
+      const k = eta * cosI - Math.sqrt(1 - sin2);
+      const tx = eta * ux + k * nx;
+      const ty = eta * uy + k * ny;
+      const tz = eta * uz + k * nz;
+      this.trace(
+        px - 1e-4 * nx,
+        py - 1e-4 * ny,
+        pz - 1e-4 * nz,
+        tx,
+        ty,
+        tz,
+        depth + 1,
+        'refraction',
+        kRefract,
+        node,
+      );
+      r += kRefract * col[o1]!;
+      g += kRefract * col[o1 + 1]!;
+      b += kRefract * col[o1 + 2]!;
+    }
+    if (this.tree !== null && node >= 0) {
+      // What the ray tree shows of this surface: the normal the secondary rays were built with, n1 → n2.
+      const rec = this.tree[node]!;
+      rec.surface = { normal: [nx, ny, nz], n1, n2 };
+      if (tir) rec.note = 'tir';
     }
     col[o3] = r;
     col[o3 + 1] = g;
     col[o3 + 2] = b;
-    this.finish(node, o3);
   }
 
   private blockerMaterial(): Material {
