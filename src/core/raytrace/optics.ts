@@ -80,6 +80,25 @@ export function fresnelExact(cosTheta: number, n1: number, n2: number): number {
   return (rs * rs + rp * rp) / 2;
 }
 
+/**
+ * The Fresnel equations' amplitude ratios for s- and p-polarised light, r_s = (n1 cos θi − n2 cos θt) /
+ * (n1 cos θi + n2 cos θt) and r_p = (n2 cos θi − n1 cos θt) / (n2 cos θi + n1 cos θt), with cos θt from
+ * Snell; the reflectances are r_s², r_p², their mean is fresnelExact. Null on total internal reflection.
+ */
+export function fresnelAmplitudes(
+  cosTheta: number,
+  n1: number,
+  n2: number,
+): { rs: number; rp: number; cosT: number } | null {
+  readFresnelArgs(cosTheta, n1, n2);
+  const sinTsq = (n1 / n2) ** 2 * (1 - cosTheta * cosTheta);
+  if (sinTsq >= 1) return null;
+  const cosT = Math.sqrt(1 - sinTsq);
+  const rs = (n1 * cosTheta - n2 * cosT) / (n1 * cosTheta + n2 * cosT);
+  const rp = (n2 * cosTheta - n1 * cosT) / (n2 * cosTheta + n1 * cosT);
+  return { rs, rp, cosT };
+}
+
 // ------------------------------------------------------------------------------------- sampling patterns
 
 /** A sample position inside the pixel, both coordinates in [0, 1). */

@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
+  fresnelAmplitudes,
   fresnelExact,
   jitteredSamples,
   mulberry32,
@@ -253,5 +254,33 @@ describe('sampling patterns', () => {
     expect(() => samplePattern('jittered', 5, 1)).toThrow(/square sample count/);
     expect(samplePattern('random', 5, 1)).toHaveLength(5);
     expect(() => samplePattern('random', 0, 1)).toThrow(RangeError);
+  });
+});
+
+describe('fresnelAmplitudes', () => {
+  it('normal incidence: r_s = (n1 − n2)/(n1 + n2) = −r_p; Brewster: r_p = 0; the mean of the squares is F', () => {
+    const a = fresnelAmplitudes(1, 1, 1.5);
+    expect(a?.rs).toBeCloseTo(-0.2, 12);
+    expect(a?.rp).toBeCloseTo(0.2, 12);
+    // Brewster's angle tan θ_B = n2 / n1: the p-polarised light is not reflected at all.
+    const thetaB = Math.atan(1.5);
+    const b = fresnelAmplitudes(Math.cos(thetaB), 1, 1.5);
+    expect(b?.rp).toBeCloseTo(0, 12);
+    // Snell from the returned cos θt.
+    expect(Math.sin(thetaB)).toBeCloseTo(1.5 * Math.sqrt(1 - (b?.cosT ?? 0) ** 2), 12);
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 1, max: 2.5, noNaN: true }),
+        (c, n) => {
+          const r = fresnelAmplitudes(c, 1, n);
+          if (r === null) return;
+          expect((r.rs ** 2 + r.rp ** 2) / 2).toBeCloseTo(fresnelExact(c, 1, n), 12);
+        },
+      ),
+      { seed: 18 },
+    );
+    // Beyond the critical angle going out of glass: total internal reflection.
+    expect(fresnelAmplitudes(Math.cos((60 * Math.PI) / 180), 1.5, 1)).toBeNull();
   });
 });
