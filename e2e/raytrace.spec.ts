@@ -150,6 +150,7 @@ test('ray tracer: display resolution, coarse image before the full one, the ray 
 }) => {
   void errors;
   await recordStages(page);
+  await page.setViewportSize({ width: 1366, height: 900 });
   await english(page, 'tracer?tris=1000');
   const canvas = page.locator('.rt-render');
   await expect(canvas).toHaveAttribute('data-stage', /done|samples/, { timeout: 60_000 });
@@ -170,6 +171,13 @@ test('ray tracer: display resolution, coarse image before the full one, the ray 
   await page.mouse.click(box.x + box.width * 0.55, box.y + box.height * 0.62);
   await expect(page.locator('.rt-tree')).toContainText('Primary ray');
   await expect(page.locator('.rt-tree')).toContainText('Shadow ray');
+  // The vectors at the clicked ray's glass hit, and no formula of the widget cut off at the right (#21.1).
+  await expect(page.locator('.rt-tree')).toContainText('hits the glass sphere');
+  await expect(page.locator('.rt-optics .formula')).toHaveCount(9);
+  const cut = await page
+    .locator('.widget-body .formula')
+    .evaluateAll((els) => els.filter((e) => e.scrollWidth > e.clientWidth + 1).length);
+  expect(cut).toBe(0);
 });
 
 test('ray tracer: dragging orbits the camera, and the link keeps it', async ({ page, errors }) => {

@@ -4,6 +4,10 @@ import fc from 'fast-check';
 import { coerceParams } from '../../src/widgets/kit/runtime';
 import {
   derive,
+  describeRay,
+  opticsOf,
+  optionsOf,
+  specOf,
   MAX_SIDE,
   model,
   params,
@@ -14,6 +18,8 @@ import {
 } from '../../src/widgets/rt-tracer/model';
 import { buildScene, cameraOf, orbitOf } from '../../src/render/rtjob';
 import { classicScene } from '../../src/render/rtscenes';
+import { RayTracer, type RayNode } from '../../src/render/raytracer';
+import { setLang } from '../../src/services/i18n';
 
 const defaults = (): State => model.init(coerceParams(params, {} as never));
 
@@ -121,5 +127,76 @@ describe('the orbit camera', () => {
     expect(x - tx).toBeCloseTo(5, 9);
     expect(y - ty).toBeCloseTo(0, 9);
     expect(z - tz).toBeCloseTo(0, 9);
+  });
+
+  /** The ray tree of the pixel the glass sphere covers (found by scanning the default view). */
+  function glassTree(): { nodes: RayNode[]; x: number; y: number } {
+    const s = defaults();
+    const rt = new RayTracer(buildScene(specOf(s)), optionsOf({ ...s, fresnel: 'exact' }));
+    for (let y = 40; y < 64; y += 2)
+      for (let x = 30; x < 64; x += 2) {
+        const nodes = rt.rayTree(x, y, 64, 64);
+        if (nodes[0]?.object === 'glass' && nodes.some((n) => n.kind === 'refraction'))
+          return { nodes, x, y };
+      }
+    throw new Error('no pixel on the glass sphere');
+  }
+
+  it('the ray tree names the objects in the current language: "trifft die Glaskugel", not "glass" (#21.8)', () => {
+    const { nodes } = glassTree();
+    setLang('de');
+    const de = describeRay(nodes[0]!);
+    expect(de).toMatch(/^Primärstrahl, trifft die Glaskugel bei t = /);
+    expect(de).not.toContain('glass');
+    setLang('en');
+    expect(describeRay(nodes[0]!)).toMatch(/^Primary ray, hits the glass sphere at t = /);
+    const v = derive({ ...reduce(defaults(), { type: 'display', px: 64 }), tree: null });
+    expect(v.tree).toBeNull();
+  });
+
+  it('the clicked ray: reflection and refraction vectors obey the laws, and r_s, r_p are the exact Fresnel numbers (#18.16)', () => {
+    const { nodes, x, y } = glassTree();
+    setLang('en');
+    const o = opticsOf(nodes, x, y);
+    const hit = nodes[0]!;
+    const n = hit.surface!.normal;
+    const l = Math.hypot(...hit.dir);
+    const d = hit.dir.map((c) => c / l);
+    const dot = (a: readonly number[], b: readonly number[]): number =>
+      a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!;
+    const nums = (tex: string): number[] =>
+      [...tex.replaceAll('{,}', '.').matchAll(/-?\d+(?:\.\d+)?/g)].map((m) => Number(m[0]));
+    // The reflection vector printed: |r| = 1, the angle to n equals the incoming one (independent of reflect()).
+    const rLine = o.tex.find((t) => t.startsWith('r = d'))!;
+    const r = nums(rLine.split('=').pop()!).slice(-3);
+    expect(Math.hypot(...r)).toBeCloseTo(1, 2);
+    expect(dot(r, n)).toBeCloseTo(-dot(d, n), 2);
+    // The tracer's own reflection ray points the same way.
+    const refl = nodes.find((m) => m.kind === 'reflection' && m.parent === hit.id)!;
+    const rl = Math.hypot(...refl.dir);
+    refl.dir.forEach((c, i) => expect(c / rl).toBeCloseTo(r[i]!, 2));
+    // Refraction: Snell n1 sin θ1 = n2 sin θ2 from the printed t and the tracer's refraction ray.
+    const tLine = o.tex.find((t) => t.startsWith('t = '))!;
+    const t = nums(tLine.split('=').pop()!).slice(-3);
+    const { n1, n2 } = hit.surface!;
+    const sin = (v: readonly number[]): number => Math.sqrt(Math.max(0, 1 - dot(v, n) ** 2 / dot(v, v)));
+    expect(n1 * sin(d)).toBeCloseTo(n2 * sin(t), 2);
+    const refr = nodes.find((m) => m.kind === 'refraction' && m.parent === hit.id)!;
+    const tl = Math.hypot(...refr.dir);
+    refr.dir.forEach((c, i) => expect(c / tl).toBeCloseTo(t[i]! / Math.hypot(...t), 2));
+    // r_s, r_p: the Fresnel equations written out here, from cos θ1 and cos θ2 of the vectors.
+    const c1 = -dot(d, n);
+    const c2 = Math.sqrt(1 - sin(t) ** 2);
+    const rs = (n1 * c1 - n2 * c2) / (n1 * c1 + n2 * c2);
+    const rp = (n2 * c1 - n1 * c2) / (n2 * c1 + n1 * c2);
+    expect(nums(o.tex.find((x) => x.startsWith('r_s'))!).pop()).toBeCloseTo(rs, 2);
+    expect(nums(o.tex.find((x) => x.startsWith('r_p'))!).pop()).toBeCloseTo(rp, 2);
+    expect(o.intro).toContain('the glass sphere');
+  });
+
+  it('Snell and Fresnel for the glass come as several short lines (#21.1: the one long line was cut off)', () => {
+    const v = derive(reduce(defaults(), { type: 'display', px: 64 }));
+    expect(v.snellTex.length).toBeGreaterThan(1);
+    expect(v.snellTex.join(' ')).toContain('\\theta_c');
   });
 });

@@ -3,6 +3,19 @@ import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {
+    o_mirror: 'die Spiegelkugel',
+    o_glass: 'die Glaskugel',
+    o_red: 'die rote Kugel',
+    o_floor: 'den Boden',
+    o_wall: 'die Wand',
+    o_mesh: 'den Torus (Dreieck {i})',
+    optics: 'Spiegel- und Brechungsvektor am Treffer',
+    opticsAt:
+      'Für Pixel ({x}, {y}): der {kind} trifft {obj}; d ist seine Richtung (normiert), n die Normale zum Strahl hin.',
+    opticsNone:
+      'Der Strahlbaum dieses Pixels hat keinen Spiegel- oder Brechungsstrahl (Klick auf die Spiegel- oder die Glaskugel).',
+    opticsTir: 'sin θ₂ > 1: Totalreflexion, es gibt keinen gebrochenen Strahl.',
+    opticsMirror: 'Undurchsichtig: nur der Spiegelstrahl.',
     res: 'Auflösung (Pixel je Seite)',
     r_display: 'wie angezeigt (Bildschirmpixel)',
     yaw: 'Kamera: Drehung um die Hochachse (°)',
@@ -68,6 +81,19 @@ export const msg = defineMessages(
     note: 'Whitted-Raytracing: Am Treffpunkt lokale Beleuchtung (Phong) mit Schattenstrahl je Licht, dazu rekursiv ein Spiegel- und ein Brechungsstrahl. Mit Fresnel teilt sich das Licht wie bei Wasser: Anteil F gespiegelt, 1 − F gebrochen.',
   },
   {
+    o_mirror: 'the mirror sphere',
+    o_glass: 'the glass sphere',
+    o_red: 'the red sphere',
+    o_floor: 'the floor',
+    o_wall: 'the wall',
+    o_mesh: 'the torus (triangle {i})',
+    optics: 'Reflection and refraction vectors at the hit',
+    opticsAt:
+      'For pixel ({x}, {y}): the {kind} hits {obj}; d is its direction (normalised), n the normal towards the ray.',
+    opticsNone:
+      'This pixel’s ray tree has no reflection or refraction ray (click the mirror or the glass sphere).',
+    opticsTir: 'sin θ₂ > 1: total internal reflection, there is no refracted ray.',
+    opticsMirror: 'Opaque: the reflection ray only.',
     res: 'Resolution (pixels per side)',
     r_display: 'as displayed (screen pixels)',
     yaw: 'Camera: turn about the vertical axis (°)',

@@ -1,10 +1,13 @@
 // The "Ray tracer" model: the parameter table, the pure state machine (orbit, zoom, picked pixel, display size, cancel) and derive, which gives the render the workers are asked for and the numbers the panels show.
 import { bool, choice, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import { DEFAULT_OPTIONS, type TraceOptions } from '../../render/raytracer';
+import { fresnelAmplitudes, reflect, refract, schlick } from '../../core';
+import { fmt } from '../../services/i18n';
+import { DEFAULT_OPTIONS, type RayNode, type TraceOptions, type V3 } from '../../render/raytracer';
 import type { SceneSpec } from '../../render/rtjob';
 import type { RenderPlan } from '../kit/rtpool';
 import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const TRIS = ['0', '1000', '10000', '100000', '300000'] as const;
 /** 'display': the canvas's displayed size × devicePixelRatio; the others show the pixels, for teaching. */
@@ -47,6 +50,8 @@ export interface State extends Params {
   dragging: boolean;
   /** Counts Cancel presses (and Esc): each one stops the render that runs. */
   cancels: number;
+  /** The picked pixel's ray tree from the workers, for the tree key it was asked for (null: none yet). */
+  tree: { key: string; nodes: readonly RayNode[] } | null;
 }
 
 export type Action =
@@ -56,7 +61,8 @@ export type Action =
   | { type: 'zoom'; factor: number }
   | { type: 'drag'; on: boolean }
   | { type: 'display'; px: number }
-  | { type: 'cancel' };
+  | { type: 'cancel' }
+  | { type: 'tree'; key: string; nodes: readonly RayNode[] };
 
 /** Image side in pixels: the display's (capped), or the chosen teaching resolution. */
 export function sideOf(s: Pick<State, 'res' | 'display'>): number {
@@ -99,6 +105,8 @@ export function reduce(s: State, a: Action): State {
     }
     case 'cancel':
       return { ...s, cancels: s.cancels + 1 };
+    case 'tree':
+      return { ...s, tree: { key: a.key, nodes: a.nodes } };
   }
 }
 
@@ -149,7 +157,80 @@ export interface View {
   tx: number;
   ty: number;
   cancels: number;
-  snellTex: string;
+  /** Snell's and Schlick's numbers for the glass, one formula per line (so that nothing is cut off). */
+  snellTex: string[];
+  /** The picked pixel's ray tree with a sentence per ray (null until it has arrived for this picture). */
+  tree: { nodes: readonly RayNode[]; texts: string[] } | null;
+  /** Reflection and refraction vectors, Snell and the exact Fresnel r_s, r_p at the tree's first such hit. */
+  optics: { intro: string; tex: string[]; note: string };
+}
+
+/** An object of the scene in the current language ("trifft die Glaskugel", "hits the glass sphere"). */
+export function objectName(name: string): string {
+  const mesh = /^mesh#(\d+)$/.exec(name);
+  if (mesh !== null) return msg.t('o_mesh', { i: mesh[1] ?? '' });
+  const known = ['mirror', 'glass', 'red', 'floor', 'wall'] as const;
+  const k = known.find((x) => x === name);
+  return k === undefined ? name : msg.t(`o_${k}`);
+}
+
+/** One ray of the tree in words: its kind, what it hits, its weight, its colour, a note. */
+export function describeRay(n: RayNode): string {
+  const parts: string[] = [msg.t(`k_${n.kind}`)];
+  if (n.kind === 'shadow')
+    parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: objectName(n.object) }));
+  else
+    parts.push(n.t === null ? msg.t('missRay') : msg.t('hit', { obj: objectName(n.object), t: fmt(n.t, 3) }));
+  if (n.kind !== 'camera') parts.push(msg.t('weight', { w: fmt(n.weight, 3) }));
+  parts.push(msg.t('colour', { r: fmt(n.color[0], 3), g: fmt(n.color[1], 3), b: fmt(n.color[2], 3) }));
+  if (n.note === 'tir' || n.note === 'maxDepth' || n.note === 'acne') parts.push(msg.t(`n_${n.note}`));
+  return parts.join(', ');
+}
+
+const t3 = (v: number): string => texNum(v, 3);
+const vec = (v: readonly number[]): string => `\\begin{pmatrix}${v.map(t3).join('\\\\')}\\end{pmatrix}`;
+const deg = (c: number): number => (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
+
+/**
+ * The first hit of the tree that spawned a reflection or refraction ray: r = d − 2(d·n) n, Snell's
+ * sin θ₂ = (n₁/n₂) sin θ₁, t = (n₁/n₂) d + ((n₁/n₂) cos θ₁ − cos θ₂) n, and the exact Fresnel r_s, r_p (core).
+ */
+export function opticsOf(nodes: readonly RayNode[], x: number, y: number): View['optics'] {
+  const hitNode = nodes.find((n) => n.surface !== undefined);
+  if (hitNode?.surface === undefined) return { intro: msg.t('opticsNone'), tex: [], note: '' };
+  const { normal, n1, n2 } = hitNode.surface;
+  const l = Math.hypot(...hitNode.dir);
+  const d: V3 = [hitNode.dir[0] / l, hitNode.dir[1] / l, hitNode.dir[2] / l];
+  const dn = d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2];
+  const cos1 = Math.min(1, -dn);
+  const intro = msg.t('opticsAt', {
+    x,
+    y,
+    kind: msg.t(`k_${hitNode.kind}`),
+    obj: objectName(hitNode.object),
+  });
+  const tex = [
+    `d = ${vec(d)},\\quad n = ${vec(normal)},\\quad d\\cdot n = ${t3(dn)}`,
+    `r = d - 2\\,(d\\cdot n)\\,n = ${vec(reflect(d, normal))}`,
+  ];
+  if (n1 === n2) return { intro, tex, note: msg.t('opticsMirror') };
+  const eta = n1 / n2;
+  const sin2 = eta * Math.sqrt(Math.max(0, 1 - cos1 * cos1));
+  tex.push(
+    `\\theta_1 = \\arccos(-d\\cdot n) = ${texNum(deg(cos1), 1)}^\\circ`,
+    `\\sin\\theta_2 = \\tfrac{n_1}{n_2}\\sin\\theta_1 = \\tfrac{${texNum(n1, 2)}}{${texNum(n2, 2)}}\\cdot ${t3(Math.sqrt(Math.max(0, 1 - cos1 * cos1)))} = ${t3(sin2)}`,
+  );
+  const t = refract(d, normal, eta);
+  const amp = fresnelAmplitudes(cos1, n1, n2);
+  if (t === null || amp === null) return { intro, tex, note: msg.t('opticsTir') };
+  tex.push(
+    `\\theta_2 = \\arccos\\sqrt{1 - \\sin^2\\theta_2} = ${texNum(deg(amp.cosT), 1)}^\\circ`,
+    `t = \\tfrac{n_1}{n_2}\\,d + \\left(\\tfrac{n_1}{n_2}\\cos\\theta_1 - \\cos\\theta_2\\right) n = ${vec(t)}`,
+    `r_s = \\frac{n_1\\cos\\theta_1 - n_2\\cos\\theta_2}{n_1\\cos\\theta_1 + n_2\\cos\\theta_2} = ${t3(amp.rs)}`,
+    `r_p = \\frac{n_2\\cos\\theta_1 - n_1\\cos\\theta_2}{n_2\\cos\\theta_1 + n_1\\cos\\theta_2} = ${t3(amp.rp)}`,
+    `F = \\tfrac{1}{2}\\left(r_s^2 + r_p^2\\right) = ${texNum((amp.rs ** 2 + amp.rp ** 2) / 2, 4)},\\quad F_{\\text{Schlick}} = ${texNum(schlick(cos1, n1, n2), 4)}`,
+  );
+  return { intro, tex, note: '' };
 }
 
 export function derive(s: State): View {
@@ -163,29 +244,38 @@ export function derive(s: State): View {
   const ty = Math.min(s.ty, side - 1);
   const { critical, r0 } = snellNumbers(s.ior);
   const n = texNum(s.ior, 2);
+  const treeKey = JSON.stringify([side, spec, opts, tx, ty]);
+  const tree = s.tree !== null && s.tree.key === treeKey ? s.tree.nodes : null;
   return {
     side,
     spec,
     opts,
     plan,
     renderKey,
-    treeKey: JSON.stringify([side, spec, opts, tx, ty]),
+    treeKey,
     tx,
     ty,
     cancels: s.cancels,
-    snellTex: `n_1 \\sin\\theta_1 = n_2 \\sin\\theta_2,\\quad \\theta_c = \\arcsin\\tfrac{1}{${n}} = ${texNum(critical, 1)}^\\circ,\\quad R_0 = \\left(\\tfrac{1-${n}}{1+${n}}\\right)^2 = ${texNum(r0, 4)},\\quad F_{\\text{Schlick}} = R_0 + (1-R_0)(1-\\cos\\theta)^5`,
+    snellTex: [
+      `n_1 \\sin\\theta_1 = n_2 \\sin\\theta_2,\\quad \\theta_c = \\arcsin\\tfrac{1}{${n}} = ${texNum(critical, 1)}^\\circ`,
+      `R_0 = \\left(\\tfrac{1-${n}}{1+${n}}\\right)^2 = ${texNum(r0, 4)}`,
+      `F_{\\text{Schlick}} = R_0 + (1-R_0)(1-\\cos\\theta)^5`,
+    ],
+    tree: tree === null ? null : { nodes: tree, texts: tree.map(describeRay) },
+    optics: tree === null ? { intro: '', tex: [], note: '' } : opticsOf(tree, tx, ty),
   };
 }
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => ({ ...values, display: 0, dragging: false, cancels: 0 }),
+  init: (values) => ({ ...values, display: 0, dragging: false, cancels: 0, tree: null }),
   reduce,
   toParams: (s) => {
-    const { display, dragging, cancels, ...p } = s;
+    const { display, dragging, cancels, tree, ...p } = s;
     void display;
     void dragging;
     void cancels;
+    void tree;
     return p;
   },
   derive,

@@ -106,30 +106,75 @@ function orbitInput(canvas: HTMLCanvasElement, io: IO, pick: (e: PointerEvent) =
   };
 }
 
-/** The ray tree of one pixel as nested lists. */
-function describe(n: RayNode): string {
-  const parts = [msg.t(`k_${n.kind}`)];
-  if (n.kind === 'shadow')
-    parts.push(n.t === null ? msg.t('lightFree') : msg.t('blocked', { obj: n.object }));
-  else parts.push(n.t === null ? msg.t('missRay') : msg.t('hit', { obj: n.object, t: fmt(n.t, 3) }));
-  if (n.kind !== 'camera') parts.push(msg.t('weight', { w: fmt(n.weight, 3) }));
-  parts.push(msg.t('colour', { r: fmt(n.color[0], 3), g: fmt(n.color[1], 3), b: fmt(n.color[2], 3) }));
-  if (n.note !== '') parts.push(msg.t(`n_${n.note}` as Key));
-  return parts.join(', ');
-}
-
-function renderTree(nodes: RayNode[], parent: number): HTMLElement {
+/** The ray tree of one pixel as nested lists (each ray's sentence from derive). */
+function renderTree(nodes: readonly RayNode[], texts: readonly string[], parent: number): HTMLElement {
   const ul = h('ul', { class: 'rt-tree-list' });
-  for (const n of nodes) {
-    if (n.parent !== parent) continue;
+  nodes.forEach((n, k) => {
+    if (n.parent !== parent) return;
     const sw = h('span', { class: 'rt-swatch', 'aria-hidden': 'true' });
     const c = n.color.map((v) => Math.round(255 * Math.min(1, Math.max(0, v)) ** (1 / 2.2)));
     sw.style.background = `rgb(${c[0] ?? 0}, ${c[1] ?? 0}, ${c[2] ?? 0})`;
-    const li = h('li', { class: `rt-ray rt-${n.kind}` }, sw, ' ', describe(n));
-    if (nodes.some((m) => m.parent === n.id)) li.append(renderTree(nodes, n.id));
+    const li = h('li', { class: `rt-ray rt-${n.kind}` }, sw, ' ', texts[k] ?? '');
+    if (nodes.some((m) => m.parent === n.id)) li.append(renderTree(nodes, texts, n.id));
     ul.append(li);
-  }
+  });
   return ul;
+}
+
+/** The picked pixel's ray tree and the vectors at its first mirror or glass hit (asked of the workers). */
+function treePanel(io: IO, pool: TracerPool) {
+  const treeTitle = h('h3', {}, msg.t('tree', { x: 0, y: 0 }));
+  // The list scrolls, so it is focusable (keyboard users can scroll it) and named.
+  const treeList = h('div', { class: 'rt-tree', tabindex: 0, role: 'region' }, msg.t('treeEmpty'));
+  const opticsIntro = h('p', {});
+  const opticsBox = h('div', { class: 'rt-optics-formulas' });
+  const opticsNote = h('p', {});
+  const formulas: Formula[] = [];
+  const els = [
+    h('section', { class: 'panel', 'aria-label': msg.t('tree', { x: 0, y: 0 }) }, treeTitle, treeList),
+    h(
+      'section',
+      { class: 'panel rt-optics', 'aria-label': msg.t('optics') },
+      h('h3', {}, msg.t('optics')),
+      opticsIntro,
+      opticsBox,
+      opticsNote,
+    ),
+  ];
+  let treeKey = '';
+  let treeReq = 0;
+  let shown: View['tree'] = null;
+
+  async function ask(v: View): Promise<void> {
+    const mine = ++treeReq;
+    const nodes = await pool.tree(v.spec, v.opts, v.side, v.side, v.tx, v.ty);
+    if (mine === treeReq) io.dispatch({ type: 'tree', key: v.treeKey, nodes });
+  }
+
+  return {
+    els,
+    render(v: View, s: State): void {
+      if (v.treeKey !== treeKey && !s.dragging) {
+        treeKey = v.treeKey;
+        void ask(v);
+      }
+      if (v.tree === null || v.tree === shown) return;
+      shown = v.tree;
+      treeTitle.textContent = msg.t('tree', { x: v.tx, y: v.ty });
+      treeList.setAttribute('aria-label', treeTitle.textContent);
+      replace(treeList, renderTree(v.tree.nodes, v.tree.texts, -1));
+      opticsIntro.textContent = v.optics.intro;
+      opticsNote.textContent = v.optics.note;
+      replace(
+        opticsBox,
+        ...v.optics.tex.map((tex, k) => {
+          const f = (formulas[k] ??= new Formula('', true, msg.t('optics')));
+          f.set(tex);
+          return f.el;
+        }),
+      );
+    },
+  };
 }
 
 /** The picture, its status, the Cancel button and the ray tree: the figure column and the workers. */
@@ -139,9 +184,7 @@ function figure(io: IO) {
   const status = h('p', { class: 'rt-status', role: 'status' });
   const cancelNote = h('p', { class: 'rt-status rt-cancelled' });
   const cancelBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('cancel'));
-  const treeTitle = h('h3', {}, msg.t('tree', { x: 0, y: 0 }));
-  // The list scrolls, so it is focusable (keyboard users can scroll it) and named.
-  const treeList = h('div', { class: 'rt-tree', tabindex: 0, role: 'region' }, msg.t('treeEmpty'));
+  const trees = treePanel(io, pool);
   const el = h(
     'div',
     { class: 'widget-figure' },
@@ -155,7 +198,7 @@ function figure(io: IO) {
     ),
     cancelNote,
     h('p', { class: 'hint' }, `${msg.t('dragHelp')} ${msg.t('clickHelp')}`),
-    h('section', { class: 'panel', 'aria-label': msg.t('tree', { x: 0, y: 0 }) }, treeTitle, treeList),
+    ...trees.els,
   );
   let fb = new Framebuffer(1, 1);
   let vm: View | null = null;
@@ -163,9 +206,7 @@ function figure(io: IO) {
   let restarts = 0;
   let stage: Stage = 'running';
   let renderKey = '';
-  let treeKey = '';
   let cancels = 0;
-  let treeReq = 0;
 
   function setStage(next: Stage, text: string): void {
     stage = next;
@@ -232,9 +273,11 @@ function figure(io: IO) {
   // The backing store follows the displayed size × devicePixelRatio (capped): the display resolution.
   const measure = (): void => {
     const css = cssSide(canvas);
-    const px = Math.min(MAX_SIDE, Math.round(css * (window.devicePixelRatio || 1)));
-    if (canvas.width !== px) canvas.width = canvas.height = px;
     canvas.style.width = canvas.style.height = `${css}px`;
+    // The picture inside the border: its content box is what is displayed.
+    const inner = canvas.clientWidth > 0 ? canvas.clientWidth : css;
+    const px = Math.min(MAX_SIDE, Math.round(inner * (window.devicePixelRatio || 1)));
+    if (canvas.width !== px) canvas.width = canvas.height = px;
     io.dispatch({ type: 'display', px });
   };
   const resize = new ResizeObserver(measure);
@@ -260,16 +303,6 @@ function figure(io: IO) {
     g.strokeRect((vm.tx + 0.5) * cell - mark / 2, (vm.ty + 0.5) * cell - mark / 2, mark, mark);
   }
 
-  async function showTree(v: View): Promise<void> {
-    const mine = ++treeReq;
-    const nodes = await pool.tree(v.spec, v.opts, v.side, v.side, v.tx, v.ty);
-    if (mine !== treeReq) return;
-    treeTitle.textContent = msg.t('tree', { x: v.tx, y: v.ty });
-    treeList.setAttribute('aria-label', treeTitle.textContent);
-    replace(treeList, renderTree(nodes, -1));
-    io.live.say(msg.t('say', { x: v.tx, y: v.ty, n: nodes.length }));
-  }
-
   function render(v: View, s: State): void {
     vm = v;
     // Nothing is rendered before the canvas has been measured (the display resolution is its size).
@@ -285,10 +318,7 @@ function figure(io: IO) {
       setStage('cancelled', msg.t('statusCancelled', { job }));
     }
     cancels = v.cancels;
-    if (v.treeKey !== treeKey && !s.dragging) {
-      treeKey = v.treeKey;
-      void showTree(v);
-    }
+    trees.render(v, s);
     draw();
   }
 
@@ -317,19 +347,25 @@ function side(io: IO) {
           ? msg.t(`${k === 'accel' ? 'a' : k === 'fresnel' ? 'f' : 'l'}_${c}` as Key)
           : c,
   );
-  const snell = new Formula('', true, msg.t('snell'));
+  // One formula per line: the whole relation on one line was cut off in its box.
+  const snell = [0, 1, 2].map(() => new Formula('', true, msg.t('snell')));
   const el = h(
     'div',
     { class: 'widget-side' },
     controls.el,
-    h('section', { class: 'panel', 'aria-label': msg.t('snell') }, h('h3', {}, msg.t('snell')), snell.el),
+    h(
+      'section',
+      { class: 'panel', 'aria-label': msg.t('snell') },
+      h('h3', {}, msg.t('snell')),
+      ...snell.map((f) => f.el),
+    ),
     h('p', { class: 'note' }, msg.t('note')),
   );
   return {
     el,
     render(v: View, s: State): void {
       controls.set(s);
-      snell.set(v.snellTex);
+      snell.forEach((f, k) => f.set(v.snellTex[k] ?? ''));
     },
   };
 }
@@ -344,6 +380,7 @@ function view(host: HTMLElement, io: IO): WidgetView<State, View> {
       aside.render(v, s);
       fig.render(v, s);
     },
+    announce: (v) => (v.tree === null ? '' : msg.t('say', { x: v.tx, y: v.ty, n: v.tree.nodes.length })),
     destroy: fig.destroy,
   };
 }
