@@ -23,18 +23,17 @@ import { decodeParams, defaults, encodeParams } from '../../src/services/params'
 import { setLang } from '../../src/services/i18n';
 import type { RenderResult } from '../../src/widgets/kit/rtpool';
 
-const result = (ms: number, buildMs = 5): RenderResult =>
-  ({
-    ms,
-    traceMs: ms,
-    stats: { rays: 100, shadowRays: 0, meshRays: 100, triangleTests: 400, nodeVisits: 900 },
-    buildMs,
-    depth: 9,
-    nodes: 511,
-    triangles: 1000,
-    workers: 2,
-    shared: true,
-  }) as RenderResult;
+const result = (ms: number, buildMs = 5): RenderResult => ({
+  ms,
+  traceMs: ms,
+  stats: { rays: 100, shadowRays: 0, meshRays: 100, triangleTests: 400, nodeVisits: 900 },
+  buildMs,
+  depth: 9,
+  nodes: 511,
+  triangles: 1000,
+  workers: 2,
+  shared: true,
+});
 
 /** Finishes the render the state asks for. */
 const done = (s: State, ms: number, buildMs = 5): State =>
