@@ -25,6 +25,17 @@ function cssSide(canvas: HTMLCanvasElement): number {
   return Math.max(200, Math.min(560, canvas.parentElement?.clientWidth ?? 480));
 }
 
+/** Sizes the square canvas to its column; returns its backing side: the content box × devicePixelRatio, capped. */
+function fitSquare(canvas: HTMLCanvasElement): number {
+  const css = cssSide(canvas);
+  canvas.style.width = canvas.style.height = `${css}px`;
+  // The picture inside the border: its content box is what is displayed.
+  const inner = canvas.clientWidth > 0 ? canvas.clientWidth : css;
+  const px = Math.min(MAX_SIDE, Math.round(inner * (window.devicePixelRatio || 1)));
+  if (canvas.width !== px) canvas.width = canvas.height = px;
+  return px;
+}
+
 /** Pointer, wheel and keys on the picture: orbit, zoom, pick a pixel (self-contained; no shared surface yet). */
 function orbitInput(canvas: HTMLCanvasElement, io: IO, pick: (e: PointerEvent) => void): () => void {
   const pointers = new Map<number, { x: number; y: number }>();
@@ -271,15 +282,7 @@ function figure(io: IO) {
   const stopInput = orbitInput(canvas, io, pick);
 
   // The backing store follows the displayed size × devicePixelRatio (capped): the display resolution.
-  const measure = (): void => {
-    const css = cssSide(canvas);
-    canvas.style.width = canvas.style.height = `${css}px`;
-    // The picture inside the border: its content box is what is displayed.
-    const inner = canvas.clientWidth > 0 ? canvas.clientWidth : css;
-    const px = Math.min(MAX_SIDE, Math.round(inner * (window.devicePixelRatio || 1)));
-    if (canvas.width !== px) canvas.width = canvas.height = px;
-    io.dispatch({ type: 'display', px });
-  };
+  const measure = (): void => io.dispatch({ type: 'display', px: fitSquare(canvas) });
   const resize = new ResizeObserver(measure);
   if (el.parentElement !== null) resize.observe(el);
 
