@@ -19,6 +19,50 @@ async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<num
     );
 }
 
+/** The darkest RGBA within r device pixels of world point (x, y) of the nth scene canvas (a thin line's pixels). */
+async function darkestNear(page: Page, x: number, y: number, r = 2, nth = 0): Promise<number[]> {
+  return page
+    .locator('canvas.scene-canvas')
+    .nth(nth)
+    .evaluate(
+      (el, [wx, wy, rr]) => {
+        const c = el as HTMLCanvasElement;
+        const d = c.dataset;
+        const px = Math.round(Number(d.ox) + wx * Number(d.scale));
+        const py = Math.round(Number(d.oy) - wy * Number(d.scale));
+        const data = c.getContext('2d')?.getImageData(px - rr, py - rr, 2 * rr + 1, 2 * rr + 1).data ?? [];
+        let best = 0;
+        let sum = Infinity;
+        for (let i = 0; i < data.length; i += 4) {
+          const s = (data[i] ?? 0) + (data[i + 1] ?? 0) + (data[i + 2] ?? 0);
+          if (s < sum) [best, sum] = [i, s];
+        }
+        return Array.from(data.slice(best, best + 4));
+      },
+      [x, y, r] as const,
+    );
+}
+
+/** The page position (CSS px) of world point (x, y) on the nth scene canvas. */
+async function worldToPage(page: Page, x: number, y: number, nth = 0): Promise<{ x: number; y: number }> {
+  return page
+    .locator('canvas.scene-canvas')
+    .nth(nth)
+    .evaluate(
+      (el, [wx, wy]) => {
+        const c = el as HTMLCanvasElement;
+        const r = c.getBoundingClientRect();
+        const k = r.width / c.width;
+        const d = c.dataset;
+        return {
+          x: r.left + (Number(d.ox) + wx * Number(d.scale)) * k,
+          y: r.top + (Number(d.oy) - wy * Number(d.scale)) * k,
+        };
+      },
+      [x, y] as const,
+    );
+}
+
 /** A CSS colour variable as [r, g, b, 255]. */
 async function cssRGBA(page: Page, name: string): Promise<number[]> {
   const hex = await page.evaluate(
@@ -197,6 +241,44 @@ test.describe('homogeneous coordinates', () => {
     await expect(page.getByText('Linearity fails: f(2p) = (16, 9), but 2·f(p) = (8, 4.5).')).toBeVisible();
     expect(await worldRGBA(page, 4, 2.25)).toEqual(await cssRGBA(page, '--good'));
     await expect(page.getByRole('group', { name: 'Matrix M (the last row stays 0 0 1)' })).toBeHidden();
+  });
+  test('(x², y²) bends the diagonals: a point of the bent image of y = x + 2 is drawn', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous?px=2&py=1.5&map=square');
+    await expect(page.locator('.live')).toContainText('(x², y²) is no matrix');
+    // y = x + 2 at x = −1.35 goes to (1.8225, 0.4225): off every grid line's image and off the straight originals.
+    const bg = await cssRGBA(page, '--grid-bg');
+    const px = await darkestNear(page, 1.8225, 0.4225);
+    expect(px).not.toEqual(bg);
+    expect((px[0] ?? 255) + (px[1] ?? 255) + (px[2] ?? 255)).toBeLessThan(450);
+    await expect(page.getByText(/the diagonals \(dark; grey dashes before\) become curves/)).toBeVisible();
+  });
+
+  test('the lecture’s examples load as 3×3 matrices; the shear’s watch-out names the 2×3 slip', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/homogeneous');
+    await page.getByLabel('Example from the lecture').selectOption({ label: 'Shear in x by 0.5' });
+    await page.getByRole('button', { name: 'Load example' }).click();
+    await expect(page).toHaveURL(/t1=0/);
+    await expect(page.getByRole('spinbutton', { name: 'M row 1, column 2' })).toHaveValue('0.5');
+    // (1.5, 1) → (1.5 + 0.5·1, 1) = (2, 1).
+    await expect(page.locator('.live')).toContainText('p′ = (2, 1)');
+    await expect(page.locator('.watch-out.emphasis')).toContainText('2×3 matrix (1 n 0; 0 1 0)');
+    await page.getByLabel('Example from the lecture').selectOption({ label: 'Translation by (2, 0)' });
+    await page.getByRole('button', { name: 'Load example' }).click();
+    await expect(page.locator('.live')).toContainText('the origin goes to t = (2, 0)');
+  });
+
+  test('a press on the canvas puts p there (the figure surface captures the pointer)', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous');
+    const at = await worldToPage(page, -1, 2);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    const to = await worldToPage(page, -2, 3);
+    await page.mouse.move(to.x, to.y, { steps: 4 });
+    await page.mouse.up();
+    await expect(page.getByRole('button', { name: /^Point p at/ })).toHaveAccessibleName(/\(−?2, 3\)/);
+    await expect(page).toHaveURL(/px=-2&py=3/);
   });
 });
 

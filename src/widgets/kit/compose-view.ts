@@ -8,7 +8,6 @@ import { Formula } from './formula';
 import type { MessageArea } from './message';
 import { OpStackList, type StackFocus } from './opstack';
 import { defineModelWidget, type ViewIO, type WidgetView } from './runtime';
-import { savePngButton } from './savepng';
 import { Stepper } from './stepper';
 import { StepTween } from './steptween';
 import type { WidgetDef } from '../types';
@@ -39,8 +38,6 @@ export interface ComposeViewSpec<T extends ParamTable, Op, Kind extends string, 
   shell: ComposeShell<T, Op, Kind, Preset, M, F>;
   /** The class of the widget body (the 3D widget adds its own). */
   bodyClass: string;
-  /** The figure's PNG name; null where the figure (a figure surface) has its own Save as PNG. */
-  pngName: string | null;
   /** The editing fields of one operation. */
   fields: (op: Op, io: FieldIO<Op>) => HTMLElement[];
   /** Extra hints under the stack editor's add row. */
@@ -217,13 +214,6 @@ function composeView<T extends ParamTable, Op, Kind extends string, Preset exten
         stepper.el,
         controls.el,
         readNote,
-        spec.pngName === null
-          ? null
-          : h(
-              'div',
-              { class: 'button-row' },
-              savePngButton(figure.canvas, () => spec.pngName ?? 'figure.png'),
-            ),
         panel(t('stepPanel'), stepText, stepFormula.el),
       ),
       h('div', { class: 'widget-side' }, stack.el, product.el),

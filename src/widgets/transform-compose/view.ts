@@ -4,7 +4,6 @@ import { vec2, type mat3, type ReadonlyMat3 } from 'gl-matrix';
 import { F_SHAPE } from '../kit/fshape';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { SliderField } from '../kit/controls';
-import { h } from '../kit/dom';
 import { coordSliders, defineComposeWidget, type ComposeFigure, type FieldIO } from '../kit/compose-view';
 import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import '../kit/transform.css';
@@ -102,12 +101,15 @@ function figure(current: () => mat3): ComposeFigure<View> {
     }
     c.restore();
   };
-  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, (c, v, pal, dpr) => {
-    axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr));
-    ghostLabels(c, v, pal, dpr);
+  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, {
+    labels: (c, v, pal, dpr) => {
+      axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr));
+      ghostLabels(c, v, pal, dpr);
+    },
+    png: () => 'composition-2d.png',
   });
   return {
-    nodes: [h('div', { class: 'scene-box' }, scene.canvas)],
+    nodes: [scene.el],
     canvas: scene.canvas,
     show: (v) => (vm = v),
     draw: () => scene.render(),
@@ -138,7 +140,6 @@ function fields(op: Op, { edit, label: l, patch }: FieldIO<Op>): HTMLElement[] {
 export const transformCompose = defineComposeWidget({
   shell,
   bodyClass: 'widget-body tf-widget',
-  pngName: 'composition-2d.png',
   fields,
   figure,
 });

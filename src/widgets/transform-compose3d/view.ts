@@ -253,7 +253,6 @@ function figure(current: () => mat4, message: MessageArea): ComposeFigure<View> 
 export const transformCompose3d = defineComposeWidget({
   shell,
   bodyClass: 'widget-body tf-widget tf3d',
-  pngName: null,
   fields,
   stackNotes: () => [h('p', { class: 'hint' }, msg.t('shearHint')), watchOut(msg.t('watchRy'))],
   figure,

@@ -1,6 +1,7 @@
 // The "Transformation hierarchy" widget: a robot arm as a scene graph, a tree to pick a node, its local matrix and
 // the chain of products that gives its world matrix; turning a parent carries the children along.
 import '../kit/transform.css';
+import './style.css';
 import type { mat3, ReadonlyMat3 } from 'gl-matrix';
 import { mat3Rows, worldMatrices } from '../../core';
 import { fmt } from '../../services/i18n';
@@ -10,7 +11,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { axisLabels, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { msg } from './messages';
@@ -45,13 +45,12 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   let worlds: mat3[] = worldMatrices(nodes.map((n) => ({ parent: n.parent, local: n.local })));
   const message = new MessageArea();
   const live = new LiveRegion(msg.t('tree'));
-  const scene = new SceneCanvas(
-    msg.t('canvasLabel'),
-    drawScene,
-    (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2),
-    0.7,
-    520,
-  );
+  const scene = new SceneCanvas(msg.t('canvasLabel'), drawScene, {
+    labels: (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2),
+    aspect: 0.7,
+    maxHeight: 520,
+    png: () => 'hierarchy.png',
+  });
 
   const numTable = {
     bx: params.bx,
@@ -108,17 +107,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
     h(
       'div',
       { class: 'widget-body tf-widget' },
-      h(
-        'div',
-        { class: 'widget-figure' },
-        h('div', { class: 'scene-box' }, scene.canvas),
-        h(
-          'div',
-          { class: 'button-row' },
-          savePngButton(scene.canvas, () => 'hierarchy.png'),
-        ),
-        controls.el,
-      ),
+      h('div', { class: 'widget-figure' }, scene.el, controls.el),
       h(
         'div',
         { class: 'widget-side' },

@@ -28,7 +28,7 @@ export const msg = defineMessages(
     why: 'Eine 2×2-Matrix lässt den Ursprung fest: A·0 = 0. Eine Verschiebung bewegt ihn aber, also kann keine 2×2-Matrix verschieben. Mit (x, y, 1) wird die dritte Spalte t mit 1 multipliziert und addiert: M·(0, 0, 1) = (t₁, t₂, 1). Die gestrichelte Figur zeigt A allein: Sie hängt immer am Ursprung.',
     squareTitle: 'Warum (x², y²) keine Matrix ist',
     square:
-      'Jede affine Abbildung ist durch die Bilder von (0, 0), (1, 0) und (0, 1) festgelegt. Für (x², y²) sind das (0, 0), (1, 0), (0, 1): Die einzige mögliche Matrix wäre die Einheitsmatrix. Sie bildet p aber auf p ab, nicht auf (x², y²). Gerade Gitterlinien werden zu Kurven; eine Matrix bildet Geraden immer auf Geraden ab.',
+      'Jede affine Abbildung ist durch die Bilder von (0, 0), (1, 0) und (0, 1) festgelegt. Für (x², y²) sind das (0, 0), (1, 0), (0, 1): Die einzige mögliche Matrix wäre die Einheitsmatrix. Sie bildet p aber auf p ab, nicht auf (x², y²). Gerade Linien werden zu Kurven (die Diagonalen im Bild; nur die achsenparallelen bleiben gerade); eine Matrix bildet Geraden immer auf Geraden ab.',
     linearity: 'Linearität verletzt: f(2p) = ({a}, {b}), aber 2·f(p) = ({c}, {d}).',
     sayAffine: 'p = ({x}, {y}) geht nach p′ = ({u}, {v}); der Ursprung geht nach t = ({t1}, {t2}).',
     saySquare:
@@ -38,10 +38,19 @@ export const msg = defineMessages(
     convention: 'Spaltenvektoren, p′ = M·p; gl-matrix speichert M spaltenweise, t steht in m[6], m[7].',
     notAffine: 'Keine Matrix passt: f(p) ≠ M·p.',
     everyMatrix: 'für jede Matrix M',
+    preset: 'Beispiel der Vorlesung',
+    loadPreset: 'Beispiel laden',
+    p_translate: 'Verschiebung um (2, 0)',
+    p_scale2: 'Skalierung um 2 (größer)',
+    p_scaleHalf: 'Skalierung um 0.5 (kleiner)',
+    p_shearX: 'Scherung in x-Richtung um 0.5',
+    shearWatch:
+      'Die Zusammenfassung schreibt die Scherung in x-Richtung als 2×3-Matrix (1 n 0; 0 1 0). Als homogene Matrix fehlt ihr die letzte Zeile 0 0 1: Die Scherung ist M = (1 n 0; 0 1 0; 0 0 1), hier mit dem Beispiel „Scherung in x-Richtung um 0.5“ zu sehen.',
+    diagonals: 'Diagonalen',
     legendAffine:
-      'Grau: vorher; blau: nach M, mit dem abgebildeten Gitter; rot gestrichelt: A allein; roter Pfeil: wohin der Ursprung geht (t); schwarzer Punkt p, grüner Punkt p′ = M·p.',
+      'Grau: vorher; blau: nach M, mit dem abgebildeten Gitter; dunkel: die Diagonalen, auch nach M gerade; rot gestrichelt: A allein; roter Pfeil: wohin der Ursprung geht (t); schwarzer Punkt p, grüner Punkt p′ = M·p.',
     legendSquare:
-      'Grau: vorher; blau: nach (x², y²), das Gitter wird krumm; schwarzer Punkt p, grüner Punkt f(p); roter Kreis: M·p mit der einzigen passenden Matrix M.',
+      'Grau: vorher; blau: nach (x², y²); die achsenparallelen Gitterlinien bleiben gerade, die Diagonalen (dunkel; grau gestrichelt vorher) werden zu Kurven; schwarzer Punkt p, grüner Punkt f(p); roter Kreis: M·p mit der einzigen passenden Matrix M.',
   },
   {
     a11: 'A₁₁',
@@ -68,7 +77,7 @@ export const msg = defineMessages(
     why: 'A 2×2 matrix keeps the origin fixed: A·0 = 0. A translation moves it, so no 2×2 matrix can translate. With (x, y, 1) the third column t is multiplied by 1 and added: M·(0, 0, 1) = (t₁, t₂, 1). The dashed figure shows A alone: it always hangs on the origin.',
     squareTitle: 'Why (x², y²) is no matrix',
     square:
-      'Every affine map is fixed by the images of (0, 0), (1, 0) and (0, 1). For (x², y²) these are (0, 0), (1, 0), (0, 1): the only possible matrix would be the identity. But it maps p to p, not to (x², y²). Straight grid lines become curves; a matrix always maps lines to lines.',
+      'Every affine map is fixed by the images of (0, 0), (1, 0) and (0, 1). For (x², y²) these are (0, 0), (1, 0), (0, 1): the only possible matrix would be the identity. But it maps p to p, not to (x², y²). Straight lines become curves (the diagonals in the picture; only the axis-parallel ones stay straight); a matrix always maps lines to lines.',
     linearity: 'Linearity fails: f(2p) = ({a}, {b}), but 2·f(p) = ({c}, {d}).',
     sayAffine: 'p = ({x}, {y}) goes to p′ = ({u}, {v}); the origin goes to t = ({t1}, {t2}).',
     saySquare: 'f(p) = ({u}, {v}), the only fitting matrix would give ({cx}, {cy}): (x², y²) is no matrix.',
@@ -77,9 +86,18 @@ export const msg = defineMessages(
     convention: 'Column vectors, p′ = M·p; gl-matrix stores M column by column, t sits in m[6], m[7].',
     notAffine: 'No matrix fits: f(p) ≠ M·p.',
     everyMatrix: 'for every matrix M',
+    preset: 'Example from the lecture',
+    loadPreset: 'Load example',
+    p_translate: 'Translation by (2, 0)',
+    p_scale2: 'Scaling by 2 (larger)',
+    p_scaleHalf: 'Scaling by 0.5 (smaller)',
+    p_shearX: 'Shear in x by 0.5',
+    shearWatch:
+      'The summary writes the shear in x as a 2×3 matrix (1 n 0; 0 1 0). As a homogeneous matrix it lacks the last row 0 0 1: the shear is M = (1 n 0; 0 1 0; 0 0 1), shown here by the example “Shear in x by 0.5”.',
+    diagonals: 'Diagonals',
     legendAffine:
-      'Grey: before; blue: after M, with the mapped grid; red dashes: A alone; red arrow: where the origin goes (t); black dot p, green dot p′ = M·p.',
+      'Grey: before; blue: after M, with the mapped grid; dark: the diagonals, still straight after M; red dashes: A alone; red arrow: where the origin goes (t); black dot p, green dot p′ = M·p.',
     legendSquare:
-      'Grey: before; blue: after (x², y²), the grid bends; black dot p, green dot f(p); red ring: M·p with the only fitting matrix M.',
+      'Grey: before; blue: after (x², y²); the axis-parallel grid lines stay straight, the diagonals (dark; grey dashes before) become curves; black dot p, green dot f(p); red ring: M·p with the only fitting matrix M.',
   },
 );

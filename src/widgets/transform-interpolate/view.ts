@@ -4,7 +4,6 @@ import '../kit/transform.css';
 import { h } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
-import { savePngButton } from '../kit/savepng';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { SceneCanvas } from '../kit/scene-canvas';
 import { Stepper } from '../kit/stepper';
@@ -32,9 +31,12 @@ function picture(method: 'lerp' | 'slerp', extra: HTMLElement[]) {
         ],
       });
     },
-    (c, _v, pal, dpr) => axisNames(c, pal, dpr),
-    0.85,
-    420,
+    {
+      labels: (c, _v, pal, dpr) => axisNames(c, pal, dpr),
+      aspect: 0.85,
+      maxHeight: 420,
+      png: () => `${method}.png`,
+    },
   );
   const turned = h('p', { 'data-testid': `turned-${method}` });
   const formula = new Formula('', true, msg.t(method));
@@ -42,12 +44,7 @@ function picture(method: 'lerp' | 'slerp', extra: HTMLElement[]) {
     'figure',
     { class: 'panel' },
     h('figcaption', {}, h('strong', {}, msg.t(method))),
-    h(
-      'div',
-      { class: 'scene-box' },
-      scene.canvas,
-      savePngButton(scene.canvas, () => `${method}.png`),
-    ),
+    scene.el,
     turned,
     ...extra,
     formula.el,

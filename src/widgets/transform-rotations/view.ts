@@ -1,6 +1,7 @@
 // The "Rotations compared" widget: Euler angles with their gimbal rings and gimbal lock, beside axis and angle with
 // Rodrigues' P, I − P and Q, and the same turn as a quaternion in the lecture's and gl-matrix's notation.
 import '../kit/transform.css';
+import './style.css';
 import type { ReadonlyMat4 } from 'gl-matrix';
 import {
   axisAngle,
@@ -17,7 +18,6 @@ import { ParamControls } from '../kit/controls';
 import { Formula, texMatrix, texNum } from '../kit/formula';
 import { LiveRegion } from '../kit/live';
 import { MessageArea, watchOut } from '../kit/message';
-import { savePngButton } from '../kit/savepng';
 import { SceneCanvas } from '../kit/scene-canvas';
 import { defineWidget, type WidgetContext, type WidgetInstance } from '../types';
 import { axisNames, drawOrientation } from '../kit/orientation';
@@ -38,16 +38,22 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
   const eulerScene = new SceneCanvas(
     msg.t('eulerCanvas'),
     (v, pal) => drawOrientation(v, pal, eulerR, { gimbal: gimbalAxes(state.p) }),
-    (c, _v, pal, dpr) => axisNames(c, pal, dpr),
-    0.8,
-    460,
+    {
+      labels: (c, _v, pal, dpr) => axisNames(c, pal, dpr),
+      aspect: 0.8,
+      maxHeight: 460,
+      png: () => 'euler.png',
+    },
   );
   const axisScene = new SceneCanvas(
     msg.t('axisCanvas'),
     (v, pal) => drawOrientation(v, pal, axisR, { axis: unitAxis }),
-    (c, _v, pal, dpr) => axisNames(c, pal, dpr),
-    0.8,
-    460,
+    {
+      labels: (c, _v, pal, dpr) => axisNames(c, pal, dpr),
+      aspect: 0.8,
+      maxHeight: 460,
+      png: () => 'axis-angle.png',
+    },
   );
 
   const onParam = (key: string, value: unknown): void =>
@@ -93,16 +99,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'widget-body' },
-          h(
-            'div',
-            { class: 'widget-figure' },
-            h('div', { class: 'scene-box' }, eulerScene.canvas),
-            h(
-              'div',
-              { class: 'button-row' },
-              savePngButton(eulerScene.canvas, () => 'euler.png'),
-            ),
-          ),
+          h('div', { class: 'widget-figure' }, eulerScene.el),
           h(
             'div',
             { class: 'widget-side' },
@@ -121,18 +118,7 @@ function mount(host: HTMLElement, ctx: WidgetContext<typeof params>): WidgetInst
         h(
           'div',
           { class: 'widget-body' },
-          h(
-            'div',
-            { class: 'widget-figure' },
-            h('div', { class: 'scene-box' }, axisScene.canvas),
-            h(
-              'div',
-              { class: 'button-row' },
-              savePngButton(axisScene.canvas, () => 'axis-angle.png'),
-            ),
-            fRod.el,
-            watchOut(msg.t('rodriguesWatch')),
-          ),
+          h('div', { class: 'widget-figure' }, axisScene.el, fRod.el, watchOut(msg.t('rodriguesWatch'))),
           h(
             'div',
             { class: 'widget-side' },
