@@ -207,7 +207,7 @@ test.describe('composition in 3D', () => {
     await page.getByRole('button', { name: 'Remove all' }).click();
     await page.getByLabel('New operation').selectOption({ label: 'Shear of the x-axis' });
     await page.getByRole('button', { name: 'Add', exact: true }).click();
-    await page.getByRole('spinbutton', { name: 'n_z of M1' }).fill('1');
+    await page.getByRole('spinbutton', { name: 'nz of M1' }).fill('1');
     // Hx(n_y, n_z): the first column becomes (1, n_y, n_z).
     expect((await cells(page)).map((r) => r[0])).toEqual(['1', '0.5', '1', '0']);
 

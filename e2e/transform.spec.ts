@@ -63,6 +63,18 @@ async function worldToPage(page: Page, x: number, y: number, nth = 0): Promise<{
     );
 }
 
+/** Formula boxes whose content is wider than the box (it would scroll, hiding a column). */
+async function overflowingFormulas(page: Page): Promise<string[]> {
+  await expect(page.locator('.widget .katex').first()).toBeVisible();
+  return page
+    .locator('.widget .formula')
+    .evaluateAll((els) =>
+      els
+        .filter((e) => e.getClientRects().length > 0 && e.scrollWidth > e.clientWidth + 1)
+        .map((e) => `${e.getAttribute('aria-label') ?? ''}: ${e.scrollWidth} > ${e.clientWidth}`),
+    );
+}
+
 /** A CSS colour variable as [r, g, b, 255]. */
 async function cssRGBA(page: Page, name: string): Promise<number[]> {
   const hex = await page.evaluate(
@@ -316,8 +328,32 @@ test.describe('rotations', () => {
     await expect(page.getByTestId('quat-lecture')).toHaveText('(0; 0, 0, 1)');
     await expect(page.getByText(/R from Rodrigues and R from the quaternion agree/)).toBeVisible();
     // A zero axis is caught and explained, nothing throws.
-    await page.getByRole('spinbutton', { name: 'Axis n_z' }).fill('0');
+    await page.getByRole('spinbutton', { name: 'Axis nz' }).fill('0');
     await expect(page.locator('.message')).toContainText('axis');
+  });
+  for (const [w, hgt] of [
+    [1366, 900],
+    [390, 844],
+  ] as const) {
+    test(`at ${w}×${hgt} no formula is cut off: the Euler matrix's last column shows`, async ({ page }) => {
+      await page.setViewportSize({ width: w, height: hgt });
+      await english(page, '/#/transform/rotations?al=-120&be=-35&ga=-150&nx=-0.35&ny=0.85&nz=-0.4&th=-135');
+      await expect(page.getByRole('group', { name: 'Euler angles' })).toContainText('R');
+      expect(await overflowingFormulas(page)).toEqual([]);
+    });
+  }
+
+  test('the axis fields are labelled n with real subscripts x, y, z (no raw n_y)', async ({ page }) => {
+    await english(page, '/#/transform/rotations');
+    for (const c of ['x', 'y', 'z']) {
+      const field = page.getByRole('spinbutton', { name: `Axis n${c}`, exact: true });
+      await expect(field).toBeVisible();
+      const label = page
+        .locator('label', { has: page.locator('sub', { hasText: c }) })
+        .filter({ hasText: 'Axis n' });
+      await expect(label).toHaveCount(1);
+    }
+    expect(await page.locator('.widget').innerText()).not.toMatch(/\p{L}_\p{L}/u);
   });
 });
 

@@ -46,6 +46,64 @@ describe('rotations model', () => {
   });
 });
 
+describe('rotations: the runtime model', () => {
+  it('an action that changes nothing returns the same state; gimbal and reset set β and the angles', () => {
+    const s = rot.defaultsState();
+    expect(rot.reduce(s, { type: 'set', key: 'al', value: s.p.al })).toBe(s);
+    const z = rot.reduce(s, { type: 'resetEuler' });
+    expect([z.p.al, z.p.be, z.p.ga]).toEqual([0, 0, 0]);
+    expect(rot.reduce(z, { type: 'resetEuler' })).toBe(z);
+    expect(rot.reduce(s, { type: 'gimbal', sign: -1 }).p.be).toBe(-90);
+    expect(rot.reduce(s, { type: 'set', key: 'nx', value: NaN }).p.nx).toBe(rot.params.nx.default);
+  });
+
+  it('derive: a quarter turn about z gives q = (cos 45°; 0, 0, sin 45°) in both notations, by hand', () => {
+    let s = rot.defaultsState();
+    for (const [key, value] of [
+      ['nx', 0],
+      ['ny', 0],
+      ['nz', 1],
+      ['th', 90],
+    ] as const)
+      s = rot.reduce(s, { type: 'set', key, value });
+    const v = rot.derive(s);
+    expect(v.axis?.lecture).toBe('(0.7071; 0, 0, 0.7071)');
+    expect(v.axis?.glm).toBe('[0, 0, 0.7071, 0.7071]');
+    // Rz(90°) turns x onto y: the first column of R is (0, 1, 0).
+    close(Array.from(v.axis?.R ?? []).slice(0, 3), [0, 1, 0], 1e-12);
+  });
+
+  it('a zero axis is refused by the core: the Euler half still derives, the axis half says why', () => {
+    let s = rot.defaultsState();
+    for (const key of ['nx', 'ny', 'nz'] as const) s = rot.reduce(s, { type: 'set', key, value: 0 });
+    const v = rot.derive(s);
+    expect(v.axis).toBeNull();
+    expect(v.axisProblem).toBeInstanceOf(RangeError);
+    close(v.eulerR, rot.eulerOf(s.p));
+    expect(v.say).toMatch(/^Euler|^Euler-Winkel|α = 30°/);
+  });
+
+  it('the Euler formula breaks before the matrix, the Rodrigues one puts one matrix on each line (#21.1)', () => {
+    const v = rot.derive(rot.defaultsState());
+    // R = Rx Ry Rz on the first line, the matrix on the second.
+    expect(v.texEuler).toMatch(/R_z\([^)]*\) \\\\ &= \\begin\{bmatrix\}/);
+    const lines = (v.axis?.texRod ?? '').split('\\\\ ');
+    for (const line of lines) expect(line.split('\\begin{bmatrix}').length - 1).toBeLessThanOrEqual(1);
+  });
+
+  it('the link round-trips through init', () => {
+    const s = rot.reduce(rot.reduce(rot.defaultsState(), { type: 'gimbal', sign: 1 }), {
+      type: 'set',
+      key: 'th',
+      value: -45,
+    });
+    const back = rot.model.init(
+      decodeParams(rot.params, encodeParams(rot.params, rot.model.toParams(s))).values,
+    );
+    expect(back).toEqual(s);
+  });
+});
+
 describe('interpolation model', () => {
   it('both paths start at the start orientation and end at the end orientation', () => {
     const p = itp.defaultsState().p;

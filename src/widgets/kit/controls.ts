@@ -1,5 +1,5 @@
 // Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
-import { h, uid } from './dom';
+import { h, subscripted, subscriptText, uid } from './dom';
 import type { ParamTable, ParamValues, Spec } from '../../services/params';
 import { checkTyped, rangeSpec } from './fieldcheck';
 
@@ -26,8 +26,16 @@ export class SliderField {
   ) {
     this.spec = spec ?? rangeSpec(min, max, step);
     const id = uid('f');
-    this.labelEl = h('label', { for: id }, label);
-    this.range = h('input', { type: 'range', min, max, step, value, 'aria-label': label, tabindex: -1 });
+    this.labelEl = h('label', { for: id }, ...subscripted(label));
+    this.range = h('input', {
+      type: 'range',
+      min,
+      max,
+      step,
+      value,
+      'aria-label': subscriptText(label),
+      tabindex: -1,
+    });
     this.field = h('input', {
       type: 'number',
       id,
@@ -110,7 +118,7 @@ export class ParamControls<T extends ParamTable> {
         const box = h('input', { type: 'checkbox', checked: vals[key] === true });
         box.addEventListener('change', () => emit(box.checked));
         this.setters.set(key, (v) => (box.checked = v === true));
-        this.el.append(h('label', { class: 'check' }, box, ` ${label}`));
+        this.el.append(h('label', { class: 'check' }, box, ' ', ...subscripted(label)));
       } else {
         const id = uid('c');
         const sel = h(
@@ -122,7 +130,9 @@ export class ParamControls<T extends ParamTable> {
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));
-        this.el.append(h('div', { class: 'select-field' }, h('label', { for: id }, label), sel));
+        this.el.append(
+          h('div', { class: 'select-field' }, h('label', { for: id }, ...subscripted(label)), sel),
+        );
       }
     }
   }

@@ -38,3 +38,30 @@ export function uid(prefix = 'id'): string {
   nextId += 1;
   return `${prefix}-${nextId}`;
 }
+
+/** A letter or digit, an underscore, then a braced group or a run of letters and digits: the lecture's "n_y". */
+const SUBSCRIPT = /([\p{L}\p{N}])_(?:\{([^{}]*)\}|([\p{L}\p{N}]+))/gu;
+
+/**
+ * A plain label with real subscripts: "Axis n_y" and "k_{ambient}" become "Axis n" + <sub>y</sub> and "k" +
+ * <sub>ambient</sub>, so no raw underscore reaches the page.
+ */
+export function subscripted(text: string): Child[] {
+  const out: Child[] = [];
+  let at = 0;
+  for (const m of text.matchAll(SUBSCRIPT)) {
+    const start = m.index + (m[1] ?? '').length;
+    out.push(text.slice(at, start), h('sub', {}, m[2] ?? m[3] ?? ''));
+    at = m.index + m[0].length;
+  }
+  out.push(text.slice(at));
+  return out.filter((c) => c !== '');
+}
+
+/** The text a subscripted label reads as (for an aria-label): "Axis n_y" → "Axis ny". */
+export function subscriptText(text: string): string {
+  return text.replace(
+    SUBSCRIPT,
+    (_m, base: string, braced?: string, run?: string) => base + (braced ?? run ?? ''),
+  );
+}
