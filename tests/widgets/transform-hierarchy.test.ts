@@ -5,7 +5,9 @@ import {
   armNodes,
   chainTo,
   defaultsState,
+  derive,
   LENGTHS,
+  model,
   params,
   reduce,
   subtree,
@@ -53,5 +55,37 @@ describe('hierarchy model', () => {
     expect(s.p.th1).toBe(180);
     expect(decodeParams(params, encodeParams(params, s.p)).values).toEqual(s.p);
     expect(decodeParams(params, 'sel=__proto__').values.sel).toBe('fore');
+  });
+
+  it('an action that changes nothing returns the same state', () => {
+    const s = defaultsState();
+    expect(reduce(s, { type: 'select', id: s.p.sel })).toBe(s);
+    expect(reduce(s, { type: 'set', key: 'th2', value: s.p.th2 })).toBe(s);
+  });
+
+  it('derive, by hand: a straight arm with the hand selected — its origin, its chain, who moves with it', () => {
+    const s = reduce(
+      { p: { ...defaultsState().p, bx: 0, th1: 0, th2: 0, th3: 0 } },
+      { type: 'select', id: 'hand' },
+    );
+    const v = derive(s);
+    // The wrist at (3 + 2.4, 0.6); the hand's frame is the world's, shifted there.
+    expect(v.frame.o.map((x) => Math.round(x * 1e9) / 1e9)).toEqual([5.4, 0.6]);
+    expect(v.frame.x.map((x) => Math.round(x * 1e9) / 1e9)).toEqual([6.4, 0.6]);
+    expect(v.parts.map((p) => p.role)).toEqual(['stays', 'stays', 'stays', 'selected', 'moves', 'moves']);
+    // The palm's corner (0.7, 0.38) in the hand's frame is at (6.1, 0.98) in the world.
+    const hand = v.parts[3];
+    expect(Math.round((hand?.xs[2] ?? 0) * 1e9) / 1e9).toBe(6.1);
+    expect(Math.round((hand?.ys[2] ?? 0) * 1e9) / 1e9).toBe(0.98);
+    expect(v.texChain.split('\\begin{bmatrix}')).toHaveLength(4 + 1 + 1);
+  });
+
+  it('the link round-trips through init', () => {
+    const s = reduce(reduce(defaultsState(), { type: 'select', id: 'fingerR' }), {
+      type: 'set',
+      key: 'grip',
+      value: 40,
+    });
+    expect(model.init(decodeParams(params, encodeParams(params, model.toParams(s))).values)).toEqual(s);
   });
 });

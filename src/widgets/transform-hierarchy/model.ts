@@ -1,8 +1,22 @@
 // The "Transformation hierarchy" model: a robot arm as a scene graph (base → upper arm → forearm → hand → two
-// fingers), each node's local matrix from the parameters, the chain to the selected node and its world matrix.
-import type { mat3 } from 'gl-matrix';
-import { chainOf, compose2, degToRad, rotate2, type SceneNode, translate2, worldMatrices } from '../../core';
+// fingers), each node's local matrix from the parameters, the chain to the selected node and its world matrix;
+// reduce and derive for the widget runtime.
+import { vec2, type mat3 } from 'gl-matrix';
+import {
+  chainOf,
+  compose2,
+  degToRad,
+  mat3Rows,
+  rotate2,
+  type SceneNode,
+  translate2,
+  worldMatrices,
+} from '../../core';
+import { fmt } from '../../services/i18n';
 import { choice, defaults, num, type ParamValues } from '../../services/params';
+import { texMatrix, texNum } from '../../services/tex';
+import type { WidgetModel } from '../kit/runtime';
+import { msg } from './messages';
 
 export const NODE_IDS = ['base', 'upper', 'fore', 'hand', 'fingerL', 'fingerR'] as const;
 export type NodeId = (typeof NODE_IDS)[number];
@@ -89,10 +103,14 @@ export function subtree(nodes: readonly ArmNode[], i: number): Set<number> {
 
 export function reduce(s: State, a: Action): State {
   switch (a.type) {
-    case 'set':
-      return { p: { ...s.p, [a.key]: params[a.key].coerce(a.value) } };
-    case 'select':
-      return { p: { ...s.p, sel: params.sel.coerce(a.id) } };
+    case 'set': {
+      const v = params[a.key].coerce(a.value);
+      return v === s.p[a.key] ? s : { p: { ...s.p, [a.key]: v } };
+    }
+    case 'select': {
+      const sel = params.sel.coerce(a.id);
+      return sel === s.p.sel ? s : { p: { ...s.p, sel } };
+    }
   }
 }
 
@@ -138,4 +156,88 @@ export const SHAPES: Readonly<Record<NodeId, ReadonlyArray<readonly [number, num
     [0.75, 0.05],
     [0, 0.07],
   ],
+};
+
+/** A node's part in world coordinates: its outline under W, its origin, and how it is drawn. */
+export interface Part {
+  id: NodeId;
+  xs: Float64Array;
+  ys: Float64Array;
+  origin: [number, number];
+  /** The selected node, a node that moves with it, or one that stays. */
+  role: 'selected' | 'moves' | 'stays';
+}
+
+export interface View {
+  parts: Part[];
+  /** The selected node's frame: its origin and the images of its x and y unit vectors (the columns of W). */
+  frame: { o: [number, number]; x: [number, number]; y: [number, number] };
+  texLocal: string;
+  texChain: string;
+  say: string;
+}
+
+const nodeName = (id: NodeId): string => msg.t(`n_${id}`);
+
+function factorTex(n: ArmNode): string {
+  return n.factors
+    .map((f) => (f.k === 'T' ? `T(${texNum(f.x)}, ${texNum(f.y)})` : `R(${texNum(f.deg)}^\\circ)`))
+    .join('\\,');
+}
+
+/** The node's outline under its world matrix (gl-matrix's transformMat3, Float64 scratch). */
+function partOf(n: ArmNode, w: mat3, role: Part['role']): Part {
+  const shape = SHAPES[n.id];
+  const xs = new Float64Array(shape.length);
+  const ys = new Float64Array(shape.length);
+  const q = new Float64Array(2);
+  shape.forEach(([x, y], i) => {
+    vec2.transformMat3(q, vec2.set(q, x, y), w);
+    xs[i] = q[0] ?? 0;
+    ys[i] = q[1] ?? 0;
+  });
+  return { id: n.id, xs, ys, origin: [w[6] ?? 0, w[7] ?? 0], role };
+}
+
+export function derive(s: State): View {
+  const nodes = armNodes(s.p);
+  const worlds = worldMatrices(sceneOf(nodes));
+  const i = NODE_IDS.indexOf(s.p.sel);
+  const node = nodes[i];
+  const w = worlds[i];
+  if (node === undefined || w === undefined) throw new RangeError(`no node ${s.p.sel}`);
+  const moving = subtree(nodes, i);
+  const chain = chainOf(sceneOf(nodes), i);
+  const sub = (id: NodeId): string => `M_{\\text{${nodeName(id)}}}`;
+  const local = (k: number): mat3 => nodes[k]?.local ?? w;
+  const moves = [...moving].filter((k) => k !== i).map((k) => nodeName(nodes[k]?.id ?? 'base'));
+  return {
+    parts: nodes.map((n, k) =>
+      partOf(n, worlds[k] ?? w, k === i ? 'selected' : moving.has(k) ? 'moves' : 'stays'),
+    ),
+    frame: {
+      o: [w[6] ?? 0, w[7] ?? 0],
+      x: [(w[6] ?? 0) + (w[0] ?? 0), (w[7] ?? 0) + (w[1] ?? 0)],
+      y: [(w[6] ?? 0) + (w[3] ?? 0), (w[7] ?? 0) + (w[4] ?? 0)],
+    },
+    texLocal: `${sub(node.id)} = ${factorTex(node)} = ${texMatrix(mat3Rows(node.local))}`,
+    texChain: `\\begin{aligned} W &= ${chain.map((k) => sub(nodes[k]?.id ?? 'base')).join('\\,')} \\\\ &= ${chain
+      .map((k) => texMatrix(mat3Rows(local(k)), 2))
+      .join('')} \\\\ &= ${texMatrix(mat3Rows(w))} \\end{aligned}`,
+    say: msg.t('say', {
+      node: nodeName(node.id),
+      x: fmt(w[6] ?? 0, 2),
+      y: fmt(w[7] ?? 0, 2),
+      chain: chain.map((k) => `M_${nodeName(nodes[k]?.id ?? 'base')}`).join('·'),
+      moves: moves.length === 0 ? '—' : moves.join(', '),
+    }),
+  };
+}
+
+export const model: WidgetModel<typeof params, State, Action, View> = {
+  params,
+  init: (values) => ({ p: { ...values } }),
+  reduce,
+  toParams: (s) => s.p,
+  derive,
 };
