@@ -222,6 +222,20 @@ test.describe('composition in 2D', () => {
     await expect(page.locator('.op-item')).toHaveCount(3);
     await expect(page.getByRole('listitem', { name: /^M1 = Translation \(3, 1\)/ })).toBeVisible();
   });
+  test('a link opens on step 0, so → applies the first factor (it used to open on the last step)', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/compose2d?stack=T(3,0);R(90)');
+    await expect(page.locator('.step-text')).toHaveText(/^No factor yet/);
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await expect(page.locator('.step-text')).toContainText('M2 = Rotation 90° acts');
+    // The shear's watch-out stands beside the stack, whose product shows the 3×3 shear.
+    await page.getByLabel('Preset').selectOption({ label: 'Lecture example: shear in x by 0.5' });
+    await page.getByRole('button', { name: 'Load preset' }).click();
+    await expect(page).toHaveURL(/stack=Hx%280\.5%29/);
+    expect((await cells(page))[0]).toEqual(['1', '0.5', '0']);
+    await expect(page.locator('.watch-out').filter({ hasText: '2×3 matrix' })).toBeVisible();
+  });
 });
 
 test.describe('homogeneous coordinates', () => {

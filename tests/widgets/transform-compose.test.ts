@@ -225,8 +225,13 @@ describe('the composition trace', () => {
 });
 
 describe('the runtime model: cursor, presenter, link, derive', () => {
-  it('a link shows the whole product; seek clamps into 0 … k; every stack change shows the whole product again', () => {
+  it('a link opens on step 0; seek clamps into 0 … k; every stack change shows the whole product', () => {
     let s = init(decodeParams(params, 'stack=T(3,0);R(90)').values);
+    // Opened on the identity: → applies the first factor (it used to open on the last step, where → did nothing).
+    expect(s.cur).toBe(0);
+    const pres = model.presenter;
+    expect(pres && reduce(s, pres.step(s, 1)).cur).toBe(1);
+    s = reduce(s, { type: 'seek', to: 2 });
     expect(s.cur).toBe(2);
     s = reduce(s, { type: 'seek', to: 0 });
     expect(s.cur).toBe(0);
@@ -294,5 +299,30 @@ describe('the runtime model: cursor, presenter, link, derive', () => {
     );
     // Halfway through a mirror the F is flat: the flip goes through the axis.
     expect(mat3Rows(opAt({ k: 'M', axis: 'x' }, 0.5))[1]?.[1]).toBe(0);
+  });
+});
+
+describe('the summary’s numeric examples as presets (issue 18.15)', () => {
+  it('translation by (2, 0), scaling by 2 and the shear in x by 0.5 as 3×3 matrices', () => {
+    const cells = (name: 'lecT' | 'lecS' | 'lecH'): number[][] =>
+      derive(reduce(defaultsState(), { type: 'preset', name })).cells.map((r) =>
+        r.map((c) => Number(c.text.replace('−', '-'))),
+      );
+    expect(cells('lecT')).toEqual([
+      [1, 0, 2],
+      [0, 1, 0],
+      [0, 0, 1],
+    ]);
+    expect(cells('lecS')).toEqual([
+      [2, 0, 0],
+      [0, 2, 0],
+      [0, 0, 1],
+    ]);
+    // The full homogeneous shear, not the summary's 2×3 form: the y column is (0.5, 1, 0).
+    expect(cells('lecH')).toEqual([
+      [1, 0.5, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ]);
   });
 });

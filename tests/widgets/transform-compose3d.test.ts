@@ -302,3 +302,24 @@ describe('the runtime model: cursor, derive, step animation', () => {
     );
   });
 });
+
+describe('the summary’s numeric examples as presets (issue 18.15)', () => {
+  it('translation by (3, 0, −2) and scaling by 0.5 give the summary’s matrices', () => {
+    const t = derive(reduce(defaultsState(), { type: 'preset', name: 'lecT' }));
+    // The summary's example, row by row.
+    expect(t.cells.map((r) => r.map((c) => Number(c.text.replace('−', '-'))))).toEqual([
+      [1, 0, 0, 3],
+      [0, 1, 0, 0],
+      [0, 0, 1, -2],
+      [0, 0, 0, 1],
+    ]);
+    const s = derive(reduce(defaultsState(), { type: 'preset', name: 'lecS' }));
+    expect(s.cells.map((r) => r.map((c) => Number(c.text)))).toEqual([
+      [0.5, 0, 0, 0],
+      [0, 0.5, 0, 0],
+      [0, 0, 0.5, 0],
+      [0, 0, 0, 1],
+    ]);
+    expect(PRESETS.lecT).toBe('T(3,0,-2)');
+  });
+});

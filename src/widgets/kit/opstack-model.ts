@@ -95,6 +95,11 @@ export interface StackSpec<Op, Kind extends string, Preset extends string> {
   maxOps: number;
   presets: Readonly<Record<Preset, string>>;
   defaultStack: string;
+  /**
+   * The step a link opens on: 'start' (the identity, so → walks the product from its first factor) or 'end'
+   * (the whole product; the default). Every change of the stack shows the whole product either way.
+   */
+  openAt?: 'start' | 'end';
 }
 
 /** The two readings of a product: the object moving in fixed axes, or the axes moving. */
@@ -157,9 +162,11 @@ export function stackModel<Op, Kind extends string, Preset extends string>(
       }
     }
   };
-  /** The state for a link's values: the whole product shown. */
-  const init = (values: ParamValues<typeof params>): State =>
-    whole({ ...values, stack: values.stack.slice() });
+  /** The state for a link's values: on the identity or on the whole product (`openAt`). */
+  const init = (values: ParamValues<typeof params>): State => {
+    const s = whole({ ...values, stack: values.stack.slice() });
+    return spec.openAt === 'start' ? { p: s.p, cur: 0 } : s;
+  };
   const defaultsState = (): State => init(defaults(params));
   const presetNames = Object.keys(spec.presets) as Preset[];
   return { parseStack, formatStack, params, reduce, init, defaultsState, presetNames };

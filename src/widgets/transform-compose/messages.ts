@@ -21,6 +21,11 @@ export const msg = defineMessages(
     p_line: 'Spiegelung an einer Geraden (30°, durch (0, 1))',
     p_tr: 'T·R: erst drehen, dann verschieben',
     p_rt: 'R·T: erst verschieben, dann drehen',
+    p_lecT: 'Beispiel der Vorlesung: Verschiebung um (2, 0)',
+    p_lecS: 'Beispiel der Vorlesung: Skalierung um 2 (größer)',
+    p_lecH: 'Beispiel der Vorlesung: Scherung in x-Richtung um 0.5',
+    shearWatch:
+      'Die Zusammenfassung schreibt die Scherung in x-Richtung als 2×3-Matrix (1 n 0; 0 1 0). In homogenen Koordinaten hat sie die letzte Zeile 0 0 1: Das Produkt unten zeigt für Hx(n) die ganze 3×3-Matrix (1 n 0; 0 1 0; 0 0 1).',
     convention:
       'Konvention: Spaltenvektoren, p′ = M·p. Im Produkt M = M₁·M₂·…·Mₖ wirkt der letzte Faktor zuerst. gl-matrix speichert spaltenweise: m[0], m[1], m[2] ist die erste Spalte, die Verschiebung steht in m[6], m[7].',
     readAxesNote:
@@ -49,6 +54,11 @@ export const msg = defineMessages(
     p_line: 'Reflection across a line (30°, through (0, 1))',
     p_tr: 'T·R: rotate first, then translate',
     p_rt: 'R·T: translate first, then rotate',
+    p_lecT: 'Lecture example: translation by (2, 0)',
+    p_lecS: 'Lecture example: scaling by 2 (larger)',
+    p_lecH: 'Lecture example: shear in x by 0.5',
+    shearWatch:
+      'The summary writes the shear in x as a 2×3 matrix (1 n 0; 0 1 0). In homogeneous coordinates it has the last row 0 0 1: the product below shows the whole 3×3 matrix (1 n 0; 0 1 0; 0 0 1) for Hx(n).',
     convention:
       'Convention: column vectors, p′ = M·p. In the product M = M₁·M₂·…·Mₖ the last factor acts first. gl-matrix stores column by column: m[0], m[1], m[2] is the first column, the translation sits in m[6], m[7].',
     readAxesNote:

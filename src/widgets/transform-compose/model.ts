@@ -157,6 +157,10 @@ export const PRESETS = {
   line: 'T(0,1);R(30);Mx;R(-30);T(0,-1)',
   tr: 'T(3,0);R(90)',
   rt: 'R(90);T(3,0)',
+  // The summary's examples: the translation x++ by 2, the scaling by 2, the shear in x by 0.5.
+  lecT: 'T(2,0)',
+  lecS: 'S(2,2)',
+  lecH: 'Hx(0.5)',
 } as const;
 export type PresetName = keyof typeof PRESETS;
 export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
@@ -251,6 +255,8 @@ const compose = composeModel({
     maxOps: MAX_OPS,
     presets: PRESETS,
     defaultStack: DEFAULT_STACK,
+    // A link opens on the identity, so that → applies the first factor (issue 21.11).
+    openAt: 'start',
   },
   matrix: MAT3,
   opMatrix,

@@ -4,6 +4,7 @@ import { vec2, type mat3, type ReadonlyMat3 } from 'gl-matrix';
 import { F_SHAPE } from '../kit/fshape';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { SliderField } from '../kit/controls';
+import { watchOut } from '../kit/message';
 import { coordSliders, defineComposeWidget, type ComposeFigure, type FieldIO } from '../kit/compose-view';
 import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
 import '../kit/transform.css';
@@ -141,5 +142,7 @@ export const transformCompose = defineComposeWidget({
   shell,
   bodyClass: 'widget-body tf-widget',
   fields,
+  // The summary's 2×3 shear: the product panel shows the full 3×3 matrix of Hx and Hy.
+  stackNotes: () => [watchOut(msg.t('shearWatch'))],
   figure,
 });

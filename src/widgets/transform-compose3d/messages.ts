@@ -33,6 +33,8 @@ export const msg = defineMessages(
     p_plane: 'Spiegelung an der Ebene x = y',
     p_tr: 'T·R: erst drehen, dann verschieben',
     p_rt: 'R·T: erst verschieben, dann drehen',
+    p_lecT: 'Beispiel der Vorlesung: Verschiebung um (3, 0, −2)',
+    p_lecS: 'Beispiel der Vorlesung: Skalierung um 0.5 (kleiner)',
     convention:
       'Konvention: Spaltenvektoren, p′ = M·p. Im Produkt M = M₁·M₂·…·Mₖ wirkt der letzte Faktor zuerst. gl-matrix speichert spaltenweise: m[0] … m[3] ist die erste Spalte, die Verschiebung steht in m[12], m[13], m[14].',
     readAxesNote:
@@ -79,6 +81,8 @@ export const msg = defineMessages(
     p_plane: 'Reflection across the plane x = y',
     p_tr: 'T·R: rotate first, then translate',
     p_rt: 'R·T: translate first, then rotate',
+    p_lecT: 'Lecture example: translation by (3, 0, −2)',
+    p_lecS: 'Lecture example: scaling by 0.5 (smaller)',
     convention:
       'Convention: column vectors, p′ = M·p. In the product M = M₁·M₂·…·Mₖ the last factor acts first. gl-matrix stores column by column: m[0] … m[3] is the first column, the translation sits in m[12], m[13], m[14].',
     readAxesNote:

@@ -200,6 +200,9 @@ export const PRESETS = {
   plane: 'Rz(45);Mxz;Rz(-45)',
   tr: 'T(3,0,0);Rz(90)',
   rt: 'Rz(90);T(3,0,0)',
+  // The summary's examples: the translation by (3, 0, −2) and the scaling by 0.5.
+  lecT: 'T(3,0,-2)',
+  lecS: 'S(0.5,0.5,0.5)',
 } as const;
 export type PresetName = keyof typeof PRESETS;
 export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
