@@ -387,6 +387,48 @@ test.describe('interpolating rotations', () => {
     expect(Math.abs(s - total / 4)).toBeLessThan(0.1);
     expect(Math.abs(l - total / 4)).toBeGreaterThan(5);
   });
+  test('at 1366×900 the two views stand side by side with the stepper and t under both, all on screen', async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 1366, height: 900 });
+    await english(page, '/#/transform/interpolate');
+    const box = async (loc: ReturnType<Page['locator']>) => {
+      const b = await loc.boundingBox();
+      if (b === null) throw new Error('not laid out');
+      return b;
+    };
+    const [a, b] = [
+      await box(page.locator('canvas.scene-canvas').nth(0)),
+      await box(page.locator('canvas.scene-canvas').nth(1)),
+    ];
+    expect(Math.abs(a.y - b.y)).toBeLessThan(2);
+    expect(b.x).toBeGreaterThan(a.x + a.width - 1);
+    const slider = await box(page.getByRole('spinbutton', { name: 'Fraction t' }).locator('xpath=..'));
+    const stepper = await box(page.getByRole('button', { name: 'Step forward', exact: true }));
+    for (const under of [slider, stepper])
+      expect(under.y).toBeGreaterThan(Math.max(a.y + a.height, b.y + b.height));
+    // Under both: the slider's row spans both pictures; and everything fits the window without scrolling.
+    expect(slider.x).toBeLessThanOrEqual(a.x + 1);
+    expect(slider.x + slider.width).toBeGreaterThanOrEqual(b.x + b.width - 1);
+    expect(slider.y + slider.height).toBeLessThanOrEqual(900);
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+  });
+
+  test('slerp: q_A·q_B < 0 flips q_B as its own step; θ and the rotation angle 2θ are both shown', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/interpolate?a1=170&b1=0&c1=0&a2=-170&b2=0&c2=0&t=0.5');
+    await expect(page.getByTestId('slerp-flip')).toContainText(
+      'Step 1: qA·qB = −0.985 < 0, so qB → −qB: the shorter arc',
+    );
+    await expect(page.getByTestId('slerp-angles')).toContainText(
+      '= 10° is the angle between the quaternions',
+    );
+    await expect(page.getByTestId('slerp-angles')).toContainText('2θ = 20°');
+    await expect(page.getByRole('group', { name: 'Slerp of the quaternions' })).toContainText('shorter arc');
+    // Slerp turns 10° of the 20° at t = 0.5: the short way round, through α = 180°.
+    await expect(page.getByTestId('turned-slerp')).toHaveText('Turned from the start orientation: 10°');
+  });
 });
 
 test.describe('transformation hierarchy', () => {

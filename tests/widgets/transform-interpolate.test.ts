@@ -80,3 +80,45 @@ describe('interpolating rotations: the runtime model', () => {
     expect(v.lerpPath).toHaveLength(65 * 3);
   });
 });
+
+describe('the slerp panel: the flip to −q_B and both angles (issue 18.1)', () => {
+  const at = (a1: number, a2: number, t: number) => {
+    let s = defaultsState();
+    for (const [key, value] of [
+      ['a1', a1],
+      ['b1', 0],
+      ['c1', 0],
+      ['a2', a2],
+      ['b2', 0],
+      ['c2', 0],
+      ['t', t],
+    ] as const)
+      s = reduce(s, { type: 'set', key, value });
+    return derive(s);
+  };
+
+  it('α from 170° to −170°: q_A·q_B < 0, so the panel flips q_B and its numbers give its q(t)', () => {
+    const v = at(170, -170, 0.5);
+    expect(v.flipped).toBe(true);
+    expect(v.flip).toMatch(/q_B → −q_B/);
+    // By hand: q_A = (cos 85°; sin 85°, 0, 0), q_B = (cos 85°; −sin 85°, 0, 0) (w ≥ 0), q_A·q_B = cos 170° < 0.
+    // −q_B = (−cos 85°; sin 85°, 0, 0); the shorter arc is θ = 10° on the 4D sphere, a 20° turn.
+    expect(v.angles).toContain('= 10°');
+    expect(v.angles).toContain('2θ = 20°');
+    expect(v.texSlerp).toContain('-q_B = ({-0.087};\\ {0.996}, {0}, {0})');
+    expect(v.texSlerp).toContain('(-q_B)');
+    // The printed formula with −q_B at t = 0.5: sin(5°)/sin(10°)·(q_A − q_B) = (0; 1, 0, 0) — α = 180°.
+    expect(v.texSlerp).toContain('q({0.5}) &= ({0};\\ {1}, {0}, {0})');
+    expect(v.uniform).toContain('t·2θ = 10°');
+  });
+
+  it('without a flip the panel says so and prints q_B as it is', () => {
+    const v = at(0, 90, 0.5);
+    expect(v.flipped).toBe(false);
+    expect(v.flip).toMatch(/≥ 0/);
+    expect(v.texSlerp).not.toContain('-q_B');
+    // A 90° turn: θ = 45° on the 4D sphere.
+    expect(v.angles).toContain('= 45°');
+    expect(v.angles).toContain('2θ = 90°');
+  });
+});

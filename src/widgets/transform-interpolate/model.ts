@@ -101,13 +101,26 @@ export function tipPath(p: Params, method: Method, n = 65, len = 1.7): Float64Ar
   return out;
 }
 
-/** The two end quaternions (x, y, z, w) with w ≥ 0, and the angle θ between them on the 4D sphere (shorter arc). */
-export function endQuats(p: Params): { qa: quat; qb: quat; theta: number } {
+/**
+ * The two end quaternions (x, y, z, w) with w ≥ 0, their dot product, and the angle θ between them on the 4D
+ * sphere (shorter arc): when q_A·q_B < 0, slerp runs to −q_B instead (the same rotation, the shorter arc), and
+ * `qbUsed` is that −q_B. The rotation itself turns by 2θ.
+ */
+export function endQuats(p: Params): {
+  qa: quat;
+  qb: quat;
+  dot: number;
+  flipped: boolean;
+  qbUsed: quat;
+  theta: number;
+} {
   const qa = quatFromMat4(eulerXYZ(...startAngles(p)));
   const qb = quatFromMat4(eulerXYZ(...endAngles(p)));
   let d = 0;
   for (let i = 0; i < 4; i++) d += (qa[i] ?? 0) * (qb[i] ?? 0);
-  return { qa, qb, theta: Math.acos(Math.min(1, Math.abs(d))) };
+  const flipped = d < 0;
+  const qbUsed = flipped ? Float64Array.from(qb, (v) => -v) : qb;
+  return { qa, qb, dot: d, flipped, qbUsed, theta: Math.acos(Math.min(1, Math.abs(d))) };
 }
 
 /** What the two pictures and the panels show for one state. */
@@ -122,6 +135,11 @@ export interface View {
   turnedLerp: string;
   turnedSlerp: string;
   uniform: string;
+  /** The slerp's first step: whether q_B is replaced by −q_B (the shorter arc), in words. */
+  flip: string;
+  flipped: boolean;
+  /** The second step: θ on the 4D sphere and the rotation angle 2θ, in words. */
+  angles: string;
   texLerp: string;
   texSlerp: string;
   say: string;
@@ -132,6 +150,43 @@ function texQuat(v: ArrayLike<number>): string {
   return `(${texNum(v[3] ?? 0)};\\ ${texNum(v[0] ?? 0)}, ${texNum(v[1] ?? 0)}, ${texNum(v[2] ?? 0)})`;
 }
 
+/** A quaternion in words, (w; x, y, z). */
+function plainQuat(v: ArrayLike<number>): string {
+  return `(${fmt(v[3] ?? 0, 3)}; ${fmt(v[0] ?? 0, 3)}, ${fmt(v[1] ?? 0, 3)}, ${fmt(v[2] ?? 0, 3)})`;
+}
+
+/**
+ * The slerp in the lecture's form, step by step: the ends, the flip to −q_B where q_A·q_B < 0 (so that the printed
+ * numbers give the printed q(t)), θ on the 4D sphere beside the rotation angle 2θ, and q(t).
+ */
+function slerpTex(
+  t: number,
+  qa: quat,
+  qb: quat,
+  q: quat,
+  flipped: boolean,
+  qbUsed: quat,
+  theta: number,
+): string {
+  const th = radToDeg(theta);
+  const d =
+    (qa[0] ?? 0) * (qb[0] ?? 0) +
+    (qa[1] ?? 0) * (qb[1] ?? 0) +
+    (qa[2] ?? 0) * (qb[2] ?? 0) +
+    (qa[3] ?? 0) * (qb[3] ?? 0);
+  const lines = [`q_A &= ${texQuat(qa)},\\ q_B = ${texQuat(qb)}`];
+  if (flipped)
+    lines.push(
+      `q_A\\cdot q_B &= ${texNum(d)} < 0 \\Rightarrow q_B \\leftarrow -q_B = ${texQuat(qbUsed)}\\ \\text{(${msg.t('shorterArc')})}`,
+    );
+  lines.push(
+    `\\theta &= \\arccos|q_A\\cdot q_B| = ${texNum(th, 1)}^\\circ\\ \\text{(${msg.t('angle4d')})},\\quad 2\\theta = ${texNum(2 * th, 1)}^\\circ\\ \\text{(${msg.t('angleTurn')})}`,
+    `q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,${flipped ? '(-q_B)' : 'q_B'}`,
+    `q(${texNum(t, 2)}) &= ${texQuat(q)}`,
+  );
+  return `\\begin{aligned} ${lines.join(' \\\\ ')} \\end{aligned}`;
+}
+
 export function derive(s: State): View {
   const p = s.p;
   const lerpR = orientationAt(p, 'lerp', p.t);
@@ -140,8 +195,9 @@ export function derive(s: State): View {
   const l = radToDeg(turnedFromStart(p, lerpR));
   const sl = radToDeg(turnedFromStart(p, slerpR));
   const ang = (a: number, b: number): string => texNum(a + (b - a) * p.t, 1);
-  const { qa, qb, theta } = endQuats(p);
+  const { qa, qb, dot, flipped, qbUsed, theta } = endQuats(p);
   const q = slerp(qa, qb, p.t);
+  const th = radToDeg(theta);
   return {
     lerpR,
     slerpR,
@@ -152,8 +208,13 @@ export function derive(s: State): View {
     turnedLerp: msg.t('turned', { deg: fmt(l, 1) }),
     turnedSlerp: msg.t('turned', { deg: fmt(sl, 1) }),
     uniform: msg.t('uniform', { deg: fmt(p.t * total, 1) }),
+    flip: flipped
+      ? msg.t('flip', { d: fmt(dot, 3), qb: plainQuat(qbUsed) })
+      : msg.t('noFlip', { d: fmt(dot, 3) }),
+    flipped,
+    angles: msg.t('angles', { theta: fmt(th, 1), turn: fmt(2 * th, 1) }),
     texLerp: `(\\alpha,\\beta,\\gamma)(t) = (1-t)\\,(${texNum(p.a1)}, ${texNum(p.b1)}, ${texNum(p.c1)}) + t\\,(${texNum(p.a2)}, ${texNum(p.b2)}, ${texNum(p.c2)}) = (${ang(p.a1, p.a2)}, ${ang(p.b1, p.b2)}, ${ang(p.c1, p.c2)})^\\circ`,
-    texSlerp: `\\begin{aligned} q(t) &= \\tfrac{\\sin((1-t)\\theta)}{\\sin\\theta}\\,q_A + \\tfrac{\\sin(t\\theta)}{\\sin\\theta}\\,q_B,\\quad \\theta = ${texNum(radToDeg(theta), 1)}^\\circ \\\\ q_A &= ${texQuat(qa)},\\ q_B = ${texQuat(qb)} \\\\ q(${texNum(p.t, 2)}) &= ${texQuat(q)} \\end{aligned}`,
+    texSlerp: slerpTex(p.t, qa, qb, q, flipped, qbUsed, theta),
     say: msg.t('say', { t: fmt(p.t, 2), l: fmt(l, 1), s: fmt(sl, 1), total: fmt(total, 1) }),
   };
 }

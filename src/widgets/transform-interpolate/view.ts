@@ -1,7 +1,8 @@
 // The "Interpolating rotations" widget: the same two orientations joined by lerp of Euler angles and by slerp of
 // quaternions, side by side, with the path of the box's x-axis tip and the angle turned so far.
 import '../kit/transform.css';
-import { h } from '../kit/dom';
+import './style.css';
+import { h, replace, subscripted } from '../kit/dom';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -15,7 +16,7 @@ type MsgKey = Parameters<typeof msg.t>[0];
 const label = (k: string): string => msg.t(k as MsgKey);
 
 /** One picture: the orientation of its method, with the other method's path faint behind its own. */
-function picture(method: 'lerp' | 'slerp', extra: HTMLElement[]) {
+function picture(method: 'lerp' | 'slerp') {
   let vm: View | null = null;
   const scene = new SceneCanvas(
     msg.t(method === 'lerp' ? 'lerpCanvas' : 'slerpCanvas'),
@@ -34,20 +35,18 @@ function picture(method: 'lerp' | 'slerp', extra: HTMLElement[]) {
     {
       labels: (c, _v, pal, dpr) => axisNames(c, pal, dpr),
       aspect: 0.85,
-      maxHeight: 420,
+      // Both views, the stepper and t fit a 1366 × 900 window.
+      maxHeight: 380,
       png: () => `${method}.png`,
     },
   );
   const turned = h('p', { 'data-testid': `turned-${method}` });
-  const formula = new Formula('', true, msg.t(method));
   const el = h(
     'figure',
     { class: 'panel' },
     h('figcaption', {}, h('strong', {}, msg.t(method))),
     scene.el,
     turned,
-    ...extra,
-    formula.el,
   );
   return {
     el,
@@ -55,8 +54,34 @@ function picture(method: 'lerp' | 'slerp', extra: HTMLElement[]) {
     render(v: View): void {
       vm = v;
       turned.textContent = method === 'lerp' ? v.turnedLerp : v.turnedSlerp;
-      formula.set(method === 'lerp' ? v.texLerp : v.texSlerp);
       scene.request();
+    },
+  };
+}
+
+/** The formulas under the pictures: lerp of the angles; slerp step by step (the flip, θ and 2θ, q(t)). */
+function formulas() {
+  const fLerp = new Formula('', true, msg.t('lerp'));
+  const fSlerp = new Formula('', true, msg.t('slerp'));
+  const flip = h('p', { class: 'slerp-flip', 'data-testid': 'slerp-flip' });
+  const angles = h('p', { 'data-testid': 'slerp-angles' });
+  const uniform = h('p', { class: 'hint' });
+  const panel = (key: 'lerp' | 'slerp', ...body: HTMLElement[]): HTMLElement =>
+    h('section', { class: 'panel', 'aria-label': msg.t(key) }, h('h4', {}, msg.t(key)), ...body);
+  return {
+    el: h(
+      'div',
+      { class: 'compare-row' },
+      panel('lerp', fLerp.el),
+      panel('slerp', flip, angles, fSlerp.el, uniform),
+    ),
+    render(v: View): void {
+      fLerp.set(v.texLerp);
+      fSlerp.set(v.texSlerp);
+      replace(flip, ...subscripted(v.flip));
+      flip.classList.toggle('flipped', v.flipped);
+      replace(angles, ...subscripted(v.angles));
+      uniform.textContent = v.uniform;
     },
   };
 }
@@ -98,19 +123,20 @@ function inputs(io: ViewIO<State, Action>) {
 }
 
 function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
-  const uniform = h('p', { class: 'hint' });
-  const lerp = picture('lerp', []);
-  const slerp = picture('slerp', [uniform]);
+  const lerp = picture('lerp');
+  const slerp = picture('slerp');
+  const maths = formulas();
   const fields = inputs(io);
   const stepper = new Stepper(T_STEPS + 1, (k) => io.dispatch({ type: 'seek', to: k }));
   host.append(
     h(
       'div',
       { class: 'tf-widget' },
+      // The two views side by side, the stepper and t right under both (issue 21.5), then the maths.
       h('div', { class: 'compare-row' }, lerp.el, slerp.el),
+      h('div', { class: 'interp-t' }, stepper.el, fields.t),
       h('p', { class: 'hint' }, msg.t('legend')),
-      stepper.el,
-      fields.t,
+      maths.el,
       ...fields.rest,
       h('p', { class: 'note' }, msg.t('why')),
       h('p', { class: 'note' }, msg.t('convention')),
@@ -122,9 +148,9 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
     render(v, s) {
       fields.set(s);
       if (v.frame !== stepper.cursor) stepper.setCount(T_STEPS + 1, v.frame);
-      uniform.textContent = v.uniform;
       lerp.render(v);
       slerp.render(v);
+      maths.render(v);
     },
     announce: (v) => v.say,
     fail: (s) => fields.set(s),
