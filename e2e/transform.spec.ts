@@ -2,65 +2,64 @@
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
 
-/** The RGBA at world point (x, y) of the first scene canvas (its data attributes give the world-to-pixel map). */
-async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
+/** The world-to-pixel map of the nth scene canvas (its data attributes) and where the canvas sits on the page. */
+async function canvasMap(page: Page, nth: number) {
+  return page
+    .locator('canvas.scene-canvas')
+    .nth(nth)
+    .evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const r = c.getBoundingClientRect();
+      const d = c.dataset;
+      return {
+        ox: Number(d.ox),
+        oy: Number(d.oy),
+        scale: Number(d.scale),
+        left: r.left,
+        top: r.top,
+        k: r.width / c.width,
+      };
+    });
+}
+
+/** The RGBA values of the (2r + 1)² device pixels around world point (x, y) of the nth scene canvas, row by row. */
+async function pixelsAt(page: Page, x: number, y: number, r: number, nth: number): Promise<number[]> {
+  const m = await canvasMap(page, nth);
+  const px = Math.round(m.ox + x * m.scale);
+  const py = Math.round(m.oy - y * m.scale);
   return page
     .locator('canvas.scene-canvas')
     .nth(nth)
     .evaluate(
-      (el, [wx, wy]) => {
-        const c = el as HTMLCanvasElement;
-        const d = c.dataset;
-        const px = Math.round(Number(d.ox) + wx * Number(d.scale));
-        const py = Math.round(Number(d.oy) - wy * Number(d.scale));
-        return Array.from(c.getContext('2d')?.getImageData(px, py, 1, 1).data ?? []);
-      },
-      [x, y] as const,
+      (el, [cx, cy, rr]) =>
+        Array.from(
+          (el as HTMLCanvasElement).getContext('2d')?.getImageData(cx - rr, cy - rr, 2 * rr + 1, 2 * rr + 1)
+            .data ?? [],
+        ),
+      [px, py, r] as const,
     );
+}
+
+/** The RGBA at world point (x, y) of the nth scene canvas. */
+async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
+  return pixelsAt(page, x, y, 0, nth);
 }
 
 /** The darkest RGBA within r device pixels of world point (x, y) of the nth scene canvas (a thin line's pixels). */
 async function darkestNear(page: Page, x: number, y: number, r = 2, nth = 0): Promise<number[]> {
-  return page
-    .locator('canvas.scene-canvas')
-    .nth(nth)
-    .evaluate(
-      (el, [wx, wy, rr]) => {
-        const c = el as HTMLCanvasElement;
-        const d = c.dataset;
-        const px = Math.round(Number(d.ox) + wx * Number(d.scale));
-        const py = Math.round(Number(d.oy) - wy * Number(d.scale));
-        const data = c.getContext('2d')?.getImageData(px - rr, py - rr, 2 * rr + 1, 2 * rr + 1).data ?? [];
-        let best = 0;
-        let sum = Infinity;
-        for (let i = 0; i < data.length; i += 4) {
-          const s = (data[i] ?? 0) + (data[i + 1] ?? 0) + (data[i + 2] ?? 0);
-          if (s < sum) [best, sum] = [i, s];
-        }
-        return Array.from(data.slice(best, best + 4));
-      },
-      [x, y, r] as const,
-    );
+  const data = await pixelsAt(page, x, y, r, nth);
+  let best = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const sum = (j: number): number => (data[j] ?? 0) + (data[j + 1] ?? 0) + (data[j + 2] ?? 0);
+    if (sum(i) < sum(best)) best = i;
+  }
+  return data.slice(best, best + 4);
 }
 
 /** The page position (CSS px) of world point (x, y) on the nth scene canvas. */
 async function worldToPage(page: Page, x: number, y: number, nth = 0): Promise<{ x: number; y: number }> {
-  return page
-    .locator('canvas.scene-canvas')
-    .nth(nth)
-    .evaluate(
-      (el, [wx, wy]) => {
-        const c = el as HTMLCanvasElement;
-        const r = c.getBoundingClientRect();
-        const k = r.width / c.width;
-        const d = c.dataset;
-        return {
-          x: r.left + (Number(d.ox) + wx * Number(d.scale)) * k,
-          y: r.top + (Number(d.oy) - wy * Number(d.scale)) * k,
-        };
-      },
-      [x, y] as const,
-    );
+  const m = await canvasMap(page, nth);
+  return { x: m.left + (m.ox + x * m.scale) * m.k, y: m.top + (m.oy - y * m.scale) * m.k };
 }
 
 /** Formula boxes whose content is wider than the box (it would scroll, hiding a column). */

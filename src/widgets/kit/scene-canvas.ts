@@ -242,3 +242,20 @@ export function niceStep(scale: number, dpr: number): number {
   for (const s of [0.5, 1, 2, 5, 10, 20]) if (s >= unitsPer40) return s;
   return 50;
 }
+
+/** A scene that draws a view model: `show(v)` keeps it for the next frame (nothing is drawn before the first). */
+export function modelScene<V>(
+  label: string,
+  draw: (view: View2D, pal: ScenePalette, v: V) => void,
+  opts: SceneOptions,
+): { scene: SceneCanvas; show: (v: V) => void } {
+  let shown: V | null = null;
+  const scene = new SceneCanvas(
+    label,
+    (view, pal) => {
+      if (shown !== null) draw(view, pal, shown);
+    },
+    opts,
+  );
+  return { scene, show: (v) => (shown = v) };
+}

@@ -15,7 +15,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, defaults, num, type ParamValues } from '../../services/params';
 import { texMatrix, texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { linkModel } from '../kit/linkmodel';
 import { msg } from './messages';
 
 export const NODE_IDS = ['base', 'upper', 'fore', 'hand', 'fingerL', 'fingerR'] as const;
@@ -234,10 +234,4 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (values) => ({ p: { ...values } }),
-  reduce,
-  toParams: (s) => s.p,
-  derive,
-};
+export const model = linkModel(params, reduce, derive);

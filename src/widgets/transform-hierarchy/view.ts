@@ -8,7 +8,7 @@ import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
-import { axisLabels, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
+import { axisLabels, modelScene, type ScenePalette } from '../kit/scene-canvas';
 import { msg } from './messages';
 import {
   armNodes,
@@ -48,19 +48,12 @@ function drawScene(view: View2D, pal: ScenePalette, v: View): void {
 
 /** The arm and the sliders of the joints. */
 function figure(io: IO) {
-  let shown: View | null = null;
-  const scene = new SceneCanvas(
-    msg.t('canvasLabel'),
-    (view, pal) => {
-      if (shown !== null) drawScene(view, pal, shown);
-    },
-    {
-      labels: (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2),
-      aspect: 0.7,
-      maxHeight: 520,
-      png: () => 'hierarchy.png',
-    },
-  );
+  const { scene, show } = modelScene<View>(msg.t('canvasLabel'), drawScene, {
+    labels: (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, 2),
+    aspect: 0.7,
+    maxHeight: 520,
+    png: () => 'hierarchy.png',
+  });
   const table = {
     bx: params.bx,
     th1: params.th1,
@@ -85,7 +78,7 @@ function figure(io: IO) {
   return {
     el,
     render(v: View, s: State): void {
-      shown = v;
+      show(v);
       controls.set(vals(s));
       scene.request();
     },

@@ -6,7 +6,7 @@ import { fmt } from '../../services/i18n';
 import { bool, choice, defaults, num, type ParamValues } from '../../services/params';
 import { texMatrix, texNum } from '../../services/tex';
 import { F_SHAPE } from '../kit/fshape';
-import type { WidgetModel } from '../kit/runtime';
+import { linkModel } from '../kit/linkmodel';
 import { msg } from './messages';
 
 export const params = {
@@ -333,10 +333,4 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (values) => ({ p: { ...values } }),
-  reduce,
-  toParams: (s) => s.p,
-  derive,
-};
+export const model = linkModel(params, reduce, derive);

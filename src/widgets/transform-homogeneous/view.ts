@@ -10,7 +10,7 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
-import { axisLabels, niceStep, SceneCanvas, type ScenePalette } from '../kit/scene-canvas';
+import { axisLabels, modelScene, niceStep, type ScenePalette } from '../kit/scene-canvas';
 import { msg } from './messages';
 import {
   MATRIX_KEYS,
@@ -71,22 +71,15 @@ function drawScene(view: View2D, pal: ScenePalette, v: View): void {
 
 /** The plane with the handle of p (dragged, moved by keys, or placed by a press on the canvas). */
 function figure(io: IO) {
-  let shown: View | null = null;
-  const scene = new SceneCanvas(
-    msg.t('canvasLabel'),
-    (view, pal) => {
-      if (shown !== null) drawScene(view, pal, shown);
+  const { scene, show } = modelScene<View>(msg.t('canvasLabel'), drawScene, {
+    labels: (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr)),
+    png: () => 'homogeneous.png',
+    handleHelp: msg.t('dragHint'),
+    onHandleMove: (_id, x, y) => io.dispatch({ type: 'point', x, y }),
+    onCanvasDrag: (phase, x, y) => {
+      if (phase !== 'up') io.dispatch({ type: 'point', x, y });
     },
-    {
-      labels: (c, v, pal, dpr) => axisLabels(c, v, pal, dpr, niceStep(v.scale, dpr)),
-      png: () => 'homogeneous.png',
-      handleHelp: msg.t('dragHint'),
-      onHandleMove: (_id, x, y) => io.dispatch({ type: 'point', x, y }),
-      onCanvasDrag: (phase, x, y) => {
-        if (phase !== 'up') io.dispatch({ type: 'point', x, y });
-      },
-    },
-  );
+  });
   const legend = h('p', { class: 'hint legend' });
   const fHom = new Formula('', true, msg.t('homTitle'));
   const fRead = new Formula('', true, msg.t('readOff'));
@@ -107,7 +100,7 @@ function figure(io: IO) {
   return {
     el,
     render(v: View): void {
-      shown = v;
+      show(v);
       legend.textContent = v.legend;
       fHom.set(v.texHom);
       fRead.set(v.texRead);

@@ -14,7 +14,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { defaults, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { linkModel } from '../kit/linkmodel';
 import { msg } from './messages';
 
 export const params = {
@@ -219,14 +219,7 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (values) => ({ p: { ...values } }),
-  reduce,
-  toParams: (s) => s.p,
-  derive,
-  presenter: {
-    step: (s, d) => ({ type: 'seek', to: frameOf(s.p.t) + d }),
-    reset: () => ({ type: 'seek', to: 0 }),
-  },
-};
+export const model = linkModel<typeof params, Action, View>(params, reduce, derive, {
+  step: (s, d) => ({ type: 'seek', to: frameOf(s.p.t) + d }),
+  reset: () => ({ type: 'seek', to: 0 }),
+});
