@@ -4,12 +4,13 @@ import { h, replace } from '../widgets/kit/dom';
 import type { WidgetInstance } from '../widgets/types';
 import { getLang, LANGS, onLangChange, setLang } from '../services/i18n';
 import { shellMsg as m } from '../services/messages';
-import { decodeParams, encodeParams, type ParamNotice } from '../services/params';
+import type { ParamNotice } from '../services/params';
 import { isPresenter, keyTarget, presenterCommand, setPresenter, toggleFullscreen } from './presenter';
 import { formatHash, parseHash, type Location } from './router';
 import { oneOf, storage } from '../services/storage';
 import { onNote, type Note } from '../services/notify';
 import { isChunkFailure } from './update';
+import type { Stage } from './stage';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -26,6 +27,13 @@ export class Shell {
   private readonly updateBar: HTMLElement;
   private readonly main: HTMLElement;
   private readonly announcer: HTMLElement;
+  private readonly root: HTMLElement;
+  /** The presenter's stage extras (black-out, help, pen): loaded the first time presenter mode is on. */
+  private stage: Stage | null = null;
+  private stageLoading: Promise<Stage> | null = null;
+  /** The lecture sequence being presented: the index of the entry shown, or null. */
+  private playing: number | null = null;
+  private readonly pending: [string, 'info' | 'warn'][] = [];
   private mounted: Mounted | null = null;
   private renderedKey = '';
   private navCount = 0;
@@ -37,6 +45,7 @@ export class Shell {
     this.main = h('main', { id: 'content', tabindex: -1 });
     this.announcer = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
     replace(root, this.header, this.updateBar, this.notices, this.main, this.announcer);
+    this.root = root;
     this.applyTheme(storage.get<Theme>('theme', oneOf(THEMES), 'auto'));
     // Under 'auto' the CSS follows the system's scheme by itself; the canvases read their colours once per
     // drawing, so tell them when the system switches (e.g. at dusk, or a lecturer's laptop going dark).
@@ -44,7 +53,10 @@ export class Shell {
       if (document.documentElement.dataset.theme === undefined) window.dispatchEvent(new Event('cgc-theme'));
     });
     document.documentElement.lang = getLang();
-    if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) setPresenter(true);
+    if (storage.get('presenter', (v) => (typeof v === 'boolean' ? v : undefined), false)) {
+      setPresenter(true);
+      void this.loadStage();
+    }
     window.addEventListener('hashchange', () => this.route(false));
     window.addEventListener('keydown', (e) => this.onKey(e));
     onLangChange(() => this.relabel());
@@ -118,6 +130,7 @@ export class Shell {
         h('label', { for: 'theme-select' }, m.t('theme')),
         themeSel,
         copyBtn,
+        h('a', { href: '#/sequence', class: 'sequence-link' }, m.t('sequenceLink')),
         presenterBtn,
       ),
       leave,
@@ -135,8 +148,38 @@ export class Shell {
     window.dispatchEvent(new Event('cgc-theme'));
   }
 
+  /** The page the pen's strokes belong to: the widget (or page) and its step. */
+  private pageKey(): string {
+    const w = this.mounted;
+    return w === null ? parseHash(location.hash).path : `${w.key}#${w.instance.at?.() ?? 0}`;
+  }
+
+  /** Loads the stage extras once (they are not needed off the projector, so not in the first page's JS). */
+  private loadStage(): Promise<Stage> {
+    this.stageLoading ??= import('./stage').then(({ Stage }) => {
+      this.stage = new Stage(
+        this.root,
+        () => this.pageKey(),
+        (t) => (this.announcer.textContent = t),
+      );
+      return this.stage;
+    });
+    return this.stageLoading;
+  }
+
+  /** Runs `act` on the stage, loading it first if need be. */
+  private onStage(act: (s: Stage) => void): void {
+    if (this.stage !== null) act(this.stage);
+    else void this.loadStage().then(act);
+  }
+
   private presenter(on: boolean): void {
+    if (!on) this.stage?.leave();
+    if (!on) this.playing = null;
     setPresenter(on);
+    // A widget with steps starts at step 0 on the projector, so the first → is the first step.
+    if (on) this.mounted?.instance.reset?.();
+    if (on) this.onStage((s) => s.pen.redraw());
     document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
     this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
   }
@@ -150,21 +193,97 @@ export class Shell {
     });
     if (cmd === null) return;
     e.preventDefault();
+    // On the stage the page never scrolls (a step may move focus or grow a table).
+    if (isPresenter()) requestAnimationFrame(() => window.scrollTo(0, 0));
     const w = this.mounted?.instance;
     switch (cmd) {
       case 'toggle':
         return this.presenter(!isPresenter());
       case 'leave':
-        return this.presenter(false);
+        return this.stage?.closeTop() === true ? undefined : this.presenter(false);
       case 'fullscreen':
         return toggleFullscreen();
       case 'forward':
-        return w?.step?.(1);
-      case 'back':
-        return w?.step?.(-1);
+      case 'back': {
+        const d = cmd === 'forward' ? 1 : -1;
+        const before = w?.at?.();
+        w?.step?.(d);
+        // In a lecture sequence, past the widget's last (or first) step comes the next (previous) setup.
+        if (this.playing !== null && (w?.step === undefined || w.at?.() === before)) void this.advance(d);
+        return this.stage?.pen.redraw();
+      }
       case 'reset':
-        return w?.reset?.();
+        w?.reset?.();
+        return this.stage?.pen.redraw();
+      case 'blackout':
+        return this.onStage((s) => s.toggleBlackout());
+      case 'help':
+        return this.onStage((s) => s.setHelp(true));
+      case 'drawer':
+        return this.onStage((s) => s.toggleDrawer());
+      case 'draw':
+        return this.onStage((s) => s.pen.setOn(!s.pen.active));
+      case 'undo':
+        return this.stage?.pen.undo();
     }
+  }
+
+  /** "Add to sequence" on a widget's page: the setup with its link and a small picture. */
+  private addToSequenceButton(): HTMLElement {
+    const b = h('button', { type: 'button', class: 'secondary add-to-sequence' }, m.t('addToSequence'));
+    b.addEventListener('click', () => {
+      void import('./sequence-page').then((p) =>
+        p.addCurrent({ notice: (t, k) => this.notice(t, k), present: () => undefined }),
+      );
+    });
+    return b;
+  }
+
+  private async sequencePage(loc: Location): Promise<void> {
+    const nav = this.navCount;
+    const page = await import('./sequence-page');
+    if (nav !== this.navCount) return;
+    this.title(page.pageTitle());
+    page.sequencePage(this.main, loc.query, {
+      notice: (t, k) => this.notice(t, k),
+      present: (i) => void this.present(i),
+    });
+  }
+
+  /** Starts presenting the stored sequence at entry `from` (or the first openable one after it). */
+  private async present(from: number): Promise<void> {
+    const { loadSequence } = await import('./sequence-page');
+    const seq = loadSequence();
+    this.playing = from - 1;
+    if (!isPresenter()) this.presenter(true);
+    if (seq.entries.length > 0) await this.advance(1);
+  }
+
+  /** Moves the sequence on by `d`, skipping (and naming) entries that cannot be opened. */
+  private async advance(d: 1 | -1): Promise<void> {
+    if (this.playing === null) return;
+    const page = await import('./sequence-page');
+    const seq = page.loadSequence();
+    const next = page.next(seq, this.playing, d);
+    if (next === null) {
+      // Said once, however often the remote is pressed at the end.
+      const text = page.edgeText(d);
+      if (![...this.notices.children].some((n) => n.textContent?.includes(text) === true))
+        this.notice(text, 'info');
+      return;
+    }
+    for (const i of next.skipped) {
+      const e = seq.entries[i];
+      const text = e === undefined ? null : page.entryNotice(e, i);
+      if (text !== null) this.pending.push([text, 'warn']);
+    }
+    this.playing = next.index;
+    this.pending.push([page.nowAtText(next.index, seq.entries.length), 'info']);
+    const link = seq.entries[next.index]?.link ?? '#/';
+    if (location.hash === link) {
+      this.renderedKey = '';
+      this.route(false);
+    } else location.hash = link;
   }
 
   private async copyLink(): Promise<void> {
@@ -238,6 +357,8 @@ export class Shell {
     this.renderedKey = key;
     this.unmount();
     this.notices.replaceChildren();
+    // Notices about the way here (a lecture sequence skipping a broken entry) outlive the clearing.
+    for (const [text, kind] of this.pending.splice(0)) this.notice(text, kind);
     this.render(loc, first, undefined);
   }
 
@@ -246,6 +367,8 @@ export class Shell {
     const found = loc.path === '/' ? null : findRoute(loc.path);
     if (loc.path === '/') {
       this.home();
+    } else if (loc.path === '/sequence') {
+      void this.sequencePage(loc);
     } else if (found === null) {
       this.notice(m.t('notFound', { path: loc.path === '/?' ? '…' : loc.path }), 'warn');
       this.home();
@@ -259,6 +382,7 @@ export class Shell {
 
   /** After a language switch: the header and the page again, the widget with its transient state. */
   private relabel(): void {
+    this.stage?.relabel();
     document.documentElement.lang = getLang();
     this.buildHeader();
     this.notices.setAttribute('aria-label', m.t('notices'));
@@ -343,6 +467,7 @@ export class Shell {
       this.breadcrumb(c),
       h('h1', { id: 'widget-title', tabindex: -1 }, catalogMsg.t(w.title)),
       h('p', { class: 'lead' }, catalogMsg.t(w.summary)),
+      this.addToSequenceButton(),
       host,
     );
     let mod: Awaited<ReturnType<ChapterEntry['load']>>;
@@ -366,6 +491,8 @@ export class Shell {
       replace(host, h('p', { class: 'message', role: 'alert' }, m.t('loadFailed', { reason: w.id })));
       return;
     }
+    const { decodeParams, encodeParams } = await import('../services/params');
+    if (nav !== this.navCount) return;
     const { values, notices } = decodeParams(def.params, loc.query);
     for (const n of notices) this.notice(this.paramNotice(n), 'warn');
     const mountWith = (saved: unknown): void => {
@@ -382,6 +509,9 @@ export class Shell {
           },
         });
         this.mounted = { key: `${c.id}/${w.id}`, instance };
+        // Opened on the projector (not a remount after a language switch): at step 0.
+        if (isPresenter() && saved === undefined) instance.reset?.();
+        this.stage?.pen.redraw();
         host.dataset.ready = 'true';
       } catch (e) {
         replace(

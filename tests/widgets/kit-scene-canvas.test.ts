@@ -12,6 +12,7 @@ const PAL: ScenePalette = {
   accent2: C,
   good: C,
   bad: C,
+  fontScale: 1,
   css: { fg: '#000', muted: '#333', accent: '#00f', accent2: '#f00', good: '#0f0', bg: '#fff' },
 };
 

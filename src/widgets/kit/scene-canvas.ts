@@ -15,6 +15,8 @@ export interface ScenePalette {
   bad: RGBA;
   /** The same colours as CSS strings, for the label overlay. */
   css: { fg: string; muted: string; accent: string; accent2: string; good: string; bg: string };
+  /** Canvas text scale (presenter mode: larger). */
+  fontScale: number;
 }
 
 const BLACK: RGBA = { r: 0, g: 0, b: 0, a: 1 };
@@ -23,6 +25,7 @@ const BLACK: RGBA = { r: 0, g: 0, b: 0, a: 1 };
 function scenePalette(p: Palette): ScenePalette {
   const css = { bg: p.gridBg, fg: p.fg, muted: p.muted, accent: p.accent, accent2: p.accent2, good: p.good };
   return {
+    fontScale: p.fontScale,
     bg: parseColor(css.bg, BLACK),
     line: parseColor(p.gridLine, BLACK),
     fg: parseColor(css.fg, BLACK),
@@ -210,7 +213,7 @@ export function axisLabels(
   const v = view.visible();
   const W = view.fb.width;
   const H = view.fb.height;
-  const size = Math.round(11 * dpr);
+  const size = Math.round(11 * dpr * pal.fontScale);
   const pad = 2 * dpr;
   ctx.save();
   ctx.fillStyle = pal.css.muted;
