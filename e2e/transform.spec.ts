@@ -2,20 +2,75 @@
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
 
-/** The RGBA at world point (x, y) of the first scene canvas (its data attributes give the world-to-pixel map). */
-async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
+/** The world-to-pixel map of the nth scene canvas (its data attributes) and where the canvas sits on the page. */
+async function canvasMap(page: Page, nth: number) {
+  return page
+    .locator('canvas.scene-canvas')
+    .nth(nth)
+    .evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const r = c.getBoundingClientRect();
+      const d = c.dataset;
+      return {
+        ox: Number(d.ox),
+        oy: Number(d.oy),
+        scale: Number(d.scale),
+        left: r.left,
+        top: r.top,
+        k: r.width / c.width,
+      };
+    });
+}
+
+/** The RGBA values of the (2r + 1)² device pixels around world point (x, y) of the nth scene canvas, row by row. */
+async function pixelsAt(page: Page, x: number, y: number, r: number, nth: number): Promise<number[]> {
+  const m = await canvasMap(page, nth);
+  const px = Math.round(m.ox + x * m.scale);
+  const py = Math.round(m.oy - y * m.scale);
   return page
     .locator('canvas.scene-canvas')
     .nth(nth)
     .evaluate(
-      (el, [wx, wy]) => {
-        const c = el as HTMLCanvasElement;
-        const d = c.dataset;
-        const px = Math.round(Number(d.ox) + wx * Number(d.scale));
-        const py = Math.round(Number(d.oy) - wy * Number(d.scale));
-        return Array.from(c.getContext('2d')?.getImageData(px, py, 1, 1).data ?? []);
-      },
-      [x, y] as const,
+      (el, [cx, cy, rr]) =>
+        Array.from(
+          (el as HTMLCanvasElement).getContext('2d')?.getImageData(cx - rr, cy - rr, 2 * rr + 1, 2 * rr + 1)
+            .data ?? [],
+        ),
+      [px, py, r] as const,
+    );
+}
+
+/** The RGBA at world point (x, y) of the nth scene canvas. */
+async function worldRGBA(page: Page, x: number, y: number, nth = 0): Promise<number[]> {
+  return pixelsAt(page, x, y, 0, nth);
+}
+
+/** The darkest RGBA within r device pixels of world point (x, y) of the nth scene canvas (a thin line's pixels). */
+async function darkestNear(page: Page, x: number, y: number, r = 2, nth = 0): Promise<number[]> {
+  const data = await pixelsAt(page, x, y, r, nth);
+  let best = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const sum = (j: number): number => (data[j] ?? 0) + (data[j + 1] ?? 0) + (data[j + 2] ?? 0);
+    if (sum(i) < sum(best)) best = i;
+  }
+  return data.slice(best, best + 4);
+}
+
+/** The page position (CSS px) of world point (x, y) on the nth scene canvas. */
+async function worldToPage(page: Page, x: number, y: number, nth = 0): Promise<{ x: number; y: number }> {
+  const m = await canvasMap(page, nth);
+  return { x: m.left + (m.ox + x * m.scale) * m.k, y: m.top + (m.oy - y * m.scale) * m.k };
+}
+
+/** Formula boxes whose content is wider than the box (it would scroll, hiding a column). */
+async function overflowingFormulas(page: Page): Promise<string[]> {
+  await expect(page.locator('.widget .katex').first()).toBeVisible();
+  return page
+    .locator('.widget .formula')
+    .evaluateAll((els) =>
+      els
+        .filter((e) => e.getClientRects().length > 0 && e.scrollWidth > e.clientWidth + 1)
+        .map((e) => `${e.getAttribute('aria-label') ?? ''}: ${e.scrollWidth} > ${e.clientWidth}`),
     );
 }
 
@@ -166,6 +221,20 @@ test.describe('composition in 2D', () => {
     await expect(page.locator('.op-item')).toHaveCount(3);
     await expect(page.getByRole('listitem', { name: /^M1 = Translation \(3, 1\)/ })).toBeVisible();
   });
+  test('a link opens on step 0, so → applies the first factor (it used to open on the last step)', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/compose2d?stack=T(3,0);R(90)');
+    await expect(page.locator('.step-text')).toHaveText(/^No factor yet/);
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await expect(page.locator('.step-text')).toContainText('M2 = Rotation 90° acts');
+    // The shear's watch-out stands beside the stack, whose product shows the 3×3 shear.
+    await page.getByLabel('Preset').selectOption({ label: 'Lecture example: shear in x by 0.5' });
+    await page.getByRole('button', { name: 'Load preset' }).click();
+    await expect(page).toHaveURL(/stack=Hx%280\.5%29/);
+    expect((await cells(page))[0]).toEqual(['1', '0.5', '0']);
+    await expect(page.locator('.watch-out').filter({ hasText: '2×3 matrix' })).toBeVisible();
+  });
 });
 
 test.describe('homogeneous coordinates', () => {
@@ -197,6 +266,44 @@ test.describe('homogeneous coordinates', () => {
     await expect(page.getByText('Linearity fails: f(2p) = (16, 9), but 2·f(p) = (8, 4.5).')).toBeVisible();
     expect(await worldRGBA(page, 4, 2.25)).toEqual(await cssRGBA(page, '--good'));
     await expect(page.getByRole('group', { name: 'Matrix M (the last row stays 0 0 1)' })).toBeHidden();
+  });
+  test('(x², y²) bends the diagonals: a point of the bent image of y = x + 2 is drawn', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous?px=2&py=1.5&map=square');
+    await expect(page.locator('.live')).toContainText('(x², y²) is no matrix');
+    // y = x + 2 at x = −1.35 goes to (1.8225, 0.4225): off every grid line's image and off the straight originals.
+    const bg = await cssRGBA(page, '--grid-bg');
+    const px = await darkestNear(page, 1.8225, 0.4225);
+    expect(px).not.toEqual(bg);
+    expect((px[0] ?? 255) + (px[1] ?? 255) + (px[2] ?? 255)).toBeLessThan(450);
+    await expect(page.getByText(/the diagonals \(dark; grey dashes before\) become curves/)).toBeVisible();
+  });
+
+  test('the lecture’s examples load as 3×3 matrices; the shear’s watch-out names the 2×3 slip', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/homogeneous');
+    await page.getByLabel('Example from the lecture').selectOption({ label: 'Shear in x by 0.5' });
+    await page.getByRole('button', { name: 'Load example' }).click();
+    await expect(page).toHaveURL(/t1=0/);
+    await expect(page.getByRole('spinbutton', { name: 'M row 1, column 2' })).toHaveValue('0.5');
+    // (1.5, 1) → (1.5 + 0.5·1, 1) = (2, 1).
+    await expect(page.locator('.live')).toContainText('p′ = (2, 1)');
+    await expect(page.locator('.watch-out.emphasis')).toContainText('2×3 matrix (1 n 0; 0 1 0)');
+    await page.getByLabel('Example from the lecture').selectOption({ label: 'Translation by (2, 0)' });
+    await page.getByRole('button', { name: 'Load example' }).click();
+    await expect(page.locator('.live')).toContainText('the origin goes to t = (2, 0)');
+  });
+
+  test('a press on the canvas puts p there (the figure surface captures the pointer)', async ({ page }) => {
+    await english(page, '/#/transform/homogeneous');
+    const at = await worldToPage(page, -1, 2);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    const to = await worldToPage(page, -2, 3);
+    await page.mouse.move(to.x, to.y, { steps: 4 });
+    await page.mouse.up();
+    await expect(page.getByRole('button', { name: /^Point p at/ })).toHaveAccessibleName(/\(−?2, 3\)/);
+    await expect(page).toHaveURL(/px=-2&py=3/);
   });
 });
 
@@ -234,8 +341,32 @@ test.describe('rotations', () => {
     await expect(page.getByTestId('quat-lecture')).toHaveText('(0; 0, 0, 1)');
     await expect(page.getByText(/R from Rodrigues and R from the quaternion agree/)).toBeVisible();
     // A zero axis is caught and explained, nothing throws.
-    await page.getByRole('spinbutton', { name: 'Axis n_z' }).fill('0');
+    await page.getByRole('spinbutton', { name: 'Axis nz' }).fill('0');
     await expect(page.locator('.message')).toContainText('axis');
+  });
+  for (const [w, hgt] of [
+    [1366, 900],
+    [390, 844],
+  ] as const) {
+    test(`at ${w}×${hgt} no formula is cut off: the Euler matrix's last column shows`, async ({ page }) => {
+      await page.setViewportSize({ width: w, height: hgt });
+      await english(page, '/#/transform/rotations?al=-120&be=-35&ga=-150&nx=-0.35&ny=0.85&nz=-0.4&th=-135');
+      await expect(page.getByRole('group', { name: 'Euler angles' })).toContainText('R');
+      expect(await overflowingFormulas(page)).toEqual([]);
+    });
+  }
+
+  test('the axis fields are labelled n with real subscripts x, y, z (no raw n_y)', async ({ page }) => {
+    await english(page, '/#/transform/rotations');
+    for (const c of ['x', 'y', 'z']) {
+      const field = page.getByRole('spinbutton', { name: `Axis n${c}`, exact: true });
+      await expect(field).toBeVisible();
+      const label = page
+        .locator('label', { has: page.locator('sub', { hasText: c }) })
+        .filter({ hasText: 'Axis n' });
+      await expect(label).toHaveCount(1);
+    }
+    expect(await page.locator('.widget').innerText()).not.toMatch(/\p{L}_\p{L}/u);
   });
 });
 
@@ -254,6 +385,48 @@ test.describe('interpolating rotations', () => {
     const l = Number(/([\d.]+)°/.exec(lerpText ?? '')?.[1]);
     expect(Math.abs(s - total / 4)).toBeLessThan(0.1);
     expect(Math.abs(l - total / 4)).toBeGreaterThan(5);
+  });
+  test('at 1366×900 the two views stand side by side with the stepper and t under both, all on screen', async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 1366, height: 900 });
+    await english(page, '/#/transform/interpolate');
+    const box = async (loc: ReturnType<Page['locator']>) => {
+      const b = await loc.boundingBox();
+      if (b === null) throw new Error('not laid out');
+      return b;
+    };
+    const [a, b] = [
+      await box(page.locator('canvas.scene-canvas').nth(0)),
+      await box(page.locator('canvas.scene-canvas').nth(1)),
+    ];
+    expect(Math.abs(a.y - b.y)).toBeLessThan(2);
+    expect(b.x).toBeGreaterThan(a.x + a.width - 1);
+    const slider = await box(page.getByRole('spinbutton', { name: 'Fraction t' }).locator('xpath=..'));
+    const stepper = await box(page.getByRole('button', { name: 'Step forward', exact: true }));
+    for (const under of [slider, stepper])
+      expect(under.y).toBeGreaterThan(Math.max(a.y + a.height, b.y + b.height));
+    // Under both: the slider's row spans both pictures; and everything fits the window without scrolling.
+    expect(slider.x).toBeLessThanOrEqual(a.x + 1);
+    expect(slider.x + slider.width).toBeGreaterThanOrEqual(b.x + b.width - 1);
+    expect(slider.y + slider.height).toBeLessThanOrEqual(900);
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+  });
+
+  test('slerp: q_A·q_B < 0 flips q_B as its own step; θ and the rotation angle 2θ are both shown', async ({
+    page,
+  }) => {
+    await english(page, '/#/transform/interpolate?a1=170&b1=0&c1=0&a2=-170&b2=0&c2=0&t=0.5');
+    await expect(page.getByTestId('slerp-flip')).toContainText(
+      'Step 1: qA·qB = −0.985 < 0, so qB → −qB: the shorter arc',
+    );
+    await expect(page.getByTestId('slerp-angles')).toContainText(
+      '= 10° is the angle between the quaternions',
+    );
+    await expect(page.getByTestId('slerp-angles')).toContainText('2θ = 20°');
+    await expect(page.getByRole('group', { name: 'Slerp of the quaternions' })).toContainText('shorter arc');
+    // Slerp turns 10° of the 20° at t = 0.5: the short way round, through α = 180°.
+    await expect(page.getByTestId('turned-slerp')).toHaveText('Turned from the start orientation: 10°');
   });
 });
 

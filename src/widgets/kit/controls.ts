@@ -1,8 +1,7 @@
 // Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
-import { h, uid } from './dom';
+import { h, subscripted, subscriptText, uid } from './dom';
 import type { ParamTable, ParamValues, Spec } from '../../services/params';
 import { checkTyped, rangeSpec } from './fieldcheck';
-import { plain, rich } from './richtext';
 
 /**
  * A slider and a number field for one value; a bad typed value is marked, said beside the field and not
@@ -27,15 +26,14 @@ export class SliderField {
   ) {
     this.spec = spec ?? rangeSpec(min, max, step);
     const id = uid('f');
-    // The label may mark subscripts ("n_{s}"): shown as <sub>, said without the marks.
-    this.labelEl = h('label', { for: id }, ...rich(label));
+    this.labelEl = h('label', { for: id }, ...subscripted(label));
     this.range = h('input', {
       type: 'range',
       min,
       max,
       step,
       value,
-      'aria-label': plain(label),
+      'aria-label': subscriptText(label),
       tabindex: -1,
     });
     this.field = h('input', {
@@ -120,7 +118,7 @@ export class ParamControls<T extends ParamTable> {
         const box = h('input', { type: 'checkbox', checked: vals[key] === true });
         box.addEventListener('change', () => emit(box.checked));
         this.setters.set(key, (v) => (box.checked = v === true));
-        this.el.append(h('label', { class: 'check' }, box, ' ', ...rich(label)));
+        this.el.append(h('label', { class: 'check' }, box, ' ', ...subscripted(label)));
       } else {
         const id = uid('c');
         const sel = h(
@@ -132,7 +130,9 @@ export class ParamControls<T extends ParamTable> {
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));
-        this.el.append(h('div', { class: 'select-field' }, h('label', { for: id }, ...rich(label)), sel));
+        this.el.append(
+          h('div', { class: 'select-field' }, h('label', { for: id }, ...subscripted(label)), sel),
+        );
       }
     }
   }
