@@ -1,6 +1,14 @@
 // The app shell: header (language, theme, presenter mode, copy link), notices, and the routed page.
-import { CHAPTERS, catalogMsg, findRoute, type ChapterEntry, type WidgetEntry } from '../chapters/catalog';
-import { h, replace } from '../widgets/kit/dom';
+import {
+  CHAPTERS,
+  catalogMsg,
+  findRoute,
+  type ChapterEntry,
+  type TextKey,
+  type WidgetEntry,
+} from '../chapters/catalog';
+import type { catalogText as CatalogText } from '../chapters/catalog-texts';
+import { h, replace, type Attrs } from '../widgets/kit/dom';
 import type { WidgetInstance } from '../widgets/types';
 import { getLang, LANGS, onLangChange, setLang } from '../services/i18n';
 import { shellMsg as m } from '../services/messages';
@@ -34,6 +42,9 @@ export class Shell {
   /** The lecture sequence being presented: the index of the entry shown, or null. */
   private playing: number | null = null;
   private readonly pending: [string, 'info' | 'warn'][] = [];
+  /** The intros and summaries: not in the first page's JS; loaded at once, filled in when they arrive. */
+  private texts: typeof CatalogText | null = null;
+  private textsLoading: Promise<typeof CatalogText> | null = null;
   private mounted: Mounted | null = null;
   private renderedKey = '';
   private navCount = 0;
@@ -408,12 +419,34 @@ export class Shell {
     );
   }
 
+  /** An element holding a catalogue text: filled now if the texts are loaded, else as soon as they are. */
+  private textEl<K extends keyof HTMLElementTagNameMap>(
+    tag: K,
+    attrs: Attrs,
+    key: TextKey,
+    prefix = '',
+  ): HTMLElementTagNameMap[K] {
+    const el = h(tag, attrs);
+    const fill = (t: typeof CatalogText): void => {
+      el.textContent = `${prefix}${t.t(key)}`;
+    };
+    if (this.texts !== null) fill(this.texts);
+    else {
+      this.textsLoading ??= import('../chapters/catalog-texts').then(({ catalogText }) => {
+        this.texts = catalogText;
+        return catalogText;
+      });
+      void this.textsLoading.then(fill);
+    }
+    return el;
+  }
+
   private chapterCard(c: ChapterEntry): HTMLElement {
     return h(
       'section',
       { class: 'chapter-card', 'aria-labelledby': `ch-${c.id}` },
       h('h3', { id: `ch-${c.id}` }, h('a', { href: `#/${c.id}` }, catalogMsg.t(c.title))),
-      h('p', {}, catalogMsg.t(c.intro)),
+      this.textEl('p', {}, c.intro),
       h('ul', { class: 'widget-list' }, ...c.widgets.map((w) => this.widgetLink(c, w))),
     );
   }
@@ -423,7 +456,7 @@ export class Shell {
       'li',
       {},
       h('a', { href: `#/${c.id}/${w.id}` }, catalogMsg.t(w.title)),
-      h('span', { class: 'widget-summary' }, ` – ${catalogMsg.t(w.summary)}`),
+      this.textEl('span', { class: 'widget-summary' }, w.summary, ' – '),
     );
   }
 
@@ -443,7 +476,7 @@ export class Shell {
       this.main,
       h('nav', { class: 'breadcrumb', 'aria-label': 'Breadcrumb' }, h('a', { href: '#/' }, m.t('home'))),
       h('h1', { tabindex: -1 }, catalogMsg.t(c.title)),
-      h('p', { class: 'lead' }, catalogMsg.t(c.intro)),
+      this.textEl('p', { class: 'lead' }, c.intro),
       h('h2', {}, m.t('widgetsOf', { chapter: catalogMsg.t(c.title) })),
       h('ul', { class: 'widget-list' }, ...c.widgets.map((w) => this.widgetLink(c, w))),
     );
@@ -466,7 +499,7 @@ export class Shell {
       this.main,
       this.breadcrumb(c),
       h('h1', { id: 'widget-title', tabindex: -1 }, catalogMsg.t(w.title)),
-      h('p', { class: 'lead' }, catalogMsg.t(w.summary)),
+      this.textEl('p', { class: 'lead' }, w.summary),
       this.addToSequenceButton(),
       host,
     );
