@@ -23,7 +23,7 @@ async function box(page: Page, selector: string) {
 
 async function expectOnStage(page: Page, route: string, when: string): Promise<void> {
   const vw = page.viewportSize();
-  for (const sel of ['.widget canvas[role="img"]:visible', '.stepper', '.widget > .live']) {
+  for (const sel of ['.widget canvas[role="img"]:visible', '.stepper:visible', '.widget > .live']) {
     const b = await box(page, sel);
     expect(b, `${route} ${sel} ${when}`).not.toBeNull();
     if (b === null || vw === null) continue;
@@ -46,10 +46,11 @@ for (const [w, h] of [
     let stepping = 0;
     for (const route of WIDGETS) {
       await openPresenting(page, route);
-      if ((await page.locator('.widget .stepper').count()) === 0) continue;
+      // A widget whose stepper shows only for one setting (the shutter timeline) is not a stepping widget.
+      if ((await page.locator('.widget .stepper:visible').count()) === 0) continue;
       stepping++;
       // Step 0: the first → is the first step.
-      await expect(page.locator('.stepper input[type="range"]').first()).toHaveValue('0');
+      await expect(page.locator('.stepper:visible input[type="range"]').first(), route).toHaveValue('0');
       await expectOnStage(page, route, 'at step 0');
       for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
       await page.waitForTimeout(250);
@@ -223,7 +224,10 @@ test('a lecture sequence of three setups: built, exported, imported in a fresh c
     p2.getByRole('status').filter({ hasText: /End of the sequence|Ende des Ablaufs/ }),
   ).toBeVisible();
   // PageUp goes back to the previous setup.
-  for (let i = 0; i < 40 && /scanline/.test(p2.url()); i++) await p2.keyboard.press('PageUp');
+  for (let i = 0; i < 40 && /scanline/.test(p2.url()); i++) {
+    await p2.keyboard.press('PageUp');
+    await p2.waitForTimeout(150);
+  }
   await expect(p2).toHaveURL(/#\/colour\/pickers/);
   expect(errors).toEqual([]);
   await ctx.close();

@@ -61,28 +61,10 @@ export function entryNotice(e: SequenceEntry, i: number): string | null {
   return p === null ? null : m.t(p, { i: i + 1, link: e.link.slice(0, 80) });
 }
 
-/** A small JPEG of the page's first figure, for the handout (empty when there is none or it is tainted). */
-function thumbnail(): string {
-  const c = document.querySelector<HTMLCanvasElement>('.widget canvas[role="img"]');
-  if (c === null || c.width === 0 || c.height === 0) return '';
-  const scale = Math.min(1, 360 / Math.max(c.width, c.height));
-  const t = document.createElement('canvas');
-  t.width = Math.max(1, Math.round(c.width * scale));
-  t.height = Math.max(1, Math.round(c.height * scale));
-  const g = t.getContext('2d');
-  if (g === null) return '';
-  try {
-    g.drawImage(c, 0, 0, t.width, t.height);
-    return t.toDataURL('image/jpeg', 0.8);
-  } catch {
-    return '';
-  }
-}
-
-/** Adds the page now shown (its link, a picture) to the stored sequence; says how long it is now. */
-export function addCurrent(host: SequenceHost): void {
+/** Adds a setup (its link and picture, taken when the button was pressed) to the stored sequence. */
+export function addSetup(host: SequenceHost, link: string, picture: string): void {
   const s = loadSequence();
-  const next = addEntry(s, { link: location.hash, note: '', picture: thumbnail() });
+  const next = addEntry(s, { link, note: '', picture });
   if (next === s) return host.notice(m.t('full', { n: s.entries.length }), 'warn');
   saveSequence(next);
   host.notice(m.t('added', { n: next.entries.length }), 'info');

@@ -19,6 +19,7 @@ import { oneOf, storage } from '../services/storage';
 import { onNote, type Note } from '../services/notify';
 import { isChunkFailure } from './update';
 import type { Stage } from './stage';
+import { thumbnail } from './thumbnail';
 
 const THEMES = ['auto', 'light', 'dark'] as const;
 type Theme = (typeof THEMES)[number];
@@ -189,7 +190,7 @@ export class Shell {
     if (!on) this.playing = null;
     setPresenter(on);
     // A widget with steps starts at step 0 on the projector, so the first → is the first step.
-    if (on) this.mounted?.instance.reset?.();
+    if (on) this.mounted?.instance.start?.();
     if (on) this.onStage((s) => s.pen.redraw());
     document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
     this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
@@ -243,9 +244,11 @@ export class Shell {
   private addToSequenceButton(): HTMLElement {
     const b = h('button', { type: 'button', class: 'secondary add-to-sequence' }, m.t('addToSequence'));
     b.addEventListener('click', () => {
-      void import('./sequence-page').then((p) =>
-        p.addCurrent({ notice: (t, k) => this.notice(t, k), present: () => undefined }),
-      );
+      // The link and the picture now: the page may change before the sequence's module has loaded.
+      const link = location.hash;
+      const picture = thumbnail();
+      const host = { notice: (t: string, k: 'info' | 'warn') => this.notice(t, k), present: () => undefined };
+      void import('./sequence-page').then((p) => p.addSetup(host, link, picture));
     });
     return b;
   }
@@ -543,7 +546,7 @@ export class Shell {
         });
         this.mounted = { key: `${c.id}/${w.id}`, instance };
         // Opened on the projector (not a remount after a language switch): at step 0.
-        if (isPresenter() && saved === undefined) instance.reset?.();
+        if (isPresenter() && saved === undefined) instance.start?.();
         this.stage?.pen.redraw();
         host.dataset.ready = 'true';
       } catch (e) {

@@ -15,6 +15,8 @@ export interface WidgetInstance {
   step?(delta: 1 | -1): void;
   /** Presenter Home key: back to the first step. */
   reset?(): void;
+  /** Shows step 0 (stepping widgets only; the parameters stay): a widget opened on the projector starts there. */
+  start?(): void;
   /** Which step is shown (the presenter's pen keeps its strokes per step); absent: one page, no steps. */
   at?(): number;
   /** Transient state (cursor, selection) kept across a remount. */

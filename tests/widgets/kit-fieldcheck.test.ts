@@ -15,7 +15,8 @@ const modules = import.meta.glob<{ widgets: Readonly<Record<string, WidgetDef>> 
 );
 const chapters = Object.fromEntries(
   Object.entries(modules)
-    .filter(([path]) => !path.endsWith('/catalog.ts'))
+    // The catalogue's files (titles, texts) hold no widgets.
+    .filter(([, m]) => (m as { widgets?: unknown }).widgets !== undefined)
     .map(([path, m]) => [/([^/]+)\.ts$/.exec(path)?.[1] ?? path, m.widgets]),
 );
 

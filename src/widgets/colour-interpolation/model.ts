@@ -232,5 +232,6 @@ export const model: WidgetModel<typeof params, Params, Action, View> = {
       t: Math.max(0, Math.min(T_STEPS, Math.round(s.t * T_STEPS) + d)) / T_STEPS,
     }),
     reset: () => ({ type: 't', t: 0 }),
+    start: () => ({ type: 't', t: 0 }),
   },
 };

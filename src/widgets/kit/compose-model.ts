@@ -198,6 +198,7 @@ export function composeModel<Op, Kind extends string, Preset extends string, M, 
     presenter: {
       step: (s, d) => ({ type: 'seek', to: s.cur + d }),
       reset: () => ({ type: 'seek', to: 0 }),
+      start: () => ({ type: 'seek', to: 0 }),
     },
   };
   /** What the view shell needs of the model (kit/compose-view.ts). */

@@ -23,6 +23,8 @@ export interface WidgetModel<T extends ParamTable, S, A, V> {
   readonly presenter?: {
     step(state: S, delta: 1 | -1): A;
     reset(state: S): A;
+    /** Stepping widgets: the action that shows step 0 (a widget opened on the projector starts there). */
+    readonly start?: (state: S) => A;
   };
 }
 
@@ -207,6 +209,10 @@ export function defineModelWidget<T extends ParamTable, S, A, V>(spec: WidgetSpe
     return {
       step: presenter === undefined ? undefined : (d) => store.dispatch(presenter.step(store.state, d)),
       reset: presenter === undefined ? undefined : () => store.dispatch(presenter.reset(store.state)),
+      start: (() => {
+        const start = presenter?.start;
+        return start === undefined ? undefined : () => store.dispatch(start(store.state));
+      })(),
       // The stepping models keep their cursor as `s` (kit/seek.ts); other widgets have one page.
       at: () => {
         const cursor = (store.state as { readonly s?: unknown }).s;

@@ -7,4 +7,5 @@ export const seekPresenter = {
     to: state.s + d,
   }),
   reset: (): { type: 'seek'; to: number } => ({ type: 'seek', to: 0 }),
+  start: (): { type: 'seek'; to: number } => ({ type: 'seek', to: 0 }),
 };

@@ -235,5 +235,6 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   presenter: {
     step: (s, d) => ({ type: 'seekIndex', pixel: pixelAddress(s.p.x, s.p.y, s.p.w, s.p.h).pixel + d }),
     reset: () => ({ type: 'seekIndex', pixel: 0 }),
+    start: () => ({ type: 'seekIndex', pixel: 0 }),
   },
 };

@@ -102,9 +102,10 @@ export function derive(s: State): View {
   const texFootprint =
     fp === null
       ? ''
-      : `\\begin{aligned} \\tfrac{\\partial u}{\\partial x} &= ${texNum(fp.dudx, 4)}, & \\tfrac{\\partial v}{\\partial x} &= ${texNum(fp.dvdx, 4)}, & ` +
-        `\\tfrac{\\partial u}{\\partial y} &= ${texNum(fp.dudy, 4)}, & \\tfrac{\\partial v}{\\partial y} &= ${texNum(fp.dvdy, 4)} \\\\ ` +
-        `\\rho &= \\max\\!\\big(\\lVert (\\tfrac{\\partial u}{\\partial x} W, \\tfrac{\\partial v}{\\partial x} H)\\rVert,\\ \\lVert (\\tfrac{\\partial u}{\\partial y} W, \\tfrac{\\partial v}{\\partial y} H)\\rVert\\big) = ${texNum(rho, 3)}\\ \\text{${msg.t('texels')}}, & ` +
+      : `\\begin{aligned} \\tfrac{\\partial u}{\\partial x} &= ${texNum(fp.dudx, 4)}, \\quad \\tfrac{\\partial v}{\\partial x} = ${texNum(fp.dvdx, 4)} \\\\ ` +
+        `\\tfrac{\\partial u}{\\partial y} &= ${texNum(fp.dudy, 4)}, \\quad \\tfrac{\\partial v}{\\partial y} = ${texNum(fp.dvdy, 4)} \\\\ ` +
+        `\\rho &= \\max\\!\\big(\\lVert (\\tfrac{\\partial u}{\\partial x} W, \\tfrac{\\partial v}{\\partial x} H)\\rVert,\\ \\lVert (\\tfrac{\\partial u}{\\partial y} W, \\tfrac{\\partial v}{\\partial y} H)\\rVert\\big) \\\\ ` +
+        `&= ${texNum(rho, 3)}\\ \\text{${msg.t('texels')}} \\\\ ` +
         `\\lambda &= \\log_2 \\rho = ${texNum(fp.lambda, 3)} \\end{aligned}`;
   const say =
     fp === null

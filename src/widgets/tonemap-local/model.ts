@@ -200,7 +200,7 @@ export function derive(s: State): View {
     detail = d;
     detailGauss = gau.detail[i] ?? 0;
     tex =
-      `\\begin{aligned} \\log_{10} L &= ${texSig(l, 4)},\\; B = \\mathrm{bilateral}(\\log_{10} L) = ${texSig(b, 4)},\\; D = \\log_{10} L - B = ${texSig(d, 4)} \\\\ ` +
+      `\\begin{aligned} \\log_{10} L &= ${texSig(l, 4)} \\\\ B &= \\mathrm{bilateral}(\\log_{10} L) = ${texSig(b, 4)} \\\\ D &= \\log_{10} L - B = ${texSig(d, 4)} \\\\ ` +
       `c &= \\frac{\\log_{10} ${texSig(s.contrast)}}{B_{max} - B_{min}} = \\frac{${texSig(Math.log10(s.contrast), 4)}}{${texSig(bil.baseMax, 3)} - (${texSig(bil.baseMin, 3)})} = ${texSig(bil.factor, 4)} \\\\ ` +
       `\\log_{10} L_d &= c\\,(B - B_{max}) + D = ${texSig(bil.factor * (b - bil.baseMax) + d, 4)},\\; L_d = ${texSig(Ld, 4)} \\\\ ` +
       `\\text{Gauß: } D &= ${texSig(gau.detail[i] ?? 0, 4)},\\; L_d = ${texSig(gau.Ld[i] ?? 0, 4)} \\end{aligned}`;

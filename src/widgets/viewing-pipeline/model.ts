@@ -198,5 +198,6 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   presenter: {
     step: (s, d) => ({ type: 'seek', to: s.stage + d }),
     reset: () => ({ type: 'seek', to: 0 }),
+    start: () => ({ type: 'seek', to: 0 }),
   },
 };

@@ -322,5 +322,6 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   presenter: {
     step: (_s, d) => ({ type: 'step', by: d }),
     reset: () => ({ type: 'seek', to: 0 }),
+    start: () => ({ type: 'seek', to: 0 }),
   },
 };

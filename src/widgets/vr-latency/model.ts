@@ -181,5 +181,6 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   presenter: {
     step: (s, d) => ({ type: 'seek', to: s.k + d }),
     reset: () => ({ type: 'reset' }),
+    start: () => ({ type: 'seek', to: 0 }),
   },
 };
