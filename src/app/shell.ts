@@ -42,6 +42,10 @@ export class Shell {
   private stageLoading: Promise<Stage> | null = null;
   /** The lecture sequence being presented: the index of the entry shown, or null. */
   private playing: number | null = null;
+  /** The moves through the sequence, one after the other (a remote pressed twice must not skip a setup). */
+  private advancing: Promise<void> = Promise.resolve();
+  /** A setup being added to the sequence: the sequence page waits for it. */
+  private adding: Promise<void> = Promise.resolve();
   private readonly pending: [string, 'info' | 'warn'][] = [];
   /** The intros and summaries: not in the first page's JS; loaded at once, filled in when they arrive. */
   private texts: typeof CatalogText | null = null;
@@ -221,7 +225,9 @@ export class Shell {
         const before = w?.at?.();
         w?.step?.(d);
         // In a lecture sequence, past the widget's last (or first) step comes the next (previous) setup.
-        if (this.playing !== null && (w?.step === undefined || w.at?.() === before)) void this.advance(d);
+        // While a setup is still loading, the keys wait for it (they do not skip the setups after it).
+        if (this.playing !== null && this.main.querySelector('.widget:not([data-ready])') !== null) return;
+        if (this.playing !== null && (w?.step === undefined || w.at?.() === before)) this.queueAdvance(d);
         return this.stage?.pen.redraw();
       }
       case 'reset':
@@ -248,13 +254,14 @@ export class Shell {
       const link = location.hash;
       const picture = thumbnail();
       const host = { notice: (t: string, k: 'info' | 'warn') => this.notice(t, k), present: () => undefined };
-      void import('./sequence-page').then((p) => p.addSetup(host, link, picture));
+      this.adding = import('./sequence-page').then((p) => p.addSetup(host, link, picture));
     });
     return b;
   }
 
   private async sequencePage(loc: Location): Promise<void> {
     const nav = this.navCount;
+    await this.adding.catch(() => undefined);
     const page = await import('./sequence-page');
     if (nav !== this.navCount) return;
     this.title(page.pageTitle());
@@ -271,6 +278,10 @@ export class Shell {
     this.playing = from - 1;
     if (!isPresenter()) this.presenter(true);
     if (seq.entries.length > 0) await this.advance(1);
+  }
+
+  private queueAdvance(d: 1 | -1): void {
+    this.advancing = this.advancing.then(() => this.advance(d)).catch(() => undefined);
   }
 
   /** Moves the sequence on by `d`, skipping (and naming) entries that cannot be opened. */
@@ -294,10 +305,10 @@ export class Shell {
     this.playing = next.index;
     this.pending.push([page.nowAtText(next.index, seq.entries.length), 'info']);
     const link = seq.entries[next.index]?.link ?? '#/';
-    if (location.hash === link) {
-      this.renderedKey = '';
-      this.route(false);
-    } else location.hash = link;
+    // At once, not on a later hashchange: a key pressed meanwhile would still reach the widget being left.
+    if (location.hash !== link) history.pushState(history.state, '', link);
+    this.renderedKey = '';
+    this.route(false);
   }
 
   private async copyLink(): Promise<void> {

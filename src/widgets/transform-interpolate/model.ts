@@ -222,4 +222,5 @@ export function derive(s: State): View {
 export const model = linkModel<typeof params, Action, View>(params, reduce, derive, {
   step: (s, d) => ({ type: 'seek', to: frameOf(s.p.t) + d }),
   reset: () => ({ type: 'seek', to: 0 }),
+  start: () => ({ type: 'seek', to: 0 }),
 });
