@@ -11,7 +11,7 @@ import {
   mixInto,
   renderEyePair,
 } from '../../render/stereo';
-import { FigureSurface, SOFTWARE_FRAME, type Frame } from '../../render/surface';
+import { canvasFont, FigureSurface, SOFTWARE_FRAME, type Frame } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { twoColumns } from '../kit/columns';
 import { ParamControls } from '../kit/controls';
@@ -68,6 +68,88 @@ class Buffers {
 
 const dark = (fb: Framebuffer): void => fb.clear(BLACK);
 
+function label(f: Frame, text: string, x: number, y: number): void {
+  f.ctx.fillStyle = f.palette.fg;
+  f.ctx.font = canvasFont(f.palette, 13, '600');
+  f.ctx.textBaseline = 'bottom';
+  f.ctx.fillText(text, x, y - 4);
+}
+
+function timeline(f: Frame, v: View, y: number, cssW: number): void {
+  const g = f.ctx;
+  const w = cssW / FRAMES;
+  const rows: Array<['left' | 'right', string]> = [
+    ['left', msg.t('leftEye')],
+    ['right', msg.t('rightEye')],
+  ];
+  g.font = canvasFont(f.palette, 12);
+  g.textBaseline = 'middle';
+  v.frames.forEach((fr: ShutterFrame, k) => {
+    const x = k * w;
+    g.fillStyle = fr.eye === 'left' ? '#b3261e' : '#0b57d0';
+    g.fillRect(x + 1, y, w - 2, 22);
+    g.fillStyle = '#ffffff';
+    g.fillText(`${k + 1}: ${fr.eye === 'left' ? 'L' : 'R'}`, x + 6, y + 11);
+    rows.forEach(([eye], r) => {
+      const open = fr.eye === eye;
+      g.fillStyle = open ? f.palette.bg : '#202020';
+      g.strokeStyle = f.palette.border;
+      g.fillRect(x + 1, y + 26 + r * 22, w - 2, 20);
+      g.strokeRect(x + 1, y + 26 + r * 22, w - 2, 20);
+      g.fillStyle = open ? f.palette.fg : '#e0e0e0';
+      g.fillText(
+        `${eye === 'left' ? 'L' : 'R'}: ${open ? msg.t('open') : msg.t('closed')}`,
+        x + 6,
+        y + 36 + r * 22,
+      );
+    });
+    g.fillStyle = f.palette.muted;
+    g.fillText(`${fmt(fr.t0, 1)} ms`, x + 4, y + 80);
+    if (k === v.frame) {
+      g.strokeStyle = f.palette.accent;
+      g.lineWidth = 3;
+      g.strokeRect(x + 1, y - 2, w - 2, 72);
+      g.lineWidth = 1;
+    }
+  });
+}
+
+/** What the display shows with the method (into D) and what each eye receives (EL, ER; the ghosts for an anaglyph). */
+function compose(b: Buffers, v: View): void {
+  const eyeImage = (eye: 'left' | 'right'): Framebuffer => (eye === 'left' ? b.L : b.R);
+  switch (v.method) {
+    case 'anaglyph':
+      anaglyphInto(b.D, b.L, b.R, v.matrices);
+      filterInto(b.EL, b.D, v.filters.left);
+      filterInto(b.ER, b.D, v.filters.right);
+      // The ghost: what of the other eye's image passes this eye's filter (F · M_other · other), × 4.
+      mixInto(b.GL, b.R, v.matrices.right, null, null, v.filters.left, { gain: 4 });
+      mixInto(b.GR, b.L, v.matrices.left, null, null, v.filters.right, { gain: 4 });
+      break;
+    case 'polarised':
+      interleaveRowsInto(b.D, b.L, b.R);
+      eyeRowsInto(b.EL, b.D, 'left');
+      eyeRowsInto(b.ER, b.D, 'right');
+      break;
+    case 'shutter': {
+      const open = v.shownEye;
+      b.D.color.set(eyeImage(open).color);
+      if (open === 'left') {
+        b.EL.color.set(b.L.color);
+        dark(b.ER);
+      } else {
+        b.ER.color.set(b.R.color);
+        dark(b.EL);
+      }
+      break;
+    }
+    default:
+      // Two screens (HMD) or two halves (side by side): each eye looks at the half with its own image.
+      b.EL.color.set(b.L.color);
+      b.ER.color.set(b.R.color);
+  }
+}
+
 function figure(io: IO) {
   let shown: { v: View; s: State } | null = null;
   let bufs: Buffers | null = null;
@@ -84,52 +166,6 @@ function figure(io: IO) {
   const stepper = new Stepper(FRAMES, (k) => io.dispatch({ type: 'seek', to: k }));
   const steps = h('div', {}, stepper.el);
   const el = h('div', { class: 'widget-figure vr-figure' }, surface.el, steps);
-
-  function label(f: Frame, text: string, x: number, y: number): void {
-    f.ctx.fillStyle = f.palette.fg;
-    f.ctx.font = '600 13px system-ui, sans-serif';
-    f.ctx.textBaseline = 'bottom';
-    f.ctx.fillText(text, x, y - 4);
-  }
-
-  function timeline(f: Frame, v: View, y: number, cssW: number): void {
-    const g = f.ctx;
-    const w = cssW / FRAMES;
-    const rows: Array<['left' | 'right', string]> = [
-      ['left', msg.t('leftEye')],
-      ['right', msg.t('rightEye')],
-    ];
-    g.font = '12px system-ui, sans-serif';
-    g.textBaseline = 'middle';
-    v.frames.forEach((fr: ShutterFrame, k) => {
-      const x = k * w;
-      g.fillStyle = fr.eye === 'left' ? '#b3261e' : '#0b57d0';
-      g.fillRect(x + 1, y, w - 2, 22);
-      g.fillStyle = '#ffffff';
-      g.fillText(`${k + 1}: ${fr.eye === 'left' ? 'L' : 'R'}`, x + 6, y + 11);
-      rows.forEach(([eye], r) => {
-        const open = fr.eye === eye;
-        g.fillStyle = open ? f.palette.bg : '#202020';
-        g.strokeStyle = f.palette.border;
-        g.fillRect(x + 1, y + 26 + r * 22, w - 2, 20);
-        g.strokeRect(x + 1, y + 26 + r * 22, w - 2, 20);
-        g.fillStyle = open ? f.palette.fg : '#e0e0e0';
-        g.fillText(
-          `${eye === 'left' ? 'L' : 'R'}: ${open ? msg.t('open') : msg.t('closed')}`,
-          x + 6,
-          y + 36 + r * 22,
-        );
-      });
-      g.fillStyle = f.palette.muted;
-      g.fillText(`${fmt(fr.t0, 1)} ms`, x + 4, y + 80);
-      if (k === v.frame) {
-        g.strokeStyle = f.palette.accent;
-        g.lineWidth = 3;
-        g.strokeRect(x + 1, y - 2, w - 2, 72);
-        g.lineWidth = 1;
-      }
-    });
-  }
 
   function draw(): void {
     if (shown === null) return;
@@ -173,37 +209,7 @@ function figure(io: IO) {
     // Row 2: the display; row 3: what each eye receives.
     label(f, msg.t('displayShows'), 0, row(1));
     const eyeImage = (eye: 'left' | 'right'): Framebuffer => (eye === 'left' ? b.L : b.R);
-    switch (v.method) {
-      case 'anaglyph':
-        anaglyphInto(b.D, b.L, b.R, v.matrices);
-        filterInto(b.EL, b.D, v.filters.left);
-        filterInto(b.ER, b.D, v.filters.right);
-        // The ghost: what of the other eye's image passes this eye's filter (F · M_other · other), × 4.
-        mixInto(b.GL, b.R, v.matrices.right, null, null, v.filters.left, { gain: 4 });
-        mixInto(b.GR, b.L, v.matrices.left, null, null, v.filters.right, { gain: 4 });
-        break;
-      case 'polarised':
-        interleaveRowsInto(b.D, b.L, b.R);
-        eyeRowsInto(b.EL, b.D, 'left');
-        eyeRowsInto(b.ER, b.D, 'right');
-        break;
-      case 'shutter': {
-        const open = v.shownEye;
-        b.D.color.set(eyeImage(open).color);
-        if (open === 'left') {
-          b.EL.color.set(b.L.color);
-          dark(b.ER);
-        } else {
-          b.ER.color.set(b.R.color);
-          dark(b.EL);
-        }
-        break;
-      }
-      default:
-        // Two screens (HMD) or two halves (side by side): each eye looks at the half with its own image.
-        b.EL.color.set(b.L.color);
-        b.ER.color.set(b.R.color);
-    }
+    compose(b, v);
     if (v.wide) {
       regions.display = put(eyeImage(v.halves[0]), 0, row(1));
       regions.display2 = put(eyeImage(v.halves[1]), xRight, row(1));
