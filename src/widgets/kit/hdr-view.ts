@@ -8,7 +8,9 @@ import { shellMsg } from '../../services/messages';
 import { h, uid } from './dom';
 import { Plane2D } from './plane2d';
 import { hdrMsg } from './hdr-messages';
-import type { SourceState } from './hdr';
+import type { SourceAction, SourceState } from './hdr';
+import { ParamControls } from './controls';
+import type { ParamTable, ParamValues } from '../../services/params';
 import './hdr.css';
 
 /** RGBA bytes of a tone-mapped picture, with its size. */
@@ -384,4 +386,29 @@ export class FileInput {
 /** The help line under a picture with a probe. */
 export function probeHint(): HTMLElement {
   return h('p', { class: 'hint' }, `${hdrMsg.t('probeHelp')} ${shellMsg.t('handleHelp')}`);
+}
+
+/** A widget's own catalogue, looked up by a key made at run time (a missing key shows as itself). */
+type Lookup = (key: string) => string;
+
+/**
+ * The controls of a tone-mapping widget and its file input: the source's and the sun's labels come from the
+ * kit's catalogue, every other label and choice from the widget's own (`own`).
+ */
+export function hdrControls<T extends ParamTable>(
+  params: T,
+  own: Lookup,
+  values: ParamValues<T>,
+  dispatch: (a: { type: 'set'; values: Partial<ParamValues<T>> } | SourceAction) => void,
+): { controls: ParamControls<T>; file: FileInput } {
+  const kit = (key: string): string => hdrMsg.t(key as Parameters<typeof hdrMsg.t>[0]);
+  const controls = new ParamControls(
+    params,
+    (k) => (k === 'source' || k === 'sun' ? kit(k) : own(k)),
+    values,
+    (key, value) => dispatch({ type: 'set', values: { [key]: value } as Partial<ParamValues<T>> }),
+    (key, c) => (key === 'source' ? kit(`source.${c}`) : own(`${key}.${c}`)),
+  );
+  const file = new FileInput((name, bytes) => dispatch({ type: 'file', name, bytes }));
+  return { controls, file };
 }

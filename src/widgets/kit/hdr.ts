@@ -2,7 +2,8 @@
 // and numbers across many decades as text and TeX.
 import { hdrStats, readRGBE, type HdrImage, type HdrStats } from '../../core';
 import { builtinImage, fitFileImage, HDR_SOURCES, type HdrSource } from '../../render/hdrsources';
-import { choice, int, num } from '../../services/params';
+import { choice, int, num, type ParamTable, type ParamValues } from '../../services/params';
+import type { WidgetModel } from './runtime';
 import { hdrMsg } from './hdr-messages';
 
 /** The parameters every tone-mapping widget has: the source, the room's sun and the probe (u right, v up). */
@@ -154,4 +155,88 @@ export function texSig(v: number, digits = 3): string {
   const p = parts(v, digits);
   if (p === null) return `{${sig(v, digits).replace('−', '-')}}`;
   return `{${p.m}\\cdot 10^{${p.e}}}`;
+}
+
+/** The actions every tone-mapping widget has: fields of its link (P), the probe, a file. */
+export type HdrAction<P> =
+  { type: 'set'; values: Partial<P> } | { type: 'probe'; u: number; v: number } | SourceAction;
+
+/** Per field of the state, how a value is brought into its range and step. */
+export type Coercers<S> = { readonly [K in keyof S]?: (v: S[K]) => S[K] };
+
+/** A value coerced into its spec's range and rounded to `digits` decimals. */
+export function rounded(spec: { coerce(v: number): number }, digits: number): (v: number) => number {
+  const f = 10 ** digits;
+  return (v) => Math.round(spec.coerce(v) * f) / f;
+}
+
+/** The state with each listed field coerced; the same object when nothing changed. */
+export function coerceFields<S extends object>(s: S, fields: Coercers<S>): S {
+  let out: S | null = null;
+  for (const k of Object.keys(fields) as (keyof S)[]) {
+    const c = fields[k];
+    if (c === undefined) continue;
+    const v = c(s[k]);
+    if (v !== s[k]) (out ??= { ...s })[k] = v;
+  }
+  return out ?? s;
+}
+
+/**
+ * The reducer the tone-mapping widgets share: a field change (a new source first, then the fields, coerced),
+ * the probe moved, a file read. It returns the same state when nothing the widget shows has changed.
+ */
+export function hdrReducer<S extends SourceState, P extends { source?: HdrSource }>(
+  fields: Coercers<S>,
+): (s: S, a: HdrAction<P>) => S {
+  const keys = Object.keys(fields) as (keyof S)[];
+  const coerce = (s: S): S => coerceFields(s, fields);
+  return (s, a) => {
+    let next: S;
+    switch (a.type) {
+      case 'set': {
+        const { source, ...rest } = a.values;
+        const base = source !== undefined ? setSource(s, sourceParams.source.coerce(source)) : s;
+        next = coerce({ ...base, ...rest });
+        break;
+      }
+      case 'probe':
+        next = coerce({ ...s, pu: a.u, pv: a.v });
+        break;
+      case 'file':
+        next = loadFile(s, a.name, a.bytes);
+        break;
+    }
+    const same =
+      keys.every((k) => next[k] === s[k]) &&
+      next.source === s.source &&
+      next.file === s.file &&
+      next.fileNote === s.fileNote;
+    return same ? s : next;
+  };
+}
+
+/**
+ * A tone-mapping widget's runtime model from its parts: the state is the source's fields plus the link's other
+ * values (coerced by `fields`), and the link is written back from the state's fields of the same names.
+ */
+export function hdrModel<T extends ParamTable & typeof sourceParams, S extends SourceState, V>(
+  params: T,
+  fields: Coercers<S>,
+  reduce: (s: S, a: HdrAction<ParamValues<T>>) => S,
+  derive: (s: S) => V,
+  presenter: NoInfer<WidgetModel<T, S, HdrAction<ParamValues<T>>, V>['presenter']>,
+): WidgetModel<T, S, HdrAction<ParamValues<T>>, V> {
+  const names = Object.keys(params) as (keyof ParamValues<T> & keyof S)[];
+  return {
+    params,
+    init: (v) => {
+      const { source, sun, pu, pv } = v as unknown as Parameters<typeof initSource>[0];
+      return coerceFields({ ...v, ...initSource({ source, sun, pu, pv }) } as unknown as S, fields);
+    },
+    reduce,
+    toParams: (s) => Object.fromEntries(names.map((k) => [k, s[k]])) as ParamValues<T>,
+    derive,
+    ...(presenter === undefined ? {} : { presenter }),
+  };
 }

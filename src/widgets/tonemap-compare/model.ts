@@ -13,15 +13,15 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { choice, int, num, type ParamValues } from '../../services/params';
-import type { WidgetModel } from '../kit/runtime';
 import {
-  initSource,
-  loadFile,
+  hdrModel,
+  hdrReducer,
+  rounded,
   probePixel,
-  setSource,
   sourceImage,
   sourceParams,
-  type SourceAction,
+  type Coercers,
+  type HdrAction,
   type SourceState,
 } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -43,48 +43,19 @@ export const params = {
 
 export type Params = ParamValues<typeof params>;
 export type State = SourceState & Omit<Params, 'source' | 'sun' | 'pu' | 'pv'>;
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'probe'; u: number; v: number } | SourceAction;
+export type Action = HdrAction<Params>;
 
 export const WORK_SIDE = 320;
-const KEYS = ['local', 'key', 'contrast', 'radius', 'sun', 'pu', 'pv'] as const;
-
-function coerce(s: State): State {
-  const out: State = {
-    ...s,
-    local: params.local.coerce(s.local),
-    key: Number(params.key.coerce(s.key).toFixed(2)),
-    contrast: Math.round(params.contrast.coerce(s.contrast)),
-    radius: params.radius.coerce(s.radius),
-    sun: params.sun.coerce(s.sun),
-    pu: Number(params.pu.coerce(s.pu).toFixed(3)),
-    pv: Number(params.pv.coerce(s.pv).toFixed(3)),
-  };
-  return KEYS.every((k) => out[k] === s[k]) ? s : out;
-}
-
-export function reduce(s: State, a: Action): State {
-  let next: State;
-  switch (a.type) {
-    case 'set': {
-      const { source, ...rest } = a.values;
-      next = coerce({ ...(source !== undefined ? setSource(s, params.source.coerce(source)) : s), ...rest });
-      break;
-    }
-    case 'probe':
-      next = coerce({ ...s, pu: a.u, pv: a.v });
-      break;
-    case 'file':
-      next = loadFile(s, a.name, a.bytes);
-      break;
-  }
-  const same =
-    KEYS.every((k) => next[k] === s[k]) &&
-    next.source === s.source &&
-    next.file === s.file &&
-    next.fileNote === s.fileNote;
-  return same ? s : next;
-}
+const FIELDS: Coercers<State> = {
+  local: (v) => params.local.coerce(v),
+  key: rounded(params.key, 2),
+  contrast: rounded(params.contrast, 0),
+  radius: (v) => params.radius.coerce(v),
+  sun: (v) => params.sun.coerce(v),
+  pu: rounded(params.pu, 3),
+  pv: rounded(params.pv, 3),
+};
+export const reduce = hdrReducer<State, Params>(FIELDS);
 
 export interface Row {
   row: 'input' | 'global' | 'local';
@@ -189,26 +160,7 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (v) => {
-    const { source, sun, pu, pv, ...rest } = v;
-    return coerce({ ...initSource({ source, sun, pu, pv }), ...rest });
-  },
-  reduce,
-  toParams: (s) => ({
-    source: s.source,
-    sun: s.sun,
-    local: s.local,
-    key: s.key,
-    contrast: s.contrast,
-    radius: s.radius,
-    pu: s.pu,
-    pv: s.pv,
-  }),
-  derive,
-  presenter: {
-    step: (s) => ({ type: 'set', values: { local: s.local === 'bilateral' ? 'dodge' : 'bilateral' } }),
-    reset: () => ({ type: 'set', values: { local: 'bilateral' } }),
-  },
-};
+export const model = hdrModel(params, FIELDS, reduce, derive, {
+  step: (s) => ({ type: 'set', values: { local: s.local === 'bilateral' ? 'dodge' : 'bilateral' } }),
+  reset: () => ({ type: 'set', values: { local: 'bilateral' } }),
+});

@@ -2,9 +2,7 @@
 // the time each took, in a table.
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
-import { hdrMsg } from '../kit/hdr-messages';
-import { FileInput, PictureFigure, probeHint } from '../kit/hdr-view';
+import { hdrControls, PictureFigure, probeHint } from '../kit/hdr-view';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
 import { msg } from './messages';
@@ -14,19 +12,12 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const onProbe = (u: number, v: number): void => io.dispatch({ type: 'probe', u, v });
   const global = new PictureFigure(msg.t('globalTitle'), 'tonemap-global.png', onProbe);
   const local = new PictureFigure('', 'tonemap-local.png', onProbe);
-  const label = (k: string): string =>
-    k === 'source' || k === 'sun' ? hdrMsg.t(k) : msg.t(k as Parameters<typeof msg.t>[0]);
-  const controls = new ParamControls(
+  const { controls, file } = hdrControls(
     params,
-    label,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
     io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (key, c) =>
-      key === 'source'
-        ? hdrMsg.t(`source.${c}` as Parameters<typeof hdrMsg.t>[0])
-        : msg.t(`${key}.${c}` as Parameters<typeof msg.t>[0]),
+    (a) => io.dispatch(a),
   );
-  const file = new FileInput((name, bytes) => io.dispatch({ type: 'file', name, bytes }));
   const rowName = (r: Row): string =>
     r.row === 'input' ? msg.t('rowInput') : r.row === 'global' ? msg.t('rowGlobal') : msg.t('rowLocal');
   const table = new DataTable<Row>(

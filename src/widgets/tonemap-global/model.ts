@@ -12,19 +12,19 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { choice, num, type ParamValues } from '../../services/params';
-import type { WidgetModel } from '../kit/runtime';
 import {
-  initSource,
-  loadFile,
+  hdrModel,
+  hdrReducer,
+  rounded,
   probePixel,
   probeRgb,
-  setSource,
   sig,
   sourceImage,
   sourceParams,
   statsOf,
   texSig,
-  type SourceAction,
+  type Coercers,
+  type HdrAction,
   type SourceState,
 } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -48,48 +48,21 @@ export const params = {
 export type Params = ParamValues<typeof params>;
 export type State = SourceState & Omit<Params, 'source' | 'sun' | 'pu' | 'pv'>;
 
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'probe'; u: number; v: number } | SourceAction;
+export type Action = HdrAction<Params>;
 
-const KEYS = ['op', 'encoding', 'ev', 'key', 'white', 'bias', 'gamma', 'sun', 'pu', 'pv'] as const;
-
-function coerce(s: State): State {
-  const out: State = { ...s };
-  out.op = params.op.coerce(s.op);
-  out.encoding = params.encoding.coerce(s.encoding);
-  out.ev = Math.round(params.ev.coerce(s.ev) * 10) / 10;
-  out.key = Math.round(params.key.coerce(s.key) * 100) / 100;
-  out.white = Math.round(params.white.coerce(s.white) * 10) / 10;
-  out.bias = Math.round(params.bias.coerce(s.bias) * 100) / 100;
-  out.gamma = Math.round(params.gamma.coerce(s.gamma) * 10) / 10;
-  out.sun = params.sun.coerce(s.sun);
-  out.pu = Math.round(params.pu.coerce(s.pu) * 1000) / 1000;
-  out.pv = Math.round(params.pv.coerce(s.pv) * 1000) / 1000;
-  return KEYS.every((k) => out[k] === s[k]) ? s : out;
-}
-
-export function reduce(s: State, a: Action): State {
-  let next: State;
-  switch (a.type) {
-    case 'set': {
-      const { source, ...rest } = a.values;
-      next = coerce({ ...(source !== undefined ? setSource(s, params.source.coerce(source)) : s), ...rest });
-      break;
-    }
-    case 'probe':
-      next = coerce({ ...s, pu: a.u, pv: a.v });
-      break;
-    case 'file':
-      next = loadFile(s, a.name, a.bytes);
-      break;
-  }
-  const same =
-    KEYS.every((k) => next[k] === s[k]) &&
-    next.source === s.source &&
-    next.file === s.file &&
-    next.fileNote === s.fileNote;
-  return same ? s : next;
-}
+const FIELDS: Coercers<State> = {
+  op: (v) => params.op.coerce(v),
+  encoding: (v) => params.encoding.coerce(v),
+  ev: rounded(params.ev, 1),
+  key: rounded(params.key, 2),
+  white: rounded(params.white, 1),
+  bias: rounded(params.bias, 2),
+  gamma: rounded(params.gamma, 1),
+  sun: (v) => params.sun.coerce(v),
+  pu: rounded(params.pu, 3),
+  pv: rounded(params.pv, 3),
+};
+export const reduce = hdrReducer<State, Params>(FIELDS);
 
 export interface ModeRow {
   mode: 'input' | 'lum' | 'chan';
@@ -264,33 +237,11 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (v) => {
-    const { source, sun, pu, pv, ...rest } = v;
-    return coerce({ ...initSource({ source, sun, pu, pv }), ...rest });
+export const model = hdrModel(params, FIELDS, reduce, derive, {
+  step: (s, d) => {
+    const i = GLOBAL_OPERATORS.indexOf(s.op);
+    const n = GLOBAL_OPERATORS.length;
+    return { type: 'set', values: { op: GLOBAL_OPERATORS[(i + d + n) % n] } };
   },
-  reduce,
-  toParams: (s) => ({
-    source: s.source,
-    sun: s.sun,
-    op: s.op,
-    encoding: s.encoding,
-    ev: s.ev,
-    key: s.key,
-    white: s.white,
-    bias: s.bias,
-    gamma: s.gamma,
-    pu: s.pu,
-    pv: s.pv,
-  }),
-  derive,
-  presenter: {
-    step: (s, d) => {
-      const i = GLOBAL_OPERATORS.indexOf(s.op);
-      const n = GLOBAL_OPERATORS.length;
-      return { type: 'set', values: { op: GLOBAL_OPERATORS[(i + d + n) % n] } };
-    },
-    reset: () => ({ type: 'set', values: { op: 'reinhard' } }),
-  },
-};
+  reset: () => ({ type: 'set', values: { op: 'reinhard' } }),
+});

@@ -2,11 +2,10 @@
 // the probe pixel walked through the formula and the encoding, and the hue and saturation each way gives.
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { sig } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
-import { CurveFigure, FileInput, PictureFigure, probeHint } from '../kit/hdr-view';
+import { CurveFigure, hdrControls, PictureFigure, probeHint } from '../kit/hdr-view';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
 import { msg } from './messages';
@@ -17,19 +16,12 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const curve = new CurveFigure(msg.t('curveTitle'), 'tonemap-curve.png');
   const lum = new PictureFigure(msg.t('lumTitle'), 'tonemap-luminance.png', onProbe);
   const chan = new PictureFigure(msg.t('chanTitle'), 'tonemap-channels.png', onProbe);
-  const label = (k: string): string =>
-    k === 'source' || k === 'sun' ? hdrMsg.t(k) : msg.t(k as Parameters<typeof msg.t>[0]);
-  const controls = new ParamControls(
+  const { controls, file } = hdrControls(
     params,
-    label,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
     io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (key, c) =>
-      key === 'source'
-        ? hdrMsg.t(`source.${c}` as Parameters<typeof hdrMsg.t>[0])
-        : msg.t(`${key}.${c}` as Parameters<typeof msg.t>[0]),
+    (a) => io.dispatch(a),
   );
-  const file = new FileInput((name, bytes) => io.dispatch({ type: 'file', name, bytes }));
   const fOp = new Formula('', true, msg.t('walk'));
   const fEnc = new Formula('', true, msg.t('encodeStep'));
   const fLum = new Formula('', true, msg.t('rowLum'));

@@ -13,17 +13,17 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { choice, num, type ParamValues } from '../../services/params';
-import type { WidgetModel } from '../kit/runtime';
 import {
-  initSource,
-  loadFile,
+  hdrModel,
+  hdrReducer,
+  rounded,
   probePixel,
-  setSource,
   sig,
   sourceImage,
   sourceParams,
   texSig,
-  type SourceAction,
+  type Coercers,
+  type HdrAction,
   type SourceState,
 } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -47,53 +47,25 @@ export const params = {
 
 export type Params = ParamValues<typeof params>;
 export type State = SourceState & Omit<Params, 'source' | 'sun' | 'pu' | 'pv'>;
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'probe'; u: number; v: number } | SourceAction;
+export type Action = HdrAction<Params>;
 
 /** The local operators run on at most this many pixels along the longer side (they cost O(n · σ) each). */
 export const WORK_SIDE = 320;
 
-const KEYS = ['method', 'sigmaS', 'sigmaR', 'contrast', 'key', 'eps', 'sun', 'pu', 'pv'] as const;
 const round = (v: number, step: number): number => Math.round(v / step) * step;
 
-function coerce(s: State): State {
-  const out: State = {
-    ...s,
-    method: params.method.coerce(s.method),
-    sigmaS: round(params.sigmaS.coerce(s.sigmaS), 0.5),
-    sigmaR: Number(round(params.sigmaR.coerce(s.sigmaR), 0.05).toFixed(2)),
-    contrast: Math.round(params.contrast.coerce(s.contrast)),
-    key: Number(params.key.coerce(s.key).toFixed(2)),
-    eps: Number(params.eps.coerce(s.eps).toFixed(2)),
-    sun: params.sun.coerce(s.sun),
-    pu: Number(params.pu.coerce(s.pu).toFixed(3)),
-    pv: Number(params.pv.coerce(s.pv).toFixed(3)),
-  };
-  return KEYS.every((k) => out[k] === s[k]) ? s : out;
-}
-
-export function reduce(s: State, a: Action): State {
-  let next: State;
-  switch (a.type) {
-    case 'set': {
-      const { source, ...rest } = a.values;
-      next = coerce({ ...(source !== undefined ? setSource(s, params.source.coerce(source)) : s), ...rest });
-      break;
-    }
-    case 'probe':
-      next = coerce({ ...s, pu: a.u, pv: a.v });
-      break;
-    case 'file':
-      next = loadFile(s, a.name, a.bytes);
-      break;
-  }
-  const same =
-    KEYS.every((k) => next[k] === s[k]) &&
-    next.source === s.source &&
-    next.file === s.file &&
-    next.fileNote === s.fileNote;
-  return same ? s : next;
-}
+const FIELDS: Coercers<State> = {
+  method: (v) => params.method.coerce(v),
+  sigmaS: (v) => round(params.sigmaS.coerce(v), 0.5),
+  sigmaR: (v) => Number(round(params.sigmaR.coerce(v), 0.05).toFixed(2)),
+  contrast: rounded(params.contrast, 0),
+  key: rounded(params.key, 2),
+  eps: rounded(params.eps, 2),
+  sun: (v) => params.sun.coerce(v),
+  pu: rounded(params.pu, 3),
+  pv: rounded(params.pv, 3),
+};
+export const reduce = hdrReducer<State, Params>(FIELDS);
 
 export interface View {
   method: (typeof METHODS)[number];
@@ -259,28 +231,7 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (v) => {
-    const { source, sun, pu, pv, ...rest } = v;
-    return coerce({ ...initSource({ source, sun, pu, pv }), ...rest });
-  },
-  reduce,
-  toParams: (s) => ({
-    source: s.source,
-    sun: s.sun,
-    method: s.method,
-    sigmaS: s.sigmaS,
-    sigmaR: s.sigmaR,
-    contrast: s.contrast,
-    key: s.key,
-    eps: s.eps,
-    pu: s.pu,
-    pv: s.pv,
-  }),
-  derive,
-  presenter: {
-    step: (s, d) => ({ type: 'set', values: { sigmaS: s.sigmaS + d } }),
-    reset: () => ({ type: 'set', values: { sigmaS: 4 } }),
-  },
-};
+export const model = hdrModel(params, FIELDS, reduce, derive, {
+  step: (s, d) => ({ type: 'set', values: { sigmaS: s.sigmaS + d } }),
+  reset: () => ({ type: 'set', values: { sigmaS: 4 } }),
+});

@@ -1,10 +1,8 @@
 // The "local operators" widget: the base/detail result with a bilateral and a Gaussian base (the halos) and both
 // layers, or dodging and burning with the chosen scale as an image; the probe worked through with numbers.
 import { h } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
-import { hdrMsg } from '../kit/hdr-messages';
-import { FileInput, PictureFigure, probeHint } from '../kit/hdr-view';
+import { hdrControls, PictureFigure, probeHint } from '../kit/hdr-view';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
 import { model, params, type Action, type State, type View } from './model';
@@ -14,19 +12,12 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   const figures = [0, 1, 2, 3].map(
     (k) => new PictureFigure('', `tonemap-local-${k}.png`, k === 0 ? onProbe : null),
   );
-  const label = (k: string): string =>
-    k === 'source' || k === 'sun' ? hdrMsg.t(k) : msg.t(k as Parameters<typeof msg.t>[0]);
-  const controls = new ParamControls(
+  const { controls, file } = hdrControls(
     params,
-    label,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
     io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (key, c) =>
-      key === 'source'
-        ? hdrMsg.t(`source.${c}` as Parameters<typeof hdrMsg.t>[0])
-        : msg.t(`${key}.${c}` as Parameters<typeof msg.t>[0]),
+    (a) => io.dispatch(a),
   );
-  const file = new FileInput((name, bytes) => io.dispatch({ type: 'file', name, bytes }));
   const formula = new Formula('', true, msg.t('walk'));
   const haloNote = h('p', { class: 'note' }, msg.t('haloNote'));
   const dodgeNote = h('p', { class: 'note' }, msg.t('dodgeNote'));

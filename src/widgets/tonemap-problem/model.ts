@@ -11,19 +11,19 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { num, type ParamValues } from '../../services/params';
-import type { WidgetModel } from '../kit/runtime';
 import {
-  initSource,
-  loadFile,
+  hdrModel,
+  hdrReducer,
+  rounded,
   probePixel,
   probeRgb,
-  setSource,
   sig,
   sourceImage,
   sourceParams,
   statsOf,
   texSig,
-  type SourceAction,
+  type Coercers,
+  type HdrAction,
   type SourceState,
 } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -43,42 +43,15 @@ export interface State extends SourceState {
   ev: number;
 }
 
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'probe'; u: number; v: number } | SourceAction;
+export type Action = HdrAction<Params>;
 
-function coerce(s: State): State {
-  const ev = Math.round(params.ev.coerce(s.ev) * 10) / 10;
-  const sun = params.sun.coerce(s.sun);
-  const pu = Math.round(params.pu.coerce(s.pu) * 1000) / 1000;
-  const pv = Math.round(params.pv.coerce(s.pv) * 1000) / 1000;
-  return ev === s.ev && sun === s.sun && pu === s.pu && pv === s.pv ? s : { ...s, ev, sun, pu, pv };
-}
-
-export function reduce(s: State, a: Action): State {
-  let next: State;
-  switch (a.type) {
-    case 'set': {
-      const { source, ...rest } = a.values;
-      next = coerce({ ...(source !== undefined ? setSource(s, params.source.coerce(source)) : s), ...rest });
-      break;
-    }
-    case 'probe':
-      next = coerce({ ...s, pu: a.u, pv: a.v });
-      break;
-    case 'file':
-      next = loadFile(s, a.name, a.bytes);
-      break;
-  }
-  const same =
-    next.source === s.source &&
-    next.sun === s.sun &&
-    next.ev === s.ev &&
-    next.pu === s.pu &&
-    next.pv === s.pv &&
-    next.file === s.file &&
-    next.fileNote === s.fileNote;
-  return same ? s : next;
-}
+const FIELDS: Coercers<State> = {
+  ev: rounded(params.ev, 1),
+  sun: (v) => params.sun.coerce(v),
+  pu: rounded(params.pu, 3),
+  pv: rounded(params.pv, 3),
+};
+export const reduce = hdrReducer<State, Params>(FIELDS);
 
 export interface View {
   picture: Picture;
@@ -191,14 +164,7 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
-  params,
-  init: (v) => coerce({ ...initSource(v), ev: v.ev }),
-  reduce,
-  toParams: (s) => ({ source: s.source, sun: s.sun, ev: s.ev, pu: s.pu, pv: s.pv }),
-  derive,
-  presenter: {
-    step: (s, d) => ({ type: 'set', values: { ev: s.ev + d } }),
-    reset: () => ({ type: 'set', values: { ev: 0 } }),
-  },
-};
+export const model = hdrModel(params, FIELDS, reduce, derive, {
+  step: (s, d) => ({ type: 'set', values: { ev: s.ev + d } }),
+  reset: () => ({ type: 'set', values: { ev: 0 } }),
+});

@@ -2,11 +2,10 @@
 // histogram with the display's range, the clipped and crushed shares, and the probe's radiance, luminance and byte.
 import { fmt } from '../../services/i18n';
 import { h } from '../kit/dom';
-import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { sig } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
-import { FileInput, HistogramFigure, PictureFigure, probeHint } from '../kit/hdr-view';
+import { hdrControls, HistogramFigure, PictureFigure, probeHint } from '../kit/hdr-view';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
 import { model, params, type Action, type State, type View } from './model';
@@ -26,16 +25,12 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
     io.dispatch({ type: 'probe', u, v }),
   );
   const hist = new HistogramFigure('tonemap-histogram.png');
-  const label = (k: string): string =>
-    k === 'source' || k === 'sun' ? hdrMsg.t(k) : msg.t(k as Parameters<typeof msg.t>[0]);
-  const controls = new ParamControls(
+  const { controls, file } = hdrControls(
     params,
-    label,
+    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
     io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (_key, c) => hdrMsg.t(`source.${c}` as Parameters<typeof hdrMsg.t>[0]),
+    (a) => io.dispatch(a),
   );
-  const file = new FileInput((name, bytes) => io.dispatch({ type: 'file', name, bytes }));
   const numbers = numbersList();
   const fL = new Formula('', true, msg.t('probeTitle'));
   const fD = new Formula('', true, msg.t('probeTitle'));
