@@ -1,5 +1,10 @@
 // Practice as a student: answer an exercise right and wrong, see the marking, progress survives reloads.
+import { EXERCISE_TYPES } from '../src/quiz';
 import { expect, test } from './fixtures';
+
+// One row per exercise type, one line per chapter with exercises, however many the quiz has.
+const TYPES = EXERCISE_TYPES.length;
+const CHAPTERS = new Set(EXERCISE_TYPES.map((t) => t.chapter)).size;
 
 test.beforeEach(async ({ page }) => {
   await page.goto('/#/');
@@ -270,7 +275,7 @@ test('one self-study type per chapter: a wrong field is flagged, the right answe
   }
   // Right last time: nothing is due today; the suggestion is a type never tried, at level 1.
   await page.goto('/#/practice/overview');
-  await expect(page.locator('.due-today li')).toHaveCount(7);
+  await expect(page.locator('.due-today li')).toHaveCount(CHAPTERS);
   await expect(page.locator('.due-today li[data-chapter="raster"]')).toHaveText('Rasterisation: 0');
   await expect(page.locator('.suggestion')).toContainText('(level 1, new)');
 });
@@ -339,7 +344,7 @@ test('the progress table shows every exercise type with its number heads over th
 }) => {
   await page.goto('/#/practice/overview');
   const rows = page.locator('.progress-table tbody tr');
-  await expect(rows).toHaveCount(29);
+  await expect(rows).toHaveCount(TYPES);
   // Nothing is scrolled away inside the table's box: the last type is on the page.
   const wrap = await page
     .locator('.progress-wrap')

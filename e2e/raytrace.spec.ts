@@ -307,6 +307,8 @@ test('ray tracer without COOP/COEP (a plain static host): no SharedArrayBuffer, 
     await expect(canvas).toHaveAttribute('data-stage', /cancelled|done|samples/);
   } finally {
     await page.close();
+    // Keep-alive connections (the page's workers, its service worker) would hold close() open.
+    server.closeAllConnections();
     await new Promise((resolve) => server.close(resolve));
   }
 });

@@ -88,20 +88,18 @@ export class MatrixEditor {
 
   set(values: readonly number[]): void {
     this.values = values.slice(0, this.rows * this.cols);
+    const messages: string[] = [];
     this.cells.forEach((c, k) => {
-      if (document.activeElement !== c) c.value = String(this.values[k] ?? 0);
+      if (document.activeElement === c) {
+        // The cell being typed in keeps its text and what was said about it (a clamped value, say).
+        const r = checkCell(this.specs[k], c.value, this.labels[k] ?? '');
+        this.mark(c, r.kind === 'bad', r.kind !== 'ok');
+        if (r.kind !== 'ok') messages.push(r.message);
+        return;
+      }
+      c.value = String(this.values[k] ?? 0);
       this.mark(c, false, false);
     });
-    this.error.textContent = '';
+    this.error.textContent = messages.join(' ');
   }
-}
-
-/** A vector editor is a one-row matrix editor with named components. */
-export function vectorEditor(
-  label: string,
-  names: readonly string[],
-  values: readonly number[],
-  onChange: (v: number[]) => void,
-): MatrixEditor {
-  return new MatrixEditor(label, 1, names.length, values, onChange, (_i, j) => `${label} ${names[j] ?? j}`);
 }
