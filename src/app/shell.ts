@@ -195,9 +195,19 @@ export class Shell {
     setPresenter(on);
     // A widget with steps starts at step 0 on the projector, so the first → is the first step.
     if (on) this.mounted?.instance.start?.();
+    this.markColumns();
     if (on) this.onStage((s) => s.pen.redraw());
     document.getElementById('presenter-toggle')?.setAttribute('aria-pressed', String(on));
     this.announcer.textContent = on ? m.t('presenterOn') : m.t('presenterOff');
+  }
+
+  /** On the stage the widget's columns scroll inside themselves: each is then a tab stop, so keys can scroll it. */
+  private markColumns(): void {
+    const on = isPresenter();
+    for (const el of this.main.querySelectorAll('.widget-figure, .widget-side, .widget > .tf-widget')) {
+      if (on) el.setAttribute('tabindex', '0');
+      else if (el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
+    }
   }
 
   private onKey(e: KeyboardEvent): void {
@@ -556,6 +566,7 @@ export class Shell {
           },
         });
         this.mounted = { key: `${c.id}/${w.id}`, instance };
+        this.markColumns();
         // Opened on the projector (not a remount after a language switch): at step 0.
         if (isPresenter() && saved === undefined) instance.start?.();
         this.stage?.pen.redraw();
