@@ -521,10 +521,10 @@ export class Shell {
     );
     replace(
       this.main,
-      this.breadcrumb(c),
+      // The way here and "Add to sequence" share one row: the widget starts as high up as it can.
+      h('div', { class: 'crumb-row' }, this.breadcrumb(c), this.addToSequenceButton()),
       h('h1', { id: 'widget-title', tabindex: -1 }, catalogMsg.t(w.title)),
       this.textEl('p', { class: 'lead' }, w.summary),
-      this.addToSequenceButton(),
       host,
     );
     let mod: Awaited<ReturnType<ChapterEntry['load']>>;
