@@ -77,8 +77,10 @@ export class SliderField {
   }
 
   set(v: number): void {
-    if (document.activeElement !== this.field) this.field.value = String(v);
     this.range.value = String(v);
+    // The field being typed in keeps its text and what was said about it (a re-render must not clear either).
+    if (document.activeElement === this.field) return;
+    this.field.value = String(v);
     this.clearError();
   }
 }
