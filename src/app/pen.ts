@@ -3,7 +3,7 @@ import { fitCanvas } from '../render/surface';
 import { stageMsg as m } from './stage-messages';
 import { h } from '../widgets/kit/dom';
 
-export type PenTool = 'pen' | 'highlighter' | 'eraser';
+type PenTool = 'pen' | 'highlighter' | 'eraser';
 
 /** One stroke: its tool, colour and points as (x, y, pressure) triples in fractions of the window. */
 export interface Stroke {

@@ -1,7 +1,7 @@
 // Presenter mode: the key map (a pure function, so it can be tested without a DOM) and the switch itself.
 import { storage } from '../services/storage';
 
-export type PresenterCommand =
+type PresenterCommand =
   | 'toggle'
   | 'leave'
   | 'fullscreen'
@@ -15,7 +15,7 @@ export type PresenterCommand =
   | 'undo';
 
 /** Where the key was pressed: in a text-like field, on a button-like control, or elsewhere. */
-export type KeyTarget = 'field' | 'control' | 'other';
+type KeyTarget = 'field' | 'control' | 'other';
 
 /**
  * What a key does. P toggles presenter mode anywhere outside a field; in presenter mode → / Space / PageDown

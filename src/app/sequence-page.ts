@@ -23,24 +23,24 @@ import { parseHash } from './router';
 const KEY = 'sequence';
 
 /** What the page needs from the shell. */
-export interface SequenceHost {
+interface SequenceHost {
   notice(text: string, kind: 'info' | 'warn'): void;
   /** Starts presenting the sequence at entry `index`. */
   present(index: number): void;
 }
 
-export const routeExists = (path: string): boolean => findRoute(path)?.widget !== undefined;
+const routeExists = (path: string): boolean => findRoute(path)?.widget !== undefined;
 
 export function loadSequence(): Sequence {
   return storage.get<Sequence>(KEY, (raw) => parseSequence(raw) ?? undefined, EMPTY_SEQUENCE);
 }
 
-export function saveSequence(s: Sequence): void {
+function saveSequence(s: Sequence): void {
   storage.set(KEY, s);
 }
 
 /** The widget's name for an entry (its catalogue title), or the link itself. */
-export function entryName(e: SequenceEntry): string {
+function entryName(e: SequenceEntry): string {
   const found = findRoute(parseHash(e.link).path);
   return found?.widget === undefined ? e.link : catalogMsg.t(found.widget.title);
 }

@@ -23,10 +23,10 @@ export const LIMITS = { entries: 60, link: 2000, note: 1000, title: 200, picture
 const PICTURE = /^data:image\/(jpeg|png|webp);base64,[A-Za-z0-9+/=]*$/;
 
 /** Why an entry cannot be opened as it stands (shown as its notice), or null when it can. */
-export type EntryProblem = 'notALink' | 'unknownRoute';
+type EntryProblem = 'notALink' | 'unknownRoute';
 
 /** The route check is the catalogue's; passed in so the model stays free of the chapters. */
-export type RouteExists = (path: string) => boolean;
+type RouteExists = (path: string) => boolean;
 
 export function entryProblem(e: SequenceEntry, exists: RouteExists): EntryProblem | null {
   if (!e.link.startsWith('#/')) return 'notALink';

@@ -127,7 +127,7 @@ export function cohenSutherland(a: P2, b: P2, rect: ClipRect): [[number, number]
 
 /** The clip edges of a window in the order Sutherland-Hodgman visits them: left, right, bottom, top. */
 export type ClipEdge = 'left' | 'right' | 'bottom' | 'top';
-export const CLIP_EDGES: readonly ClipEdge[] = ['left', 'right', 'bottom', 'top'];
+const CLIP_EDGES: readonly ClipEdge[] = ['left', 'right', 'bottom', 'top'];
 
 function signedDistance(edge: ClipEdge, p: P2, r: ClipRect): number {
   switch (edge) {
@@ -225,9 +225,8 @@ export function sutherlandHodgman(polygon: readonly P2[], rect: ClipRect): [numb
  * A clip plane in homogeneous clip space: a point (x, y, z, w) is inside when a·x + b·y + c·z + d·w >= 0.
  * The near plane of the OpenGL view volume is z >= -w, i.e. (0, 0, 1, 1).
  */
-export type ClipPlane = readonly [number, number, number, number];
+type ClipPlane = readonly [number, number, number, number];
 export const NEAR_PLANE: ClipPlane = [0, 0, 1, 1];
-export const FAR_PLANE: ClipPlane = [0, 0, -1, 1];
 
 /**
  * Sutherland-Hodgman against one plane in homogeneous clip space, on flat arrays: `src` holds `count`

@@ -46,10 +46,10 @@ export function wrapHue(h: number): number {
 }
 
 /** Which of the three hue formulas applies: the one for the largest channel, or none for a grey. */
-export type HueSector = 'grey' | 'max=r' | 'max=g' | 'max=b';
+type HueSector = 'grey' | 'max=r' | 'max=g' | 'max=b';
 
 /** The intermediate values of RGB -> HSV, in the order a widget shows them. */
-export interface HsvSteps {
+interface HsvSteps {
   /** The input after clamping to [0, 1]. */
   rgb: RGB;
   max: number;

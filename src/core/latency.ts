@@ -101,7 +101,7 @@ export function shownYaw(
   return { head, shown, error: head - shown, sample };
 }
 
-export interface ErrorTrace {
+interface ErrorTrace {
   t: Float64Array;
   error: Float64Array;
   /** The largest |error| and when it happens. */

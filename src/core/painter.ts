@@ -174,7 +174,7 @@ function classify(
 }
 
 /** The result of ordering by a BSP tree: the pieces (split polygons), each piece's source, and how many cuts. */
-export interface BspOrder {
+interface BspOrder {
   pieces: DepthVertex[][];
   /** The polygon each piece came from. */
   source: number[];

@@ -23,7 +23,7 @@ export interface PhongInput {
 }
 
 /** The contract's result: the three terms and their sum, per channel, not clamped. */
-export interface PhongResult {
+interface PhongResult {
   ambient: RGB;
   diffuse: RGB;
   specular: RGB;
@@ -188,7 +188,7 @@ export function geometricAttenuation(nh: number, nv: number, nl: number, vh: num
   return Math.max(0, Math.min(1, (2 * cnh * cnv) / cvh, (2 * cnh * cnl) / cvh));
 }
 
-export interface CookTorranceInput {
+interface CookTorranceInput {
   normal: ReadonlyVec3;
   toLight: ReadonlyVec3;
   toViewer: ReadonlyVec3;
@@ -200,7 +200,7 @@ export interface CookTorranceInput {
   fresnel?: 'schlick' | 'dielectric';
 }
 
-export interface CookTorranceTerms {
+interface CookTorranceTerms {
   n: vec3;
   l: vec3;
   v: vec3;

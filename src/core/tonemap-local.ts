@@ -217,7 +217,7 @@ export function logLuminance(rgb: Float32Array, delta = 1e-4): Float32Array {
   return out;
 }
 
-export type BaseFilter = 'bilateral' | 'bilateralBrute' | 'gaussian';
+type BaseFilter = 'bilateral' | 'bilateralBrute' | 'gaussian';
 
 export interface BaseDetail {
   /** log10 L, its base layer (filtered) and detail layer (log L − base), and the display luminance. */

@@ -315,7 +315,7 @@ export interface GlobalParams {
 }
 
 /** Checks a parameter set once (the image loops trust it). */
-export function checkGlobalParams(p: GlobalParams): void {
+function checkGlobalParams(p: GlobalParams): void {
   if (!(GLOBAL_OPERATORS as readonly string[]).includes(p.op))
     throw new RangeError(`unknown operator ${p.op}`);
   if (!(ENCODINGS as readonly string[]).includes(p.encoding))
@@ -390,7 +390,7 @@ function encByte(x: number): number {
 }
 
 /** How a curve is applied: to luminance with RGB rescaled (hue kept), or to each channel on its own. */
-export type ApplyMode = 'luminance' | 'channel';
+type ApplyMode = 'luminance' | 'channel';
 
 const OP_CODE: Record<GlobalOperator, number> = {
   clamp: 0,
@@ -502,7 +502,7 @@ export function hdrStats(rgb: Float32Array): HdrStats {
 }
 
 /** Counts of pixels per bin of log10 L over [lo, hi); pixels below lo (and L = 0) or at/above hi apart. */
-export interface Histogram {
+interface Histogram {
   lo: number;
   hi: number;
   counts: number[];

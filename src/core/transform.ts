@@ -29,7 +29,7 @@ import {
   type Vec3Tuple,
 } from './linalg';
 
-export type Axis2 = 'x' | 'y';
+type Axis2 = 'x' | 'y';
 export type Axis3 = 'x' | 'y' | 'z';
 export type Plane3 = 'xy' | 'yz' | 'xz';
 
@@ -352,7 +352,7 @@ export function eulerFromMat4(
 // Axis and angle (Rodrigues)
 
 /** The pieces of Rodrigues' formula R = P + (I - P) cos(alpha) + Q sin(alpha), for the widget to show. */
-export interface RodriguesParts {
+interface RodriguesParts {
   /** The unit axis. */
   n: vec3;
   /** n nᵀ: projects onto the axis (the part that does not turn). */

@@ -17,7 +17,7 @@ import {
 } from './linalg';
 
 /** The camera basis and the viewing matrix (world -> camera). */
-export interface LookAt {
+interface LookAt {
   u: vec3;
   v: vec3;
   w: vec3;

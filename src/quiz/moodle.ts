@@ -42,7 +42,7 @@ function blank(f: Field, lang: Lang): string {
 }
 
 /** Side of an exported picture in pixels (stored PNG: about 3 bytes per pixel before base64). */
-export const PICTURE_SIZE = 200;
+const PICTURE_SIZE = 200;
 
 /** The question's picture as a PNG file: a name unique in the export and the base64 data. */
 function pictureFile(ex: Exercise, index: number): { name: string; data: string } | null {

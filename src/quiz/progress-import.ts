@@ -2,7 +2,7 @@
 import { validateProgress, type Progress, type SkillRecord } from './progress';
 
 /** What an imported file (or a stored value) is, before anything is written. */
-export type ProgressRead =
+type ProgressRead =
   /** Not JSON, not the envelope `{ version, skills }`. */
   | { kind: 'unreadable' }
   /** The envelope of another version: not ours to read or to overwrite. */
@@ -79,12 +79,12 @@ export function planImport(mine: Progress, theirs: Progress, ids: readonly strin
 }
 
 /** True when the record holds no attempt at all (importing over it loses nothing). */
-export function isBlank(p: Progress): boolean {
+function isBlank(p: Progress): boolean {
   return Object.values(p.skills).every((s) => s.attempts === 0);
 }
 
 /** What importing `raw` (parsed JSON) over `mine` does: nothing (and why), take the file, or ask first. */
-export type ImportDecision =
+type ImportDecision =
   | { action: 'none'; read: Exclude<ProgressRead, { kind: 'ok' }> }
   | { action: 'take'; progress: Progress }
   | { action: 'ask'; theirs: Progress; skipped: number; plan: ImportPlan };

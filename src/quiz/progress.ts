@@ -114,7 +114,7 @@ export function recordAttempt(p: Progress, id: string, score: number, level: num
 export const DAY_MS = 86_400_000;
 
 /** Days until a type answered right `streak` times in a row is due again (a Leitner-style doubling). */
-export const INTERVAL_DAYS: readonly number[] = [0, 1, 3, 7, 16, 35];
+const INTERVAL_DAYS: readonly number[] = [0, 1, 3, 7, 16, 35];
 
 /**
  * When the type is due (ms since the epoch): at once after a wrong or partly right answer (the latest

@@ -1,7 +1,7 @@
 // Seeded choices for exercise generators: the same seed always gives the same exercise.
 import { mulberry32 } from '../core';
 
-export interface Rand {
+interface Rand {
   /** An integer in [lo, hi]. */
   int(lo: number, hi: number): number;
   pick<T>(items: readonly T[]): T;

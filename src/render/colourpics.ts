@@ -58,7 +58,7 @@ export function hsvInto(out: Float64Array, h: number, s: number, v: number): Flo
 }
 
 /** Where the hue ring and the S-V square sit in a square picture of `size` pixels (all in pixels). */
-export interface WheelLayout {
+interface WheelLayout {
   size: number;
   cx: number;
   cy: number;

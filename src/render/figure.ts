@@ -5,7 +5,7 @@ import { torus, uvSphere } from './meshshade';
 import { renderShaded, shadedMesh } from './shaded';
 
 /** What "which shading method?" shows (the quiz's ShadingFigure has this shape). */
-export interface ShadingPicture {
+interface ShadingPicture {
   mode: 'flat' | 'gouraud' | 'phong';
   mesh: 'sphere' | 'torus';
   detail: number;

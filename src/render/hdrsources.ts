@@ -7,7 +7,7 @@ export const HDR_SOURCES = ['ramp', 'card', 'room', 'file'] as const;
 export type HdrSource = (typeof HDR_SOURCES)[number];
 
 /** The largest side a loaded file keeps (bigger files are scaled down, with a message). */
-export const MAX_FILE_SIDE = 2048;
+const MAX_FILE_SIDE = 2048;
 
 /** Six decades, 10⁻³ … 10³, left to right: grey above, a saturated orange of the same luminance below. */
 export function rampImage(width = 384, height = 96): HdrImage {

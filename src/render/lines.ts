@@ -2,7 +2,7 @@
 import type { Framebuffer } from './framebuffer';
 
 /** drawLine's coordinate limit: with |v| <= 2^20 every quantity in the clipping jump stays an exact integer. */
-export const DRAW_LINE_LIMIT = 2 ** 20;
+const DRAW_LINE_LIMIT = 2 ** 20;
 
 function requireLineCoord(name: string, v: number): void {
   if (!Number.isInteger(v) || Math.abs(v) > DRAW_LINE_LIMIT) {

@@ -21,7 +21,7 @@ export interface Highlight {
   y: number;
   kind: HighlightKind;
 }
-export interface Handle {
+interface Handle {
   id: string;
   x: number;
   y: number;
@@ -30,7 +30,7 @@ export interface Handle {
   step?: number;
 }
 
-export interface GridOptions {
+interface GridOptions {
   cols: number;
   rows: number;
   /** Lecture coordinates of the lower-left cell. */
@@ -46,7 +46,7 @@ export interface GridOptions {
   png?: () => string;
 }
 
-export type CellPointer = (x: number, y: number, phase: 'down' | 'move' | 'up') => void;
+type CellPointer = (x: number, y: number, phase: 'down' | 'move' | 'up') => void;
 
 // The left and bottom margins hold the axis labels: they grow with the canvas font scale (presenter mode).
 const MARGIN_LEFT_1 = 34;

@@ -4,7 +4,7 @@
 let crcTable: Uint32Array | undefined;
 
 /** CRC-32 (ISO 3309, as PNG chunks use) of bytes. */
-export function crc32(bytes: Uint8Array, start = 0, end = bytes.length): number {
+function crc32(bytes: Uint8Array, start = 0, end = bytes.length): number {
   if (crcTable === undefined) {
     crcTable = new Uint32Array(256);
     for (let n = 0; n < 256; n++) {
@@ -30,7 +30,7 @@ function adler32(bytes: Uint8Array): number {
 }
 
 /** A zlib stream of `raw` in stored deflate blocks of at most 65535 bytes. */
-export function zlibStored(raw: Uint8Array): Uint8Array {
+function zlibStored(raw: Uint8Array): Uint8Array {
   const blocks = Math.max(1, Math.ceil(raw.length / 65535));
   const out = new Uint8Array(2 + raw.length + 5 * blocks + 4);
   const view = new DataView(out.buffer);

@@ -4,7 +4,7 @@ import type { Framebuffer } from './framebuffer';
 const cache = new WeakMap<Framebuffer, ImageData>();
 
 /** The ImageData that shares the framebuffer's memory (made once per framebuffer, i.e. once per size). */
-export function imageDataOf(fb: Framebuffer): ImageData {
+function imageDataOf(fb: Framebuffer): ImageData {
   let img = cache.get(fb);
   if (img === undefined) {
     img = new ImageData(fb.bytes, fb.width, fb.height);

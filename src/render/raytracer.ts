@@ -108,7 +108,7 @@ export interface RayNode {
   surface?: { normal: V3; n1: number; n2: number };
 }
 
-export interface TracerStats {
+interface TracerStats {
   /** Every ray cast: camera, reflection, refraction and shadow rays. */
   rays: number;
   shadowRays: number;
@@ -841,7 +841,7 @@ function fillBlock(b: BandJob, x: number, y: number, R: number, G: number, B: nu
 }
 
 /** The radical inverse of i in base b: a low-discrepancy sequence in (0, 1). */
-export function halton(i: number, b: number): number {
+function halton(i: number, b: number): number {
   let f = 1;
   let r = 0;
   let n = i;

@@ -15,7 +15,7 @@ export interface MeshCamera {
   extent: number;
 }
 
-export interface MeshLight {
+interface MeshLight {
   /** Direction towards the light in view space (x right, y up, z towards the viewer). */
   x: number;
   y: number;
@@ -31,7 +31,7 @@ export interface MeshMaterial {
   il: number;
 }
 
-export interface MeshStats {
+interface MeshStats {
   /** Front-facing triangles drawn. */
   faces: number;
   /** Pixels covered (before the depth test). */
@@ -52,7 +52,7 @@ export function shadedMesh(mesh: Mesh): ShadedMesh {
 }
 
 /** The orbit camera: core lookAt from 4 units away towards the origin, core ortho(±extent, near 1, far 7). */
-export function orbitCamera(cam: MeshCamera): Camera {
+function orbitCamera(cam: MeshCamera): Camera {
   requireFinite('yaw', cam.yaw);
   requireFinite('pitch', cam.pitch);
   requireFinite('extent', cam.extent);

@@ -4,15 +4,7 @@
  * A torus around the y axis (major radius R, tube radius r) centred at (cx, cy, cz), nu × nv quads split
  * into 2·nu·nv triangles.
  */
-export function torusMesh(
-  R: number,
-  r: number,
-  nu: number,
-  nv: number,
-  cx = 0,
-  cy = 0,
-  cz = 0,
-): Float32Array {
+function torusMesh(R: number, r: number, nu: number, nv: number, cx = 0, cy = 0, cz = 0): Float32Array {
   const out = new Float32Array(nu * nv * 18);
   const pt = (i: number, j: number, o: number): void => {
     const u = (2 * Math.PI * (i % nu)) / nu;

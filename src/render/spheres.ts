@@ -19,7 +19,7 @@ export interface SphereLight {
   z: number;
 }
 
-export interface SphereView {
+interface SphereView {
   /** Half the framebuffer's width in sphere radii (1 = the sphere touches the edges). */
   extent: number;
 }
@@ -194,7 +194,7 @@ export function renderPhongSphere(
   return count;
 }
 
-export interface MicrofacetMaterial {
+interface MicrofacetMaterial {
   kd: RGB;
   /** Specular colour (a tint; white for dielectrics). */
   ks: RGB;

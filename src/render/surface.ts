@@ -80,7 +80,7 @@ export function clamp(v: number, lo: number, hi: number): number {
   return Math.min(hi, Math.max(lo, v));
 }
 
-export interface Sizing {
+interface Sizing {
   /** Largest device pixels per CSS pixel (a software-rendered frame wants fewer). */
   maxScale?: number;
   /** Largest backing-store width in device pixels. */
@@ -374,7 +374,7 @@ export interface SurfaceHandle {
 
 let nextHelp = 0;
 
-export interface SurfaceOptions {
+interface SurfaceOptions {
   /** The canvas' accessible name (what it shows; the live region says the details). */
   label: string;
   /** Wrapper class (the look and the layout); the wrapper also has 'figure-surface'. */
@@ -655,7 +655,7 @@ export class FigureSurface {
 // ---------------------------------------------------------------------------------------------------------------
 // A free handle over any positioned element (an SVG plot): the same input as the surface's handles.
 
-export interface DragHandleOptions {
+interface DragHandleOptions {
   /** The accessible name (updated with `setLabel`). */
   label: string;
   /** Id of an element that explains the keys (aria-describedby). */

@@ -9,8 +9,3 @@ export function ordinal(n: number, lang: Lang): string {
   if (lang === 'de') return `${n}.`;
   return `${n}${EN_SUFFIX[enRules.select(n)] ?? 'th'}`;
 }
-
-/** Both languages' ordinal of `n`, for texts that carry both (exercise generators). */
-export function ordinals(n: number): { de: string; en: string } {
-  return { de: ordinal(n, 'de'), en: ordinal(n, 'en') };
-}

@@ -2,7 +2,7 @@
 // or full localStorage all fall back to defaults instead of breaking the app.
 
 /** A validator turns unknown stored data into a value of T, or undefined when it does not fit. */
-export type Validate<T> = (raw: unknown) => T | undefined;
+type Validate<T> = (raw: unknown) => T | undefined;
 
 /** The part of the Web Storage API we use, so tests can pass a fake. */
 export interface KeyValueStore {

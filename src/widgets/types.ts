@@ -28,8 +28,3 @@ export interface WidgetDef<T extends ParamTable = ParamTable> {
   params: T;
   mount(host: HTMLElement, ctx: WidgetContext<T>): WidgetInstance;
 }
-
-/** Keeps the parameter table's type while erasing it for the chapter's list. */
-export function defineWidget<T extends ParamTable>(def: WidgetDef<T>): WidgetDef {
-  return def;
-}

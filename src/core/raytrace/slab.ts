@@ -83,7 +83,7 @@ export interface TreeNode {
 }
 
 /** One visited node of the traversal. */
-export interface TraversalVisit {
+interface TraversalVisit {
   node: number;
   slab: SlabDetail;
   /**

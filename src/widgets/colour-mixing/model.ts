@@ -29,14 +29,14 @@ export const MASKS = [1, 2, 4, 3, 5, 6, 7] as const;
  * channel. Subtractive: each ink removes its complement from white paper; the region's CMY is each covering
  * ink's density, and RGB = 1 − CMY (the core's cmyToRgb).
  */
-export function regionColour(p: Params, mode: Mode, mask: number): RGB {
+function regionColour(p: Params, mode: Mode, mask: number): RGB {
   if (mode === 'additive') {
     return { r: mask & 1 ? p.lr : 0, g: mask & 2 ? p.lg : 0, b: mask & 4 ? p.lb : 0 };
   }
   return cmyToRgb({ c: mask & 1 ? p.ic : 0, m: mask & 2 ? p.im : 0, y: mask & 4 ? p.iy : 0 });
 }
 
-export interface Region {
+interface Region {
   mask: number;
   rgb: RGB;
   rgb8: [number, number, number];
@@ -145,7 +145,7 @@ export function reduce(s: State, a: Action): State {
   return changed ? next : s;
 }
 
-export function resultName(r: Region): string {
+function resultName(r: Region): string {
   const [a, b, c] = r.rgb8;
   const corner = [a, b, c].every((v) => v === 0 || v === 255);
   if (!corner) return msg.t('n_mixed');
@@ -154,7 +154,7 @@ export function resultName(r: Region): string {
 }
 const CORNER_NAMES = ['black', 'red', 'green', 'yellow', 'blue', 'magenta', 'cyan', 'white'] as const;
 
-export function regionName(mode: Mode, mask: number): string {
+function regionName(mode: Mode, mask: number): string {
   const k = `${mode === 'additive' ? 'r' : 's'}${mask}` as Parameters<typeof msg.t>[0];
   return msg.t(k);
 }

@@ -26,7 +26,7 @@ import {
 export const params = {
   c: rgbParam('#ff0000', 'colour'),
 } as const;
-export type Params = ParamValues<typeof params>;
+type Params = ParamValues<typeof params>;
 
 /** The lecture's examples (and the other corners of the RGB cube), as HSV: black and white with any hue. */
 export const EXAMPLES = [

@@ -18,7 +18,7 @@ import { msg } from './messages';
 
 export const MESHES = ['sphere', 'torus', 'ico'] as const;
 export type MeshKind = (typeof MESHES)[number];
-export const DIFFS = ['none', 'gouraud-phong', 'flat-gouraud', 'flat-phong'] as const;
+const DIFFS = ['none', 'gouraud-phong', 'flat-gouraud', 'flat-phong'] as const;
 
 export const params = {
   mesh: choice(MESHES, 'sphere', 'mesh'),

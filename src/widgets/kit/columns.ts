@@ -3,7 +3,7 @@ import { h } from './dom';
 import type { WidgetView } from './runtime';
 
 /** One column of a view: its element and how it renders, fails and ends. */
-export interface Column<S, V> {
+interface Column<S, V> {
   readonly el: HTMLElement;
   render(v: V, s: S): void;
   fail?(s: S): void;

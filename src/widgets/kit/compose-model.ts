@@ -24,7 +24,7 @@ export interface MatrixKind<M> {
 
 /** The strings each composition widget words its own way (the rest is the shell's, kit/compose-messages.ts). */
 export type ComposeKey = 'convention' | 'readAxesNote' | 'singular' | 'canvasLabel' | 'say';
-export type ComposeT = (key: ComposeKey, vars?: Record<string, string | number>) => string;
+type ComposeT = (key: ComposeKey, vars?: Record<string, string | number>) => string;
 /** Any string of the shell: the widget's own (ComposeKey) or the kit's. */
 export type ShellT = (
   key: ComposeKey | Parameters<typeof composeMsg.t>[0],
@@ -49,7 +49,7 @@ export interface ComposeShell<T extends ParamTable, Op, Kind extends string, Pre
 }
 
 /** What a composition widget adds to the shared model: its operations, its matrix type and its words. */
-export interface ComposeSpec<Op, Kind extends string, Preset extends string, M, F> {
+interface ComposeSpec<Op, Kind extends string, Preset extends string, M, F> {
   stack: StackSpec<Op, Kind, Preset>;
   matrix: MatrixKind<M>;
   /** The operation's matrix from the core (angles in degrees converted there). */

@@ -34,7 +34,7 @@ export interface ComposeFigure<VM> {
   destroy: () => void;
 }
 
-export interface ComposeViewSpec<T extends ParamTable, Op, Kind extends string, Preset extends string, M, F> {
+interface ComposeViewSpec<T extends ParamTable, Op, Kind extends string, Preset extends string, M, F> {
   shell: ComposeShell<T, Op, Kind, Preset, M, F>;
   /** The class of the widget body (the 3D widget adds its own). */
   bodyClass: string;

@@ -1,6 +1,6 @@
 // A tiny element builder: attributes through setAttribute, text through textContent, never HTML strings.
 
-export type Child = Node | string | null | undefined | false;
+type Child = Node | string | null | undefined | false;
 export type Attrs = Record<string, string | number | boolean | undefined | null>;
 
 /** Creates `<tag>` with the given attributes (false/null/undefined are left out) and children. */
@@ -19,7 +19,7 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
-export function append(el: Element, ...children: Child[]): void {
+function append(el: Element, ...children: Child[]): void {
   for (const c of children) {
     if (c === null || c === undefined || c === false) continue;
     el.append(typeof c === 'string' ? document.createTextNode(c) : c);

@@ -3,7 +3,7 @@ import { num, type Spec } from '../../services/params';
 import { shellMsg } from '../../services/messages';
 import { fmt } from '../../services/i18n';
 
-export type FieldCheck = { ok: true; value: number } | { ok: false; message: string };
+type FieldCheck = { ok: true; value: number } | { ok: false; message: string };
 
 /**
  * Reads the text of a number field exactly as a link would be read: `spec.parse`, and out of range is an
@@ -50,7 +50,7 @@ export function rangeSpec(min: number, max: number, step: number): Spec<number> 
   return num(min, min, max, '', step);
 }
 
-export type CellCheck =
+type CellCheck =
   | { kind: 'ok'; value: number }
   | { kind: 'clamped'; value: number; message: string }
   | { kind: 'bad'; message: string };

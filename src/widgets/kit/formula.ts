@@ -101,5 +101,3 @@ export class Formula {
     this.el.classList.add('overflowing');
   }
 }
-
-export { texMatrix, texNum } from '../../services/tex';

@@ -344,7 +344,7 @@ export class CurveFigure {
 }
 
 /** The file input (Radiance .hdr) with its note; the source select and sun slider come from the param controls. */
-export class FileInput {
+class FileInput {
   readonly el: HTMLElement;
   private readonly note: HTMLElement;
 

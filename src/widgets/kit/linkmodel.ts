@@ -3,7 +3,7 @@ import type { ParamTable, ParamValues } from '../../services/params';
 import type { WidgetModel } from './runtime';
 
 /** The state of such a widget: the link's values, nothing else. */
-export interface LinkState<T extends ParamTable> {
+interface LinkState<T extends ParamTable> {
   p: ParamValues<T>;
 }
 

@@ -10,7 +10,7 @@ export function formatNum(v: number): string {
 /** The link's number syntax: up to three integer digits and four decimals, an optional minus. */
 export const LINK_NUM = '-?\\d{1,3}(?:\\.\\d{1,4})?';
 
-export type Parsed<T> = { ok: true; value: T } | { ok: false; reason: string };
+type Parsed<T> = { ok: true; value: T } | { ok: false; reason: string };
 
 export function inRange(v: number, [lo, hi]: readonly [number, number]): boolean {
   return v >= lo && v <= hi;
@@ -44,7 +44,7 @@ export function parseStackWith<Op>(
   return { ok: true, value: out };
 }
 
-export type StackAction<Op> =
+type StackAction<Op> =
   | { type: 'add'; op: Op }
   | { type: 'remove'; index: number }
   | { type: 'move'; from: number; to: number }

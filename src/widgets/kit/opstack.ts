@@ -8,13 +8,13 @@ export interface StackFocus {
   what: 'up' | 'down' | 'item';
 }
 
-export interface OpStackItem {
+interface OpStackItem {
   li: HTMLLIElement;
   formula: Formula;
   title: HTMLElement;
 }
 
-export interface OpStackOptions<Op> {
+interface OpStackOptions<Op> {
   /** The list's accessible name. */
   label: string;
   /** The text of the empty list. */

@@ -15,9 +15,9 @@ const UP = [0, 1, 0] as const;
 const A: [number, number, number] = [0, 0, 0];
 const B: [number, number, number] = [0, 0, 0];
 
-export const camera = new Camera3D();
+const camera = new Camera3D();
 
-export interface OrientationExtras {
+interface OrientationExtras {
   /** Unit rotation axis to draw through the origin. */
   axis?: readonly [number, number, number];
   /** Gimbal axes (outer α, middle β, inner γ) as world vectors; rings are drawn perpendicular to them. */
@@ -29,7 +29,7 @@ export interface OrientationExtras {
 }
 
 /** Sets the camera for the view's framebuffer (a fixed eye on the diagonal, y up, 40° field of view). */
-export function setCamera(view: View2D): void {
+function setCamera(view: View2D): void {
   camera.set(EYE, ORIGIN, UP, degToRad(40), view.fb.width, view.fb.height);
 }
 

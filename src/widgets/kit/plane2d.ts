@@ -10,7 +10,7 @@ import {
   type SurfaceHandle,
 } from '../../render/surface';
 
-export interface Handle2D {
+interface Handle2D {
   id: string;
   x: number;
   y: number;
@@ -24,7 +24,7 @@ export function cssColour(name: string, fallback: string): string {
 }
 
 /** How a plane looks and sizes itself (Plot2D is a plane with other choices). */
-export interface Plane2DOptions {
+interface Plane2DOptions {
   className?: string;
   canvasClass?: string;
   handleClass?: string;

@@ -3,7 +3,7 @@
 import { canvasFont, inkOf, SOFTWARE_FRAME, type Frame, type Ink } from '../../render/surface';
 import { Plane2D } from './plane2d';
 
-export interface Handle2 {
+interface Handle2 {
   id: string;
   x: number;
   y: number;

@@ -24,7 +24,7 @@ export interface RenderPlan {
 }
 
 /** Coarse (1 ray per 8 × 8 block), then every pixel; no accumulation. */
-export const PLAN_PLAIN: RenderPlan = { steps: [8, 1], samples: 1 };
+const PLAN_PLAIN: RenderPlan = { steps: [8, 1], samples: 1 };
 
 const BAND = 8;
 

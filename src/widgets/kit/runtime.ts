@@ -47,7 +47,7 @@ export interface WidgetView<S, V> {
   destroy?(): void;
 }
 
-export interface WidgetSpec<T extends ParamTable, S, A, V> {
+interface WidgetSpec<T extends ParamTable, S, A, V> {
   readonly model: WidgetModel<T, S, A, V>;
   /** The live region's accessible name. */
   liveLabel(): string;

@@ -38,16 +38,11 @@ function scenePalette(p: Palette): ScenePalette {
   };
 }
 
-export type SceneDraw = (view: View2D, pal: ScenePalette) => void;
-export type SceneLabels = (
-  ctx: CanvasRenderingContext2D,
-  view: View2D,
-  pal: ScenePalette,
-  dpr: number,
-) => void;
+type SceneDraw = (view: View2D, pal: ScenePalette) => void;
+type SceneLabels = (ctx: CanvasRenderingContext2D, view: View2D, pal: ScenePalette, dpr: number) => void;
 
 /** A handle of a scene: a world point, its accessible name and its key step (world units). */
-export interface SceneHandle {
+interface SceneHandle {
   id: string;
   x: number;
   y: number;
@@ -56,7 +51,7 @@ export interface SceneHandle {
 }
 
 /** How a scene looks and what it takes as input beyond the picture. */
-export interface SceneOptions {
+interface SceneOptions {
   /** Thin text labels drawn over the presented framebuffer (device pixels). */
   labels?: SceneLabels | null;
   /** Height / width. */

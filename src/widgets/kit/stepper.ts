@@ -11,7 +11,7 @@ export interface StepState {
   speed: number;
 }
 
-export type StepAction =
+type StepAction =
   | { type: 'forward' }
   | { type: 'back' }
   | { type: 'reset' }
@@ -22,7 +22,7 @@ export type StepAction =
   | { type: 'speed'; speed: number }
   | { type: 'count'; count: number };
 
-export const SPEEDS = [0.5, 1, 2, 4, 8, 16] as const;
+const SPEEDS = [0.5, 1, 2, 4, 8, 16] as const;
 
 function clampCursor(c: number, count: number): number {
   return Math.max(0, Math.min(Math.max(0, count - 1), Math.round(c)));

@@ -1,7 +1,7 @@
 // The step animation of the composition widgets: one step forward grows the added factor from the identity to itself.
 
 /** The time a forward step takes to grow in. */
-export const STEP_TWEEN_MS = 320;
+const STEP_TWEEN_MS = 320;
 
 /**
  * Tracks the shown step and animates a single step forward (unless the user asked for reduced motion):

@@ -2,7 +2,7 @@
 
 const NS = 'http://www.w3.org/2000/svg';
 
-export type SvgAttrs = Record<string, string | number | undefined>;
+type SvgAttrs = Record<string, string | number | undefined>;
 
 /** Creates an SVG element with the given attributes (undefined ones are left out) and children. */
 export function svg<K extends keyof SVGElementTagNameMap>(

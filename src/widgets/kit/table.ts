@@ -1,7 +1,7 @@
 // A data table for traces (Bresenham steps, ET/AET rows): header cells, typed rows, one highlighted row.
 import { h, replace } from './dom';
 
-export interface Column<R> {
+interface Column<R> {
   header: () => string;
   cell: (row: R, index: number) => string;
   /** Right-align numbers. */
@@ -56,7 +56,7 @@ export class DataTable<R> {
  * Scrolls `box` (and only it: never the page or a column around it) so that `row` is inside it. A stepping
  * lecturer's picture must stay where it is while the current row of a long trace follows the step.
  */
-export function scrollWithin(box: HTMLElement, row: HTMLElement): void {
+function scrollWithin(box: HTMLElement, row: HTMLElement): void {
   if (box.clientHeight === 0 || box.scrollHeight <= box.clientHeight) return;
   const r = row.getBoundingClientRect();
   const b = box.getBoundingClientRect();

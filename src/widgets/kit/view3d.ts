@@ -43,7 +43,7 @@ function packedCss(raw: string): number {
   return packColor(c.r, c.g, c.b);
 }
 
-export interface View3DOptions {
+interface View3DOptions {
   label: string;
   /** Help text for the handles (keyboard). */
   handleHelp: string;

@@ -53,7 +53,7 @@ export function reduce(p: Params, a: Action): Params {
 }
 
 /** The unit vector in the diagram's plane at `deg` from the normal (0, 1, 0), as a 3D vector with z = 0. */
-export function dirFromAngle(deg: number): [number, number, number] {
+function dirFromAngle(deg: number): [number, number, number] {
   const t = degToRad(deg);
   return [Math.sin(t), Math.cos(t), 0];
 }

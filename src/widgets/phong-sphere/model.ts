@@ -67,7 +67,7 @@ export function reduce(p: Params, a: Action): Params {
   }
 }
 
-export function lightOf(p: Params): SphereLight {
+function lightOf(p: Params): SphereLight {
   return { kind: p.kind, x: p.lx, y: p.ly, z: p.lz };
 }
 

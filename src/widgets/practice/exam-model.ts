@@ -57,7 +57,7 @@ function shuffle<T>(items: T[], r: ReturnType<typeof rand>): T[] {
 }
 
 /** The exercises of an exam: the drawn types, seeds counting up from the link's seed. */
-export function makeExam(p: Pick<Params, 'types' | 'count' | 'level' | 'seed'>): Exercise[] {
+function makeExam(p: Pick<Params, 'types' | 'count' | 'level' | 'seed'>): Exercise[] {
   return examTypes(p.types, p.count, p.seed).flatMap((id, i) => {
     const t = exerciseType(id);
     return t === undefined ? [] : [t.generate(p.seed + i, levelOf(p.level))];
@@ -83,7 +83,7 @@ export type Action =
   | { type: 'answer'; index: number; id: string; value: string }
   | { type: 'finish'; now: number };
 
-export function init(v: Params): State {
+function init(v: Params): State {
   return { ...v, phase: 'setup', deadline: 0, now: 0, timeUp: false, answers: [] };
 }
 
@@ -124,7 +124,7 @@ export function reduce(s: State, a: Action): State {
   }
 }
 
-export function toParams(s: State): Params {
+function toParams(s: State): Params {
   return { types: s.types, count: s.count, minutes: s.minutes, level: s.level, seed: s.seed };
 }
 

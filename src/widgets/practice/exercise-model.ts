@@ -7,7 +7,7 @@ import type { WidgetModel } from '../kit/runtime';
 import { bi, levelOf, marking, nextSeed, type Marking } from './common';
 import { msg } from './messages';
 
-export const firstId = EXERCISE_IDS[0] ?? 'bresenham-pixels';
+const firstId = EXERCISE_IDS[0] ?? 'bresenham-pixels';
 
 export const params = {
   type: choice(EXERCISE_IDS, firstId, 'type'),
@@ -85,7 +85,7 @@ export function reduce(s: State, a: Action): State {
   }
 }
 
-export function toParams(s: State): Params {
+function toParams(s: State): Params {
   return { type: s.type, level: s.level, seed: s.seed };
 }
 

@@ -12,8 +12,6 @@ import { ExerciseForm } from './form';
 import { msg } from './messages';
 import { loadProgress, saveProgress } from './store';
 
-export { exerciseHash } from './exercise-model';
-
 function controlsOf(io: ViewIO<State, Action>): ParamControls<typeof params> {
   return new ParamControls(
     params,

@@ -16,7 +16,7 @@ import {
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const params = {} as const;
+const params = {} as const;
 
 type Key = Parameters<typeof msg.t>[0];
 /** A text of the catalogue with its values (kept as a key, so a language switch shows it in the new language). */

@@ -22,7 +22,7 @@ export const typeList = custom<string[], 'types'>([...EXERCISE_IDS], 'types', {
 });
 
 /** The exercises of a set: `count` of them, cycling through the types, seeds counting up from `seed`. */
-export function makeSet(types: readonly string[], count: number, level: number, seed: number): Exercise[] {
+function makeSet(types: readonly string[], count: number, level: number, seed: number): Exercise[] {
   const out: Exercise[] = [];
   for (let i = 0; i < count && types.length > 0; i++) {
     const t = exerciseType(types[i % types.length] ?? '');

@@ -10,7 +10,7 @@ import { msg } from './messages';
 
 const KEY = 'progress';
 
-export interface ProgressStore {
+interface ProgressStore {
   load(): Progress;
   /** Writes `p`; false when it is kept only for this page (storage refused, or a foreign record is stored). */
   save(p: Progress): boolean;

@@ -7,7 +7,7 @@ import { h } from '../kit/dom';
 import { bi } from './common';
 import { msg } from './messages';
 
-export function typeChecks(onChange: (ids: string[]) => void): {
+function typeChecks(onChange: (ids: string[]) => void): {
   el: HTMLElement;
   set(selected: readonly string[]): void;
 } {
@@ -32,7 +32,7 @@ export function typeChecks(onChange: (ids: string[]) => void): {
 }
 
 /** What the set-up dispatches: a parameter of the table, or the chosen types. */
-export type SetupAction<T> =
+type SetupAction<T> =
   { type: 'param'; key: keyof T & string; value: unknown } | { type: 'types'; ids: string[] };
 
 /** The table's controls and the type checkboxes; `set` writes a state into both. */

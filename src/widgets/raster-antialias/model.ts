@@ -24,7 +24,7 @@ export interface AaColumn {
   sum: number;
 }
 
-export interface AaModel {
+interface AaModel {
   aliased: Pixel[];
   wu: WuPixel[];
   columns: AaColumn[];

@@ -76,7 +76,7 @@ export function candidatesOf(
 }
 
 /** The original axis that the loop's minor axis (its y) stands for, and its step. */
-export function minorAxis(t: LineTrace): { axis: 'x' | 'y'; step: 1 | -1 } {
+function minorAxis(t: LineTrace): { axis: 'x' | 'y'; step: 1 | -1 } {
   return { axis: t.setup.swappedXY ? 'x' : 'y', step: t.setup.yStep };
 }
 

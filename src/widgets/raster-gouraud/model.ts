@@ -44,7 +44,7 @@ export const params = {
 export type Params = ParamValues<typeof params>;
 
 /** All pixels of the triangle with their Gouraud colours, in scanline order (RangeError from the core). */
-export function gouraudPixels(p: Params): GouraudPixel[] {
+function gouraudPixels(p: Params): GouraudPixel[] {
   return [
     ...gouraudSteps(
       [
@@ -58,7 +58,7 @@ export function gouraudPixels(p: Params): GouraudPixel[] {
 }
 
 /** A colour in 0…1 as the 0…255 bytes the framebuffer stores (rounded, clamped). */
-export function toBytes(c: readonly number[]): [number, number, number] {
+function toBytes(c: readonly number[]): [number, number, number] {
   const b = (v: number): number => Math.max(0, Math.min(255, Math.round(v * 255)));
   return [b(c[0] ?? 0), b(c[1] ?? 0), b(c[2] ?? 0)];
 }

@@ -18,7 +18,7 @@ export const PALETTE = [
   { name: 'magenta', rgba: [192, 38, 211, 255] },
 ] as const;
 export type ColourName = (typeof PALETTE)[number]['name'];
-export const INKS = PALETTE.map((p) => p.name);
+const INKS = PALETTE.map((p) => p.name);
 
 const LETTERS = 'abcdefghi';
 const MAX_CELLS = 64 * 64;
@@ -92,11 +92,7 @@ export type Action =
   | { type: 'seekIndex'; pixel: number };
 
 /** Cells fitted to the size; returns whether the given list had to be changed to fit. */
-export function fitCells(
-  cells: readonly number[],
-  w: number,
-  h: number,
-): { cells: number[]; changed: boolean } {
+function fitCells(cells: readonly number[], w: number, h: number): { cells: number[]; changed: boolean } {
   const n = w * h;
   const out = cells.slice(0, n);
   const changed = cells.length > n;
@@ -104,7 +100,7 @@ export function fitCells(
   return { cells: out, changed };
 }
 
-export function inkIndex(ink: string): number {
+function inkIndex(ink: string): number {
   const i = INKS.indexOf(ink as ColourName);
   return i < 0 ? 0 : i;
 }
@@ -159,7 +155,7 @@ export function defaultsState(): State {
 }
 
 /** The state for a link's values: cells fitted to the size, a brush outside a smaller image moved inside it. */
-export function init(values: Params): State {
+function init(values: Params): State {
   const fitted = fitCells(values.cells, values.w, values.h);
   const s = reduce({ p: { ...values, cells: fitted.cells } }, { type: 'move', x: values.x, y: values.y });
   return fitted.changed ? { ...s, cut: true } : s;

@@ -34,7 +34,7 @@ export interface Comparison {
 const key = (p: Pixel): string => `${p[0]},${p[1]}`;
 
 /** Both lines and where they differ (RangeError from the core for bad end points). */
-export function compareLines(p: Params): Comparison {
+function compareLines(p: Params): Comparison {
   const columns = lineColumns(p.x0, p.y0, p.x1, p.y1);
   const brute = columns.map((c) => (p.rounding === 'toStart' ? c.toStart : c.halfUp));
   const bresenham = bresenhamLine(p.x0, p.y0, p.x1, p.y1);
@@ -75,7 +75,7 @@ function gcd(a: number, b: number): number {
 }
 
 /** The ideal minor coordinate as a reduced fraction and a decimal: "−5/2 = −2.5". */
-export function fracText(c: LineColumn): string {
+function fracText(c: LineColumn): string {
   const g = gcd(c.num, c.den);
   return c.den / g === 1 ? fmt(c.ideal) : `${fmt(c.num / g)}/${c.den / g} = ${fmt(c.ideal)}`;
 }

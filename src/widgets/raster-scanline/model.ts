@@ -21,13 +21,13 @@ import { msg } from './messages';
 /** The grid: x 0 … W − 1, y 0 … H − 1. */
 export const W = 16;
 export const H = 12;
-export const MIN_VERTICES = 3;
-export const MAX_VERTICES = 12;
+const MIN_VERTICES = 3;
+const MAX_VERTICES = 12;
 
 export type Vertex = [number, number];
 
 /** Presets: the lecture's kind of example first (its AET at y = 3 holds BC and DA, its ET then still AB). */
-export const PRESETS = {
+const PRESETS = {
   lecture: [
     [0, 5],
     [4, 6],
@@ -114,14 +114,14 @@ export const params = {
   }),
 } as const;
 
-export type Params = ParamValues<typeof params>;
+type Params = ParamValues<typeof params>;
 
 export function presetPolygon(name: PresetName): Vertex[] {
   return clonePreset(name);
 }
 
 /** The letter name of vertex i, as the core names edges (A, B, …). */
-export function vertexName(i: number): string {
+function vertexName(i: number): string {
   return String.fromCharCode(65 + (i % 26));
 }
 
@@ -140,7 +140,7 @@ export function insertVertex(poly: readonly Vertex[], i: number, at: Vertex): Ve
 }
 
 /** The midpoint of edge i snapped to the half grid: where "add vertex" puts the new one. */
-export function edgeMidpoint(poly: readonly Vertex[], i: number): Vertex {
+function edgeMidpoint(poly: readonly Vertex[], i: number): Vertex {
   const a = poly[i] ?? [0, 0];
   const b = poly[(i + 1) % poly.length] ?? [0, 0];
   return [Math.round(a[0] + b[0]) / 2, Math.round(a[1] + b[1]) / 2];
@@ -192,7 +192,7 @@ export function scanTrace(poly: Polygon): ScanTrace {
 }
 
 /** Where an ET edge is while scanline y is processed. */
-export type EdgeStatus = 'waiting' | 'active' | 'done' | 'never';
+type EdgeStatus = 'waiting' | 'active' | 'done' | 'never';
 export function edgeStatus(e: EdgeTableEntry, y: number): EdgeStatus {
   if (!e.crossesScanline) return 'never';
   if (y < e.firstScanline) return 'waiting';
@@ -201,7 +201,7 @@ export function edgeStatus(e: EdgeTableEntry, y: number): EdgeStatus {
 }
 
 /** The polygon's preset name, or 'custom' when it matches none. */
-export function presetOf(poly: readonly Vertex[]): PresetName | 'custom' {
+function presetOf(poly: readonly Vertex[]): PresetName | 'custom' {
   const text = formatPolygon(poly);
   return PRESET_NAMES.find((n) => formatPolygon(presetPolygon(n)) === text) ?? 'custom';
 }
@@ -432,7 +432,7 @@ export function ruleTex(st: ScanlineStep): string {
 }
 
 /** The lecture's polygon at y = 3: where the summary prints its AET with BC before DA. */
-export function isSummaryAetFrame(poly: readonly Vertex[], st: ScanlineStep): boolean {
+function isSummaryAetFrame(poly: readonly Vertex[], st: ScanlineStep): boolean {
   return presetOf(poly) === 'lecture' && st.y === 3;
 }
 

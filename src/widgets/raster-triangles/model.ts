@@ -16,7 +16,7 @@ import { msg } from './messages';
 
 export const W = 16;
 export const H = 12;
-export const EDGE_VIEWS = ['none', 'AB', 'BC', 'CA'] as const;
+const EDGE_VIEWS = ['none', 'AB', 'BC', 'CA'] as const;
 
 export const params = {
   ax: int(2, 0, W - 1, 'ax'),
@@ -35,7 +35,7 @@ export const params = {
 } as const;
 export type Params = ParamValues<typeof params>;
 
-export interface TriangleModel {
+interface TriangleModel {
   first: TriangleEdges;
   second: TriangleEdges | null;
   pixels1: Pixel[];

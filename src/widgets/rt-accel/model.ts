@@ -20,9 +20,9 @@ import type { RenderResult } from '../kit/rtpool';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const ACCELS = ['brute', 'bvh', 'kd'] as const;
-export const STRATEGIES = ['sah', 'median'] as const;
-export const TRIS = ['250', '1000', '4000', '16000'] as const;
+const ACCELS = ['brute', 'bvh', 'kd'] as const;
+const STRATEGIES = ['sah', 'median'] as const;
+const TRIS = ['250', '1000', '4000', '16000'] as const;
 
 export const params = {
   accel: choice(ACCELS, 'bvh', 'accel'),
@@ -34,12 +34,12 @@ export const params = {
 } as const;
 export type Params = ParamValues<typeof params>;
 
-export function specOf(p: Pick<Params, 'tris'>): SceneSpec {
+function specOf(p: Pick<Params, 'tris'>): SceneSpec {
   return { preset: 'mesh', triangles: Number(p.tris), areaLight: false, lightSize: 0 };
 }
 
 /** Camera rays only and no shadows, so that every counted ray is one pixel. */
-export function optionsOf(p: Params): TraceOptions {
+function optionsOf(p: Params): TraceOptions {
   return {
     ...DEFAULT_OPTIONS,
     accel: p.accel,
@@ -145,7 +145,7 @@ export function comparePlan<C>(configs: readonly C[], timed = 3): CompareRun<C>[
 }
 
 /** Side of the warm-up image: small, so that it costs little, but every worker gets rows. */
-export const WARM_SIDE = 16;
+const WARM_SIDE = 16;
 
 /** How many pixels of two RGBA images differ (0 means the same picture). */
 export function differingPixels(a: Uint8ClampedArray, b: Uint8ClampedArray): number {
@@ -208,7 +208,7 @@ export type Action =
 /** Keys that only change what is drawn over the picture, not the picture. */
 const VIEW_ONLY: ReadonlySet<keyof Params> = new Set(['level', 'boxes']);
 
-export function init(values: Params): State {
+function init(values: Params): State {
   return {
     ...values,
     job: 1,
@@ -304,7 +304,7 @@ function treeOf(
 
 const levels = new WeakMap<Accelerator, Map<number, BVHNodeInfo[]>>();
 /** A tree's nodes of one level (kept: derive runs on every state change, the tree changes rarely). */
-export function levelOf(t: Accelerator, level: number): BVHNodeInfo[] {
+function levelOf(t: Accelerator, level: number): BVHNodeInfo[] {
   let m = levels.get(t);
   if (m === undefined) levels.set(t, (m = new Map<number, BVHNodeInfo[]>()));
   let list = m.get(level);
@@ -327,7 +327,7 @@ export function sceneCamera(): SceneDesc {
 }
 
 /** How a tree covers space, measured at one level: sibling pairs whose boxes overlap, and triangle references. */
-export interface Structure {
+interface Structure {
   level: number;
   /** Sibling pairs at this level (inner nodes one level up). */
   pairs: number;
@@ -339,7 +339,7 @@ export interface Structure {
 }
 
 /** True when two boxes share a volume: on every axis more than a hair (1e-4 of the root's extent). */
-export function boxesOverlap(a: BVHNodeInfo, b: BVHNodeInfo, root: BVHNodeInfo): boolean {
+function boxesOverlap(a: BVHNodeInfo, b: BVHNodeInfo, root: BVHNodeInfo): boolean {
   for (let i = 0; i < 3; i++) {
     const tol = 1e-4 * (root.max[i]! - root.min[i]!);
     if (Math.min(a.max[i]!, b.max[i]!) - Math.max(a.min[i]!, b.min[i]!) <= tol) return false;
@@ -409,7 +409,7 @@ export interface View {
   say: string;
 }
 
-export function configName(c: Config): string {
+function configName(c: Config): string {
   return c.accel === 'bvh' ? `${msg.t('a_bvh')}, ${msg.t(`s_${c.strategy}`)}` : msg.t(`a_${c.accel}`);
 }
 

@@ -36,7 +36,7 @@ export const params = {
 } as const;
 
 export type Params = ParamValues<typeof params>;
-export type V3 = [number, number, number];
+type V3 = [number, number, number];
 
 /** The triangle stands across the figure's plane: A, B below it (z = −1), C above it (z = 1). */
 export function triangleOf(p: Params): { A: V3; B: V3; C: V3 } {
@@ -54,7 +54,7 @@ export function discOf(p: Params): { centre: V3; normal: V3; radius: number; u: 
   return { centre: [p.px, p.py, 0], normal: [-u[1], u[0], 0], radius, u };
 }
 
-export function squareOf(p: Params): V3[] {
+function squareOf(p: Params): V3[] {
   const { centre: c, radius: r, u } = discOf(p);
   const corner = (su: number, sz: number): V3 => [c[0] + su * r * u[0], c[1] + su * r * u[1], sz * r];
   return [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)];

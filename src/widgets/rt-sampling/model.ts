@@ -11,7 +11,7 @@ export const KINDS = [
   'rotated',
   'poisson',
 ] as const satisfies readonly SamplePatternKind[];
-export const COUNTS = ['1', '4', '9', '16', '25', '36', '64'] as const;
+const COUNTS = ['1', '4', '9', '16', '25', '36', '64'] as const;
 
 export const params = {
   kind: choice(KINDS, 'jittered', 'kind'),

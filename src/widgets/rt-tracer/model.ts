@@ -9,13 +9,13 @@ import type { RenderPlan } from '../kit/rtpool';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const TRIS = ['0', '1000', '10000', '100000', '300000'] as const;
+const TRIS = ['0', '1000', '10000', '100000', '300000'] as const;
 /** 'display': the canvas's displayed size × devicePixelRatio; the others show the pixels, for teaching. */
-export const RES = ['display', '16', '32', '64', '128', '256'] as const;
+const RES = ['display', '16', '32', '64', '128', '256'] as const;
 /** The longest side the display resolution is capped at. */
 export const MAX_SIDE = 1024;
 /** Samples per pixel accumulated while nothing changes (the first image is sample 1). */
-export const SAMPLES = 8;
+const SAMPLES = 8;
 
 export const params = {
   res: choice(RES, 'display', 'res'),
@@ -139,7 +139,7 @@ export function optionsOf(p: Params): TraceOptions {
 }
 
 /** Snell's law numbers for the glass: critical angle and Schlick's R0 (entering from air). */
-export function snellNumbers(ior: number): { critical: number; r0: number } {
+function snellNumbers(ior: number): { critical: number; r0: number } {
   return { critical: (Math.asin(1 / ior) * 180) / Math.PI, r0: ((1 - ior) / (1 + ior)) ** 2 };
 }
 
@@ -166,7 +166,7 @@ export interface View {
 }
 
 /** An object of the scene in the current language ("trifft die Glaskugel", "hits the glass sphere"). */
-export function objectName(name: string): string {
+function objectName(name: string): string {
   const mesh = /^mesh#(\d+)$/.exec(name);
   if (mesh !== null) return msg.t('o_mesh', { i: mesh[1] ?? '' });
   const known = ['mirror', 'glass', 'red', 'floor', 'wall'] as const;

@@ -28,7 +28,7 @@ import { hdrMsg } from '../kit/hdr-messages';
 import type { Picture } from '../kit/hdr-view';
 import { msg } from './messages';
 
-export const LOCALS = ['bilateral', 'dodge'] as const;
+const LOCALS = ['bilateral', 'dodge'] as const;
 
 export const params = {
   source: sourceParams.source,
@@ -45,7 +45,7 @@ export type Params = ParamValues<typeof params>;
 export type State = SourceState & Omit<Params, 'source' | 'sun' | 'pu' | 'pv'>;
 export type Action = HdrAction<Params>;
 
-export const WORK_SIDE = 320;
+const WORK_SIDE = 320;
 const FIELDS: Coercers<State> = {
   local: (v) => params.local.coerce(v),
   key: rounded(params.key, 2),

@@ -92,7 +92,7 @@ let lumBuf = new Uint8ClampedArray(4);
 let chanBuf = new Uint8ClampedArray(4);
 
 /** The parameters of the state for the core, with the image's log-average and maximum. */
-export function globalParams(s: State, logAverage: number, Lmax: number): GlobalParams {
+function globalParams(s: State, logAverage: number, Lmax: number): GlobalParams {
   return {
     op: s.op,
     k: Math.pow(2, s.ev),

@@ -50,7 +50,7 @@ export type State = SourceState & Omit<Params, 'source' | 'sun' | 'pu' | 'pv'>;
 export type Action = HdrAction<Params>;
 
 /** The local operators run on at most this many pixels along the longer side (they cost O(n · σ) each). */
-export const WORK_SIDE = 320;
+const WORK_SIDE = 320;
 
 const round = (v: number, step: number): number => Math.round(v / step) * step;
 

@@ -14,10 +14,9 @@ import {
   type Reading,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import type { ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
 import { composeModel, type ComposeView, type MatrixKind } from '../kit/compose-model';
-import { clampTo, formatNum, inRange, LINK_NUM, type StackModelAction } from '../kit/opstack-model';
+import { clampTo, formatNum, inRange, LINK_NUM } from '../kit/opstack-model';
 import { F_SHAPE } from '../kit/fshape';
 import { msg } from './messages';
 
@@ -29,8 +28,8 @@ export type Op =
   | { k: 'M'; axis: 'x' | 'y' }
   | { k: 'H'; dir: 'x' | 'y'; n: number };
 
-export type OpKind = 'T' | 'S' | 'R' | 'Mx' | 'My' | 'Hx' | 'Hy';
-export const OP_KINDS: readonly OpKind[] = ['T', 'S', 'R', 'Mx', 'My', 'Hx', 'Hy'];
+type OpKind = 'T' | 'S' | 'R' | 'Mx' | 'My' | 'Hx' | 'Hy';
+const OP_KINDS: readonly OpKind[] = ['T', 'S', 'R', 'Mx', 'My', 'Hx', 'Hy'];
 
 export const MAX_OPS = 10;
 /** The allowed ranges (the sliders' ranges and the parser's limits). */
@@ -75,14 +74,14 @@ export function opAt(op: Op, t: number): mat3 {
   }
 }
 
-export function kindOf(op: Op): OpKind {
+function kindOf(op: Op): OpKind {
   if (op.k === 'M') return op.axis === 'x' ? 'Mx' : 'My';
   if (op.k === 'H') return op.dir === 'x' ? 'Hx' : 'Hy';
   return op.k;
 }
 
 /** A fresh operation of a kind, with values that show something. */
-export function newOp(kind: OpKind): Op {
+function newOp(kind: OpKind): Op {
   switch (kind) {
     case 'T':
       return { k: 'T', x: 2, y: 1 };
@@ -101,9 +100,7 @@ export function newOp(kind: OpKind): Op {
   }
 }
 
-export { formatNum };
-
-export function formatOp(op: Op): string {
+function formatOp(op: Op): string {
   switch (op.k) {
     case 'T':
     case 'S':
@@ -122,7 +119,7 @@ const NUM = LINK_NUM;
 const OP_RE = new RegExp(`^(?:([TS])\\((${NUM}),(${NUM})\\)|R\\((${NUM})\\)|M([xy])|H([xy])\\((${NUM})\\))$`);
 
 /** Parses one operation; the whole text must match, numbers must lie in LIMITS. */
-export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
+function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
   const m = OP_RE.exec(text);
   if (m === null)
     return {
@@ -162,13 +159,11 @@ export const PRESETS = {
   lecS: 'S(2,2)',
   lecH: 'Hx(0.5)',
 } as const;
-export type PresetName = keyof typeof PRESETS;
-export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
 const DEFAULT_STACK = 'T(3,1);R(45);S(1.5,1)';
 
 /** The operation as TeX, e.g. T(3, 1) or R(45°). */
-export function opTex(op: Op): string {
+function opTex(op: Op): string {
   switch (op.k) {
     case 'T':
     case 'S':
@@ -183,7 +178,7 @@ export function opTex(op: Op): string {
 }
 
 /** The operation in words, e.g. "Rotation 90°". */
-export function opText(op: Op): string {
+function opText(op: Op): string {
   const name = msg.t(`k_${kindOf(op)}`);
   switch (op.k) {
     case 'T':
@@ -216,7 +211,7 @@ const FRAME: ReadonlyArray<readonly [number, number]> = [
  * The box that shows every step whole (the F, and in the axes reading the moved frame too): at least a fixed
  * box, so that small moves do not rescale the picture, at most ±60 so that a huge scaling stays readable.
  */
-export function sceneBox(steps: readonly ComposeStep<mat3>[], read: Reading): Box {
+function sceneBox(steps: readonly ComposeStep<mat3>[], read: Reading): Box {
   let xmin = -4,
     xmax = 5,
     ymin = -3,
@@ -237,7 +232,7 @@ export function sceneBox(steps: readonly ComposeStep<mat3>[], read: Reading): Bo
 }
 
 /** mat3 for the shell: the core's trace and rows, gl-matrix's determinant and product. */
-export const MAT3: MatrixKind<mat3> = {
+const MAT3: MatrixKind<mat3> = {
   steps: compose2Steps,
   rows: mat3Rows,
   determinant: (m) => mat3.determinant(m),
@@ -271,15 +266,13 @@ const compose = composeModel({
 
 /** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
 export const { parseStack, formatStack, params, reduce, init, defaultsState, derive, model, shell } = compose;
-export type Params = ParamValues<typeof params>;
 export type State = ReturnType<typeof defaultsState>;
-export type Action = StackModelAction<Op, OpKind, PresetName>;
 export type View = ComposeView<Op, mat3, Box>;
 
 const clamp = clampTo;
 
 /** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
-export function coerceOp(op: Op): Op {
+function coerceOp(op: Op): Op {
   switch (op.k) {
     case 'T':
     case 'S':

@@ -14,10 +14,9 @@ import {
   type Plane3,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import type { ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
 import { composeModel, type ComposeView, type MatrixKind } from '../kit/compose-model';
-import { clampTo, formatNum, inRange, LINK_NUM, type StackModelAction } from '../kit/opstack-model';
+import { clampTo, formatNum, inRange, LINK_NUM } from '../kit/opstack-model';
 import { msg } from './messages';
 
 /**
@@ -31,7 +30,7 @@ export type Op =
   | { k: 'M'; plane: Plane3 }
   | { k: 'H'; axis: Axis3; a: number; b: number };
 
-export type OpKind = 'T' | 'S' | 'Rx' | 'Ry' | 'Rz' | 'Mxy' | 'Myz' | 'Mxz' | 'Hx' | 'Hy' | 'Hz';
+type OpKind = 'T' | 'S' | 'Rx' | 'Ry' | 'Rz' | 'Mxy' | 'Myz' | 'Mxz' | 'Hx' | 'Hy' | 'Hz';
 export const OP_KINDS: readonly OpKind[] = [
   'T',
   'S',
@@ -98,7 +97,7 @@ export function opAt(op: Op, t: number): mat4 {
   }
 }
 
-export function kindOf(op: Op): OpKind {
+function kindOf(op: Op): OpKind {
   switch (op.k) {
     case 'T':
     case 'S':
@@ -113,7 +112,7 @@ export function kindOf(op: Op): OpKind {
 }
 
 /** A fresh operation of a kind, with values that show something. */
-export function newOp(kind: OpKind): Op {
+function newOp(kind: OpKind): Op {
   switch (kind) {
     case 'T':
       return { k: 'T', x: 2, y: 0, z: 1 };
@@ -138,9 +137,7 @@ function axisOf(c: string | undefined): Axis3 {
   return c === 'y' ? 'y' : c === 'z' ? 'z' : 'x';
 }
 
-export { formatNum };
-
-export function formatOp(op: Op): string {
+function formatOp(op: Op): string {
   switch (op.k) {
     case 'T':
     case 'S':
@@ -161,7 +158,7 @@ const OP_RE = new RegExp(
 );
 
 /** Parses one operation; the whole text must match, numbers must lie in LIMITS. */
-export function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
+function parseOp(text: string): { ok: true; op: Op } | { ok: false; reason: string } {
   const m = OP_RE.exec(text);
   if (m === null)
     return {
@@ -204,13 +201,11 @@ export const PRESETS = {
   lecT: 'T(3,0,-2)',
   lecS: 'S(0.5,0.5,0.5)',
 } as const;
-export type PresetName = keyof typeof PRESETS;
-export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];
 
 const DEFAULT_STACK = 'T(2,0,1);Ry(45);S(1.5,1,1)';
 
 /** The operation as TeX, e.g. T(2, 0, 1), R_y(45°), M_{xy}, H_x(0.5, 0). */
-export function opTex(op: Op): string {
+function opTex(op: Op): string {
   switch (op.k) {
     case 'T':
     case 'S':
@@ -225,7 +220,7 @@ export function opTex(op: Op): string {
 }
 
 /** The operation in words, e.g. "Rotation about the y-axis 45°". */
-export function opText(op: Op): string {
+function opText(op: Op): string {
   const name = msg.t(`k_${kindOf(op)}`);
   switch (op.k) {
     case 'T':
@@ -243,7 +238,7 @@ export function opText(op: Op): string {
 }
 
 /** mat4 for the shell: the core's trace and rows, gl-matrix's determinant (of the linear part) and product. */
-export const MAT4: MatrixKind<mat4> = {
+const MAT4: MatrixKind<mat4> = {
   steps: compose3Steps,
   rows: mat4Rows,
   determinant: (m) => mat4.determinant(m),
@@ -276,13 +271,11 @@ const compose = composeModel({
 
 /** The stack's strict text form for the link ("" is the empty stack; at most MAX_OPS operations). */
 export const { parseStack, formatStack, params, reduce, init, defaultsState, derive, model, shell } = compose;
-export type Params = ParamValues<typeof params>;
 export type State = ReturnType<typeof defaultsState>;
-export type Action = StackModelAction<Op, OpKind, PresetName>;
 export type View = ComposeView<Op, mat4, null>;
 
 /** An edited operation brought into range (a slider or a field may not go beyond the link's limits). */
-export function coerceOp(op: Op): Op {
+function coerceOp(op: Op): Op {
   switch (op.k) {
     case 'T':
     case 'S': {

@@ -16,7 +16,7 @@ import { axesMesh, F_DEPTH, F_OUTLINE, fMesh, type FaceTag, type TaggedMesh } fr
 import { LIMITS, shearTargets, shell, type Op, type View } from './model';
 
 /** The orbit camera's start (the e2e spec projects world points with the same numbers). */
-export const CAMERA = { yaw: 0.6, pitch: 0.4, dist: 9.5, center: [1.2, 1.2, 0.5] as V3 };
+const CAMERA = { yaw: 0.6, pitch: 0.4, dist: 9.5, center: [1.2, 1.2, 0.5] as V3 };
 const AXIS_LEN = 4;
 
 // Scratch of one frame (nothing allocated per frame but the overlay's own calls).

@@ -40,7 +40,7 @@ export type Action = { type: 'set'; key: NumKey; value: number } | { type: 'sele
 export const LENGTHS = { upper: 3, fore: 2.4, palm: 0.7 } as const;
 
 /** Each node's parent and local transform as the lecture writes it: factors as TeX beside the matrix. */
-export interface ArmNode {
+interface ArmNode {
   id: NodeId;
   parent: number;
   local: mat3;
@@ -80,7 +80,7 @@ export function armNodes(p: Params): ArmNode[] {
   ];
 }
 
-export function sceneOf(nodes: readonly ArmNode[]): SceneNode[] {
+function sceneOf(nodes: readonly ArmNode[]): SceneNode[] {
   return nodes.map((n) => ({ parent: n.parent, local: n.local }));
 }
 
@@ -119,7 +119,7 @@ export function defaultsState(): State {
 }
 
 /** Outline of each node's part in its own frame (x along the link). */
-export const SHAPES: Readonly<Record<NodeId, ReadonlyArray<readonly [number, number]>>> = {
+const SHAPES: Readonly<Record<NodeId, ReadonlyArray<readonly [number, number]>>> = {
   base: [
     [-1, -0.1],
     [1, -0.1],

@@ -27,7 +27,7 @@ export interface State {
   p: Params;
 }
 
-export type MatrixKey = 'a11' | 'a12' | 't1' | 'a21' | 'a22' | 't2';
+type MatrixKey = 'a11' | 'a12' | 't1' | 'a21' | 'a22' | 't2';
 /** The editable entries, row by row as the lecture prints the matrix (the last row is always 0 0 1). */
 export const MATRIX_KEYS: readonly MatrixKey[] = ['a11', 'a12', 't1', 'a21', 'a22', 't2'];
 
@@ -119,7 +119,7 @@ export function candidateOf(p: Params): mat3 {
 }
 
 /** True when the matrix is one of the presets (the shear's watch-out is emphasised when it is shown). */
-export function presetOf(p: Params): PresetName | null {
+function presetOf(p: Params): PresetName | null {
   const vals = MATRIX_KEYS.map((k) => p[k]);
   return PRESET_NAMES.find((n) => PRESETS[n].every((v, i) => v === vals[i])) ?? null;
 }
@@ -133,7 +133,7 @@ export interface Curve {
 }
 
 /** The grid spans −GRID … GRID; each grid line or diagonal is sampled at CURVE points. */
-export const GRID = 3;
+const GRID = 3;
 const CURVE = 49;
 /** The F's outline subdivided, so that a curved map bends its edges too. */
 const SUB = 12;
@@ -186,7 +186,7 @@ export function diagonalCurves(f: (x: number, y: number) => [number, number]): C
 }
 
 /** The F's outline under f. */
-export function outlineF(f: (x: number, y: number) => [number, number]): Curve {
+function outlineF(f: (x: number, y: number) => [number, number]): Curve {
   const n = F_SHAPE.length;
   const xs = new Float64Array(n * SUB);
   const ys = new Float64Array(n * SUB);
@@ -210,7 +210,7 @@ export interface Box {
 }
 
 /** The world box: a fixed one grown to hold p, f(p), the origin and the F's image, capped at ±30. */
-export function worldBox(p: Params): Box {
+function worldBox(p: Params): Box {
   const f = mapOf(p);
   const box = { xmin: -4, xmax: 6, ymin: -3.5, ymax: 5 };
   const pts: Array<[number, number]> = [[p.px, p.py], f(p.px, p.py), [0, 0]];

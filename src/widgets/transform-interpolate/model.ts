@@ -40,7 +40,7 @@ export type Action =
 export const T_STEPS = 20;
 
 /** The stepper's frame for t (t in twentieths). */
-export function frameOf(t: number): number {
+function frameOf(t: number): number {
   return Math.round(t * T_STEPS);
 }
 
@@ -64,14 +64,14 @@ export function defaultsState(): State {
   return { p: defaults(params) };
 }
 
-export function startAngles(p: Params): EulerAngles {
+function startAngles(p: Params): EulerAngles {
   return [degToRad(p.a1), degToRad(p.b1), degToRad(p.c1)];
 }
 export function endAngles(p: Params): EulerAngles {
   return [degToRad(p.a2), degToRad(p.b2), degToRad(p.c2)];
 }
 
-export type Method = 'lerp' | 'slerp';
+type Method = 'lerp' | 'slerp';
 
 /** The orientation at t by either method. */
 export function orientationAt(p: Params, method: Method, t: number): mat4 {
@@ -106,7 +106,7 @@ export function tipPath(p: Params, method: Method, n = 65, len = 1.7): Float64Ar
  * sphere (shorter arc): when q_A·q_B < 0, slerp runs to −q_B instead (the same rotation, the shorter arc), and
  * `qbUsed` is that −q_B. The rotation itself turns by 2θ.
  */
-export function endQuats(p: Params): {
+function endQuats(p: Params): {
   qa: quat;
   qb: quat;
   dot: number;

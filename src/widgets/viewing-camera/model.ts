@@ -75,7 +75,7 @@ export const eyeOf = (p: Params): V3 => [p.ex, p.ey, p.ez];
 export const targetOf = (p: Params): V3 => [p.tx, p.ty, p.tz];
 export const upOf = (p: Params): V3 => [p.upx, p.upy, p.upz];
 
-export interface CameraResult {
+interface CameraResult {
   ok: true;
   u: V3;
   v: V3;

@@ -112,7 +112,7 @@ const FROM: Record<(typeof COLS)[number], number> = {
 };
 
 /** A vector as "(x, y, z, w)" with two decimals, its first n entries. */
-export const list = (v: readonly number[] | null | undefined, n = 4): string =>
+const list = (v: readonly number[] | null | undefined, n = 4): string =>
   v == null
     ? ''
     : `(${v

@@ -20,8 +20,8 @@ export const PROJECTIONS = ['perspective', 'orthographic'] as const;
 export type Projection = (typeof PROJECTIONS)[number];
 /** The scene's centre lies this far in front of the camera; the orthographic box matches the frustum there. */
 export const SCENE_DIST = 5;
-export const SCREEN_W = 640;
-export const SCREEN_H = 480;
+const SCREEN_W = 640;
+const SCREEN_H = 480;
 
 export const params = {
   proj: choice(PROJECTIONS, 'perspective', 'proj'),
@@ -45,11 +45,11 @@ export function projectionMatrix(p: Params, kind: Projection): Float64Array | Fl
   return ortho(-r, r, -t, t, p.near, p.far) as Float64Array;
 }
 
-export function rowsOf(m: ArrayLike<number>): number[][] {
+function rowsOf(m: ArrayLike<number>): number[][] {
   return [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => m[c * 4 + r] ?? 0));
 }
 
-export interface PointSpaces {
+interface PointSpaces {
   camera: [number, number, number, number];
   clip: [number, number, number, number];
   /** null when w <= 0 (behind the camera: no divide). */
@@ -93,7 +93,7 @@ export type V3 = [number, number, number];
 export const EYE: V3 = [0, 0, SCENE_DIST];
 export const toWorld = (c: readonly number[]): V3 => [c[0] ?? 0, c[1] ?? 0, (c[2] ?? 0) + SCENE_DIST];
 
-export type State = Params;
+type State = Params;
 export type Action =
   | { type: 'set'; key: keyof Params; value: number | string }
   /** The point's handle dragged to a world position. */
