@@ -87,6 +87,18 @@ test.describe('Bresenham step by step', () => {
     await expect(page.locator('.pixel-count')).toContainText('max(5, 9) + 1 = 10');
   });
 
+  test('one count: the stepper and the step text number the steps alike (vertical line, 4 pixels)', async ({
+    page,
+  }) => {
+    await english(page, '/#/raster/bresenham?x0=-3&y0=-2&x1=-3&y1=-5');
+    const label = page.locator('.widget .step-label');
+    await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await expect(label).toHaveText('Step 1 of 4');
+    for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Step forward', exact: true }).click();
+    await expect(label).toHaveText('Step 4 of 4');
+    await expect(page.locator('.widget')).toContainText(/Step 4 of 4: pixel \(−3, −2\) set/);
+  });
+
   test('the keyboard moves the start point into another octant', async ({ page }) => {
     await english(page, '/#/raster/bresenham?x0=0&y0=0&x1=5&y1=2');
     const start = page.getByRole('button', { name: /^Start point/ });

@@ -23,14 +23,26 @@ export function defineMessages<K extends string>(
   de: Readonly<Record<K, string>>,
   en: Readonly<Record<NoInfer<K>, string>>,
 ): Messages<K> {
-  const pick = (lang: Lang, key: K, vars?: Vars): string => fill((lang === 'de' ? de : en)[key], vars);
+  const pick = (lang: Lang, key: K, vars?: Vars): string => fill((lang === 'de' ? de : en)[key], lang, vars);
   return { de, en, t: (key, vars) => pick(current, key, vars), in: pick };
 }
 
-function fill(text: string, vars?: Vars): string {
+const plurals = { de: new Intl.PluralRules('de'), en: new Intl.PluralRules('en') };
+
+/**
+ * Fills `{name}` with a value, and `{name|one|other}` with the word for the value's number in `lang`
+ * ("{t} {t|Dreieck|Dreiecken}": "1 Dreieck", "4 Dreiecken").
+ */
+function fill(text: string, lang: Lang, vars?: Vars): string {
   if (vars === undefined) return text;
-  return text.replace(/\{(\w+)\}/g, (whole, name: string) =>
-    Object.hasOwn(vars, name) ? String(vars[name]) : whole,
+  return text.replace(
+    /\{(\w+)(?:\|([^|{}]*)\|([^|{}]*))?\}/g,
+    (whole, name: string, one?: string, other?: string) => {
+      if (!Object.hasOwn(vars, name)) return whole;
+      const v = vars[name];
+      if (one === undefined || other === undefined) return String(v);
+      return plurals[lang].select(Number(v)) === 'one' ? one : other;
+    },
   );
 }
 

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { fmt, type Messages } from '../../src/services/i18n';
+import { defineMessages, fmt, type Messages } from '../../src/services/i18n';
 
 // Every catalogue is a module named messages.ts (or the chapter catalogue); each exports Messages objects.
 const modules = import.meta.glob<Record<string, unknown>>(
-  ['../../src/**/messages.ts', '../../src/chapters/catalog.ts'],
+  ['../../src/**/messages.ts', '../../src/**/*-messages.ts', '../../src/chapters/catalog.ts'],
   { eager: true },
 );
 
@@ -32,8 +32,25 @@ describe('message catalogues', () => {
   });
 
   it.each(catalogues())('%s: both languages use the same placeholders', (_name, m) => {
-    const holes = (s: string): string[] => [...s.matchAll(/\{(\w+)\}/g)].map((x) => x[1] ?? '').sort();
+    const holes = (s: string): string[] =>
+      [...s.matchAll(/\{(\w+)(?:\|[^|{}]*\|[^|{}]*)?\}/g)].map((x) => x[1] ?? '').sort();
     for (const k of Object.keys(m.de)) expect(holes(m.en[k] ?? ''), k).toEqual(holes(m.de[k] ?? ''));
+  });
+});
+
+describe('plural words', () => {
+  const m = defineMessages(
+    { fan: 'ein Fächer aus {t} {t|Dreieck|Dreiecken}' },
+    { fan: 'a fan of {t} {t|triangle|triangles}' },
+  );
+  it('take the word for the number in each language', () => {
+    expect(m.in('de', 'fan', { t: 1 })).toBe('ein Fächer aus 1 Dreieck');
+    expect(m.in('de', 'fan', { t: 4 })).toBe('ein Fächer aus 4 Dreiecken');
+    expect(m.in('en', 'fan', { t: 1 })).toBe('a fan of 1 triangle');
+    expect(m.in('en', 'fan', { t: 0 })).toBe('a fan of 0 triangles');
+  });
+  it('leave a mark whose value is missing as it is', () => {
+    expect(m.in('en', 'fan', {})).toBe('a fan of {t} {t|triangle|triangles}');
   });
 });
 

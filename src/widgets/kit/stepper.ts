@@ -70,10 +70,15 @@ export class Stepper {
   private readonly speedSel: HTMLSelectElement;
   private readonly label: HTMLElement;
 
+  /**
+   * `setup`: frame 0 is the algorithm's set-up, not a step; the label then says "Set-up" there and counts
+   * the steps from 1 on frame 1, so it uses the numbering of the trace and the solution (4 steps, not 5 frames).
+   */
   constructor(
     count: number,
     private readonly onChange: (cursor: number) => void,
     initial = 0,
+    private readonly numbering: 'frames' | 'setup' = 'frames',
   ) {
     this.state = { cursor: clampCursor(initial, count), count, playing: false, speed: 2 };
     const m = shellMsg;
@@ -160,8 +165,14 @@ export class Stepper {
     const s = this.state;
     const m = shellMsg;
     this.scrub.value = String(s.cursor);
-    this.scrub.setAttribute('aria-valuetext', m.t('stepOf', { i: s.cursor + 1, n: s.count }));
-    this.label.textContent = m.t('stepOf', { i: s.count === 0 ? 0 : s.cursor + 1, n: s.count });
+    const text =
+      this.numbering === 'setup'
+        ? s.cursor === 0
+          ? m.t('stepSetup', { n: Math.max(0, s.count - 1) })
+          : m.t('stepOf', { i: s.cursor, n: s.count - 1 })
+        : m.t('stepOf', { i: s.count === 0 ? 0 : s.cursor + 1, n: s.count });
+    this.scrub.setAttribute('aria-valuetext', text);
+    this.label.textContent = text;
     const playLabel = s.playing ? m.t('pause') : m.t('play');
     this.playBtn.textContent = s.playing ? '❚❚' : '▶▶';
     this.playBtn.setAttribute('aria-label', playLabel);

@@ -88,7 +88,7 @@ function figure(io: ViewIO<State, Action>) {
   grid.onHandleMove = (id, x, y) => io.dispatch(endsMoved(id, x, y));
   const handles = (s: State): void =>
     setEndHandles(grid, s, (end, x, y) => msg.t(end === 'start' ? 'handleStart' : 'handleEnd', { x, y }));
-  const stepper = new Stepper(1, (k) => io.dispatch({ type: 'seek', to: k }));
+  const stepper = new Stepper(1, (k) => io.dispatch({ type: 'seek', to: k }), 0, 'setup');
   let shown: View | null = null;
   const table = new DataTable<LineStep>(
     [

@@ -26,7 +26,7 @@ export const msg = defineMessages(
     viewLabel: 'Ansicht des Raums der aktuellen Stufe',
     lighting:
       'Hier wird beleuchtet: die Vorlesung berechnet die Beleuchtung pro Ecke in Welt- bzw. Kamerakoordinaten, vor der Projektion (Normalen werden mit der inversen Transponierten transformiert).',
-    polygon: 'Nach dem Clipping: {n} Ecken (ein Fächer aus {t} Dreiecken).',
+    polygon: 'Nach dem Clipping: {n} Ecken (ein Fächer aus {t} {t|Dreieck|Dreiecken}).',
     convention:
       'Kamera bei (0, 1, 4) mit Blick auf den Ursprung, perspektivisch mit fovy 60°, n = 1, f = 20, Bild {w} × {h}. Spaltenvektoren; der letzte Faktor wirkt zuerst.',
     say: 'Stufe {k} von {n}: {stage}. {detail}',
@@ -55,7 +55,7 @@ export const msg = defineMessages(
     viewLabel: 'View of the current stage’s space',
     lighting:
       'Lighting happens here: the lecture lights each vertex in world or camera coordinates, before the projection (normals transform with the inverse transpose).',
-    polygon: 'After clipping: {n} vertices (a fan of {t} triangles).',
+    polygon: 'After clipping: {n} vertices (a fan of {t} {t|triangle|triangles}).',
     convention:
       'Camera at (0, 1, 4) looking at the origin, perspective with fovy 60°, n = 1, f = 20, image {w} × {h}. Column vectors; the last factor acts first.',
     say: 'Stage {k} of {n}: {stage}. {detail}',
