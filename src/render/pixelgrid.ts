@@ -1,6 +1,7 @@
 // The pixel grid: a small framebuffer drawn enlarged, y up as in the lecture's figures, with cell borders, axis
 // labels, highlighted cells, vector overlays and draggable handles (mouse, touch, pen, and arrow keys).
 import { liftToContrast } from './contrast';
+import { drawLabel, labelWidth, MAX_LABELS, placeLabels } from './labels';
 import { Framebuffer, unpackRGBA } from './framebuffer';
 import { parseColor } from './scene2d';
 import { present } from './present';
@@ -54,9 +55,23 @@ const MARGIN_BOTTOM_1 = 26;
 const MARGIN_TOP = 8;
 const MARGIN_RIGHT = 8;
 
+// The overlay labels of one render, placed together once the overlays are drawn (scratch: no allocation per frame).
+const LX = new Float64Array(MAX_LABELS);
+const LY = new Float64Array(MAX_LABELS);
+const LW = new Float64Array(MAX_LABELS);
+const LH = new Float64Array(MAX_LABELS);
+const LG = new Float64Array(MAX_LABELS);
+const OUT_X = new Float64Array(MAX_LABELS);
+const OUT_Y = new Float64Array(MAX_LABELS);
+const LTEXT: string[] = [];
+const HX = new Float64Array(MAX_LABELS);
+const HY = new Float64Array(MAX_LABELS);
+
 export class PixelGrid {
   readonly el: HTMLElement;
   readonly canvas: HTMLCanvasElement;
+  private labelCount = 0;
+  private handleAt: (readonly [number, number])[] = [];
   /** Cell colours: column x − x0, row (y0 + rows − 1 − y): row 0 is the top row, as in ImageData. */
   fb: Framebuffer;
   cols: number;
@@ -175,6 +190,7 @@ export class PixelGrid {
 
   /** Replaces the handles; their focusable buttons are kept by id so focus survives a drag or key move. */
   setHandles(handles: Handle[]): void {
+    this.handleAt = handles.map((hd) => [hd.x, hd.y] as const);
     this.surface.setHandles(
       handles.map((hd) => ({ id: hd.id, pos: [hd.x, hd.y], label: hd.label, step: hd.step })),
     );
@@ -255,7 +271,9 @@ export class PixelGrid {
     ctx.beginPath();
     ctx.rect(MARGIN_LEFT, MARGIN_TOP, cell * this.cols, cell * this.rows);
     ctx.clip();
+    this.labelCount = 0;
     for (const o of this.overlays) this.drawOverlay(ctx, o, p);
+    this.drawLabels(ctx, p);
     ctx.restore();
     this.surface.placeHandles();
   }
@@ -334,7 +352,7 @@ export class PixelGrid {
         ctx.beginPath();
         ctx.arc(x, y, Math.max(3, this.cell * 0.14), 0, Math.PI * 2);
         ctx.fill();
-        if (o.label !== undefined) this.text(ctx, o.label, x + 6, y - 6, p);
+        if (o.label !== undefined) this.queueLabel(o.label, x, y, 6);
         break;
       }
       case 'arrow': {
@@ -352,12 +370,12 @@ export class PixelGrid {
         ctx.lineTo(bx - len * Math.cos(ang + 0.4), by - len * Math.sin(ang + 0.4));
         ctx.closePath();
         ctx.fill();
-        if (o.label !== undefined) this.text(ctx, o.label, bx + 6, by - 6, p);
+        if (o.label !== undefined) this.queueLabel(o.label, bx, by, 6);
         break;
       }
       case 'label': {
         const [x, y] = this.toCss(o.at[0], o.at[1]);
-        this.text(ctx, o.text, x, y, p);
+        this.queueLabel(o.text, x, y, 0);
         break;
       }
       case 'hline': {
@@ -402,17 +420,53 @@ export class PixelGrid {
     return dst;
   }
 
-  private text(ctx: CanvasRenderingContext2D, s: string, x: number, y: number, p: Palette): void {
-    ctx.save();
-    ctx.font = canvasFont(p, Math.max(12.5, Math.min(16, this.cell * 0.5)), '600');
-    ctx.textAlign = 'left';
-    ctx.textBaseline = 'bottom';
-    ctx.lineWidth = 3;
-    ctx.strokeStyle = p.gridBg;
-    ctx.strokeText(s, x, y);
-    ctx.fillStyle = p.fg;
-    ctx.fillText(s, x, y);
-    ctx.restore();
+  private queueLabel(text: string, x: number, y: number, gap: number): void {
+    const k = this.labelCount;
+    if (k >= MAX_LABELS) return;
+    LTEXT[k] = text;
+    LX[k] = x;
+    LY[k] = y;
+    LG[k] = gap;
+    this.labelCount = k + 1;
+  }
+
+  /** The queued labels, placed so that none sits on another, on a labelled point or on a handle. */
+  private drawLabels(ctx: CanvasRenderingContext2D, p: Palette): void {
+    const n = this.labelCount;
+    if (n === 0) return;
+    const size = Math.max(12.5, Math.min(16, this.cell * 0.5));
+    const font = canvasFont(p, size, '600');
+    const subFont = canvasFont(p, size * 0.72, '600');
+    const px = Math.round(size * p.fontScale);
+    for (let k = 0; k < n; k++) {
+      LW[k] = labelWidth(ctx, LTEXT[k] ?? '', font, subFont);
+      LH[k] = px * 1.15;
+    }
+    const handles = Math.min(this.handleAt.length, MAX_LABELS);
+    for (let k = 0; k < handles; k++) {
+      const at = this.handleAt[k];
+      if (at === undefined) continue;
+      const [x, y] = this.toCss(at[0], at[1]);
+      HX[k] = x;
+      HY[k] = y;
+    }
+    const mark = Math.max(4, this.cell * 0.2);
+    placeLabels(
+      n,
+      LX,
+      LY,
+      LW,
+      LH,
+      LG,
+      { ax: HX, ay: HY, n: handles },
+      mark,
+      this.cssW,
+      this.cssH,
+      OUT_X,
+      OUT_Y,
+    );
+    for (let k = 0; k < n; k++)
+      drawLabel(ctx, LTEXT[k] ?? '', OUT_X[k] ?? 0, OUT_Y[k] ?? 0, px, font, subFont, p.fg, p.gridBg);
   }
 
   destroy(): void {
