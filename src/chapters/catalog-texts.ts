@@ -63,6 +63,8 @@ export const catalogText = defineMessages(
       'Ein Dreieck durch Modell-, Welt-, Kamera-, Clip-, NDC- und Bildschirmkoordinaten, mit Tabelle und Ansicht jeder Stufe.',
     'texture.intro':
       'Bilder auf Oberflächen: die Parametrisierung (u, v), das Vergrößern mit nächstem Nachbarn oder bilinear, das Verkleinern mit Aliasing, Pixel-Footprint und Mip-Maps, trilinear, und die perspektivisch korrekte Interpolation. Texel (i, j) hat seinen Mittelpunkt bei ((i + ½)/W, (j + ½)/H).',
+    'texture.param.summary':
+      'Ebene, Würfel, Zylinder, Kugel und Torus planar, zylindrisch, sphärisch oder mit eigenem (u, v) texturiert; ein Punkt auf dem Objekt zeigt sein (u, v), ein Punkt in der Textur seine Punkte auf dem Objekt; Naht, Pole und Verzerrung mit Zahlen.',
     'texture.magnify.summary':
       'Eine kleine Textur beidseitig vergrößert; an einer Sonde die vier Texel, ihre Gewichte und die Summe mit Zahlen, das Beispiel der Vorlesung (alle Gewichte ¼) und die Randbehandlungen Clamp, Repeat und Mirror.',
     'texture.minify.summary':
@@ -184,6 +186,8 @@ export const catalogText = defineMessages(
       'One triangle through model, world, camera, clip, NDC and screen coordinates, with a table and a view of each stage.',
     'texture.intro':
       'Pictures on surfaces: the parametrisation (u, v), magnification by nearest neighbour or bilinear interpolation, minification with aliasing, the pixel footprint and mip-maps, trilinear filtering, and perspective-correct interpolation. Texel (i, j) has its centre at ((i + ½)/W, (j + ½)/H).',
+    'texture.param.summary':
+      'A plane, cube, cylinder, sphere and torus textured by planar, cylindrical, spherical mapping or their own (u, v); a point on the object shows its (u, v), a point in the texture its points on the object; the seam, the poles and the stretch with numbers.',
     'texture.magnify.summary':
       "A small texture enlarged both ways; at a probe the four texels, their weights and the sum with numbers, the lecture's example (every weight ¼) and the wrap modes clamp, repeat and mirror.",
     'texture.minify.summary':

@@ -36,6 +36,7 @@ export const catalogMsg = defineMessages(
     'viewing.clipping.title': 'Clipping',
     'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
     'texture.title': 'Texturen',
+    'texture.param.title': 'Parametrisierung: von der Oberfläche ins Texturquadrat',
     'texture.magnify.title': 'Vergrößern: nächster Nachbar gegen bilinear',
     'texture.minify.title': 'Verkleinern: Aliasing und Pixel-Footprint',
     'texture.perspective.title': 'Perspektivisch korrekt gegen affin',
@@ -98,6 +99,7 @@ export const catalogMsg = defineMessages(
     'viewing.clipping.title': 'Clipping',
     'viewing.pipeline.title': 'The pipeline stage by stage',
     'texture.title': 'Textures',
+    'texture.param.title': 'Parametrisation: from the surface to the texture square',
     'texture.magnify.title': 'Magnification: nearest vs bilinear',
     'texture.minify.title': 'Minification: aliasing and the pixel footprint',
     'texture.perspective.title': 'Perspective-correct vs affine',
@@ -208,6 +210,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     title: 'texture.title',
     intro: 'texture.intro',
     widgets: [
+      { id: 'param', title: 'texture.param.title', summary: 'texture.param.summary' },
       { id: 'minify', title: 'texture.minify.title', summary: 'texture.minify.summary' },
       { id: 'magnify', title: 'texture.magnify.title', summary: 'texture.magnify.summary' },
       { id: 'perspective', title: 'texture.perspective.title', summary: 'texture.perspective.summary' },
