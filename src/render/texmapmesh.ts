@@ -20,10 +20,22 @@ export interface MappedMesh extends TexMesh {
 
 type Corner = { p: Vec3Tuple; own: [number, number] };
 
-/** A grid of (nu × nv) quads over chart `chart`'s (u, v) square, two triangles each. */
-function chartGrid(shape: Shape, chart: number, nu: number, nv: number, out: Corner[][]): void {
+/**
+ * A grid of (nu × nv) quads over chart `chart`'s (u, v) square, two triangles each; a chart that goes round
+ * (`offset`) starts half a column late, so that one column of triangles straddles the mappings' seam at the
+ * back (as a mesh made without regard to the mapping would) and the repair has something to do.
+ */
+function chartGrid(
+  shape: Shape,
+  chart: number,
+  nu: number,
+  nv: number,
+  out: Corner[][],
+  offset = false,
+): void {
+  const u0 = offset ? 0.5 / nu : 0;
   const at = (i: number, j: number): Corner | null => {
-    const u = i / nu;
+    const u = u0 + i / nu;
     const v = j / nv;
     const p = chartPoint(shape, chart, u, v);
     return p === null ? null : { p, own: [u, v] };
@@ -72,15 +84,13 @@ function triangles(shape: Shape): Corner[][] {
       for (let f = 0; f < 6; f++) chartGrid(shape, f, 8, 8, out);
       break;
     case 'cylinder':
-      chartGrid(shape, 0, 48, 8, out);
+      chartGrid(shape, 0, 48, 8, out, true);
       cap(1, 6, 48, out);
       cap(-1, 6, 48, out);
       break;
     case 'sphere':
-      chartGrid(shape, 0, 48, 24, out);
-      break;
     case 'torus':
-      chartGrid(shape, 0, 48, 24, out);
+      chartGrid(shape, 0, 48, 24, out, true);
       break;
   }
   return out;

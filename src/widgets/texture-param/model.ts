@@ -207,7 +207,8 @@ export function derive(s: State): View {
       ? ''
       : msg.t('stretchText', {
           s1: sigma(st.sigmaMax),
-          s2: sigma(st.sigmaMin),
+          // On the axis the Jacobian does not exist: σ₁ = ∞ says so, σ₂ has no value.
+          s2: Number.isFinite(st.sigmaMax) ? sigma(st.sigmaMin) : '–',
           ratio: st.sigmaMin > 0 && Number.isFinite(st.sigmaMax) ? fmt(st.sigmaMax / st.sigmaMin, 2) : '∞',
           area: sigma(st.area),
         });

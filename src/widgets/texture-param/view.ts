@@ -269,7 +269,7 @@ function objectFigure(io: ViewIO<State, Action>) {
   });
   const draw = (): void => {
     const v = shown;
-    S = Math.min(380, surface.width(320));
+    S = Math.min(360, surface.width(320));
     const f = surface.frame(S, S);
     if (f === null || v === null) return;
     const bg = packColor(0.5, 0.52, 0.56);
@@ -342,7 +342,7 @@ function squareFigure(io: ViewIO<State, Action>) {
   });
   const draw = (): void => {
     const v = shown;
-    S = Math.min(320, surface.width(320));
+    S = Math.min(360, surface.width(320));
     const f = surface.frame(S, S);
     if (f === null || v === null) return;
     const t = textureOf(v);
@@ -377,10 +377,14 @@ function squareFigure(io: ViewIO<State, Action>) {
     const [u, w] = v.uv;
     ring(g, u * S, (1 - w) * S, 7, f.palette.accent);
     g.font = canvasFont(f.palette, 12, '600');
+    const label = `(u, v) = (${fmt(u, 3)}, ${fmt(w, 3)})`;
+    const lh = 16 * f.palette.fontScale;
     g.fillStyle = '#000';
-    g.fillRect(4, 4, Math.min(S - 8, 150), 20);
+    g.fillRect(4, 4, Math.min(S - 8, g.measureText(label).width + 8), lh + 4);
     g.fillStyle = '#fff';
-    g.fillText(`(u, v) = (${fmt(u, 3)}, ${fmt(w, 3)})`, 8, 18);
+    g.textBaseline = 'middle';
+    g.fillText(label, 8, 6 + lh / 2);
+    g.textBaseline = 'alphabetic';
     surface.placeHandles();
   };
   return {
