@@ -12,6 +12,7 @@ import {
   polePoints,
   seamPoints,
   SHAPES,
+  TORUS_R,
   unmapPoints,
   type Mapping,
   type Shape,
@@ -260,53 +261,62 @@ export function formulaTex(
   count: number,
 ): string {
   const [u, v] = uv;
-  const U = texNum(u, 3);
-  const V = texNum(v, 3);
-  const rows: string[] = [];
-  const own = mapping === 'own' ? ownKind(shape, p) : mapping;
-  if (p !== null) {
-    const [x, y, z] = p.map((c) => texNum(c, 3));
-    const P = `p &= ${vecTex(p)}`;
-    rows.push(P);
-    switch (own) {
-      case 'planar':
-        rows.push(
-          `u &= \\tfrac{x + 1}{2} = \\tfrac{${x} + 1}{2} = ${U}`,
-          `v &= \\tfrac{y + 1}{2} = \\tfrac{${y} + 1}{2} = ${V}`,
-        );
-        break;
-      case 'cylindrical':
-        rows.push(
-          `u &= \\tfrac12 + \\tfrac{\\operatorname{atan2}(x,\\ z)}{2\\pi} = \\tfrac12 + \\tfrac{\\operatorname{atan2}(${x},\\ ${z})}{2\\pi} = ${U}`,
-          `v &= \\tfrac{y + 1}{2} = ${V}`,
-        );
-        break;
-      case 'spherical':
-        rows.push(
-          `u &= \\tfrac12 + \\tfrac{\\operatorname{atan2}(x,\\ z)}{2\\pi} = \\tfrac12 + \\tfrac{\\operatorname{atan2}(${x},\\ ${z})}{2\\pi} = ${U}`,
-          `v &= \\tfrac12 + \\tfrac{\\arcsin(y / \\lVert p \\rVert)}{\\pi} = \\tfrac12 + \\tfrac{\\arcsin(${y} / ${texNum(Math.hypot(...p), 3)})}{\\pi} = ${V}`,
-        );
-        break;
-      case 'cubeface':
-        rows.push(
-          `u &= \\tfrac{\\mathbf a \\cdot p + 1}{2} = ${U},\\quad v = \\tfrac{\\mathbf b \\cdot p + 1}{2} = ${V}\\quad\\text{(${msg.t('faceAxes')})}`,
-        );
-        break;
-      case 'cap':
-        rows.push(`(u, v) &= \\left(\\tfrac{x + 1}{2},\\ \\tfrac{1 \\mp z}{2}\\right) = (${U},\\ ${V})`);
-        break;
-      case 'torus':
-        rows.push(
-          `u &= \\tfrac12 + \\tfrac{\\operatorname{atan2}(x,\\ z)}{2\\pi} = ${U}`,
-          `v &= \\tfrac{\\psi}{2\\pi},\\ \\psi = \\operatorname{atan2}\\!\\big(y,\\ \\sqrt{x^2 + z^2} - R\\big) = ${V}`,
-        );
-        break;
-    }
-  } else {
-    rows.push(`(u, v) &= (${U},\\ ${V})`);
-  }
-  if (from === 'texture') rows.push(projectorTex(mapping, u, v, count));
+  const rows =
+    p === null ? [`(u, v) &= (${texNum(u, 3)},\\ ${texNum(v, 3)})`] : forwardRows(shape, mapping, p, uv);
+  if (from === 'texture') rows.push(...projectorRows(mapping, u, v, count));
   return `\\begin{aligned} ${rows.join(' \\\\ ')} \\end{aligned}`;
+}
+
+const ATAN_U = `u &= \\tfrac12 + \\tfrac{\\operatorname{atan2}(x,\\ z)}{2\\pi}`;
+
+/** Object → texture, one quantity per row (the formula, then its numbers), so that it fits a phone. */
+function forwardRows(shape: Shape, mapping: Mapping, p: Vec3Tuple, uv: [number, number]): string[] {
+  const U = texNum(uv[0], 3);
+  const V = texNum(uv[1], 3);
+  const [x, y, z] = p.map((c) => texNum(c, 3));
+  const rows = [`p &= ${vecTex(p)}`];
+  const atanU = `&= \\tfrac12 + \\tfrac{\\operatorname{atan2}(${x},\\ ${z})}{2\\pi} = ${U}`;
+  switch (mapping === 'own' ? ownKind(shape, p) : mapping) {
+    case 'planar':
+      rows.push(
+        `u &= \\tfrac{x + 1}{2} = \\tfrac{${x} + 1}{2} = ${U}`,
+        `v &= \\tfrac{y + 1}{2} = \\tfrac{${y} + 1}{2} = ${V}`,
+      );
+      break;
+    case 'cylindrical':
+      rows.push(ATAN_U, atanU, `v &= \\tfrac{y + 1}{2} = \\tfrac{${y} + 1}{2} = ${V}`);
+      break;
+    case 'spherical':
+      rows.push(
+        ATAN_U,
+        atanU,
+        `v &= \\tfrac12 + \\tfrac{\\arcsin(y / \\lVert p \\rVert)}{\\pi}`,
+        `&= \\tfrac12 + \\tfrac{\\arcsin(${y} / ${texNum(Math.hypot(...p), 3)})}{\\pi} = ${V}`,
+      );
+      break;
+    case 'cubeface':
+      rows.push(
+        `u &= \\tfrac{\\mathbf a \\cdot p + 1}{2} = ${U}`,
+        `v &= \\tfrac{\\mathbf b \\cdot p + 1}{2} = ${V}`,
+        `&\\text{${msg.t('faceAxes')}}`,
+      );
+      break;
+    case 'cap':
+      rows.push(`u &= \\tfrac{x + 1}{2} = ${U}`, `v &= \\tfrac{1 \\mp z}{2} = ${V}`);
+      break;
+    case 'torus': {
+      const q = Math.hypot(p[0], p[2]) - TORUS_R;
+      const psi = Math.atan2(p[1], q);
+      rows.push(
+        ATAN_U,
+        atanU,
+        `v &= \\tfrac{\\psi}{2\\pi},\\quad \\psi = \\operatorname{atan2}\\big(y,\\ \\sqrt{x^2 + z^2} - R\\big)`,
+        `\\psi &= \\operatorname{atan2}(${y},\\ ${texNum(q, 3)}) = ${texNum(((psi < 0 ? psi + 2 * Math.PI : psi) * 180) / Math.PI, 1)}^\\circ,\\quad v = ${V}`,
+      );
+      break;
+    }
+  }
+  return rows;
 }
 
 type FormulaKind = 'planar' | 'cylindrical' | 'spherical' | 'cubeface' | 'cap' | 'torus';
@@ -326,20 +336,30 @@ function ownKind(shape: Shape, p: Vec3Tuple | null): FormulaKind {
   }
 }
 
-function projectorTex(mapping: Mapping, u: number, v: number, count: number): string {
-  const phi = 2 * Math.PI * (u - 0.5);
-  const n = `\\quad\\Rightarrow\\ ${count}\\ \\text{${msg.t('hits')}}`;
+/** Texture → object: the projector whose hits are the points, one part per row. */
+function projectorRows(mapping: Mapping, u: number, v: number, count: number): string[] {
+  const deg = (r: number): string => `${texNum((r * 180) / Math.PI, 1)}^\\circ`;
+  const phi = `\\varphi &= 2\\pi(u - \\tfrac12) = ${deg(2 * Math.PI * (u - 0.5))}`;
+  const hits = `&\\Rightarrow\\ ${count}\\ \\text{${msg.t('hits')}}`;
+  const head = `\\text{${msg.t('projector')}} &:`;
   switch (mapping) {
     case 'planar':
-      return `\\text{${msg.t('projector')}} &: (2u - 1,\\ 2v - 1,\\ z) = (${texNum(2 * u - 1, 3)},\\ ${texNum(2 * v - 1, 3)},\\ z)${n}`;
+      return [
+        `${head}\\ (2u - 1,\\ 2v - 1,\\ z)`,
+        `&= (${texNum(2 * u - 1, 3)},\\ ${texNum(2 * v - 1, 3)},\\ z)`,
+        hits,
+      ];
     case 'cylindrical':
-      return `\\text{${msg.t('projector')}} &: (0,\\ 2v - 1,\\ 0) + t\\,(\\sin\\varphi,\\ 0,\\ \\cos\\varphi),\\ \\varphi = 2\\pi(u - \\tfrac12) = ${texNum((phi * 180) / Math.PI, 1)}^\\circ${n}`;
-    case 'spherical': {
-      const th = Math.PI * (v - 0.5);
-      return `\\text{${msg.t('projector')}} &: t\\,(\\cos\\theta \\sin\\varphi,\\ \\sin\\theta,\\ \\cos\\theta\\cos\\varphi),\\ \\varphi = ${texNum((phi * 180) / Math.PI, 1)}^\\circ,\\ \\theta = \\pi(v - \\tfrac12) = ${texNum((th * 180) / Math.PI, 1)}^\\circ${n}`;
-    }
+      return [`${head}\\ (0,\\ 2v - 1,\\ 0) + t\\,(\\sin\\varphi,\\ 0,\\ \\cos\\varphi)`, phi, hits];
+    case 'spherical':
+      return [
+        `${head}\\ t\\,(\\cos\\theta \\sin\\varphi,\\ \\sin\\theta,\\ \\cos\\theta\\cos\\varphi)`,
+        phi,
+        `\\theta &= \\pi(v - \\tfrac12) = ${deg(Math.PI * (v - 0.5))}`,
+        hits,
+      ];
     case 'own':
-      return `\\text{${msg.t('ownCharts')}}${n}`;
+      return [`&\\text{${msg.t('ownCharts')}}`, hits];
   }
 }
 
