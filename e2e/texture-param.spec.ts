@@ -47,6 +47,20 @@ test('sphere, spherical: a texture point clicked is marked on the sphere with th
         .join(', ')})`,
     }),
   ).toBeVisible();
+  // The other way: the pointer over the middle of the object gives that point's (u, v), the spherical map
+  // of the point the live text names, written out here: u = ½ + atan2(x, z)/(2π), v = ½ + asin(y)/π.
+  const view = page.locator('.param-view canvas');
+  const vb = await view.boundingBox();
+  if (vb === null) throw new Error('no 3D view');
+  await page.mouse.move(vb.x + vb.width / 2, vb.y + vb.height / 2);
+  await expect(say).toContainText('on the Sphere → (u, v)');
+  const hover = (await say.textContent()) ?? '';
+  const hm = /Point \((\S+), (\S+), (\S+)\) on the Sphere → \(u, v\) = \((\S+), (\S+)\)/.exec(hover);
+  expect(hm).not.toBeNull();
+  const [x, y, z, hu, hv] = (hm?.slice(1) ?? []).map((t) => Number(t.replace('−', '-')));
+  expect(hu).toBeCloseTo(0.5 + Math.atan2(x ?? 0, z ?? 0) / (2 * Math.PI), 2);
+  expect(hv).toBeCloseTo(0.5 + Math.asin(y ?? 0) / Math.PI, 2);
+  await expect(page).toHaveURL(/from=object/);
   // The stretch grows towards the pole: the north pole itself has σ₁ = ∞.
   await page.getByRole('spinbutton', { name: 'v (texture point)' }).fill('1');
   await page.getByRole('spinbutton', { name: 'v (texture point)' }).press('Enter');

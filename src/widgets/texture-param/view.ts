@@ -183,11 +183,19 @@ function drawOverlays(g: CanvasRenderingContext2D, v: View, pal: Palette, S: num
     g.setLineDash(shown ? [] : [3, 3]);
     ring(g, q[0], q[1], 6, pal.accent);
     g.setLineDash([]);
-    if (v.points.length > 1) {
-      g.fillStyle = pal.fg;
-      g.fillText(`${k + 1}`, q[0] + 9, q[1] - 6);
-    }
+    if (v.points.length > 1) tag(g, `${k + 1}`, q[0] + 9, q[1] - 18, pal);
   });
+}
+
+/** White text on a black box (readable on any texture and in every theme), top-left at (x, y). */
+function tag(g: CanvasRenderingContext2D, text: string, x: number, y: number, pal: Palette): void {
+  const lh = 16 * pal.fontScale;
+  g.fillStyle = '#000';
+  g.fillRect(x, y, g.measureText(text).width + 8, lh + 4);
+  g.fillStyle = '#fff';
+  g.textBaseline = 'middle';
+  g.fillText(text, x + 4, y + 2 + lh / 2);
+  g.textBaseline = 'alphabetic';
 }
 
 /** A marker ring with a dark and a light edge, readable on any texture. */
@@ -377,14 +385,7 @@ function squareFigure(io: ViewIO<State, Action>) {
     const [u, w] = v.uv;
     ring(g, u * S, (1 - w) * S, 7, f.palette.accent);
     g.font = canvasFont(f.palette, 12, '600');
-    const label = `(u, v) = (${fmt(u, 3)}, ${fmt(w, 3)})`;
-    const lh = 16 * f.palette.fontScale;
-    g.fillStyle = '#000';
-    g.fillRect(4, 4, Math.min(S - 8, g.measureText(label).width + 8), lh + 4);
-    g.fillStyle = '#fff';
-    g.textBaseline = 'middle';
-    g.fillText(label, 8, 6 + lh / 2);
-    g.textBaseline = 'alphabetic';
+    tag(g, `(u, v) = (${fmt(u, 3)}, ${fmt(w, 3)})`, 4, 4, f.palette);
     surface.placeHandles();
   };
   return {
