@@ -27,6 +27,7 @@ export * from './raster/columns';
 export * from './raster/gouraud';
 export * from './raytrace/slab';
 export * from './visibility';
+export * from './depthprecision';
 export * from './zbuffer';
 export * from './painter';
 export * from './tonemap';
