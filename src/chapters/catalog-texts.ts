@@ -72,11 +72,13 @@ export const catalogText = defineMessages(
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
     'visibility.intro':
-      'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment, Back-Face-Culling und Alpha-Blending, bei dem die Reihenfolge zählt. Jede Ansicht nennt ihre Tiefenkonvention.',
+      'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment und seine Genauigkeit (Z-Fighting), Back-Face-Culling und Alpha-Blending, bei dem die Reihenfolge zählt. Jede Ansicht nennt ihre Tiefenkonvention.',
     'visibility.painter.summary':
       'Polygone von hinten nach vorn gemalt, nach fernstem, nächstem oder mittlerem Abstand sortiert; zyklische Überlappung, Durchdringung und überlappende Tiefenbereiche als Vorlagen, die falschen Pixel gegen den Z-Buffer gezählt, und das Teilen (BSP), das es richtet.',
     'visibility.zbuffer.summary':
       'Farb- und Tiefenpuffer eines 16 × 12-Rasters Pixel für Pixel: ankommendes z, gespeichertes z, der Test und sein Ausgang, in der Form der Zusammenfassung und in der von OpenGL.',
+    'visibility.depth.summary':
+      'Eine Wand und ein Plakat knapp davor durch einen kleinen Z-Buffer: Z-Fighting, wenn near, far und das Format (16 und 24 Bit Festkomma, 32 Bit Float, Reversed-Z) sich ändern, die kämpfenden Pixel gezählt; gespeicherte Tiefe und kleinstes auflösbares Δd gegen den Abstand.',
     'visibility.backface.summary':
       'Ein Prisma von oben mit Normalen, Vektor zum Auge und Blickrichtung; je Wand die Vorzeichen von n · v, n · d und n · g, der Umlaufsinn im Bild und der Fall, in dem eine feste Blickrichtung falsch verwirft.',
     'visibility.blending.summary':
@@ -193,11 +195,13 @@ export const catalogText = defineMessages(
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
     'visibility.intro':
-      'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment, back-face culling, and alpha blending, where the order matters. Every view states its depth convention.',
+      'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment and its precision (z-fighting), back-face culling, and alpha blending, where the order matters. Every view states its depth convention.',
     'visibility.painter.summary':
       'Polygons painted back to front, sorted by farthest, nearest or mean distance; cyclic overlap, piercing and overlapping depth ranges as presets, the wrong pixels counted against the z-buffer, and splitting (BSP), which puts it right.',
     'visibility.zbuffer.summary':
       'Colour and depth buffer of a 16 × 12 grid pixel by pixel: incoming z, stored z, the test and its outcome, in the summary’s form and in OpenGL’s.',
+    'visibility.depth.summary':
+      'A wall and a poster just in front of it through a small z-buffer: z-fighting as near, far and the format (16- and 24-bit fixed point, 32-bit float, reversed-Z) change, the fighting pixels counted; stored depth and the smallest resolvable Δd against the distance.',
     'visibility.backface.summary':
       'A prism from above with normals, the vector to the eye and the viewing direction; per wall the signs of n · v, n · d and n · g, the winding on screen, and the case where one fixed viewing direction culls wrongly.',
     'visibility.blending.summary':

@@ -43,6 +43,7 @@ export const catalogMsg = defineMessages(
     'visibility.title': 'Sichtbarkeit und Transparenz',
     'visibility.painter.title': 'Der Maleralgorithmus und wo er versagt',
     'visibility.zbuffer.title': 'Der Z-Buffer Schritt für Schritt',
+    'visibility.depth.title': 'Tiefengenauigkeit und Z-Fighting',
     'visibility.backface.title': 'Back-Face-Culling',
     'visibility.blending.title': 'Alpha-Blending: die Reihenfolge zählt',
     'tonemap.title': 'Tonemapping',
@@ -105,6 +106,7 @@ export const catalogMsg = defineMessages(
     'visibility.title': 'Visibility and transparency',
     'visibility.painter.title': 'The painter’s algorithm and where it fails',
     'visibility.zbuffer.title': 'The z-buffer step by step',
+    'visibility.depth.title': 'Depth precision and z-fighting',
     'visibility.backface.title': 'Back-face culling',
     'visibility.blending.title': 'Alpha blending: the order matters',
     'tonemap.title': 'Tone mapping',
@@ -222,6 +224,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'painter', title: 'visibility.painter.title', summary: 'visibility.painter.summary' },
       { id: 'zbuffer', title: 'visibility.zbuffer.title', summary: 'visibility.zbuffer.summary' },
+      { id: 'depth', title: 'visibility.depth.title', summary: 'visibility.depth.summary' },
       { id: 'backface', title: 'visibility.backface.title', summary: 'visibility.backface.summary' },
       { id: 'blending', title: 'visibility.blending.title', summary: 'visibility.blending.summary' },
     ],

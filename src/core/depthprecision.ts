@@ -188,6 +188,16 @@ export interface FightImage {
   rowGap: Float64Array;
 }
 
+/**
+ * The eye-distance gap between wall and poster on the view's centre line (where the wall is at `dist`):
+ * the poster meets that ray at dist − sep·cos(tilt)/cos(α + tilt), α = atan 1.5 the wall's yaw.
+ */
+export function fightCentreGap(sep: number, tilt: number): number {
+  requireFinite('sep', sep);
+  requireFinite('tilt', tilt);
+  return (sep * Math.cos(tilt)) / Math.cos(YAW + tilt);
+}
+
 /** The eye distance where the ray (x, y, −1) meets the plane n·p = c (n = (sin β, 0, cos β)), or NaN. */
 function hit(x: number, sinB: number, cosB: number, c: number): number {
   const den = x * sinB - cosB;

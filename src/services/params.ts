@@ -12,6 +12,8 @@ export interface Spec<V, K extends string = string> {
   readonly max?: number;
   readonly step?: number;
   readonly choices?: readonly string[];
+  /** 'log': the slider moves through the decades (a range like 0.001 … 10); the value and the link are plain. */
+  readonly scale?: 'log';
   parse(text: string): ParseResult<V>;
   format(value: V): string;
   equals(a: V, b: V): boolean;
@@ -78,6 +80,18 @@ export function num<K extends string>(
     equals: (a, b) => a === b,
     coerce: (v) => (Number.isFinite(v) ? clampNum(v, min, max) : def),
   };
+}
+
+/** A positive number whose slider is logarithmic (min > 0): near and far planes, tiny offsets. */
+export function logNum<K extends string>(
+  def: number,
+  min: number,
+  max: number,
+  label: K,
+  step = 0.0001,
+): Spec<number, K> {
+  if (!(min > 0)) throw new RangeError(`a logarithmic parameter needs min > 0, got ${min}`);
+  return { ...num(def, min, max, label, step), scale: 'log' };
 }
 
 export function bool<K extends string>(def: boolean, label: K): Spec<boolean, K> {

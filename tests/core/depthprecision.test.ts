@@ -10,6 +10,7 @@ import {
   depthNeighbour,
   depthStep,
   eyeDistance,
+  fightCentreGap,
   formatDepthPasses,
   quantizeDepth,
   windowDepth,
@@ -253,6 +254,15 @@ describe('z-fighting between a wall and a poster on it', () => {
     expect(img.fights).toBe(fights);
     expect(img.wrong).toBe(wrong);
     expect(fights).toBeGreaterThan(0);
+  });
+
+  it('has the gap on the centre line that the two planes’ distances give there', () => {
+    // Parallel: sep / cos α with cos α = 1 / √(1 + 1.5²).
+    expect(fightCentreGap(0.01, 0)).toBeCloseTo(0.01 * Math.sqrt(1 + 2.25), 12);
+    // A one-column image looks along the centre line: the wall at dist, the gap as the closed form says.
+    const img = depthFight(scene({ sep: 0.01, tilt: 0.02, width: 1, height: 3 }));
+    expect(img.rowDistance[0]).toBeCloseTo(20, 12);
+    expect(img.rowGap[0]).toBeCloseTo(fightCentreGap(0.01, 0.02), 12);
   });
 
   it('fights more with 16 bits and a tiny near, and not at all with reversed-Z float', () => {

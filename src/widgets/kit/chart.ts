@@ -1,6 +1,6 @@
 // A line chart on the figure surface with its own x and y scales (a plot of a quantity against another, not a
 // plane with one unit): axes with ticks and titles, series, bands, markers, and draggable handles.
-import { FigureSurface, inkOf, type Frame, type Ink } from '../../render/surface';
+import { canvasFont, FigureSurface, inkOf, type Frame, type Ink } from '../../render/surface';
 
 export interface ChartHandle {
   id: string;
@@ -21,9 +21,13 @@ export interface ChartOptions {
   aspect?: number;
   handleHelp?: string;
   onHandleMove?: (id: string, x: number, y: number) => void;
+  /** Logarithmic axes (the range must be positive; values ≤ 0 are left out of series). */
+  xLog?: boolean;
+  yLog?: boolean;
 }
 
-const M = { left: 52, right: 14, top: 12, bottom: 40 };
+/** The margins at desk size (presenter mode scales them with its canvas font). */
+const M1 = { left: 52, right: 14, top: 12, bottom: 40 };
 
 /** Tick values: a 1-2-5 step giving about `n` ticks over [a, b]. */
 export function ticks(a: number, b: number, n = 6): number[] {
@@ -40,6 +44,47 @@ export function ticks(a: number, b: number, n = 6): number[] {
 
 const tickText = (v: number): string => String(Number(v.toPrecision(6))).replace('-', '−');
 
+const SUP: Record<string, string> = {
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
+};
+
+/** Ticks of a logarithmic axis: the powers of ten in [a, b] (with 2 and 5 between when there are few). */
+export function logTicks(a: number, b: number): number[] {
+  if (!(a > 0) || !(b > a) || !Number.isFinite(b)) return [];
+  const k0 = Math.ceil(Math.log10(a) - 1e-9);
+  const k1 = Math.floor(Math.log10(b) + 1e-9);
+  const every = Math.max(1, Math.ceil((k1 - k0 + 1) / 8));
+  const out: number[] = [];
+  for (let k = k0; k <= k1; k += every) out.push(Number((10 ** k).toPrecision(12)));
+  if (k1 - k0 < 2)
+    for (let k = k0 - 1; k <= k1; k++)
+      for (const m of [2, 5]) {
+        const v = Number((m * 10 ** k).toPrecision(12));
+        if (v >= a && v <= b) out.push(v);
+      }
+  return out.sort((x, y) => x - y);
+}
+
+/** A power of ten as text: plain from 0.001 to 10000, else 10 with a superscript exponent. */
+function logTickText(v: number): string {
+  const k = Math.log10(v);
+  if (Math.abs(k - Math.round(k)) > 1e-9 || (k >= -3 && k <= 4)) return tickText(v);
+  return `10${String(Math.round(k))
+    .split('')
+    .map((c) => SUP[c] ?? c)
+    .join('')}`;
+}
+
 export class Chart {
   readonly el: HTMLElement;
   readonly canvas: HTMLCanvasElement;
@@ -50,6 +95,7 @@ export class Chart {
   private y1 = 1;
   private w = 480;
   private h = 260;
+  private m = M1;
   private f: Frame | null = null;
   /** Paints one frame (called on every redraw: resize, theme). */
   draw: (c: Chart) => void = () => {};
@@ -88,17 +134,35 @@ export class Chart {
     );
   }
 
+  /** An axis value in the axis' own units: log10 on a logarithmic axis. */
+  private ax(v: number): number {
+    return this.opts.xLog === true ? Math.log10(v) : v;
+  }
+  private ay(v: number): number {
+    return this.opts.yLog === true ? Math.log10(v) : v;
+  }
+
   px(x: number): number {
-    return M.left + ((x - this.x0) / (this.x1 - this.x0)) * (this.w - M.left - M.right);
+    const M = this.m;
+    const a = this.ax(this.x0);
+    return M.left + ((this.ax(x) - a) / (this.ax(this.x1) - a)) * (this.w - M.left - M.right);
   }
   py(y: number): number {
-    return M.top + ((this.y1 - y) / (this.y1 - this.y0)) * (this.h - M.top - M.bottom);
+    const M = this.m;
+    const b = this.ay(this.y1);
+    return M.top + ((b - this.ay(y)) / (b - this.ay(this.y0))) * (this.h - M.top - M.bottom);
   }
   fromPx(px: number): number {
-    return this.x0 + ((px - M.left) / (this.w - M.left - M.right)) * (this.x1 - this.x0);
+    const M = this.m;
+    const a = this.ax(this.x0);
+    const v = a + ((px - M.left) / (this.w - M.left - M.right)) * (this.ax(this.x1) - a);
+    return this.opts.xLog === true ? 10 ** v : v;
   }
   fromPy(py: number): number {
-    return this.y1 - ((py - M.top) / (this.h - M.top - M.bottom)) * (this.y1 - this.y0);
+    const M = this.m;
+    const b = this.ay(this.y1);
+    const v = b - ((py - M.top) / (this.h - M.top - M.bottom)) * (b - this.ay(this.y0));
+    return this.opts.yLog === true ? 10 ** v : v;
   }
 
   private ink(i: Ink): string {
@@ -111,37 +175,46 @@ export class Chart {
     const f = this.surface.frame(this.w, this.h, { style: 'height' });
     this.f = f;
     if (f === null) return;
+    const sc = f.palette.fontScale;
+    const M = (this.m = {
+      left: Math.round(M1.left * sc),
+      right: M1.right,
+      top: M1.top,
+      bottom: Math.round(M1.bottom * sc),
+    });
     const g = f.ctx;
     g.fillStyle = f.palette.bg;
     g.fillRect(0, 0, this.w, this.h);
-    g.font = '12px system-ui, sans-serif';
+    g.font = canvasFont(f.palette, 12);
     g.lineWidth = 1;
     g.strokeStyle = f.palette.gridLine;
     g.fillStyle = f.palette.muted;
     g.textAlign = 'center';
     g.textBaseline = 'top';
-    for (const x of ticks(this.x0, this.x1)) {
+    const xl = this.opts.xLog === true;
+    const yl = this.opts.yLog === true;
+    for (const x of xl ? logTicks(this.x0, this.x1) : ticks(this.x0, this.x1)) {
       g.beginPath();
       g.moveTo(this.px(x), this.py(this.y0));
       g.lineTo(this.px(x), this.py(this.y1));
       g.stroke();
-      g.fillText(tickText(x), this.px(x), this.py(this.y0) + 4);
+      g.fillText(xl ? logTickText(x) : tickText(x), this.px(x), this.py(this.y0) + 4);
     }
     g.textAlign = 'right';
     g.textBaseline = 'middle';
-    for (const y of ticks(this.y0, this.y1, 5)) {
+    for (const y of yl ? logTicks(this.y0, this.y1) : ticks(this.y0, this.y1, 5)) {
       g.beginPath();
       g.moveTo(this.px(this.x0), this.py(y));
       g.lineTo(this.px(this.x1), this.py(y));
       g.stroke();
-      g.fillText(tickText(y), this.px(this.x0) - 4, this.py(y));
+      g.fillText(yl ? logTickText(y) : tickText(y), this.px(this.x0) - 4, this.py(y));
     }
     g.fillStyle = f.palette.fg;
     g.textAlign = 'center';
     g.textBaseline = 'bottom';
     g.fillText(this.opts.xTitle, (M.left + this.w - M.right) / 2, this.h - 2);
     g.save();
-    g.translate(12, (M.top + this.h - M.bottom) / 2);
+    g.translate(12 * sc, (M.top + this.h - M.bottom) / 2);
     g.rotate(-Math.PI / 2);
     g.textBaseline = 'middle';
     g.fillText(this.opts.yTitle, 0, 0);
@@ -169,7 +242,8 @@ export class Chart {
     for (let i = 0; i < xs.length; i++) {
       const x = xs[i] ?? NaN;
       const y = ys[i] ?? NaN;
-      if (!Number.isFinite(x) || !Number.isFinite(y)) {
+      const off = (this.opts.xLog === true && !(x > 0)) || (this.opts.yLog === true && !(y > 0));
+      if (!Number.isFinite(x) || !Number.isFinite(y) || off) {
         pen = false;
         continue;
       }
@@ -189,7 +263,7 @@ export class Chart {
     g.globalAlpha = alpha;
     const a = this.px(Math.max(this.x0, Math.min(xa, this.x1)));
     const b = this.px(Math.max(this.x0, Math.min(xb, this.x1)));
-    g.fillRect(Math.min(a, b), M.top, Math.abs(b - a), this.h - M.top - M.bottom);
+    g.fillRect(Math.min(a, b), this.m.top, Math.abs(b - a), this.h - this.m.top - this.m.bottom);
     g.globalAlpha = 1;
   }
 
@@ -214,7 +288,7 @@ export class Chart {
     const g = this.f?.ctx;
     if (g === undefined) return;
     g.fillStyle = this.ink(ink);
-    g.font = '12px system-ui, sans-serif';
+    if (this.f !== null) g.font = canvasFont(this.f.palette, 12);
     g.textBaseline = 'bottom';
     g.fillText(s, this.px(x) + 6, this.py(y) - 4);
   }

@@ -14,6 +14,7 @@ export class SliderField {
   private readonly error: HTMLElement;
   private readonly labelEl: HTMLElement;
   private readonly spec: Spec<number>;
+  private readonly log: boolean;
 
   constructor(
     label: string,
@@ -25,15 +26,18 @@ export class SliderField {
     spec?: Spec<number>,
   ) {
     this.spec = spec ?? rangeSpec(min, max, step);
+    this.log = this.spec.scale === 'log';
     const id = uid('f');
     this.labelEl = h('label', { for: id }, ...subscripted(label));
+    // A logarithmic slider runs over log10 of the value in thousandths of a decade.
     this.range = h('input', {
       type: 'range',
-      min,
-      max,
-      step,
-      value,
+      min: this.log ? Math.log10(min) : min,
+      max: this.log ? Math.log10(max) : max,
+      step: this.log ? 0.001 : step,
+      value: this.toRange(value),
       'aria-label': subscriptText(label),
+      'aria-valuetext': this.log ? String(value) : undefined,
       tabindex: -1,
     });
     this.field = h('input', {
@@ -41,7 +45,7 @@ export class SliderField {
       id,
       min,
       max,
-      step,
+      step: this.log ? 'any' : step,
       value,
       inputmode: this.spec.kind === 'int' ? 'numeric' : 'decimal',
     });
@@ -49,7 +53,7 @@ export class SliderField {
     this.field.setAttribute('aria-describedby', `${id}-err`);
     this.el = h('div', { class: 'slider-field' }, this.labelEl, this.range, this.field, this.error);
     this.range.addEventListener('input', () => {
-      const v = Number(this.range.value);
+      const v = this.fromRange(Number(this.range.value));
       this.field.value = String(v);
       this.clearError();
       this.onChange(v);
@@ -57,12 +61,27 @@ export class SliderField {
     this.field.addEventListener('input', () => this.fromField());
   }
 
+  private toRange(v: number): number {
+    return this.log ? Math.log10(Math.max(v, this.spec.min ?? v)) : v;
+  }
+
+  /** A log slider's position as a value: three significant digits, inside the range. */
+  private fromRange(p: number): number {
+    if (!this.log) return p;
+    return this.spec.coerce(Number((10 ** p).toPrecision(3)));
+  }
+
+  private showRange(v: number): void {
+    this.range.value = String(this.toRange(v));
+    if (this.log) this.range.setAttribute('aria-valuetext', String(v));
+  }
+
   private fromField(): void {
     // A field of type number reports '' for text it cannot read (and for "1e", "-"): that is an error too.
     const r = checkTyped(this.spec, this.field.value);
     if (!r.ok) return this.setError(r.message);
     this.clearError();
-    this.range.value = String(r.value);
+    this.showRange(r.value);
     this.onChange(r.value);
   }
 
@@ -78,7 +97,7 @@ export class SliderField {
 
   set(v: number): void {
     if (document.activeElement !== this.field) this.field.value = String(v);
-    this.range.value = String(v);
+    this.showRange(v);
     this.clearError();
   }
 }
