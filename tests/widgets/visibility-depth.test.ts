@@ -11,8 +11,6 @@ import {
   model,
   params,
   reduce,
-  sig,
-  texSig,
   type State,
 } from '../../src/widgets/visibility-depth/model';
 
@@ -124,12 +122,5 @@ describe('what derive shows', () => {
           const v = derive(reduce(start, { type: 'set', values: { format, near, far } }));
           for (const t of [v.texDepth, v.texStored, v.texStep, v.say]) expect(t).not.toMatch(/NaN/);
         }
-  });
-
-  it('writes small numbers with a power of ten', () => {
-    expect(sig(0.000238)).toBe('0.000238');
-    expect(sig(5.96e-8)).toBe('5.96·10⁻⁸');
-    expect(sig(-2)).toBe('−2');
-    expect(texSig(5.96e-8)).toBe('{5.96 \\cdot 10^{-8}}');
   });
 });

@@ -1,6 +1,7 @@
 // A line chart on the figure surface with its own x and y scales (a plot of a quantity against another, not a
 // plane with one unit): axes with ticks and titles, series, bands, markers, and draggable handles.
 import { canvasFont, FigureSurface, inkOf, type Frame, type Ink } from '../../render/surface';
+import { superscript } from '../../services/tex';
 
 export interface ChartHandle {
   id: string;
@@ -44,20 +45,6 @@ export function ticks(a: number, b: number, n = 6): number[] {
 
 const tickText = (v: number): string => String(Number(v.toPrecision(6))).replace('-', '−');
 
-const SUP: Record<string, string> = {
-  '-': '⁻',
-  '0': '⁰',
-  '1': '¹',
-  '2': '²',
-  '3': '³',
-  '4': '⁴',
-  '5': '⁵',
-  '6': '⁶',
-  '7': '⁷',
-  '8': '⁸',
-  '9': '⁹',
-};
-
 /** Ticks of a logarithmic axis: the powers of ten in [a, b] (with 2 and 5 between when there are few). */
 export function logTicks(a: number, b: number): number[] {
   if (!(a > 0) || !(b > a) || !Number.isFinite(b)) return [];
@@ -79,10 +66,7 @@ export function logTicks(a: number, b: number): number[] {
 function logTickText(v: number): string {
   const k = Math.log10(v);
   if (Math.abs(k - Math.round(k)) > 1e-9 || (k >= -3 && k <= 4)) return tickText(v);
-  return `10${String(Math.round(k))
-    .split('')
-    .map((c) => SUP[c] ?? c)
-    .join('')}`;
+  return `10${superscript(Math.round(k))}`;
 }
 
 export class Chart {

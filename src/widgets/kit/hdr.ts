@@ -107,55 +107,8 @@ export function probeRgb(img: HdrImage, i: number): [number, number, number] {
   return [img.data[3 * i] ?? 0, img.data[3 * i + 1] ?? 0, img.data[3 * i + 2] ?? 0];
 }
 
-function parts(v: number, digits: number): { m: string; e: number } | null {
-  if (v === 0 || !Number.isFinite(v)) return null;
-  const a = Math.abs(v);
-  if (a >= 1e-3 && a < 1e4) return null;
-  const e = Math.floor(Math.log10(a));
-  let m = v / Math.pow(10, e);
-  let ee = e;
-  if (Math.abs(Number(m.toFixed(digits - 1))) >= 10) {
-    m /= 10;
-    ee += 1;
-  }
-  return { m: m.toFixed(digits - 1), e: ee };
-}
-
-const SUP: Record<string, string> = {
-  '-': '⁻',
-  '0': '⁰',
-  '1': '¹',
-  '2': '²',
-  '3': '³',
-  '4': '⁴',
-  '5': '⁵',
-  '6': '⁶',
-  '7': '⁷',
-  '8': '⁸',
-  '9': '⁹',
-};
-
-/** A number of any size with `digits` significant digits: 0.0414, 12.3, 4.14·10⁻⁴, 1.20·10⁵. */
-export function sig(v: number, digits = 3): string {
-  const p = parts(v, digits);
-  if (p === null) {
-    if (v === 0) return '0';
-    const d = Math.max(0, digits - 1 - Math.floor(Math.log10(Math.abs(v))));
-    return Number(v.toFixed(d)).toString().replace('-', '−');
-  }
-  const e = String(p.e)
-    .split('')
-    .map((c) => SUP[c] ?? c)
-    .join('');
-  return `${p.m.replace('-', '−')}·10${e}`;
-}
-
-/** The same as TeX. */
-export function texSig(v: number, digits = 3): string {
-  const p = parts(v, digits);
-  if (p === null) return `{${sig(v, digits).replace('−', '-')}}`;
-  return `{${p.m}\\cdot 10^{${p.e}}}`;
-}
+// Numbers across many decades (text and TeX) are services/tex's; the tone-mapping views import them from here.
+export { sig, texSig } from '../../services/tex';
 
 /** The actions every tone-mapping widget has: fields of its link (P), the probe, a file. */
 export type HdrAction<P> =

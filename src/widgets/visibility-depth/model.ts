@@ -17,6 +17,7 @@ import {
   type FightImage,
 } from '../../core';
 import { bool, choice, defaults, logNum, num, type ParamValues } from '../../services/params';
+import { sig, texSig } from '../../services/tex';
 import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
@@ -62,31 +63,6 @@ export function reduce(s: State, a: Action): State {
       break;
   }
   return sameParams(params, next, s) ? s : next;
-}
-
-/** A number with three significant digits as text ("0.00024", "2.4·10⁻⁸" below 0.0001). */
-export function sig(v: number, digits = 3): string {
-  if (!Number.isFinite(v)) return v > 0 ? '∞' : v < 0 ? '−∞' : 'NaN';
-  if (v === 0) return '0';
-  const a = Math.abs(v);
-  if (a >= 1e-4 && a < 1e7) return String(Number(v.toPrecision(digits))).replace('-', '−');
-  const [m, e] = v.toExponential(digits - 1).split('e');
-  const sup = (e ?? '0')
-    .replace('+', '')
-    .split('')
-    .map((c) => '⁻⁰¹²³⁴⁵⁶⁷⁸⁹'['-0123456789'.indexOf(c)] ?? c)
-    .join('');
-  return `${String(Number(m)).replace('-', '−')}·10${sup}`;
-}
-
-/** The same as TeX ("2.4 \cdot 10^{-8}"). */
-export function texSig(v: number, digits = 3): string {
-  if (!Number.isFinite(v)) return v > 0 ? '\\infty' : '-\\infty';
-  if (v === 0) return '0';
-  const a = Math.abs(v);
-  if (a >= 1e-4 && a < 1e7) return `{${String(Number(v.toPrecision(digits)))}}`;
-  const [m, e] = v.toExponential(digits - 1).split('e');
-  return `{${String(Number(m))} \\cdot 10^{${String(Number(e))}}}`;
 }
 
 /** One curve per format: the smallest resolvable step at each sampled distance. */
@@ -181,7 +157,8 @@ function curves(s: State): { ds: Float64Array; stored: Float64Array; steps: Step
   return { ds, stored, steps };
 }
 
-const N = (v: number): string => texSig(v, 4);
+/** A parameter in a formula: integers as they are, else four significant digits. */
+const N = (v: number): string => (Number.isInteger(v) && v < 1e6 ? `{${v}}` : texSig(v, 4));
 
 function texts(s: State, m: Marker | null): { texDepth: string; texStored: string; texStep: string } {
   const rev = isReversedDepth(s.format);

@@ -14,7 +14,8 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { msg } from './messages';
-import { IMG_H, IMG_W, model, params, sig, type Action, type State, type View } from './model';
+import { sig } from '../../services/tex';
+import { IMG_H, IMG_W, model, params, type Action, type State, type View } from './model';
 
 type IO = ViewIO<State, Action>;
 type Key = Parameters<typeof msg.t>[0];
@@ -38,7 +39,7 @@ function drawImage(
   f: Frame,
   fb: Framebuffer,
   small: HTMLCanvasElement,
-  v: View,
+  d: number,
   cssW: number,
   cssH: number,
 ): void {
@@ -57,7 +58,7 @@ function drawImage(
   g.lineTo(x, cssH);
   g.stroke();
   g.setLineDash([]);
-  const label = msg.t('marker', { d: sig(v.marker?.d ?? Number.NaN) });
+  const label = msg.t('marker', { d: sig(d) });
   g.font = canvasFont(f.palette, 13, '600');
   g.textBaseline = 'top';
   const w = g.measureText(label).width;
@@ -86,7 +87,7 @@ function picture() {
     const f = surface.frame(cssW, cssH);
     if (f === null) return;
     if (shown === null) f.ctx.clearRect(0, 0, cssW, cssH);
-    else drawImage(f, fb, small, shown.v, cssW, cssH);
+    else drawImage(f, fb, small, shown.s.dist, cssW, cssH);
   }
   return {
     surface,
