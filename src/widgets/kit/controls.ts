@@ -162,3 +162,33 @@ export class ParamControls<T extends ParamTable> {
     for (const [key, set] of this.setters) set(vals[key]);
   }
 }
+
+/** A widget's catalogue (`msg`): its keys include the table's label keys and its choices' names. */
+export interface LabelCatalogue {
+  t(key: never): string;
+}
+
+/** What `setControls` needs of a view's io: the state's parameters and a `set` action. */
+export interface SetIO<T extends ParamTable> {
+  state(): ParamValues<T>;
+  dispatch(action: { type: 'set'; values: Partial<ParamValues<T>> }): void;
+}
+
+/**
+ * The usual control set of a widget: every parameter of the table, labelled from the widget's catalogue (the
+ * label key; each choice by its own name), a change dispatched as `{ type: 'set', values: { [key]: value } }`.
+ */
+export function setControls<T extends ParamTable>(
+  table: T,
+  msg: LabelCatalogue,
+  io: SetIO<T>,
+): ParamControls<T> {
+  const label = (k: string): string => msg.t(k as never);
+  return new ParamControls(
+    table,
+    label,
+    io.state(),
+    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } as Partial<ParamValues<T>> }),
+    (_key, c) => label(c),
+  );
+}

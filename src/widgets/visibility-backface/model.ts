@@ -5,7 +5,7 @@ import { backFaceTest, degToRad, isBackFace, screenWinding, viewDirectionDot } f
 import { fmt } from '../../services/i18n';
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const SIDES = ['4', '6', '8', '12'] as const;
@@ -72,16 +72,13 @@ export function prismWalls(n: number, rotDeg: number): Array<{ tris: [V3, V3, V3
 }
 
 function coerce(s: State): State {
-  const out = { ...s };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(s[k] as never);
-  }
+  // Each spec coerces its own value: the table's keys only.
+  const out = coerceParams(params, s);
   out.sel = Math.min(out.sel, Number(out.n) - 1);
   return out;
 }
 
-const same = (a: State, b: State): boolean =>
-  (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
+const same = (a: State, b: State): boolean => sameParams(params, a, b);
 
 const round1 = (v: number): number => Math.round(v * 10) / 10;
 

@@ -4,7 +4,7 @@ import './style.css';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
+import { setControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
@@ -259,13 +259,7 @@ function figure(io: ViewIO<State, Action>) {
 }
 
 function side(io: ViewIO<State, Action>) {
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (_key, c) => msg.t(c as Parameters<typeof msg.t>[0]),
-  );
+  const controls = setControls(params, msg, io);
   const fSel = new Formula('', true, msg.t('selTitle'));
   const el = h(
     'div',

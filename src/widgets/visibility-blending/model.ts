@@ -14,7 +14,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 /** The orders, back (first letter) to front (last). */
@@ -61,16 +61,9 @@ export type Action =
   /** Moves a layer one place towards the front (+1) or the back (−1). */
   | { type: 'shift'; layer: Name; by: 1 | -1 };
 
-function coerce(s: State): State {
-  const out = { ...s };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(s[k] as never);
-  }
-  return out;
-}
+const coerce = (s: State): State => coerceParams(params, s);
 
-const same = (a: State, b: State): boolean =>
-  (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
+const same = (a: State, b: State): boolean => sameParams(params, a, b);
 
 const r2 = (v: number): number => Math.round(v * 100) / 100;
 

@@ -8,7 +8,7 @@ import { present } from '../../render/present';
 import { canvasFont, FigureSurface, type Frame } from '../../render/surface';
 import { Chart } from '../kit/chart';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
+import { setControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
@@ -221,13 +221,7 @@ function figure() {
 }
 
 function side(io: IO) {
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Key),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (_key, c) => msg.t(c as Key),
-  );
+  const controls = setControls(params, msg, io);
   const fDepth = new Formula('', true, msg.t('depthTitle'));
   const fStored = new Formula('', true, msg.t('storedTitle'));
   const fStep = new Formula('', true, msg.t('stepTitle'));

@@ -14,8 +14,9 @@ import {
   type PaintStep,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import { bool, choice, custom, type ParamValues } from '../../services/params';
-import type { WidgetModel } from '../kit/runtime';
+import { bool, choice, type ParamValues } from '../../services/params';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
+import { seekPresenter, stepParam } from '../kit/seek';
 import { msg } from './messages';
 
 export const W = 24;
@@ -109,16 +110,7 @@ export const params = {
   key: choice(KEYS, 'centroid', 'key'),
   split: bool(false, 'split'),
   // Polygons (or pieces) painted so far.
-  s: custom<number, 'step'>(0, 'step', {
-    parse(text) {
-      if (!/^\d{1,3}$/.test(text)) return { ok: false, reason: 'not a step number' };
-      const v = Number(text);
-      return v > MAX_FRAME ? { ok: true, value: MAX_FRAME, clamped: true } : { ok: true, value: v };
-    },
-    format: (v) => String(v),
-    equals: (a, b) => a === b,
-    coerce: (v) => (Number.isInteger(v) && v >= 0 ? Math.min(v, MAX_FRAME) : 0),
-  }),
+  s: stepParam('step', MAX_FRAME, 3),
 } as const;
 
 export type Params = ParamValues<typeof params>;
@@ -172,16 +164,13 @@ export function planOf(s: Pick<State, 'scene' | 'key' | 'split'>): Plan {
 }
 
 function coerce(s: State): State {
-  const out = { ...s };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(s[k] as never);
-  }
+  // Each spec coerces its own value: the table's keys only.
+  const out = coerceParams(params, s);
   out.s = Math.min(out.s, planOf(out).steps.length);
   return out;
 }
 
-const same = (a: State, b: State): boolean =>
-  (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
+const same = (a: State, b: State): boolean => sameParams(params, a, b);
 
 export function reduce(s: State, a: Action): State {
   const next =
@@ -273,9 +262,5 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   reduce,
   toParams: (s) => ({ ...s }),
   derive,
-  presenter: {
-    step: (s, d) => ({ type: 'seek', to: s.s + d }),
-    reset: () => ({ type: 'seek', to: 0 }),
-    start: () => ({ type: 'seek', to: 0 }),
-  },
+  presenter: seekPresenter,
 };

@@ -5,7 +5,7 @@ import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { fmt } from '../../services/i18n';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
+import { setControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -96,13 +96,7 @@ function figure(io: ViewIO<State, Action>) {
 }
 
 function side(io: ViewIO<State, Action>) {
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Parameters<typeof msg.t>[0]),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-    (_key, c) => msg.t(c as Parameters<typeof msg.t>[0]),
-  );
+  const controls = setControls(params, msg, io);
   const table = new DataTable<OrderRow>(
     [
       { header: () => msg.t('colRank'), cell: (r) => String(r.rank), numeric: true },

@@ -10,9 +10,10 @@ import {
   type ZStep,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import { choice, custom, int, num, type ParamValues } from '../../services/params';
+import { choice, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
+import { stepParam } from '../kit/seek';
 import { msg } from './messages';
 
 export const W = 16;
@@ -56,16 +57,7 @@ export const params = {
   conv: choice(CONVENTIONS, 'summary', 'conv'),
   unit: choice(UNITS, 'pixel', 'unit'),
   // The number of fragments processed: 0 is the cleared buffer.
-  s: custom<number, 'step'>(0, 'step', {
-    parse(text) {
-      if (!/^\d{1,4}$/.test(text)) return { ok: false, reason: 'not a step number' };
-      const v = Number(text);
-      return v > MAX_FRAME ? { ok: true, value: MAX_FRAME, clamped: true } : { ok: true, value: v };
-    },
-    format: (v) => String(v),
-    equals: (a, b) => a === b,
-    coerce: (v) => (Number.isInteger(v) && v >= 0 ? Math.min(v, MAX_FRAME) : 0),
-  }),
+  s: stepParam('step', MAX_FRAME, 4),
   dx0: shift('dx', 0),
   dy0: shift('dy', 0),
   dz0: num(0, -1.5, 1.5, 'dz0', 0.5),
@@ -124,17 +116,12 @@ function clampS(s: State, v: number): number {
 }
 
 function coerce(s: State): State {
-  const out = { ...s };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    // Each spec coerces its own value: the table's keys only.
-    (out as Record<string, unknown>)[k] = params[k].coerce(s[k] as never);
-  }
+  // Each spec coerces its own value: the table's keys only.
+  const out = coerceParams(params, s);
   return { ...out, s: clampS(out, out.s) };
 }
 
-function same(a: State, b: State): boolean {
-  return (Object.keys(params) as (keyof Params)[]).every((k) => a[k] === b[k]);
-}
+const same = (a: State, b: State): boolean => sameParams(params, a, b);
 
 /** The frame the stepper shows for a state, in its unit: fragments, or triangles completed. */
 export function frameOf(s: State): number {
