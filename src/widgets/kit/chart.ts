@@ -28,7 +28,7 @@ export interface ChartOptions {
 }
 
 /** The margins at desk size (presenter mode scales them with its canvas font). */
-const M1 = { left: 52, right: 14, top: 12, bottom: 40 };
+const M1 = { left: 52, right: 20, top: 12, bottom: 40 };
 
 /** Tick values: a 1-2-5 step giving about `n` ticks over [a, b]. */
 export function ticks(a: number, b: number, n = 6): number[] {
@@ -162,7 +162,8 @@ export class Chart {
     const sc = f.palette.fontScale;
     const M = (this.m = {
       left: Math.round(M1.left * sc),
-      right: M1.right,
+      // Room for half of the last x tick's text ("10000"), which is centred on the plot's right edge.
+      right: Math.round(M1.right * sc),
       top: M1.top,
       bottom: Math.round(M1.bottom * sc),
     });

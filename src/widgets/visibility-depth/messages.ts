@@ -49,7 +49,7 @@ export const msg = defineMessages(
     resolved:
       'Bei d = {d} löst das Format {step} auf; Plakat und Wand liegen {gap} auseinander: unterscheidbar.',
     unresolved:
-      'Bei d = {d} löst das Format nur {step} auf; Plakat und Wand liegen nur {gap} auseinander: sie kämpfen.',
+      'Bei d = {d} löst das Format nur {step} auf; Plakat und Wand liegen nur {gap} auseinander, weniger als ein Schritt: der Tiefentest kann sie nicht immer unterscheiden, sie kämpfen.',
     say: '{format}, near {n}, far {f}. {count} {verdict}',
     watch:
       'Die Genauigkeit liegt fast ganz bei der Near-Ebene: Δd wächst mit d²/n. Near zehnmal weiter hinaus macht Δd überall zehnmal kleiner; far hereinzuholen hilft kaum. 32-Bit-Gleitkomma allein hilft wenig (nahe 1 sind Floats so grob wie 24 Bit Festkomma); erst Reversed-Z legt die feinen Floats nahe 0 in die Ferne.',
@@ -101,7 +101,7 @@ export const msg = defineMessages(
     resolved:
       'At d = {d} the format resolves {step}; poster and wall are {gap} apart: they can be told apart.',
     unresolved:
-      'At d = {d} the format resolves only {step}; poster and wall are only {gap} apart: they fight.',
+      'At d = {d} the format resolves only {step}; poster and wall are only {gap} apart, less than one step: the depth test cannot always tell them apart, they fight.',
     say: '{format}, near {n}, far {f}. {count} {verdict}',
     watch:
       'Nearly all precision sits at the near plane: Δd grows with d²/n. Moving near out ten times makes Δd ten times smaller everywhere; pulling far in hardly helps. A 32-bit float alone helps little (near 1 floats are as coarse as 24-bit fixed point); only reversed-Z puts the fine floats near 0 into the distance.',
