@@ -8,6 +8,7 @@ import {
   defaults,
   encodeParams,
   int,
+  logNum,
   MAX_QUERY,
   num,
 } from '../../src/services/params';
@@ -145,5 +146,18 @@ describe('URL-state codec', () => {
     const q = encodeParams(rasterParams, v);
     expect(q).toBe('w=20&ink=blue&x=3&y=4&cells=a2f3ab');
     expect(decodeParams(rasterParams, q).values).toEqual(v);
+  });
+});
+
+describe('a logarithmic number', () => {
+  it('reads, clamps and writes like num, marks its slider as logarithmic, and needs min > 0', () => {
+    const near = logNum(0.1, 0.001, 10, 'near', 0.001);
+    expect(near.scale).toBe('log');
+    expect(near.kind).toBe('number');
+    expect(near.parse('0.005')).toEqual({ ok: true, value: 0.005, clamped: false });
+    expect(near.parse('0')).toEqual({ ok: true, value: 0.001, clamped: true });
+    expect(near.coerce(Number.NaN)).toBe(0.1);
+    expect(near.format(0.0025)).toBe('0.0025');
+    expect(() => logNum(1, 0, 10, 'bad')).toThrow(RangeError);
   });
 });
