@@ -99,6 +99,41 @@ test.describe('Bresenham step by step', () => {
     await expect(page.locator('.widget')).toContainText(/Step 4 of 4: pixel \(−3, −2\) set/);
   });
 
+  test('dragging a handle: the time from a pointer move to the next painted frame (reported, not asserted)', async ({
+    page,
+  }, info) => {
+    await english(page, '/#/raster/bresenham?x0=0&y0=0&x1=5&y1=2');
+    const end = page.getByRole('button', { name: /^End point/ });
+    const b = await end.boundingBox();
+    if (b === null) throw new Error('no handle');
+    // Each move's time to the frame after it: the pointermove listener starts a clock, two frames later it stops.
+    await page.evaluate(() => {
+      const w = window as unknown as { moveTimes: number[] };
+      w.moveTimes = [];
+      document.addEventListener(
+        'pointermove',
+        () => {
+          const t0 = performance.now();
+          requestAnimationFrame(() => requestAnimationFrame(() => w.moveTimes.push(performance.now() - t0)));
+        },
+        { capture: true },
+      );
+    });
+    await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 30; i++)
+      await page.mouse.move(b.x + b.width / 2 - i * 6, b.y + b.height / 2 - i * 3);
+    await page.mouse.up();
+    await expect(end).not.toHaveAccessibleName('End point (5, 2)');
+    const times = await page.evaluate(() => (window as unknown as { moveTimes: number[] }).moveTimes);
+    const sorted = [...times].sort((x, y) => x - y);
+    const median = sorted[Math.floor(sorted.length / 2)] ?? NaN;
+    info.annotations.push({ type: 'drag ms per move (median of 30)', description: median.toFixed(1) });
+    console.log(
+      `raster/bresenham drag: median ${median.toFixed(1)} ms from pointer move to the painted frame`,
+    );
+  });
+
   test('the keyboard moves the start point into another octant', async ({ page }) => {
     await english(page, '/#/raster/bresenham?x0=0&y0=0&x1=5&y1=2');
     const start = page.getByRole('button', { name: /^Start point/ });

@@ -342,14 +342,46 @@ function wireHandle(b: HTMLButtonElement, input: ButtonInput): void {
     b.focus();
     e.preventDefault();
   });
+  // Pointer moves come faster than frames: only the last one before each frame is applied (one redraw per frame).
+  const move = coalesced((x: number, y: number) => input.onDrag(x, y));
   b.addEventListener('pointermove', (e) => {
-    if (pointer === e.pointerId) input.onDrag(e.clientX, e.clientY);
+    if (pointer === e.pointerId) move.push(e.clientX, e.clientY);
   });
   const end = (): void => {
+    move.flush();
     pointer = null;
   };
   b.addEventListener('pointerup', end);
   b.addEventListener('pointercancel', end);
+}
+
+/**
+ * A pointer-move handler that runs at most once per animation frame, with the latest position; `flush` runs a
+ * pending move at once (on pointer up, so the last position is never lost).
+ */
+export function coalesced(apply: (x: number, y: number) => void): {
+  push(x: number, y: number): void;
+  flush(): void;
+} {
+  let px = 0;
+  let py = 0;
+  let frame: number | null = null;
+  const run = (): void => {
+    frame = null;
+    apply(px, py);
+  };
+  return {
+    push(x, y) {
+      px = x;
+      py = y;
+      if (frame === null) frame = requestAnimationFrame(run);
+    },
+    flush() {
+      if (frame === null) return;
+      cancelAnimationFrame(frame);
+      run();
+    },
+  };
 }
 
 function handleButton(className: string, describedBy: string | undefined): HTMLButtonElement {
@@ -601,6 +633,12 @@ export class FigureSurface {
       const r = c.getBoundingClientRect();
       return [e.clientX - r.left, e.clientY - r.top];
     };
+    let lastMove: PointerEvent | null = null;
+    const dragMove = coalesced(() => {
+      const e = lastMove;
+      lastMove = null;
+      if (e !== null && this.dragPointer === e.pointerId) onCanvasDrag?.('move', ...local(e), e);
+    });
     c.addEventListener('pointerdown', (e) => {
       e.preventDefault();
       if (e.pointerType === 'touch') this.touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
@@ -628,12 +666,17 @@ export class FigureSurface {
         this.pinchSpan = span;
         return;
       }
-      if (this.dragPointer === e.pointerId) onCanvasDrag?.('move', ...local(e), e);
+      if (this.dragPointer === e.pointerId) {
+        // One drag step per frame, with the latest position (the moves in between are not drawn anyway).
+        lastMove = e;
+        dragMove.push(0, 0);
+      }
     });
     const end = (e: PointerEvent): void => {
       this.touches.delete(e.pointerId);
       if (this.touches.size < 2) this.pinchSpan = 0;
       if (this.dragPointer !== e.pointerId) return;
+      dragMove.flush();
       this.dragPointer = null;
       onCanvasDrag?.('up', ...local(e), e);
     };
