@@ -111,24 +111,28 @@ export function uvSphere(r = 1, stacks = 16, slices = 32): Mesh {
   return mesh(pos, nrm, idx);
 }
 
+const PHI = (1 + Math.sqrt(5)) / 2;
+
+/** The icosahedron's 12 vertices, (0, ±1, ±φ) and its cyclic permutations, not normalised (φ the golden ratio). */
+export const ICOSAHEDRON_VERTICES: ReadonlyArray<readonly [number, number, number]> = [
+  [-1, PHI, 0],
+  [1, PHI, 0],
+  [-1, -PHI, 0],
+  [1, -PHI, 0],
+  [0, -1, PHI],
+  [0, 1, PHI],
+  [0, -1, -PHI],
+  [0, 1, -PHI],
+  [PHI, 0, -1],
+  [PHI, 0, 1],
+  [-PHI, 0, -1],
+  [-PHI, 0, 1],
+];
+
 /** An icosphere of radius r: the icosahedron with each triangle split into 4, `subdivisions` times. */
 export function icosphere(r = 1, subdivisions = 2): Mesh {
   requireCount('subdivisions', subdivisions, 0, 7);
-  const t = (1 + Math.sqrt(5)) / 2;
-  const verts: number[][] = [
-    [-1, t, 0],
-    [1, t, 0],
-    [-1, -t, 0],
-    [1, -t, 0],
-    [0, -1, t],
-    [0, 1, t],
-    [0, -1, -t],
-    [0, 1, -t],
-    [t, 0, -1],
-    [t, 0, 1],
-    [-t, 0, -1],
-    [-t, 0, 1],
-  ].map(([x = 0, y = 0, z = 0]) => {
+  const verts: number[][] = ICOSAHEDRON_VERTICES.map(([x, y, z]) => {
     const l = Math.hypot(x, y, z);
     return [x / l, y / l, z / l];
   });

@@ -1,4 +1,5 @@
 // The shading chapter's small meshes (UV sphere, torus, icosahedron) with vertex and face normals; render/shaded.ts draws them.
+import { ICOSAHEDRON_VERTICES } from './meshes';
 
 /** An indexed triangle mesh: positions and unit vertex normals (3 floats each), 3 indices per triangle, counter-clockwise seen from outside. */
 export interface Mesh {
@@ -78,27 +79,12 @@ export function torus(major: number, minor: number, R = 0.7, r = 0.3): Mesh {
 
 /** The icosahedron inscribed in the unit sphere (12 vertices, 20 faces); vertex normals are the positions. */
 export function icosahedron(): Mesh {
-  const t = (1 + Math.sqrt(5)) / 2;
-  const raw = [
-    [-1, t, 0],
-    [1, t, 0],
-    [-1, -t, 0],
-    [1, -t, 0],
-    [0, -1, t],
-    [0, 1, t],
-    [0, -1, -t],
-    [0, 1, -t],
-    [t, 0, -1],
-    [t, 0, 1],
-    [-t, 0, -1],
-    [-t, 0, 1],
-  ];
   const pos = new Float32Array(36);
-  raw.forEach((p, i) => {
-    const l = Math.hypot(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0);
-    pos[i * 3] = (p[0] ?? 0) / l;
-    pos[i * 3 + 1] = (p[1] ?? 0) / l;
-    pos[i * 3 + 2] = (p[2] ?? 0) / l;
+  ICOSAHEDRON_VERTICES.forEach(([x, y, z], i) => {
+    const l = Math.hypot(x, y, z);
+    pos[i * 3] = x / l;
+    pos[i * 3 + 1] = y / l;
+    pos[i * 3 + 2] = z / l;
   });
   const idx = [
     0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4,

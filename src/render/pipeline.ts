@@ -26,8 +26,19 @@
 // pixel centres at integers, NDC (−1, 1) the top-left corner of pixel (0, 0), y down).
 // Allocation-free per frame: all scratch lives at module scope and grows when a larger mesh comes.
 import { mat3, mat4, vec4, type ReadonlyMat4, type ReadonlyVec3 } from 'gl-matrix';
-import { clipPolygonPlane, NEAR_PLANE } from '../core/clip';
 import { lookAt } from '../core/viewing';
+import {
+  clipPolygon,
+  CORNERS,
+  culled,
+  fanCulled,
+  loadClipVertex,
+  outcode,
+  OUTSIDE,
+  setGuardBand,
+  triangleCodes,
+  type Cull,
+} from './clipstage';
 import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
 import {
   fillTriangle,
@@ -36,12 +47,11 @@ import {
   TRI,
   TRI_AREA2,
   TRI_EDGES,
-  TRI_SWAPPED,
+  TRI_BC,
   TRI_X0,
   TRI_X1,
   TRI_Y0,
   TRI_Y1,
-  TRIANGLE_COORD_LIMIT,
   TRIANGLE_VERTEX_STRIDE,
 } from './triangles';
 
@@ -61,7 +71,7 @@ export interface Camera {
 export type ShadeHook = (position: Float32Array, normal: Float32Array, color: Float32Array) => void;
 
 export interface RenderOptions {
-  cull?: 'none' | 'back' | 'front';
+  cull?: Cull;
   color?: readonly [number, number, number];
   shade?: ShadeHook;
   shadePixel?: ShadeHook;
@@ -131,35 +141,6 @@ const polyScreen = new Float32Array(16 * TRIANGLE_VERTEX_STRIDE);
 const PSTRIDE = 4 + ATTR;
 const pixVerts = new Float32Array(16 * PSTRIDE);
 
-type Plane = [number, number, number, number];
-const guardL: Plane = [1, 0, 0, 1]; // guard band, G set per render: x >= -G w
-const guardR: Plane = [-1, 0, 0, 1];
-const guardB: Plane = [0, 1, 0, 1];
-const guardT: Plane = [0, -1, 0, 1];
-const planes: readonly Plane[] = [
-  [0, 0, 1, 1] /* near: z >= -w */,
-  [0, 0, -1, 1] /* far: z <= w */,
-  guardL,
-  guardR,
-  guardB,
-  guardT,
-];
-const NEAR = 1;
-const FAR = 2;
-
-/** Outcode bits: near, far, then the four guard-band planes. */
-function code(x: number, y: number, z: number, w: number, g: number): number {
-  let c = 0;
-  if (z + w < 0) c |= NEAR;
-  if (w - z < 0) c |= FAR;
-  const gw = g * w;
-  if (x < -gw) c |= 4;
-  if (x > gw) c |= 8;
-  if (y < -gw) c |= 16;
-  if (y > gw) c |= 32;
-  return c;
-}
-
 /**
  * The inverse transpose of the model's upper 3×3, as its cofactor matrix (the transposed adjugate, which is
  * det · M^-T): its scale does not matter (normals are normalised), it exists for a singular model too, and
@@ -214,13 +195,9 @@ export function render(
   stats.triangles = mesh.indices.length / 3;
   stats.culled = stats.rejected = stats.clipped = stats.rasterized = stats.pixels = 0;
 
-  const W = fb.width;
-  const H = fb.height;
-  // Guard band: screen coordinates stay well inside fillTriangle's limit of 2^14 pixels.
-  const G = Math.max(1, Math.min(64, (TRIANGLE_COORD_LIMIT / Math.max(W, H)) * 0.9 - 1));
-  guardL[3] = guardR[3] = guardB[3] = guardT[3] = G;
-  const sx = W / 2;
-  const sy = H / 2;
+  const G = setGuardBand(fb.width, fb.height);
+  const sx = fb.width / 2;
+  const sy = fb.height / 2;
   transformVertices(mesh, nv, model, camera, base, shade, G, sx, sy);
   drawTriangles(fb, mesh.indices, nv, cull, shadePixel, sx, sy);
   return stats;
@@ -340,7 +317,7 @@ function transformVertices(
     vAttr[a + 8] = nz;
     // A non-finite vertex gets every bit: its triangles are rejected, never divided or drawn.
     const finite = Number.isFinite(cx + cy + cz + cw);
-    const c = finite ? code(cx, cy, cz, cw, G) : 63;
+    const c = finite ? outcode(cx, cy, cz, cw, G) : OUTSIDE;
     vCode[i] = c;
     if (c === 0) {
       // Perspective divide and viewport (core ndcToViewport's mapping), once per vertex.
@@ -363,40 +340,26 @@ function drawTriangles(
   fb: Framebuffer,
   I: Uint32Array,
   nv: number,
-  cull: 'none' | 'back' | 'front',
+  cull: Cull,
   shadePixel: ShadeHook | undefined,
   sx: number,
   sy: number,
 ): void {
   const nt = I.length / 3;
   for (let t = 0; t < nt; t++) {
-    const ia = I[t * 3] ?? 0;
-    const ib = I[t * 3 + 1] ?? 0;
-    const ic = I[t * 3 + 2] ?? 0;
-    if (ia >= nv || ib >= nv || ic >= nv)
-      throw new RangeError(`mesh.indices: triangle ${t} names a vertex beyond ${nv - 1}`);
-    const ca = vCode[ia] ?? 63;
-    const cb = vCode[ib] ?? 63;
-    const cc = vCode[ic] ?? 63;
-    if ((ca & cb & cc) !== 0) {
+    const mask = triangleCodes(I, t, nv, vCode);
+    if (mask < 0) {
       stats.rejected++;
       continue;
     }
-    if ((ca | cb | cc) === 0) {
-      const oa = ia * TRIANGLE_VERTEX_STRIDE;
-      const ob = ib * TRIANGLE_VERTEX_STRIDE;
-      const oc = ic * TRIANGLE_VERTEX_STRIDE;
-      if (cull !== 'none') {
-        const xa = vScreen[oa] ?? 0,
-          ya = vScreen[oa + 1] ?? 0;
-        const area =
-          ((vScreen[ob] ?? 0) - xa) * ((vScreen[oc + 1] ?? 0) - ya) -
-          ((vScreen[ob + 1] ?? 0) - ya) * ((vScreen[oc] ?? 0) - xa);
-        // Counter-clockwise in NDC (y up) is clockwise, negative area, in these y-down pixels.
-        if (cull === 'back' ? area >= 0 : area <= 0) {
-          stats.culled++;
-          continue;
-        }
+    const ia = CORNERS[0] as number;
+    const ib = CORNERS[1] as number;
+    const ic = CORNERS[2] as number;
+    if (mask === 0) {
+      const S = TRIANGLE_VERTEX_STRIDE;
+      if (culled(vScreen, ia * S, ib * S, ic * S, cull)) {
+        stats.culled++;
+        continue;
       }
       stats.rasterized++;
       if (shadePixel === undefined) stats.pixels += fillTriangle(fb, vScreen, ia, ib, ic);
@@ -408,7 +371,7 @@ function drawTriangles(
       }
       continue;
     }
-    drawClipped(fb, ia, ib, ic, ca | cb | cc, cull, shadePixel, sx, sy);
+    drawClipped(fb, ia, ib, ic, mask, cull, shadePixel, sx, sy);
   }
 }
 
@@ -422,29 +385,20 @@ function drawClipped(
   ib: number,
   ic: number,
   mask: number,
-  cull: 'none' | 'back' | 'front',
+  cull: Cull,
   shadePixel: ShadeHook | undefined,
   sx: number,
   sy: number,
 ): void {
   // Clipping: Sutherland-Hodgman against every plane that one of the vertices is outside of.
   stats.clipped++;
-  loadClipVertex(0, ia);
-  loadClipVertex(1, ib);
-  loadClipVertex(2, ic);
-  let n = 3;
-  let src = polyA;
-  let dst = polyB;
-  for (let k = 0; k < 6 && n > 0; k++) {
-    if ((mask & (1 << k)) === 0) continue;
-    n = clipPolygonPlane(src, n, CSTRIDE, planes[k] ?? NEAR_PLANE, dst);
-    const tmp = src;
-    src = dst;
-    dst = tmp;
-  }
+  loadClipVertex(polyA, 0, ia, vClip, vAttr, ATTR);
+  loadClipVertex(polyA, 1, ib, vClip, vAttr, ATTR);
+  loadClipVertex(polyA, 2, ic, vClip, vAttr, ATTR);
+  const n = clipPolygon(polyA, polyB, 3, CSTRIDE, mask);
   if (n < 3) return;
+  const src = polyA;
   // Divide and map to the viewport (w >= a positive bound now: the near plane is z >= -w with w = -z_eye).
-  let area = 0;
   for (let k = 0; k < n; k++) {
     const o = k * CSTRIDE;
     const w = src[o + 3] ?? 1;
@@ -457,36 +411,15 @@ function drawClipped(
     polyScreen[s + 5] = src[o + 6] ?? 0;
     if (shadePixel !== undefined) writePixVertex(k, o, src, o + 4, src, sx, sy);
   }
-  if (cull !== 'none') {
-    for (let k = 1; k + 1 < n; k++) {
-      const s0 = 0,
-        s1 = k * TRIANGLE_VERTEX_STRIDE,
-        s2 = (k + 1) * TRIANGLE_VERTEX_STRIDE;
-      const x0 = polyScreen[s0] ?? 0,
-        y0 = polyScreen[s0 + 1] ?? 0;
-      area +=
-        ((polyScreen[s1] ?? 0) - x0) * ((polyScreen[s2 + 1] ?? 0) - y0) -
-        ((polyScreen[s1 + 1] ?? 0) - y0) * ((polyScreen[s2] ?? 0) - x0);
-    }
-    if (cull === 'back' ? area >= 0 : area <= 0) {
-      stats.culled++;
-      return;
-    }
+  if (fanCulled(polyScreen, n, TRIANGLE_VERTEX_STRIDE, cull)) {
+    stats.culled++;
+    return;
   }
   for (let k = 1; k + 1 < n; k++) {
     stats.rasterized++;
     if (shadePixel === undefined) stats.pixels += fillTriangle(fb, polyScreen, 0, k, k + 1);
     else stats.pixels += fillPerspective(fb, 0, k, k + 1, shadePixel);
   }
-}
-
-function loadClipVertex(slot: number, i: number): void {
-  const o = slot * CSTRIDE;
-  polyA[o] = vClip[i * 4] ?? 0;
-  polyA[o + 1] = vClip[i * 4 + 1] ?? 0;
-  polyA[o + 2] = vClip[i * 4 + 2] ?? 0;
-  polyA[o + 3] = vClip[i * 4 + 3] ?? 0;
-  for (let k = 0; k < ATTR; k++) polyA[o + 4 + k] = vAttr[i * ATTR + k] ?? 0;
 }
 
 /** Fills slot `slot` of pixVerts from a clip position (at clip[co]) and ATTR attributes (at attr[ao]). */
@@ -523,11 +456,8 @@ function fillPerspective(fb: Framebuffer, ia: number, ib: number, ic: number, ho
   let ob = ib * PSTRIDE;
   let oc = ic * PSTRIDE;
   if (setupTriangle(pixVerts, oa, ob, oc, fb.width, fb.height) === 0) return 0;
-  if (TRI[TRI_SWAPPED] === 1) {
-    const t = ob;
-    ob = oc;
-    oc = t;
-  }
+  ob = TRI_BC[0] as number;
+  oc = TRI_BC[1] as number;
   return perspectivePixels(fb, oa, ob, oc, hook);
 }
 

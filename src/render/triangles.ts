@@ -13,8 +13,8 @@ export const SUBPIXEL = 256;
 /** The guard band: |x|, |y| <= 2^14 pixels keeps every edge-function value below 2^48 (exact, see below). */
 export const TRIANGLE_COORD_LIMIT = 2 ** 14;
 
-/** One triangle's planes, handed from the set-up to the row loop (see fillRows). */
-const P = new Float64Array(28);
+/** One triangle's attribute planes, handed from the set-up to the row loop (see fillRows). */
+const P = new Float64Array(12);
 
 /** Cold path, kept out of fillTriangle so that the hot function stays small enough to inline. */
 function badVertex(verts: ArrayLike<number>, offsets: readonly number[]): never {
@@ -42,16 +42,18 @@ function channel(v: number | undefined): number {
 
 /**
  * One triangle's set-up, shared by every triangle rasteriser (fillTriangle here, the pipeline's per-pixel
- * path, and so the shading widgets that render through the pipeline): written by setupTriangle, read right
- * after it (a Float64Array, so no heap numbers cross).
+ * path, the textured pipeline, and so the widgets that render through them): written by setupTriangle, read
+ * right after it (a Float64Array, so no heap numbers cross).
  *   TRI_X0..TRI_Y1  the candidate pixels x0..x1, y0..y1 (inclusive, clipped to the framebuffer)
  *   TRI_AREA2       twice the area, in subpixels², > 0
  *   TRI_SWAPPED     1 when b and c were swapped to make the order counter-clockwise, else 0
  *   TRI_EDGES + 4k  edge k's A, B, C and fill-rule bias: E_k(i, j) = A·i·SUBPIXEL + B·j·SUBPIXEL + C at
  *                   pixel (x0 + i, y0 + j), positive inside; edge 0 is b→c (the weight of a), edge 1 c→a
  *                   (of b), edge 2 a→b (of c), in the swapped order. E + bias >= 0 is the fill rule.
+ *   TRI_ROW0, TRI_ROW1  the rows dy (counted from y0) that can hold a covered pixel; rowSpan(dy) gives the
+ *                   covered columns of one of them (the edges filed for it from TRI_SPANS on).
  */
-export const TRI = new Float64Array(18);
+export const TRI = new Float64Array(34);
 export const TRI_X0 = 0;
 export const TRI_Y0 = 1;
 export const TRI_X1 = 2;
@@ -59,6 +61,16 @@ export const TRI_Y1 = 3;
 export const TRI_AREA2 = 4;
 export const TRI_SWAPPED = 5;
 export const TRI_EDGES = 6;
+export const TRI_ROW0 = 18;
+/** The offsets of b and c as setupTriangle took them: swapped when TRI_SWAPPED is 1 (the order of the edges). */
+export const TRI_BC = new Int32Array(2);
+export const TRI_ROW1 = 19;
+// The edges filed by the sign of their step (fileEdge): LO two edges with step > 0 (they bound a row's span
+// from below), HI two with step < 0 (from above), f, |step| and rowStep each; then how many of each.
+const LO = 20;
+const HI = 26;
+const LO_COUNT = 32;
+const HI_COUNT = 33;
 
 /**
  * Snaps the screen triangle at offsets oa, ob, oc of `verts` (x, y there in framebuffer pixels, pixel centres
@@ -84,7 +96,11 @@ export function setupTriangle(
   let yc = Math.round((verts[oc + 1] ?? NaN) * SUBPIXEL);
   let area2 = (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa);
   let swapped = 0;
+  TRI_BC[0] = ob;
+  TRI_BC[1] = oc;
   if (area2 < 0) {
+    TRI_BC[0] = oc;
+    TRI_BC[1] = ob;
     // Make the order counter-clockwise (in the numbers, y taken as up) so that the interior is positive.
     let t = xb;
     xb = xc;
@@ -128,18 +144,111 @@ export function setupTriangle(
   TRI[TRI_SWAPPED] = swapped;
   // The fill rule as a bias on integers: E + bias >= 0 means E > 0, or E == 0 on an owned edge (interior
   // towards +x, or a horizontal edge with interior towards +y).
+  const C0 = 0 + lxb * lyc - lyb * lxc;
+  const C1 = 0 + lxc * lya - lyc * lxa;
+  const C2 = 0 + lxa * lyb - lya * lxb;
+  const bias0 = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
+  const bias1 = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
+  const bias2 = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
   TRI[TRI_EDGES] = A0;
   TRI[TRI_EDGES + 1] = B0;
-  TRI[TRI_EDGES + 2] = 0 + lxb * lyc - lyb * lxc;
-  TRI[TRI_EDGES + 3] = A0 > 0 || (A0 === 0 && B0 > 0) ? 0 : -1;
+  TRI[TRI_EDGES + 2] = C0;
+  TRI[TRI_EDGES + 3] = bias0;
   TRI[TRI_EDGES + 4] = A1;
   TRI[TRI_EDGES + 5] = B1;
-  TRI[TRI_EDGES + 6] = 0 + lxc * lya - lyc * lxa;
-  TRI[TRI_EDGES + 7] = A1 > 0 || (A1 === 0 && B1 > 0) ? 0 : -1;
+  TRI[TRI_EDGES + 6] = C1;
+  TRI[TRI_EDGES + 7] = bias1;
   TRI[TRI_EDGES + 8] = A2;
   TRI[TRI_EDGES + 9] = B2;
-  TRI[TRI_EDGES + 10] = 0 + lxa * lyb - lya * lxb;
-  TRI[TRI_EDGES + 11] = A2 > 0 || (A2 === 0 && B2 > 0) ? 0 : -1;
+  TRI[TRI_EDGES + 10] = C2;
+  TRI[TRI_EDGES + 11] = bias2;
+  // The edges for rowSpan: f = E + bias at the first candidate pixel (integers below 2^48, so exact).
+  TRI[LO_COUNT] = 0;
+  TRI[HI_COUNT] = 0;
+  TRI[TRI_ROW0] = 0;
+  TRI[TRI_ROW1] = y1 - y0;
+  fileEdge(C0 + bias0, A0 * SUBPIXEL, B0 * SUBPIXEL);
+  fileEdge(C1 + bias1, A1 * SUBPIXEL, B1 * SUBPIXEL);
+  fileEdge(C2 + bias2, A2 * SUBPIXEL, B2 * SUBPIXEL);
+  // Unused slots get an edge that never binds (a triangle has one or two edges of each kind).
+  if (TRI[LO_COUNT] === 1) {
+    TRI[LO + 3] = 0;
+    TRI[LO + 4] = 1;
+    TRI[LO + 5] = 0;
+  }
+  if (TRI[HI_COUNT] === 1) {
+    TRI[HI + 3] = 2 ** 40;
+    TRI[HI + 4] = 1;
+    TRI[HI + 5] = 0;
+  }
+  return 1;
+}
+
+// Edge numbers are scaled by 2^-16: exact (a power of two), the same quotients, and rarely integers, so
+// that the JIT's first impression of them is "double" and not "small integer" (which a large triangle
+// later overflows, a deoptimisation).
+const EDGE_SCALE = 2 ** -16;
+
+/** Files one edge for rowSpan by the sign of its step; a horizontal edge clips the rows instead. */
+function fileEdge(f: number, step: number, rowStep: number): void {
+  if (step > 0) {
+    const o = LO + (TRI[LO_COUNT] === 0 ? 0 : 3);
+    TRI[o] = f * EDGE_SCALE;
+    TRI[o + 1] = step * EDGE_SCALE;
+    TRI[o + 2] = rowStep * EDGE_SCALE;
+    TRI[LO_COUNT] = (TRI[LO_COUNT] as number) + 1;
+  } else if (step < 0) {
+    const o = HI + (TRI[HI_COUNT] === 0 ? 0 : 3);
+    TRI[o] = f * EDGE_SCALE;
+    TRI[o + 1] = -step * EDGE_SCALE;
+    TRI[o + 2] = rowStep * EDGE_SCALE;
+    TRI[HI_COUNT] = (TRI[HI_COUNT] as number) + 1;
+  } else if (rowStep > 0) {
+    // f + dy·rowStep >= 0 from dy = ceil(-f / rowStep) on (exact: see rowSpan).
+    TRI[TRI_ROW0] = Math.max(TRI[TRI_ROW0] as number, Math.ceil(-f / rowStep));
+  } else {
+    TRI[TRI_ROW1] = Math.min(TRI[TRI_ROW1] as number, Math.floor(f / -rowStep));
+  }
+}
+
+/** The covered columns of one row, written by rowSpan: SPAN[0]..SPAN[1], counted from x0. */
+export const SPAN = new Int32Array(2);
+
+/**
+ * The covered pixels of row dy (counted from y0, TRI_ROW0 <= dy <= TRI_ROW1) of the triangle set up in TRI:
+ * the columns SPAN[0]..SPAN[1] (counted from x0, within the candidates), exactly those where every edge
+ * passes the fill rule. Returns 0 (SPAN untouched) when the row covers nothing, else 1.
+ */
+export function rowSpan(dy: number): number {
+  // The row's span from each edge: f + k·step >= 0, f computed afresh from dy (exact products: integers
+  // below 2^53 times 2^-16). The quotient's ceil/floor is exact because a non-integer quotient lies at
+  // least 1/|step| from an integer, far more than its rounding error.
+  const T = TRI;
+  const qa = Math.ceil(-((T[LO] as number) + dy * (T[LO + 2] as number)) / (T[LO + 1] as number));
+  const qc = Math.floor(((T[HI] as number) + dy * (T[HI + 2] as number)) / (T[HI + 1] as number));
+  const last = (T[TRI_X1] as number) - (T[TRI_X0] as number);
+  let lo: number;
+  let hi: number;
+  // Two edges on one side and one on the other (or one each and a horizontal one): the third division only
+  // where there is a third edge. Both cases are common, so both are compiled.
+  if (T[LO_COUNT] === 2) {
+    lo = Math.max(
+      0,
+      qa,
+      Math.ceil(-((T[LO + 3] as number) + dy * (T[LO + 5] as number)) / (T[LO + 4] as number)),
+    );
+    hi = Math.min(last, qc);
+  } else {
+    lo = Math.max(0, qa);
+    hi = Math.min(
+      last,
+      qc,
+      Math.floor(((T[HI + 3] as number) + dy * (T[HI + 5] as number)) / (T[HI + 4] as number)),
+    );
+  }
+  if (lo > hi) return 0;
+  SPAN[0] = lo;
+  SPAN[1] = hi;
   return 1;
 }
 
@@ -187,218 +296,85 @@ export function fillTriangle(
     badVertex(verts, [oa, ob, oc]);
   }
   if (setupTriangle(verts, oa, ob, oc, fb.width, fb.height) === 0) return 0;
-  if (TRI[TRI_SWAPPED] === 1) {
-    const t = ob;
-    ob = oc;
-    oc = t;
-  }
-  const w = fb.width;
+  ob = TRI_BC[0] as number;
+  oc = TRI_BC[1] as number;
+  barycentricPlanes();
+  attributePlane(Z, verts, oa + 2, ob + 2, oc + 2, false);
+  attributePlane(R, verts, oa + 3, ob + 3, oc + 3, true);
+  attributePlane(G, verts, oa + 4, ob + 4, oc + 4, true);
+  attributePlane(B, verts, oa + 5, ob + 5, oc + 5, true);
   // Int32s for the index arithmetic in fillRows (a double index costs there).
-  const x0 = (TRI[TRI_X0] as number) | 0;
-  const x1 = (TRI[TRI_X1] as number) | 0;
-  const y0 = (TRI[TRI_Y0] as number) | 0;
-  const y1 = (TRI[TRI_Y1] as number) | 0;
-  const area2 = TRI[TRI_AREA2] as number;
-  const A0 = TRI[TRI_EDGES] as number;
-  const B0 = TRI[TRI_EDGES + 1] as number;
-  const C0 = TRI[TRI_EDGES + 2] as number;
-  const bias0 = TRI[TRI_EDGES + 3] as number;
-  const A1 = TRI[TRI_EDGES + 4] as number;
-  const B1 = TRI[TRI_EDGES + 5] as number;
-  const C1 = TRI[TRI_EDGES + 6] as number;
-  const bias1 = TRI[TRI_EDGES + 7] as number;
-  const A2 = TRI[TRI_EDGES + 8] as number;
-  const B2 = TRI[TRI_EDGES + 9] as number;
-  const C2 = TRI[TRI_EDGES + 10] as number;
-  const bias2 = TRI[TRI_EDGES + 11] as number;
-  const step0 = A0 * SUBPIXEL;
-  const step1 = A1 * SUBPIXEL;
-  const step2 = A2 * SUBPIXEL;
-
-  // Attributes as planes over the pixel grid: q = (E0·qa + E1·qb + E2·qc) / area2.
-  const inv = 1 / area2;
-  const za = verts[oa + 2] ?? 0;
-  const zb = verts[ob + 2] ?? 0;
-  const zc = verts[oc + 2] ?? 0;
-  const ra = channel(verts[oa + 3]);
-  const ga = channel(verts[oa + 4]);
-  const ba = channel(verts[oa + 5]);
-  const rb = channel(verts[ob + 3]);
-  const gb = channel(verts[ob + 4]);
-  const bb = channel(verts[ob + 5]);
-  const rc = channel(verts[oc + 3]);
-  const gc = channel(verts[oc + 4]);
-  const bc = channel(verts[oc + 5]);
-  const s0 = step0 * inv;
-  const s1 = step1 * inv;
-  const s2 = step2 * inv;
-  const dz = s0 * za + s1 * zb + s2 * zc;
-  const dr = s0 * ra + s1 * rb + s2 * rc;
-  const dg = s0 * ga + s1 * gb + s2 * gc;
-  const db = s0 * ba + s1 * bb + s2 * bc;
-
-  // The planes at the first candidate pixel (x0, y0), and their change per row.
-  const rowStep0 = B0 * SUBPIXEL;
-  const rowStep1 = B1 * SUBPIXEL;
-  const rowStep2 = B2 * SUBPIXEL;
-  const l0 = C0 * inv;
-  const l1 = C1 * inv;
-  const l2 = C2 * inv;
-  const t0 = rowStep0 * inv;
-  const t1 = rowStep1 * inv;
-  const t2 = rowStep2 * inv;
-  const z00 = l0 * za + l1 * zb + l2 * zc;
-  const r00 = l0 * ra + l1 * rb + l2 * rc;
-  const g00 = l0 * ga + l1 * gb + l2 * gc;
-  const b00 = l0 * ba + l1 * bb + l2 * bc;
-  const dzRow = t0 * za + t1 * zb + t2 * zc;
-  const drRow = t0 * ra + t1 * rb + t2 * rc;
-  const dgRow = t0 * ga + t1 * gb + t2 * gc;
-  const dbRow = t0 * ba + t1 * bb + t2 * bc;
-
-  // f = E + bias at the first candidate pixel: integers below 2^48, so exact.
-  P[LO_COUNT] = 0;
-  P[HI_COUNT] = 0;
-  P[DY_MIN] = 0;
-  P[DY_MAX] = y1 - y0;
-  placeEdge(C0 + bias0, step0, rowStep0);
-  placeEdge(C1 + bias1, step1, rowStep1);
-  placeEdge(C2 + bias2, step2, rowStep2);
-  // Unused slots get an edge that never binds (a triangle has one or two edges of each kind).
-  if (P[LO_COUNT] === 1) {
-    P[LO + 3] = 0;
-    P[LO + 4] = 1;
-    P[LO + 5] = 0;
-  }
-  if (P[HI_COUNT] === 1) {
-    P[HI + 3] = 2 ** 40;
-    P[HI + 4] = 1;
-    P[HI + 5] = 0;
-  }
-  P[ATTR] = z00;
-  P[ATTR + 1] = dzRow;
-  P[ATTR + 2] = dz;
-  P[ATTR + 3] = r00;
-  P[ATTR + 4] = drRow;
-  P[ATTR + 5] = dr;
-  P[ATTR + 6] = g00;
-  P[ATTR + 7] = dgRow;
-  P[ATTR + 8] = dg;
-  P[ATTR + 9] = b00;
-  P[ATTR + 10] = dbRow;
-  P[ATTR + 11] = db;
-  return fillRows(fb.color, fb.depth, w, x0, y0, x1 - x0);
+  return fillRows(fb.color, fb.depth, fb.width, (TRI[TRI_X0] as number) | 0, (TRI[TRI_Y0] as number) | 0);
 }
 
-// The hand-over from the set-up to the row loop, in P (a Float64Array: no heap numbers):
-//   LO..LO+5   two edges with step > 0 (they bound a row's span from below): f, step, rowStep each
-//   HI..HI+5   two edges with step < 0 (from above): f, -step, rowStep each
-//   ATTR..+11  z, r, g, b: the plane at (x0, y0), per row, per pixel
-//   DY_MIN, DY_MAX: the rows (counted from y0) that a horizontal edge lets through
-// Edge numbers are scaled by 2^-16: exact (a power of two), the same quotients, and rarely integers, so
-// that the JIT's first impression of them is "double" and not "small integer" (which a large triangle
-// later overflows, a deoptimisation).
-const LO = 0;
-const HI = 6;
-const ATTR = 12;
-const LO_COUNT = 24;
-const HI_COUNT = 25;
-const DY_MIN = 26;
-const DY_MAX = 27;
-const EDGE_SCALE = 2 ** -16;
+/**
+ * The barycentric weights l_k = E_k / (2·area) of the triangle in TRI as planes over the pixel grid: BW[3k],
+ * BW[3k + 1], BW[3k + 2] are l_k at (x0, y0), its change per row and per pixel.
+ */
+const BW = new Float64Array(9);
 
-/** Files one edge for fillRows by the sign of its step; a horizontal edge clips the rows instead. */
-function placeEdge(f: number, step: number, rowStep: number): void {
-  if (step > 0) {
-    const o = LO + (P[LO_COUNT] === 0 ? 0 : 3);
-    P[o] = f * EDGE_SCALE;
-    P[o + 1] = step * EDGE_SCALE;
-    P[o + 2] = rowStep * EDGE_SCALE;
-    P[LO_COUNT] = (P[LO_COUNT] as number) + 1;
-  } else if (step < 0) {
-    const o = HI + (P[HI_COUNT] === 0 ? 0 : 3);
-    P[o] = f * EDGE_SCALE;
-    P[o + 1] = -step * EDGE_SCALE;
-    P[o + 2] = rowStep * EDGE_SCALE;
-    P[HI_COUNT] = (P[HI_COUNT] as number) + 1;
-  } else if (rowStep > 0) {
-    // f + dy·rowStep >= 0 from dy = ceil(-f / rowStep) on (exact: see fillRows).
-    P[DY_MIN] = Math.max(P[DY_MIN] as number, Math.ceil(-f / rowStep));
-  } else {
-    P[DY_MAX] = Math.min(P[DY_MAX] as number, Math.floor(f / -rowStep));
+function barycentricPlanes(): void {
+  const inv = 1 / (TRI[TRI_AREA2] as number);
+  for (let k = 0; k < 3; k++) {
+    const e = TRI_EDGES + 4 * k;
+    BW[3 * k] = (TRI[e + 2] as number) * inv;
+    BW[3 * k + 1] = (TRI[e + 1] as number) * SUBPIXEL * inv;
+    BW[3 * k + 2] = (TRI[e] as number) * SUBPIXEL * inv;
   }
 }
 
 /**
- * The rows of one triangle, set up by fillTriangle in P. A function of its own, and the set-up has no loop:
- * V8 (Node 20) that deoptimised one big function whose loops had been compiled on stack replacement left
- * it in the slow tier for the rest of a run, at a third of the speed. And no rare branch here: every
- * comparison runs on every call, so none meets a case after compilation that it had not seen before.
+ * One attribute of fillTriangle's vertices (at verts[ka], [kb], [kc]; a colour channel scaled by `channel`)
+ * as a plane into P at o: its value at (x0, y0), per row, per pixel.
  */
-function fillRows(
-  color: Uint32Array,
-  depth: Float32Array,
-  w: number,
-  x0: number,
-  y0: number,
-  last: number,
-): number {
-  const fa = P[LO] as number;
-  const sa = P[LO + 1] as number;
-  const ra = P[LO + 2] as number;
-  const fb = P[LO + 3] as number;
-  const sb = P[LO + 4] as number;
-  const rb = P[LO + 5] as number;
-  const fc = P[HI] as number;
-  const sc = P[HI + 1] as number;
-  const rc = P[HI + 2] as number;
-  const fd = P[HI + 3] as number;
-  const sd = P[HI + 4] as number;
-  const rd = P[HI + 5] as number;
-  const z00 = P[ATTR] as number;
-  const dzRow = P[ATTR + 1] as number;
-  const dz = P[ATTR + 2] as number;
-  const r00 = P[ATTR + 3] as number;
-  const drRow = P[ATTR + 4] as number;
-  const dr = P[ATTR + 5] as number;
-  const g00 = P[ATTR + 6] as number;
-  const dgRow = P[ATTR + 7] as number;
-  const dg = P[ATTR + 8] as number;
-  const b00 = P[ATTR + 9] as number;
-  const dbRow = P[ATTR + 10] as number;
-  const db = P[ATTR + 11] as number;
-  const twoLo = P[LO_COUNT] === 2;
-  const dyMin = P[DY_MIN] as number;
-  const dyMax = P[DY_MAX] as number;
-  if (dyMin > dyMax) return 0;
+function attributePlane(
+  o: number,
+  verts: ArrayLike<number>,
+  ka: number,
+  kb: number,
+  kc: number,
+  colour: boolean,
+): void {
+  const a = colour ? channel(verts[ka]) : (verts[ka] ?? 0);
+  const b = colour ? channel(verts[kb]) : (verts[kb] ?? 0);
+  const c = colour ? channel(verts[kc]) : (verts[kc] ?? 0);
+  P[o] = (BW[0] as number) * a + (BW[3] as number) * b + (BW[6] as number) * c;
+  P[o + 1] = (BW[1] as number) * a + (BW[4] as number) * b + (BW[7] as number) * c;
+  P[o + 2] = (BW[2] as number) * a + (BW[5] as number) * b + (BW[8] as number) * c;
+}
+
+// The hand-over from the set-up to the row loop, in P (a Float64Array: no heap numbers): z, r, g, b as
+// planes, each its value at (x0, y0), its change per row and per pixel.
+const Z = 0;
+const R = 3;
+const G = 6;
+const B = 9;
+
+/**
+ * The rows of one triangle, set up by fillTriangle in TRI (the spans) and P (the attributes). A function of
+ * its own, and the set-up has no loop: V8 (Node 20) that deoptimised one big function whose loops had been
+ * compiled on stack replacement left it in the slow tier for the rest of a run, at a third of the speed.
+ * And no rare branch here: every comparison runs on every call, so none meets a case after compilation that
+ * it had not seen before.
+ */
+function fillRows(color: Uint32Array, depth: Float32Array, w: number, x0: number, y0: number): number {
+  const dz = P[Z + 2] as number;
+  const dr = P[R + 2] as number;
+  const dg = P[G + 2] as number;
+  const db = P[B + 2] as number;
+  const dyMax = TRI[TRI_ROW1] as number;
   let covered = 0;
-  for (let dy = dyMin | 0; dy <= dyMax; dy++) {
-    // The row's span from each edge: f + k·step >= 0, f computed afresh from dy (exact products: integers
-    // below 2^53 times 2^-16). The quotient's ceil/floor is exact because a non-integer quotient lies at
-    // least 1/|step| from an integer, far more than its rounding error.
-    const qa = Math.ceil(-(fa + dy * ra) / sa);
-    const qc = Math.floor((fc + dy * rc) / sc);
-    let lo: number;
-    let hi: number;
-    // Two edges on one side and one on the other (or one each and a horizontal one): the third
-    // division only where there is a third edge. Both cases are common, so both are compiled.
-    if (twoLo) {
-      lo = Math.max(0, qa, Math.ceil(-(fb + dy * rb) / sb));
-      hi = Math.min(last, qc);
-    } else {
-      lo = Math.max(0, qa);
-      hi = Math.min(last, qc, Math.floor((fd + dy * rd) / sd));
-    }
-    if (lo > hi) continue;
-    // Now 0 <= lo <= hi <= last: int32s for the index arithmetic (| 0 also turns a -0 into 0).
-    const l = lo | 0;
-    const n = hi | 0;
+  for (let dy = (TRI[TRI_ROW0] as number) | 0; dy <= dyMax; dy++) {
+    if (rowSpan(dy) === 0) continue;
+    // 0 <= l <= n <= x1 - x0: int32s for the index arithmetic.
+    const l = SPAN[0] as number;
+    const n = SPAN[1] as number;
     covered += n - l + 1;
     // Attributes at the span's first pixel from the planes (a product per row, no drift across rows).
-    let z = z00 + dy * dzRow + l * dz;
-    let r = r00 + dy * drRow + l * dr;
-    let g = g00 + dy * dgRow + l * dg;
-    let b = b00 + dy * dbRow + l * db;
+    let z = (P[Z] as number) + dy * (P[Z + 1] as number) + l * dz;
+    let r = (P[R] as number) + dy * (P[R + 1] as number) + l * dr;
+    let g = (P[G] as number) + dy * (P[G + 1] as number) + l * dg;
+    let b = (P[B] as number) + dy * (P[B + 1] as number) + l * db;
     const base = (y0 + dy) * w + x0;
     const end = base + n;
     // Two copies of the pixel loop with the byte order as literals: shift amounts read from module

@@ -6,6 +6,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import {
   affineInterpolate,
   buildMipChain,
+  createTexture,
   mipLevel,
   perspective,
   perspectiveCorrect,
@@ -18,6 +19,7 @@ import {
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import { makeCamera, type Camera } from '../../src/render/pipeline';
 import { renderTextured, type TexFilter, type TexMesh } from '../../src/render/texpipe';
+import { texLevel, uniformBlocks } from '../../src/render/texlevels';
 import { makePattern } from '../../src/render/textures';
 
 /** A floor quad y = 0 over [-s, s] × [-s, s] with (u, v) running 0…rep across it. */
@@ -139,11 +141,12 @@ function compare(
     affine?: boolean;
     n?: number;
     size?: number;
+    tex?: Texture;
   },
 ): { covered: number; off: number; worst: number } {
   const { W, H, wrap } = opts;
   const fb = new Framebuffer(W, H);
-  const chain = buildMipChain(makePattern('noise', opts.n ?? 16));
+  const chain = buildMipChain(opts.tex ?? makePattern('noise', opts.n ?? 16));
   const mesh = floor(opts.size ?? 2, 3);
   const cam = makeCamera(opts.eye, [0, 0, -1], [0, 1, 0], perspective(Math.PI / 3, W / H, 0.1, 50));
   renderTextured(fb, mesh, I4, cam, {
@@ -181,6 +184,23 @@ describe('renderTextured against the core samplers, pixel for pixel', () => {
       expect(r.off).toBe(0);
     });
   }
+
+  it('a texture of flat blocks (where bilinear lookups take the uniform-block shortcut) too', () => {
+    const n = 32;
+    const data: number[] = [];
+    for (let j = 0; j < n; j++)
+      for (let i = 0; i < n; i++) {
+        const b = ((i >> 2) * 7 + (j >> 2) * 3) % 5;
+        data.push(b / 5, 1 - b / 7, b === 1 ? 0.77 : 0.55);
+      }
+    const tex = createTexture(n, n, 3, data);
+    expect(uniformBlocks(texLevel(tex)).filter((x) => x === 1).length).toBeGreaterThan(400);
+    for (const filter of ['bilinear', 'mipmap', 'trilinear'] as const) {
+      const r = compare(filter, { ...view, wrap: 'repeat', tex });
+      expect(r.covered).toBeGreaterThan(2000);
+      expect(r.off).toBe(0);
+    }
+  });
 
   it('wrap modes clamp and mirror too (bilinear, trilinear)', () => {
     for (const wrap of ['clamp', 'mirror'] as const) {

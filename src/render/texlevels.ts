@@ -1,0 +1,115 @@
+// The textured pipeline's view of a texture (texpipe.ts): its sides and wrap masks, and for nearest sampling
+// without vertex colours its texels as packed RGBA8 (each channel as the framebuffer rounds it), prepared
+// once per texture object and kept while the texture lives (a WeakMap keyed by the texture).
+//
+// A texture's data is read when it is first drawn: to change a texture, make a new one (as every caller
+// does: core buildMipChain and createTexture return fresh objects).
+import type { Texture } from '../core';
+import { LITTLE_ENDIAN } from './framebuffer';
+
+export interface TexLevel {
+  readonly width: number;
+  readonly height: number;
+  /** width − 1 and height − 1 when they are powers of two (repeat is then a mask), else −1. */
+  readonly wmask: number;
+  readonly hmask: number;
+  /** The texture's own data, `channels` floats a texel; red, green, blue at +0, +green, +blue (0 for grey). */
+  readonly data: Float32Array;
+  readonly channels: number;
+  readonly green: number;
+  readonly blue: number;
+  /** The texels as the framebuffer's packed colour (to8 of red, green, blue; opaque); made on first use. */
+  packed: Uint32Array | null;
+  /** Per texel (i, j): 1 where the 2×2 block from it (repeat) is uniform and safely rounded (uniformBlocks). */
+  uniform: Uint8Array | null;
+}
+
+const levels = new WeakMap<Texture, TexLevel>();
+
+const pow2Mask = (n: number): number => ((n & (n - 1)) === 0 ? n - 1 : -1);
+
+/** The prepared level of a texture (1 channel: grey; 3 or more: RGB, the rest unused). */
+export function texLevel(tex: Texture): TexLevel {
+  let l = levels.get(tex);
+  if (l === undefined) {
+    const rgb = tex.channels >= 3;
+    l = {
+      width: tex.width,
+      height: tex.height,
+      wmask: pow2Mask(tex.width),
+      hmask: pow2Mask(tex.height),
+      data: tex.data,
+      channels: tex.channels,
+      green: rgb ? 1 : 0,
+      blue: rgb ? 2 : 0,
+      packed: null,
+      uniform: null,
+    };
+    levels.set(tex, l);
+  }
+  return l;
+}
+
+/** A channel in [0, 1] as the framebuffer's byte, rounded (NaN and below 0 give 0, 1 and above 255). */
+export function to8(v: number): number {
+  return v > 0 ? (v < 1 ? (v * 255 + 0.5) | 0 : 255) : 0;
+}
+
+/** The framebuffer's packed opaque colour of three bytes. */
+export function pack8(r: number, g: number, b: number): number {
+  return LITTLE_ENDIAN ? 0xff000000 | r | (g << 8) | (b << 16) : (r << 24) | (g << 16) | (b << 8) | 0xff;
+}
+
+/** The level's texels packed (to8 of each channel), made once. */
+export function packedTexels(l: TexLevel): Uint32Array {
+  if (l.packed !== null) return l.packed;
+  const n = l.width * l.height;
+  const out = new Uint32Array(n);
+  const d = l.data;
+  for (let t = 0; t < n; t++) {
+    const o = t * l.channels;
+    out[t] = pack8(to8(d[o] ?? 0), to8(d[o + l.green] ?? 0), to8(d[o + l.blue] ?? 0));
+  }
+  l.packed = out;
+  return out;
+}
+
+/**
+ * Whether a channel value v is rounded by to8 to the same byte as any value within 4·10^-12 of it: v·255 + ½
+ * is not within 10^-9 of a rounding boundary (an integer from 1 to 255; outside them the clamp decides).
+ */
+export function safelyRounded(v: number): boolean {
+  const s = v * 255 + 0.5;
+  return !(s > 0.5 && s < 255.5 && Math.abs(s - Math.round(s)) <= 1e-9);
+}
+
+/**
+ * Per texel (i, j) of a power-of-two level: 1 when the texels (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)
+ * (repeat) are equal in red, green and blue and each channel is safelyRounded. A bilinear lookup there is
+ * that texel: the exact weighted sum differs from it by a few ulps (the four weights sum to 1 up to
+ * rounding), far less than the margin, so to8 gives the same byte. Made once per level.
+ */
+export function uniformBlocks(l: TexLevel): Uint8Array {
+  if (l.uniform !== null) return l.uniform;
+  const { width: w, height: h, data: d, channels: c } = l;
+  const out = new Uint8Array(w * h);
+  const same = (a: number, b: number): boolean =>
+    d[a] === d[b] && d[a + l.green] === d[b + l.green] && d[a + l.blue] === d[b + l.blue];
+  for (let j = 0; j < h; j++) {
+    for (let i = 0; i < w; i++) {
+      const a = (j * w + i) * c;
+      const i1 = (i + 1) & (w - 1);
+      const j1 = (j + 1) & (h - 1);
+      const uniform =
+        same(a, (j * w + i1) * c) &&
+        same(a, (j1 * w + i) * c) &&
+        same(a, (j1 * w + i1) * c) &&
+        safelyRounded(d[a] ?? 0) &&
+        safelyRounded(d[a + l.green] ?? 0) &&
+        safelyRounded(d[a + l.blue] ?? 0);
+      out[j * w + i] = uniform ? 1 : 0;
+    }
+  }
+  l.uniform = out;
+  return out;
+}
