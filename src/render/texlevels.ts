@@ -75,11 +75,13 @@ export function packedTexels(l: TexLevel): Uint32Array {
 }
 
 /**
- * Whether a channel value v is rounded by to8 to the same byte as any value within 4·10^-12 of it: v·255 + ½
- * is not within 10^-9 of a rounding boundary (an integer from 1 to 255; outside them the clamp decides).
+ * Whether the channel value values[k] is rounded by to8 to the same byte as any value within 4·10^-12 of it:
+ * v·255 + ½ is not within 10^-9 of a rounding boundary (an integer from 1 to 255; outside them the clamp
+ * decides). The value is read from the array, not passed: a double handed to a call that is not inlined is
+ * boxed (the trilinear blend calls this per pixel).
  */
-export function safelyRounded(v: number): boolean {
-  const s = v * 255 + 0.5;
+export function safelyRounded(values: ArrayLike<number>, k: number): boolean {
+  const s = (values[k] ?? 0) * 255 + 0.5;
   return !(s > 0.5 && s < 255.5 && Math.abs(s - Math.round(s)) <= 1e-9);
 }
 
@@ -104,9 +106,9 @@ export function uniformBlocks(l: TexLevel): Uint8Array {
         same(a, (j * w + i1) * c) &&
         same(a, (j1 * w + i) * c) &&
         same(a, (j1 * w + i1) * c) &&
-        safelyRounded(d[a] ?? 0) &&
-        safelyRounded(d[a + l.green] ?? 0) &&
-        safelyRounded(d[a + l.blue] ?? 0);
+        safelyRounded(d, a) &&
+        safelyRounded(d, a + l.green) &&
+        safelyRounded(d, a + l.blue);
       out[j * w + i] = uniform ? 1 : 0;
     }
   }

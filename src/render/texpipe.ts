@@ -20,9 +20,17 @@
 //   y; its pixels are evaluated on the triangle's plane even where they are not covered, as a GPU's helper
 //   pixels are). Every pixel of a quad has the same λ.
 //
-// Coverage is the pipeline's: the same clipping (near, far and the guard band in homogeneous clip space),
-// the same viewport mapping and setupTriangle (snapped edge functions, the fill rule). Depth is linear in
-// screen space, smaller is nearer. Allocation-free per frame: scratch lives at module scope.
+// Coverage is the pipeline's: the same clip stage (clipstage.ts: near, far and the guard band in homogeneous
+// clip space), the same viewport mapping, setupTriangle (snapped edge functions, the fill rule) and its exact
+// row spans (rowSpan), so no pixel tests an edge. Depth is linear in screen space, smaller is nearer.
+//
+// Speed without changing a byte: the planes are evaluated per pixel as a·i + (b·j + c), as before (stepping
+// them along the span changes their last bits, and V8 then boxed the stepped doubles around the sampler call);
+// λ is computed once per quad and kept for the quad's second row, Math.log2 only where it decides the level;
+// nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts);
+// a bilinear lookup in a uniform block of safely rounded texels takes the texel (texlevels.ts uniformBlocks;
+// trilinear checks its blend and falls back to the exact sums where a byte could depend on the last bits).
+// Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { wrapIndex, type Texture, type Wrap } from '../core';
 import {
@@ -380,10 +388,7 @@ function sampleInto(): void {
   blendLevels();
   // A uniform block's texel differs from the exact sum by a few ulps, and so does the blend: where that
   // could change a byte, the exact sums decide.
-  if (
-    took === 1 &&
-    !(safelyRounded(S[0] as number) && safelyRounded(S[1] as number) && safelyRounded(S[2] as number))
-  ) {
+  if (took === 1 && !(safelyRounded(S, 0) && safelyRounded(S, 1) && safelyRounded(S, 2))) {
     bilinearInto(0, levels[l0] as TexLevel, false);
     bilinearInto(3, levels[l0 + 1] as TexLevel, false);
     blendLevels();
@@ -436,18 +441,15 @@ function fillTextured(fb: Framebuffer, ia: number, ib: number, ic: number): numb
   return texturedRows(fb);
 }
 
-/** The plane at T[o] at pixel (x0 + i, y0 + j) of the triangle. */
-const planeAt = (o: number, i: number, j: number): number =>
-  (T[o] as number) * i + (T[o + 1] as number) * j + (T[o + 2] as number);
-
 /** (u, v) of the triangle in T at pixel (px, py), anywhere on its plane, into UVQ[0], UVQ[1]. */
 const UVQ = new Float64Array(2);
 function uvAt(px: number, py: number): void {
   const i = px - (TRI[TRI_X0] as number);
   const j = py - (TRI[TRI_Y0] as number);
-  const q = planeAt(PQ, i, j);
-  UVQ[0] = planeAt(PU, i, j) / q;
-  UVQ[1] = planeAt(PV, i, j) / q;
+  // The planes written out (a helper returning a double would box it where it is not inlined).
+  const q = (T[PQ] as number) * i + (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  UVQ[0] = ((T[PU] as number) * i + (T[PU + 1] as number) * j + (T[PU + 2] as number)) / q;
+  UVQ[1] = ((T[PV] as number) * i + (T[PV + 1] as number) * j + (T[PV + 2] as number)) / q;
 }
 
 // λ once per 2×2 quad, kept for the quad's second row: QUAD_LEVEL[qx >> 1] is valid where QUAD_STAMP holds
@@ -546,10 +548,11 @@ function spanPixels(
   const dq = T[PQ] as number;
   const du = T[PU] as number;
   const dv = T[PV] as number;
-  const z0 = planeAt(PZ, 0, j);
-  const q0 = planeAt(PQ, 0, j);
-  const uq0 = planeAt(PU, 0, j);
-  const vq0 = planeAt(PV, 0, j);
+  // The planes' values at column 0 of the row; a pixel's is then a·i + (b·j + c).
+  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
   const packed = sampler.packed;
   const base = levels[0] as TexLevel;
   for (let i = l; i <= n; i++) {
@@ -584,5 +587,8 @@ function shade(i: number, j: number): number {
 /** The sample in S times the vertex colour at pixel (x0 + i, y0 + j) (its planes over q, UVL[3] = 1/q). */
 function modulate(i: number, j: number): void {
   const r = UVL[3] as number;
-  for (let k = 0; k < 3; k++) S[k] = (S[k] as number) * (planeAt(PC + 3 * k, i, j) * r);
+  for (let k = 0; k < 3; k++) {
+    const o = PC + 3 * k;
+    S[k] = (S[k] as number) * (((T[o] as number) * i + (T[o + 1] as number) * j + (T[o + 2] as number)) * r);
+  }
 }

@@ -23,16 +23,16 @@ describe('prepared texture levels', () => {
   });
 
   it('safelyRounded is false only next to a rounding boundary between two bytes', () => {
-    expect(safelyRounded(100.5 / 255)).toBe(false);
-    expect(safelyRounded(0.31)).toBe(true);
-    expect(safelyRounded(0.5)).toBe(false); // 127.5: between 127 and 128
-    expect(safelyRounded(0)).toBe(true);
-    expect(safelyRounded(1)).toBe(true);
+    expect(safelyRounded([100.5 / 255], 0)).toBe(false);
+    expect(safelyRounded([0.31], 0)).toBe(true);
+    expect(safelyRounded([0.5], 0)).toBe(false); // 127.5: between 127 and 128
+    expect(safelyRounded([0], 0)).toBe(true);
+    expect(safelyRounded([1], 0)).toBe(true);
     fc.assert(
       fc.property(
         fc.double({ min: 0, max: 1, noNaN: true }),
         fc.double({ min: -4e-12, max: 4e-12 }),
-        (v, d) => (safelyRounded(v) ? to8(v) === to8(v + d) : true),
+        (v, d) => (safelyRounded([v], 0) ? to8(v) === to8(v + d) : true),
       ),
     );
   });
