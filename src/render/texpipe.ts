@@ -258,7 +258,11 @@ const sampler: {
   mask: boolean;
   /** Nearest, mask, no vertex colours: the pixel is the packed texel. */
   packed: Uint32Array | null;
-  /** Bilinear lookups in a uniform block take its texel (mask, no vertex colours; see uniformBlocks). */
+  /**
+   * Bilinear lookups in a uniform block take its texel (mip filters, mask, no vertex colours; see
+   * uniformBlocks). Not for plain bilinear: level 0 of a magnified texture rarely has uniform blocks, and
+   * the test cost more than it saved in the texture benchmark.
+   */
   uniform: boolean;
 } = { wrap: 'repeat', filter: NEAREST, modulate: false, mask: false, packed: null, uniform: false };
 
@@ -273,7 +277,7 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   sampler.mask = wrap === 'repeat' && levels.every((l) => l.wmask >= 0 && l.hmask >= 0);
   const base = levels[0] as TexLevel;
   sampler.packed = sampler.filter === NEAREST && sampler.mask && !modulate ? packedTexels(base) : null;
-  sampler.uniform = sampler.filter !== NEAREST && sampler.mask && !modulate;
+  sampler.uniform = sampler.filter >= MIPMAP && sampler.mask && !modulate;
   if (sampler.uniform) levels.forEach(uniformBlocks);
   growQuads(W);
   TOP_RHO[0] = 2 ** (levels.length - 1);
