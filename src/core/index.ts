@@ -34,3 +34,4 @@ export * from './tonemap-local';
 export * from './stereo';
 export * from './anaglyph';
 export * from './latency';
+export * from './hmd';

@@ -73,8 +73,21 @@ export const SKY = packRGBA(220, 230, 240);
 /** Renders the VR scene for one eye's camera (clears colour and depth first). Returns the pixels covered. */
 export function drawVrScene(fb: Framebuffer, camera: Camera): number {
   fb.clear(SKY);
+  return drawItems(fb, camera, scene());
+}
+
+/**
+ * Renders the scene's objects without the floor onto a transparent image (alpha 0 where nothing is drawn, 255
+ * where an object is): the virtual layer of an AR display. Returns the pixels covered.
+ */
+export function drawVrObjects(fb: Framebuffer, camera: Camera): number {
+  fb.clear(0);
+  return drawItems(fb, camera, scene().slice(1));
+}
+
+function drawItems(fb: Framebuffer, camera: Camera, list: readonly Item[]): number {
   let pixels = 0;
-  for (const it of scene()) {
+  for (const it of list) {
     const s = render(fb, it.mesh, it.model, camera, {
       color: it.color,
       cull: it.twoSided === true ? 'none' : 'back',
