@@ -92,7 +92,7 @@ export const catalogText = defineMessages(
     'tonemap.compare.summary':
       'Dasselbe Bild global und lokal abgebildet nebeneinander, mit dem erhaltenen lokalen Kontrast als Zahl und der Rechenzeit.',
     'vr.intro':
-      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
+      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Sichtfeld und Überlappung eines HMD und AR, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
     'vr.stereo.summary':
       'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
     'vr.parallax.summary':
@@ -101,6 +101,8 @@ export const catalogText = defineMessages(
       'Motion-to-Photon-Latenz = Tracking + Rendering + Display, das Bild hängt um ω · Latenz hinterher; Vorhersage mit ω und mit ω und α, der Fehler über der Zeit mit Spitzenwert; die Sensoren.',
     'vr.methods.summary':
       'Was jedes Auge bekommt: Anaglyph (Farb-, Halbfarb- und Dubois-Matrizen, Geisterbild je Auge), Polarisation (Zeilen verschränkt), Shutter (Zeitachse, doppelte Bildrate), HMD, nebeneinander.',
+    'vr.hmd.summary':
+      'Zwei Anzeigen mit Linsen von oben: das Sichtfeld jedes Auges, die binokulare Überlappung und das gesamte Sichtfeld mit Winkeln, wo die Überlappung beginnt; AR als durchsichtige Anzeige, die ihr Bild mit dem Raum mischt.',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
     'shading.phong.summary':
@@ -213,7 +215,7 @@ export const catalogText = defineMessages(
     'tonemap.compare.summary':
       'The same image mapped globally and locally side by side, with the local contrast kept as a number and the time each took.',
     'vr.intro':
-      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, tracking and latency. The scene is in metres, the head looks down −z.',
+      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, an HMD’s field of view and overlap and AR, tracking and latency. The scene is in metres, the head looks down −z.',
     'vr.stereo.summary':
       "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
     'vr.parallax.summary':
@@ -222,6 +224,8 @@ export const catalogText = defineMessages(
       'Motion-to-photon latency = tracking + rendering + display, the image lags by ω · latency; prediction with ω and with ω and α, the error over time with its peak; the sensors.',
     'vr.methods.summary':
       'What each eye gets: anaglyph (colour, half-colour and Dubois matrices, the ghost per eye), polarisation (rows interleaved), shutter (timeline, double frame rate), HMD, side by side.',
+    'vr.hmd.summary':
+      "Two displays with lenses from above: each eye's field of view, the binocular overlap and the total field with their angles, where the overlap begins; AR as a see-through display mixing its image with the room.",
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
     'shading.phong.summary':

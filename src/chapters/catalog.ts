@@ -53,6 +53,7 @@ export const catalogMsg = defineMessages(
     'vr.title': 'Virtuelle Realität und Stereo',
     'vr.stereo.title': 'Stereo-Rendering: zwei Kameras',
     'vr.methods.title': '3D-Brillen und andere Verfahren',
+    'vr.hmd.title': 'HMD und AR',
     'vr.parallax.title': 'Parallaxe und Bildschirm',
     'vr.latency.title': 'Tracking und Latenz',
     'shading.title': 'Beleuchtung und Schattierung',
@@ -115,6 +116,7 @@ export const catalogMsg = defineMessages(
     'vr.title': 'Virtual reality and stereo',
     'vr.stereo.title': 'Stereo rendering: two cameras',
     'vr.methods.title': '3D glasses and other methods',
+    'vr.hmd.title': 'HMD and AR',
     'vr.parallax.title': 'Parallax and the screen',
     'vr.latency.title': 'Tracking and latency',
     'shading.title': 'Lighting and shading',
@@ -246,6 +248,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'stereo', title: 'vr.stereo.title', summary: 'vr.stereo.summary' },
       { id: 'methods', title: 'vr.methods.title', summary: 'vr.methods.summary' },
+      { id: 'hmd', title: 'vr.hmd.title', summary: 'vr.hmd.summary' },
       { id: 'parallax', title: 'vr.parallax.title', summary: 'vr.parallax.summary' },
       { id: 'latency', title: 'vr.latency.title', summary: 'vr.latency.summary' },
     ],

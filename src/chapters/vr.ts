@@ -1,4 +1,5 @@
 // The virtual reality chapter's widgets (loaded lazily).
+import { vrHmd } from '../widgets/vr-hmd/view';
 import { vrLatency } from '../widgets/vr-latency/view';
 import { vrMethods } from '../widgets/vr-methods/view';
 import { vrParallax } from '../widgets/vr-parallax/view';
@@ -8,6 +9,7 @@ import type { WidgetDef } from '../widgets/types';
 export const widgets: Readonly<Record<string, WidgetDef>> = {
   stereo: vrStereo,
   methods: vrMethods,
+  hmd: vrHmd,
   parallax: vrParallax,
   latency: vrLatency,
 };

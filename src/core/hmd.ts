@@ -102,8 +102,10 @@ export function overlapWidth(fov: number, cant: number, ipd: number, d: number):
 export interface HmdEyeParams {
   /** Interocular distance. */
   ipd: number;
-  /** The eye's horizontal field of view, radians (its image is square: the vertical field is the same). */
+  /** The eye's horizontal field of view, radians. */
   fov: number;
+  /** The image's width / height (default 1, a square: the vertical field is the horizontal one). */
+  aspect?: number;
   /** Outward canting of each eye, radians. */
   cant: number;
   near: number;
@@ -112,7 +114,7 @@ export interface HmdEyeParams {
 
 /**
  * One eye's camera of an HMD: at x = ∓ipd/2, its axis turned outwards by `cant` (the left eye's yaw +cant, i.e.
- * towards −x; the right eye's −cant), a symmetric frustum of `fov` across a square image.
+ * towards −x; the right eye's −cant), a symmetric frustum of `fov` across the image's width.
  * view = R_y(−yaw) · T(−eye) (column vectors, the last factor acts first).
  */
 export function hmdEyeCamera(eye: 'left' | 'right', p: HmdEyeParams): { view: mat4; projection: mat4 } {
@@ -128,7 +130,12 @@ export function hmdEyeCamera(eye: 'left' | 'right', p: HmdEyeParams): { view: ma
   const yaw = eye === 'left' ? p.cant : -p.cant;
   const view = mat4.fromYRotation(mat4.create(), -yaw);
   mat4.translate(view, view, [-ex, 0, 0]);
-  const projection = mat4.perspective(mat4.create(), p.fov, 1, p.near, p.far);
+  const aspect = p.aspect ?? 1;
+  requireFinite('aspect', aspect);
+  if (!(aspect > 0)) throw new RangeError(`aspect must be positive, got ${aspect}`);
+  // The horizontal field is given: the vertical one follows from the aspect, tan(fovY/2) = tan(fov/2)/aspect.
+  const fovY = 2 * Math.atan(Math.tan(p.fov / 2) / aspect);
+  const projection = mat4.perspective(mat4.create(), fovY, aspect, p.near, p.far);
   return { view, projection };
 }
 

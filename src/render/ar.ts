@@ -138,3 +138,10 @@ export function arCompositeInto(
     }
   }
 }
+
+/** Makes a layer opaque for showing it: where nothing was drawn (alpha 0, colour 0) it becomes black. */
+export function onBlack(fb: Framebuffer): void {
+  const c = fb.color;
+  const opaque = packRGBA(0, 0, 0, 255);
+  for (let i = 0; i < c.length; i++) c[i] = (c[i]! | opaque) >>> 0;
+}

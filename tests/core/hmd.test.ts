@@ -218,3 +218,14 @@ describe('arMix', () => {
     expect(() => arMix([1, 1, 1, 1], [0, 0, 0], 0.5, 1, 'video' as 'additive')).toThrow(RangeError);
   });
 });
+
+describe('hmdEyeCamera with an aspect', () => {
+  it('keeps the horizontal field across a 16:10 image', () => {
+    const p = { ipd: 0, fov: degToRad(110), cant: 0, near: 0.05, far: 50, aspect: 1.6 };
+    const az = degToRad(55);
+    expect(ndc('left', p, [Math.sin(az) * 2, 0, -Math.cos(az) * 2])[0]).toBeCloseTo(1, 6);
+    // The top edge: tan(fovY/2) = tan 55° / 1.6.
+    const ty = Math.tan(az) / 1.6;
+    expect(ndc('left', p, [0, ty * 2, -2])[1]).toBeCloseTo(1, 6);
+  });
+});

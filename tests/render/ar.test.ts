@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { arMix, degToRad, hmdEyeCamera } from '../../src/core';
-import { arCompositeInto, drawRoomInto } from '../../src/render/ar';
+import { arCompositeInto, drawRoomInto, onBlack } from '../../src/render/ar';
 import { Framebuffer, packColor, packRGBA, unpackRGBA } from '../../src/render/framebuffer';
 import { drawVrObjects } from '../../src/render/stereo';
 
@@ -90,5 +90,13 @@ describe('drawVrObjects', () => {
     }
     expect(opaque + clear).toBe(64 * 64);
     expect(clear).toBeGreaterThan(opaque);
+    const before = Array.from(fb.color);
+    onBlack(fb);
+    fb.color.forEach((p, i) => {
+      const [r, g, b, a] = unpackRGBA(p);
+      expect(a).toBe(255);
+      if (unpackRGBA(before[i]!)[3] === 0) expect([r, g, b]).toEqual([0, 0, 0]);
+      else expect(p).toBe(before[i]);
+    });
   });
 });

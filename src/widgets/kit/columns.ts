@@ -57,3 +57,34 @@ export function redrawOnResize<S, V>(
   window.addEventListener('resize', onResize);
   return () => window.removeEventListener('resize', onResize);
 }
+
+/** A piece of a column: it renders, may fail and may end (a figure, a caption, a panel). */
+export interface Part<S, V> {
+  render(v: V, s: S): void;
+  fail?(s: S): void;
+  destroy?(): void;
+}
+
+/**
+ * A figure column made of parts that size themselves to their width: renders, fails and ends them all, and
+ * redraws them on a window resize.
+ */
+export function resizingColumn<S, V>(
+  el: HTMLElement,
+  parts: ReadonlyArray<Part<S, V>>,
+  state: () => S,
+  derive: (s: S) => V,
+): Column<S, V> {
+  const render = (v: V, s: S): void => parts.forEach((p) => p.render(v, s));
+  const fail = (s: S): void => parts.forEach((p) => p.fail?.(s));
+  const stop = redrawOnResize(state, derive, render, fail);
+  return {
+    el,
+    render,
+    fail,
+    destroy() {
+      stop();
+      parts.forEach((p) => p.destroy?.());
+    },
+  };
+}

@@ -9,18 +9,20 @@ export interface Handle2 {
   y: number;
   label: string;
   ink: Ink;
+  /** World units per arrow key (the plot's default when absent). */
+  step?: number;
 }
 
 export class Plot2D extends Plane2D {
   ctx: CanvasRenderingContext2D | null = null;
   draw: (plot: Plot2D) => void = () => {};
   override onHandleMove: (id: string, x: number, y: number) => void = () => {};
-  private frameInk: (ink: Ink) => string = () => '#000';
+  protected frameInk: (ink: Ink) => string = () => '#000';
   private font = '13px system-ui, sans-serif';
 
   constructor(
     label: string,
-    private readonly help: string,
+    protected readonly help: string,
     x0: number,
     x1: number,
     y0: number,
@@ -62,6 +64,7 @@ export class Plot2D extends Plane2D {
         pos: [hd.x, hd.y],
         label: `${hd.label}. ${this.help}`,
         title: this.help,
+        ...(hd.step === undefined ? {} : { step: hd.step }),
         className: `ink-${hd.ink}`,
       })),
     );
