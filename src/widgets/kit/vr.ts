@@ -1,6 +1,6 @@
 // What the VR chapter's views share: the top view of eyes and frusta (angle arcs with their numbers, a coarser
 // grid), the side column's controls with a reset button, and a titled panel.
-import { canvasFont, type Ink } from '../../render/surface';
+import { canvasFont, FigureSurface, type Ink } from '../../render/surface';
 import type { ParamTable, ParamValues } from '../../services/params';
 import { ParamControls } from './controls';
 import { h, type Child } from './dom';
@@ -74,20 +74,46 @@ export class VrTopView extends Plot2D {
   }
 }
 
-/** The parameter controls of a table with a reset button under them. */
+/** What the controls dispatch: new values, or reset. */
+export type SetOrReset<S> = { type: 'set'; values: Partial<S> } | { type: 'reset' };
+
+/**
+ * The parameter controls of a table with a reset button under them: labels are `t(key)`, the button's
+ * `t('reset')`; choices are labelled by `choiceLabel` (their own names when absent).
+ */
 export function controlsWithReset<T extends ParamTable>(
   table: T,
-  values: ParamValues<T>,
-  labelOf: (key: string) => string,
-  onChange: (key: keyof T & string, value: unknown) => void,
-  onReset: () => void,
-  resetLabel: string,
+  io: { dispatch(a: SetOrReset<ParamValues<T>>): void; state(): ParamValues<T> },
+  t: (key: string) => string,
   choiceLabel?: (key: string, choice: string) => string,
 ): { controls: ParamControls<T>; el: HTMLElement } {
-  const controls = new ParamControls(table, labelOf, values, onChange, choiceLabel);
-  const resetBtn = h('button', { type: 'button', class: 'secondary' }, resetLabel);
-  resetBtn.addEventListener('click', onReset);
+  const controls = new ParamControls(
+    table,
+    t,
+    io.state(),
+    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } as Partial<ParamValues<T>> }),
+    choiceLabel,
+  );
+  const resetBtn = h('button', { type: 'button', class: 'secondary' }, t('reset'));
+  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
   return { controls, el: h('div', {}, controls.el, h('div', { class: 'button-row' }, resetBtn)) };
+}
+
+/** A picture without handles on the figure surface: its label, class, PNG name and how it redraws. */
+export function pictureSurface(
+  label: string,
+  className: string,
+  png: string,
+  redraw: () => void,
+): FigureSurface {
+  return new FigureSurface({
+    label,
+    className,
+    png: () => png,
+    toCss: () => null,
+    fromCss: () => null,
+    redraw,
+  });
 }
 
 /** A side panel: a region named by its heading. */

@@ -7,7 +7,7 @@ import { arCompositeInto, drawRoomInto, onBlack } from '../../render/ar';
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { drawVrObjects, drawVrScene } from '../../render/stereo';
-import { canvasFont, FigureSurface, inkOf, SOFTWARE_FRAME, type Frame } from '../../render/surface';
+import { canvasFont, inkOf, SOFTWARE_FRAME, type Frame } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { resizingColumn, twoColumns } from '../kit/columns';
 import { ParamControls } from '../kit/controls';
@@ -16,7 +16,7 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
-import { controlsWithReset, panel, VrTopView } from '../kit/vr';
+import { controlsWithReset, panel, pictureSurface, VrTopView } from '../kit/vr';
 import { msg } from './messages';
 import { AR_VIEW_DEG, AXIS_HANDLE, model, params, type Action, type State, type View } from './model';
 import '../kit/view3d.css';
@@ -223,14 +223,7 @@ function drawAr(f: Frame, b: Buffers, v: View, s: State, col: number, cssW: numb
 function pictures() {
   let shown: { v: View; s: State } | null = null;
   let bufs: Buffers | null = null;
-  const surface = new FigureSurface({
-    label: msg.t('pairLabel'),
-    className: 'vr-hmd-pictures',
-    png: () => 'hmd.png',
-    toCss: () => null,
-    fromCss: () => null,
-    redraw: () => draw(),
-  });
+  const surface = pictureSurface(msg.t('pairLabel'), 'vr-hmd-pictures', 'hmd.png', () => draw());
   function draw(): void {
     if (shown === null) return;
     const { v, s } = shown;
@@ -306,15 +299,7 @@ function controls(io: IO) {
   const label = (k: string): string => msg.t(k as Key);
   const choiceLabel = (k: string, c: string): string => msg.t(`${k}.${c}` as Key);
   const s = io.state();
-  const main = controlsWithReset(
-    GROUPS.main,
-    s,
-    label,
-    set,
-    () => io.dispatch({ type: 'reset' }),
-    msg.t('reset'),
-    choiceLabel,
-  );
+  const main = controlsWithReset(GROUPS.main, io, label, choiceLabel);
   const given = new ParamControls(GROUPS.given, label, s, set);
   const lens = new ParamControls(GROUPS.lens, label, s, set);
   const ar = new ParamControls(GROUPS.ar, label, s, set, choiceLabel);

@@ -16,9 +16,10 @@ import {
   type Predictor,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import { choice, custom, defaults, int, num, type ParamValues } from '../../services/params';
+import { choice, custom, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
 /** The time cursor: STEPS steps of STEP_MS over the plotted window. */
@@ -51,24 +52,9 @@ export const params = {
 export type Params = ParamValues<typeof params>;
 export type State = Params;
 
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'seek'; to: number } | { type: 'reset' };
+export type Action = StepAction<State>;
 
-function coerce(s: State): State {
-  const out = {} as Record<string, unknown>;
-  for (const key of Object.keys(params) as (keyof Params)[]) out[key] = params[key].coerce(s[key] as never);
-  return out as State;
-}
-
-export function reduce(s: State, a: Action): State {
-  const next =
-    a.type === 'set'
-      ? coerce({ ...s, ...a.values })
-      : a.type === 'seek'
-        ? coerce({ ...s, k: Math.round(a.to) })
-        : defaults(params);
-  return sameParams(params, next, s) ? s : next;
-}
+export const reduce = (s: State, a: Action): State => reduceStepped(params, 'k', s, a);
 
 export interface Trace {
   predictor: Predictor;
@@ -174,7 +160,7 @@ export function derive(s: State): View {
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerceParams(params, values),
   reduce,
   toParams: (s) => ({ ...s }),
   derive,

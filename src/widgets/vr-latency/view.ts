@@ -2,18 +2,17 @@
 // rendered for, the error over time for the three predictors with their peaks, the latency sum and the lag
 // ω·latency with numbers, the prediction at t, and the sensors with the gyroscope watch-out.
 import { degToRad, type Predictor } from '../../core';
-import { FigureSurface, type Ink } from '../../render/surface';
-import { inkOf } from '../../render/surface';
+import { inkOf, type Ink } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { Chart } from '../kit/chart';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
+import { controlsWithReset, pictureSurface, panel } from '../kit/vr';
 import { msg } from './messages';
 import { DURATION, model, params, STEPS, type Action, type State, type Trace, type View } from './model';
 import '../kit/view3d.css';
@@ -27,14 +26,7 @@ const INK: Record<Predictor, Ink> = { none: 'accent2', omega: 'accent', 'omega-a
 
 function headFigure() {
   let shown: View | null = null;
-  const surface = new FigureSurface({
-    label: msg.t('headLabel'),
-    className: 'vr-head',
-    png: () => 'head-latency.png',
-    toCss: () => null,
-    fromCss: () => null,
-    redraw: () => draw(),
-  });
+  const surface = pictureSurface(msg.t('headLabel'), 'vr-head', 'head-latency.png', () => draw());
   function draw(): void {
     const v = shown;
     if (v === null) return;
@@ -154,15 +146,12 @@ function figure(io: IO) {
 }
 
 function side(io: IO) {
-  const controls = new ParamControls(
+  const { controls, el: controlsEl } = controlsWithReset(
     params,
+    io,
     (k) => msg.t(k as Key),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
     (key, c) => msg.t(`${key}.${c}` as Key),
   );
-  const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('reset'));
-  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
   const fLat = new Formula('', true, msg.t('latencyTitle'));
   const fLag = new Formula('', true, msg.t('latencyTitle'));
   const lagText = h('p', {});
@@ -181,34 +170,12 @@ function side(io: IO) {
   const el = h(
     'div',
     { class: 'widget-side' },
-    controls.el,
-    h('div', { class: 'button-row' }, resetBtn),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('latencyTitle') },
-      h('h3', {}, msg.t('latencyTitle')),
-      fLat.el,
-      fLag.el,
-      lagText,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('predictTitle') },
-      h('h3', {}, msg.t('predictTitle')),
-      fPred.el,
-      nowText,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('peaksTitle') },
-      h('h3', {}, msg.t('peaksTitle')),
-      peaks.el,
-      judder,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('sensorsTitle') },
-      h('h3', {}, msg.t('sensorsTitle')),
+    controlsEl,
+    panel(msg.t('latencyTitle'), fLat.el, fLag.el, lagText),
+    panel(msg.t('predictTitle'), fPred.el, nowText),
+    panel(msg.t('peaksTitle'), peaks.el, judder),
+    panel(
+      msg.t('sensorsTitle'),
       h('ul', {}, accel, h('li', {}, msg.t('gyro')), h('li', {}, msg.t('optical'))),
       watchOut(msg.t('gyroWatch')),
     ),

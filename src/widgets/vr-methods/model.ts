@@ -11,9 +11,10 @@ import {
   type StereoParams,
 } from '../../core';
 import { fmt } from '../../services/i18n';
-import { choice, custom, defaults, int, num, type ParamValues } from '../../services/params';
+import { choice, custom, int, num, type ParamValues } from '../../services/params';
 import { texMatrix, texNum } from '../../services/tex';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
 export const METHODS = ['anaglyph', 'polarised', 'shutter', 'hmd', 'parallel', 'cross'] as const;
@@ -44,24 +45,9 @@ export const params = {
 export type Params = ParamValues<typeof params>;
 export type State = Params;
 
-export type Action =
-  { type: 'set'; values: Partial<Params> } | { type: 'seek'; to: number } | { type: 'reset' };
+export type Action = StepAction<State>;
 
-function coerce(s: State): State {
-  const out = {} as Record<string, unknown>;
-  for (const k of Object.keys(params) as (keyof Params)[]) out[k] = params[k].coerce(s[k] as never);
-  return out as State;
-}
-
-export function reduce(s: State, a: Action): State {
-  const next =
-    a.type === 'set'
-      ? coerce({ ...s, ...a.values })
-      : a.type === 'seek'
-        ? coerce({ ...s, f: Math.round(a.to) })
-        : defaults(params);
-  return sameParams(params, next, s) ? s : next;
-}
+export const reduce = (s: State, a: Action): State => reduceStepped(params, 'f', s, a);
 
 /** The cameras every method shows: parallel eyes with off-axis frusta, the screen at 2 m. */
 export function stereoParams(s: State): StereoParams {
@@ -189,7 +175,7 @@ export function derive(s: State): View {
 
 export const model: WidgetModel<typeof params, State, Action, View> = {
   params,
-  init: (values) => coerce(values),
+  init: (values) => coerceParams(params, values),
   reduce,
   toParams: (s) => ({ ...s }),
   derive,

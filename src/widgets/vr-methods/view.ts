@@ -11,15 +11,15 @@ import {
   mixInto,
   renderEyePair,
 } from '../../render/stereo';
-import { canvasFont, FigureSurface, SOFTWARE_FRAME, type Frame } from '../../render/surface';
+import { canvasFont, SOFTWARE_FRAME, type Frame } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
+import { controlsWithReset, pictureSurface, panel } from '../kit/vr';
 import { msg } from './messages';
 import {
   FRAMES,
@@ -155,14 +155,12 @@ function figure(io: IO) {
   let bufs: Buffers | null = null;
   /** The eye pair is rendered again only when the cameras change. */
   let renderedIpd = Number.NaN;
-  const surface = new FigureSurface({
-    label: msg.t('figureLabel', { method: '' }),
-    className: 'vr-methods',
-    png: () => 'stereo-methods.png',
-    toCss: () => null,
-    fromCss: () => null,
-    redraw: () => draw(),
-  });
+  const surface = pictureSurface(
+    msg.t('figureLabel', { method: '' }),
+    'vr-methods',
+    'stereo-methods.png',
+    () => draw(),
+  );
   const stepper = new Stepper(FRAMES, (k) => io.dispatch({ type: 'seek', to: k }));
   const steps = h('div', {}, stepper.el);
   const el = h('div', { class: 'widget-figure vr-figure' }, surface.el, steps);
@@ -254,24 +252,19 @@ function figure(io: IO) {
 }
 
 function side(io: IO) {
-  const controls = new ParamControls(
+  const { controls, el: controlsEl } = controlsWithReset(
     params,
+    io,
     (k) => msg.t(k as Key),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
     (key, c) => msg.t(`${key}.${c}` as Key),
   );
-  const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('reset'));
-  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
   const explain = h('p', { class: 'vr-explain' });
   const mix = new Formula('', true, msg.t('mixTitle'));
   const filt = new Formula('', true, msg.t('filtersTitle'));
   const cross = h('p', {});
   const dubois = h('p', { class: 'hint' }, msg.t('duboisNote'));
-  const anaglyphPanel = h(
-    'section',
-    { class: 'panel', 'aria-label': msg.t('mixTitle') },
-    h('h3', {}, msg.t('mixTitle')),
+  const anaglyphPanel = panel(
+    msg.t('mixTitle'),
     mix.el,
     h('h3', {}, msg.t('filtersTitle')),
     filt.el,
@@ -287,17 +280,11 @@ function side(io: IO) {
     ],
     msg.t('framesTitle'),
   );
-  const shutterPanel = h(
-    'section',
-    { class: 'panel', 'aria-label': msg.t('framesTitle') },
-    h('h3', {}, msg.t('framesTitle')),
-    frames.el,
-  );
+  const shutterPanel = panel(msg.t('framesTitle'), frames.el);
   const el = h(
     'div',
     { class: 'widget-side' },
-    controls.el,
-    h('div', { class: 'button-row' }, resetBtn),
+    controlsEl,
     explain,
     anaglyphPanel,
     shutterPanel,

@@ -4,12 +4,12 @@
 import { fmt } from '../../services/i18n';
 import { Chart } from '../kit/chart';
 import { twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { Plot2D } from '../kit/plot2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
+import { controlsWithReset, panel } from '../kit/vr';
 import { msg } from './messages';
 import { model, params, type Action, type State, type View } from './model';
 import '../kit/view3d.css';
@@ -24,27 +24,10 @@ type Key = Parameters<typeof msg.t>[0];
 const STRETCH = 10;
 const DEPTH_MAX = 6.2;
 
-class TopView extends Plot2D {
-  setStepHandles(
-    hs: Array<{ id: string; x: number; y: number; label: string; step: number; ink: string }>,
-  ): void {
-    this.setSurfaceHandles(
-      hs.map((hd) => ({
-        id: hd.id,
-        pos: [hd.x, hd.y],
-        label: `${hd.label}. ${msg.t('handleHelp')}`,
-        title: msg.t('handleHelp'),
-        step: hd.step,
-        className: `ink-${hd.ink}`,
-      })),
-    );
-  }
-}
-
 /** Lateral world x (mm) → the top view's y (stretched; the left eye, at negative x, drawn on top). */
 const lat = (xMm: number): number => (-xMm / 1000) * STRETCH;
 
-function drawTop(top: TopView, v: View, s: State): void {
+function drawTop(top: Plot2D, v: View, s: State): void {
   const eyeL: [number, number] = [0, lat(-s.ipd / 2)];
   const eyeR: [number, number] = [0, lat(s.ipd / 2)];
   const obj: [number, number] = [Math.min(s.dobj, DEPTH_MAX), 0];
@@ -81,7 +64,7 @@ function drawTop(top: TopView, v: View, s: State): void {
 }
 
 function figure(io: IO) {
-  const top = new TopView(msg.t('topLabel'), msg.t('handleHelp'), -0.3, DEPTH_MAX + 0.6, -1.1, 1.1);
+  const top = new Plot2D(msg.t('topLabel'), msg.t('handleHelp'), -0.3, DEPTH_MAX + 0.6, -1.1, 1.1);
   top.onHandleMove = (id, x) =>
     io.dispatch(id === 'object' ? { type: 'object', d: x } : { type: 'screen', d: x });
   const chart = new Chart({
@@ -100,7 +83,7 @@ function figure(io: IO) {
   );
   function render(v: View, s: State): void {
     top.draw = () => drawTop(top, v, s);
-    top.setStepHandles([
+    top.setHandles([
       {
         id: 'object',
         x: Math.min(s.dobj, DEPTH_MAX),
@@ -160,14 +143,7 @@ function figure(io: IO) {
 }
 
 function side(io: IO) {
-  const controls = new ParamControls(
-    params,
-    (k) => msg.t(k as Key),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
-  );
-  const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('reset'));
-  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
+  const { controls, el: controlsEl } = controlsWithReset(params, io, (k) => msg.t(k as Key));
   const fP = new Formula('', true, msg.t('parallaxTitle'));
   const signText = h('p', { class: 'vr-sign' });
   const comfortText = h('p', {});
@@ -176,28 +152,10 @@ function side(io: IO) {
   const el = h(
     'div',
     { class: 'widget-side' },
-    controls.el,
-    h('div', { class: 'button-row' }, resetBtn),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('parallaxTitle') },
-      h('h3', {}, msg.t('parallaxTitle')),
-      fP.el,
-      signText,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('comfortTitle') },
-      h('h3', {}, msg.t('comfortTitle')),
-      comfortText,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('vaTitle') },
-      h('h3', {}, msg.t('vaTitle')),
-      fV.el,
-      vaText,
-    ),
+    controlsEl,
+    panel(msg.t('parallaxTitle'), fP.el, signText),
+    panel(msg.t('comfortTitle'), comfortText),
+    panel(msg.t('vaTitle'), fV.el, vaText),
     watchOut(msg.t('vaNote')),
   );
   return {

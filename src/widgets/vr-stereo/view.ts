@@ -4,15 +4,15 @@
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
 import { renderEyePair, VR_OBJECTS } from '../../render/stereo';
-import { FigureSurface, SOFTWARE_FRAME, type Palette } from '../../render/surface';
+import { SOFTWARE_FRAME, type Palette } from '../../render/surface';
 import { fmt } from '../../services/i18n';
-import { redrawOnResize, twoColumns } from '../kit/columns';
-import { ParamControls } from '../kit/controls';
+import { resizingColumn, twoColumns } from '../kit/columns';
 import { h } from '../kit/dom';
 import { Formula } from '../kit/formula';
 import { Plot2D } from '../kit/plot2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
+import { controlsWithReset, pictureSurface, panel } from '../kit/vr';
 import { msg } from './messages';
 import {
   ASPECT,
@@ -41,25 +41,7 @@ const OBJECT_KEY: Record<ObjectRow['id'], Key> = {
   farthest: 'farthest',
 };
 
-/** The top view: x to the right, depth (−z) upwards. */
-class TopView extends Plot2D {
-  setStepHandles(
-    hs: Array<{ id: string; x: number; y: number; label: string; step: number; ink: string }>,
-  ): void {
-    this.setSurfaceHandles(
-      hs.map((hd) => ({
-        id: hd.id,
-        pos: [hd.x, hd.y],
-        label: `${hd.label}. ${msg.t('handleHelp')}`,
-        title: msg.t('handleHelp'),
-        step: hd.step,
-        className: `ink-${hd.ink}`,
-      })),
-    );
-  }
-}
-
-function drawTop(top: TopView, v: View, s: State): void {
+function drawTop(top: Plot2D, v: View, s: State): void {
   const eyes = [
     { e: v.left, ink: 'accent2' as const, name: msg.t('leftEye') },
     { e: v.right, ink: 'accent' as const, name: msg.t('rightEye') },
@@ -84,14 +66,7 @@ function eyePair() {
   let shown: { v: View; s: State } | null = null;
   let fbL: Framebuffer | null = null;
   let fbR: Framebuffer | null = null;
-  const surface = new FigureSurface({
-    label: msg.t('imagesLabel'),
-    className: 'vr-pair',
-    png: () => 'stereo-pair.png',
-    toCss: () => null,
-    fromCss: () => null,
-    redraw: () => draw(),
-  });
+  const surface = pictureSurface(msg.t('imagesLabel'), 'vr-pair', 'stereo-pair.png', () => draw());
   function quad(
     g: CanvasRenderingContext2D,
     pts: Array<[number, number] | null>,
@@ -159,7 +134,7 @@ function eyePair() {
 }
 
 function figure(io: IO) {
-  const top = new TopView(msg.t('topLabel', { d: TOP_DEPTH }), msg.t('handleHelp'), -4, 4, -0.5, 7.6);
+  const top = new Plot2D(msg.t('topLabel', { d: TOP_DEPTH }), msg.t('handleHelp'), -4, 4, -0.5, 7.6);
   top.onHandleMove = (id, x, y) => io.dispatch(id === 'eye' ? { type: 'eye', x } : { type: 'screen', d: y });
   const pair = eyePair();
   const el = h(
@@ -168,50 +143,41 @@ function figure(io: IO) {
     h('figure', {}, top.el, h('figcaption', {}, msg.t('topCaption'))),
     h('figure', {}, pair.el, h('figcaption', {}, msg.t('imagesCaption'))),
   );
-  function render(v: View, s: State): void {
-    top.draw = () => drawTop(top, v, s);
-    top.setStepHandles([
-      {
-        id: 'eye',
-        x: s.ipd / 2000,
-        y: 0,
-        label: msg.t('eyeHandle', { x: fmt(s.ipd / 2000, 4) }),
-        step: 0.005,
-        ink: 'accent',
-      },
-      {
-        id: 'screen',
-        x: 0,
-        y: s.conv,
-        label: msg.t('screenHandle', { d: fmt(s.conv, 2) }),
-        step: 0.05,
-        ink: 'fg',
-      },
-    ]);
-    top.redraw();
-    pair.render(v, s);
-  }
-  function fail(): void {
-    top.draw = () => {};
-    top.redraw();
-    pair.fail();
-  }
-  const stop = redrawOnResize(
+  const topPart = {
+    render(v: View, s: State): void {
+      top.draw = () => drawTop(top, v, s);
+      top.setHandles([
+        {
+          id: 'eye',
+          x: s.ipd / 2000,
+          y: 0,
+          label: msg.t('eyeHandle', { x: fmt(s.ipd / 2000, 4) }),
+          step: 0.005,
+          ink: 'accent',
+        },
+        {
+          id: 'screen',
+          x: 0,
+          y: s.conv,
+          label: msg.t('screenHandle', { d: fmt(s.conv, 2) }),
+          step: 0.05,
+          ink: 'fg',
+        },
+      ]);
+      top.redraw();
+    },
+    fail(): void {
+      top.draw = () => {};
+      top.redraw();
+    },
+    destroy: () => top.destroy(),
+  };
+  return resizingColumn(
+    el,
+    [topPart, pair],
     () => io.state(),
     (s) => model.derive(s),
-    render,
-    fail,
   );
-  return {
-    el,
-    render,
-    fail,
-    destroy() {
-      stop();
-      top.destroy();
-      pair.destroy();
-    },
-  };
 }
 
 function side(io: IO) {
@@ -240,45 +206,19 @@ function side(io: IO) {
   const pR = new Formula('', true, `${msg.t('matricesTitle')}: P_R`);
   const vL = new Formula('', true, `${msg.t('matricesTitle')}: V_L`);
   const vR = new Formula('', true, `${msg.t('matricesTitle')}: V_R`);
-  const controls = new ParamControls(
+  const { controls, el: controlsEl } = controlsWithReset(
     params,
+    io,
     (k) => msg.t(k as Key),
-    io.state(),
-    (key, value) => io.dispatch({ type: 'set', values: { [key]: value } }),
     (_k, c) => msg.t(c as Key),
   );
-  const resetBtn = h('button', { type: 'button', class: 'secondary' }, msg.t('reset'));
-  resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));
   const el = h(
     'div',
     { class: 'widget-side' },
-    controls.el,
-    h('div', { class: 'button-row' }, resetBtn),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('cornersTitle') },
-      h('h3', {}, msg.t('cornersTitle')),
-      corners.el,
-      maxText,
-      modeText,
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('objectsTitle') },
-      h('h3', {}, msg.t('objectsTitle')),
-      objects.el,
-      h('p', { class: 'hint' }, msg.t('parallaxNote')),
-    ),
-    h(
-      'section',
-      { class: 'panel', 'aria-label': msg.t('matricesTitle') },
-      h('h3', {}, msg.t('matricesTitle')),
-      pL.el,
-      pR.el,
-      vL.el,
-      vR.el,
-      h('p', { class: 'note' }, msg.t('convention')),
-    ),
+    controlsEl,
+    panel(msg.t('cornersTitle'), corners.el, maxText, modeText),
+    panel(msg.t('objectsTitle'), objects.el, h('p', { class: 'hint' }, msg.t('parallaxNote'))),
+    panel(msg.t('matricesTitle'), pL.el, pR.el, vL.el, vR.el, h('p', { class: 'note' }, msg.t('convention'))),
     h('p', { class: 'note' }, msg.t('note')),
   );
   return {
