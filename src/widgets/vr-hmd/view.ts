@@ -66,7 +66,7 @@ function drawTop(top: VrTopView, v: View, s: State): void {
     top.angle(at, 18, a0, a1, ink, `${degs(v.fov)}°`, 16);
     top.dot(at, ink, 4);
   }
-  if (v.cant > 0) top.angle(R, 70, 0, v.cant, 'muted', `κ ${fmt(s.cant, 1)}°`, 22);
+  if (v.cant > 0) top.angle(R, 100, 0, v.cant, 'muted', `κ ${fmt(s.cant, 1)}°`, 18);
   // The total field: from one outer edge to the other, drawn as directions about the head's centre.
   top.angle([0, 0], 230, -outer, outer, 'fg', '', 0);
   top.text(dir(-outer * 0.8, 29, [0, 0]), msg.t('totalLabel', { a: degs(v.b.total) }), 'fg');
@@ -149,7 +149,7 @@ function edgeLine(f: Frame, x0: number, w: number, y0: number, hh: number, ndcX:
   g.setLineDash([]);
 }
 
-function drawPair(f: Frame, b: Buffers, v: View, s: State, col: number): void {
+function drawPair(f: Frame, b: Buffers, v: View, s: State, col: number, lab: number): void {
   const eyeCam = (eye: 'left' | 'right') =>
     hmdEyeCamera(eye, { ipd: s.ipd / 1000, fov: v.fov, cant: v.cant, near: NEAR, far: FAR });
   const key = `hmd ${s.ipd} ${v.fov} ${v.cant}`;
@@ -160,16 +160,16 @@ function drawPair(f: Frame, b: Buffers, v: View, s: State, col: number): void {
   }
   const sx = f.fit.sx;
   const sy = f.fit.sy;
-  label(f, msg.t('leftImage'), 0, LABEL);
-  label(f, msg.t('rightImage'), col + GAP, LABEL);
-  present(f.ctx, b.a, 0, Math.round(LABEL * sy));
-  present(f.ctx, b.b, Math.round((col + GAP) * sx), Math.round(LABEL * sy));
+  label(f, msg.t('leftImage'), 0, lab);
+  label(f, msg.t('rightImage'), col + GAP, lab);
+  present(f.ctx, b.a, 0, Math.round(lab * sy));
+  present(f.ctx, b.b, Math.round((col + GAP) * sx), Math.round(lab * sy));
   // The overlap's inner edge in each image (the other end is the image's nasal border).
-  if (v.inLeft !== null) edgeLine(f, 0, col, LABEL, col, v.inLeft[0]);
-  if (v.inRight !== null) edgeLine(f, col + GAP, col, LABEL, col, v.inRight[1]);
+  if (v.inLeft !== null) edgeLine(f, 0, col, lab, col, v.inLeft[0]);
+  if (v.inRight !== null) edgeLine(f, col + GAP, col, lab, col, v.inRight[1]);
 }
 
-function drawAr(f: Frame, b: Buffers, v: View, s: State, col: number, cssW: number): void {
+function drawAr(f: Frame, b: Buffers, v: View, s: State, col: number, cssW: number, lab: number): void {
   const world = b.bigWorld;
   const layer = b.bigLayer;
   const mix = b.mix;
@@ -204,11 +204,11 @@ function drawAr(f: Frame, b: Buffers, v: View, s: State, col: number, cssW: numb
   const sx = f.fit.sx;
   const sy = f.fit.sy;
   const ih = col / AR_ASPECT;
-  label(f, msg.t('world'), 0, LABEL);
-  label(f, msg.t('layer'), col + GAP, LABEL);
-  present(f.ctx, b.a, 0, Math.round(LABEL * sy));
-  present(f.ctx, b.b, Math.round((col + GAP) * sx), Math.round(LABEL * sy));
-  const y2 = LABEL + ih + GAP + LABEL;
+  label(f, msg.t('world'), 0, lab);
+  label(f, msg.t('layer'), col + GAP, lab);
+  present(f.ctx, b.a, 0, Math.round(lab * sy));
+  present(f.ctx, b.b, Math.round((col + GAP) * sx), Math.round(lab * sy));
+  const y2 = lab + ih + GAP + lab;
   label(f, msg.t('seen'), 0, y2);
   present(f.ctx, mix, 0, Math.round(y2 * sy));
   // Where the mix is, in device pixels (what the e2e test reads back).
@@ -230,7 +230,9 @@ function pictures() {
     const cssW = Math.max(280, surface.width(480));
     const col = (cssW - GAP) / 2;
     const ar = s.mode === 'ar';
-    const cssH = ar ? 2 * LABEL + GAP + col / AR_ASPECT + cssW / AR_ASPECT : LABEL + col;
+    // The label rows grow with the canvas text (presenter mode).
+    const lab = Math.round(LABEL * (surface.palette?.fontScale ?? 1));
+    const cssH = ar ? 2 * lab + GAP + col / AR_ASPECT + cssW / AR_ASPECT : lab + col;
     const f = surface.frame(cssW, cssH, { ...SOFTWARE_FRAME, style: 'none' });
     if (f === null) return;
     const W = Math.max(1, Math.floor(col * f.fit.sx));
@@ -241,8 +243,8 @@ function pictures() {
     const layout = `${s.mode} ${W} ${H} ${big?.join(' ') ?? ''}`;
     if (bufs === null || bufs.key0 !== layout) bufs = new Buffers(layout, W, H, big);
     f.ctx.clearRect(0, 0, cssW, cssH);
-    if (ar) drawAr(f, bufs, v, s, col, cssW);
-    else drawPair(f, bufs, v, s, col);
+    if (ar) drawAr(f, bufs, v, s, col, cssW, lab);
+    else drawPair(f, bufs, v, s, col, lab);
   }
   return {
     el: surface.el,
