@@ -79,20 +79,20 @@ export type SetOrReset<S> = { type: 'set'; values: Partial<S> } | { type: 'reset
 
 /**
  * The parameter controls of a table with a reset button under them: labels are `t(key)`, the button's
- * `t('reset')`; choices are labelled by `choiceLabel` (their own names when absent).
+ * `t('reset')`; choices are labelled by `choiceLabel`, 'keyed' for `t('key.choice')` (their own names when absent).
  */
 export function controlsWithReset<T extends ParamTable>(
   table: T,
   io: { dispatch(a: SetOrReset<ParamValues<T>>): void; state(): ParamValues<T> },
   t: (key: string) => string,
-  choiceLabel?: (key: string, choice: string) => string,
+  choiceLabel?: ((key: string, choice: string) => string) | 'keyed',
 ): { controls: ParamControls<T>; el: HTMLElement } {
   const controls = new ParamControls(
     table,
     t,
     io.state(),
     (key, value) => io.dispatch({ type: 'set', values: { [key]: value } as Partial<ParamValues<T>> }),
-    choiceLabel,
+    choiceLabel === 'keyed' ? (key, c) => t(`${key}.${c}`) : choiceLabel,
   );
   const resetBtn = h('button', { type: 'button', class: 'secondary' }, t('reset'));
   resetBtn.addEventListener('click', () => io.dispatch({ type: 'reset' }));

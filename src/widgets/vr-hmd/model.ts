@@ -15,7 +15,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, defaults, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, paramsModel, sameParams } from '../kit/runtime';
 import { msg } from './messages';
 
 export const MODES = ['hmd', 'ar'] as const;
@@ -183,15 +183,13 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model = paramsModel<typeof params, Action, View>({
   params,
-  init: (values) => coerceParams(params, values),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     // → cants the eyes 5° further out (the overlap shrinks, the total grows), ← back in.
     step: (s, d) => ({ type: 'set', values: { cant: s.cant + 5 * d } }),
     reset: () => ({ type: 'reset' }),
   },
-};
+});

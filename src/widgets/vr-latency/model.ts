@@ -18,7 +18,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, custom, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel } from '../kit/runtime';
 import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
@@ -158,15 +158,13 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model = paramsModel<typeof params, Action, View>({
   params,
-  init: (values) => coerceParams(params, values),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (s, d) => ({ type: 'seek', to: s.k + d }),
     reset: () => ({ type: 'reset' }),
     start: () => ({ type: 'seek', to: 0 }),
   },
-};
+});

@@ -146,12 +146,7 @@ function figure(io: IO) {
 }
 
 function side(io: IO) {
-  const { controls, el: controlsEl } = controlsWithReset(
-    params,
-    io,
-    (k) => msg.t(k as Key),
-    (key, c) => msg.t(`${key}.${c}` as Key),
-  );
+  const { controls, el: controlsEl } = controlsWithReset(params, io, (k) => msg.t(k as Key), 'keyed');
   const fLat = new Formula('', true, msg.t('latencyTitle'));
   const fLag = new Formula('', true, msg.t('latencyTitle'));
   const lagText = h('p', {});

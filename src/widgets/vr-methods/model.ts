@@ -13,7 +13,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, custom, int, num, type ParamValues } from '../../services/params';
 import { texMatrix, texNum } from '../../services/tex';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel } from '../kit/runtime';
 import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
@@ -173,11 +173,9 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model = paramsModel<typeof params, Action, View>({
   params,
-  init: (values) => coerceParams(params, values),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     // → and ← go through the methods (in the shutter view they step through its frames first).
@@ -189,4 +187,4 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
     },
     reset: () => ({ type: 'reset' }),
   },
-};
+});

@@ -252,12 +252,7 @@ function figure(io: IO) {
 }
 
 function side(io: IO) {
-  const { controls, el: controlsEl } = controlsWithReset(
-    params,
-    io,
-    (k) => msg.t(k as Key),
-    (key, c) => msg.t(`${key}.${c}` as Key),
-  );
+  const { controls, el: controlsEl } = controlsWithReset(params, io, (k) => msg.t(k as Key), 'keyed');
   const explain = h('p', { class: 'vr-explain' });
   const mix = new Formula('', true, msg.t('mixTitle'));
   const filt = new Formula('', true, msg.t('filtersTitle'));

@@ -12,7 +12,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { defaults, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -33,14 +33,8 @@ export type Action =
 
 const round20 = (v: number): number => Math.round(v * 20) / 20;
 
-function coerce(s: State): State {
-  return {
-    ipd: params.ipd.coerce(s.ipd),
-    ds: params.ds.coerce(s.ds),
-    dobj: params.dobj.coerce(s.dobj),
-    limit: params.limit.coerce(s.limit),
-  };
-}
+/** Every value into its range (the table's own coercion). */
+const coerce = (s: State): State => coerceParams(params, s);
 
 export function reduce(s: State, a: Action): State {
   const next =

@@ -15,7 +15,7 @@ import { VR_OBJECTS } from '../../render/stereo';
 import { fmt } from '../../services/i18n';
 import { choice, defaults, num, type ParamValues } from '../../services/params';
 import { texMatrix } from '../../services/tex';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const MODES = ['toe-in', 'off-axis'] as const;
@@ -47,14 +47,8 @@ const FAR = 50;
 /** How far the frusta are drawn in the top view (metres). */
 export const TOP_DEPTH = 8;
 
-function coerce(s: State): State {
-  return {
-    ipd: params.ipd.coerce(s.ipd),
-    conv: params.conv.coerce(s.conv),
-    fov: params.fov.coerce(s.fov),
-    mode: params.mode.coerce(s.mode),
-  };
-}
+/** Every value into its range (the table's own coercion). */
+const coerce = (s: State): State => coerceParams(params, s);
 
 export function reduce(s: State, a: Action): State {
   let next: State;
