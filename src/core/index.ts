@@ -36,3 +36,4 @@ export * from './stereo';
 export * from './anaglyph';
 export * from './latency';
 export * from './texmap';
+export * from './hmd';

@@ -1,6 +1,6 @@
 // A tiny element builder: attributes through setAttribute, text through textContent, never HTML strings.
 
-type Child = Node | string | null | undefined | false;
+export type Child = Node | string | null | undefined | false;
 export type Attrs = Record<string, string | number | boolean | undefined | null>;
 
 /** Creates `<tag>` with the given attributes (false/null/undefined are left out) and children. */
