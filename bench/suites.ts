@@ -6,6 +6,7 @@ import { runWorkers } from './rtworkers';
 import { runTonemap } from './tonemap';
 import { runVr } from './vr';
 import { run as texture } from './texture';
+import { runVisibility } from './visibility';
 
 export interface Suite {
   name: string;
@@ -20,4 +21,5 @@ export const suites: Suite[] = [
   { name: 'tonemap', run: runTonemap },
   { name: 'vr', run: runVr },
   { name: 'texture', run: texture },
+  { name: 'visibility', run: runVisibility },
 ];
