@@ -12,7 +12,7 @@ export const catalogText = defineMessages(
     'colour.solids.summary':
       'Beide Farbkörper in 3D, in Software per Strahlverfolgung gezeichnet und drehbar, mit der gewählten Farbe in jedem markiert.',
     'colour.interpolation.summary':
-      'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Kegel und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
+      'Zwei Endfarben, der Verlauf dazwischen in RGB, CMY und HSV untereinander, die Wege durch Würfel und Sechseckpyramide und die Werte in der Mitte: die Warnung der Vorlesung sichtbar gemacht.',
     'transform.intro':
       'Affine Abbildungen in homogenen Koordinaten: Translation, Skalierung, Spiegelung, Rotation und Scherung in 2D und 3D, ihre Verkettung, die Transformationshierarchie und drei Arten, eine Drehung zu beschreiben. Überall gilt: Spaltenvektoren, p′ = M·p, im Produkt wirkt der letzte Faktor zuerst.',
     'transform.homogeneous.summary':
@@ -110,17 +110,17 @@ export const catalogText = defineMessages(
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
     'shading.phong.summary':
-      'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur der Glanzpunkt vom Betrachter abhängt.',
+      'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur das Glanzlicht vom Betrachter abhängt.',
     'shading.terms.summary':
       'Nur ambient, nur diffus, nur spekular und die Summe nebeneinander; gerichtetes Licht oder Punktlicht, das Licht zum Ziehen.',
     'shading.interp.summary':
-      'Dasselbe Netz (Kugel, Torus, Ikosaeder) dreimal nebeneinander: eine Farbe je Fläche, interpolierte Farben, interpolierte Normalen; Normalen sichtbar, der verlorene Glanzpunkt und ein Differenzbild.',
+      'Dasselbe Netz (Kugel, Torus, Ikosaeder) dreimal nebeneinander: eine Farbe je Fläche, interpolierte Farben, interpolierte Normalen; Normalen sichtbar, das verlorene Glanzlicht und ein Differenzbild.',
     'shading.torrance.summary':
-      'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzpunkt.',
+      'Das Mikrofacetten-Modell mit seinen drei Faktoren: Verteilung D (Rauheit), Fresnel-Term F und geometrische Abschwächung G, jeweils über dem Winkel, und eine Kugel neben Phong mit angepasstem Glanzlicht.',
     'raster.lines.summary':
       'Beide Endpunkte ziehen: die Brute-Force-Linie (pro Spalte der nächste Pixel, Rundung genannt) neben Bresenham, Unterschiede markiert, und warum es keine gibt.',
     'raster.bresenham.summary':
-      'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Spur als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
+      'Eine Linie in jedem der acht Oktanten: die Normalisierung der Vorlesung, D, dDE und dDNE mit Zahlen, die Schritte als Tabelle und der Pseudo-Code mit der aktuellen Zeile.',
     'raster.gouraud.summary':
       'Farben an den Ecken, interpoliert entlang der Kanten und über jede Spanne; für den aktuellen Pixel alle Zwischenwerte als Zahlen.',
     'raster.triangles.summary':
@@ -128,7 +128,7 @@ export const catalogText = defineMessages(
     'raster.antialias.summary':
       'Dieselbe Linie ohne und mit Antialiasing (Xiaolin Wu): die Intensität jedes Pixels, vergrößert und in echter Größe, und warum jede Spalte zusammen so stark ist wie ein Pixel.',
     'raster.scanline.summary':
-      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Pixelregel.',
+      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Füllregel.',
   },
   {
     'colour.intro':

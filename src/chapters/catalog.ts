@@ -9,7 +9,7 @@ export const catalogMsg = defineMessages(
     'colour.title': 'Farbmodelle',
     'colour.pickers.title': 'Verknüpfte Farbwähler',
     'colour.mixing.title': 'Additiv und subtraktiv mischen',
-    'colour.solids.title': 'RGB-Würfel und HSV-Kegel',
+    'colour.solids.title': 'RGB-Würfel und HSV-Sechseckpyramide',
     'colour.interpolation.title': 'Interpolation hängt vom Farbmodell ab',
     'transform.title': 'Transformationen',
     'transform.homogeneous.title': 'Homogene Koordinaten',
@@ -67,7 +67,7 @@ export const catalogMsg = defineMessages(
     'raster.bresenham.title': 'Bresenham Schritt für Schritt',
     'raster.gouraud.title': 'Gouraud entlang der Scanline',
     'raster.triangles.title': 'Dreiecke mit Kantenfunktionen',
-    'raster.antialias.title': 'Antialiasierte Linien',
+    'raster.antialias.title': 'Kantenglättung bei Linien (Antialiasing)',
     'raster.scanline.title': 'Scanline-Füllung mit ET und AET',
   },
   {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { setLang } from '../../src/services/i18n';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 import { derive, model, params, reduce, type State } from '../../src/widgets/raster-lines/model';
 
@@ -93,5 +94,23 @@ describe('raster-lines derive', () => {
     expect([v.major, v.minor]).toEqual(['y', 'x']);
     expect(v.rows).toHaveLength(10);
     expect(v.rows[0]).toMatchObject({ major: -4, brute: 0, bres: 0, same: true });
+  });
+});
+
+describe('the tie rule as shown (lecture fidelity)', () => {
+  it('names the end the tie goes to: y0 from left to right, y1 when the line runs right to left', () => {
+    setLang('en');
+    const base = model.init(defaults(params));
+    const ltr = derive({ ...base, x0: 0, y0: 0, x1: 6, y1: 3, rounding: 'toStart' });
+    const rtl = derive({ ...base, x0: 6, y0: 3, x1: 0, y1: 0, rounding: 'toStart' });
+    expect(ltr.tex).toContain('\\to y_0');
+    expect(rtl.tex).toContain('\\to y_1');
+  });
+  it('writes the words inside the formula in the page language', () => {
+    setLang('de');
+    const s = { ...model.init(defaults(params)), x0: 0, y0: 0, x1: 6, y1: 3, rounding: 'toStart' as const };
+    expect(derive(s).tex).toContain('\\text{Grenzfall}');
+    expect(derive(s).tex).not.toContain('tie');
+    setLang('en');
   });
 });

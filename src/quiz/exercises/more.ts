@@ -42,7 +42,7 @@ export const scanlineEt: ExerciseType = {
     return {
       ...base(this, seed, level),
       question: {
-        de: `Polygon ${vs} (Kanten AB, BC, …, zurück zu A). Fülle die Kantentabelle aus, sortiert nach y_lower (dann x_lower); waagrechte Kanten entfallen. Reihenfolge der Zeilen: ${et.edges.map((e) => e.name).join(', ')}.`,
+        de: `Polygon ${vs} (Kanten AB, BC, …, zurück zu A). Fülle die Kantentabelle aus, sortiert nach y_lower (dann x_lower); waagerechte Kanten entfallen. Reihenfolge der Zeilen: ${et.edges.map((e) => e.name).join(', ')}.`,
         en: `Polygon ${vs} (edges AB, BC, …, back to A). Fill in the edge table, sorted by y_lower (then x_lower); horizontal edges are left out. Row order: ${et.edges.map((e) => e.name).join(', ')}.`,
       },
       fields,

@@ -299,7 +299,7 @@ export const supersamplingEx: ExerciseType = {
                     en: `Cell centres: x = (i + 0.5)/${size} = ${n(x)}, y = (j + 0.5)/${size} = ${n(y)}.`,
                   }
                 : {
-                    de: `x = ${n(x)}, y = ${n(y)}: jede der ${size * size} Spalten und Zeilen enthält genau ein Sample, so bekommen fast waagrechte Kanten ${size * size} Abstufungen.`,
+                    de: `x = ${n(x)}, y = ${n(y)}: jede der ${size * size} Spalten und Zeilen enthält genau ein Sample, so bekommen fast waagerechte Kanten ${size * size} Abstufungen.`,
                     en: `x = ${n(x)}, y = ${n(y)}: each of the ${size * size} columns and rows holds exactly one sample, so nearly horizontal edges get ${size * size} levels.`,
                   },
           },

@@ -188,7 +188,7 @@ export const scanlineAet: ExerciseType = {
     const solution: SolutionStep[] = [
       {
         text: {
-          de: `Kantentabelle (nach y_lower sortiert, waagrechte Kanten entfallen): ${etText}.`,
+          de: `Kantentabelle (nach y_lower sortiert, waagerechte Kanten entfallen): ${etText}.`,
           en: `Edge table (sorted by y_lower, horizontal edges dropped): ${etText}.`,
         },
       },

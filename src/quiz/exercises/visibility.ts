@@ -24,7 +24,7 @@ const val = (v: number): string => (v === Number.NEGATIVE_INFINITY ? '−∞' : 
 export const zbufferEx: ExerciseType = {
   id: 'visibility-zbuffer',
   chapter: 'visibility',
-  title: { de: 'Z-Buffer: eine Spur', en: 'Z-buffer: a trace' },
+  title: { de: 'Z-Buffer: Schritt für Schritt', en: 'Z-buffer: a trace' },
   generate(seed, level: Level): Exercise {
     const r = rand(seed);
     const conv: DepthConvention = level === 1 ? 'summary' : r.int(0, 1) === 0 ? 'opengl' : 'summary';

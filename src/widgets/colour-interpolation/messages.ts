@@ -24,8 +24,9 @@ export const msg = defineMessages(
     cmyNote:
       'CMY ergibt exakt denselben Verlauf wie RGB: C = 1 − R ist eine affine Abbildung, und lineare Interpolation vertauscht mit affinen Abbildungen. HSV dagegen ist nicht affin (max, min und ein Winkel): dort läuft der Weg um den Farbkreis statt gerade durch den Würfel.',
     pathsTitle: 'Die Wege durch die Farbräume',
-    discTitle: 'HSV-Kegel von oben (Farbwinkel, Sättigung)',
-    discLabel: 'Draufsicht auf den HSV-Kegel: der RGB-Weg (gleich dem CMY-Weg) und der HSV-Weg von a nach b',
+    discTitle: 'HSV-Sechseckpyramide von oben (Farbwinkel, Sättigung)',
+    discLabel:
+      'Draufsicht auf die HSV-Sechseckpyramide: der RGB-Weg (gleich dem CMY-Weg) und der HSV-Weg von a nach b',
     cubeTitle: 'RGB-Würfel (Schwarz unten, Weiß oben)',
     cubeLabel:
       'RGB-Würfel als Drahtmodell mit dem RGB-Weg (eine Gerade) und dem HSV-Weg (eine Kurve) von a nach b',
@@ -41,7 +42,7 @@ export const msg = defineMessages(
       'Ein Ende ist grau (Sättigung 0, Farbton undefiniert): es übernimmt den Farbton des anderen Endes, damit der Weg nicht durch alle Farbtöne läuft.',
     half: 'Genau 180° auseinander: beide Bögen sind gleich lang; gewählt wird der zu steigendem Farbton.',
     say: 'Bei t = {t}: RGB {rgb}, CMY {cmy}, HSV {hsv}.',
-    stepHelp: 'Die Schritte fahren t in Zwanzigsteln von 0 bis 1.',
+    stepHelp: 'Jeder Schritt erhöht t um ein Zwanzigstel, von 0 bis 1.',
   },
   {
     start: 'Start colour a',

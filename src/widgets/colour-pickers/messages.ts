@@ -45,7 +45,7 @@ export const msg = defineMessages(
       'Die Vorlesung zieht K nur ab: C − K. Druckprogramme teilen zusätzlich durch 1 − K, damit eine dunkle Farbe ihre vollen Tintenverhältnisse behält: C′ = (C − K)/(1 − K). Beide Formen enthalten dieselbe Farbe; bei K = 1 (Schwarz) ist die Division undefiniert, dann gilt C′ = M′ = Y′ = 0.',
     watchCmyk:
       'In der Zusammenfassung steht „C = C − K“: das ist die einfache Form der Vorlesung. Druckvorlagen nutzen meist die normierte Form C′ = (C − K)/(1 − K); hier stehen beide, die der Vorlesung zuerst.',
-    hsvPanel: 'HSV (Farbton, Sättigung, Hellwert)',
+    hsvPanel: 'HSV (Farbton, Sättigung, Hellwert V, auch Intensität)',
     hH: 'H (Grad)',
     hS: 'S (%)',
     hV: 'V (%)',

@@ -10,19 +10,21 @@ export const msg = defineMessages(
     pitch: 'Neigung (Grad)',
     cut: 'Beim Hellwert der Farbe aufschneiden',
     cubeTitle: 'RGB-Würfel: (R, G, B) sind die Koordinaten',
-    coneTitle: 'HSV-Sechseckkegel: Höhe V, Winkel H, Abstand von der Achse S·V',
+    texCube: 'Würfel',
+    texCone: 'Pyramide',
+    coneTitle: 'HSV-Sechseckpyramide: Höhe V, Winkel H, Abstand von der Achse S·V',
     cubeLabel:
       'RGB-Würfel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei ({r}, {g}, {b}){hidden}',
     coneLabel:
-      'HSV-Kegel{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei Höhe {v}, Winkel {h}°, Radius {rho}{hidden}',
+      'HSV-Sechseckpyramide{cut}, gedreht um {yaw}° und geneigt um {pitch}°, die Farbe {hex} markiert bei Höhe {v}, Winkel {h}°, Radius {rho}{hidden}',
     cutText: ', aufgeschnitten beim Hellwert {v}',
     hiddenText: '; die Markierung liegt gerade auf der abgewandten Seite',
     help: 'Ziehen dreht beide Körper gemeinsam; mit der Tastatur ein Bild fokussieren und die Pfeiltasten nutzen (mit Umschalt 15°).',
     cutNote:
-      'Aufgeschnitten zeigen beide Körper nur die Farben mit Hellwert ≤ V der gewählten Farbe. Im Würfel ist das der kleinere Würfel [0, V]³, denn V = max(R, G, B): die Farbe liegt auf seiner Oberfläche. Im Kegel ist die Schnittfläche das Sechseck aller Farbtöne und Sättigungen zu diesem V, mit der Farbe darauf.',
+      'Aufgeschnitten zeigen beide Körper nur die Farben mit Hellwert ≤ V der gewählten Farbe. Im Würfel ist das der kleinere Würfel [0, V]³, denn V = max(R, G, B): die Farbe liegt auf seiner Oberfläche. In der Pyramide ist die Schnittfläche das Sechseck aller Farbtöne und Sättigungen zu diesem V, mit der Farbe darauf.',
     greyNote:
-      'Grautöne liegen im Würfel auf der Diagonale von Schwarz nach Weiß und im Kegel auf der Achse: dort hat der Winkel (Farbton) keine Bedeutung.',
-    say: 'Farbe {hex}: im Würfel bei ({r}, {g}, {b}); im Kegel bei Höhe V = {v}, Winkel H = {h}°, Abstand S·V = {rho}.',
+      'Grautöne liegen im Würfel auf der Diagonale von Schwarz nach Weiß und in der Pyramide auf der Achse: dort hat der Winkel (Farbton) keine Bedeutung.',
+    say: 'Farbe {hex}: im Würfel bei ({r}, {g}, {b}); in der Pyramide bei Höhe V = {v}, Winkel H = {h}°, Abstand S·V = {rho}.',
     presetView: 'Ansicht',
     viewFront: 'Schräg von oben',
     viewTop: 'Von oben',
@@ -38,6 +40,8 @@ export const msg = defineMessages(
     pitch: 'Tilt (degrees)',
     cut: 'Cut open at the colour’s value',
     cubeTitle: 'RGB cube: (R, G, B) are the coordinates',
+    texCube: 'cube',
+    texCone: 'cone',
     coneTitle: 'HSV hexcone: height V, angle H, distance from the axis S·V',
     cubeLabel:
       'RGB cube{cut}, turned by {yaw}° and tilted by {pitch}°, the colour {hex} marked at ({r}, {g}, {b}){hidden}',

@@ -128,7 +128,7 @@ export function derive(p: Params): View {
         hidden,
       }),
     ),
-    tex: `\\begin{gathered}p_{\\text{cube}}=(R,G,B)=(${t(p.c.r)},\\,${t(p.c.g)},\\,${t(p.c.b)})\\\\ p_{\\text{cone}}:\\;V=${t(pl.hsv.v)},\\;H=${t(pl.hsv.h)}^\\circ,\\;S\\cdot V=${t(pl.hsv.s)}\\cdot${t(pl.hsv.v)}=${t(pl.coneRadius)}\\end{gathered}`,
+    tex: `\\begin{gathered}p_{\\text{${msg.t('texCube')}}}=(R,G,B)=(${t(p.c.r)},\\,${t(p.c.g)},\\,${t(p.c.b)})\\\\ p_{\\text{${msg.t('texCone')}}}:\\;V=${t(pl.hsv.v)},\\;H=${t(pl.hsv.h)}^\\circ,\\;S\\cdot V=${t(pl.hsv.s)}\\cdot${t(pl.hsv.v)}=${t(pl.coneRadius)}\\end{gathered}`,
     say: msg.t('say', {
       hex,
       r: n(p.c.r),

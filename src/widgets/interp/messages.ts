@@ -29,12 +29,12 @@ export const msg = defineMessages(
     diffStats: 'größte Kanaldifferenz {max} von 255, {n} Pixel verschieden',
     viewLabel: '{mode} von {mesh}: {faces} sichtbare Dreiecke, hellstes Pixel mit Helligkeit {peak} von 255',
     diffLabel: 'Differenzbild {what}: {stats}',
-    preset: 'Beispiel: verlorener Glanzpunkt',
+    preset: 'Beispiel: verlorenes Glanzlicht',
     presetNote:
-      'Das Beispiel blickt genau auf ein Dreieck des Ikosaeders, das Licht kommt vom Betrachter: Der Glanzpunkt liegt in der Mitte des Dreiecks, 37° von jeder Eckennormalen entfernt. Gouraud wertet Phong nur an den Ecken aus und verliert ihn; Phong-Shading interpoliert die Normalen und behält ihn.',
+      'Das Beispiel blickt genau auf ein Dreieck des Ikosaeders, das Licht kommt vom Betrachter: Das Glanzlicht liegt in der Mitte des Dreiecks, 37° von jeder Eckennormalen entfernt. Gouraud wertet Phong nur an den Ecken aus und verliert es; Phong-Shading interpoliert die Normalen und behält es.',
     dragHelp: 'Ziehen in einer Ansicht dreht die Kamera; die Schieberegler gehen auch mit der Tastatur.',
     lecture:
-      'Flat: eine Normale je Fläche. Gouraud: Beleuchtung an den Ecken, Farben interpoliert (schnell, aber Glanzpunkte können verschmieren oder verschwinden). Phong-Shading: Normalen interpolieren und je Pixel beleuchten. Phong-Shading (Interpolation) ist nicht dasselbe wie das Phong-Modell (Beleuchtung).',
+      'Flat: eine Normale je Fläche. Gouraud: Beleuchtung an den Ecken, Farben interpoliert (schnell, aber Glanzlichter können verschmieren oder verschwinden). Phong-Shading: Normalen interpolieren und je Pixel beleuchten. Phong-Shading (Interpolation) ist nicht dasselbe wie das Phong-Modell (Beleuchtung).',
     say: '{mesh}, {faces} sichtbare Dreiecke. Hellstes Pixel: Flat {f}, Gouraud {g}, Phong {p}.{diff}',
     sayDiff: ' Differenz {what}: {stats}.',
     presenter: 'Präsentationsmodus: → / ← drehen die Kamera um 15°, Pos1 setzt zurück.',

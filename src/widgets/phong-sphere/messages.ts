@@ -27,12 +27,12 @@ export const msg = defineMessages(
     setupText:
       'Orthografische Sicht auf die Einheitskugel: Für jedes Pixel (x, y) ist der Punkt p = n = (x, y, √(1 − x² − y²)) exakt bekannt, der Betrachter liegt in Richtung v = (0, 0, 1).',
     directional:
-      'Gerichtetes Licht: l ist überall gleich, die halbe Kugel zum Licht ist beleuchtet. Der Glanzpunkt liegt dort, wo n = h = (l + v)/|l + v|.',
+      'Gerichtetes Licht: l ist überall gleich, die halbe Kugel zum Licht ist beleuchtet. Das Glanzlicht liegt dort, wo n = h = (l + v)/|l + v|.',
     point:
       'Punktlicht: l = (L − p)/|L − p| ändert sich von Punkt zu Punkt; ein nahes Licht beleuchtet weniger als die halbe Kugel.',
     highlight: 'Hellstes Pixel der Summe',
     highlightAt: 'Spalte {col}, Zeile {row} (Kugelpunkt x = {x}, y = {y})',
-    predicted: 'Vorhergesagter Glanzpunkt n = h',
+    predicted: 'Vorhergesagtes Glanzlicht n = h',
     none: '—',
     say: '{kind} bei ({x}, {y}, {z}). Das hellste Pixel der Summe liegt bei x = {hx}, y = {hy} auf der Kugel.',
     watchAmbient:

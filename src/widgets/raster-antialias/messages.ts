@@ -10,7 +10,7 @@ export const msg = defineMessages(
     aliased: 'Ohne Antialiasing (Bresenham)',
     wu: 'Mit Antialiasing (Xiaolin Wu)',
     gridAliased: 'Linie ohne Antialiasing von ({x0}, {y0}) nach ({x1}, {y1})',
-    gridWu: 'Antialiasierte Linie von ({x0}, {y0}) nach ({x1}, {y1}); die Zahlen sind die Intensitäten',
+    gridWu: 'Kantengeglättete Linie von ({x0}, {y0}) nach ({x1}, {y1}); die Zahlen sind die Intensitäten',
     handleStart: 'Startpunkt ({x}, {y}) im Raster {grid}',
     handleEnd: 'Endpunkt ({x}, {y}) im Raster {grid}',
     dragHelp: 'Start- und Endpunkt in Halbschritten ziehen oder mit den Pfeiltasten bewegen.',

@@ -4,6 +4,7 @@ import { defineMessages } from '../../services/i18n';
 export const msg = defineMessages(
   {
     width: 'Breite (Pixel)',
+    texRow: 'Zeile',
     height: 'Höhe (Pixel)',
     ink: 'Farbe zum Malen',
     cells: 'Bemalte Zellen',
@@ -42,6 +43,7 @@ export const msg = defineMessages(
   },
   {
     width: 'Width (pixels)',
+    texRow: 'row',
     height: 'Height (pixels)',
     ink: 'Paint colour',
     cells: 'Painted cells',

@@ -204,7 +204,7 @@ export function derive(s: State): View {
     row: `${h} − 1 − ${y} = ${addr.row}`,
     index: `4 · (${addr.row} · ${w} + ${x}) = ${addr.byte}`,
     bytes: `[${addr.byte}…${addr.byte + 3}] = ${r}, ${g}, ${b}, ${a}`,
-    tex: `i = 4\\cdot(\\underbrace{(h-1-y)}_{\\text{row}}\\cdot w + x) = 4\\cdot((${h}-1-${y})\\cdot ${w} + ${x}) = ${addr.byte}`,
+    tex: `i = 4\\cdot(\\underbrace{(h-1-y)}_{\\text{${msg.t('texRow')}}}\\cdot w + x) = 4\\cdot((${h}-1-${y})\\cdot ${w} + ${x}) = ${addr.byte}`,
     painted,
     cut: s.cut === true,
     say: msg.t('say', {

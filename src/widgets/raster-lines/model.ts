@@ -111,7 +111,7 @@ function lineTex(p: State, major: 'x' | 'y', minor: 'x' | 'y'): string {
   if (a1 === a0) return `${minor} = ${texNum(b0)}`;
   const rule =
     p.rounding === 'toStart'
-      ? `\\text{round}(v),\\ \\text{tie} \\to ${minor}_0`
+      ? `\\text{${msg.t('texRound')}}(v),\\ \\text{${msg.t('tie')}} \\to ${minor}_${a0 <= a1 ? 0 : 1}`
       : `\\lfloor v + \\tfrac{1}{2} \\rfloor`;
   return (
     `${minor} = ${minor}_0 + m\\,(${major} - ${major}_0),\\quad m = \\frac{${texNum(b1 - b0)}}{${texNum(a1 - a0)}} = ` +

@@ -38,7 +38,7 @@ export const msg = defineMessages(
     w_degenerate: 'entartet',
     degenerate:
       'Die Ecken A, B, C liegen auf einer Geraden: das Dreieck hat keine Fläche und überdeckt keinen Pixel.',
-    rule: 'Füllregel: ein Pixel zählt, wenn sein Mittelpunkt bei allen drei Kanten E > 0 hat. Liegt er genau auf einer Kante (E = 0), zählt er nur, wenn die Kante eine linke ist (innen Richtung +x) oder eine waagrechte untere (innen Richtung +y). Zwei Dreiecke mit gemeinsamer Kante sehen sie von entgegengesetzten Seiten: genau eines bekommt jeden Pixel darauf.',
+    rule: 'Füllregel: ein Pixel zählt, wenn sein Mittelpunkt bei allen drei Kanten E > 0 hat. Liegt er genau auf einer Kante (E = 0), zählt er nur, wenn die Kante eine linke ist (innen Richtung +x) oder eine waagerechte untere (innen Richtung +y). Zwei Dreiecke mit gemeinsamer Kante sehen sie von entgegengesetzten Seiten: genau eines bekommt jeden Pixel darauf.',
     shared:
       'Gemeinsame Kante AB: {n} Pixelmitten genau auf der Kante zwischen A und B; {one} davon setzt Dreieck 1, {two} Dreieck 2, {none} keines. Doppelt gesetzt: {twice}.',
     counts: 'Dreieck 1: {n1} Pixel, Dreieck 2: {n2} Pixel, zusammen {n} verschiedene.',

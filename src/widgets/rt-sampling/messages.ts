@@ -8,7 +8,7 @@ export const msg = defineMessages(
     k_random: 'Zufällig',
     k_jittered: 'Gejittert (stratifiziert)',
     k_rotated: 'Gedrehtes Gitter',
-    k_poisson: 'Poisson-Scheibe',
+    k_poisson: 'Poisson-Disk',
     spp: 'Strahlen je Pixel',
     angle: 'Winkel der Kante (Grad)',
     seed: 'Zufallszahl (Seed)',

@@ -3,7 +3,7 @@ import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {
-    roughness: 'Rauheit m (Beckmann, mittlere Steigung der Facetten)',
+    roughness: 'Rauheit m (Beckmann, quadratisch gemittelte Steigung der Facetten, rms)',
     ior: 'Brechungsindex n',
     lightAngle: 'Lichtwinkel zur Blickrichtung (Grad)',
     probeAngle: 'Messpunkt auf dem Äquator (Grad zur Blickrichtung)',
@@ -24,7 +24,7 @@ export const msg = defineMessages(
     probe: 'Messpunkt',
     factors: 'Die drei Faktoren am Messpunkt',
     matched:
-      'Die Phong-Kugel hat dieselbe Glanzpunktgröße (n_s = (2/m² − 2)/4: r·v misst den doppelten Winkel wie n·h) und dieselbe Spitze bei senkrechtem Einfall (k_s = F(0°)/(4m²)). Unterschiede zeigen sich bei flachem Licht: F wächst zum Rand hin, G schattet ab, der Glanzpunkt von Torrance-Sparrow wird länglich.',
+      'Die Phong-Kugel hat dieselbe Glanzlichtgröße (n_s = (2/m² − 2)/4: r·v misst den doppelten Winkel wie n·h) und dieselbe Spitze bei senkrechtem Einfall (k_s = F(0°)/(4m²)). Unterschiede zeigen sich bei flachem Licht: F wächst zum Rand hin, G schattet ab, das Glanzlicht von Torrance-Sparrow wird länglich.',
     f0Note: 'Bei senkrechtem Einfall gilt F(0°) = ((n − 1)/(n + 1))² = {f0}.',
     say: 'Rauheit {m}, Brechungsindex {ior}, Licht bei {light}°. Am Messpunkt: D = {D}, F = {F}, G = {G}; Torrance-Sparrow {ct}, Phong {ph}.',
     presenter: 'Präsentationsmodus: → / ← ändern den Lichtwinkel um 5°, Pos1 setzt zurück.',

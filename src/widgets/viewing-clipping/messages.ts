@@ -43,7 +43,7 @@ export const msg = defineMessages(
     'k_in-in': 'innen → innen: P',
     dist: 'd = z + w',
     codesNote:
-      'Outcode-Bits in der Reihenfolge der Vorlesung: oben, unten, rechts, links. Fenster x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
+      'Outcode-Bits in dieser Reihenfolge: oben, unten, rechts, links (die Zusammenfassung legt keine fest). Fenster x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
     shNote:
       'Sutherland-Hodgman schneidet das ganze Polygon nacheinander an jeder Fensterkante (links, rechts, unten, oben); je Kante S → P entscheidet einer von vier Fällen.',
     nearNote:
@@ -95,7 +95,7 @@ export const msg = defineMessages(
     'k_in-in': 'inside → inside: P',
     dist: 'd = z + w',
     codesNote:
-      'Outcode bits in the lecture’s order: top, bottom, right, left. Window x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
+      'Outcode bits in this order: top, bottom, right, left (the summary fixes none). Window x ∈ [{xmin}, {xmax}], y ∈ [{ymin}, {ymax}].',
     shNote:
       'Sutherland-Hodgman clips the whole polygon against each window edge in turn (left, right, bottom, top); for each edge S → P one of four cases decides.',
     nearNote:

@@ -25,7 +25,7 @@ export const msg = defineMessages(
     tableCaption: 'Jede Ecke in jedem Raum (bis zur aktuellen Stufe)',
     viewLabel: 'Ansicht des Raums der aktuellen Stufe',
     lighting:
-      'Hier wird beleuchtet: die Vorlesung berechnet die Beleuchtung pro Ecke in Welt- bzw. Kamerakoordinaten, vor der Projektion (Normalen werden mit der inversen Transponierten transformiert).',
+      'Hier wird beleuchtet, in Welt- bzw. Kamerakoordinaten: die Zusammenfassung sagt „vor der projektiven Transformation die Beleuchtung“; diese Pipeline beleuchtet pro Ecke (Gouraud; Normalen werden mit der inversen Transponierten transformiert).',
     polygon: 'Nach dem Clipping: {n} Ecken (ein Fächer aus {t} {t|Dreieck|Dreiecken}).',
     convention:
       'Kamera bei (0, 1, 4) mit Blick auf den Ursprung, perspektivisch mit fovy 60°, n = 1, f = 20, Bild {w} × {h}. Spaltenvektoren; der letzte Faktor wirkt zuerst.',
@@ -54,7 +54,7 @@ export const msg = defineMessages(
     tableCaption: 'Every vertex in every space (up to the current stage)',
     viewLabel: 'View of the current stage’s space',
     lighting:
-      'Lighting happens here: the lecture lights each vertex in world or camera coordinates, before the projection (normals transform with the inverse transpose).',
+      'Lighting happens here, in world or camera coordinates: the summary says “lighting before the projective transformation”; this pipeline lights per vertex (Gouraud; normals transform with the inverse transpose).',
     polygon: 'After clipping: {n} vertices (a fan of {t} {t|triangle|triangles}).',
     convention:
       'Camera at (0, 1, 4) looking at the origin, perspective with fovy 60°, n = 1, f = 20, image {w} × {h}. Column vectors; the last factor acts first.',
