@@ -169,3 +169,18 @@ describe('colour-pickers model', () => {
     expect(d.say).not.toBe('');
   });
 });
+
+describe('HSV → RGB with the numbers (#18.14)', () => {
+  it('works h = 200°, S = 0.5, V = 0.8 through the sector by hand: h_i = 3, (R, G, B) = (p, q, V)', () => {
+    const s = reduce(start(), { type: 'hsv', h: 200, s: 0.5, v: 0.8 });
+    // texNum writes each number in braces; the test reads them without.
+    const tex = derive(s).texHsvRgb.replace(/\{(-?[\d.]+)\}/g, '$1');
+    // f = 200/60 − 3 = 1/3; p = 0.8·0.5 = 0.4; q = 0.8·(1 − 0.5/3) = 0.667; t = 0.8·(1 − 0.5·2/3) = 0.533.
+    expect(tex).toContain('=3,');
+    expect(tex).toContain('f=h/60^\\circ-h_i=0.333');
+    expect(tex).toContain('p=V(1-S)=0.4');
+    expect(tex).toContain('q=V(1-Sf)=0.667');
+    expect(tex).toContain('t=V(1-S(1-f))=0.533');
+    expect(tex).toContain('(R,G,B)=(p,q,V)=(0.4,\\,0.667,\\,0.8)');
+  });
+});

@@ -54,6 +54,7 @@ export const msg = defineMessages(
     fCmyk: 'CMY → CMYK (Vorlesung)',
     fPrint: 'CMY → CMYK (Druckform)',
     fHsv: 'RGB → HSV',
+    fHsvRgb: 'HSV → RGB (zurück)',
     greyNote:
       'Grau (R = G = B, also Δ = max − min = 0): der Farbton ist hier nicht definiert, jede Formel für h teilte durch 0. Die Umrechnung setzt h = 0 als Konvention; der Farbkreis behält den zuletzt gewählten Farbton ({h}°), damit er beim Zurückziehen der Sättigung nicht verloren geht.',
     blackNote: 'Schwarz (max = 0): auch die Sättigung Δ/max ist nicht definiert; sie wird 0 gesetzt.',
@@ -115,6 +116,7 @@ export const msg = defineMessages(
     fCmyk: 'CMY → CMYK (lecture)',
     fPrint: 'CMY → CMYK (print form)',
     fHsv: 'RGB → HSV',
+    fHsvRgb: 'HSV → RGB (back)',
     greyNote:
       'Grey (R = G = B, so Δ = max − min = 0): the hue is undefined here, every formula for h would divide by 0. The conversion sets h = 0 by convention; the wheel keeps the hue chosen last ({h}°) so that it is not lost when the saturation is dragged back up.',
     blackNote: 'Black (max = 0): the saturation Δ/max is undefined too; it is set to 0.',

@@ -163,6 +163,8 @@ export interface Derived {
   texCmyk: string;
   texPrint: string;
   texHsv: string;
+  /** HSV → RGB the lecture's way: the sector h_i, f, p, q, t and which of them R, G, B take. */
+  texHsvRgb: string;
   swatchLabel: string;
   swatchText: string;
   wheelLabel: string;
@@ -196,6 +198,32 @@ function hueFormula(sector: string, r: number, g: number, b: number, delta: numb
   }
 }
 
+/** HSV → RGB with the numbers: h_i = ⌊h/60°⌋, f = h/60° − h_i, p, q, t, and the sector's (R, G, B). */
+function hsvRgbFormula(hsv: HSV): string {
+  const { h, s, v } = hsv;
+  const hi = Math.min(5, Math.floor(h / 60));
+  const f = h / 60 - hi;
+  const p = v * (1 - s);
+  const q = v * (1 - s * f);
+  const t = v * (1 - s * (1 - f));
+  const order = [
+    ['V', 't', 'p'],
+    ['q', 'V', 'p'],
+    ['p', 'V', 't'],
+    ['p', 'q', 'V'],
+    ['t', 'p', 'V'],
+    ['V', 'p', 'q'],
+  ][hi] ?? ['V', 't', 'p'];
+  const val: Record<string, number> = { V: v, p, q, t };
+  const names = order.join(',');
+  const nums = order.map((k) => n(val[k] ?? 0)).join(',\\,');
+  return (
+    `\\begin{aligned}&h_i=\\lfloor h/60^\\circ\\rfloor=\\lfloor ${n(h)}/60\\rfloor=${hi},\\;f=h/60^\\circ-h_i=${n(f)}\\\\ ` +
+    `&p=V(1-S)=${n(p)}\\\\ &q=V(1-Sf)=${n(q)}\\\\ &t=V(1-S(1-f))=${n(t)}\\\\ ` +
+    `&h_i=${hi}:\\;(R,G,B)=(${names})=(${nums})\\end{aligned}`
+  );
+}
+
 /** The four formulas (RGB → CMY, the lecture's CMYK, the print form, RGB → HSV) with the numbers put in. */
 function formulas(s: State, cmy: CMY, cmyk: CMYK, p: CMYK, grey: boolean, black: boolean) {
   const { r, g, b } = s.rgb;
@@ -210,6 +238,7 @@ function formulas(s: State, cmy: CMY, cmyk: CMYK, p: CMYK, grey: boolean, black:
       cmyk.k === 1
         ? `K=1:\\quad C'=\\tfrac{C-K}{1-K}=\\tfrac{0}{0}\\;\\Rightarrow\\;(C',M',Y',K)=(0,0,0,1)`
         : `C'=\\frac{C-K}{1-K}=\\frac{${n(cmy.c)}-${n(cmyk.k)}}{1-${n(cmyk.k)}}=${n(p.c)},\\quad M'=${n(p.m)},\\quad Y'=${n(p.y)}`,
+    texHsvRgb: hsvRgbFormula(s.hsv),
     texHsv: `\\begin{aligned}&\\max=${n(st.max)},\\;\\min=${n(st.min)},\\;\\Delta=\\max-\\min=${n(st.delta)}\\\\ &${hueTex}\\\\ &s=${black ? `0\\;(\\max=0)` : `\\tfrac{\\Delta}{\\max}=${n(st.s)}`},\\;v=\\max=${n(st.v)}\\end{aligned}`,
   };
 }

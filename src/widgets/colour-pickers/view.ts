@@ -150,6 +150,7 @@ function figure(io: IO) {
   const fCmyk = new Formula('', true, msg.t('fCmyk'));
   const fPrint = new Formula('', true, msg.t('fPrint'));
   const fHsv = new Formula('', true, msg.t('fHsv'));
+  const fHsvRgb = new Formula('', true, msg.t('fHsvRgb'));
   const greyNote = h('p', { class: 'note grey-note' });
   const exampleButtons = EXAMPLES.map((name) => {
     const b = h('button', { type: 'button', class: 'secondary' }, msg.t(`ex_${name}`));
@@ -178,6 +179,8 @@ function figure(io: IO) {
       fPrint.el,
       h('h4', {}, msg.t('fHsv')),
       fHsv.el,
+      h('h4', {}, msg.t('fHsvRgb')),
+      fHsvRgb.el,
     ),
   );
 
@@ -190,6 +193,7 @@ function figure(io: IO) {
     fCmyk.set(d.texCmyk);
     fPrint.set(d.texPrint);
     fHsv.set(d.texHsv);
+    fHsvRgb.set(d.texHsvRgb);
     greyNote.hidden = !d.grey;
     greyNote.textContent = d.greyNote;
   }
