@@ -1,4 +1,5 @@
 // Benchmark helpers: time a function over repeated runs and print rates and ratios measured in this same run.
+import type { ShadeHook } from '../src/render/pipeline';
 
 export interface Timing {
   /** Best (smallest) time of one run, in milliseconds. */
@@ -50,3 +51,11 @@ export function report(name: string, detail: string, target?: { ok: boolean; tex
   const verdict = target === undefined ? '' : `  [${target.ok ? 'meets' : 'MISSES'} ${target.text}]`;
   process.stdout.write(`${name.padEnd(44)} ${detail}${verdict}\n`);
 }
+
+/** A Lambert term with one directional light: the per-vertex work a Gouraud frame pays (the 3D suites' shading). */
+export const lambert: ShadeHook = (_p, n, c) => {
+  const d = Math.max(0, 0.48 * (n[0] ?? 0) + 0.6 * (n[1] ?? 0) + 0.64 * (n[2] ?? 0));
+  c[0] = (c[0] ?? 0) * (0.15 + 0.85 * d);
+  c[1] = (c[1] ?? 0) * (0.15 + 0.85 * d);
+  c[2] = (c[2] ?? 0) * (0.15 + 0.85 * d);
+};

@@ -1,20 +1,12 @@
 // 3D pipeline benchmark: a ~100k-triangle mesh at 1920×1080 with depth test and Gouraud, as triangles/s and pixels/s.
-import { rate, report, time } from './harness';
+import { lambert, rate, report, time } from './harness';
 import { perspective, rotate3, compose3, translate3 } from '../src/core';
 import { Framebuffer } from '../src/render/framebuffer';
 import { uvSphere, torus } from '../src/render/meshes';
-import { makeCamera, render, type Mesh, type ShadeHook } from '../src/render/pipeline';
+import { makeCamera, render, type Mesh } from '../src/render/pipeline';
 
 const W = 1920;
 const H = 1080;
-
-/** A Lambert term with one directional light: the per-vertex work a Gouraud frame pays. */
-const lambert: ShadeHook = (_p, n, c) => {
-  const d = Math.max(0, 0.48 * (n[0] ?? 0) + 0.6 * (n[1] ?? 0) + 0.64 * (n[2] ?? 0));
-  c[0] = (c[0] ?? 0) * (0.15 + 0.85 * d);
-  c[1] = (c[1] ?? 0) * (0.15 + 0.85 * d);
-  c[2] = (c[2] ?? 0) * (0.15 + 0.85 * d);
-};
 
 function scene(name: string, mesh: Mesh, cull: 'back' | 'none'): void {
   const fb = new Framebuffer(W, H);

@@ -4,18 +4,11 @@
 import { compose3, perspective, rotate3, translate3 } from '../src/core';
 import { Framebuffer } from '../src/render/framebuffer';
 import { torus } from '../src/render/meshes';
-import { makeCamera, render, type Mesh, type ShadeHook } from '../src/render/pipeline';
-import { report, timeInterleaved } from './harness';
+import { makeCamera, render, type Mesh } from '../src/render/pipeline';
+import { lambert, report, timeInterleaved } from './harness';
 
 const W = 1920;
 const H = 1080;
-
-const lambert: ShadeHook = (_p, n, c) => {
-  const d = Math.max(0, 0.48 * (n[0] ?? 0) + 0.6 * (n[1] ?? 0) + 0.64 * (n[2] ?? 0));
-  c[0] = (c[0] ?? 0) * (0.15 + 0.85 * d);
-  c[1] = (c[1] ?? 0) * (0.15 + 0.85 * d);
-  c[2] = (c[2] ?? 0) * (0.15 + 0.85 * d);
-};
 
 export function runVisibility(): void {
   const mesh = torus(1, 0.4, 400, 125);

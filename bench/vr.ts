@@ -3,20 +3,13 @@
 import { ANAGLYPH, perspective, stereoCamera, type StereoParams } from '../src/core';
 import { Framebuffer } from '../src/render/framebuffer';
 import { uvSphere } from '../src/render/meshes';
-import { render, type Camera, type ShadeHook } from '../src/render/pipeline';
+import { render, type Camera } from '../src/render/pipeline';
 import { anaglyphInto } from '../src/render/stereo';
 import { mat4 } from 'gl-matrix';
-import { report, timeInterleaved } from './harness';
+import { lambert, report, timeInterleaved } from './harness';
 
 const W = 1920;
 const H = 1080;
-
-const lambert: ShadeHook = (_p, n, c) => {
-  const d = Math.max(0, 0.48 * (n[0] ?? 0) + 0.6 * (n[1] ?? 0) + 0.64 * (n[2] ?? 0));
-  c[0] = (c[0] ?? 0) * (0.15 + 0.85 * d);
-  c[1] = (c[1] ?? 0) * (0.15 + 0.85 * d);
-  c[2] = (c[2] ?? 0) * (0.15 + 0.85 * d);
-};
 
 export function runVr(): void {
   const mesh = uvSphere(1, 160, 320);
