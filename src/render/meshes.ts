@@ -242,7 +242,7 @@ export function plane(s = 1, nx = 1, nz = 1): Mesh {
 }
 
 /** Smooth vertex normals: the area-weighted sum of the face normals around each vertex. */
-export function computeNormals(positions: Float32Array, indices: Uint32Array): Float32Array {
+function computeNormals(positions: Float32Array, indices: Uint32Array): Float32Array {
   const n = new Float32Array(positions.length);
   for (let t = 0; t + 2 < indices.length; t += 3) {
     const a = (indices[t] ?? 0) * 3;

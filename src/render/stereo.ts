@@ -68,7 +68,7 @@ const lambert: ShadeHook = (_p, n, c) => {
 };
 
 /** The sky behind the scene (packed RGBA, the same in every theme: it is part of the picture). */
-export const SKY = packRGBA(220, 230, 240);
+const SKY = packRGBA(220, 230, 240);
 
 /** Renders the VR scene for one eye's camera (clears colour and depth first). Returns the pixels covered. */
 export function drawVrScene(fb: Framebuffer, camera: Camera): number {

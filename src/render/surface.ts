@@ -359,7 +359,7 @@ function wireHandle(b: HTMLButtonElement, input: ButtonInput): void {
  * A pointer-move handler that runs at most once per animation frame, with the latest position; `flush` runs a
  * pending move at once (on pointer up, so the last position is never lost).
  */
-export function coalesced(apply: (x: number, y: number) => void): {
+function coalesced(apply: (x: number, y: number) => void): {
   push(x: number, y: number): void;
   flush(): void;
 } {

@@ -1,7 +1,7 @@
 // The minification scene: a textured floor receding to the horizon, its camera, the (u, v) under any screen point
 // (a ray through the pixel met with the floor), a reference image supersampled n×n per pixel, and error images.
 import { mat4 } from 'gl-matrix';
-import { buildMipChain, mipLevel, perspective, type Texture } from '../core';
+import { mipLevel, perspective, type Texture } from '../core';
 import { Framebuffer, packRGBA, unpackRGBA } from './framebuffer';
 import { makeCamera, type Camera } from './pipeline';
 import { texturedFloor } from './texmeshes';
@@ -9,7 +9,7 @@ import { renderTextured, type TexFilter, type TexMesh } from './texpipe';
 import { sampleNearestInto } from './texsample';
 
 /** Half the floor's side in world units; (u, v) run 0…repeat over it. */
-export const FLOOR_HALF = 60;
+const FLOOR_HALF = 60;
 
 export interface FloorScene {
   W: number;
@@ -184,6 +184,3 @@ export function pixelFootprint(
     lambda: mipLevel(dudx, dvdx, dudy, dvdy, texW, texH),
   };
 }
-
-/** The mip chain of a texture for the floor (power-of-two sides). */
-export const floorChain = (tex: Texture): Texture[] => buildMipChain(tex);

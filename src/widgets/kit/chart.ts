@@ -31,7 +31,7 @@ export interface ChartOptions {
 const M1 = { left: 52, right: 20, top: 12, bottom: 40 };
 
 /** Tick values: a 1-2-5 step giving about `n` ticks over [a, b]. */
-export function ticks(a: number, b: number, n = 6): number[] {
+function ticks(a: number, b: number, n = 6): number[] {
   const span = b - a;
   if (!(span > 0) || !Number.isFinite(span)) return [];
   const raw = span / n;
@@ -46,7 +46,7 @@ export function ticks(a: number, b: number, n = 6): number[] {
 const tickText = (v: number): string => String(Number(v.toPrecision(6))).replace('-', '−');
 
 /** Ticks of a logarithmic axis: the powers of ten in [a, b] (with 2 and 5 between when there are few). */
-export function logTicks(a: number, b: number): number[] {
+function logTicks(a: number, b: number): number[] {
   if (!(a > 0) || !(b > a) || !Number.isFinite(b)) return [];
   const k0 = Math.ceil(Math.log10(a) - 1e-9);
   const k1 = Math.floor(Math.log10(b) + 1e-9);

@@ -48,7 +48,7 @@ export function initSource(v: { source: HdrSource; sun: number; pu: number; pv: 
 }
 
 /** Reads a file into the state: parsed, scaled down when larger than 2048², or refused with the previous image kept. */
-export function loadFile<S extends SourceState>(s: S, name: string, bytes: Uint8Array): S {
+function loadFile<S extends SourceState>(s: S, name: string, bytes: Uint8Array): S {
   const short = name.length > 80 ? `${name.slice(0, 77)}…` : name;
   try {
     const raw = readRGBE(bytes);
@@ -72,7 +72,7 @@ export function loadFile<S extends SourceState>(s: S, name: string, bytes: Uint8
 }
 
 /** A choice of source: 'file' only once a file is loaded (otherwise the state stays as it is). */
-export function setSource<S extends SourceState>(s: S, source: HdrSource): S {
+function setSource<S extends SourceState>(s: S, source: HdrSource): S {
   if (source === 'file' && s.file === null) return { ...s, fileNote: hdrMsg.t('noFile') };
   return { ...s, source, fileNote: source === 'file' ? s.fileNote : s.fileFailed ? s.fileNote : '' };
 }
@@ -124,7 +124,7 @@ export function rounded(spec: { coerce(v: number): number }, digits: number): (v
 }
 
 /** The state with each listed field coerced; the same object when nothing changed. */
-export function coerceFields<S extends object>(s: S, fields: Coercers<S>): S {
+function coerceFields<S extends object>(s: S, fields: Coercers<S>): S {
   let out: S | null = null;
   for (const k of Object.keys(fields) as (keyof S)[]) {
     const c = fields[k];

@@ -5,7 +5,7 @@ import { createTexture, type Texture } from '../../core';
 import { defineMessages } from '../../services/i18n';
 import { h, uid } from './dom';
 
-export const MAX_IMAGE_SIDE = 1024;
+const MAX_IMAGE_SIDE = 1024;
 
 const msg = defineMessages(
   {

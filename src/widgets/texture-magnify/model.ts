@@ -18,7 +18,7 @@ import { texNum } from '../../services/tex';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const VIEWS = ['unit', 'wide'] as const;
+const VIEWS = ['unit', 'wide'] as const;
 export type ViewWindow = (typeof VIEWS)[number];
 
 export const params = {

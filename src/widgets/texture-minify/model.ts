@@ -14,8 +14,8 @@ import { msg } from './messages';
 /** The pictures' size in pixels (each method and the reference). */
 export const IMG_W = 160;
 export const IMG_H = 100;
-export const SIZES = ['8', '16', '32', '64'] as const;
-export const ZOOMS = ['1', '2', '3'] as const;
+const SIZES = ['8', '16', '32', '64'] as const;
+const ZOOMS = ['1', '2', '3'] as const;
 
 export const params = {
   pattern: choice(PATTERNS, 'checker', 'pattern'),

@@ -15,7 +15,7 @@ import { texNum } from '../../services/tex';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const SIZES = ['4', '8', '16'] as const;
+const SIZES = ['4', '8', '16'] as const;
 
 /** The most construction steps of any size: 8² + 4² + 2² + 1² = 85 for 16. */
 const MAX_FRAME = 85;

@@ -35,7 +35,7 @@ import {
 } from '../kit/texstate';
 import { msg } from './messages';
 
-export const SOURCES = ['texture', 'object'] as const;
+const SOURCES = ['texture', 'object'] as const;
 
 export const params = {
   shape: choice(SHAPES, 'sphere', 'shape'),
@@ -252,7 +252,7 @@ export function derive(s: State): View {
 }
 
 /** The mapping's formula with the current point's numbers (object → texture), and the projector (texture → object). */
-export function formulaTex(
+function formulaTex(
   shape: Shape,
   mapping: Mapping,
   p: Vec3Tuple | null,

@@ -124,7 +124,7 @@ export function fracText(v: number, digits = 4): string {
 }
 
 /** The same as TeX: \tfrac{1}{6}. */
-export function fracTex(v: number, digits = 4): string {
+function fracTex(v: number, digits = 4): string {
   const f = asFraction(v);
   if (f === null) return texNum(v, digits);
   const [p, q] = f;

@@ -8,10 +8,10 @@ import { texNum } from '../../services/tex';
 import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const SIDES = ['4', '6', '8', '12'] as const;
+const SIDES = ['4', '6', '8', '12'] as const;
 /** The prism's radius and half height (world units; y is up, the figure shows x and z from above). */
-export const RADIUS = 2.5;
-export const HALF = 1;
+const RADIUS = 2.5;
+const HALF = 1;
 export const LIMIT = 7;
 
 export const params = {

@@ -20,7 +20,7 @@ import { msg } from './messages';
 /** The orders, back (first letter) to front (last). */
 export const ORDERS = ['ABC', 'ACB', 'BAC', 'BCA', 'CAB', 'CBA'] as const;
 export type Order = (typeof ORDERS)[number];
-export const BACKGROUNDS = ['white', 'black', 'grey'] as const;
+const BACKGROUNDS = ['white', 'black', 'grey'] as const;
 export type Background = (typeof BACKGROUNDS)[number];
 export const NAMES = ['A', 'B', 'C'] as const;
 export type Name = (typeof NAMES)[number];
@@ -30,7 +30,7 @@ export const COLOURS: Record<Name, RGB> = {
   B: { r: 0.1, g: 0.7, b: 0.2 },
   C: { r: 0.1, g: 0.3, b: 0.9 },
 };
-export const BG: Record<Background, RGB> = {
+const BG: Record<Background, RGB> = {
   white: { r: 1, g: 1, b: 1 },
   black: { r: 0, g: 0, b: 0 },
   grey: { r: 0.5, g: 0.5, b: 0.5 },
@@ -89,7 +89,7 @@ export function reduce(s: State, a: Action): State {
   return same(next, s) ? s : next;
 }
 
-export const alphaOf = (s: State, n: Name): number => (n === 'A' ? s.aA : n === 'B' ? s.aB : s.aC);
+const alphaOf = (s: State, n: Name): number => (n === 'A' ? s.aA : n === 'B' ? s.aB : s.aC);
 
 /** Which discs cover a point of the unit square. */
 export function coverage(x: number, y: number): Name[] {
@@ -97,11 +97,7 @@ export function coverage(x: number, y: number): Name[] {
 }
 
 /** The layers over a point in the order's sequence (back to front): only the discs that cover it. */
-export function layersAt(
-  s: State,
-  order: Order,
-  covering: readonly Name[],
-): Array<BlendLayer & { name: Name }> {
+function layersAt(s: State, order: Order, covering: readonly Name[]): Array<BlendLayer & { name: Name }> {
   return (order.split('') as Name[])
     .filter((n) => covering.includes(n))
     .map((n) => ({ name: n, color: COLOURS[n], alpha: alphaOf(s, n) }));

@@ -26,7 +26,7 @@ const MAX_FRAME = 64;
 
 export const SCENES = ['layers', 'sticks', 'pierce', 'long'] as const;
 export type Scene = (typeof SCENES)[number];
-export const KEYS = ['farthest', 'nearest', 'centroid'] as const satisfies readonly DepthKey[];
+const KEYS = ['farthest', 'nearest', 'centroid'] as const satisfies readonly DepthKey[];
 
 /** Vertices off the pixel centres (+0.13, +0.27), so that no pixel centre lies exactly on an edge. */
 const off = (ps: ReadonlyArray<readonly [number, number, number]>): DepthPolygon =>
@@ -132,7 +132,7 @@ interface Plan {
 let cache: { key: string; plan: Plan } | null = null;
 
 /** The painting plan of a state (kept while scene, key and split stay). */
-export function planOf(s: Pick<State, 'scene' | 'key' | 'split'>): Plan {
+function planOf(s: Pick<State, 'scene' | 'key' | 'split'>): Plan {
   const k = `${s.scene}/${s.key}/${String(s.split)}`;
   if (cache?.key === k) return cache.plan;
   const polys = [...PRESETS[s.scene]];

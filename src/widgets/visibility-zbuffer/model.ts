@@ -22,10 +22,10 @@ export const RANGE = { near: 0, far: 10 } as const;
 /** More fragments than three triangles can have on a 16 × 12 grid. */
 const MAX_FRAME = 3 * W * H;
 
-export const SCENES = ['overlap', 'pierce', 'nearfirst'] as const;
+const SCENES = ['overlap', 'pierce', 'nearfirst'] as const;
 export type Scene = (typeof SCENES)[number];
-export const CONVENTIONS = ['summary', 'opengl'] as const satisfies readonly DepthConvention[];
-export const UNITS = ['pixel', 'triangle'] as const;
+const CONVENTIONS = ['summary', 'opengl'] as const satisfies readonly DepthConvention[];
+const UNITS = ['pixel', 'triangle'] as const;
 
 /** The presets' triangles (x, y on the grid, y up; eye distance between near 0 and far 10). */
 const PRESETS: Record<Scene, readonly DepthTriangle[]> = {
@@ -95,7 +95,7 @@ export function triangles(s: State): DepthTriangle[] {
 let cache: { key: string; steps: ZStep[]; starts: number[] } | null = null;
 
 /** The trace of a state and where each triangle's fragments start in it (kept while the scene stays). */
-export function traceOf(s: State): { steps: ZStep[]; starts: number[] } {
+function traceOf(s: State): { steps: ZStep[]; starts: number[] } {
   const tris = triangles(s);
   const key = `${s.conv}/${JSON.stringify(tris)}`;
   if (cache?.key === key) return cache;
@@ -124,7 +124,7 @@ function coerce(s: State): State {
 const same = (a: State, b: State): boolean => sameParams(params, a, b);
 
 /** The frame the stepper shows for a state, in its unit: fragments, or triangles completed. */
-export function frameOf(s: State): number {
+function frameOf(s: State): number {
   if (s.unit === 'pixel') return s.s;
   const { starts } = traceOf(s);
   // The last triangle boundary at or before s.
@@ -213,7 +213,7 @@ export interface View {
 }
 
 /** A stored value as text: "−∞" for the summary's clear value, else 2 decimals at most. */
-export function depthText(v: number): string {
+function depthText(v: number): string {
   if (v === Number.NEGATIVE_INFINITY) return '−∞';
   if (v === Number.POSITIVE_INFINITY) return '∞';
   return fmt(v, 2);

@@ -17,7 +17,7 @@ import { msg } from './messages';
 import { H, model, params, W, type Action, type State, type View } from './model';
 
 /** The triangles' colours (blue, orange, green: apart for the common colour-vision deficiencies). */
-export const TRI_RGB: ReadonlyArray<readonly [number, number, number]> = [
+const TRI_RGB: ReadonlyArray<readonly [number, number, number]> = [
   [37, 99, 235],
   [234, 88, 12],
   [22, 163, 74],

@@ -18,9 +18,9 @@ import { texNum } from '../../services/tex';
 import { coerceParams, paramsModel, sameParams } from '../kit/runtime';
 import { msg } from './messages';
 
-export const MODES = ['hmd', 'ar'] as const;
-export const SOURCES = ['fov', 'lens'] as const;
-export const MIXES = ['additive', 'occlusion'] as const;
+const MODES = ['hmd', 'ar'] as const;
+const SOURCES = ['fov', 'lens'] as const;
+const MIXES = ['additive', 'occlusion'] as const;
 
 export const params = {
   mode: choice(MODES, 'hmd', 'mode'),

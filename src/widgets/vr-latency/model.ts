@@ -23,7 +23,7 @@ import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
 /** The time cursor: STEPS steps of STEP_MS over the plotted window. */
-export const STEP_MS = 25;
+const STEP_MS = 25;
 export const STEPS = 80;
 export const DURATION = (STEPS * STEP_MS) / 1000;
 const SAMPLES = 801;
@@ -91,7 +91,7 @@ export interface View {
   say: string;
 }
 
-export function setupOf(s: State, predictor: Predictor): LatencySetup {
+function setupOf(s: State, predictor: Predictor): LatencySetup {
   return {
     motion: { amplitude: degToRad(s.amp), frequency: s.freq },
     latency: motionToPhoton(s.track, s.render, s.display) / 1000,

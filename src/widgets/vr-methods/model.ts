@@ -17,7 +17,7 @@ import { paramsModel } from '../kit/runtime';
 import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
-export const METHODS = ['anaglyph', 'polarised', 'shutter', 'hmd', 'parallel', 'cross'] as const;
+const METHODS = ['anaglyph', 'polarised', 'shutter', 'hmd', 'parallel', 'cross'] as const;
 export type Method = (typeof METHODS)[number];
 
 /** Frames on the shutter timeline (four per eye). */

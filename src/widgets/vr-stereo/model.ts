@@ -18,7 +18,7 @@ import { texMatrix } from '../../services/tex';
 import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
-export const MODES = ['toe-in', 'off-axis'] as const;
+const MODES = ['toe-in', 'off-axis'] as const;
 
 export const params = {
   ipd: num(63, 0, 250, 'ipd', 1),
@@ -39,7 +39,7 @@ export type Action =
   | { type: 'reset' };
 
 /** The image both eyes render, the size the pixel numbers refer to. */
-export const IMAGE_W = 1920;
+const IMAGE_W = 1920;
 export const IMAGE_H = 1080;
 export const ASPECT = IMAGE_W / IMAGE_H;
 const NEAR = 0.1;
