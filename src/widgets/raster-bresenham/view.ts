@@ -35,6 +35,9 @@ function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: numbe
   const cx = size / 2;
   const cy = size / 2;
   const r = size / 2 - 4;
+  const len = Math.hypot(dx, dy);
+  // The direction in canvas angles (y down); the current octant's number moves aside so the arrow misses it.
+  const arrow = len > 0 ? Math.atan2(-dy / len, dx / len) : Number.NaN;
   for (let k = 1; k <= 8; k++) {
     // Canvas angles run clockwise (y down): negate the lecture's counter-clockwise angles.
     const a0 = (-(k - 1) * Math.PI) / 4;
@@ -48,14 +51,17 @@ function drawCompass(c: HTMLCanvasElement, octant: number, dx: number, dy: numbe
     g.strokeStyle = col('--border', '#71717a');
     g.lineWidth = 1;
     g.stroke();
-    const am = (-(k - 0.5) * Math.PI) / 4;
+    let am = (-(k - 0.5) * Math.PI) / 4;
+    if (k === octant && Number.isFinite(arrow)) {
+      const off = Math.atan2(Math.sin(am - arrow), Math.cos(am - arrow));
+      if (Math.abs(off) < 0.3) am = arrow + (off < 0 ? -0.3 : 0.3);
+    }
     g.fillStyle = k === octant ? col('--bg', '#ffffff') : col('--fg', '#111111');
     g.font = canvasFont(readPalette(c), 14, '600');
     g.textAlign = 'center';
     g.textBaseline = 'middle';
     g.fillText(String(k), cx + Math.cos(am) * r * 0.68, cy + Math.sin(am) * r * 0.68);
   }
-  const len = Math.hypot(dx, dy);
   if (len > 0) {
     const ux = dx / len;
     const uy = -dy / len;
