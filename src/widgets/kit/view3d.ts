@@ -3,6 +3,7 @@ import type { ReadonlyVec3 } from 'gl-matrix';
 import { lookAt, perspective } from '../../core';
 import { Framebuffer, packColor } from '../../render/framebuffer';
 import { projectPoint, projectSegment, type Camera } from '../../render/pipeline';
+import { drawLabel, labelWidth, placeLabels } from '../../render/labels';
 import { present } from '../../render/present';
 import { parseColor } from '../../render/scene2d';
 import {
@@ -229,6 +230,8 @@ export class View3D {
     const ctx = f?.ctx ?? null;
     this.cam = cam;
     const overlayCalls: Array<(c: CanvasRenderingContext2D) => void> = [];
+    // Labels are placed together after the overlays, so that none sits on another (render/labels).
+    const labels: { text: string; x: number; y: number; ink: Ink; px: number; weight: string }[] = [];
     const seg = (a: ReadonlyVec3, b: ReadonlyVec3) => projectSegment(cam, a, b, this.cssW, this.cssH);
     const pt = (p: ReadonlyVec3) => projectPoint(cam, p, this.cssW, this.cssH);
     const overlay: Overlay = {
@@ -265,20 +268,14 @@ export class View3D {
           c.lineTo(s[2] + 0.5 - 10 * Math.cos(ang + 0.4), s[3] + 0.5 - 10 * Math.sin(ang + 0.4));
           c.closePath();
           c.fill();
-          if (label !== undefined) {
-            c.font = pal === null ? 'bold 14px system-ui, sans-serif' : canvasFont(pal, 14, 'bold');
-            c.fillText(label, s[2] + 6, s[3] - 6);
-          }
+          if (label !== undefined)
+            labels.push({ text: label, x: s[2], y: s[3], ink, px: 14, weight: 'bold' });
         });
       },
       label: (p, text, ink) => {
         const s = pt(p);
         if (s === null) return;
-        overlayCalls.push((c) => {
-          c.fillStyle = colour(ink);
-          c.font = pal === null ? '13px system-ui, sans-serif' : canvasFont(pal, 13);
-          c.fillText(text, s[0] + 6, s[1] - 6);
-        });
+        labels.push({ text, x: s[0], y: s[1], ink, px: 13, weight: '' });
       },
       dot: (p, ink, r = 4) => {
         const s = pt(p);
@@ -295,7 +292,51 @@ export class View3D {
     if (ctx === null) return;
     present(ctx, fb);
     for (const fn of overlayCalls) fn(ctx);
+    if (pal !== null) this.drawLabels(ctx, pal, labels);
     this.surface.placeHandles();
+  }
+
+  private drawLabels(
+    ctx: CanvasRenderingContext2D,
+    pal: Palette,
+    labels: readonly { text: string; x: number; y: number; ink: Ink; px: number; weight: string }[],
+  ): void {
+    const n = labels.length;
+    if (n === 0) return;
+    const fonts = labels.map((l) => canvasFont(pal, l.px, l.weight));
+    const subs = labels.map((l) => canvasFont(pal, l.px * 0.72, l.weight));
+    const heights = labels.map((l) => Math.round(l.px * pal.fontScale) * 1.15);
+    const widths = labels.map((l, i) => labelWidth(ctx, l.text, fonts[i] ?? '', subs[i] ?? ''));
+    const xs: number[] = [];
+    const ys: number[] = [];
+    placeLabels(
+      n,
+      labels.map((l) => l.x),
+      labels.map((l) => l.y),
+      widths,
+      heights,
+      labels.map(() => 6),
+      { ax: [], ay: [], n: 0 },
+      4,
+      this.cssW,
+      this.cssH,
+      xs,
+      ys,
+    );
+    labels.forEach((l, i) => {
+      const px = Math.round(l.px * pal.fontScale);
+      drawLabel(
+        ctx,
+        l.text,
+        xs[i] ?? 0,
+        ys[i] ?? 0,
+        px,
+        fonts[i] ?? '',
+        subs[i] ?? '',
+        inkOf(pal, l.ink),
+        pal.bg2,
+      );
+    });
   }
 
   destroy(): void {
