@@ -129,9 +129,6 @@ test.describe('Bresenham step by step', () => {
     const sorted = [...times].sort((x, y) => x - y);
     const median = sorted[Math.floor(sorted.length / 2)] ?? NaN;
     info.annotations.push({ type: 'drag ms per move (median of 30)', description: median.toFixed(1) });
-    console.log(
-      `raster/bresenham drag: median ${median.toFixed(1)} ms from pointer move to the painted frame`,
-    );
   });
 
   test('the keyboard moves the start point into another octant', async ({ page }) => {
