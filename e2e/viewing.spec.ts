@@ -14,6 +14,27 @@ async function fingerprint(canvas: Locator): Promise<number> {
   });
 }
 
+/**
+ * The cells of a table holding "(x, y, …)" vectors whose text takes more lines than it has vectors (a vector
+ * broken after a comma), and by how many pixels the table is wider than its scrolling box.
+ */
+async function vectorsOnOneLine(table: Locator): Promise<{ wrapped: string[]; overflow: number }> {
+  return table.evaluate((t) => {
+    const wrapped: string[] = [];
+    t.querySelectorAll('td').forEach((td) => {
+      const text = td.textContent ?? '';
+      const vectors = (text.match(/\(/g) ?? []).length;
+      if (vectors === 0) return;
+      const range = document.createRange();
+      range.selectNodeContents(td);
+      const tops = new Set([...range.getClientRects()].map((r) => Math.round(r.top)));
+      if (tops.size > vectors) wrapped.push(text);
+    });
+    const box = t.parentElement as HTMLElement;
+    return { wrapped, overflow: Math.max(0, t.scrollWidth - box.clientWidth) };
+  });
+}
+
 async function english(page: import('@playwright/test').Page, route: string): Promise<void> {
   await page.goto(route);
   await page.getByLabel(/^(Sprache|Language)$/).selectOption('en');
@@ -88,6 +109,7 @@ test('projections: switching the projection changes the picture; the point shows
 test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Hodgman walks the clip edges', async ({
   page,
 }) => {
+  await page.setViewportSize({ width: 1366, height: 900 });
   await english(page, '/#/viewing/clipping');
   const table = page.getByRole('table').first();
   await expect(table.locator('tbody tr')).toHaveCount(3);
@@ -101,25 +123,39 @@ test('clipping: stepping Cohen-Sutherland fills the outcode table; Sutherland-Ho
   await page.getByRole('button', { name: 'Step forward' }).click();
   await expect(sh).toContainText('right');
   await page.getByLabel('Algorithm').selectOption('near');
-  await expect(page.getByRole('table', { name: '3D: near plane in clip space' })).toContainText(
-    'outside → inside',
-  );
+  const near = page.getByRole('table', { name: '3D: near plane in clip space' });
+  await expect(near).toContainText('outside → inside');
+  expect(await vectorsOnOneLine(near)).toEqual({ wrapped: [], overflow: 0 });
 });
 
 test('pipeline: stepping through the stages fills the table and marks where lighting happens', async ({
   page,
 }) => {
+  await page.setViewportSize({ width: 1366, height: 900 });
   await english(page, '/#/viewing/pipeline');
   const table = page.getByRole('table', { name: /Every vertex in every space/ });
-  const rowA = table.locator('tbody tr').first();
-  await expect(rowA.locator('td').nth(2)).toHaveText('…');
+  // One row per space, in the order of the pipeline; a column per vertex.
+  const rows = table.locator('tbody tr');
+  await expect(rows.locator('td:first-child')).toHaveText([
+    'Model',
+    'World',
+    'Camera',
+    'Clip',
+    'NDC',
+    'Screen',
+  ]);
+  await expect(rows.nth(1).locator('td').nth(1)).toHaveText('…');
   await expect(page.locator('[data-lighting]')).toBeHidden();
   await page.getByRole('button', { name: 'Step forward' }).click();
-  await expect(rowA.locator('td').nth(2)).not.toHaveText('…');
+  await expect(rows.nth(1).locator('td').nth(1)).not.toHaveText('…');
+  await expect(rows.nth(1)).toHaveAttribute('aria-current', 'step');
   await expect(page.locator('[data-lighting]')).toBeVisible();
   for (let k = 0; k < 6; k++) await page.getByRole('button', { name: 'Step forward' }).click();
   await expect(page.getByRole('heading', { name: /Stage 8/ })).toBeVisible();
-  for (let c = 1; c <= 6; c++) await expect(rowA.locator('td').nth(c)).not.toHaveText('…');
+  for (let r = 0; r < 6; r++)
+    for (let c = 1; c <= 3; c++) await expect(rows.nth(r).locator('td').nth(c)).not.toHaveText('…');
+  // At 1366 px every vector stands on one line and no column is cut off (#21.4).
+  expect(await vectorsOnOneLine(table)).toEqual({ wrapped: [], overflow: 0 });
   // The rendered triangle is on the image.
   const lit = await page.getByRole('img', { name: 'Rasterisation with a depth buffer' }).evaluate((el) => {
     const c = el as HTMLCanvasElement;

@@ -87,3 +87,16 @@ export function fmt(v: number, digits = 3): string {
   if (s === '-0') s = '0';
   return s.replace('-', '−');
 }
+
+/**
+ * A vector as "(x, y, z, w)" for a table cell, narrow enough to stay on one line: two decimals below 10, one
+ * from 10 on (about three significant digits, and a pixel coordinate keeps its tenths).
+ */
+export function fmtVec(v: ArrayLike<number>, n = v.length): string {
+  const parts: string[] = [];
+  for (let i = 0; i < Math.min(n, v.length); i++) {
+    const x = v[i] ?? 0;
+    parts.push(fmt(x, Math.abs(x) >= 10 ? 1 : 2));
+  }
+  return `(${parts.join(', ')})`;
+}

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { defineMessages, fmt, type Messages } from '../../src/services/i18n';
+import { defineMessages, fmt, fmtVec, type Messages } from '../../src/services/i18n';
 
 // Every catalogue is a module named messages.ts (or the chapter catalogue); each exports Messages objects.
 const modules = import.meta.glob<Record<string, unknown>>(
@@ -62,5 +62,13 @@ describe('number formatting', () => {
     expect(fmt(-3.25)).toBe('−3.25');
     expect(fmt(NaN)).toBe('NaN');
     expect(fmt(-Infinity)).toBe('−∞');
+  });
+});
+
+describe('vectors in table cells', () => {
+  it('two decimals below 10, one from 10 on, the first n entries, a real minus', () => {
+    expect(fmtVec([0.951, 2.514, 11.14, 11.99])).toBe('(0.95, 2.51, 11.1, 12)');
+    expect(fmtVec([172.18, -94.35, 0.963], 2)).toBe('(172.2, −94.3)');
+    expect(fmtVec(new Float32Array([1, -0.5, 0, 1]))).toBe('(1, −0.5, 0, 1)');
   });
 });

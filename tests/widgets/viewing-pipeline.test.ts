@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
 import {
+  COLS,
   derive,
   EYE,
   model,
@@ -51,22 +52,28 @@ describe('viewing-pipeline derive', () => {
     expect(sp.V[14]).toBeCloseTo(-Math.hypot(...EYE), 12);
   });
 
-  it('the table fills column by column: stage 0 only the model column, the last stage all six', () => {
+  it('the table fills row by row (one row per space, a column per vertex): stage 0 only the model row, the last all six', () => {
     const first = derive(s0);
+    expect(first.rows.map((r) => r.name)).toEqual(COLS.map((c) => msg.t(c)));
     expect(first.rows[0]?.cells[0]).toBe('(-1, -0.5, 0, 1)'.replace(/-/g, '−'));
-    expect(first.rows[0]?.cells.slice(1).every((c) => c === '…')).toBe(true);
+    expect(first.rows.slice(1).every((r) => r.cells.every((c) => c === '…'))).toBe(true);
+    expect(first.currentRow).toBe(0);
     expect(first.lighting).toBe(false);
     const world = derive(reduce(s0, { type: 'seek', to: 1 }));
     expect(world.lighting).toBe(true);
+    expect(world.currentRow).toBe(1);
+    // The clipping stage (4) fills no new row: the clip row stays marked; raster (7) marks the screen row.
+    expect(derive(reduce(s0, { type: 'seek', to: 4 })).currentRow).toBe(3);
     const last = derive(reduce(s0, { type: 'seek', to: STAGES.length - 1 }));
     expect(last.rows.every((r) => r.cells.every((c) => c !== '…'))).toBe(true);
+    expect(last.currentRow).toBe(5);
     expect(last.showImage).toBe(true);
     expect(last.title).toContain('8');
   });
 
   it('pushed through the near plane, vertices are clipped: k in front give a polygon of k + 2 corners', () => {
     const v = derive({ ...s0, tz: 3.5, stage: 5 });
-    expect(v.rows.map((r) => r.cells[4])).toContain(msg.t('clipped'));
+    expect(v.rows[4]?.cells).toContain(msg.t('clipped'));
     // A triangle crossing the plane keeps its k vertices in front and gains two on the plane.
     const behind = v.sp.ndc.filter((q) => q === null).length;
     expect(behind).toBeGreaterThan(0);

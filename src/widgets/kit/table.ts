@@ -6,7 +6,15 @@ interface Column<R> {
   cell: (row: R, index: number) => string;
   /** Right-align numbers. */
   numeric?: boolean;
+  /**
+   * Vectors such as "(x, y, z, w)": each stays on one line (a cell with several holds one per line, split at
+   * "\n"), in tabular figures, so that a 4-vector is never broken after a comma.
+   */
+  vector?: boolean;
 }
+
+const cellClass = (c: { numeric?: boolean; vector?: boolean }): string | undefined =>
+  c.vector === true ? 'vec' : c.numeric === true ? 'num' : undefined;
 
 export class DataTable<R> {
   readonly el: HTMLElement;
@@ -43,7 +51,7 @@ export class DataTable<R> {
       h(
         'tr',
         { class: i === current ? 'current' : undefined, 'aria-current': i === current ? 'step' : undefined },
-        ...this.columns.map((c) => h('td', { class: c.numeric === true ? 'num' : undefined }, c.cell(r, i))),
+        ...this.columns.map((c) => h('td', { class: cellClass(c) }, c.cell(r, i))),
       ),
     );
     replace(this.body, ...trs);

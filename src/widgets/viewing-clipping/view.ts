@@ -1,5 +1,5 @@
 // The "clipping" widget: Cohen-Sutherland and Sutherland-Hodgman in 2D step by step, then Sutherland-Hodgman against the near plane in clip space.
-import { fmt } from '../../services/i18n';
+import { fmt, fmtVec } from '../../services/i18n';
 import {
   outcodeBits,
   type ClipEdge,
@@ -137,11 +137,19 @@ function side(io: IO) {
   const nearTable = new DataTable<NearCase>(
     [
       { header: () => msg.t('step'), cell: (_r, i) => String(i + 1), numeric: true },
-      { header: () => `${msg.t('s')} (x, y, z, w)`, cell: (r) => pt(r.s) },
-      { header: () => `${msg.t('p')} (x, y, z, w)`, cell: (r) => pt(r.p) },
-      { header: () => msg.t('dist'), cell: (r) => `${fmt(r.ds, 2)} → ${fmt(r.dp, 2)}` },
+      // The edge S → P on two lines, each end's distance to the plane beside it.
+      {
+        header: () => `${msg.t('s')} → ${msg.t('p')} (x, y, z, w)`,
+        vector: true,
+        cell: (r) => `${fmtVec(r.s)}\n${fmtVec(r.p)}`,
+      },
+      { header: () => msg.t('dist'), vector: true, cell: (r) => `${fmt(r.ds, 2)}\n${fmt(r.dp, 2)}` },
       { header: () => msg.t('kind'), cell: (r) => msg.t(`k_${r.kind}` as Key) },
-      { header: () => msg.t('out'), cell: (r) => r.emitted.map(pt).join(' ') || '—' },
+      {
+        header: () => msg.t('out'),
+        vector: true,
+        cell: (r) => r.emitted.map((q) => fmtVec(q)).join('\n') || '—',
+      },
     ],
     msg.t('near'),
   );
@@ -169,7 +177,7 @@ function side(io: IO) {
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, View> {
-  return twoColumns(host, figure(io), side(io), (v) => v.say);
+  return twoColumns(host, figure(io), side(io), (v) => v.say, 'widget-body side-wide');
 }
 
 export const viewingClipping = defineModelWidget({ model, liveLabel: () => msg.t('plotLabel'), view });

@@ -14,7 +14,7 @@ export const msg = defineMessages(
     s_ndc: 'NDC: Division durch w',
     s_screen: 'Bildschirm: Viewport (y nach unten, Tiefe in [0, 1])',
     s_raster: 'Rasterisierung mit Tiefenpuffer',
-    vertex: 'Ecke',
+    space: 'Raum',
     model: 'Modell',
     world: 'Welt',
     camera: 'Kamera',
@@ -22,7 +22,8 @@ export const msg = defineMessages(
     ndc: 'NDC',
     screen: 'Bildschirm',
     clipped: 'geclippt',
-    tableCaption: 'Jede Ecke in jedem Raum (bis zur aktuellen Stufe)',
+    tableCaption:
+      'Jede Ecke in jedem Raum, die Räume in der Reihenfolge der Pipeline (bis zur aktuellen Stufe)',
     viewLabel: 'Ansicht des Raums der aktuellen Stufe',
     lighting:
       'Hier wird beleuchtet, in Welt- bzw. Kamerakoordinaten: die Zusammenfassung sagt „vor der projektiven Transformation die Beleuchtung“; diese Pipeline beleuchtet pro Ecke (Gouraud; Normalen werden mit der inversen Transponierten transformiert).',
@@ -43,7 +44,7 @@ export const msg = defineMessages(
     s_ndc: 'NDC: divide by w',
     s_screen: 'Screen: viewport (y down, depth in [0, 1])',
     s_raster: 'Rasterisation with a depth buffer',
-    vertex: 'Vertex',
+    space: 'Space',
     model: 'Model',
     world: 'World',
     camera: 'Camera',
@@ -51,7 +52,8 @@ export const msg = defineMessages(
     ndc: 'NDC',
     screen: 'Screen',
     clipped: 'clipped',
-    tableCaption: 'Every vertex in every space (up to the current stage)',
+    tableCaption:
+      'Every vertex in every space, the spaces in the order of the pipeline (up to the current stage)',
     viewLabel: 'View of the current stage’s space',
     lighting:
       'Lighting happens here, in world or camera coordinates: the summary says “lighting before the projective transformation”; this pipeline lights per vertex (Gouraud; normals transform with the inverse transpose).',

@@ -2,7 +2,7 @@
 // coordinates; the state (the parameters and the stage shown), its actions and derive (the table, the stage's points).
 import { mat4 } from 'gl-matrix';
 import { num, type ParamValues } from '../../services/params';
-import { fmt } from '../../services/i18n';
+import { fmtVec } from '../../services/i18n';
 import { clipPolygonNear, lookAt, ndcToViewport, perspective, transformPoint4, degToRad } from '../../core';
 import type { WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
@@ -111,14 +111,8 @@ const FROM: Record<(typeof COLS)[number], number> = {
   screen: 6,
 };
 
-/** A vector as "(x, y, z, w)" with two decimals, its first n entries. */
-const list = (v: readonly number[] | null | undefined, n = 4): string =>
-  v == null
-    ? ''
-    : `(${v
-        .slice(0, n)
-        .map((x) => fmt(x, 2))
-        .join(', ')})`;
+/** A vector as "(x, y, z, w)" on one line (`fmtVec`), its first n entries. */
+const list = (v: readonly number[] | null | undefined, n = 4): string => (v == null ? '' : fmtVec(v, n));
 
 export interface View {
   sp: Spaces;
@@ -127,8 +121,13 @@ export interface View {
   title: string;
   /** The lighting note shows in the stages where lighting happens (world and camera space). */
   lighting: boolean;
-  /** The table: per vertex A, B, C its name and one cell per column ('…' for a stage not reached yet). */
+  /**
+   * The table, one row per space (model … screen) and one cell per vertex A, B, C ('…' for a space not reached
+   * yet): a vector stays on one line, and the spaces read downwards in the order of the pipeline.
+   */
   rows: { name: string; cells: string[] }[];
+  /** The row of the space the current stage has just filled (highlighted). */
+  currentRow: number;
   polygon: string;
   /** Screen and raster stages show the image; the others the stage's points in its own space. */
   showImage: boolean;
@@ -171,15 +170,16 @@ export function derive(s: State): View {
     k,
     title: `${msg.t('stage')} ${k + 1}: ${stageName}`,
     lighting: stage === 'world' || stage === 'camera',
-    rows: ['A', 'B', 'C'].map((name, i) => ({
-      name,
-      cells: COLS.map((c) => {
+    rows: COLS.map((c) => ({
+      name: msg.t(c),
+      cells: [0, 1, 2].map((i) => {
         if (k < FROM[c]) return '…';
         const v = sp[c][i];
         if (v === null) return msg.t('clipped');
         return list(v, c === 'ndc' || c === 'screen' ? 3 : 4);
       }),
     })),
+    currentRow: COLS.reduce((last, c, j) => (FROM[c] <= k ? j : last), 0),
     polygon,
     showImage: stage === 'screen' || stage === 'raster',
     shown,

@@ -10,7 +10,7 @@ import { twoColumns } from '../kit/columns';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import '../kit/viewing.css';
 import { msg } from './messages';
-import { COLS, IMG_H, IMG_W, model, params, STAGES, type Action, type State, type View } from './model';
+import { IMG_H, IMG_W, model, params, STAGES, type Action, type State, type View } from './model';
 
 type IO = ViewIO<State, Action>;
 type Key = Parameters<typeof msg.t>[0];
@@ -104,8 +104,12 @@ function side(io: IO) {
   const polygon = h('p', { class: 'status' });
   const table = new DataTable<Row>(
     [
-      { header: () => msg.t('vertex'), cell: (r) => r.name },
-      ...COLS.map((c, j) => ({ header: () => msg.t(c), numeric: true, cell: (r: Row) => r.cells[j] ?? '' })),
+      { header: () => msg.t('space'), cell: (r) => r.name },
+      ...['A', 'B', 'C'].map((name, j) => ({
+        header: () => name,
+        vector: true,
+        cell: (r: Row) => r.cells[j] ?? '',
+      })),
     ],
     msg.t('tableCaption'),
   );
@@ -127,14 +131,14 @@ function side(io: IO) {
   function render(v: View, s: State): void {
     controls.set(s);
     lighting.hidden = !v.lighting;
-    table.render(v.rows);
+    table.render(v.rows, v.currentRow);
     polygon.textContent = v.polygon;
   }
   return { el, render, fail: (s: State) => controls.set(s) };
 }
 
 function view(host: HTMLElement, io: IO): WidgetView<State, View> {
-  return twoColumns(host, figure(io), side(io), (v) => v.say);
+  return twoColumns(host, figure(io), side(io), (v) => v.say, 'widget-body side-wide');
 }
 
 export const viewingPipeline = defineModelWidget({ model, liveLabel: () => msg.t('viewLabel'), view });
