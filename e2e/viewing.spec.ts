@@ -170,3 +170,46 @@ test('pipeline: stepping through the stages fills the table and marks where ligh
   await page.getByRole('spinbutton', { name: 'Model translation in z' }).fill('3.5');
   await expect(table).toContainText('clipped');
 });
+
+/** How many pixels of the image canvas have the colour found just off its centre (the cube's filled front face; the centre itself is on the axes). */
+async function faceArea(canvas: Locator): Promise<number> {
+  return canvas.evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+    if (d === undefined) return -1;
+    const off = Math.round(c.width * 0.03);
+    const m = ((Math.floor(c.height / 2) + off) * c.width + Math.floor(c.width / 2) + off) * 4;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4)
+      if (
+        Math.abs((d[i] ?? 0) - (d[m] ?? 0)) + Math.abs((d[i + 1] ?? 0) - (d[m + 1] ?? 0)) < 12 &&
+        Math.abs((d[i + 2] ?? 0) - (d[m + 2] ?? 0)) < 6
+      )
+        n++;
+    return n;
+  });
+}
+
+test('simple projections: the perspective image shrinks with depth, the orthographic one does not; p in the eye plane has no image', async ({
+  page,
+}) => {
+  await english(page, '/#/viewing/simple');
+  const ortho = page.getByRole('img', { name: /orthographic projection onto z = 0/ });
+  const pers = page.getByRole('img', { name: /through the origin onto z = 1/ });
+  await expect(page.locator('[data-ratio="z1"]')).toHaveText('front face : back face = 1.5 : 1');
+  // Same window for both images: the front face at depth 2 covers about 1/2² of the orthographic square.
+  const a0 = await faceArea(ortho);
+  const r2 = a0 / (await faceArea(pers));
+  expect(r2).toBeGreaterThan(2.5);
+  expect(r2).toBeLessThan(6);
+  await page.getByRole('spinbutton', { name: 'Depth of the cube’s front face (z)' }).fill('4');
+  await expect(page.locator('[data-ratio="z1"]')).toHaveText('front face : back face = 1.25 : 1');
+  expect(await faceArea(ortho)).toBe(a0);
+  expect(a0 / (await faceArea(pers))).toBeGreaterThan(r2 * 2);
+  // The handle by keyboard: six Shift+← move p from z = 3 to the eye's plane z = 0.
+  const handle = page.getByRole('button', { name: /^Point p \(z = / });
+  for (let i = 0; i < 6; i++) await handle.press('Shift+ArrowLeft');
+  await expect(page.locator('[data-case]')).toHaveAttribute('data-case', 'eye');
+  await expect(page.locator('[data-case]')).toContainText('has no image on z = 1');
+  await expect(page).toHaveURL(/pz=0/);
+});

@@ -55,6 +55,8 @@ export const catalogText = defineMessages(
       'Von der Welt auf den Bildschirm: die Kamera (e, g, t → u, v, w), orthografische und perspektivische Projektion, Clipping und die Viewing-Pipeline Stufe für Stufe. Die Kamera blickt entlang −z (OpenGL), NDC ist [−1, 1]³.',
     'viewing.camera.summary':
       'Auge, Ziel und Oben-Vektor ziehen; die Basis u, v, w, die Viewing-Matrix mit Zahlen und das Bild der Kamera.',
+    'viewing.simple.summary':
+      'Die beiden Matrizen der Zusammenfassung vor jedem Frustum: orthogonal auf die Ebene z = 0 (z weglassen) und durch den Ursprung auf z = 1 (durch z teilen), für einen gezogenen Punkt und einen Würfel, mit beiden Bildern.',
     'viewing.projection.summary':
       'Orthografisch und perspektivisch: Sichtvolumen, Matrizen mit Zahlen und ein Punkt durch Clip-, NDC- und Bildschirmkoordinaten.',
     'viewing.clipping.summary':
@@ -182,6 +184,8 @@ export const catalogText = defineMessages(
       'From the world to the screen: the camera (e, g, t → u, v, w), orthographic and perspective projection, clipping and the viewing pipeline stage by stage. The camera looks down −z (OpenGL), NDC is [−1, 1]³.',
     'viewing.camera.summary':
       'Drag eye, target and up; the basis u, v, w, the viewing matrix with numbers and the camera’s image.',
+    'viewing.simple.summary':
+      'The summary’s two matrices before any frustum: orthographic onto the plane z = 0 (drop z) and through the origin onto z = 1 (divide by z), for a dragged point and a cube, with both images.',
     'viewing.projection.summary':
       'Orthographic and perspective: the view volume, the matrices with numbers and a point through clip, NDC and screen coordinates.',
     'viewing.clipping.summary':

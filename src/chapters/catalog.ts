@@ -32,6 +32,7 @@ export const catalogMsg = defineMessages(
     'practice.sets.title': 'Aufgabensätze für Lehrende',
     'viewing.title': 'Kamera und Projektion',
     'viewing.camera.title': 'Die Kamera',
+    'viewing.simple.title': 'Einfache Projektionen: auf z = 0 und z = 1',
     'viewing.projection.title': 'Projektionen',
     'viewing.clipping.title': 'Clipping',
     'viewing.pipeline.title': 'Die Pipeline Stufe für Stufe',
@@ -97,6 +98,7 @@ export const catalogMsg = defineMessages(
     'practice.sets.title': 'Exercise sets for lecturers',
     'viewing.title': 'Camera and projection',
     'viewing.camera.title': 'The camera',
+    'viewing.simple.title': 'Simple projections: onto z = 0 and z = 1',
     'viewing.projection.title': 'Projections',
     'viewing.clipping.title': 'Clipping',
     'viewing.pipeline.title': 'The pipeline stage by stage',
@@ -203,6 +205,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     intro: 'viewing.intro',
     widgets: [
       { id: 'camera', title: 'viewing.camera.title', summary: 'viewing.camera.summary' },
+      { id: 'simple', title: 'viewing.simple.title', summary: 'viewing.simple.summary' },
       { id: 'projection', title: 'viewing.projection.title', summary: 'viewing.projection.summary' },
       { id: 'clipping', title: 'viewing.clipping.title', summary: 'viewing.clipping.summary' },
       { id: 'pipeline', title: 'viewing.pipeline.title', summary: 'viewing.pipeline.summary' },

@@ -184,3 +184,47 @@ export function ndcToViewport(ndc: ReadonlyVec3, width: number, height: number):
   }
   return Float64Array.from([((x + 1) / 2) * width - 0.5, ((1 - y) / 2) * height - 0.5, (z + 1) / 2]);
 }
+
+/** The planes of the summary's two simple projections, before any frustum: z = 0 and z = 1. */
+export type SimplePlane = 'z0' | 'z1';
+
+/**
+ * The summary's simple projection matrices: onto the plane z = 0 along z (orthographic: drop z, the third row
+ * is zero) and through the origin onto the plane z = 1 (perspective: the last row copies z into w, so the
+ * divide by w = z gives (x/z, y/z, 1)). Here the eye looks along +z, as the summary's +1 in the last row says.
+ */
+export function simpleProjectionMatrix(plane: SimplePlane): mat4 {
+  return plane === 'z0'
+    ? mat4FromRows([
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+        [0, 0, 0, 0],
+        [0, 0, 0, 1],
+      ])
+    : mat4FromRows([
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 1, 0],
+      ]);
+}
+
+interface SimpleProjection {
+  /** M · (x, y, z, 1), before the divide. */
+  homogeneous: vec4;
+  /** The image on the plane (homogeneous / w), or null where w = 0 (a point in the eye's plane z = 0). */
+  point: vec3 | null;
+  /** w < 0: the point lies behind the eye (z < 0); its image on z = 1 is mirrored through the origin. */
+  behind: boolean;
+}
+
+/**
+ * A point through one of the summary's simple projections: 'z0' gives (x, y, 0) for every point; 'z1' gives
+ * (x/z, y/z, 1) for z ≠ 0 (null for z = 0, behind for z < 0). A non-finite coordinate throws a RangeError.
+ */
+export function projectOntoPlane(plane: SimplePlane, p: ReadonlyVec3): SimpleProjection {
+  const homogeneous = transformPoint4(simpleProjectionMatrix(plane), p);
+  const w = homogeneous[3] ?? 0;
+  const point = w === 0 ? null : clipToNdc(homogeneous);
+  return { homogeneous, point, behind: w < 0 };
+}

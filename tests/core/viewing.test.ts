@@ -10,6 +10,8 @@ import {
   ndcToViewport,
   ortho,
   perspective,
+  projectOntoPlane,
+  simpleProjectionMatrix,
   transformPoint4,
 } from '../../src/core';
 
@@ -258,5 +260,59 @@ describe('clip space, NDC and viewport', () => {
   it('refuses a non-integer or empty viewport', () => {
     expect(() => ndcToViewport([0, 0, 0], 0, 4)).toThrow(/width must be a positive integer/);
     expect(() => ndcToViewport([0, 0, 0], 4, 2.5)).toThrow(/height/);
+  });
+});
+
+describe('the simple projections onto z = 0 and z = 1 (before the frustum)', () => {
+  it("the summary's matrices, row by row", () => {
+    const rows = (m: ArrayLike<number>): number[][] =>
+      [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => m[c * 4 + r] ?? 0));
+    expect(rows(simpleProjectionMatrix('z0'))).toEqual([
+      [1, 0, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 0, 0],
+      [0, 0, 0, 1],
+    ]);
+    expect(rows(simpleProjectionMatrix('z1'))).toEqual([
+      [1, 0, 0, 0],
+      [0, 1, 0, 0],
+      [0, 0, 1, 0],
+      [0, 0, 1, 0],
+    ]);
+  });
+
+  it('worked example: (2, 1, 4) lands on (2, 1, 0) and, through the origin, on (0.5, 0.25, 1)', () => {
+    const o = projectOntoPlane('z0', [2, 1, 4]);
+    expect([...(o.point ?? [])]).toEqual([2, 1, 0]);
+    const p = projectOntoPlane('z1', [2, 1, 4]);
+    expect([...p.homogeneous]).toEqual([2, 1, 4, 4]);
+    expect([...(p.point ?? [])]).toEqual([0.5, 0.25, 1]);
+    expect(p.behind).toBe(false);
+  });
+
+  it("a point in the eye's plane has no image on z = 1; one behind the eye is flagged", () => {
+    expect(projectOntoPlane('z1', [1, 1, 0]).point).toBeNull();
+    const b = projectOntoPlane('z1', [1, 2, -2]);
+    expect(b.behind).toBe(true);
+    expect([...(b.point ?? [])]).toEqual([-0.5, -1, 1]);
+    expect(() => projectOntoPlane('z0', [NaN, 0, 1])).toThrow(RangeError);
+  });
+
+  it('property: the orthographic image differs from the point only in z; the perspective image lies on z = 1 and on the line through the origin and the point', () => {
+    const coord = fc.double({ min: -50, max: 50, noNaN: true });
+    fc.assert(
+      fc.property(coord, coord, fc.double({ min: 0.01, max: 50, noNaN: true }), (x, y, z) => {
+        const o = projectOntoPlane('z0', [x, y, z]).point;
+        expect(o?.[0]).toBe(x);
+        expect(o?.[1]).toBe(y);
+        expect(o?.[2]).toBe(0);
+        const q = projectOntoPlane('z1', [x, y, z]).point ?? [NaN, NaN, NaN];
+        expect(q[2]).toBeCloseTo(1, 12);
+        // Similar triangles: q = p / z, so q × p = 0 (collinear with the origin) and q · p > 0 (same side).
+        const c = vec3.cross(vec3.create(), q, [x, y, z]);
+        expect(vec3.length(c)).toBeLessThan(1e-9 * (1 + Math.hypot(x, y, z) ** 2));
+        expect(q[0] * x + q[1] * y + q[2] * z).toBeGreaterThan(0);
+      }),
+    );
   });
 });

@@ -27,6 +27,7 @@ export class Plot2D extends Plane2D {
     x1: number,
     y0: number,
     y1: number,
+    png = 'clipping.png',
   ) {
     super({ x0, x1, y0, y1 }, label, 0.1, {
       className: 'view3d clip2d',
@@ -37,7 +38,7 @@ export class Plot2D extends Plane2D {
       minWidth: 120,
       // The canvas keeps its aspect through CSS (max-width 100%, height auto).
       sizing: { ...SOFTWARE_FRAME, style: 'none' },
-      png: () => 'clipping.png',
+      png: () => png,
     });
     this.onDraw = (g) => {
       this.ctx = g;
