@@ -258,3 +258,49 @@ test.describe('Flat vs Gouraud vs Phong shading', () => {
     await expect(page.getByRole('spinbutton', { name: /^Camera: turn/ })).not.toHaveValue('25');
   });
 });
+
+/** How many pixels of a canvas are pure white. */
+async function whitePixels(page: Page, name: RegExp): Promise<number> {
+  return page.getByRole('img', { name }).evaluate((el) => {
+    const c = el as HTMLCanvasElement;
+    const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    if (d !== undefined)
+      for (let i = 0; i < d.length; i += 4) if (d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255) n++;
+    return n;
+  });
+}
+
+test('light meeting matter: presets set the shares, too much light is refused, raw vectors clip the sphere, local differs from global', async ({
+  page,
+}) => {
+  await english(page, '/#/shading/matter');
+  const live = page.locator('.widget > .live');
+  await page.getByRole('button', { name: 'clear glass' }).click();
+  await expect(page.getByRole('button', { name: 'clear glass' })).toHaveAttribute('aria-pressed', 'true');
+  await expect(live).toContainText('92 % refracted (θₜ = 22.5°) and transmitted, 4 % absorbed');
+  await expect(page).toHaveURL(/trans=0\.92/);
+  // Normalised nothing exceeds 1; with the raw vectors (r = 2, the light 5 away) part of the sphere is clipped white.
+  expect(await whitePixels(page, /normalised vectors/)).toBe(0);
+  expect(await whitePixels(page, /raw vectors/)).toBeGreaterThan(500);
+  await expect(page.locator('[data-clipped]')).toContainText('% of the sphere’s area above 1');
+  // A small sphere near the light: the raw factor stays below 1 (and the sphere too dark instead).
+  await page.getByRole('spinbutton', { name: /^Sphere radius r/ }).fill('0.25');
+  await page.getByRole('spinbutton', { name: /^Distance of the light/ }).fill('1.5');
+  await expect(page.locator('[data-clipped]')).toHaveText(
+    '0 % of the sphere’s area above 1 (clipped, white)',
+  );
+  // Local and global illumination are different pictures of the same scene.
+  const pixels = (name: RegExp): Promise<string> =>
+    page.getByRole('img', { name }).evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      return c.toDataURL();
+    });
+  expect(await pixels(/^Local illumination/)).not.toBe(await pixels(/^Global illumination/));
+  // 60 % + 60 % reflected and scattered is more than all of the light: a message, the page stays.
+  await page.getByRole('spinbutton', { name: /^reflected/ }).fill('0.6');
+  await page.getByRole('spinbutton', { name: /^scattered/ }).fill('0.6');
+  await expect(page.locator('.message').first()).toContainText('more than all of the light');
+  await page.getByRole('button', { name: 'chalk' }).click();
+  await expect(page.locator('.message').first()).toBeHidden();
+});

@@ -111,6 +111,8 @@ export const catalogText = defineMessages(
       'Zwei Anzeigen mit Linsen von oben: das Sichtfeld jedes Auges, die binokulare Überlappung und das gesamte Sichtfeld mit Winkeln, wo die Überlappung beginnt; AR als durchsichtige Anzeige, die ihr Bild mit dem Raum mischt.',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
+    'shading.matter.summary':
+      'Ein Strahl trifft eine Platte: reflektiert, gestreut, gebrochen und weitergeleitet, absorbiert, mit Anteilen und Snellius; dieselbe Szene lokal (Phong) und global (Raytracing); eine Kugel mit normierten und mit rohen Vektoren.',
     'shading.phong.summary':
       'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur das Glanzlicht vom Betrachter abhängt.',
     'shading.terms.summary':
@@ -240,6 +242,8 @@ export const catalogText = defineMessages(
       "Two displays with lenses from above: each eye's field of view, the binocular overlap and the total field with their angles, where the overlap begins; AR as a see-through display mixing its image with the room.",
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
+    'shading.matter.summary':
+      'A ray hits a slab: reflected, scattered, refracted and transmitted, absorbed, with shares and Snell’s law; the same scene lit locally (Phong) and globally (ray tracing); a sphere with normalised and with raw vectors.',
     'shading.phong.summary':
       'Drag l and v at a surface point with normal n, r follows: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
     'shading.terms.summary':

@@ -60,6 +60,7 @@ export const catalogMsg = defineMessages(
     'vr.parallax.title': 'Parallaxe und Bildschirm',
     'vr.latency.title': 'Tracking und Latenz',
     'shading.title': 'Beleuchtung und Schattierung',
+    'shading.matter.title': 'Licht trifft Materie; lokale und globale Beleuchtung',
     'shading.phong.title': 'Das Phong-Modell an einem Punkt',
     'shading.terms.title': 'Die drei Terme auf einer Kugel',
     'shading.interp.title': 'Flat-, Gouraud- und Phong-Shading',
@@ -126,6 +127,7 @@ export const catalogMsg = defineMessages(
     'vr.parallax.title': 'Parallax and the screen',
     'vr.latency.title': 'Tracking and latency',
     'shading.title': 'Lighting and shading',
+    'shading.matter.title': 'Light meeting matter; local and global illumination',
     'shading.phong.title': 'The Phong model at one point',
     'shading.terms.title': 'The three terms on a sphere',
     'shading.interp.title': 'Flat, Gouraud and Phong shading',
@@ -268,6 +270,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     title: 'shading.title',
     intro: 'shading.intro',
     widgets: [
+      { id: 'matter', title: 'shading.matter.title', summary: 'shading.matter.summary' },
       { id: 'phong', title: 'shading.phong.title', summary: 'shading.phong.summary' },
       { id: 'terms', title: 'shading.terms.title', summary: 'shading.terms.summary' },
       { id: 'interp', title: 'shading.interp.title', summary: 'shading.interp.summary' },

@@ -260,3 +260,46 @@ export function cookTorrance(p: CookTorranceInput): CookTorranceTerms {
     radiance: specular * Math.max(0, nDotL),
   };
 }
+
+/** What becomes of light meeting matter (the summary: absorbed, reflected, scattered, refracted, passed on). */
+interface MatterShares {
+  /** Mirrored at the surface (specular). */
+  reflected: number;
+  /** Scattered into every direction above the surface (diffuse). */
+  scattered: number;
+  /** Refracted into the material at the surface and passed on through it. */
+  transmitted: number;
+  /** Turned into heat: what is left, 1 − the other three. */
+  absorbed: number;
+}
+
+/**
+ * The shares of the incoming light: each of reflected, scattered, transmitted in [0, 1] and their sum at most 1
+ * (energy is conserved); absorbed is the rest. Anything else throws a RangeError that names the problem.
+ */
+export function matterShares(reflected: number, scattered: number, transmitted: number): MatterShares {
+  const parts = { reflected, scattered, transmitted };
+  for (const [name, v] of Object.entries(parts)) {
+    requireFinite(name, v);
+    if (v < 0 || v > 1) throw new RangeError(`${name} must lie in [0, 1], got ${v}`);
+  }
+  const sum = reflected + scattered + transmitted;
+  if (sum > 1 + 1e-12)
+    throw new RangeError(`reflected + scattered + transmitted must be at most 1 (energy), got ${sum}`);
+  return { reflected, scattered, transmitted, absorbed: Math.max(0, 1 - sum) };
+}
+
+/**
+ * The diffuse factor max(0, n · l) as the summary's formula takes it: with `normalise` the cosine of the angle
+ * between n and l (n · l / (|n| |l|)), without it the raw dot product, which grows with both lengths — the
+ * mistake the summary warns of ("Vektoren sollten vor dem Einsetzen in die Formeln normiert werden"). A zero
+ * vector gives 0 when normalising.
+ */
+export function diffuseFactor(n: ReadonlyVec3, l: ReadonlyVec3, normalise: boolean): number {
+  const a = readVec3('n', n);
+  const b = readVec3('l', l);
+  const d = dot3(a, b);
+  if (!normalise) return Math.max(0, d);
+  const len = Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2]);
+  return len === 0 ? 0 : Math.max(0, d / len);
+}

@@ -322,3 +322,48 @@ export function renderMicrofacetSphere(
   }
   return peak;
 }
+
+/**
+ * The diffuse factor on a sphere of `radius` at the origin, lit by a point light at `light`, seen from +z:
+ * normalised, max(0, cos φ) of n = p − c and l = L − p; raw, max(0, n · l) as it is without normalising.
+ * The surface colour `albedo` is scaled by the factor; a factor above 1 cannot be shown and is painted white.
+ * Returns the share of the sphere's pixels above 1 (0 when normalised, up to rounding).
+ */
+export function renderNormaliseSphere(
+  fb: Framebuffer,
+  radius: number,
+  light: readonly [number, number, number],
+  normalise: boolean,
+  albedo: RGB,
+  background = 0,
+): number {
+  if (!(radius > 0) || !light.every(Number.isFinite)) throw new RangeError('radius > 0 and a finite light');
+  const white = packColor(1, 1, 1);
+  const color = fb.color;
+  let inside = 0;
+  let over = 0;
+  for (let row = 0; row < fb.height; row++) {
+    for (let col = 0; col < fb.width; col++) {
+      const i = row * fb.width + col;
+      if (!spherePoint(fb, { extent: 1.1 }, col, row, P)) {
+        color[i] = background;
+        continue;
+      }
+      inside++;
+      // p = r · (unit point); n = p − c = p; l = L − p.
+      const nx = radius * (P[0] ?? 0);
+      const ny = radius * (P[1] ?? 0);
+      const nz = radius * (P[2] ?? 0);
+      const lx = light[0] - nx;
+      const ly = light[1] - ny;
+      const lz = light[2] - nz;
+      const d = nx * lx + ny * ly + nz * lz;
+      const f = d <= 0 ? 0 : normalise ? d / (radius * Math.hypot(lx, ly, lz)) : d;
+      if (f > 1 + 1e-9) {
+        over++;
+        color[i] = white;
+      } else color[i] = packColor(albedo.r * f, albedo.g * f, albedo.b * f);
+    }
+  }
+  return inside === 0 ? 0 : over / inside;
+}

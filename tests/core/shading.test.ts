@@ -5,6 +5,8 @@ import { vec3 } from 'gl-matrix';
 import {
   beckmannD,
   cookTorrance,
+  diffuseFactor,
+  matterShares,
   f0FromIor,
   fresnelDielectric,
   geometricAttenuation,
@@ -321,5 +323,52 @@ describe('Cook-Torrance', () => {
     expect(() =>
       cookTorrance({ normal: [0, 0, 1], toLight: [1, 0, 0], toViewer: [-1, 0, 0], roughness: 0.3, f0: 0.04 }),
     ).toThrow(RangeError);
+  });
+});
+
+describe('light meeting matter', () => {
+  it('the shares: absorbed is what is left; more than all of the light is refused', () => {
+    const m = matterShares(0.1, 0.6, 0);
+    expect(m).toMatchObject({ reflected: 0.1, scattered: 0.6, transmitted: 0 });
+    expect(m.absorbed).toBeCloseTo(0.3, 12);
+    expect(matterShares(0.04, 0, 0.96).absorbed).toBeCloseTo(0, 12);
+    expect(() => matterShares(0.5, 0.4, 0.2)).toThrow(/at most 1/);
+    expect(() => matterShares(-0.1, 0, 0)).toThrow(RangeError);
+    expect(() => matterShares(Number.NaN, 0, 0)).toThrow(RangeError);
+  });
+
+  it('property: the four shares always add up to 1', () => {
+    const share = fc.double({ min: 0, max: 1, noNaN: true });
+    fc.assert(
+      fc.property(share, share, share, (a, b, c) => {
+        const k = Math.max(1, a + b + c);
+        const m = matterShares(a / k, b / k, c / k);
+        expect(m.reflected + m.scattered + m.transmitted + m.absorbed).toBeCloseTo(1, 12);
+      }),
+    );
+  });
+
+  it('normalise first: n = (0, 2, 0), l = (3, 3, 0) meet at 45°, cos 45° ≈ 0.7071; the raw dot product is 6', () => {
+    expect(diffuseFactor([0, 2, 0], [3, 3, 0], true)).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(diffuseFactor([0, 2, 0], [3, 3, 0], false)).toBe(6);
+    expect(diffuseFactor([0, 1, 0], [0, -1, 0], true)).toBe(0);
+    expect(diffuseFactor([0, 0, 0], [1, 0, 0], true)).toBe(0);
+  });
+
+  it('property: normalised, the factor ignores the lengths; raw, it grows with them', () => {
+    const c = fc.double({ min: -5, max: 5, noNaN: true });
+    const k = fc.double({ min: 0.1, max: 10, noNaN: true });
+    fc.assert(
+      fc.property(c, c, c, c, c, c, k, (a, b, d, e, f, g, s) => {
+        fc.pre(Math.hypot(a, b, d) > 1e-3 && Math.hypot(e, f, g) > 1e-3);
+        const n: [number, number, number] = [a, b, d];
+        const l: [number, number, number] = [e, f, g];
+        const scaled: [number, number, number] = [s * e, s * f, s * g];
+        expect(diffuseFactor(n, scaled, true)).toBeCloseTo(diffuseFactor(n, l, true), 9);
+        expect(diffuseFactor(n, scaled, false)).toBeCloseTo(s * diffuseFactor(n, l, false), 6);
+        const cos = (a * e + b * f + d * g) / (Math.hypot(a, b, d) * Math.hypot(e, f, g));
+        expect(diffuseFactor(n, l, true)).toBeCloseTo(Math.max(0, cos), 9);
+      }),
+    );
   });
 });

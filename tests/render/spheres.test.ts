@@ -1,7 +1,7 @@
 // Analytic sphere shading: the inlined per-pixel Phong and Cook-Torrance equal the core; the terms add up; the highlight sits where geometry says.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { cookTorrance, f0FromIor, phongTerms, type RGB } from '../../src/core';
+import { cookTorrance, diffuseFactor, f0FromIor, phongTerms, type RGB } from '../../src/core';
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import {
   PHONG_PIXEL,
@@ -10,6 +10,7 @@ import {
   matchedShininess,
   phongAtSpherePoint,
   renderMicrofacetSphere,
+  renderNormaliseSphere,
   renderPhongSphere,
   spherePoint,
   type PhongMaterial,
@@ -228,5 +229,37 @@ describe('Cook-Torrance on the sphere', () => {
         'phong',
       ),
     ).toThrow(RangeError);
+  });
+});
+
+describe('renderNormaliseSphere (the summary’s "normalise first")', () => {
+  const albedo = { r: 1, g: 1, b: 1 };
+  it('normalised, nothing exceeds 1; raw with r = 2 and the light 5 away, a large part does', () => {
+    const fb = new Framebuffer(64, 64);
+    expect(renderNormaliseSphere(fb, 2, [0, 0, 5], true, albedo)).toBe(0);
+    expect(renderNormaliseSphere(fb, 2, [0, 0, 5], false, albedo)).toBeGreaterThan(0.5);
+    // A tiny radius makes the raw factor small: nothing is clipped, everything is darker than it should be.
+    expect(renderNormaliseSphere(fb, 0.25, [0, 0, 2], false, albedo)).toBe(0);
+  });
+
+  it('the pixel facing the viewer shows the core’s diffuse factor, normalised and raw', () => {
+    const fb = new Framebuffer(65, 65);
+    const light: [number, number, number] = [-1, 1.2, 3];
+    const r = 0.8;
+    // The centre pixel's point is (0, 0, r) up to half a pixel: n = p, l = L − p.
+    const n: [number, number, number] = [0, 0, r];
+    const l: [number, number, number] = [light[0], light[1], light[2] - r];
+    for (const normalise of [true, false]) {
+      renderNormaliseSphere(fb, r, light, normalise, albedo);
+      const [red] = unpackRGBA(fb.color[32 * 65 + 32] ?? 0);
+      const f = Math.min(1, diffuseFactor(n, l, normalise));
+      expect(Math.abs((red ?? 0) / 255 - f)).toBeLessThan(0.02);
+    }
+  });
+
+  it('refuses a non-positive radius and a non-finite light', () => {
+    const fb = new Framebuffer(8, 8);
+    expect(() => renderNormaliseSphere(fb, 0, [0, 0, 5], true, albedo)).toThrow(RangeError);
+    expect(() => renderNormaliseSphere(fb, 1, [0, Number.NaN, 5], true, albedo)).toThrow(RangeError);
   });
 });

@@ -2,6 +2,9 @@
 // the palette's inks and drawing helpers in world coordinates.
 import { canvasFont, inkOf, SOFTWARE_FRAME, type Frame, type Ink } from '../../render/surface';
 import { Plane2D } from './plane2d';
+// The handles' and the canvas' look (a Plot2D may sit in any chapter's chunk).
+import './view3d.css';
+import './viewing.css';
 
 interface Handle2 {
   id: string;
