@@ -312,3 +312,37 @@ test('ray tracer without COOP/COEP (a plain static host): no SharedArrayBuffer, 
     await new Promise((resolve) => server.close(resolve));
   }
 });
+
+test('BRDFs: the lobe narrows with the exponent, modified Phong is reciprocal, the lecture’s Phong is not', async ({
+  page,
+}) => {
+  await english(page, 'brdf');
+  const plot = page.getByRole('img', { name: /^Plane of incidence/ });
+  /** How many pixels the lobe fills (the plot's pixels that differ from its top-left background). */
+  const lobeArea = (): Promise<number> =>
+    plot.evaluate((el) => {
+      const c = el as HTMLCanvasElement;
+      const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data;
+      if (d === undefined) return -1;
+      // The lobe is filled in the palette's "good" ink at 30 %: count pixels where green clearly leads.
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if ((d[i + 1] ?? 0) > (d[i] ?? 0) + 12 && (d[i + 1] ?? 0) > (d[i + 2] ?? 0) + 6) n++;
+      return n;
+    });
+  const wide = await lobeArea();
+  await page.getByRole('spinbutton', { name: 'Phong exponent ns' }).fill('200');
+  await expect(page).toHaveURL(/ns=200/);
+  const narrow = await lobeArea();
+  expect(narrow).toBeLessThan(wide * 0.6);
+  await expect(page.locator('[data-reciprocal]')).toHaveAttribute('data-reciprocal', 'true');
+  await page.getByLabel('BRDF', { exact: true }).selectOption('phong');
+  await page.getByRole('spinbutton', { name: /^Direction to the light/ }).fill('-70');
+  await page.getByRole('spinbutton', { name: /^Direction to the viewer/ }).fill('60');
+  await expect(page.locator('[data-reciprocal]')).toHaveAttribute('data-reciprocal', 'false');
+  await expect(page.locator('[data-reciprocal]')).toContainText('breaks Helmholtz reciprocity');
+  // The viewer's handle by keyboard changes the number read out.
+  const before = await page.locator('.widget > .live').textContent();
+  await page.getByRole('button', { name: /^Viewer, θᵥ = 60°/ }).press('ArrowLeft');
+  await expect(page.locator('.widget > .live')).not.toHaveText(before ?? '');
+});

@@ -37,6 +37,8 @@ export const catalogText = defineMessages(
       'Die Abtastmuster (Gitter, zufällig, gejittert, gedrehtes Gitter, Poisson) in einem Pixel und ihre Wirkung auf eine treppige Kante, neben einem Strahl je Pixel.',
     'raytrace.accel.summary':
       'Dieselbe Szene mit und ohne BVH oder k-d-Baum: Renderzeit, Strahlen pro Sekunde, Knotenbesuche und Dreieckstests je Strahl, die Boxen Ebene für Ebene, O(p·n) gegen O(p·log n).',
+    'raytrace.brdf.summary':
+      'Lambert, Phong (wie in der Vorlesung und normiert) und Torrance-Sparrow als BRDF: die Keule über alle Ausfallsrichtungen, fₛ mit Zahlen in 1/sr, das reflektierte Licht und die Reziprozität, die das Phong der Vorlesung verletzt.',
     'raytrace.tracer.summary':
       'Kugeln, Ebenen und ein Dreiecksnetz mit Schatten (und Akne), Spiegelung, Brechung, Fresnel und Flächenlicht; ein Klick zeigt den Strahlbaum eines Pixels.',
     'raytrace.intersect.summary':
@@ -169,6 +171,8 @@ export const catalogText = defineMessages(
       'The sampling patterns (grid, random, jittered, rotated grid, Poisson) inside one pixel and their effect on a jagged edge, beside one ray per pixel.',
     'raytrace.accel.summary':
       'The same scene with and without a BVH or k-d tree: render time, rays per second, node visits and triangle tests per ray, the boxes level by level, O(p·n) against O(p·log n).',
+    'raytrace.brdf.summary':
+      'Lambert, Phong (as in the lecture and normalised) and Torrance-Sparrow as BRDFs: the lobe over every outgoing direction, fₛ with numbers in 1/sr, the reflected light, and the reciprocity the lecture’s Phong breaks.',
     'raytrace.tracer.summary':
       'Spheres, planes and a triangle mesh with shadows (and acne), reflection, refraction, Fresnel and area light; a click shows a pixel’s ray tree.',
     'raytrace.intersect.summary':

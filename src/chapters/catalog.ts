@@ -25,6 +25,7 @@ export const catalogMsg = defineMessages(
     'raytrace.sampling.title': 'Antialiasing durch Supersampling',
     'raytrace.accel.title': 'Beschleunigung: Brute Force, BVH, k-d-Baum',
     'raytrace.tracer.title': 'Der Raytracer',
+    'raytrace.brdf.title': 'BRDFs: was fₛ bedeutet',
     'practice.title': 'Üben',
     'practice.exercise.title': 'Aufgaben',
     'practice.overview.title': 'Mein Fortschritt',
@@ -92,6 +93,7 @@ export const catalogMsg = defineMessages(
     'raytrace.sampling.title': 'Antialiasing by supersampling',
     'raytrace.accel.title': 'Acceleration: brute force, BVH, k-d tree',
     'raytrace.tracer.title': 'The ray tracer',
+    'raytrace.brdf.title': 'BRDFs: what fₛ means',
     'practice.title': 'Practice',
     'practice.exercise.title': 'Exercises',
     'practice.overview.title': 'My progress',
@@ -285,6 +287,7 @@ export const CHAPTERS: readonly ChapterEntry[] = [
     widgets: [
       { id: 'intersect', title: 'raytrace.intersect.title', summary: 'raytrace.intersect.summary' },
       { id: 'tracer', title: 'raytrace.tracer.title', summary: 'raytrace.tracer.summary' },
+      { id: 'brdf', title: 'raytrace.brdf.title', summary: 'raytrace.brdf.summary' },
       { id: 'sampling', title: 'raytrace.sampling.title', summary: 'raytrace.sampling.summary' },
       { id: 'accel', title: 'raytrace.accel.title', summary: 'raytrace.accel.summary' },
     ],

@@ -303,3 +303,69 @@ export function diffuseFactor(n: ReadonlyVec3, l: ReadonlyVec3, normalise: boole
   const len = Math.hypot(a[0], a[1], a[2]) * Math.hypot(b[0], b[1], b[2]);
   return len === 0 ? 0 : Math.max(0, d / len);
 }
+
+/** The BRDFs the lecture names: Lambert, Phong (the lecture's model, and its normalised modified form), Torrance-Sparrow. */
+export type BrdfKind = 'lambert' | 'phong' | 'mphong' | 'torrance';
+
+interface BrdfParams {
+  /** Diffuse albedo ρ_d in [0, 1]: the Lambert part is ρ_d / π. */
+  kd: number;
+  /** Specular coefficient in [0, 1]. */
+  ks: number;
+  /** Phong exponent n_s > 0. */
+  shininess: number;
+  /** Beckmann rms slope m > 0 (Torrance-Sparrow). */
+  roughness: number;
+  /** Relative index of refraction > 0 (the exact dielectric Fresnel term of Torrance-Sparrow). */
+  ior: number;
+}
+
+/**
+ * The BRDF f_s(l → v) in 1/sr: how much of the irradiance arriving from l leaves as radiance towards v, so that
+ * a point light of intensity I gives L_out = f_s · I · (n · l). All vectors point away from the surface and are
+ * normalised here. 0 where n · l ≤ 0 or n · v ≤ 0.
+ * - 'lambert': ρ_d / π.
+ * - 'phong': the lecture's Phong terms as a BRDF, (ρ_d (n·l) + k_s max(0, r·v)^n) / (π (n·l)) — the division by
+ *   n · l makes it non-reciprocal: f_s(l → v) ≠ f_s(v → l) in general.
+ * - 'mphong': the modified Phong BRDF ρ_d / π + k_s (n + 2) / (2π) max(0, r·v)^n (reciprocal, energy-bounded).
+ * - 'torrance': ρ_d / π + k_s D F G / (4 (n·l)(n·v)) with Beckmann's D, the exact dielectric F(v·h) and the
+ *   V-groove G.
+ */
+export function brdfValue(
+  kind: BrdfKind,
+  n: ReadonlyVec3,
+  l: ReadonlyVec3,
+  v: ReadonlyVec3,
+  p: BrdfParams,
+): number {
+  for (const [name, x] of Object.entries(p)) requireFinite(name, x);
+  if (p.kd < 0 || p.kd > 1 || p.ks < 0 || p.ks > 1) throw new RangeError('kd and ks must lie in [0, 1]');
+  if (!(p.shininess > 0) || !(p.roughness > 0) || !(p.ior > 0))
+    throw new RangeError('shininess, roughness and ior must be > 0');
+  const nn = normalize3('n', readVec3('n', n));
+  const ll = normalize3('l', readVec3('l', l));
+  const vv = normalize3('v', readVec3('v', v));
+  const nl = dot3(nn, ll);
+  const nv = dot3(nn, vv);
+  if (nl <= 0 || nv <= 0) return 0;
+  const diffuse = p.kd / Math.PI;
+  if (kind === 'lambert') return diffuse;
+  if (kind === 'torrance') {
+    const hx = ll[0] + vv[0];
+    const hy = ll[1] + vv[1];
+    const hz = ll[2] + vv[2];
+    const hl = Math.hypot(hx, hy, hz);
+    const h: Vec3Tuple = [hx / hl, hy / hl, hz / hl];
+    const nh = Math.min(1, dot3(nn, h));
+    const vh = Math.min(1, dot3(vv, h));
+    const spec =
+      (beckmannD(nh, p.roughness) * fresnelDielectric(vh, p.ior) * geometricAttenuation(nh, nv, nl, vh)) /
+      (4 * nl * nv);
+    return diffuse + p.ks * spec;
+  }
+  // r = 2 (n·l) n − l, the mirror direction of l.
+  const r: Vec3Tuple = [2 * nl * nn[0] - ll[0], 2 * nl * nn[1] - ll[1], 2 * nl * nn[2] - ll[2]];
+  const lobe = Math.max(0, dot3(r, vv)) ** p.shininess;
+  if (kind === 'mphong') return diffuse + (p.ks * (p.shininess + 2) * lobe) / (2 * Math.PI);
+  return diffuse + (p.ks * lobe) / (Math.PI * nl);
+}

@@ -4,6 +4,7 @@ import fc from 'fast-check';
 import { vec3 } from 'gl-matrix';
 import {
   beckmannD,
+  brdfValue,
   cookTorrance,
   diffuseFactor,
   matterShares,
@@ -370,5 +371,75 @@ describe('light meeting matter', () => {
         expect(diffuseFactor(n, l, true)).toBeCloseTo(Math.max(0, cos), 9);
       }),
     );
+  });
+});
+
+describe('BRDFs: f_s(l → v) in 1/sr', () => {
+  const P = { kd: 0.6, ks: 0.4, shininess: 12, roughness: 0.3, ior: 1.5 };
+  const n: [number, number, number] = [0, 0, 1];
+  const dir = (theta: number, phi: number): [number, number, number] => [
+    Math.sin(theta) * Math.cos(phi),
+    Math.sin(theta) * Math.sin(phi),
+    Math.cos(theta),
+  ];
+  /** ∫ f_s(l → v) cos θ_v dω over the outgoing hemisphere, by the midpoint rule (the directional albedo). */
+  const albedo = (kind: 'lambert' | 'mphong', l: [number, number, number], p: typeof P): number => {
+    const nt = 180;
+    const np = 360;
+    let sum = 0;
+    for (let i = 0; i < nt; i++) {
+      const th = ((i + 0.5) / nt) * (Math.PI / 2);
+      for (let j = 0; j < np; j++) {
+        const ph = ((j + 0.5) / np) * 2 * Math.PI;
+        sum += brdfValue(kind, n, l, dir(th, ph), p) * Math.cos(th) * Math.sin(th);
+      }
+    }
+    return sum * (Math.PI / 2 / nt) * ((2 * Math.PI) / np);
+  };
+
+  it('Lambert is ρ_d / π everywhere above the surface, 0 below; its albedo is ρ_d', () => {
+    expect(brdfValue('lambert', n, dir(0.3, 1), dir(1.1, 2), P)).toBe(0.6 / Math.PI);
+    expect(brdfValue('lambert', n, dir(0.3, 1), [0, 0.5, -1], P)).toBe(0);
+    expect(albedo('lambert', dir(0.4, 0), P)).toBeCloseTo(0.6, 3);
+  });
+
+  it('modified Phong, light along n: the specular part reflects exactly k_s ((n + 2)/(2π) normalises cos^n)', () => {
+    const spec = albedo('mphong', n, { ...P, kd: 0 });
+    expect(spec).toBeCloseTo(0.4, 3);
+  });
+
+  it('Torrance-Sparrow with l = v = n: h = n, D = 1/(π m²), F = ((η − 1)/(η + 1))², G = 1, so f = ρ_d/π + k_s D F / 4', () => {
+    const D = 1 / (Math.PI * 0.3 * 0.3);
+    const F = ((1.5 - 1) / (1.5 + 1)) ** 2;
+    expect(brdfValue('torrance', n, n, n, P)).toBeCloseTo(0.6 / Math.PI + (0.4 * D * F) / 4, 12);
+  });
+
+  it('reciprocity: Lambert, modified Phong and Torrance-Sparrow give f(l → v) = f(v → l); the lecture’s Phong does not', () => {
+    const ang = fc.double({ min: 0.05, max: 1.5, noNaN: true });
+    const az = fc.double({ min: 0, max: 6.28, noNaN: true });
+    fc.assert(
+      fc.property(ang, az, ang, az, (t1, p1, t2, p2) => {
+        const l = dir(t1, p1);
+        const v = dir(t2, p2);
+        for (const kind of ['lambert', 'mphong', 'torrance'] as const) {
+          const a = brdfValue(kind, n, l, v, P);
+          expect(brdfValue(kind, n, v, l, P)).toBeCloseTo(a, 9);
+        }
+      }),
+    );
+    // Near the mirror direction, at two different heights: the division by n · l differs (cos 1.2 against cos 1.1).
+    const l = dir(1.2, 0);
+    const v = dir(1.1, Math.PI);
+    const ratio = brdfValue('phong', n, l, v, P) / brdfValue('phong', n, v, l, P);
+    expect(ratio).toBeGreaterThan(1.1);
+  });
+
+  it('the lecture’s Phong as a BRDF times π (n · l) gives back its terms k_d (n · l) + k_s (r · v)^n', () => {
+    const l = dir(0.6, 0);
+    const v = dir(0.5, Math.PI);
+    const nl = Math.cos(0.6);
+    const rv = Math.cos(0.6 - 0.5);
+    expect(brdfValue('phong', n, l, v, P) * Math.PI * nl).toBeCloseTo(0.6 * nl + 0.4 * rv ** 12, 12);
+    expect(() => brdfValue('phong', n, l, v, { ...P, ks: 2 })).toThrow(RangeError);
   });
 });
