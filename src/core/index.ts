@@ -37,3 +37,4 @@ export * from './anaglyph';
 export * from './latency';
 export * from './texmap';
 export * from './hmd';
+export * from './exr';
