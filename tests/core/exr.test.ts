@@ -52,12 +52,12 @@ const px = (data: Float32Array, x: number, y: number): number[] =>
 
 const halfChannels = {
   R: fill(() => 0x3c00), // 1
-  G: fill((x, y) => (y === 0 ? 0xc000 : 0x0001)), // −2 on the top row, 2^−24 below
+  G: fill((_x, y) => (y === 0 ? 0xc000 : 0x0001)), // −2 on the top row, 2^−24 below
   B: fill((x, y) => (x === W - 1 && y === H - 1 ? 0x7bff : 0x3555)), // 65504 bottom right, 0.3332… elsewhere
 };
 const floatChannels = {
   R: fill((x, y) => x + 10 * y),
-  G: fill((x, y) => -0.5 * y),
+  G: fill((_x, y) => -0.5 * y),
   B: fill((x) => 1e30 * x),
 };
 

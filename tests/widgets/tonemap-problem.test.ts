@@ -1,10 +1,12 @@
 // The dynamic-range widget's model: the probe's numbers on the ramp against its closed form, the clipped share
-// against the count of ramp columns, the link, clamping, and a loaded or broken .hdr file.
+// against the count of ramp columns, the link, clamping, and a loaded or broken .hdr or .exr file.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { srgbEncode, writeRGBE } from '../../src/core';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
+import { fileAction } from '../../src/widgets/kit/hdr';
 import { derive, model, params, reduce } from '../../src/widgets/tonemap-problem/model';
+import { COMPRESSION, FLOAT, writeEXR } from '../exr-writer';
 
 const start = model.init(defaults(params));
 const ramp = reduce(start, { type: 'set', values: { source: 'ramp' } });
@@ -96,5 +98,38 @@ describe('tonemap-problem model', () => {
     });
     expect(s.file?.img.width).toBe(2048);
     expect(s.fileNote).toMatch(/2100/);
+  });
+
+  it('loads an .exr file (decoded before the reducer), scales a wide one down, and keeps the image for a broken one', async () => {
+    const exr = (width: number, height: number): Uint8Array => {
+      const v = Array.from({ length: width * height }, (_, i) => (i % width < width / 2 ? 0.01 : 4));
+      return writeEXR({
+        width,
+        height,
+        channels: { R: v, G: v, B: v },
+        type: FLOAT,
+        compression: COMPRESSION.ZIP,
+      });
+    };
+    const file = exr(16, 8);
+    const a = await fileAction('steps.exr', file);
+    expect(a.type).toBe('decoded');
+    const s = reduce(start, a);
+    expect(s.source).toBe('file');
+    expect(s.fileNote).toBe('„steps.exr“ geladen: 16 × 8 Pixel.');
+    expect(Array.from(s.file?.img.data.subarray(45, 48) ?? [])).toEqual([4, 4, 4]);
+    const wide = reduce(s, await fileAction('wide.exr', exr(2100, 20)));
+    expect(wide.file?.img.width).toBe(2048);
+    expect(wide.fileNote).toMatch(/2100/);
+    const broken = reduce(s, await fileAction('broken.exr', file.subarray(0, file.length - 9)));
+    expect(broken.fileFailed).toBe(true);
+    expect(broken.fileNote).toMatch(
+      /^„broken\.exr“ ließ sich nicht lesen: .*truncated.*Das vorige Bild bleibt\.$/,
+    );
+    expect(broken.file).toBe(s.file);
+    // A name ending in .exr without the magic number goes to the EXR reader, which says so.
+    const junk = reduce(s, await fileAction('x.exr', new Uint8Array([1, 2, 3])));
+    expect(junk.fileNote).toMatch(/not an OpenEXR file/);
+    expect((await fileAction('x.hdr', new Uint8Array([1, 2, 3]))).type).toBe('file');
   });
 });

@@ -8,7 +8,7 @@ import { shellMsg } from '../../services/messages';
 import { h, uid } from './dom';
 import { Plane2D } from './plane2d';
 import { hdrMsg } from './hdr-messages';
-import type { SourceAction, SourceState } from './hdr';
+import { fileAction, type SourceAction, type SourceState } from './hdr';
 import { ParamControls } from './controls';
 import type { ParamTable, ParamValues } from '../../services/params';
 import './hdr.css';
@@ -343,25 +343,35 @@ export class CurveFigure {
   }
 }
 
-/** The file input (Radiance .hdr) with its note; the source select and sun slider come from the param controls. */
+/**
+ * The file input (Radiance .hdr, OpenEXR .exr) with its note; the source select and sun slider come from the param
+ * controls. Only the last file chosen reaches the widget, and none once the input has left the page.
+ */
 class FileInput {
   readonly el: HTMLElement;
   private readonly note: HTMLElement;
+  private chosen = 0;
 
-  constructor(onFile: (name: string, bytes: Uint8Array) => void) {
+  constructor(onFile: (a: SourceAction) => void) {
     const id = uid('hdr');
     const input = h('input', {
       type: 'file',
       id,
-      accept: '.hdr,.pic,.rgbe',
+      accept: '.hdr,.pic,.rgbe,.exr',
       'aria-describedby': `${id}-hint`,
     });
+    const read = (n: number, name: string, bytes: Uint8Array): void => {
+      void fileAction(name, bytes).then((a) => {
+        if (n === this.chosen && this.el.isConnected) onFile(a);
+      });
+    };
     input.addEventListener('change', () => {
       const file = input.files?.[0];
       if (file === undefined) return;
+      const n = ++this.chosen;
       void file.arrayBuffer().then(
-        (buf) => onFile(file.name, new Uint8Array(buf)),
-        () => onFile(file.name, new Uint8Array(0)),
+        (buf) => read(n, file.name, new Uint8Array(buf)),
+        () => read(n, file.name, new Uint8Array(0)),
       );
       // The same file again fires "change" again.
       input.value = '';
@@ -409,6 +419,6 @@ export function hdrControls<T extends ParamTable>(
     (key, value) => dispatch({ type: 'set', values: { [key]: value } as Partial<ParamValues<T>> }),
     (key, c) => (key === 'source' ? kit(`source.${c}`) : own(`${key}.${c}`)),
   );
-  const file = new FileInput((name, bytes) => dispatch({ type: 'file', name, bytes }));
+  const file = new FileInput(dispatch);
   return { controls, file };
 }

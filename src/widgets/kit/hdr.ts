@@ -1,6 +1,6 @@
-// The tone-mapping widgets' shared model parts: the HDR source (built-in or a loaded .hdr file), the probe pixel
-// and numbers across many decades as text and TeX.
-import { hdrStats, readRGBE, type HdrImage, type HdrStats } from '../../core';
+// The tone-mapping widgets' shared model parts: the HDR source (built-in or a loaded .hdr or .exr file), the probe
+// pixel and numbers across many decades as text and TeX.
+import { hdrStats, readEXR, readRGBE, type HdrImage, type HdrStats } from '../../core';
 import { builtinImage, fitFileImage, HDR_SOURCES, type HdrSource } from '../../render/hdrsources';
 import { choice, int, num, type ParamTable, type ParamValues } from '../../services/params';
 import type { WidgetModel } from './runtime';
@@ -31,7 +31,29 @@ export interface SourceState {
   fileFailed: boolean;
 }
 
-export type SourceAction = { type: 'file'; name: string; bytes: Uint8Array };
+/**
+ * A file for the state: a Radiance .hdr file's bytes (read by the reducer), or a file decoded before the reducer
+ * sees it (OpenEXR, whose reader is asynchronous): its image or what went wrong.
+ */
+export type SourceAction =
+  | { type: 'file'; name: string; bytes: Uint8Array }
+  | { type: 'decoded'; name: string; image: HdrImage | Error };
+
+/** OpenEXR's magic number 76 2f 31 01. */
+const isExr = (b: Uint8Array): boolean => b[0] === 0x76 && b[1] === 0x2f && b[2] === 0x31 && b[3] === 0x01;
+
+/**
+ * The action for a file the user chose: OpenEXR (by its magic number or a name ending in .exr) is decoded here,
+ * anything else goes to the reducer as bytes for the .hdr reader. Never rejects.
+ */
+export async function fileAction(name: string, bytes: Uint8Array): Promise<SourceAction> {
+  if (!isExr(bytes) && !/\.exr$/i.test(name)) return { type: 'file', name, bytes };
+  try {
+    return { type: 'decoded', name, image: await readEXR(bytes) };
+  } catch (e) {
+    return { type: 'decoded', name, image: e instanceof Error ? e : new Error(String(e)) };
+  }
+}
 
 /** The state's source fields for link values (a link asking for 'file' has no file yet: the room, with a note). */
 export function initSource(v: { source: HdrSource; sun: number; pu: number; pv: number }): SourceState {
@@ -48,10 +70,10 @@ export function initSource(v: { source: HdrSource; sun: number; pu: number; pv: 
 }
 
 /** Reads a file into the state: parsed, scaled down when larger than 2048², or refused with the previous image kept. */
-function loadFile<S extends SourceState>(s: S, name: string, bytes: Uint8Array): S {
+function loadFile<S extends SourceState>(s: S, name: string, read: () => HdrImage): S {
   const short = name.length > 80 ? `${name.slice(0, 77)}…` : name;
   try {
-    const raw = readRGBE(bytes);
+    const raw = read();
     const { img, scaledFrom } = fitFileImage(raw);
     hdrStats(img.data); // throws for a negative or non-finite pixel
     const fileNote =
@@ -157,8 +179,16 @@ export function hdrReducer<S extends SourceState, P extends { source?: HdrSource
         next = coerce({ ...s, pu: a.u, pv: a.v });
         break;
       case 'file':
-        next = loadFile(s, a.name, a.bytes);
+        next = loadFile(s, a.name, () => readRGBE(a.bytes));
         break;
+      case 'decoded': {
+        const { image } = a;
+        next = loadFile(s, a.name, () => {
+          if (image instanceof Error) throw image;
+          return image;
+        });
+        break;
+      }
     }
     const same =
       keys.every((k) => next[k] === s[k]) &&
