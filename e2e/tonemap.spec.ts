@@ -1,8 +1,9 @@
 // The tone-mapping chapter as a user meets it: the probe's numbers against the ramp's closed form, the clipped
-// share moving with the exposure, a .hdr file written here and loaded through the file input (and a broken one
-// refused), the operators' pictures read back pixel by pixel.
+// share moving with the exposure, a .hdr and an .exr file written here and loaded through the file input (and a
+// broken one refused), the operators' pictures read back pixel by pixel.
 import type { Page } from '@playwright/test';
 import { srgbEncode, writeRGBE } from '../src/core';
+import { COMPRESSION, HALF, writeEXR } from '../tests/exr-writer';
 import { expect, test } from './fixtures';
 
 async function english(page: Page, route: string): Promise<void> {
@@ -63,7 +64,7 @@ test.describe('The problem: dynamic range', () => {
     expect(left[0]).toBeLessThan(128);
   });
 
-  test('loads a .hdr file written by the test, and refuses a broken one keeping the picture', async ({
+  test('loads a .hdr file written by the test, refuses a broken one keeping the picture, then loads an .exr', async ({
     page,
   }) => {
     await english(page, '/#/tonemap/problem');
@@ -72,7 +73,7 @@ test.describe('The problem: dynamic range', () => {
     const data = new Float32Array(w * h * 3);
     for (let i = 0; i < w * h; i++) data.fill(i % w < 8 ? 0.01 : 4, 3 * i, 3 * i + 3);
     const file = writeRGBE({ width: w, height: h, data });
-    const input = page.getByLabel('Load your own Radiance .hdr file');
+    const input = page.getByLabel('Load your own .hdr or .exr file');
     await input.setInputFiles({
       name: 'steps.hdr',
       mimeType: 'application/octet-stream',
@@ -94,6 +95,21 @@ test.describe('The problem: dynamic range', () => {
     );
     await expect(page.locator('.current-pixel')).toContainText('Probe at (8, 5)');
     expect(await canvasRGB(page, 0, 0.9, 0.5)).toEqual([255, 255, 255]);
+    // An OpenEXR file (HALF, ZIP): the left half 4 (0x4400), the right half about 0.01 (0x211f), dark now.
+    const v = Array.from({ length: 12 * 6 }, (_, i) => (i % 12 < 6 ? 0x4400 : 0x211f));
+    const exr = writeEXR({
+      width: 12,
+      height: 6,
+      channels: { R: v, G: v, B: v },
+      type: HALF,
+      compression: COMPRESSION.ZIP,
+    });
+    await input.setInputFiles({ name: 'steps.exr', mimeType: 'image/x-exr', buffer: Buffer.from(exr) });
+    await expect(page.getByRole('status').filter({ hasText: 'steps.exr' })).toHaveText(
+      '“steps.exr” loaded: 12 × 6 pixels.',
+    );
+    expect((await canvasRGB(page, 0, 0.9, 0.5))[0]).toBeLessThan(64);
+    expect(await canvasRGB(page, 0, 0.1, 0.5)).toEqual([255, 255, 255]);
   });
 });
 
