@@ -257,6 +257,35 @@ async function chunkBytes(layout: ExrLayout, data: Uint8Array, size: number, y: 
 
 const BYTES = [4, 2, 4] as const;
 
+/** Every half's value by its 16 bits (built on first use: 256 KiB; each half is exact in a float32). */
+let halfTable: Float32Array | null = null;
+function halves(): Float32Array {
+  if (halfTable === null) {
+    halfTable = new Float32Array(65536);
+    for (let h = 0; h < 65536; h++) halfTable[h] = halfToFloat(h);
+  }
+  return halfTable;
+}
+
+/** `width` values of one channel from `raw` at byte `p` into every third float of `out` from `o` (grey: all three). */
+function copyRun(
+  raw: DataView,
+  p: number,
+  type: 1 | 2,
+  width: number,
+  out: Float32Array,
+  o: number,
+  grey: boolean,
+): void {
+  const table = halves();
+  for (let x = 0; x < width; x++) {
+    const v = type === 1 ? (table[raw.getUint16(p + 2 * x, true)] ?? 0) : raw.getFloat32(p + 4 * x, true);
+    const q = o + 3 * x;
+    out[q] = v;
+    if (grey) out[q + 1] = out[q + 2] = v;
+  }
+}
+
 /** Copies one chunk's scanlines (per line: each channel's run of values in header order) into the image. */
 function copyChunk(layout: ExrLayout, raw: Uint8Array, row0: number, lines: number, out: Float32Array): void {
   const { width, channels } = layout;
@@ -269,33 +298,24 @@ function copyChunk(layout: ExrLayout, raw: Uint8Array, row0: number, lines: numb
     for (let j = 0; j < channels.length; j++) {
       const ch = channels[j] as ExrChannel;
       const k = slots[j] ?? -1;
-      const bytes = BYTES[ch.type];
-      if (k < 0) {
-        p += bytes * width;
-        continue;
-      }
-      for (let x = 0; x < width; x++, p += bytes) {
-        const v = ch.type === 1 ? halfToFloat(view.getUint16(p, true)) : view.getFloat32(p, true);
-        const o = row + 3 * x;
-        if (grey) out[o] = out[o + 1] = out[o + 2] = v;
-        else out[o + k] = v;
-      }
+      if (k >= 0 && ch.type !== 0) copyRun(view, p, ch.type, width, out, row + k, grey);
+      p += BYTES[ch.type] * width;
     }
   }
 }
 
-/**
- * Reads an OpenEXR scanline file into 3 linear floats per pixel, top row first (the data window's yMin row).
- * A Y-only file gives grey (R = G = B = Y). Rejects with a RangeError that says what is wrong or unsupported.
- */
-export async function readEXR(bytes: Uint8Array): Promise<HdrImage> {
-  const layout = readExrLayout(bytes);
-  const { width, height, yMin, linesPerChunk, channels } = layout;
-  const lineBytes = width * channels.reduce((n, ch) => n + BYTES[ch.type], 0);
+interface Chunk {
+  row0: number;
+  lines: number;
+  y: number;
+  data: Uint8Array;
+}
+
+/** The chunks the offset table points at, each checked to lie in the file and to start at its own scanline. */
+function locateChunks(bytes: Uint8Array, layout: ExrLayout): Chunk[] {
+  const { height, yMin, linesPerChunk } = layout;
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const data = new Float32Array(width * height * 3);
-  for (let i = 0; i < layout.chunkOffsets.length; i++) {
-    const at = layout.chunkOffsets[i] ?? 0;
+  return layout.chunkOffsets.map((at, i) => {
     const row0 = i * linesPerChunk;
     if (at < 8 || at + 8 > bytes.length)
       throw new RangeError(`the file ends before chunk ${i}: it is truncated`);
@@ -305,9 +325,31 @@ export async function readEXR(bytes: Uint8Array): Promise<HdrImage> {
     if (length < 0 || at + 8 + length > bytes.length) {
       throw new RangeError(`the chunk at y = ${y} ends past the file's end: it is truncated`);
     }
-    const lines = Math.min(linesPerChunk, height - row0);
-    const raw = await chunkBytes(layout, bytes.subarray(at + 8, at + 8 + length), lines * lineBytes, y);
-    copyChunk(layout, raw, row0, lines, data);
+    return {
+      row0,
+      lines: Math.min(linesPerChunk, height - row0),
+      y,
+      data: bytes.subarray(at + 8, at + 8 + length),
+    };
+  });
+}
+
+/** Chunks decompressed at once (DecompressionStream works off the main loop; one at a time waits on each). */
+const BATCH = 64;
+
+/**
+ * Reads an OpenEXR scanline file into 3 linear floats per pixel, top row first (the data window's yMin row).
+ * A Y-only file gives grey (R = G = B = Y). Rejects with a RangeError that says what is wrong or unsupported.
+ */
+export async function readEXR(bytes: Uint8Array): Promise<HdrImage> {
+  const layout = readExrLayout(bytes);
+  const chunks = locateChunks(bytes, layout);
+  const lineBytes = layout.width * layout.channels.reduce((n, ch) => n + BYTES[ch.type], 0);
+  const data = new Float32Array(layout.width * layout.height * 3);
+  for (let b = 0; b < chunks.length; b += BATCH) {
+    const batch = chunks.slice(b, b + BATCH);
+    const raws = await Promise.all(batch.map((c) => chunkBytes(layout, c.data, c.lines * lineBytes, c.y)));
+    batch.forEach((c, i) => copyChunk(layout, raws[i] as Uint8Array, c.row0, c.lines, data));
   }
-  return { width, height, data };
+  return { width: layout.width, height: layout.height, data };
 }

@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { srgbEncode, writeRGBE } from '../../src/core';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
-import { fileAction } from '../../src/widgets/kit/hdr';
+import { fileAction, isExrFile } from '../../src/widgets/kit/hdr';
 import { derive, model, params, reduce } from '../../src/widgets/tonemap-problem/model';
 import { COMPRESSION, FLOAT, writeEXR } from '../exr-writer';
 
@@ -112,6 +112,11 @@ describe('tonemap-problem model', () => {
       });
     };
     const file = exr(16, 8);
+    expect(isExrFile('steps.bin', file) && isExrFile('x.EXR', new Uint8Array(0))).toBe(true);
+    expect(isExrFile('x.hdr', new Uint8Array([0x76, 0x2f, 0x31]))).toBe(false);
+    const reading = reduce(start, { type: 'reading', name: 'steps.exr' });
+    expect(reading.fileNote).toBe('„steps.exr“ wird gelesen …');
+    expect(reading.source).toBe(start.source);
     const a = await fileAction('steps.exr', file);
     expect(a.type).toBe('decoded');
     const s = reduce(start, a);

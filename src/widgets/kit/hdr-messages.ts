@@ -15,6 +15,7 @@ export const hdrMsg = defineMessages(
     fileLoaded: '„{name}“ geladen: {w} × {h} Pixel.',
     fileScaled: '„{name}“ ({W} × {H}) war größer als 2048 × 2048 und wurde auf {w} × {h} verkleinert.',
     fileFailed: '„{name}“ ließ sich nicht lesen: {reason}. Das vorige Bild bleibt.',
+    fileReading: '„{name}“ wird gelesen …',
     noFile:
       'Noch keine Datei geladen: gezeigt wird der Raum. Eine .hdr- oder .exr-Datei mit dem Dateifeld laden.',
     workingSize: 'Für die lokalen Operatoren auf {w} × {h} Pixel verkleinert (von {W} × {H}).',
@@ -43,6 +44,7 @@ export const hdrMsg = defineMessages(
     fileLoaded: '“{name}” loaded: {w} × {h} pixels.',
     fileScaled: '“{name}” ({W} × {H}) was larger than 2048 × 2048 and was scaled down to {w} × {h}.',
     fileFailed: '“{name}” could not be read: {reason}. The previous image is kept.',
+    fileReading: 'Reading “{name}” …',
     noFile: 'No file loaded yet: the room is shown. Load a .hdr or .exr file with the file field.',
     workingSize: 'Scaled down to {w} × {h} pixels for the local operators (from {W} × {H}).',
     probe: 'Probe at pixel ({x}, {y})',

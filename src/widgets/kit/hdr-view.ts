@@ -8,7 +8,7 @@ import { shellMsg } from '../../services/messages';
 import { h, uid } from './dom';
 import { Plane2D } from './plane2d';
 import { hdrMsg } from './hdr-messages';
-import { fileAction, type SourceAction, type SourceState } from './hdr';
+import { fileAction, isExrFile, type SourceAction, type SourceState } from './hdr';
 import { ParamControls } from './controls';
 import type { ParamTable, ParamValues } from '../../services/params';
 import './hdr.css';
@@ -361,6 +361,8 @@ class FileInput {
       'aria-describedby': `${id}-hint`,
     });
     const read = (n: number, name: string, bytes: Uint8Array): void => {
+      // An .exr is decoded asynchronously: the note says so meanwhile.
+      if (isExrFile(name, bytes)) onFile({ type: 'reading', name });
       void fileAction(name, bytes).then((a) => {
         if (n === this.chosen && this.el.isConnected) onFile(a);
       });

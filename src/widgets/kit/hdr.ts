@@ -37,17 +37,20 @@ export interface SourceState {
  */
 export type SourceAction =
   | { type: 'file'; name: string; bytes: Uint8Array }
-  | { type: 'decoded'; name: string; image: HdrImage | Error };
+  | { type: 'decoded'; name: string; image: HdrImage | Error }
+  | { type: 'reading'; name: string };
 
-/** OpenEXR's magic number 76 2f 31 01. */
-const isExr = (b: Uint8Array): boolean => b[0] === 0x76 && b[1] === 0x2f && b[2] === 0x31 && b[3] === 0x01;
+/** Whether a file goes to the OpenEXR reader: its magic number 76 2f 31 01, or a name ending in .exr. */
+export function isExrFile(name: string, b: Uint8Array): boolean {
+  return (b[0] === 0x76 && b[1] === 0x2f && b[2] === 0x31 && b[3] === 0x01) || /\.exr$/i.test(name);
+}
 
 /**
- * The action for a file the user chose: OpenEXR (by its magic number or a name ending in .exr) is decoded here,
+ * The action for a file the user chose: OpenEXR (see isExrFile) is decoded here,
  * anything else goes to the reducer as bytes for the .hdr reader. Never rejects.
  */
 export async function fileAction(name: string, bytes: Uint8Array): Promise<SourceAction> {
-  if (!isExr(bytes) && !/\.exr$/i.test(name)) return { type: 'file', name, bytes };
+  if (!isExrFile(name, bytes)) return { type: 'file', name, bytes };
   try {
     return { type: 'decoded', name, image: await readEXR(bytes) };
   } catch (e) {
@@ -69,9 +72,11 @@ export function initSource(v: { source: HdrSource; sun: number; pu: number; pv: 
   };
 }
 
+const shortName = (name: string): string => (name.length > 80 ? `${name.slice(0, 77)}…` : name);
+
 /** Reads a file into the state: parsed, scaled down when larger than 2048², or refused with the previous image kept. */
 function loadFile<S extends SourceState>(s: S, name: string, read: () => HdrImage): S {
-  const short = name.length > 80 ? `${name.slice(0, 77)}…` : name;
+  const short = shortName(name);
   try {
     const raw = read();
     const { img, scaledFrom } = fitFileImage(raw);
@@ -180,6 +185,9 @@ export function hdrReducer<S extends SourceState, P extends { source?: HdrSource
         break;
       case 'file':
         next = loadFile(s, a.name, () => readRGBE(a.bytes));
+        break;
+      case 'reading':
+        next = { ...s, fileNote: hdrMsg.t('fileReading', { name: shortName(a.name) }), fileFailed: false };
         break;
       case 'decoded': {
         const { image } = a;
