@@ -290,7 +290,7 @@ function copyRun(
 function copyChunk(layout: ExrLayout, raw: Uint8Array, row0: number, lines: number, out: Float32Array): void {
   const { width, channels } = layout;
   const view = new DataView(raw.buffer, raw.byteOffset, raw.byteLength);
-  const grey = !channels.some((ch) => ch.name === 'R');
+  const grey = !['R', 'G', 'B'].every((n) => channels.some((ch) => ch.name === n));
   const slots = channels.map((ch) => (grey ? (ch.name === 'Y' ? 0 : -1) : ['R', 'G', 'B'].indexOf(ch.name)));
   let p = 0;
   for (let l = 0; l < lines; l++) {

@@ -104,6 +104,11 @@ describe('readEXR', () => {
       writeEXR({ width: W, height: H, channels: { Y: fill((x) => x / 4) }, type: FLOAT }),
     );
     expect(px(grey.data, 3, 0)).toEqual([0.75, 0.75, 0.75]);
+    // Y beside an incomplete R, G, B (here R alone): grey from Y, R left out.
+    const yr = await readEXR(
+      writeEXR({ width: W, height: H, channels: { R: fill(() => 9), Y: fill((x) => x / 4) }, type: FLOAT }),
+    );
+    expect(px(yr.data, 3, 0)).toEqual([0.75, 0.75, 0.75]);
   });
 
   it('reads a ZIP chunk stored uncompressed (noise that zlib cannot shrink)', async () => {
