@@ -110,47 +110,79 @@ const to8 = (v: number): number => (v > 0 ? (v < 255 ? Math.round(v) : 255) : 0)
 // Matrices and the filter as numbers in a module array, read by the loop without property lookups.
 const MIX = new Float64Array(9 + 9 + 3 + 1);
 
-// The loops read the matrices into locals first (no typed-array lookups per pixel) and have no rare branch
-// inside: the two-image mix and the one-image filter/ghost are separate functions (docs: hot loops and the JIT).
-function mixTwoLoop(out: Uint32Array, a: Uint32Array, b: Uint32Array, n: number): void {
-  const m = MIX;
-  const a0 = m[0]!,
-    a1 = m[1]!,
-    a2 = m[2]!,
-    a3 = m[3]!,
-    a4 = m[4]!,
-    a5 = m[5]!,
-    a6 = m[6]!,
-    a7 = m[7]!,
-    a8 = m[8]!;
-  const b0 = m[9]!,
-    b1 = m[10]!,
-    b2 = m[11]!,
-    b3 = m[12]!,
-    b4 = m[13]!,
-    b5 = m[14]!;
-  const b6 = m[15]!,
-    b7 = m[16]!,
-    b8 = m[17]!;
-  const fr = m[18]!,
-    fg = m[19]!,
-    fb = m[20]!;
-  // Packed pixels, little-endian (r in the low byte; mixInto takes the byte path otherwise).
-  for (let i = 0; i < n; i++) {
-    const pa = a[i]!;
-    const pb = b[i]!;
-    const ar = pa & 255,
-      ag = (pa >>> 8) & 255,
-      ab = (pa >>> 16) & 255;
-    const br = pb & 255,
-      bg = (pb >>> 8) & 255,
-      bb = (pb >>> 16) & 255;
-    // The display clamps what it shows; then the filter passes its share.
-    const r = clamp255(a0 * ar + a1 * ag + a2 * ab + b0 * br + b1 * bg + b2 * bb) * fr;
-    const g = clamp255(a3 * ar + a4 * ag + a5 * ab + b3 * br + b4 * bg + b5 * bb) * fg;
-    const bl = clamp255(a6 * ar + a7 * ag + a8 * ab + b6 * br + b7 * bg + b8 * bb) * fb;
-    out[i] = (0xff000000 | ((bl + 0.5) << 16) | ((g + 0.5) << 8) | (r + 0.5)) >>> 0;
+// The one-image loop reads the matrices into locals first (no typed-array lookups per pixel); no loop has a rare
+// branch inside: the two-image mix and the one-image filter/ghost are separate functions (docs: hot loops and
+// the JIT).
+
+// Int32 views of the colour buffers, made once per buffer: the mix compares packed pixels as int32 (a Uint32 of
+// an opaque pixel is above 2³¹, which the JIT would carry as a double).
+const INT32 = new WeakMap<ArrayBufferLike, Int32Array>();
+function int32(fb: Framebuffer): Int32Array {
+  const buf = fb.color.buffer;
+  let v = INT32.get(buf);
+  if (v === undefined) {
+    v = new Int32Array(buf, fb.color.byteOffset, fb.color.length);
+    INT32.set(buf, v);
   }
+  return v;
+}
+
+/** One mixed pixel of the two-image mix: filter ⊙ clamp(Ma · a + Mb · b), packed little-endian. */
+function mixPixel(pa: number, pb: number): number {
+  const m = MIX;
+  const ar = pa & 255,
+    ag = (pa >>> 8) & 255,
+    ab = (pa >>> 16) & 255;
+  const br = pb & 255,
+    bg = (pb >>> 8) & 255,
+    bb = (pb >>> 16) & 255;
+  // The display clamps what it shows; then the filter passes its share.
+  const r = clamp255(m[0]! * ar + m[1]! * ag + m[2]! * ab + m[9]! * br + m[10]! * bg + m[11]! * bb) * m[18]!;
+  const g = clamp255(m[3]! * ar + m[4]! * ag + m[5]! * ab + m[12]! * br + m[13]! * bg + m[14]! * bb) * m[19]!;
+  const bl =
+    clamp255(m[6]! * ar + m[7]! * ag + m[8]! * ab + m[15]! * br + m[16]! * bg + m[17]! * bb) * m[20]!;
+  return 0xff000000 | ((bl + 0.5) << 16) | ((g + 0.5) << 8) | (r + 0.5);
+}
+
+/**
+ * The two-image mix over packed pixels (little-endian: r in the low byte; mixInto takes the byte path
+ * otherwise), with a one-entry cache: a pixel pair equal to the previous one takes the previous result, so the
+ * 18 products are paid only where an image changes (the background and flat areas, most of a frame, cost a
+ * compare). Four pixels are compared at once; the results are the same as mixing every pixel. The first pair
+ * never matches the start value, so the cache is filled before it is used. out may be a or b: each pixel is
+ * read before its own index is written.
+ */
+function mixTwoLoop(out: Int32Array, a: Int32Array, b: Int32Array, n: number): void {
+  let lastA = (a[0] ?? 0) ^ 1;
+  let lastB = 0;
+  let last = 0;
+  let i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const same =
+      (a[i]! ^ lastA) |
+      (b[i]! ^ lastB) |
+      (a[i + 1]! ^ lastA) |
+      (b[i + 1]! ^ lastB) |
+      (a[i + 2]! ^ lastA) |
+      (b[i + 2]! ^ lastB) |
+      (a[i + 3]! ^ lastA) |
+      (b[i + 3]! ^ lastB);
+    if (same === 0) {
+      out[i] = out[i + 1] = out[i + 2] = out[i + 3] = last;
+      continue;
+    }
+    for (let j = i; j < i + 4; j++) {
+      const pa = a[j]!;
+      const pb = b[j]!;
+      if (((pa ^ lastA) | (pb ^ lastB)) !== 0) {
+        last = mixPixel(pa, pb);
+        lastA = pa;
+        lastB = pb;
+      }
+      out[j] = last;
+    }
+  }
+  for (; i < n; i++) out[i] = mixPixel(a[i]!, b[i]!);
 }
 
 const clamp255 = (v: number): number => (v > 0 ? (v < 255 ? v : 255) : 0);
@@ -219,7 +251,7 @@ export function mixInto(
   MIX.set(filter, 18);
   MIX[21] = ghost?.gain ?? 1;
   if (b === null) mixOneLoop(out.bytes, a.bytes, out.bytes.length);
-  else if (LITTLE_ENDIAN) mixTwoLoop(out.color, a.color, b.color, out.color.length);
+  else if (LITTLE_ENDIAN) mixTwoLoop(int32(out), int32(a), int32(b), out.color.length);
   else mixTwoBytes(out.bytes, a.bytes, b.bytes, out.bytes.length);
 }
 

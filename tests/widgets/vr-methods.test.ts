@@ -75,6 +75,28 @@ describe('vr-methods model', () => {
     expect(Array.from(g.color).every((p) => p === packRGBA(0, 0, 0) >>> 0)).toBe(true);
   });
 
+  it('the mix’s run cache gives the pixels of mixing one pixel at a time (runs, a short tail, out = left)', () => {
+    // Flat runs broken by single pixels and a run that ends inside a group of four: 9 × 3 = 27 pixels.
+    const L = image(9, 3, (x, y) => (x === 4 || (x > 6 && y === 1) ? [250, 20 * y, 90] : [32, 32, 32]));
+    const R = image(9, 3, (x, y) =>
+      x === 5 || (x === 0 && y === 2) ? [10, 240, 200 - 50 * y] : [32, 32, 32],
+    );
+    const m = derive(reduce(start, { type: 'set', values: { kind: 'dubois' } })).matrices;
+    const one = (p: number, q: number): number => {
+      const a = image(1, 1, () => unpackRGBA(p).slice(0, 3) as [number, number, number]);
+      const b = image(1, 1, () => unpackRGBA(q).slice(0, 3) as [number, number, number]);
+      const o = new Framebuffer(1, 1);
+      anaglyphInto(o, a, b, m);
+      return o.color[0]!;
+    };
+    const want = Array.from(L.color, (p, i) => one(p, R.color[i]!));
+    const out = new Framebuffer(9, 3);
+    anaglyphInto(out, L, R, m);
+    expect(Array.from(out.color)).toEqual(want);
+    anaglyphInto(L, L, R, m);
+    expect(Array.from(L.color)).toEqual(want);
+  });
+
   it('row interleave, each eye’s rows and side by side, pixel by pixel', () => {
     const L = image(4, 4, () => [255, 0, 0]);
     const R = image(4, 4, () => [0, 0, 255]);
