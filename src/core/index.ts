@@ -34,6 +34,7 @@ export * from './tonemap';
 export * from './tonemap-local';
 export * from './stereo';
 export * from './anaglyph';
+export * from './cues';
 export * from './latency';
 export * from './texmap';
 export * from './hmd';
