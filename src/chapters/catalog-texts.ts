@@ -96,11 +96,13 @@ export const catalogText = defineMessages(
     'tonemap.compare.summary':
       'Dasselbe Bild global und lokal abgebildet nebeneinander, mit dem erhaltenen lokalen Kontrast als Zahl und der Rechenzeit.',
     'vr.intro':
-      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Sichtfeld und Überlappung eines HMD und AR, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
+      'Zwei Kameras statt einer (Stereo-Rendering), wie jedes Auge sein Bild bekommt (Rot-Cyan, Polarisation, Shutter, HMD), Parallaxe und Bildschirm, Tiefenhinweise, Sichtfeld und Überlappung eines HMD und AR, Tracking und Latenz. Die Szene ist in Metern, der Kopf blickt entlang −z.',
     'vr.stereo.summary':
       'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
     'vr.parallax.summary':
       'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_Bildschirm / D_Objekt) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
+    'vr.cues.summary':
+      'Jeder Tiefenhinweis der Zusammenfassung ein- und ausschaltbar: Stereo-Parallaxe (Anaglyph), Bewegungsparallaxe (nahe Kugeln wandern mehr, in Pixeln), Luftperspektive, Schattierung, Größe, Schatten; und Fokus (Tiefenschärfe nach dem Zerstreuungskreis), den ein HMD nicht geben kann.',
     'vr.latency.summary':
       'Motion-to-Photon-Latenz = Tracking + Rendering + Display, das Bild hängt um ω · Latenz hinterher; Vorhersage mit ω und mit ω und α, der Fehler über der Zeit mit Spitzenwert; die Sensoren.',
     'vr.methods.summary':
@@ -223,11 +225,13 @@ export const catalogText = defineMessages(
     'tonemap.compare.summary':
       'The same image mapped globally and locally side by side, with the local contrast kept as a number and the time each took.',
     'vr.intro':
-      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, an HMD’s field of view and overlap and AR, tracking and latency. The scene is in metres, the head looks down −z.',
+      'Two cameras instead of one (stereo rendering), how each eye gets its image (red–cyan, polarisation, shutter, HMD), parallax and the screen, depth cues, an HMD’s field of view and overlap and AR, tracking and latency. The scene is in metres, the head looks down −z.',
     'vr.stereo.summary':
       "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
     'vr.parallax.summary':
       'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_screen / D_object) with numbers, the comfort range and vergence against accommodation.',
+    'vr.cues.summary':
+      'Each depth cue of the summary switched on and off: stereo parallax (anaglyph), motion parallax (near balls shift more, in pixels), aerial perspective, shading, size, shadows; and focus (depth of field by the circle of confusion), the one an HMD cannot give.',
     'vr.latency.summary':
       'Motion-to-photon latency = tracking + rendering + display, the image lags by ω · latency; prediction with ω and with ω and α, the error over time with its peak; the sensors.',
     'vr.methods.summary':

@@ -1,4 +1,5 @@
 // The virtual reality chapter's widgets (loaded lazily).
+import { vrCues } from '../widgets/vr-cues/view';
 import { vrHmd } from '../widgets/vr-hmd/view';
 import { vrLatency } from '../widgets/vr-latency/view';
 import { vrMethods } from '../widgets/vr-methods/view';
@@ -11,5 +12,6 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   methods: vrMethods,
   hmd: vrHmd,
   parallax: vrParallax,
+  cues: vrCues,
   latency: vrLatency,
 };

@@ -33,7 +33,9 @@ export const CUE_OBJECTS: readonly CueObject[] = [
 /** The sky (the same in every theme: it is part of the picture) as bytes, and what aerial perspective mixes in. */
 export const CUE_SKY: readonly [number, number, number] = [190, 214, 240];
 const SKY = packRGBA(CUE_SKY[0], CUE_SKY[1], CUE_SKY[2]);
-const BALL: [number, number, number] = [0.92, 0.46, 0.18];
+/** The balls' colour (bytes; unlit). */
+export const CUE_BALL: readonly [number, number, number] = [235, 117, 46];
+const BALL: [number, number, number] = [CUE_BALL[0] / 255, CUE_BALL[1] / 255, CUE_BALL[2] / 255];
 const GROUND: [number, number, number] = [0.5, 0.6, 0.36];
 const SHADOW: [number, number, number] = [0.22, 0.27, 0.16];
 

@@ -1,0 +1,138 @@
+// Strings of the "depth cues" widget.
+import { defineMessages } from '../../services/i18n';
+
+export const msg = defineMessages(
+  {
+    stereo: 'Stereo-Parallaxe (Anaglyph, Rot-Cyan-Brille)',
+    motion: 'Bewegungsparallaxe (Kopf bewegt sich)',
+    aerial: 'Farbe: Luftperspektive',
+    shading: 'Schattierung',
+    size: 'Relative Größe',
+    shadows: 'Schatten',
+    focus: 'Fokus: Tiefenschärfe (kann ein HMD nicht)',
+    head: 'Kopf seitlich h (cm)',
+    beta: 'Dunst β (1/m)',
+    fd: 'Fokusabstand d_f (m)',
+    aperture: 'Blende A (mm)',
+    reset: 'Zurücksetzen',
+    cuesTitle: 'Tiefenhinweise',
+    settingsTitle: 'Einstellungen',
+    play: 'Kopf schwingen lassen',
+    pause: 'Anhalten',
+    pictureLabel:
+      'Vier gleiche Kugeln in 2, 3, 6 und 10 m Abstand auf einer Wiese, gerendert mit den eingeschalteten Tiefenhinweisen',
+    pictureHelp:
+      'Waagrecht ziehen oder die Pfeiltasten links/rechts bewegen den Kopf (Bewegungsparallaxe); Umschalt für große Schritte.',
+    caption:
+      'Ziehen bewegt den Kopf seitlich · Die Pixelangaben beziehen sich auf ein 1920 × 1080-Bild (vertikaler Öffnungswinkel 50°)',
+    near: 'nahe Kugel',
+    mid: 'mittlere Kugel',
+    far: 'ferne Kugel',
+    farthest: 'fernste Kugel',
+    tableTitle: 'Die Kugeln in Zahlen',
+    ball: 'Kugel',
+    distance: 'Z (m)',
+    shift: 'Δx (px)',
+    haze: 't Dunst',
+    coc: 'Unschärfe (px)',
+    off: 'aus',
+    motionTitle: 'Bewegungsparallaxe',
+    motionNote:
+      'Bewegt sich der Kopf um h zur Seite, wandert ein Punkt in der Tiefe Z um Δx = −f · h / Z Pixel gegen die Bewegung: nahe Objekte verschieben sich mehr als ferne.',
+    motionStill: 'Der Kopf steht bei h = 0: ziehen oder „Kopf schwingen lassen“.',
+    motionOff: 'Bewegungsparallaxe aus: der Kopf steht still.',
+    aerialTitle: 'Farbe: Luftperspektive',
+    aerialNote:
+      'Die Luft streut Licht aus der Sichtlinie heraus und Himmelslicht hinein: ferne Objekte werden blasser und blauer. Der Dunst ist hier stark übertrieben (klare Luft: β ≈ 0,0001/m).',
+    shadingTitle: 'Schattierung, Größe, Schatten',
+    shadingNote:
+      'Schattierung zeigt die Form (Lambert, Licht von links oben). Ohne Größenhinweis ist jede Kugel um ihren Abstand vergrößert, alle erscheinen gleich groß: dann sagt nur noch die Lage auf dem Boden, wie weit sie ist. Die Schatten sind planare Projektionen auf den Boden (p′ = p − (p_y − y₀)/l_y · l) und zeigen, wo eine Kugel den Boden berührt.',
+    focusTitle: 'Fokus: Tiefenschärfe',
+    focusNote:
+      'Hier wird jedes Pixel so stark weichgezeichnet, wie sein Zerstreuungskreis breit ist (aus dem Tiefenpuffer). Im HMD fokussiert das Auge aber auf das Display (eine feste Bildebene), nicht auf die dargestellten Objekte: alles ist gleich scharf, und gerenderte Unschärfe folgt nicht dem Blick (dazu bräuchte es Eye-Tracking). Das ist der Vergenz-Akkommodations-Konflikt (siehe „Parallaxe und Bildschirm“).',
+    focusOffNote: 'Fokus aus: alles gleich scharf, wie im HMD.',
+    retina:
+      'Im Auge (Pupille A = 4 mm, f = 17 mm, dünne Linse) misst der Kreis der nahen Kugel auf der Netzhaut:',
+    stereoTitle: 'Stereo-Parallaxe',
+    stereoNote:
+      'Mit Rot-Cyan-Brille (Dubois-Matrizen, Augenabstand 63 mm): die Bildschirmebene liegt bei 3 m, die nahe Kugel davor, die fernen dahinter.',
+    stereoOff: 'Stereo aus: beide Augen sehen dasselbe Bild.',
+    watch:
+      'Fokus ist der Hinweis, den ein HMD nicht geben kann (Zusammenfassung: „Focus ist nicht möglich“); die übrigen gibt es auch im HMD.',
+    cueList: 'Ein: {on}.',
+    cueListOff: 'Aus: {off}.',
+    noCue: 'keiner',
+    sayMotion: 'Kopf bei {h} cm: die nahe Kugel ist um {n} px verschoben, die fernste um {f} px.',
+    sayPlaying: 'Der Kopf schwingt ±{a} cm: die nahe Kugel wandert bis zu {n} px, die fernste nur {f} px.',
+    sayAerial: 'Die fernste Kugel (10 m) ist zu {t} % zur Himmelsfarbe gemischt, bläulich und blass.',
+    sayFocus: 'Scharf gestellt auf {d} m: die nahe Kugel ist um {n} px unscharf, die fernste um {f} px.',
+    sayStereo: 'Rot-Cyan-Anaglyph: die nahe Kugel liegt vor der Bildschirmebene, die fernen dahinter.',
+    saySize: 'Ohne Größenhinweis erscheinen alle Kugeln gleich groß.',
+  },
+  {
+    stereo: 'Stereo parallax (anaglyph, red–cyan glasses)',
+    motion: 'Motion parallax (the head moves)',
+    aerial: 'Colour: aerial perspective',
+    shading: 'Shading',
+    size: 'Relative size',
+    shadows: 'Shadows',
+    focus: 'Focus: depth of field (an HMD cannot)',
+    head: 'Head sideways h (cm)',
+    beta: 'Haze β (1/m)',
+    fd: 'Focus distance d_f (m)',
+    aperture: 'Aperture A (mm)',
+    reset: 'Reset',
+    cuesTitle: 'Depth cues',
+    settingsTitle: 'Settings',
+    play: 'Swing the head',
+    pause: 'Pause',
+    pictureLabel:
+      'Four equal balls at 2, 3, 6 and 10 m on a meadow, rendered with the depth cues that are switched on',
+    pictureHelp:
+      'Drag sideways or use the left/right arrow keys to move the head (motion parallax); Shift for big steps.',
+    caption:
+      'Dragging moves the head sideways · Pixel numbers refer to a 1920 × 1080 image (vertical field of view 50°)',
+    near: 'near ball',
+    mid: 'middle ball',
+    far: 'far ball',
+    farthest: 'farthest ball',
+    tableTitle: 'The balls in numbers',
+    ball: 'Ball',
+    distance: 'Z (m)',
+    shift: 'Δx (px)',
+    haze: 't haze',
+    coc: 'blur (px)',
+    off: 'off',
+    motionTitle: 'Motion parallax',
+    motionNote:
+      'When the head moves sideways by h, a point at depth Z moves by Δx = −f · h / Z pixels against the motion: near objects shift more than far ones.',
+    motionStill: 'The head is at h = 0: drag, or "Swing the head".',
+    motionOff: 'Motion parallax off: the head stays still.',
+    aerialTitle: 'Colour: aerial perspective',
+    aerialNote:
+      'The air scatters light out of the line of sight and skylight into it: far objects turn paler and bluer. The haze here is greatly exaggerated (clear air: β ≈ 0.0001/m).',
+    shadingTitle: 'Shading, size, shadows',
+    shadingNote:
+      'Shading shows the shape (Lambert, light from the upper left). Without the size cue each ball is enlarged by its distance, so all look equally big: then only where it stands on the ground tells how far it is. The shadows are planar projections onto the ground (p′ = p − (p_y − y₀)/l_y · l) and show where a ball touches the ground.',
+    focusTitle: 'Focus: depth of field',
+    focusNote:
+      'Here each pixel is blurred as wide as its circle of confusion (from the depth buffer). In an HMD the eye focuses on the display (one fixed image plane), not on the objects shown: everything is equally sharp, and a rendered blur does not follow the gaze (that would need eye tracking). This is the vergence–accommodation conflict (see "Parallax and the screen").',
+    focusOffNote: 'Focus off: everything equally sharp, as in an HMD.',
+    retina: 'In an eye (pupil A = 4 mm, f = 17 mm, thin lens) the near ball’s circle on the retina measures:',
+    stereoTitle: 'Stereo parallax',
+    stereoNote:
+      'With red–cyan glasses (Dubois matrices, interocular distance 63 mm): the screen plane is at 3 m, the near ball in front of it, the far ones behind.',
+    stereoOff: 'Stereo off: both eyes see the same image.',
+    watch:
+      'Focus is the cue an HMD cannot give (the summary: "focus is not possible"); the others an HMD has too.',
+    cueList: 'On: {on}.',
+    cueListOff: 'Off: {off}.',
+    noCue: 'none',
+    sayMotion: 'Head at {h} cm: the near ball is shifted by {n} px, the farthest by {f} px.',
+    sayPlaying: 'The head swings ±{a} cm: the near ball moves up to {n} px, the farthest only {f} px.',
+    sayAerial: 'The farthest ball (10 m) is mixed {t} % towards the sky colour, bluish and pale.',
+    sayFocus: 'Focused at {d} m: the near ball is blurred by {n} px, the farthest by {f} px.',
+    sayStereo: 'Red–cyan anaglyph: the near ball lies in front of the screen plane, the far ones behind it.',
+    saySize: 'Without the size cue all balls look equally big.',
+  },
+);
