@@ -116,6 +116,27 @@ export function pictureSurface(
   });
 }
 
+/**
+ * A picture as a part of a column: keeps what it last drew (the view model and the state) so that the surface
+ * can draw it again on a resize or a theme change (`redraw`), and forgets it when derive failed.
+ */
+export function heldPicture<V, S>(surface: FigureSurface, draw: (v: V, s: S) => void) {
+  let shown: { v: V; s: S } | null = null;
+  return {
+    redraw(): void {
+      if (shown !== null) draw(shown.v, shown.s);
+    },
+    render(v: V, s: S): void {
+      shown = { v, s };
+      draw(v, s);
+    },
+    fail(): void {
+      shown = null;
+    },
+    destroy: (): void => surface.destroy(),
+  };
+}
+
 /** A side panel: a region named by its heading. */
 export function panel(title: string, ...children: Child[]): HTMLElement {
   return h('section', { class: 'panel', 'aria-label': title }, h('h3', {}, title), ...children);

@@ -14,7 +14,7 @@ import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { DataTable } from '../kit/table';
-import { controlsWithReset, panel } from '../kit/vr';
+import { controlsWithReset, heldPicture, panel } from '../kit/vr';
 import { msg } from './messages';
 import {
   ASPECT,
@@ -36,7 +36,6 @@ type Key = Parameters<typeof msg.t>[0];
 
 /** The picture: one image, or both eyes' images mixed into a red–cyan anaglyph. */
 function picture(io: IO) {
-  let shown: { v: View; s: State } | null = null;
   const fbs: Framebuffer[] = [];
   let drag: { px: number; head: number; width: number } | null = null;
   const surface = new FigureSurface({
@@ -45,7 +44,7 @@ function picture(io: IO) {
     png: () => 'depth-cues.png',
     toCss: () => null,
     fromCss: () => null,
-    redraw: () => draw(),
+    redraw: () => held.redraw(),
     onCanvasDrag: (phase, px) => {
       if (phase === 'down') drag = { px, head: io.state().head, width: surface.width(560) };
       else if (drag !== null) {
@@ -67,9 +66,7 @@ function picture(io: IO) {
     while (fbs.length < n) fbs.push(new Framebuffer(w, hh));
     return fbs;
   }
-  function draw(): void {
-    if (shown === null) return;
-    const { v, s } = shown;
+  function draw(v: View, s: State): void {
     const cssW = Math.max(240, surface.width(560));
     const f = surface.frame(cssW, Math.round(cssW / ASPECT), SOFTWARE_FRAME);
     if (f === null) return;
@@ -93,17 +90,8 @@ function picture(io: IO) {
       last === undefined || cam === undefined ? null : projectPoint(cam, cueBallCentre(last, s.size), W, H);
     surface.canvas.dataset.farthest = at === null ? '' : `${Math.round(at[0])},${Math.round(at[1])}`;
   }
-  return {
-    el: surface.el,
-    render(v: View, s: State) {
-      shown = { v, s };
-      draw();
-    },
-    fail() {
-      shown = null;
-    },
-    destroy: () => surface.destroy(),
-  };
+  const held = heldPicture(surface, draw);
+  return { el: surface.el, ...held };
 }
 
 function figure(io: IO) {
