@@ -113,8 +113,9 @@ function aerialLoop(bytes: Uint8ClampedArray, depth: Float32Array, n: number): v
   for (let i = 0; i < n; i++) {
     // The depth buffer's z in [0, 1] back to the distance along the view axis: d = n f / (f − z (f − n)).
     const d = (near * far) / (far - depth[i]! * (far - near));
-    // The sky (z = +∞) gives d < 0 here and t = 1: it stays the sky.
-    const t = d > 0 ? 1 - Math.exp(-beta * d) : 1;
+    // The sky (z = +∞) gives d = −0 here: it is the sky colour already (t = 1).
+    if (!(d > 0)) continue;
+    const t = 1 - Math.exp(-beta * d);
     const o = 4 * i;
     // A Uint8ClampedArray rounds what it is given to the nearest byte itself.
     bytes[o] = bytes[o]! + t * (sr - bytes[o]!);
