@@ -148,7 +148,7 @@ function mixPixel(pa: number, pb: number): number {
  * The two-image mix over packed pixels (little-endian: r in the low byte; mixInto takes the byte path
  * otherwise), with a one-entry cache: a pixel pair equal to the previous one takes the previous result, so the
  * 18 products are paid only where an image changes (the background and flat areas, most of a frame, cost a
- * compare). Four pixels are compared at once; the results are the same as mixing every pixel. The first pair
+ * compare). Eight pixels are compared at once; the results are the same as mixing every pixel. The first pair
  * never matches the start value, so the cache is filled before it is used. out may be a or b: each pixel is
  * read before its own index is written.
  */
@@ -157,7 +157,7 @@ function mixTwoLoop(out: Int32Array, a: Int32Array, b: Int32Array, n: number): v
   let lastB = 0;
   let last = 0;
   let i = 0;
-  for (; i + 4 <= n; i += 4) {
+  for (; i + 8 <= n; i += 8) {
     const same =
       (a[i]! ^ lastA) |
       (b[i]! ^ lastB) |
@@ -166,12 +166,21 @@ function mixTwoLoop(out: Int32Array, a: Int32Array, b: Int32Array, n: number): v
       (a[i + 2]! ^ lastA) |
       (b[i + 2]! ^ lastB) |
       (a[i + 3]! ^ lastA) |
-      (b[i + 3]! ^ lastB);
+      (b[i + 3]! ^ lastB) |
+      (a[i + 4]! ^ lastA) |
+      (b[i + 4]! ^ lastB) |
+      (a[i + 5]! ^ lastA) |
+      (b[i + 5]! ^ lastB) |
+      (a[i + 6]! ^ lastA) |
+      (b[i + 6]! ^ lastB) |
+      (a[i + 7]! ^ lastA) |
+      (b[i + 7]! ^ lastB);
     if (same === 0) {
       out[i] = out[i + 1] = out[i + 2] = out[i + 3] = last;
+      out[i + 4] = out[i + 5] = out[i + 6] = out[i + 7] = last;
       continue;
     }
-    for (let j = i; j < i + 4; j++) {
+    for (let j = i; j < i + 8; j++) {
       const pa = a[j]!;
       const pb = b[j]!;
       if (((pa ^ lastA) | (pb ^ lastB)) !== 0) {

@@ -76,9 +76,10 @@ describe('vr-methods model', () => {
   });
 
   it('the mix’s run cache gives the pixels of mixing one pixel at a time (runs, a short tail, out = left)', () => {
-    // Flat runs broken by single pixels and a run that ends inside a group of four: 9 × 3 = 27 pixels.
-    const L = image(9, 3, (x, y) => (x === 4 || (x > 6 && y === 1) ? [250, 20 * y, 90] : [32, 32, 32]));
-    const R = image(9, 3, (x, y) =>
+    // Flat runs (whole groups of eight equal pairs) broken by single pixels, a run that ends inside a group, and
+    // a tail shorter than a group: 21 × 3 = 63 pixels.
+    const L = image(21, 3, (x, y) => (x === 4 || (x > 16 && y === 1) ? [250, 20 * y, 90] : [32, 32, 32]));
+    const R = image(21, 3, (x, y) =>
       x === 5 || (x === 0 && y === 2) ? [10, 240, 200 - 50 * y] : [32, 32, 32],
     );
     const m = derive(reduce(start, { type: 'set', values: { kind: 'dubois' } })).matrices;
@@ -90,7 +91,7 @@ describe('vr-methods model', () => {
       return o.color[0]!;
     };
     const want = Array.from(L.color, (p, i) => one(p, R.color[i]!));
-    const out = new Framebuffer(9, 3);
+    const out = new Framebuffer(21, 3);
     anaglyphInto(out, L, R, m);
     expect(Array.from(out.color)).toEqual(want);
     anaglyphInto(L, L, R, m);
