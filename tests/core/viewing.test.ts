@@ -303,8 +303,8 @@ describe('the simple projections onto z = 0 and z = 1 (before the frustum)', () 
     fc.assert(
       fc.property(coord, coord, fc.double({ min: 0.01, max: 50, noNaN: true }), (x, y, z) => {
         const o = projectOntoPlane('z0', [x, y, z]).point;
-        expect(o?.[0]).toBe(x);
-        expect(o?.[1]).toBe(y);
+        expect(o?.[0]).toBe(x + 0);
+        expect(o?.[1]).toBe(y + 0);
         expect(o?.[2]).toBe(0);
         const q = projectOntoPlane('z1', [x, y, z]).point ?? [NaN, NaN, NaN];
         expect(q[2]).toBeCloseTo(1, 12);
