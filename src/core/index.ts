@@ -30,6 +30,7 @@ export * from './visibility';
 export * from './depthprecision';
 export * from './zbuffer';
 export * from './painter';
+export * from './transparency';
 export * from './tonemap';
 export * from './tonemap-local';
 export * from './stereo';
