@@ -1,10 +1,20 @@
 // Visibility benchmark: the ~100k-triangle torus at 1920×1080 drawn by the z-buffer (any order) against the
 // painter's algorithm (the triangles sorted back to front by their centroid's depth each frame, then painted), and
-// with back-face culling against without, interleaved in one run and reported as ratios.
+// with back-face culling against without, interleaved in one run and reported as ratios; and the transparency
+// strategies (render/transparency) on the widget's scene against its opaque z-buffer render.
 import { compose3, perspective, rotate3, translate3 } from '../src/core';
 import { Framebuffer } from '../src/render/framebuffer';
 import { torus } from '../src/render/meshes';
 import { makeCamera, render, type Mesh } from '../src/render/pipeline';
+import {
+  sceneShade,
+  STRATEGIES,
+  TransparencyRenderer,
+  transparencyCamera,
+  transparencyScene,
+  transparentIndex,
+  type StrategyOptions,
+} from '../src/render/transparency';
 import { lambert, report, timeInterleaved } from './harness';
 
 const W = 1920;
@@ -75,5 +85,41 @@ export function runVisibility(): void {
     `back-face culling, torus ${(tris / 1000).toFixed(0)}k tris, 1920×1080`,
     `culled ${zb.medianMs.toFixed(1)} ms against unculled ${zbNone.medianMs.toFixed(1)} ms: ` +
       `${(zb.medianMs / zbNone.medianMs).toFixed(2)}× the time`,
+  );
+  runTransparency();
+}
+
+/** The transparency scene's strategies against the opaque z-buffer render of the same scene, in one run. */
+function runTransparency(): void {
+  const TW = 960;
+  const TH = 540;
+  const objects = transparencyScene('pierce', 0.5);
+  const { camera, eye } = transparencyCamera('front', TW, TH);
+  const opts: StrategyOptions = {
+    background: [0.95, 0.95, 0.97],
+    order: [transparentIndex(0), transparentIndex(1), transparentIndex(2)],
+    layers: 4,
+    eye,
+    shade: sceneShade,
+  };
+  const tr = new TransparencyRenderer(TW, TH);
+  const fb = new Framebuffer(TW, TH);
+  const opaque = (): void => {
+    fb.clear(0xff202020);
+    for (const ob of objects)
+      render(fb, ob.mesh, ob.model, camera, { cull: ob.cull, color: ob.color, shade: sceneShade });
+  };
+  const fns = [opaque, ...STRATEGIES.map((s) => () => tr.render(fb, s, objects, camera, opts))];
+  fns.push(() => tr.reference(fb, objects, camera, opts));
+  const times = timeInterleaved(fns, 7);
+  const base = times[0]?.medianMs ?? NaN;
+  const tris = objects.reduce((n, o) => n + o.mesh.indices.length / 3, 0);
+  const parts = [...STRATEGIES, 'exact reference'].map((name, k) => {
+    const t = times[k + 1]?.medianMs ?? NaN;
+    return `${name} ${t.toFixed(1)} ms (${(t / base).toFixed(2)}×)`;
+  });
+  report(
+    `transparency, ${objects.length} objects, ${tris} tris, ${TW}×${TH}`,
+    `opaque z-buffer ${base.toFixed(1)} ms; ${parts.join(', ')} (peeling ${opts.layers} layers)`,
   );
 }

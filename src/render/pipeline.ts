@@ -17,7 +17,14 @@
 //       options.shadePixel(position, normal, color): per-pixel hook (Phong shading): the same arguments,
 //           interpolated perspective-correctly for each covered pixel (normal re-normalised).
 //           Without shadePixel, colours are interpolated linearly in screen space (the fast path).
-//   The depth test always runs against fb.depth (smaller is nearer; clear it to +Infinity per frame).
+//       options.blend: 'opaque' | 'over' (straight alpha, c = α·src + (1 − α)·dst), options.alpha (default 1),
+//       options.depthTest / options.depthWrite (default true), options.peel (depth peeling: a fragment must lie
+//           strictly behind this per-pixel depth), options.fragments (collect every fragment that passes into
+//           per-pixel lists, for an exact reference, instead of writing colour), options.weighted (weighted
+//           blended OIT accumulation), options.object (the object index stored with collected fragments):
+//           any of them selects the general fragment stage (render/fragments.ts); without them the opaque
+//           fast path runs as before. Not combinable with shadePixel.
+//   The depth test runs against fb.depth (smaller is nearer; clear it to +Infinity per frame).
 //   The Float32Arrays handed to the hooks are scratch: read them, write color, keep no reference.
 //
 // Clipping: every triangle that is not trivially inside is clipped (Sutherland-Hodgman in homogeneous clip
@@ -39,6 +46,13 @@ import {
   triangleCodes,
   type Cull,
 } from './clipstage';
+import {
+  fillFragments,
+  setFragmentStage,
+  type BlendMode,
+  type FragmentLists,
+  type WeightedBuffers,
+} from './fragments';
 import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
 import {
   fillTriangle,
@@ -75,6 +89,22 @@ export interface RenderOptions {
   color?: readonly [number, number, number];
   shade?: ShadeHook;
   shadePixel?: ShadeHook;
+  /** 'opaque' (default) replaces the pixel's colour; 'over' blends with straight alpha `alpha`. */
+  blend?: BlendMode;
+  /** The mesh's opacity in [0, 1] (default 1): the blend factor of 'over', stored with collected fragments. */
+  alpha?: number;
+  /** Default true; false draws every covered fragment (the painter's algorithm). */
+  depthTest?: boolean;
+  /** Default true; false keeps fb.depth as it is (transparent surfaces over an opaque z-buffer). */
+  depthWrite?: boolean;
+  /** Depth peeling: a fragment passes only strictly behind this buffer's depth (one value per pixel). */
+  peel?: Float32Array;
+  /** Collects the fragments that pass the tests into per-pixel lists; colour and depth stay untouched. */
+  fragments?: FragmentLists;
+  /** Accumulates the fragments for weighted blended OIT; colour and depth stay untouched. */
+  weighted?: WeightedBuffers;
+  /** The object index stored with collected fragments (default 0). */
+  object?: number;
 }
 
 /** What one render call did (one object reused by every call: copy what you keep). */
@@ -171,6 +201,35 @@ function checkMesh(mesh: Mesh): number {
   return n;
 }
 
+/** True while a render call runs the general fragment stage (render/fragments.ts) instead of fillTriangle. */
+let general = false;
+
+function selectStage(fb: Framebuffer, o: RenderOptions): boolean {
+  if (
+    o.blend === undefined &&
+    o.alpha === undefined &&
+    o.depthTest === undefined &&
+    o.depthWrite === undefined &&
+    o.peel === undefined &&
+    o.fragments === undefined &&
+    o.weighted === undefined
+  )
+    return false;
+  if (o.shadePixel !== undefined)
+    throw new RangeError('blend, depth and fragment options do not combine with shadePixel');
+  setFragmentStage(fb, {
+    blend: o.blend ?? 'opaque',
+    alpha: o.alpha ?? 1,
+    depthTest: o.depthTest ?? true,
+    depthWrite: o.depthWrite ?? true,
+    peel: o.peel ?? null,
+    fragments: o.fragments ?? null,
+    weighted: o.weighted ?? null,
+    object: o.object ?? 0,
+  });
+  return true;
+}
+
 /**
  * Renders `mesh`, placed in the world by `model`, as seen by `camera`, into `fb`. Returns the (shared)
  * statistics object. Throws a RangeError for a malformed mesh, an index out of range or a non-finite matrix;
@@ -192,6 +251,7 @@ export function render(
   const base = options.color ?? [0.8, 0.8, 0.8];
   const shade = options.shade;
   const shadePixel = options.shadePixel;
+  general = selectStage(fb, options);
   stats.triangles = mesh.indices.length / 3;
   stats.culled = stats.rejected = stats.clipped = stats.rasterized = stats.pixels = 0;
 
@@ -362,7 +422,10 @@ function drawTriangles(
         continue;
       }
       stats.rasterized++;
-      if (shadePixel === undefined) stats.pixels += fillTriangle(fb, vScreen, ia, ib, ic);
+      if (shadePixel === undefined)
+        stats.pixels += general
+          ? fillFragments(fb, vScreen, ia, ib, ic)
+          : fillTriangle(fb, vScreen, ia, ib, ic);
       else {
         writePixVertex(0, ia * 4, vClip, ia * ATTR, vAttr, sx, sy);
         writePixVertex(1, ib * 4, vClip, ib * ATTR, vAttr, sx, sy);
@@ -417,7 +480,10 @@ function drawClipped(
   }
   for (let k = 1; k + 1 < n; k++) {
     stats.rasterized++;
-    if (shadePixel === undefined) stats.pixels += fillTriangle(fb, polyScreen, 0, k, k + 1);
+    if (shadePixel === undefined)
+      stats.pixels += general
+        ? fillFragments(fb, polyScreen, 0, k, k + 1)
+        : fillTriangle(fb, polyScreen, 0, k, k + 1);
     else stats.pixels += fillPerspective(fb, 0, k, k + 1, shadePixel);
   }
 }

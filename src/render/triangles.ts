@@ -13,8 +13,10 @@ export const SUBPIXEL = 256;
 /** The guard band: |x|, |y| <= 2^14 pixels keeps every edge-function value below 2^48 (exact, see below). */
 export const TRIANGLE_COORD_LIMIT = 2 ** 14;
 
-/** One triangle's attribute planes, handed from the set-up to the row loop (see fillRows). */
+/** One triangle's attribute planes, handed from the set-up to the row loop (see fillRows; attributePlane). */
 const P = new Float64Array(12);
+/** The same planes for other row loops (render/fragments): attributePlane writes value, per row, per pixel. */
+export const TRI_PLANES = P;
 
 /** Cold path, kept out of fillTriangle so that the hot function stays small enough to inline. */
 function badVertex(verts: ArrayLike<number>, offsets: readonly number[]): never {
@@ -313,7 +315,7 @@ export function fillTriangle(
  */
 const BW = new Float64Array(9);
 
-function barycentricPlanes(): void {
+export function barycentricPlanes(): void {
   const inv = 1 / (TRI[TRI_AREA2] as number);
   for (let k = 0; k < 3; k++) {
     const e = TRI_EDGES + 4 * k;
@@ -327,7 +329,7 @@ function barycentricPlanes(): void {
  * One attribute of fillTriangle's vertices (at verts[ka], [kb], [kc]; a colour channel scaled by `channel`)
  * as a plane into P at o: its value at (x0, y0), per row, per pixel.
  */
-function attributePlane(
+export function attributePlane(
   o: number,
   verts: ArrayLike<number>,
   ka: number,
