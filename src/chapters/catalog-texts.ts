@@ -74,7 +74,7 @@ export const catalogText = defineMessages(
     'texture.mipmap.summary':
       'Die Stufen einer Textur per Box-Filter Texel für Texel gebaut (jedes Texel ¼ der Summe von vier, mit Zahlen), alle Stufen nebeneinander, der Speicher gegen 4/3 und trilinear: bilinear auf zwei Stufen, dann linear dazwischen.',
     'visibility.intro':
-      'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment und seine Genauigkeit (Z-Fighting), Back-Face-Culling und Alpha-Blending, bei dem die Reihenfolge zählt. Jede Ansicht nennt ihre Tiefenkonvention.',
+      'Was verdeckt was: der Maleralgorithmus und wo er versagt, der Z-Buffer Fragment für Fragment und seine Genauigkeit (Z-Fighting), Back-Face-Culling, Alpha-Blending, bei dem die Reihenfolge zählt, und Verdeckung mit Transparenz. Jede Ansicht nennt ihre Tiefenkonvention.',
     'visibility.painter.summary':
       'Polygone von hinten nach vorn gemalt, nach fernstem, nächstem oder mittlerem Abstand sortiert; zyklische Überlappung, Durchdringung und überlappende Tiefenbereiche als Vorlagen, die falschen Pixel gegen den Z-Buffer gezählt, und das Teilen (BSP), das es richtet.',
     'visibility.zbuffer.summary':
@@ -85,6 +85,8 @@ export const catalogText = defineMessages(
       'Ein Prisma von oben mit Normalen, Vektor zum Auge und Blickrichtung; je Wand die Vorzeichen von n · v, n · d und n · g, der Umlaufsinn im Bild und der Fall, in dem eine feste Blickrichtung falsch verwirft.',
     'visibility.blending.summary':
       'Drei durchsichtige Schichten in änderbarer Reihenfolge, P = (1 − α)·B + α·O an einer Sonde mit Zahlen, das Ergebnis jeder Reihenfolge und vormultipliziertes „over“, das assoziativ ist.',
+    'visibility.transparency.summary':
+      'Eine Szene aus deckenden und durchsichtigen Objekten mit dem Maleralgorithmus, mit Z-Buffer und sortiert oder unsortiert überblendet, mit Depth Peeling (k Schichten) und Weighted Blended OIT, jede neben der exakten Referenz (alle Fragmente je Pixel sortiert) mit Differenzbild, RMS-Fehler und gemessener Zeit.',
     'tonemap.intro':
       'Eine Szene hat viel mehr Helligkeitsumfang als ein Bildschirm: globale Operatoren bilden jede Leuchtdichte mit derselben Kurve ab, lokale passen sie der Umgebung jedes Pixels an. Alle Werte sind linear (sRGB-Primärvalenzen), L = 0,2126 R + 0,7152 G + 0,0722 B.',
     'tonemap.problem.summary':
@@ -201,7 +203,7 @@ export const catalogText = defineMessages(
     'texture.mipmap.summary':
       'The levels of a texture built by the box filter texel by texel (each texel ¼ of the sum of four, with numbers), all levels side by side, the memory towards 4/3, and trilinear: bilinear on two levels, then linear between them.',
     'visibility.intro':
-      'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment and its precision (z-fighting), back-face culling, and alpha blending, where the order matters. Every view states its depth convention.',
+      'What hides what: the painter’s algorithm and where it fails, the z-buffer fragment by fragment and its precision (z-fighting), back-face culling, alpha blending, where the order matters, and occlusion with transparency. Every view states its depth convention.',
     'visibility.painter.summary':
       'Polygons painted back to front, sorted by farthest, nearest or mean distance; cyclic overlap, piercing and overlapping depth ranges as presets, the wrong pixels counted against the z-buffer, and splitting (BSP), which puts it right.',
     'visibility.zbuffer.summary':
@@ -212,6 +214,8 @@ export const catalogText = defineMessages(
       'A prism from above with normals, the vector to the eye and the viewing direction; per wall the signs of n · v, n · d and n · g, the winding on screen, and the case where one fixed viewing direction culls wrongly.',
     'visibility.blending.summary':
       'Three transparent layers in a changeable order, P = (1 − α)·B + α·O at a probe with numbers, the result of every order, and premultiplied “over”, which is associative.',
+    'visibility.transparency.summary':
+      'A scene of opaque and transparent objects drawn with the painter’s algorithm, with a z-buffer and sorted or unsorted blending, with depth peeling (k layers) and weighted blended OIT, each beside the exact reference (every pixel’s fragments sorted) with a difference image, the RMS error and the measured time.',
     'tonemap.intro':
       'A scene has far more dynamic range than a screen: global operators map every luminance through one curve, local ones adapt it to each pixel’s neighbourhood. All values are linear (sRGB primaries), L = 0.2126 R + 0.7152 G + 0.0722 B.',
     'tonemap.problem.summary':

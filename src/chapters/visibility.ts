@@ -3,6 +3,7 @@ import { visibilityBlending } from '../widgets/visibility-blending/view';
 import { visibilityBackface } from '../widgets/visibility-backface/view';
 import { visibilityDepth } from '../widgets/visibility-depth/view';
 import { visibilityPainter } from '../widgets/visibility-painter/view';
+import { visibilityTransparency } from '../widgets/visibility-transparency/view';
 import { visibilityZbuffer } from '../widgets/visibility-zbuffer/view';
 import type { WidgetDef } from '../widgets/types';
 
@@ -12,4 +13,5 @@ export const widgets: Readonly<Record<string, WidgetDef>> = {
   depth: visibilityDepth,
   backface: visibilityBackface,
   blending: visibilityBlending,
+  transparency: visibilityTransparency,
 };

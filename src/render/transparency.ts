@@ -95,6 +95,11 @@ export class TransparencyRenderer {
     render(fb, ob.mesh, ob.model, camera, { cull: ob.cull, color: ob.color, shade: o.shade, ...extra });
   }
 
+  /** One object as if opaque, through the pipeline's fast path (the z-buffer): the baseline of the timings. */
+  renderOpaque(fb: Framebuffer, ob: SceneObject, camera: Camera, shade?: ShadeHook): void {
+    render(fb, ob.mesh, ob.model, camera, { cull: ob.cull, color: ob.color, shade });
+  }
+
   /** The opaque objects through the fast path (the z-buffer), in list order; returns the transparent ones. */
   private opaquePass(
     fb: Framebuffer,
