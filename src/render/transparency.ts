@@ -392,7 +392,7 @@ export function transparencyCamera(
 ): { camera: Camera; eye: [number, number, number] } {
   const eye = EYES[view];
   return {
-    camera: makeCamera(eye, [0, -0.2, 0.2], [0, 1, 0], perspective(Math.PI / 3.6, w / h, 0.5, 20)),
+    camera: makeCamera(eye, [0, -0.2, 0.2], [0, 1, 0], perspective(Math.PI / 4.8, w / h, 0.5, 20)),
     eye,
   };
 }

@@ -25,19 +25,20 @@ export const msg = defineMessages(
     CAB: 'C, A, B',
     CBA: 'C, B, A',
     layers: 'Schichten beim Depth Peeling (k)',
-    imgStrategy: 'Die gewählte Strategie',
-    imgReference: 'Exakte Referenz (alle Fragmente je Pixel sortiert)',
-    imgDiff: 'Differenz (|Δ| je Kanal, 4-fach verstärkt)',
+    imgStrategy: 'Gewählte Strategie',
+    imgReference: 'Exakte Referenz',
+    imgDiff: 'Differenz (|Δ| × 4)',
     labelStrategy:
       'Die Szene mit {s}: ein grauer Boden und eine orange Kiste (deckend), eine rote Kugel A, ein grüner Würfel B und ein blaues Quadrat C (transparent)',
     labelReference:
       'Dieselbe Szene exakt: die Fragmente jedes Pixels nach Tiefe sortiert und von hinten nach vorn überblendet',
-    labelDiff: 'Die Differenz der beiden Bilder: schwarz, wo sie übereinstimmen, hell, wo sie abweichen',
+    labelDiff:
+      'Die Differenz der beiden Bilder je Kanal, 4-fach verstärkt: schwarz, wo sie übereinstimmen, hell, wo sie abweichen',
     result: '{s}: RMS-Fehler {e} (von 255), Zeit {t} ms.',
     needed:
       'Diese Ansicht hat bis zu {m} transparente Schichten vor dem Deckenden; Depth Peeling braucht so viele Durchgänge.',
     peeled: 'Depth Peeling: {k} von {m} nötigen Schichten gezeichnet.',
-    tableCaption: 'Alle Strategien gegen die exakte Referenz (Zeit gemessen, das Minimum aus zwei Läufen)',
+    tableCaption: 'Alle Strategien gegen die exakte Referenz (Zeit gemessen: der Median wiederholter Läufe)',
     colStrategy: 'Strategie',
     colRms: 'RMS-Fehler',
     colTime: 'Zeit (ms)',
@@ -53,7 +54,7 @@ export const msg = defineMessages(
     texPeeling:
       '\\text{Schicht } k\\text{: nächstes Fragment hinter Schicht } k-1;\\; C \\mathrel{+}= T\\,\\alpha_k c_k,\\; T \\leftarrow T\\,(1-\\alpha_k);\\; P = C + T\\,B',
     texWboit:
-      'P = \\frac{\\sum_i \\alpha_i c_i\\, w_i}{\\sum_i \\alpha_i w_i}\\Bigl(1-\\prod_i (1-\\alpha_i)\\Bigr) + B \\prod_i (1-\\alpha_i),\\quad w_i = \\alpha_i \\max\\bigl(10^{-2},\\, 3\\cdot 10^{3}\\,(1-d_i)^3\\bigr)',
+      '\\begin{aligned} P &= \\frac{\\sum_i \\alpha_i c_i\\, w_i}{\\sum_i \\alpha_i w_i}\\Bigl(1-\\prod_i (1-\\alpha_i)\\Bigr) + B \\prod_i (1-\\alpha_i) \\\\ w_i &= \\alpha_i \\max\\bigl(10^{-2},\\, 3\\cdot 10^{3}\\,(1-d_i)^3\\bigr) \\end{aligned}',
     noteWboit:
       'Gewicht nach McGuire und Bavoil (2013) mit der Tiefe d ∈ [0, 1] aus dem Tiefenpuffer: w = α · max(10⁻², 3·10³ · (1 − d)³). Bei einer einzigen transparenten Schicht ist das Ergebnis genau „over“; bei mehreren ein gewichtetes Mittel, unabhängig von der Reihenfolge.',
     watchOrder:
@@ -84,19 +85,20 @@ export const msg = defineMessages(
     CAB: 'C, A, B',
     CBA: 'C, B, A',
     layers: 'Depth peeling layers (k)',
-    imgStrategy: 'The chosen strategy',
-    imgReference: 'Exact reference (every pixel’s fragments sorted)',
-    imgDiff: 'Difference (|Δ| per channel, amplified 4 times)',
+    imgStrategy: 'Chosen strategy',
+    imgReference: 'Exact reference',
+    imgDiff: 'Difference (|Δ| × 4)',
     labelStrategy:
       'The scene with {s}: a grey floor and an orange box (opaque), a red sphere A, a green cube B and a blue square C (transparent)',
     labelReference:
       'The same scene exactly: each pixel’s fragments sorted by depth and blended back to front',
-    labelDiff: 'The difference of the two pictures: black where they agree, bright where they differ',
+    labelDiff:
+      'The difference of the two pictures per channel, amplified 4 times: black where they agree, bright where they differ',
     result: '{s}: RMS error {e} (of 255), time {t} ms.',
     needed:
       'This view has up to {m} transparent layers in front of the opaque; depth peeling needs that many passes.',
     peeled: 'Depth peeling: {k} of the {m} layers needed drawn.',
-    tableCaption: 'All strategies against the exact reference (time measured, the minimum of two runs)',
+    tableCaption: 'All strategies against the exact reference (time measured: the median of repeated runs)',
     colStrategy: 'Strategy',
     colRms: 'RMS error',
     colTime: 'Time (ms)',
@@ -112,7 +114,7 @@ export const msg = defineMessages(
     texPeeling:
       '\\text{layer } k\\text{: the nearest fragment behind layer } k-1;\\; C \\mathrel{+}= T\\,\\alpha_k c_k,\\; T \\leftarrow T\\,(1-\\alpha_k);\\; P = C + T\\,B',
     texWboit:
-      'P = \\frac{\\sum_i \\alpha_i c_i\\, w_i}{\\sum_i \\alpha_i w_i}\\Bigl(1-\\prod_i (1-\\alpha_i)\\Bigr) + B \\prod_i (1-\\alpha_i),\\quad w_i = \\alpha_i \\max\\bigl(10^{-2},\\, 3\\cdot 10^{3}\\,(1-d_i)^3\\bigr)',
+      '\\begin{aligned} P &= \\frac{\\sum_i \\alpha_i c_i\\, w_i}{\\sum_i \\alpha_i w_i}\\Bigl(1-\\prod_i (1-\\alpha_i)\\Bigr) + B \\prod_i (1-\\alpha_i) \\\\ w_i &= \\alpha_i \\max\\bigl(10^{-2},\\, 3\\cdot 10^{3}\\,(1-d_i)^3\\bigr) \\end{aligned}',
     noteWboit:
       'Weight after McGuire and Bavoil (2013) with the depth-buffer depth d ∈ [0, 1]: w = α · max(10⁻², 3·10³ · (1 − d)³). With a single transparent layer the result is exactly “over”; with more it is a weighted mean, independent of the order.',
     watchOrder:

@@ -43,7 +43,7 @@ interface Result {
   peeled: number;
 }
 
-/** Every strategy's picture, error and time (the minimum of two runs) for one setup; `out` gets the chosen one's. */
+/** Every strategy's picture, error and time (the median of repeated runs) for one setup; `out` gets the chosen one's. */
 function measure(
   tr: TransparencyRenderer,
   v: View,
@@ -62,25 +62,30 @@ function measure(
     shade: sceneShade,
   };
   const needed = tr.reference(ref, objects, camera, opts);
+  // One run for the picture (and the JIT), then repeated while 4 ms pass (3 to 16 runs): the median run,
+  // which a pause of the collector or of another tab does not move.
+  const times = new Float64Array(16);
   const timed = (f: () => void): number => {
-    let best = Infinity;
-    for (let k = 0; k < 2; k++) {
+    f();
+    let n = 0;
+    const start = performance.now();
+    while (n < 16 && (n < 3 || performance.now() - start < 4)) {
       const t0 = performance.now();
       f();
-      best = Math.min(best, performance.now() - t0);
+      times[n++] = performance.now() - t0;
     }
-    return best;
+    return times.subarray(0, n).sort()[n >> 1] ?? NaN;
   };
-  const opaqueMs = timed(() => {
-    scratch.clear(0);
-    for (const ob of objects) tr.renderOpaque(scratch, ob, camera, sceneShade);
-  });
   let peeled = 0;
   const rows = STRATEGIES.map((strategy): Row => {
     const fb = strategy === v.strategy ? out : scratch;
     const ms = timed(() => tr.render(fb, strategy, objects, camera, opts));
     if (strategy === 'peeling') peeled = tr.peeledLayers;
     return { strategy, ms, rms: rmsDifference(fb, ref, strategy === v.strategy ? diff : undefined) };
+  });
+  const opaqueMs = timed(() => {
+    scratch.clear(0);
+    for (const ob of objects) tr.renderOpaque(scratch, ob, camera, sceneShade);
   });
   return { rows, opaqueMs, needed, peeled };
 }
