@@ -58,6 +58,12 @@ export function backToFront(
 const byte = (p: number, k: number): number =>
   LITTLE_ENDIAN ? (p >>> (8 * k)) & 255 : (p >>> (24 - 8 * k)) & 255;
 
+/** Pixel p becomes the premultiplied colour (r, g, b) over what it holds, seen through transmittance t. */
+function overOpaque(color: Uint32Array, p: number, r: number, g: number, b: number, t: number): void {
+  const c = color[p] as number;
+  color[p] = packColor(r + (t * byte(c, 0)) / 255, g + (t * byte(c, 1)) / 255, b + (t * byte(c, 2)) / 255);
+}
+
 export class TransparencyRenderer {
   readonly width: number;
   readonly height: number;
@@ -190,16 +196,10 @@ export class TransparencyRenderer {
       this.peeledLayers = k + 1;
       prev.set(layer.depth);
     }
-    const color = fb.color;
     for (let p = 0; p < n; p++) {
       const t = trans[p] as number;
-      if (t === 1) continue;
-      const c = color[p] as number;
-      color[p] = packColor(
-        (sum[3 * p] as number) + (t * byte(c, 0)) / 255,
-        (sum[3 * p + 1] as number) + (t * byte(c, 1)) / 255,
-        (sum[3 * p + 2] as number) + (t * byte(c, 2)) / 255,
-      );
+      if (t !== 1)
+        overOpaque(fb.color, p, sum[3 * p] as number, sum[3 * p + 1] as number, sum[3 * p + 2] as number, t);
     }
   }
 
@@ -217,17 +217,19 @@ export class TransparencyRenderer {
       this.draw(fb, ob, camera, o, { weighted: wb, alpha: ob.alpha, depthWrite: false });
     }
     const { accum, reveal } = wb;
-    const color = fb.color;
     for (let p = 0; p < reveal.length; p++) {
       const rv = reveal[p] as number;
       const aw = accum[4 * p + 3] as number;
       if (rv === 1 && aw === 0) continue;
       const s = (1 - rv) / Math.max(aw, 1e-5);
-      const c = color[p] as number;
-      color[p] = packColor(
-        (accum[4 * p] as number) * s + (rv * byte(c, 0)) / 255,
-        (accum[4 * p + 1] as number) * s + (rv * byte(c, 1)) / 255,
-        (accum[4 * p + 2] as number) * s + (rv * byte(c, 2)) / 255,
+      const q = 4 * p;
+      overOpaque(
+        fb.color,
+        p,
+        (accum[q] as number) * s,
+        (accum[q + 1] as number) * s,
+        (accum[q + 2] as number) * s,
+        rv,
       );
     }
   }

@@ -1,5 +1,6 @@
 // Strings of the "alpha blending" widget.
 import { defineMessages } from '../../services/i18n';
+import { ORDER_LABELS } from '../kit/orders';
 
 export const msg = defineMessages(
   {
@@ -10,12 +11,7 @@ export const msg = defineMessages(
     aC: 'Deckkraft α von C (blau)',
     px: 'Sonde x',
     py: 'Sonde y',
-    ABC: 'A, B, C',
-    ACB: 'A, C, B',
-    BAC: 'B, A, C',
-    BCA: 'B, C, A',
-    CAB: 'C, A, B',
-    CBA: 'C, B, A',
+    ...ORDER_LABELS,
     white: 'weiß',
     black: 'schwarz',
     grey: 'grau',
@@ -55,12 +51,7 @@ export const msg = defineMessages(
     aC: 'Opacity α of C (blue)',
     px: 'Probe x',
     py: 'Probe y',
-    ABC: 'A, B, C',
-    ACB: 'A, C, B',
-    BAC: 'B, A, C',
-    BCA: 'B, C, A',
-    CAB: 'C, A, B',
-    CBA: 'C, B, A',
+    ...ORDER_LABELS,
     white: 'white',
     black: 'black',
     grey: 'grey',

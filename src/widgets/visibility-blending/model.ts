@@ -14,11 +14,12 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
+import { ORDERS_ABC } from '../kit/orders';
 import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 /** The orders, back (first letter) to front (last). */
-export const ORDERS = ['ABC', 'ACB', 'BAC', 'BCA', 'CAB', 'CBA'] as const;
+export const ORDERS = ORDERS_ABC;
 export type Order = (typeof ORDERS)[number];
 const BACKGROUNDS = ['white', 'black', 'grey'] as const;
 export type Background = (typeof BACKGROUNDS)[number];

@@ -1,5 +1,6 @@
 // Strings of the "occlusion with transparency" widget.
 import { defineMessages } from '../../services/i18n';
+import { ORDER_LABELS } from '../kit/orders';
 
 export const msg = defineMessages(
   {
@@ -18,12 +19,7 @@ export const msg = defineMessages(
     top: 'von oben',
     alpha: 'Deckkraft α der transparenten Objekte',
     order: 'Reihenfolge der transparenten Objekte beim Zeichnen',
-    ABC: 'A, B, C',
-    ACB: 'A, C, B',
-    BAC: 'B, A, C',
-    BCA: 'B, C, A',
-    CAB: 'C, A, B',
-    CBA: 'C, B, A',
+    ...ORDER_LABELS,
     layers: 'Schichten beim Depth Peeling (k)',
     imgStrategy: 'Gewählte Strategie',
     imgReference: 'Exakte Referenz',
@@ -78,12 +74,7 @@ export const msg = defineMessages(
     top: 'from above',
     alpha: 'Opacity α of the transparent objects',
     order: 'Order in which the transparent objects are drawn',
-    ABC: 'A, B, C',
-    ACB: 'A, C, B',
-    BAC: 'B, A, C',
-    BCA: 'B, C, A',
-    CAB: 'C, A, B',
-    CBA: 'C, B, A',
+    ...ORDER_LABELS,
     layers: 'Depth peeling layers (k)',
     imgStrategy: 'Chosen strategy',
     imgReference: 'Exact reference',

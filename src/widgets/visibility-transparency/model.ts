@@ -11,18 +11,16 @@ import {
   type Strategy,
   type ViewPreset,
 } from '../../render/transparency';
+import { ORDERS_ABC } from '../kit/orders';
 import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
-
-/** Drawing orders of the transparent objects A, B, C (first drawn first). */
-export const ORDERS = ['ABC', 'ACB', 'BAC', 'BCA', 'CAB', 'CBA'] as const;
 
 export const params = {
   strategy: choice(STRATEGIES, 'sorted', 'strategy'),
   layout: choice(SCENE_LAYOUTS, 'pierce', 'layout'),
   view: choice(VIEWS, 'front', 'view'),
   alpha: num(0.5, 0.05, 0.95, 'alpha', 0.05),
-  order: choice(ORDERS, 'ABC', 'order'),
+  order: choice(ORDERS_ABC, 'ABC', 'order'),
   layers: int(2, 1, 8, 'layers'),
 } as const;
 
