@@ -1,6 +1,6 @@
 // The transparency widget as a user meets it: switching the strategy changes the RMS error against the exact
 // reference in the lecture's order (unsorted > sorted ≥ depth peeling with enough layers ≈ 0) and the picture
-// at a pixel where the strategies differ; axe and console clean, also in presenter mode.
+// at a pixel where the strategies differ; axe and console clean in light, dark and presenter mode.
 import type { Page } from '@playwright/test';
 import { axeViolations, expect, test } from './fixtures';
 
@@ -54,6 +54,8 @@ test('the strategies against the exact reference: RMS in order, the picture diff
   expect(peeled).toBeLessThan(1);
   expect(sorted).toBeGreaterThanOrEqual(peeled);
   await expect(page.getByRole('status').filter({ hasText: 'Depth peeling' }).first()).toBeAttached();
+  expect(await axeViolations(page)).toEqual([]);
+  await page.emulateMedia({ colorScheme: 'dark' });
   expect(await axeViolations(page)).toEqual([]);
 
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
