@@ -139,37 +139,46 @@ let lists: FragmentLists | null = null;
 let weighted: WeightedBuffers | null = null;
 let objectId = 0;
 
-/** What the general stage does with the fragments of the next triangles (see the file's head). */
+/** What the general stage does with the fragments of the next triangles (see the file's head; defaults in brackets). */
 export interface FragmentStage {
-  blend: BlendMode;
-  alpha: number;
-  depthTest: boolean;
-  depthWrite: boolean;
-  peel: Float32Array | null;
-  fragments: FragmentLists | null;
-  weighted: WeightedBuffers | null;
-  object: number;
+  /** ['opaque'] */
+  blend?: BlendMode;
+  /** [1] */
+  alpha?: number;
+  /** [true] */
+  depthTest?: boolean;
+  /** [true] */
+  depthWrite?: boolean;
+  peel?: Float32Array;
+  fragments?: FragmentLists;
+  weighted?: WeightedBuffers;
+  /** [0] */
+  object?: number;
 }
 
-/** Sets the stage for the following fillFragments calls; checks sizes against the framebuffer's. */
+/**
+ * Sets the stage for the following fillFragments calls (the pipeline hands its RenderOptions over as they
+ * are: nothing allocated per call); checks the opacity and the buffers' sizes against the framebuffer's.
+ */
 export function setFragmentStage(fb: Framebuffer, s: FragmentStage): void {
-  if (!(s.alpha >= 0 && s.alpha <= 1)) throw new RangeError(`alpha must lie in [0, 1], got ${s.alpha}`);
+  const a = s.alpha ?? 1;
+  if (!(a >= 0 && a <= 1)) throw new RangeError(`alpha must lie in [0, 1], got ${a}`);
   const n = fb.width * fb.height;
-  if (s.peel !== null && s.peel.length !== n)
+  if (s.peel !== undefined && s.peel.length !== n)
     throw new RangeError('the peel buffer must match the framebuffer');
-  if (s.fragments !== null && s.fragments.width * s.fragments.height !== n)
+  if (s.fragments !== undefined && s.fragments.width * s.fragments.height !== n)
     throw new RangeError('the fragment lists must match the framebuffer');
-  if (s.weighted !== null && s.weighted.reveal.length !== n)
+  if (s.weighted !== undefined && s.weighted.reveal.length !== n)
     throw new RangeError('the weighted buffers must match the framebuffer');
   blendOver = s.blend === 'over';
-  alpha = s.alpha;
-  alphaByte = Math.round(s.alpha * 255);
-  depthTest = s.depthTest;
-  depthWrite = s.depthWrite;
-  peel = s.peel;
-  lists = s.fragments;
-  weighted = s.weighted;
-  objectId = s.object;
+  alpha = a;
+  alphaByte = Math.round(a * 255);
+  depthTest = s.depthTest ?? true;
+  depthWrite = s.depthWrite ?? true;
+  peel = s.peel ?? null;
+  lists = s.fragments ?? null;
+  weighted = s.weighted ?? null;
+  objectId = s.object ?? 0;
 }
 
 /**

@@ -217,16 +217,7 @@ function selectStage(fb: Framebuffer, o: RenderOptions): boolean {
     return false;
   if (o.shadePixel !== undefined)
     throw new RangeError('blend, depth and fragment options do not combine with shadePixel');
-  setFragmentStage(fb, {
-    blend: o.blend ?? 'opaque',
-    alpha: o.alpha ?? 1,
-    depthTest: o.depthTest ?? true,
-    depthWrite: o.depthWrite ?? true,
-    peel: o.peel ?? null,
-    fragments: o.fragments ?? null,
-    weighted: o.weighted ?? null,
-    object: o.object ?? 0,
-  });
+  setFragmentStage(fb, o);
   return true;
 }
 

@@ -16,7 +16,7 @@ import type { Cull } from './clipstage';
 import { FragmentLists, WeightedBuffers } from './fragments';
 import { Framebuffer, LITTLE_ENDIAN, packColor } from './framebuffer';
 import { cube, icosphere, plane } from './meshes';
-import { makeCamera, render, type Camera, type Mesh, type ShadeHook } from './pipeline';
+import { makeCamera, render, type Camera, type Mesh, type RenderOptions, type ShadeHook } from './pipeline';
 
 export const STRATEGIES = ['painter', 'sorted', 'unsorted', 'peeling', 'wboit'] as const;
 export type Strategy = (typeof STRATEGIES)[number];
@@ -58,6 +58,10 @@ export function backToFront(
 const byte = (p: number, k: number): number =>
   LITTLE_ENDIAN ? (p >>> (8 * k)) & 255 : (p >>> (24 - 8 * k)) & 255;
 
+type DrawMode = 'painter' | 'over' | 'peel' | 'weighted' | 'collect';
+/** The options handed to the pipeline, rewritten for every draw (no object per draw). */
+const DRAW: RenderOptions = {};
+
 /** Pixel p becomes the premultiplied colour (r, g, b) over what it holds, seen through transmittance t. */
 function overOpaque(color: Uint32Array, p: number, r: number, g: number, b: number, t: number): void {
   const c = color[p] as number;
@@ -97,8 +101,32 @@ export class TransparencyRenderer {
     fb.clear(packColor(o.background[0], o.background[1], o.background[2]));
   }
 
-  private draw(fb: Framebuffer, ob: SceneObject, camera: Camera, o: StrategyOptions, extra: object): void {
-    render(fb, ob.mesh, ob.model, camera, { cull: ob.cull, color: ob.color, shade: o.shade, ...extra });
+  /**
+   * One object through the general fragment stage: 'painter' (no depth test, opaque or "over"), 'over' (depth
+   * tested, not written), 'peel' (the nearest fragment behind the last layer, its opacity in the alpha byte),
+   * 'weighted' (WBOIT accumulation), 'collect' (into the fragment lists, no test, as object `id`).
+   */
+  private draw(
+    fb: Framebuffer,
+    ob: SceneObject,
+    camera: Camera,
+    o: StrategyOptions,
+    mode: DrawMode,
+    id = 0,
+  ): void {
+    const d = DRAW;
+    d.cull = ob.cull;
+    d.color = ob.color;
+    d.shade = o.shade;
+    d.alpha = Math.min(1, ob.alpha);
+    d.blend = mode === 'over' || (mode === 'painter' && ob.alpha < 1) ? 'over' : 'opaque';
+    d.depthTest = mode !== 'painter' && mode !== 'collect';
+    d.depthWrite = mode === 'painter' || mode === 'peel';
+    d.peel = mode === 'peel' ? this.prev : undefined;
+    d.fragments = mode === 'collect' ? this.lists : undefined;
+    d.weighted = mode === 'weighted' ? this.weighted : undefined;
+    d.object = id;
+    render(fb, ob.mesh, ob.model, camera, d);
   }
 
   /** One object as if opaque, through the pipeline's fast path (the z-buffer): the baseline of the timings. */
@@ -138,8 +166,7 @@ export class TransparencyRenderer {
         o.eye,
       )) {
         const ob = objects[i] as SceneObject;
-        const blend = ob.alpha >= 1 ? 'opaque' : 'over';
-        this.draw(fb, ob, camera, o, { blend, alpha: Math.min(1, ob.alpha), depthTest: false });
+        this.draw(fb, ob, camera, o, 'painter');
       }
       return;
     }
@@ -154,7 +181,7 @@ export class TransparencyRenderer {
             ];
       for (const i of order) {
         const ob = objects[i] as SceneObject;
-        this.draw(fb, ob, camera, o, { blend: 'over', alpha: ob.alpha, depthWrite: false });
+        this.draw(fb, ob, camera, o, 'over');
       }
     } else if (strategy === 'peeling') this.peel(fb, objects, transparent, camera, o);
     else this.weightedBlend(fb, objects, transparent, camera, o);
@@ -178,7 +205,7 @@ export class TransparencyRenderer {
       layer.depth.set(fb.depth);
       for (const i of transparent) {
         const ob = objects[i] as SceneObject;
-        this.draw(layer, ob, camera, o, { blend: 'opaque', alpha: ob.alpha, peel: prev });
+        this.draw(layer, ob, camera, o, 'peel');
       }
       let found = false;
       for (let p = 0; p < n; p++) {
@@ -214,7 +241,7 @@ export class TransparencyRenderer {
     wb.clear();
     for (const i of transparent) {
       const ob = objects[i] as SceneObject;
-      this.draw(fb, ob, camera, o, { weighted: wb, alpha: ob.alpha, depthWrite: false });
+      this.draw(fb, ob, camera, o, 'weighted');
     }
     const { accum, reveal } = wb;
     for (let p = 0; p < reveal.length; p++) {
@@ -245,12 +272,7 @@ export class TransparencyRenderer {
     const L = this.lists;
     L.clear();
     objects.forEach((ob, i) => {
-      this.draw(fb, ob, camera, o, {
-        fragments: L,
-        alpha: Math.min(1, ob.alpha),
-        depthTest: false,
-        object: i,
-      });
+      this.draw(fb, ob, camera, o, 'collect', i);
     });
     const [br, bg, bb] = o.background;
     let most = 0;
