@@ -164,11 +164,19 @@ describe('the errors against the exact reference', () => {
       expect(e('peeling', 1)).toBeGreaterThan(peel);
     }
   });
-  it('apart: the sorted strategy equals the reference (up to 8-bit rounding), painter fails on the floor', () => {
+  it('apart: sorted equals the reference (up to 8-bit rounding), so does WBOIT with one layer; painter fails on the floor', () => {
+    let single = 0;
     for (const view of VIEWS) {
       const s = setup('apart', view);
       expect(rmsDifference(image(s, 'sorted'), s.ref)).toBeLessThan(0.6);
+      expect(rmsDifference(image(s, 'painter'), s.ref)).toBeGreaterThan(2);
+      // One transparent layer per pixel (the views from the side and from above): WBOIT is "over" there.
+      if (s.needed === 1) {
+        single++;
+        expect(rmsDifference(image(s, 'wboit'), s.ref)).toBeLessThan(0.6);
+      }
     }
+    expect(single).toBeGreaterThan(0);
   });
   it('rmsDifference: hand-worked, and the difference image', () => {
     const a = new Framebuffer(2, 1);
