@@ -55,6 +55,8 @@ export const catalogText = defineMessages(
       'Von der Welt auf den Bildschirm: die Kamera (e, g, t → u, v, w), orthografische und perspektivische Projektion, Clipping und die Viewing-Pipeline Stufe für Stufe. Die Kamera blickt entlang −z (OpenGL), NDC ist [−1, 1]³.',
     'viewing.camera.summary':
       'Auge, Ziel und Oben-Vektor ziehen; die Basis u, v, w, die Viewing-Matrix mit Zahlen und das Bild der Kamera.',
+    'viewing.simple.summary':
+      'Die beiden Matrizen der Zusammenfassung vor jedem Frustum: orthogonal auf die Ebene z = 0 (z weglassen) und durch den Ursprung auf z = 1 (durch z teilen), für einen gezogenen Punkt und einen Würfel, mit beiden Bildern.',
     'viewing.projection.summary':
       'Orthografisch und perspektivisch: Sichtvolumen, Matrizen mit Zahlen und ein Punkt durch Clip-, NDC- und Bildschirmkoordinaten.',
     'viewing.clipping.summary':
@@ -111,6 +113,8 @@ export const catalogText = defineMessages(
       'Zwei Anzeigen mit Linsen von oben: das Sichtfeld jedes Auges, die binokulare Überlappung und das gesamte Sichtfeld mit Winkeln, wo die Überlappung beginnt; AR als durchsichtige Anzeige, die ihr Bild mit dem Raum mischt.',
     'shading.intro':
       'Lokale Beleuchtung: das Phong-Modell mit seinen drei Termen, gerichtetes Licht und Punktlicht, Flat-, Gouraud- und Phong-Shading und das Mikrofacetten-Modell von Torrance und Sparrow. Alle Vektoren zeigen vom Oberflächenpunkt weg.',
+    'shading.matter.summary':
+      'Ein Strahl trifft eine Platte: reflektiert, gestreut, gebrochen und weitergeleitet, absorbiert, mit Anteilen und Snellius; dieselbe Szene lokal (Phong) und global (Raytracing); eine Kugel mit normierten und mit rohen Vektoren.',
     'shading.phong.summary':
       'l und v an einem Oberflächenpunkt mit Normale n ziehen, r folgt: ambienter, diffuser und spekularer Term mit Formel und Zahlen, das Abschneiden bei 0 und warum nur das Glanzlicht vom Betrachter abhängt.',
     'shading.terms.summary':
@@ -184,6 +188,8 @@ export const catalogText = defineMessages(
       'From the world to the screen: the camera (e, g, t → u, v, w), orthographic and perspective projection, clipping and the viewing pipeline stage by stage. The camera looks down −z (OpenGL), NDC is [−1, 1]³.',
     'viewing.camera.summary':
       'Drag eye, target and up; the basis u, v, w, the viewing matrix with numbers and the camera’s image.',
+    'viewing.simple.summary':
+      'The summary’s two matrices before any frustum: orthographic onto the plane z = 0 (drop z) and through the origin onto z = 1 (divide by z), for a dragged point and a cube, with both images.',
     'viewing.projection.summary':
       'Orthographic and perspective: the view volume, the matrices with numbers and a point through clip, NDC and screen coordinates.',
     'viewing.clipping.summary':
@@ -240,6 +246,8 @@ export const catalogText = defineMessages(
       "Two displays with lenses from above: each eye's field of view, the binocular overlap and the total field with their angles, where the overlap begins; AR as a see-through display mixing its image with the room.",
     'shading.intro':
       'Local illumination: the Phong model with its three terms, directional and point lights, flat, Gouraud and Phong shading, and Torrance and Sparrow’s microfacet model. All vectors point away from the surface point.',
+    'shading.matter.summary':
+      'A ray hits a slab: reflected, scattered, refracted and transmitted, absorbed, with shares and Snell’s law; the same scene lit locally (Phong) and globally (ray tracing); a sphere with normalised and with raw vectors.',
     'shading.phong.summary':
       'Drag l and v at a surface point with normal n, r follows: the ambient, diffuse and specular terms with formula and numbers, the clamping at 0, and why only the highlight depends on the viewer.',
     'shading.terms.summary':

@@ -2,6 +2,9 @@
 // the palette's inks and drawing helpers in world coordinates.
 import { canvasFont, inkOf, SOFTWARE_FRAME, type Frame, type Ink } from '../../render/surface';
 import { Plane2D } from './plane2d';
+// The handles' and the canvas' look (a Plot2D may sit in any chapter's chunk).
+import './view3d.css';
+import './viewing.css';
 
 interface Handle2 {
   id: string;
@@ -27,6 +30,7 @@ export class Plot2D extends Plane2D {
     x1: number,
     y0: number,
     y1: number,
+    png = 'clipping.png',
   ) {
     super({ x0, x1, y0, y1 }, label, 0.1, {
       className: 'view3d clip2d',
@@ -37,7 +41,7 @@ export class Plot2D extends Plane2D {
       minWidth: 120,
       // The canvas keeps its aspect through CSS (max-width 100%, height auto).
       sizing: { ...SOFTWARE_FRAME, style: 'none' },
-      png: () => 'clipping.png',
+      png: () => png,
     });
     this.onDraw = (g) => {
       this.ctx = g;
