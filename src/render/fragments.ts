@@ -134,6 +134,8 @@ let alpha = 1;
 let alphaByte = 255;
 let depthTest = true;
 let depthWrite = true;
+/** The summary's depth convention: the buffer holds −z, starts at −∞ and keeps the larger value. */
+let greater = false;
 let peel: Float32Array | null = null;
 let lists: FragmentLists | null = null;
 let weighted: WeightedBuffers | null = null;
@@ -149,6 +151,11 @@ export interface FragmentStage {
   depthTest?: boolean;
   /** [true] */
   depthWrite?: boolean;
+  /**
+   * ['opengl']: fb.depth holds the NDC depth in [0, 1], cleared to +∞ (or 1), smaller is nearer. 'summary': the
+   * lecture summary's form, fb.depth holds −depth, cleared to −∞, and the larger value wins. The same picture.
+   */
+  depthConvention?: 'opengl' | 'summary';
   peel?: Float32Array;
   fragments?: FragmentLists;
   weighted?: WeightedBuffers;
@@ -175,6 +182,9 @@ export function setFragmentStage(fb: Framebuffer, s: FragmentStage): void {
   alphaByte = Math.round(a * 255);
   depthTest = s.depthTest ?? true;
   depthWrite = s.depthWrite ?? true;
+  greater = s.depthConvention === 'summary';
+  if (greater && s.peel !== undefined)
+    throw new RangeError('depth peeling needs the OpenGL depth convention');
   peel = s.peel ?? null;
   lists = s.fragments ?? null;
   weighted = s.weighted ?? null;
@@ -241,7 +251,7 @@ function fragmentRows(fb: Framebuffer, x0: number, y0: number): number {
       // The peel test on the stored (float32) value: a layer's own fragment must not pass again.
       if (
         (peel === null || Math.fround(z) > (peel[i] as number)) &&
-        (!depthTest || z < (depth[i] as number))
+        (!depthTest || (greater ? -z > (depth[i] as number) : z < (depth[i] as number)))
       ) {
         fragment(fb, i, z, r, g, b);
       }
@@ -295,5 +305,5 @@ function fragment(fb: Framebuffer, i: number, z: number, r: number, g: number, b
       Math.round(255 * t + da * s),
     );
   }
-  if (depthWrite) fb.depth[i] = z;
+  if (depthWrite) fb.depth[i] = greater ? -z : z;
 }

@@ -18,7 +18,8 @@
 //           interpolated perspective-correctly for each covered pixel (normal re-normalised).
 //           Without shadePixel, colours are interpolated linearly in screen space (the fast path).
 //       options.blend: 'opaque' | 'over' (straight alpha, c = α·src + (1 − α)·dst), options.alpha (default 1),
-//       options.depthTest / options.depthWrite (default true), options.peel (depth peeling: a fragment must lie
+//       options.depthTest / options.depthWrite (default true), options.depthConvention ('opengl': smaller
+//           NDC depth wins, clear to +∞; 'summary': fb.depth holds −depth, clear to −∞, larger wins), options.peel (depth peeling: a fragment must lie
 //           strictly behind this per-pixel depth), options.fragments (collect every fragment that passes into
 //           per-pixel lists, for an exact reference, instead of writing colour), options.weighted (weighted
 //           blended OIT accumulation), options.object (the object index stored with collected fragments):
@@ -97,6 +98,11 @@ export interface RenderOptions {
   depthTest?: boolean;
   /** Default true; false keeps fb.depth as it is (transparent surfaces over an opaque z-buffer). */
   depthWrite?: boolean;
+  /**
+   * 'opengl' (default): fb.depth holds the NDC depth in [0, 1], cleared to +∞, smaller wins. 'summary': the
+   * lecture summary's z-buffer, fb.depth holds −depth, cleared to −∞, larger wins (the same picture).
+   */
+  depthConvention?: 'opengl' | 'summary';
   /** Depth peeling: a fragment passes only strictly behind this buffer's depth (one value per pixel). */
   peel?: Float32Array;
   /** Collects the fragments that pass the tests into per-pixel lists; colour and depth stay untouched. */
@@ -210,6 +216,7 @@ function selectStage(fb: Framebuffer, o: RenderOptions): boolean {
     o.alpha === undefined &&
     o.depthTest === undefined &&
     o.depthWrite === undefined &&
+    o.depthConvention === undefined &&
     o.peel === undefined &&
     o.fragments === undefined &&
     o.weighted === undefined

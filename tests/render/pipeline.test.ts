@@ -273,6 +273,47 @@ function rayTriangle(
   return t; // d has z = -1, so t is the depth in front of the camera
 }
 
+describe('the two depth conventions', () => {
+  it("the summary's z-buffer (−depth, start at −∞, keep the larger) draws the same picture as OpenGL's, in any order", () => {
+    const cam = makeCamera([0.4, 0.7, 4], [0, 0, 0], [0, 1, 0], perspective(Math.PI / 3, 1, 0.5, 20));
+    const parts: [Mesh, [number, number, number]][] = [
+      [torus(1, 0.35, 24, 12), [0.9, 0.2, 0.1]],
+      [uvSphere(0.9, 16, 12), [0.1, 0.5, 0.9]],
+      [cube(), [0.2, 0.8, 0.3]],
+    ];
+    const orders = [
+      [0, 1, 2],
+      [2, 1, 0],
+      [1, 2, 0],
+    ];
+    for (const order of orders) {
+      const gl = new Framebuffer(48, 48);
+      const su = new Framebuffer(48, 48);
+      su.depth.fill(-Infinity);
+      for (const k of order) {
+        const [mesh, color] = parts[k] ?? parts[0]!;
+        render(gl, mesh, I4, cam, { color, depthConvention: 'opengl' });
+        render(su, mesh, I4, cam, { color, depthConvention: 'summary' });
+      }
+      expect(Array.from(su.color)).toEqual(Array.from(gl.color));
+      for (let i = 0; i < gl.depth.length; i++) {
+        const d = gl.depth[i] ?? 0;
+        expect(su.depth[i]).toBe(d === Infinity ? -Infinity : -d);
+      }
+    }
+    // The opaque fast path (no option) agrees with both.
+    const fast = new Framebuffer(48, 48);
+    for (const k of [0, 1, 2]) render(fast, parts[k]![0], I4, cam, { color: parts[k]![1] });
+    const gl = new Framebuffer(48, 48);
+    for (const k of [0, 1, 2])
+      render(gl, parts[k]![0], I4, cam, { color: parts[k]![1], depthConvention: 'opengl' });
+    expect(Array.from(gl.color)).toEqual(Array.from(fast.color));
+    expect(() =>
+      render(gl, quad, I4, cam, { depthConvention: 'summary', peel: new Float32Array(48 * 48) }),
+    ).toThrow(RangeError);
+  });
+});
+
 describe('meshes', () => {
   /** Signed volume of a closed mesh (divergence theorem): positive when the triangles face outwards. */
   function volume(m: Mesh): number {
