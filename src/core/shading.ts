@@ -338,7 +338,7 @@ export function brdfValue(
   v: ReadonlyVec3,
   p: BrdfParams,
 ): number {
-  for (const [name, x] of Object.entries(p)) requireFinite(name, x);
+  for (const name of ['kd', 'ks', 'shininess', 'roughness', 'ior'] as const) requireFinite(name, p[name]);
   if (p.kd < 0 || p.kd > 1 || p.ks < 0 || p.ks > 1) throw new RangeError('kd and ks must lie in [0, 1]');
   if (!(p.shininess > 0) || !(p.roughness > 0) || !(p.ior > 0))
     throw new RangeError('shininess, roughness and ior must be > 0');
