@@ -1,4 +1,5 @@
-// What a student meets at a laptop and on a phone: no formula cut off on the right, no page that scrolls sideways.
+// What a student meets at a laptop and on a phone: no formula cut off on the right, no page that scrolls sideways,
+// and no raw "_" or "^" between letters in the text a widget shows (outside its KaTeX formulas; #21.6).
 import { CHAPTERS } from '../src/chapters/catalog';
 import { expect, test } from './fixtures';
 
@@ -8,7 +9,9 @@ for (const [w, h] of [
   [1366, 900],
   [390, 844],
 ] as const) {
-  test(`at ${w}×${h} every formula fits its box and no route scrolls sideways`, async ({ page }) => {
+  test(`at ${w}×${h} every formula fits its box, no route scrolls sideways, no raw _ or ^ in the text`, async ({
+    page,
+  }) => {
     test.setTimeout(240_000);
     await page.setViewportSize({ width: w, height: h });
     const problems: string[] = [];
@@ -22,6 +25,18 @@ for (const [w, h] of [
           if (f.offsetParent !== null && f.scrollWidth > f.clientWidth + 1)
             out.push(`formula "${(f.textContent ?? '').slice(0, 40)}" ${f.scrollWidth} > ${f.clientWidth}`);
         });
+        const widget = document.querySelector<HTMLElement>('.widget');
+        if (widget !== null) {
+          const copy = widget.cloneNode(true) as HTMLElement;
+          for (const k of copy.querySelectorAll('.katex, script, style')) k.remove();
+          // Constant names such as GL_LESS are words, not subscripts.
+          const text = (copy.textContent ?? '').replace(/\b[A-Z]{2,}(_[A-Z]{2,})+\b/g, '');
+          const raw = /[A-Za-z0-9)′][_^][A-Za-z0-9{(]/.exec(text);
+          if (raw !== null)
+            out.push(
+              `raw "${raw[0]}" in "${(copy.textContent ?? '').slice(Math.max(0, raw.index - 30), raw.index + 30)}"`,
+            );
+        }
         const doc = document.documentElement;
         if (doc.scrollWidth > window.innerWidth + 1)
           out.push(`page ${doc.scrollWidth} > ${window.innerWidth}`);
