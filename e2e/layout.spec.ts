@@ -33,9 +33,7 @@ for (const [w, h] of [
           const text = (copy.textContent ?? '').replace(/\b[A-Z]{2,}(_[A-Z]{2,})+\b/g, '');
           const raw = /[A-Za-z0-9)′][_^][A-Za-z0-9{(]/.exec(text);
           if (raw !== null)
-            out.push(
-              `raw "${raw[0]}" in "${(copy.textContent ?? '').slice(Math.max(0, raw.index - 30), raw.index + 30)}"`,
-            );
+            out.push(`raw "${raw[0]}" in "${text.slice(Math.max(0, raw.index - 30), raw.index + 30)}"`);
         }
         const doc = document.documentElement;
         if (doc.scrollWidth > window.innerWidth + 1)
