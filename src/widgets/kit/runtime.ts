@@ -77,6 +77,19 @@ export function sameParams<T extends ParamTable>(table: T, a: ParamValues<T>, b:
   return true;
 }
 
+/**
+ * A reducer's last step for a state that is its parameters: every field coerced through its spec, and `prev`
+ * itself when nothing changed (so the runtime sees no change and redraws nothing).
+ */
+export function settleParams<T extends ParamTable>(
+  table: T,
+  next: ParamValues<T>,
+  prev: ParamValues<T>,
+): ParamValues<T> {
+  const out = coerceParams(table, next);
+  return sameParams(table, out, prev) ? prev : out;
+}
+
 /** The outcome of deriving a view model: the model, or the problem to show instead. */
 export type Derived<V> = { ok: true; vm: V } | { ok: false; problem: unknown };
 

@@ -4,7 +4,7 @@ import { choice, int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { brdfValue, degToRad, type BrdfKind } from '../../core';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const KINDS = ['lambert', 'phong', 'mphong', 'torrance'] as const satisfies readonly BrdfKind[];
@@ -44,11 +44,7 @@ export function reduce(p: Params, a: Action): Params {
       break;
     }
   }
-  const out = { ...next };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(next[k] as never);
-  }
-  return sameParams(params, out, p) ? p : out;
+  return settleParams(params, next, p);
 }
 
 type V3 = [number, number, number];

@@ -4,7 +4,7 @@ import { int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { degToRad, diffuseFactor, matterShares, refract } from '../../core';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -67,9 +67,7 @@ export function reduce(p: Params, a: Action): Params {
       return reduce(p, { type: 'preset', name });
     }
   }
-  const out = { ...next };
-  for (const k of Object.keys(params) as (keyof Params)[]) out[k] = params[k].coerce(next[k]);
-  return sameParams(params, out, p) ? p : out;
+  return settleParams(params, next, p);
 }
 
 type V3 = [number, number, number];

@@ -13,7 +13,7 @@ import {
   transformPoint4,
   degToRad,
 } from '../../core';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const PROJECTIONS = ['perspective', 'orthographic'] as const;
@@ -114,11 +114,7 @@ export function reduce(p: Params, a: Action): Params {
       next = { ...p, proj: p.proj === 'perspective' ? 'orthographic' : 'perspective' };
       break;
   }
-  const out = { ...next };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(next[k] as never);
-  }
-  return sameParams(params, out, p) ? p : out;
+  return settleParams(params, next, p);
 }
 
 const clipScratch: vec4 = new Float64Array(4);

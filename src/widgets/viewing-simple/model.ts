@@ -4,7 +4,7 @@ import { choice, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
 import { projectOntoPlane, simpleProjectionMatrix, type SimplePlane } from '../../core';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const SHOWS = ['both', 'z0', 'z1'] as const;
@@ -43,11 +43,7 @@ export function reduce(p: Params, a: Action): Params {
       break;
     }
   }
-  const out = { ...next };
-  for (const k of Object.keys(params) as (keyof Params)[]) {
-    (out as Record<string, unknown>)[k] = params[k].coerce(next[k] as never);
-  }
-  return sameParams(params, out, p) ? p : out;
+  return settleParams(params, next, p);
 }
 
 type V3 = [number, number, number];
