@@ -69,9 +69,11 @@ function drawCross(pl: Plot2D, v: View): void {
     pl.line([0, 0], exit, 'accent2', width(transmitted));
     const out: P2 = [exit[0] + ix * 0.9, exit[1] + iy * 0.9];
     pl.line(exit, out, 'accent2', width(transmitted));
-    pl.text(out, msg.t('lTransmitted', { p: pct(transmitted) }), 'fg');
+    // Inside the slab beside the exit point (below it the canvas ends).
+    pl.text([exit[0] + 0.1, -SLAB + 0.3], msg.t('lTransmitted', { p: pct(transmitted) }), 'fg');
   }
-  pl.text([-4.3, -SLAB + 0.3], msg.t('lAbsorbed', { p: pct(absorbed) }), 'fg');
+  // On the side away from the exit point.
+  pl.text([ix >= 0 ? -4.3 : 1.6, -SLAB + 0.3], msg.t('lAbsorbed', { p: pct(absorbed) }), 'fg');
 }
 
 /** The same scene traced locally and globally, once (the pictures do not depend on the parameters). */
