@@ -264,7 +264,17 @@ const sampler: {
    * the test cost more than it saved in the texture benchmark.
    */
   uniform: boolean;
-} = { wrap: 'repeat', filter: NEAREST, modulate: false, mask: false, packed: null, uniform: false };
+  /** Bilinear, mipmap or trilinear, mask, no vertex colours: spanFiltered's loop. */
+  masked: boolean;
+} = {
+  wrap: 'repeat',
+  filter: NEAREST,
+  modulate: false,
+  mask: false,
+  packed: null,
+  uniform: false,
+  masked: false,
+};
 
 function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   levels.length = o.chain.length;
@@ -278,6 +288,7 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   const base = levels[0] as TexLevel;
   sampler.packed = sampler.filter === NEAREST && sampler.mask && !modulate ? packedTexels(base) : null;
   sampler.uniform = sampler.filter >= MIPMAP && sampler.mask && !modulate;
+  sampler.masked = sampler.filter !== NEAREST && sampler.mask && !modulate;
   if (sampler.uniform) levels.forEach(uniformBlocks);
   growQuads(W);
   TOP_RHO[0] = 2 ** (levels.length - 1);
@@ -531,9 +542,254 @@ function texturedRows(fb: Framebuffer): number {
       quadRow = (y0 + j) >> 1;
       nextStamp();
     }
-    spanPixels(fb.color, fb.depth, (y0 + j) * fb.width + x0, l, n, j);
+    const p0 = (y0 + j) * fb.width + x0;
+    if (sampler.packed !== null) spanNearest(fb.color, fb.depth, sampler.packed, p0, l, n, j);
+    else if (sampler.masked) spanFiltered(fb.color, fb.depth, p0, l, n, j);
+    else spanPixels(fb.color, fb.depth, p0, l, n, j);
   }
   return covered;
+}
+
+/**
+ * Nearest with the packed texels (sampler.packed): the covered pixels l..n of row j as spanPixels draws them,
+ * (u, v) and the texel index by the same operations in the same order, written out in one loop.
+ */
+function spanNearest(
+  color: Uint32Array,
+  depth: Float32Array,
+  packed: Uint32Array,
+  p0: number,
+  l: number,
+  n: number,
+  j: number,
+): void {
+  const dz = T[PZ] as number;
+  const dq = T[PQ] as number;
+  const du = T[PU] as number;
+  const dv = T[PV] as number;
+  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
+  const L = levels[0] as TexLevel;
+  const w = L.width;
+  const h = L.height;
+  const wm = L.wmask;
+  const hm = L.hmask;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (z < (depth[p] as number)) {
+      depth[p] = z;
+      const r = 1 / (dq * i + q0);
+      // nearestPacked's index: Math.floor(0 + u·W) | 0 (0 +: Math.floor(−0) is −0, see nearestInto).
+      const x = Math.floor(0 + (du * i + uq0) * r * w) | 0;
+      const y = Math.floor(0 + (dv * i + vq0) * r * h) | 0;
+      color[p] = packed[(y & hm) * w + (x & wm)] as number;
+    }
+  }
+}
+
+/**
+ * Bilinear, mip-mapped and trilinear under sampler.masked: the covered pixels l..n of row j as spanPixels
+ * draws them (the same (u, v), the same quad levels, the same sums in the same order), in one loop. The quad's
+ * levels are looked up when the quad changes. A pixel that reads one level computes bilinearInto's sums here,
+ * with the 2×2 block's twelve texel values kept while consecutive pixels read the same block (magnified, they
+ * do for several pixels); a pixel between two levels takes bilinearMasked twice and the blend.
+ */
+function spanFiltered(
+  color: Uint32Array,
+  depth: Float32Array,
+  p0: number,
+  l: number,
+  n: number,
+  j: number,
+): void {
+  const dz = T[PZ] as number;
+  const dq = T[PQ] as number;
+  const du = T[PU] as number;
+  const dv = T[PV] as number;
+  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
+  const filter = sampler.filter;
+  const shortcut = sampler.uniform;
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const qy = (((TRI[TRI_Y0] as number) | 0) + j) & ~1;
+  const top = levels.length - 1;
+  let quad = -1;
+  let A = levels[0] as TexLevel;
+  let B = A;
+  // The blend between A and B (trilinear across two levels), else A alone.
+  let fr = 0;
+  let two = false;
+  // A's sides, masks and layout, and the cached block: its first texel's index `key` in A (−1: none), whether
+  // it is uniform (the shortcut's texel), and the texels' red, green, blue at (i0, j0), (i1, j0), (i0, j1), (i1, j1).
+  let w = 0;
+  let h = 0;
+  let wm = 0;
+  let hm = 0;
+  let key = -1;
+  let flat = false;
+  let r0 = 0, r1 = 0, r2 = 0, r3 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0; // prettier-ignore
+  let level: TexLevel | null = null;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (!(z < (depth[p] as number))) continue;
+    depth[p] = z;
+    const r = 1 / (dq * i + q0);
+    const u = (du * i + uq0) * r;
+    const v = (dv * i + vq0) * r;
+    if (filter !== BILINEAR) {
+      const qx = (x0 + i) & ~1;
+      if (qx !== quad) {
+        quad = qx;
+        if (QUAD_STAMP[qx >> 1] !== stamp) quadLevel(qx, qy);
+        const lev = QUAD_LEVEL[qx >> 1] as number;
+        if (filter === MIPMAP) A = levels[Math.round(lev)] as TexLevel;
+        else {
+          const l0 = Math.floor(lev);
+          fr = lev - l0;
+          two = fr !== 0 && l0 + 1 <= top;
+          A = levels[l0] as TexLevel;
+          B = levels[two ? l0 + 1 : l0] as TexLevel;
+        }
+      }
+    }
+    if (two) {
+      UVL[0] = u;
+      UVL[1] = v;
+      UVL[2] = fr;
+      color[p] = trilinearPixel(A, B, shortcut);
+      continue;
+    }
+    if (A !== level) {
+      level = A;
+      w = A.width;
+      h = A.height;
+      wm = A.wmask;
+      hm = A.hmask;
+      key = -1;
+    }
+    // bilinearInto's arithmetic, in its order.
+    const x = u * w - 0.5;
+    const y = v * h - 0.5;
+    const xi = Math.floor(x) | 0;
+    const yi = Math.floor(y) | 0;
+    const i0 = xi & wm;
+    const j0 = (yi & hm) * w;
+    if (j0 + i0 !== key) {
+      key = j0 + i0;
+      const c = A.channels;
+      const t = A.data;
+      const a = key * c;
+      const bb = (j0 + ((xi + 1) & wm)) * c;
+      const j1 = ((yi + 1) & hm) * w;
+      const d = (j1 + i0) * c;
+      const e = (j1 + ((xi + 1) & wm)) * c;
+      const gr = A.green;
+      const bl = A.blue;
+      flat = shortcut && (A.uniform as Uint8Array)[key] === 1;
+      r0 = t[a] as number;
+      r1 = t[bb] as number;
+      r2 = t[d] as number;
+      r3 = t[e] as number; // prettier-ignore
+      g0 = t[a + gr] as number;
+      g1 = t[bb + gr] as number;
+      g2 = t[d + gr] as number;
+      g3 = t[e + gr] as number; // prettier-ignore
+      b0 = t[a + bl] as number;
+      b1 = t[bb + bl] as number;
+      b2 = t[d + bl] as number;
+      b3 = t[e + bl] as number; // prettier-ignore
+    }
+    if (flat) {
+      color[p] = pack8(to8(r0), to8(g0), to8(b0));
+      continue;
+    }
+    const fx = x - xi;
+    const fy = y - yi;
+    const w00 = (1 - fx) * (1 - fy);
+    const w10 = fx * (1 - fy);
+    const w01 = (1 - fx) * fy;
+    const w11 = fx * fy;
+    color[p] = pack8(
+      to8(w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3),
+      to8(w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3),
+      to8(w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3),
+    );
+  }
+}
+
+/**
+ * sampleInto's trilinear branch at UVL's (u, v) between levels A and B by the fraction UVL[2], packed: the uniform-block
+ * shortcut's blend only where no byte can depend on it, else the exact sums.
+ */
+function trilinearPixel(A: TexLevel, B: TexLevel, shortcut: boolean): number {
+  const fr = UVL[2] as number;
+  const took = bilinearMasked(0, A, shortcut) | bilinearMasked(3, B, shortcut);
+  for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
+  if (took === 1 && !(safeByte(0) && safeByte(1) && safeByte(2))) {
+    bilinearMasked(0, A, false);
+    bilinearMasked(3, B, false);
+    for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
+  }
+  return pack8(to8(S[0] as number), to8(S[1] as number), to8(S[2] as number));
+}
+
+/** texlevels safelyRounded for S[k] (a copy that only ever sees S, so V8 keeps it monomorphic). */
+function safeByte(k: number): boolean {
+  const s = (S[k] as number) * 255 + 0.5;
+  return !(s > 0.5 && s < 255.5 && Math.abs(s - Math.round(s)) <= 1e-9);
+}
+
+/** bilinearInto under sampler.masked (repeat by the masks): the same weights, the same sums, into S[o..o+2]. */
+function bilinearMasked(o: number, L: TexLevel, shortcut: boolean): number {
+  const w = L.width;
+  const x = (UVL[0] as number) * w - 0.5;
+  const y = (UVL[1] as number) * L.height - 0.5;
+  const x0 = Math.floor(x) | 0;
+  const y0 = Math.floor(y) | 0;
+  const wm = L.wmask;
+  const hm = L.hmask;
+  const c = L.channels;
+  const t = L.data;
+  const i0 = x0 & wm;
+  const j0 = (y0 & hm) * w;
+  const a = (j0 + i0) * c;
+  const g = L.green;
+  const bl = L.blue;
+  if (shortcut && (L.uniform as Uint8Array)[j0 + i0] === 1) {
+    S[o] = t[a] as number;
+    S[o + 1] = t[a + g] as number;
+    S[o + 2] = t[a + bl] as number;
+    return 1;
+  }
+  const fx = x - x0;
+  const fy = y - y0;
+  const i1 = (x0 + 1) & wm;
+  const j1 = ((y0 + 1) & hm) * w;
+  const bb = (j0 + i1) * c;
+  const d = (j1 + i0) * c;
+  const e = (j1 + i1) * c;
+  const w00 = (1 - fx) * (1 - fy);
+  const w10 = fx * (1 - fy);
+  const w01 = (1 - fx) * fy;
+  const w11 = fx * fy;
+  S[o] = w00 * (t[a] as number) + w10 * (t[bb] as number) + w01 * (t[d] as number) + w11 * (t[e] as number);
+  S[o + 1] =
+    w00 * (t[a + g] as number) +
+    w10 * (t[bb + g] as number) +
+    w01 * (t[d + g] as number) +
+    w11 * (t[e + g] as number);
+  S[o + 2] =
+    w00 * (t[a + bl] as number) +
+    w10 * (t[bb + bl] as number) +
+    w01 * (t[d + bl] as number) +
+    w11 * (t[e + bl] as number);
+  return 0;
 }
 
 /**
