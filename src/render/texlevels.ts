@@ -115,3 +115,19 @@ export function uniformBlocks(l: TexLevel): Uint8Array {
   l.uniform = out;
   return out;
 }
+
+/**
+ * The packed colour of a level whose texels are all one colour, every channel safelyRounded (so every block
+ * is uniform and each bilinear lookup there gives that byte), else −1. Made once per level (uniformBlocks).
+ */
+export function oneColour(l: TexLevel): number {
+  const u = uniformBlocks(l);
+  const d = l.data;
+  const c = l.channels;
+  for (let t = 0; t < u.length; t++) {
+    if (u[t] !== 1) return -1;
+    const o = t * c;
+    if (d[o] !== d[0] || d[o + l.green] !== d[l.green] || d[o + l.blue] !== d[l.blue]) return -1;
+  }
+  return pack8(to8(d[0] ?? 0), to8(d[l.green] ?? 0), to8(d[l.blue] ?? 0)) >>> 0;
+}

@@ -45,7 +45,16 @@ import {
 } from './clipstage';
 import type { Framebuffer } from './framebuffer';
 import type { Camera, RenderStats } from './pipeline';
-import { pack8, packedTexels, safelyRounded, texLevel, to8, uniformBlocks, type TexLevel } from './texlevels';
+import {
+  oneColour,
+  pack8,
+  packedTexels,
+  safelyRounded,
+  texLevel,
+  to8,
+  uniformBlocks,
+  type TexLevel,
+} from './texlevels';
 import {
   rowSpan,
   setupTriangle,
@@ -292,6 +301,7 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   if (sampler.uniform) levels.forEach(uniformBlocks);
   growQuads(W);
   TOP_RHO[0] = 2 ** (levels.length - 1);
+  solidTail();
 }
 
 /** The sample: r, g, b at 0..2; the second level's at 3..5 for trilinear. */
@@ -456,22 +466,37 @@ function fillTextured(fb: Framebuffer, ia: number, ib: number, ic: number): numb
   return texturedRows(fb);
 }
 
-/** (u, v) of the triangle in T at pixel (px, py), anywhere on its plane, into UVQ[0], UVQ[1]. */
-const UVQ = new Float64Array(2);
-function uvAt(px: number, py: number): void {
-  const i = px - (TRI[TRI_X0] as number);
-  const j = py - (TRI[TRI_Y0] as number);
-  // The planes written out (a helper returning a double would box it where it is not inlined).
-  const q = (T[PQ] as number) * i + (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
-  UVQ[0] = ((T[PU] as number) * i + (T[PU + 1] as number) * j + (T[PU + 2] as number)) / q;
-  UVQ[1] = ((T[PV] as number) * i + (T[PV + 1] as number) * j + (T[PV + 2] as number)) / q;
-}
-
 // λ once per 2×2 quad, kept for the quad's second row: QUAD_LEVEL[qx >> 1] is valid where QUAD_STAMP holds
 // the current stamp (one per triangle and quad row).
 let QUAD_LEVEL = new Float64Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
 const TOP_RHO = new Float64Array(1);
+/**
+ * The solid tail of the chain (set per render for spanFiltered): levels k…top all one and the same colour
+ * (oneColour, equal floats). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1] the packed colour. A quad with
+ * ρ² >= 4^k has λ >= k (log2 is monotone and exact at 2^k), so it reads only tail levels: each lookup is a
+ * uniform block's texel a (the shortcut), the blend a + f·(a − a) is a, and the pixel is the colour.
+ */
+const TAIL = new Float64Array(2);
+
+function solidTail(): void {
+  TAIL[0] = Infinity;
+  if (!sampler.masked || !sampler.uniform) return;
+  const top = levels.length - 1;
+  const last = levels[top] as TexLevel;
+  const colour = oneColour(last);
+  if (colour < 0) return;
+  const d = last.data;
+  let k = top;
+  for (; k > 0; k--) {
+    const L = levels[k - 1] as TexLevel;
+    if (oneColour(L) !== colour) break;
+    const e = L.data;
+    if (e[0] !== d[0] || e[L.green] !== d[last.green] || e[L.blue] !== d[last.blue]) break;
+  }
+  TAIL[0] = 4 ** k;
+  TAIL[1] = colour;
+}
 let QUAD_STAMP = new Int32Array(0);
 let stamp = 0;
 
@@ -496,15 +521,29 @@ function nextStamp(): void {
  * core's clamp does for λ below 0).
  */
 function quadLevel(qx: number, qy: number): void {
-  uvAt(qx, qy);
-  const u00 = UVQ[0] as number;
-  const v00 = UVQ[1] as number;
-  uvAt(qx + 1, qy);
-  const dux = ((UVQ[0] as number) - u00) * (levels[0] as TexLevel).width;
-  const dvx = ((UVQ[1] as number) - v00) * (levels[0] as TexLevel).height;
-  uvAt(qx, qy + 1);
-  const duy = ((UVQ[0] as number) - u00) * (levels[0] as TexLevel).width;
-  const dvy = ((UVQ[1] as number) - v00) * (levels[0] as TexLevel).height;
+  // uvAt at (qx, qy), (qx + 1, qy) and (qx, qy + 1), written out (as a call, V8 kept it apart and boxed).
+  const i = qx - (TRI[TRI_X0] as number);
+  const j = qy - (TRI[TRI_Y0] as number);
+  const aq = T[PQ] as number;
+  const bq = T[PQ + 1] as number;
+  const cq = T[PQ + 2] as number;
+  const au = T[PU] as number;
+  const bu = T[PU + 1] as number;
+  const cu = T[PU + 2] as number;
+  const av = T[PV] as number;
+  const bv = T[PV + 1] as number;
+  const cv = T[PV + 2] as number;
+  const q00 = aq * i + bq * j + cq;
+  const u00 = (au * i + bu * j + cu) / q00;
+  const v00 = (av * i + bv * j + cv) / q00;
+  const q10 = aq * (i + 1) + bq * j + cq;
+  const w0 = (levels[0] as TexLevel).width;
+  const h0 = (levels[0] as TexLevel).height;
+  const dux = ((au * (i + 1) + bu * j + cu) / q10 - u00) * w0;
+  const dvx = ((av * (i + 1) + bv * j + cv) / q10 - v00) * h0;
+  const q01 = aq * i + bq * (j + 1) + cq;
+  const duy = ((au * i + bu * (j + 1) + cu) / q01 - u00) * w0;
+  const dvy = ((av * i + bv * (j + 1) + cv) / q01 - v00) * h0;
   // The lengths as core mipLevel computes them, so λ (and the blend between levels) is the same to the bit.
   // log2 (a call into the C library) only where it decides: ρ² <= 1 is λ <= 0 (level 0), ρ >= 2^top is the
   // top level (log2 is exact at powers of two).
@@ -512,7 +551,9 @@ function quadLevel(qx: number, qy: number): void {
   const ay = duy * duy + dvy * dvy;
   const top = levels.length - 1;
   let level = 0;
-  if (ax > 1 || ay > 1) {
+  // −1: the solid tail (TAIL; spanFiltered only, as TAIL is finite only for its renders).
+  if (ax >= (TAIL[0] as number) || ay >= (TAIL[0] as number)) level = -1;
+  else if (ax > 1 || ay > 1) {
     const rx = Math.sqrt(ax);
     const ry = Math.sqrt(ay);
     const rho = rx > ry ? rx : ry;
@@ -618,20 +659,23 @@ function spanFiltered(
   const x0 = (TRI[TRI_X0] as number) | 0;
   const qy = (((TRI[TRI_Y0] as number) | 0) + j) & ~1;
   const top = levels.length - 1;
+  const tail = (TAIL[1] as number) | 0;
+  let solid = false;
   let quad = -1;
   let A = levels[0] as TexLevel;
   let B = A;
-  // The blend between A and B (trilinear across two levels), else A alone.
-  let fr = 0;
+  // The blend between A and B by UVL[2] (trilinear across two levels), else A alone.
   let two = false;
-  // A's sides, masks and layout, and the cached block: its first texel's index `key` in A (−1: none), whether
-  // it is uniform (the shortcut's texel), and the texels' red, green, blue at (i0, j0), (i1, j0), (i0, j1), (i1, j1).
+  // A's sides and masks, and the cached block: its first texel's index `key` in A (−1: none), whether it is
+  // uniform (then the pixel is flatColour, the shortcut's texel), the red, green, blue of its texels (i0, j0),
+  // (i1, j0), (i0, j1), (i1, j1).
   let w = 0;
   let h = 0;
   let wm = 0;
   let hm = 0;
   let key = -1;
   let flat = false;
+  let flatColour = 0;
   let r0 = 0, r1 = 0, r2 = 0, r3 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0; // prettier-ignore
   let level: TexLevel | null = null;
   for (let i = l; i <= n; i++) {
@@ -639,29 +683,40 @@ function spanFiltered(
     const z = dz * i + z0;
     if (!(z < (depth[p] as number))) continue;
     depth[p] = z;
-    const r = 1 / (dq * i + q0);
-    const u = (du * i + uq0) * r;
-    const v = (dv * i + vq0) * r;
     if (filter !== BILINEAR) {
       const qx = (x0 + i) & ~1;
       if (qx !== quad) {
         quad = qx;
         if (QUAD_STAMP[qx >> 1] !== stamp) quadLevel(qx, qy);
         const lev = QUAD_LEVEL[qx >> 1] as number;
-        if (filter === MIPMAP) A = levels[Math.round(lev)] as TexLevel;
+        solid = lev < 0;
+        if (solid) two = false;
         else {
-          const l0 = Math.floor(lev);
-          fr = lev - l0;
-          two = fr !== 0 && l0 + 1 <= top;
-          A = levels[l0] as TexLevel;
-          B = levels[two ? l0 + 1 : l0] as TexLevel;
+          // | 0: an int32 index (a double key would make the lookup generic, a heap number per quad).
+          const l0 = Math.floor(lev) | 0;
+          const fr = lev - l0;
+          if (filter === MIPMAP) {
+            // Math.round(lev), ties up: lev − l0 is exact.
+            A = levels[fr >= 0.5 ? l0 + 1 : l0] as TexLevel;
+          } else {
+            two = fr !== 0 && l0 + 1 <= top;
+            UVL[2] = fr;
+            A = levels[l0] as TexLevel;
+            B = levels[two ? l0 + 1 : l0] as TexLevel;
+          }
         }
       }
     }
+    if (solid) {
+      color[p] = tail;
+      continue;
+    }
+    const r = 1 / (dq * i + q0);
+    const u = (du * i + uq0) * r;
+    const v = (dv * i + vq0) * r;
     if (two) {
       UVL[0] = u;
       UVL[1] = v;
-      UVL[2] = fr;
       color[p] = trilinearPixel(A, B, shortcut);
       continue;
     }
@@ -695,18 +750,24 @@ function spanFiltered(
       r0 = t[a] as number;
       r1 = t[bb] as number;
       r2 = t[d] as number;
-      r3 = t[e] as number; // prettier-ignore
+      r3 = t[e] as number;
       g0 = t[a + gr] as number;
       g1 = t[bb + gr] as number;
       g2 = t[d + gr] as number;
-      g3 = t[e + gr] as number; // prettier-ignore
+      g3 = t[e + gr] as number;
       b0 = t[a + bl] as number;
       b1 = t[bb + bl] as number;
       b2 = t[d + bl] as number;
-      b3 = t[e + bl] as number; // prettier-ignore
+      b3 = t[e + bl] as number;
+      if (flat) {
+        S[0] = r0;
+        S[1] = g0;
+        S[2] = b0;
+        flatColour = packS();
+      }
     }
     if (flat) {
-      color[p] = pack8(to8(r0), to8(g0), to8(b0));
+      color[p] = flatColour;
       continue;
     }
     const fx = x - xi;
@@ -715,11 +776,10 @@ function spanFiltered(
     const w10 = fx * (1 - fy);
     const w01 = (1 - fx) * fy;
     const w11 = fx * fy;
-    color[p] = pack8(
-      to8(w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3),
-      to8(w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3),
-      to8(w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3),
-    );
+    S[0] = w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3;
+    S[1] = w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3;
+    S[2] = w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3;
+    color[p] = packS();
   }
 }
 
@@ -736,7 +796,22 @@ function trilinearPixel(A: TexLevel, B: TexLevel, shortcut: boolean): number {
     bilinearMasked(3, B, false);
     for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
   }
-  return pack8(to8(S[0] as number), to8(S[1] as number), to8(S[2] as number));
+  return packS();
+}
+
+/**
+ * The framebuffer colour of the sample S[0..2]: pack8 of each channel's to8, written out (to8 of a double,
+ * where V8 does not inline it, boxes the double: a heap number per call).
+ */
+function packS(): number {
+  const r = S[0] as number;
+  const g = S[1] as number;
+  const b = S[2] as number;
+  return pack8(
+    r > 0 ? (r < 1 ? (r * 255 + 0.5) | 0 : 255) : 0,
+    g > 0 ? (g < 1 ? (g * 255 + 0.5) | 0 : 255) : 0,
+    b > 0 ? (b < 1 ? (b * 255 + 0.5) | 0 : 255) : 0,
+  );
 }
 
 /** texlevels safelyRounded for S[k] (a copy that only ever sees S, so V8 keeps it monomorphic). */
