@@ -30,6 +30,11 @@
 // nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts);
 // a bilinear lookup in a uniform block of safely rounded texels takes the texel (texlevels.ts uniformBlocks;
 // trilinear checks its blend and falls back to the exact sums where a byte could depend on the last bits).
+// Repeat on power-of-two sides without vertex colours has one loop per filter family (spanNearest,
+// spanFiltered: the same operations in the same order, written out so that V8 neither calls nor boxes per
+// pixel; a magnified pixel reuses its 2×2 block's texels); a mip chain whose levels k…top are one colour (a
+// checkerboard of single texels from level 1 on) draws every quad with ρ >= 2^k as that colour (TAIL).
+// What is left per magnified pixel is the exact bilinear sum itself, about 5× the Gouraud fill's work.
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { wrapIndex, type Texture, type Wrap } from '../core';
@@ -776,10 +781,15 @@ function spanFiltered(
     const w10 = fx * (1 - fy);
     const w01 = (1 - fx) * fy;
     const w11 = fx * fy;
-    S[0] = w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3;
-    S[1] = w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3;
-    S[2] = w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3;
-    color[p] = packS();
+    // The sums, then to8 of each (packS written out: a call per pixel that V8 left apart).
+    const sr = w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3;
+    const sg = w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3;
+    const sb = w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3;
+    color[p] = pack8(
+      sr > 0 ? (sr < 1 ? (sr * 255 + 0.5) | 0 : 255) : 0,
+      sg > 0 ? (sg < 1 ? (sg * 255 + 0.5) | 0 : 255) : 0,
+      sb > 0 ? (sb < 1 ? (sb * 255 + 0.5) | 0 : 255) : 0,
+    );
   }
 }
 

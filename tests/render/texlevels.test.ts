@@ -4,7 +4,14 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createTexture, sampleBilinear } from '../../src/core';
 import { unpackRGBA } from '../../src/render/framebuffer';
-import { packedTexels, safelyRounded, texLevel, to8, uniformBlocks } from '../../src/render/texlevels';
+import {
+  oneColour,
+  packedTexels,
+  safelyRounded,
+  texLevel,
+  to8,
+  uniformBlocks,
+} from '../../src/render/texlevels';
 
 const ref8 = (x: number): number => Math.round(Math.min(1, Math.max(0, x)) * 255);
 
@@ -62,5 +69,14 @@ describe('prepared texture levels', () => {
         },
       ),
     );
+  });
+
+  it('oneColour: the packed colour of a level that is one safely rounded colour, else −1', () => {
+    const one = createTexture(2, 2, 3, [0.2, 0.4, 0.6, 0.2, 0.4, 0.6, 0.2, 0.4, 0.6, 0.2, 0.4, 0.6]);
+    expect(unpackRGBA(oneColour(texLevel(one)))).toEqual([51, 102, 153, 255]);
+    const two = createTexture(2, 1, 1, [0.2, 0.3]);
+    expect(oneColour(texLevel(two))).toBe(-1);
+    // 127.5 / 255 sits on a rounding boundary: not safely rounded, so not a solid level.
+    expect(oneColour(texLevel(createTexture(1, 1, 1, [0.5])))).toBe(-1);
   });
 });

@@ -19,7 +19,7 @@ import {
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import { makeCamera, type Camera } from '../../src/render/pipeline';
 import { renderTextured, type TexFilter, type TexMesh } from '../../src/render/texpipe';
-import { texLevel, uniformBlocks } from '../../src/render/texlevels';
+import { oneColour, texLevel, uniformBlocks } from '../../src/render/texlevels';
 import { makePattern } from '../../src/render/textures';
 
 /** A floor quad y = 0 over [-s, s] × [-s, s] with (u, v) running 0…rep across it. */
@@ -200,6 +200,23 @@ describe('renderTextured against the core samplers, pixel for pixel', () => {
       expect(r.covered).toBeGreaterThan(2000);
       expect(r.off).toBe(0);
     }
+  });
+
+  it('a checker of single texels (levels 1… one grey: the solid tail of the chain) too', () => {
+    const tex = makePattern('checker', 16);
+    const chain = buildMipChain(tex);
+    const grey = oneColour(texLevel(chain[1] as Texture));
+    expect(grey).toBeGreaterThanOrEqual(0);
+    for (const filter of ['mipmap', 'trilinear'] as const) {
+      const r = compare(filter, { ...view, wrap: 'repeat', tex });
+      expect(r.covered).toBeGreaterThan(2000);
+      expect(r.off).toBe(0);
+    }
+    // The tail is drawn: far pixels are the grey itself.
+    const fb = new Framebuffer(view.W, view.H);
+    const cam = makeCamera(view.eye, [0, 0, -1], [0, 1, 0], perspective(Math.PI / 3, 1.5, 0.1, 50));
+    renderTextured(fb, floor(2, 3), I4, cam, { chain, filter: 'trilinear' });
+    expect(fb.color.filter((c) => c >>> 0 === grey).length).toBeGreaterThan(200);
   });
 
   it('wrap modes clamp and mirror too (bilinear, trilinear)', () => {
