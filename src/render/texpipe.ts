@@ -30,6 +30,11 @@
 // nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts);
 // a bilinear lookup in a uniform block of safely rounded texels takes the texel (texlevels.ts uniformBlocks;
 // trilinear checks its blend and falls back to the exact sums where a byte could depend on the last bits).
+// Repeat on power-of-two sides without vertex colours has one loop per filter family (spanNearest,
+// spanFiltered: the same operations in the same order, written out so that V8 neither calls nor boxes per
+// pixel; a magnified pixel reuses its 2×2 block's texels); a mip chain whose levels k…top are one colour (a
+// checkerboard of single texels from level 1 on) draws every quad with ρ >= 2^k as that colour (TAIL).
+// What is left per magnified pixel is the exact bilinear sum itself, about 5× the Gouraud fill's work.
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { wrapIndex, type Texture, type Wrap } from '../core';
@@ -45,7 +50,16 @@ import {
 } from './clipstage';
 import type { Framebuffer } from './framebuffer';
 import type { Camera, RenderStats } from './pipeline';
-import { pack8, packedTexels, safelyRounded, texLevel, to8, uniformBlocks, type TexLevel } from './texlevels';
+import {
+  oneColour,
+  pack8,
+  packedTexels,
+  safelyRounded,
+  texLevel,
+  to8,
+  uniformBlocks,
+  type TexLevel,
+} from './texlevels';
 import {
   rowSpan,
   setupTriangle,
@@ -264,7 +278,17 @@ const sampler: {
    * the test cost more than it saved in the texture benchmark.
    */
   uniform: boolean;
-} = { wrap: 'repeat', filter: NEAREST, modulate: false, mask: false, packed: null, uniform: false };
+  /** Bilinear, mipmap or trilinear, mask, no vertex colours: spanFiltered's loop. */
+  masked: boolean;
+} = {
+  wrap: 'repeat',
+  filter: NEAREST,
+  modulate: false,
+  mask: false,
+  packed: null,
+  uniform: false,
+  masked: false,
+};
 
 function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   levels.length = o.chain.length;
@@ -278,9 +302,11 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   const base = levels[0] as TexLevel;
   sampler.packed = sampler.filter === NEAREST && sampler.mask && !modulate ? packedTexels(base) : null;
   sampler.uniform = sampler.filter >= MIPMAP && sampler.mask && !modulate;
+  sampler.masked = sampler.filter !== NEAREST && sampler.mask && !modulate;
   if (sampler.uniform) levels.forEach(uniformBlocks);
   growQuads(W);
   TOP_RHO[0] = 2 ** (levels.length - 1);
+  solidTail();
 }
 
 /** The sample: r, g, b at 0..2; the second level's at 3..5 for trilinear. */
@@ -445,22 +471,37 @@ function fillTextured(fb: Framebuffer, ia: number, ib: number, ic: number): numb
   return texturedRows(fb);
 }
 
-/** (u, v) of the triangle in T at pixel (px, py), anywhere on its plane, into UVQ[0], UVQ[1]. */
-const UVQ = new Float64Array(2);
-function uvAt(px: number, py: number): void {
-  const i = px - (TRI[TRI_X0] as number);
-  const j = py - (TRI[TRI_Y0] as number);
-  // The planes written out (a helper returning a double would box it where it is not inlined).
-  const q = (T[PQ] as number) * i + (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
-  UVQ[0] = ((T[PU] as number) * i + (T[PU + 1] as number) * j + (T[PU + 2] as number)) / q;
-  UVQ[1] = ((T[PV] as number) * i + (T[PV + 1] as number) * j + (T[PV + 2] as number)) / q;
-}
-
 // λ once per 2×2 quad, kept for the quad's second row: QUAD_LEVEL[qx >> 1] is valid where QUAD_STAMP holds
 // the current stamp (one per triangle and quad row).
 let QUAD_LEVEL = new Float64Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
 const TOP_RHO = new Float64Array(1);
+/**
+ * The solid tail of the chain (set per render for spanFiltered): levels k…top all one and the same colour
+ * (oneColour, equal floats). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1] the packed colour. A quad with
+ * ρ² >= 4^k has λ >= k (log2 is monotone and exact at 2^k), so it reads only tail levels: each lookup is a
+ * uniform block's texel a (the shortcut), the blend a + f·(a − a) is a, and the pixel is the colour.
+ */
+const TAIL = new Float64Array(2);
+
+function solidTail(): void {
+  TAIL[0] = Infinity;
+  if (!sampler.masked || !sampler.uniform) return;
+  const top = levels.length - 1;
+  const last = levels[top] as TexLevel;
+  const colour = oneColour(last);
+  if (colour < 0) return;
+  const d = last.data;
+  let k = top;
+  for (; k > 0; k--) {
+    const L = levels[k - 1] as TexLevel;
+    if (oneColour(L) !== colour) break;
+    const e = L.data;
+    if (e[0] !== d[0] || e[L.green] !== d[last.green] || e[L.blue] !== d[last.blue]) break;
+  }
+  TAIL[0] = 4 ** k;
+  TAIL[1] = colour;
+}
 let QUAD_STAMP = new Int32Array(0);
 let stamp = 0;
 
@@ -485,15 +526,29 @@ function nextStamp(): void {
  * core's clamp does for λ below 0).
  */
 function quadLevel(qx: number, qy: number): void {
-  uvAt(qx, qy);
-  const u00 = UVQ[0] as number;
-  const v00 = UVQ[1] as number;
-  uvAt(qx + 1, qy);
-  const dux = ((UVQ[0] as number) - u00) * (levels[0] as TexLevel).width;
-  const dvx = ((UVQ[1] as number) - v00) * (levels[0] as TexLevel).height;
-  uvAt(qx, qy + 1);
-  const duy = ((UVQ[0] as number) - u00) * (levels[0] as TexLevel).width;
-  const dvy = ((UVQ[1] as number) - v00) * (levels[0] as TexLevel).height;
+  // uvAt at (qx, qy), (qx + 1, qy) and (qx, qy + 1), written out (as a call, V8 kept it apart and boxed).
+  const i = qx - (TRI[TRI_X0] as number);
+  const j = qy - (TRI[TRI_Y0] as number);
+  const aq = T[PQ] as number;
+  const bq = T[PQ + 1] as number;
+  const cq = T[PQ + 2] as number;
+  const au = T[PU] as number;
+  const bu = T[PU + 1] as number;
+  const cu = T[PU + 2] as number;
+  const av = T[PV] as number;
+  const bv = T[PV + 1] as number;
+  const cv = T[PV + 2] as number;
+  const q00 = aq * i + bq * j + cq;
+  const u00 = (au * i + bu * j + cu) / q00;
+  const v00 = (av * i + bv * j + cv) / q00;
+  const q10 = aq * (i + 1) + bq * j + cq;
+  const w0 = (levels[0] as TexLevel).width;
+  const h0 = (levels[0] as TexLevel).height;
+  const dux = ((au * (i + 1) + bu * j + cu) / q10 - u00) * w0;
+  const dvx = ((av * (i + 1) + bv * j + cv) / q10 - v00) * h0;
+  const q01 = aq * i + bq * (j + 1) + cq;
+  const duy = ((au * i + bu * (j + 1) + cu) / q01 - u00) * w0;
+  const dvy = ((av * i + bv * (j + 1) + cv) / q01 - v00) * h0;
   // The lengths as core mipLevel computes them, so λ (and the blend between levels) is the same to the bit.
   // log2 (a call into the C library) only where it decides: ρ² <= 1 is λ <= 0 (level 0), ρ >= 2^top is the
   // top level (log2 is exact at powers of two).
@@ -501,7 +556,9 @@ function quadLevel(qx: number, qy: number): void {
   const ay = duy * duy + dvy * dvy;
   const top = levels.length - 1;
   let level = 0;
-  if (ax > 1 || ay > 1) {
+  // −1: the solid tail (TAIL; spanFiltered only, as TAIL is finite only for its renders).
+  if (ax >= (TAIL[0] as number) || ay >= (TAIL[0] as number)) level = -1;
+  else if (ax > 1 || ay > 1) {
     const rx = Math.sqrt(ax);
     const ry = Math.sqrt(ay);
     const rho = rx > ry ? rx : ry;
@@ -531,9 +588,293 @@ function texturedRows(fb: Framebuffer): number {
       quadRow = (y0 + j) >> 1;
       nextStamp();
     }
-    spanPixels(fb.color, fb.depth, (y0 + j) * fb.width + x0, l, n, j);
+    const p0 = (y0 + j) * fb.width + x0;
+    if (sampler.packed !== null) spanNearest(fb.color, fb.depth, sampler.packed, p0, l, n, j);
+    else if (sampler.masked) spanFiltered(fb.color, fb.depth, p0, l, n, j);
+    else spanPixels(fb.color, fb.depth, p0, l, n, j);
   }
   return covered;
+}
+
+/**
+ * Nearest with the packed texels (sampler.packed): the covered pixels l..n of row j as spanPixels draws them,
+ * (u, v) and the texel index by the same operations in the same order, written out in one loop.
+ */
+function spanNearest(
+  color: Uint32Array,
+  depth: Float32Array,
+  packed: Uint32Array,
+  p0: number,
+  l: number,
+  n: number,
+  j: number,
+): void {
+  const dz = T[PZ] as number;
+  const dq = T[PQ] as number;
+  const du = T[PU] as number;
+  const dv = T[PV] as number;
+  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
+  const L = levels[0] as TexLevel;
+  const w = L.width;
+  const h = L.height;
+  const wm = L.wmask;
+  const hm = L.hmask;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (z < (depth[p] as number)) {
+      depth[p] = z;
+      const r = 1 / (dq * i + q0);
+      // nearestPacked's index: Math.floor(0 + u·W) | 0 (0 +: Math.floor(−0) is −0, see nearestInto).
+      const x = Math.floor(0 + (du * i + uq0) * r * w) | 0;
+      const y = Math.floor(0 + (dv * i + vq0) * r * h) | 0;
+      color[p] = packed[(y & hm) * w + (x & wm)] as number;
+    }
+  }
+}
+
+/**
+ * Bilinear, mip-mapped and trilinear under sampler.masked: the covered pixels l..n of row j as spanPixels
+ * draws them (the same (u, v), the same quad levels, the same sums in the same order), in one loop. The quad's
+ * levels are looked up when the quad changes. A pixel that reads one level computes bilinearInto's sums here,
+ * with the 2×2 block's twelve texel values kept while consecutive pixels read the same block (magnified, they
+ * do for several pixels); a pixel between two levels takes bilinearMasked twice and the blend.
+ */
+function spanFiltered(
+  color: Uint32Array,
+  depth: Float32Array,
+  p0: number,
+  l: number,
+  n: number,
+  j: number,
+): void {
+  const dz = T[PZ] as number;
+  const dq = T[PQ] as number;
+  const du = T[PU] as number;
+  const dv = T[PV] as number;
+  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
+  const filter = sampler.filter;
+  const shortcut = sampler.uniform;
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const qy = (((TRI[TRI_Y0] as number) | 0) + j) & ~1;
+  const top = levels.length - 1;
+  const tail = (TAIL[1] as number) | 0;
+  let solid = false;
+  let quad = -1;
+  let A = levels[0] as TexLevel;
+  let B = A;
+  // The blend between A and B by UVL[2] (trilinear across two levels), else A alone.
+  let two = false;
+  // A's sides and masks, and the cached block: its first texel's index `key` in A (−1: none), whether it is
+  // uniform (then the pixel is flatColour, the shortcut's texel), the red, green, blue of its texels (i0, j0),
+  // (i1, j0), (i0, j1), (i1, j1).
+  let w = 0;
+  let h = 0;
+  let wm = 0;
+  let hm = 0;
+  let key = -1;
+  let flat = false;
+  let flatColour = 0;
+  let r0 = 0, r1 = 0, r2 = 0, r3 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0; // prettier-ignore
+  let level: TexLevel | null = null;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (!(z < (depth[p] as number))) continue;
+    depth[p] = z;
+    if (filter !== BILINEAR) {
+      const qx = (x0 + i) & ~1;
+      if (qx !== quad) {
+        quad = qx;
+        if (QUAD_STAMP[qx >> 1] !== stamp) quadLevel(qx, qy);
+        const lev = QUAD_LEVEL[qx >> 1] as number;
+        solid = lev < 0;
+        if (solid) two = false;
+        else {
+          // | 0: an int32 index (a double key would make the lookup generic, a heap number per quad).
+          const l0 = Math.floor(lev) | 0;
+          const fr = lev - l0;
+          if (filter === MIPMAP) {
+            // Math.round(lev), ties up: lev − l0 is exact.
+            A = levels[fr >= 0.5 ? l0 + 1 : l0] as TexLevel;
+          } else {
+            two = fr !== 0 && l0 + 1 <= top;
+            UVL[2] = fr;
+            A = levels[l0] as TexLevel;
+            B = levels[two ? l0 + 1 : l0] as TexLevel;
+          }
+        }
+      }
+    }
+    if (solid) {
+      color[p] = tail;
+      continue;
+    }
+    const r = 1 / (dq * i + q0);
+    const u = (du * i + uq0) * r;
+    const v = (dv * i + vq0) * r;
+    if (two) {
+      UVL[0] = u;
+      UVL[1] = v;
+      color[p] = trilinearPixel(A, B, shortcut);
+      continue;
+    }
+    if (A !== level) {
+      level = A;
+      w = A.width;
+      h = A.height;
+      wm = A.wmask;
+      hm = A.hmask;
+      key = -1;
+    }
+    // bilinearInto's arithmetic, in its order.
+    const x = u * w - 0.5;
+    const y = v * h - 0.5;
+    const xi = Math.floor(x) | 0;
+    const yi = Math.floor(y) | 0;
+    const i0 = xi & wm;
+    const j0 = (yi & hm) * w;
+    if (j0 + i0 !== key) {
+      key = j0 + i0;
+      const c = A.channels;
+      const t = A.data;
+      const a = key * c;
+      const bb = (j0 + ((xi + 1) & wm)) * c;
+      const j1 = ((yi + 1) & hm) * w;
+      const d = (j1 + i0) * c;
+      const e = (j1 + ((xi + 1) & wm)) * c;
+      const gr = A.green;
+      const bl = A.blue;
+      flat = shortcut && (A.uniform as Uint8Array)[key] === 1;
+      r0 = t[a] as number;
+      r1 = t[bb] as number;
+      r2 = t[d] as number;
+      r3 = t[e] as number;
+      g0 = t[a + gr] as number;
+      g1 = t[bb + gr] as number;
+      g2 = t[d + gr] as number;
+      g3 = t[e + gr] as number;
+      b0 = t[a + bl] as number;
+      b1 = t[bb + bl] as number;
+      b2 = t[d + bl] as number;
+      b3 = t[e + bl] as number;
+      if (flat) {
+        S[0] = r0;
+        S[1] = g0;
+        S[2] = b0;
+        flatColour = packS();
+      }
+    }
+    if (flat) {
+      color[p] = flatColour;
+      continue;
+    }
+    const fx = x - xi;
+    const fy = y - yi;
+    const w00 = (1 - fx) * (1 - fy);
+    const w10 = fx * (1 - fy);
+    const w01 = (1 - fx) * fy;
+    const w11 = fx * fy;
+    // The sums, then to8 of each (packS written out: a call per pixel that V8 left apart).
+    const sr = w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3;
+    const sg = w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3;
+    const sb = w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3;
+    color[p] = pack8(
+      sr > 0 ? (sr < 1 ? (sr * 255 + 0.5) | 0 : 255) : 0,
+      sg > 0 ? (sg < 1 ? (sg * 255 + 0.5) | 0 : 255) : 0,
+      sb > 0 ? (sb < 1 ? (sb * 255 + 0.5) | 0 : 255) : 0,
+    );
+  }
+}
+
+/**
+ * sampleInto's trilinear branch at UVL's (u, v) between levels A and B by the fraction UVL[2], packed: the uniform-block
+ * shortcut's blend only where no byte can depend on it, else the exact sums.
+ */
+function trilinearPixel(A: TexLevel, B: TexLevel, shortcut: boolean): number {
+  const fr = UVL[2] as number;
+  const took = bilinearMasked(0, A, shortcut) | bilinearMasked(3, B, shortcut);
+  for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
+  if (took === 1 && !(safeByte(0) && safeByte(1) && safeByte(2))) {
+    bilinearMasked(0, A, false);
+    bilinearMasked(3, B, false);
+    for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
+  }
+  return packS();
+}
+
+/**
+ * The framebuffer colour of the sample S[0..2]: pack8 of each channel's to8, written out (to8 of a double,
+ * where V8 does not inline it, boxes the double: a heap number per call).
+ */
+function packS(): number {
+  const r = S[0] as number;
+  const g = S[1] as number;
+  const b = S[2] as number;
+  return pack8(
+    r > 0 ? (r < 1 ? (r * 255 + 0.5) | 0 : 255) : 0,
+    g > 0 ? (g < 1 ? (g * 255 + 0.5) | 0 : 255) : 0,
+    b > 0 ? (b < 1 ? (b * 255 + 0.5) | 0 : 255) : 0,
+  );
+}
+
+/** texlevels safelyRounded for S[k] (a copy that only ever sees S, so V8 keeps it monomorphic). */
+function safeByte(k: number): boolean {
+  const s = (S[k] as number) * 255 + 0.5;
+  return !(s > 0.5 && s < 255.5 && Math.abs(s - Math.round(s)) <= 1e-9);
+}
+
+/** bilinearInto under sampler.masked (repeat by the masks): the same weights, the same sums, into S[o..o+2]. */
+function bilinearMasked(o: number, L: TexLevel, shortcut: boolean): number {
+  const w = L.width;
+  const x = (UVL[0] as number) * w - 0.5;
+  const y = (UVL[1] as number) * L.height - 0.5;
+  const x0 = Math.floor(x) | 0;
+  const y0 = Math.floor(y) | 0;
+  const wm = L.wmask;
+  const hm = L.hmask;
+  const c = L.channels;
+  const t = L.data;
+  const i0 = x0 & wm;
+  const j0 = (y0 & hm) * w;
+  const a = (j0 + i0) * c;
+  const g = L.green;
+  const bl = L.blue;
+  if (shortcut && (L.uniform as Uint8Array)[j0 + i0] === 1) {
+    S[o] = t[a] as number;
+    S[o + 1] = t[a + g] as number;
+    S[o + 2] = t[a + bl] as number;
+    return 1;
+  }
+  const fx = x - x0;
+  const fy = y - y0;
+  const i1 = (x0 + 1) & wm;
+  const j1 = ((y0 + 1) & hm) * w;
+  const bb = (j0 + i1) * c;
+  const d = (j1 + i0) * c;
+  const e = (j1 + i1) * c;
+  const w00 = (1 - fx) * (1 - fy);
+  const w10 = fx * (1 - fy);
+  const w01 = (1 - fx) * fy;
+  const w11 = fx * fy;
+  S[o] = w00 * (t[a] as number) + w10 * (t[bb] as number) + w01 * (t[d] as number) + w11 * (t[e] as number);
+  S[o + 1] =
+    w00 * (t[a + g] as number) +
+    w10 * (t[bb + g] as number) +
+    w01 * (t[d + g] as number) +
+    w11 * (t[e + g] as number);
+  S[o + 2] =
+    w00 * (t[a + bl] as number) +
+    w10 * (t[bb + bl] as number) +
+    w01 * (t[d + bl] as number) +
+    w11 * (t[e + bl] as number);
+  return 0;
 }
 
 /**
