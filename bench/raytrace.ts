@@ -170,6 +170,24 @@ function singleHits(bvh: BVH, rays: Rays, tOut: Float64Array, triOut: Int32Array
   }
 }
 
+/** Our 4-wide single rays against our binary walk over the same tree: the same triangle and t on every ray. */
+function compareWalks(label: string, bvh: BVH, rays: Rays): void {
+  const a: Hit = { t: 0, triangle: -1 };
+  const b: Hit = { t: 0, triangle: -1 };
+  const { o, d } = rays;
+  let same = 0;
+  for (let r = 0; r < rays.count; r++) {
+    const k = r * 3;
+    const ha = bvh.intersect(o[k]!, o[k + 1]!, o[k + 2]!, d[k]!, d[k + 1]!, d[k + 2]!, Infinity, a);
+    const hb = bvh.intersectBinary(o[k]!, o[k + 1]!, o[k + 2]!, d[k]!, d[k + 1]!, d[k + 2]!, Infinity, b);
+    if (ha === hb && (!ha || (a.t === b.t && a.triangle === b.triangle))) same++;
+  }
+  report(`${label}: 4-wide = binary walk (triangle and t)`, `${same}/${rays.count}`, {
+    ok: same === rays.count,
+    text: 'all equal',
+  });
+}
+
 /** Packets of side × side camera rays against three-mesh-bvh, checked hit for hit against our single rays. */
 function comparePackets(
   ours: BVH,
@@ -395,6 +413,7 @@ export function runRaytrace(): void {
   const fov = Math.PI / 4;
   const dist = (radius / Math.sin(fov / 2)) * 1.05;
   const cam = cameraRays(1000, 1000, fov, [c[0] ?? 0, c[1] ?? 0, (c[2] ?? 0) + dist], c);
+  compareWalks('camera rays 1000x1000', ours, cam);
   compareRays('camera rays 1000x1000', ours, theirs, cam, 2);
   comparePackets(ours, theirs, cam, 1000, 2, 3);
   comparePackets(ours, theirs, cam, 1000, 4, 3);
@@ -411,6 +430,7 @@ export function runRaytrace(): void {
     hi.map((h, k) => h + (pad[k] ?? 0)),
     12345,
   );
+  compareWalks('random rays 1M', ours, rnd);
   compareRays('random rays 1M', ours, theirs, rnd, 2);
 
   // Our k-d tree (not tuned for speed: the lecture's median split) on every tenth camera ray.

@@ -63,6 +63,20 @@ export const PACKET_MAX = 16;
 /** The BVH's boxes from nodeBounds are padded outwards by 2^-16 (relative). */
 export interface BVH extends Accelerator {
   /**
+   * The same nearest hit as intersect, found by the binary walk over the same tree (the layout the packets
+   * walk): the reference the 4-wide intersect is checked against, hit for hit. Slower; counts in stats.
+   */
+  intersectBinary(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMax: number,
+    hit: Hit,
+  ): boolean;
+  /**
    * The nearest hits of n ≤ PACKET_MAX rays from one origin (camera rays of a pixel block): directions
    * dirs[3i .. 3i + 2]; t[i] is ray i's tMax on entry and its hit's t on return (unchanged on a miss),
    * tri[i] the hit triangle's soup index or -1. The same hit as intersect gives each ray, found by one walk
@@ -201,9 +215,8 @@ function widen(f32: Float32Array, u32: Uint32Array, nodes: number): { wf: Float3
   for (let node = 0; node < nodes; node++) {
     const w = wideIndex[node]!;
     if (w < 0) continue;
-    const children = [node + 1, nodeLinkOf(u32, node)];
     for (let c = 0; c < 2; c++) {
-      const child = children[c]!;
+      const child = c === 0 ? node + 1 : nodeLinkOf(u32, node);
       const o = w * WIDE_WORDS;
       for (let k = 0; k < 6; k++) wf[o + c * 6 + k] = f32[child * NODE_WORDS + k]!;
       const count = nodeCountOf(u32, child);
@@ -212,6 +225,113 @@ function widen(f32: Float32Array, u32: Uint32Array, nodes: number): { wf: Float3
     }
   }
   return { wf, wu };
+}
+
+// ------------------------------------------------------------------------------- the 4-wide layout
+// What the single-ray traversal reads: the binary tree collapsed into nodes of up to four children (each
+// interior binary node opens its child of largest surface area until four are gathered), the children's
+// boxes stored SoA so that one node is 32 words (128 bytes, two cache lines) fetched together, and a
+// random ray's walk chases half as many pointers as in the binary tree.
+//   f32[0..3] the children's min x, f32[4..7] min y, f32[8..11] min z, f32[12..23] max x, y, z likewise
+//   u32[24..27] the children's links (a 4-wide node index, or a leaf's first triangle)
+//   u32[28..31] the children's triangle counts (0: interior)
+// The children in use come first; quadKids[node] says how many (2 to 4).
+const QUAD_WORDS = 32;
+const QUAD_LINK = 24;
+const QUAD_COUNT = 28;
+
+const boxArea = (f32: Float32Array, node: number): number => {
+  const b = node * NODE_WORDS;
+  const x = f32[b + 3]! - f32[b]!;
+  const y = f32[b + 4]! - f32[b + 1]!;
+  const z = f32[b + 5]! - f32[b + 2]!;
+  return x * y + y * z + z * x;
+};
+
+interface Quads {
+  qf: Float32Array;
+  qu: Uint32Array;
+  qk: Uint8Array;
+}
+
+/** Scratch of collapseNode: the binary nodes gathered as one 4-wide node's children. */
+const gather = new Int32Array(4);
+
+/** The 4-wide nodes of a built binary tree (see above), the root's first; a leaf root has none. */
+function collapse4(f32: Float32Array, u32: Uint32Array, nodes: number): Quads {
+  // Every 4-wide node takes at least one binary interior node: an upper bound of their number.
+  let interior = 0;
+  for (let node = 0; node < nodes; node++) if (!nodeIsLeaf(u32, node)) interior++;
+  const buffer = new ArrayBuffer(interior * QUAD_WORDS * 4);
+  const q: Quads = {
+    qf: new Float32Array(buffer),
+    qu: new Uint32Array(buffer),
+    qk: new Uint8Array(interior),
+  };
+  if (interior === 0) return q;
+  const used = collapseNode(f32, u32, q, 0, 0);
+  const kept = buffer.slice(0, used * QUAD_WORDS * 4);
+  return { qf: new Float32Array(kept), qu: new Uint32Array(kept), qk: q.qk.slice(0, used) };
+}
+
+/**
+ * Writes the 4-wide node w for the binary interior node `node`, then its interior children's subtrees
+ * after it (depth-first); returns the next free index. No allocation: the gathered children go through
+ * the scratch into the node's own slots before any recursion.
+ */
+function collapseNode(f32: Float32Array, u32: Uint32Array, q: Quads, node: number, w: number): number {
+  const g = gather;
+  g[0] = node + 1;
+  g[1] = nodeLinkOf(u32, node);
+  let n = 2;
+  while (n < 4) {
+    let open = -1;
+    let area = -1;
+    for (let i = 0; i < n; i++) {
+      const k = g[i]!;
+      if (nodeIsLeaf(u32, k)) continue;
+      const a = boxArea(f32, k);
+      if (a > area) {
+        area = a;
+        open = i;
+      }
+    }
+    if (open < 0) break;
+    const k = g[open]!;
+    g[open] = k + 1;
+    g[n++] = nodeLinkOf(u32, k);
+  }
+  const { qf, qu, qk } = q;
+  const o = w * QUAD_WORDS;
+  qk[w] = n;
+  for (let c = 0; c < 4; c++) {
+    if (c >= n) {
+      // An unused slot: an empty box (never read: quadKids bounds the loop).
+      for (let a = 0; a < 3; a++) {
+        qf[o + a * 4 + c] = Infinity;
+        qf[o + 12 + a * 4 + c] = -Infinity;
+      }
+      continue;
+    }
+    const k = g[c]!;
+    const kb = k * NODE_WORDS;
+    for (let a = 0; a < 3; a++) {
+      qf[o + a * 4 + c] = f32[kb + a]!;
+      qf[o + 12 + a * 4 + c] = f32[kb + 3 + a]!;
+    }
+    const count = nodeCountOf(u32, k);
+    qu[o + QUAD_COUNT + c] = count;
+    // A leaf's first triangle; an interior child's binary index for now, its 4-wide index below.
+    qu[o + QUAD_LINK + c] = count > 0 ? nodeLinkOf(u32, k) : k;
+  }
+  let next = w + 1;
+  for (let c = 0; c < n; c++) {
+    if (qu[o + QUAD_COUNT + c]! > 0) continue;
+    const k = qu[o + QUAD_LINK + c]!;
+    qu[o + QUAD_LINK + c] = next;
+    next = collapseNode(f32, u32, q, k, next);
+  }
+  return next;
 }
 
 class FlatBVH implements BVH {
@@ -230,6 +350,10 @@ class FlatBVH implements BVH {
     /** The wide layout the traversal reads (see widen). */
     private readonly wf: Float32Array,
     private readonly wu: Uint32Array,
+    /** The 4-wide layout the single-ray traversal reads (see collapse4). */
+    private readonly qf: Float32Array,
+    private readonly qu: Uint32Array,
+    private readonly qk: Uint8Array,
   ) {}
 
   get triangleCount(): number {
@@ -243,6 +367,150 @@ class FlatBVH implements BVH {
   }
 
   intersect(
+    ox: number,
+    oy: number,
+    oz: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    tMax: number,
+    hit: Hit,
+  ): boolean {
+    checkRay(ox, oy, oz, dx, dy, dz, tMax);
+    this.stats.rays++;
+    if (this.nodeCount === 0) return false;
+    const f32 = this.f32;
+    const u32 = this.u32;
+    const qf = this.qf;
+    const qu = this.qu;
+    const qk = this.qk;
+    const tris = this.tris;
+    const triIndex = this.triIndex;
+    const stL = stackLink;
+    const stC = stackCount;
+    const stT = stackT;
+    const dLen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    const ix = 1 / dx;
+    const iy = 1 / dy;
+    const iz = 1 / dz;
+    // The root's own box as in the binary layout (offsets min x y z, max x y z).
+    const nx = ix < 0 ? 3 : 0;
+    const ny = iy < 0 ? 4 : 1;
+    const nz = iz < 0 ? 5 : 2;
+    let best = tMax;
+    let bestTri = -1;
+    let visits = 1;
+    let tests = 0;
+    let sp = 0;
+    let tn = 0;
+    let tf = best;
+    let s = (f32[nx]! - ox) * ix;
+    if (s > tn) tn = s;
+    s = (f32[3 - nx]! - ox) * ix;
+    if (s < tf) tf = s;
+    s = (f32[ny]! - oy) * iy;
+    if (s > tn) tn = s;
+    s = (f32[5 - ny]! - oy) * iy;
+    if (s < tf) tf = s;
+    s = (f32[nz]! - oz) * iz;
+    if (s > tn) tn = s;
+    s = (f32[7 - nz]! - oz) * iz;
+    if (s < tf) tf = s;
+    if (!(tn <= tf)) return false;
+    // The same planes in the SoA layout: each axis's four mins, then its four maxes.
+    const qnx = ix < 0 ? 12 : 0;
+    const qny = iy < 0 ? 16 : 4;
+    const qnz = iz < 0 ? 20 : 8;
+    const qfx = 12 - qnx;
+    const qfy = 20 - qny;
+    const qfz = 28 - qnz;
+    let count = u32[NODE_META]! >>> 2;
+    let link = count > 0 ? u32[NODE_LINK]! : 0;
+    for (;;) {
+      if (count > 0) {
+        const end = link + count;
+        tests += count;
+        for (let k = link; k < end; k++) {
+          const t = hitTriangle(tris, k * TRI_WORDS, ox, oy, oz, dx, dy, dz, dLen);
+          if (t < best || (t === best && triIndex[k]! < bestTri)) {
+            best = t;
+            bestTri = triIndex[k]!;
+          }
+        }
+      } else {
+        const b = link * QUAD_WORDS;
+        const nk = qk[link]!;
+        visits += nk;
+        const sp0 = sp;
+        for (let c = 0; c < nk; c++) {
+          // The slab test of the binary walk without its branches: tn = max(0, ax, ay, az) <= tf =
+          // min(best, bx, by, bz) holds exactly when every entry is at most every exit, the pairs below
+          // (ax <= bx and the like hold for any box; 0 <= best is the root's test). A comparison with NaN
+          // (0 · Infinity: an axis-parallel ray in a box plane) is false, so it drops out here as it is
+          // skipped there. Comparisons turned into numbers and or-ed compile without jumps: a random ray's
+          // boxes are hit or missed unpredictably, and the mispredicted branches had cost more than the
+          // arithmetic.
+          const ax = (qf[b + qnx + c]! - ox) * ix;
+          const bx = (qf[b + qfx + c]! - ox) * ix;
+          const ay = (qf[b + qny + c]! - oy) * iy;
+          const by = (qf[b + qfy + c]! - oy) * iy;
+          const az = (qf[b + qnz + c]! - oz) * iz;
+          const bz = (qf[b + qfz + c]! - oz) * iz;
+          const miss =
+            +(ax > by) |
+            +(ax > bz) |
+            +(ay > bx) |
+            +(ay > bz) |
+            +(az > bx) |
+            +(az > by) |
+            +(0 > bx) |
+            +(0 > by) |
+            +(0 > bz) |
+            +(ax > best) |
+            +(ay > best) |
+            +(az > best);
+          if (miss === 0) {
+            // Its entry distance (as the binary walk computes it), for the order and the stack.
+            let tn0 = 0;
+            if (ax > tn0) tn0 = ax;
+            if (ay > tn0) tn0 = ay;
+            if (az > tn0) tn0 = az;
+            // Onto the stack, kept farthest first within this node's entries, so the nearest is on top.
+            let j = sp++;
+            while (j > sp0 && stT[j - 1]! < tn0) {
+              stL[j] = stL[j - 1]!;
+              stC[j] = stC[j - 1]!;
+              stT[j] = stT[j - 1]!;
+              j--;
+            }
+            stL[j] = qu[b + QUAD_LINK + c]!;
+            stC[j] = qu[b + QUAD_COUNT + c]!;
+            stT[j] = tn0;
+          }
+        }
+        if (sp > sp0) {
+          sp--;
+          link = stL[sp]!;
+          count = stC[sp]!;
+          continue;
+        }
+      }
+      while (sp > 0 && stT[sp - 1]! > best) sp--;
+      if (sp === 0) break;
+      sp--;
+      link = stL[sp]!;
+      count = stC[sp]!;
+    }
+    this.stats.nodeVisits += visits;
+    this.stats.triangleTests += tests;
+    if (bestTri < 0) return false;
+    hit.t = best;
+    hit.triangle = bestTri;
+    return true;
+  }
+
+  /** The binary walk (the wide records of widen), the reference of the 4-wide one. */
+  intersectBinary(
     ox: number,
     oy: number,
     oz: number,
@@ -921,6 +1189,9 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
       0,
       new Float32Array(0),
       new Uint32Array(0),
+      new Float32Array(0),
+      new Uint32Array(0),
+      new Uint8Array(0),
     );
   }
   const box = new Float32Array(n * 6);
@@ -959,15 +1230,18 @@ export function buildBVH(positions: Float32Array, options: BVHOptions = {}): BVH
   // Copy the triangles in leaf order, so that one leaf's triangles are neighbours in memory.
   const tris = new Float32Array(n * TRI_WORDS);
   for (let k = 0; k < n; k++) prepareTriangle(positions, ids[k]!, tris, k * TRI_WORDS);
-  if (stackLink.length < s.depth + 1) {
-    stackLink = new Int32Array(s.depth + 1);
-    stackCount = new Int32Array(s.depth + 1);
-    stackT = new Float64Array(s.depth + 1);
+  // The 4-wide walk pushes up to three children per node, at most one node per binary level.
+  const stackSize = 3 * s.depth + 4;
+  if (stackLink.length < stackSize) {
+    stackLink = new Int32Array(stackSize);
+    stackCount = new Int32Array(stackSize);
+    stackT = new Float64Array(stackSize);
   }
   const used = new ArrayBuffer(s.nodes * NODE_WORDS * 4);
   new Uint32Array(used).set(s.u32.subarray(0, s.nodes * NODE_WORDS));
   const f32 = new Float32Array(used);
   const u32 = new Uint32Array(used);
   const { wf, wu } = widen(f32, u32, s.nodes);
-  return new FlatBVH(f32, u32, tris, ids, s.level.slice(0, s.nodes), s.nodes, s.depth, wf, wu);
+  const { qf, qu, qk } = collapse4(f32, u32, s.nodes);
+  return new FlatBVH(f32, u32, tris, ids, s.level.slice(0, s.nodes), s.nodes, s.depth, wf, wu, qf, qu, qk);
 }

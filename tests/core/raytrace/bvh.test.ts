@@ -51,6 +51,10 @@ function expectSame(bvh: BVH, positions: Float32Array, r: Ray): void {
   const hb = intersectBruteForce(positions, o[0], o[1], o[2], d[0], d[1], d[2], tMax, b);
   expect(ha).toBe(hb);
   expect(a).toEqual(b);
+  // The binary walk over the same tree (the 4-wide intersect's reference) agrees too.
+  const c: Hit = { t: -1, triangle: -1 };
+  expect(bvh.intersectBinary(o[0], o[1], o[2], d[0], d[1], d[2], tMax, c)).toBe(hb);
+  expect(c).toEqual(b);
   if (ha) {
     expect(a.t).toBeGreaterThan(0);
     expect(a.t).toBeLessThan(tMax);
@@ -276,6 +280,78 @@ describe('BVH equals brute force', { timeout: 60_000 }, () => {
     positions.fill(100);
     const hit: Hit = { t: 0, triangle: -1 };
     expect(bvh.intersect(0.25, 0.25, 2, 0, 0, -1, Infinity, hit)).toBe(true);
+  });
+});
+
+describe('the 4-wide walk equals the binary walk', { timeout: 60_000 }, () => {
+  it('on larger random soups (several 4-wide levels, unused slots), random and axis-parallel rays', () => {
+    fc.assert(
+      fc.property(
+        fc.array(triangle, { minLength: 1, maxLength: 400 }),
+        fc.array(ray, { minLength: 1, maxLength: 60 }),
+        fc.constantFrom('sah', 'median' as const),
+        fc.integer({ min: 1, max: 8 }),
+        (tris, rays, strategy, leaf) => {
+          const bvh = buildBVH(soup(tris), { strategy, maxLeafSize: leaf });
+          const a: Hit = { t: -1, triangle: -1 };
+          const b: Hit = { t: -1, triangle: -1 };
+          for (const { o, d, tMax } of rays) {
+            const ha = bvh.intersect(o[0], o[1], o[2], d[0], d[1], d[2], tMax, a);
+            const hb = bvh.intersectBinary(o[0], o[1], o[2], d[0], d[1], d[2], tMax, b);
+            expect(ha).toBe(hb);
+            expect(a).toEqual(b);
+          }
+        },
+      ),
+      { seed: SEED, numRuns: 150 },
+    );
+  });
+
+  it('on 20,000 rays through a dense closed mesh (a subdivided cube), from inside and outside', () => {
+    // A cube of 2 · 6 · 24² triangles: rays from a box around it in every direction.
+    const n = 24;
+    const faces: number[] = [];
+    const corner = (axis: number, side: number, i: number, j: number): number[] => {
+      const p = [0, 0, 0];
+      p[axis] = side;
+      p[(axis + 1) % 3] = -1 + (2 * i) / n;
+      p[(axis + 2) % 3] = -1 + (2 * j) / n;
+      return p;
+    };
+    for (let axis = 0; axis < 3; axis++)
+      for (const side of [-1, 1])
+        for (let i = 0; i < n; i++)
+          for (let j = 0; j < n; j++) {
+            const [a, b, c, d] = [
+              corner(axis, side, i, j),
+              corner(axis, side, i + 1, j),
+              corner(axis, side, i + 1, j + 1),
+              corner(axis, side, i, j + 1),
+            ];
+            faces.push(...a, ...b, ...c, ...a, ...c, ...d);
+          }
+    const bvh = buildBVH(new Float32Array(faces));
+    let seed = 99;
+    const rnd = (): number => {
+      seed = (seed * 1103515245 + 12345) % 2147483648;
+      return seed / 2147483648;
+    };
+    const a: Hit = { t: -1, triangle: -1 };
+    const b: Hit = { t: -1, triangle: -1 };
+    let hits = 0;
+    for (let r = 0; r < 20_000; r++) {
+      const o = [rnd() * 4 - 2, rnd() * 4 - 2, rnd() * 4 - 2];
+      const d = [rnd() * 2 - 1, rnd() * 2 - 1, rnd() * 2 - 1];
+      if (r % 7 === 0) d[r % 3] = 0; // some rays parallel to a face
+      const ha = bvh.intersect(o[0]!, o[1]!, o[2]!, d[0]!, d[1]!, d[2]!, Infinity, a);
+      const hb = bvh.intersectBinary(o[0]!, o[1]!, o[2]!, d[0]!, d[1]!, d[2]!, Infinity, b);
+      expect(ha).toBe(hb);
+      if (ha) {
+        hits++;
+        expect(a).toEqual(b);
+      }
+    }
+    expect(hits).toBeGreaterThan(5000);
   });
 });
 
