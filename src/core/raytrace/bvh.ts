@@ -947,9 +947,13 @@ function selectNth(s: BuildState, axis: number, lo: number, hi: number, k: numbe
 
 /** Bins triangles [start, end) by centroid along axis into the bucket scratch (count and box per bucket). */
 function bin(box: Float32Array, start: number, end: number, axis: number, c0: number, sc: number): void {
-  bucketCount.fill(0);
-  bucketMin.fill(Infinity);
-  bucketMax.fill(-Infinity);
+  // A plain loop: three TypedArray fill calls per node had cost more than these 84 stores.
+  for (let q = 0; q < BUCKETS; q++) {
+    bucketCount[q] = 0;
+    const m = q * 3;
+    bucketMin[m] = bucketMin[m + 1] = bucketMin[m + 2] = Infinity;
+    bucketMax[m] = bucketMax[m + 1] = bucketMax[m + 2] = -Infinity;
+  }
   for (let i = start; i < end; i++) {
     const o = i * 6;
     const lx = box[o]!;
@@ -1035,17 +1039,17 @@ function partition(
   split: number,
 ): number {
   // Partition: buckets <= bestSplit to the left, with the same arithmetic as the binning above.
+  // Hoare's scheme: each triangle is classified once, and only a misplaced pair is swapped.
   let i = start;
   let j = end - 1;
-  while (i <= j) {
-    if (Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= split) {
-      i++;
-    } else {
-      swapTriangles(box, ids, i, j);
-      j--;
-    }
+  for (;;) {
+    while (i <= j && Math.min(BUCKETS - 1, ((centroid2(box, i, axis) - c0) * sc) | 0) <= split) i++;
+    while (i < j && Math.min(BUCKETS - 1, ((centroid2(box, j, axis) - c0) * sc) | 0) > split) j--;
+    if (i >= j) return i;
+    swapTriangles(box, ids, i, j);
+    i++;
+    j--;
   }
-  return i;
 }
 
 /**
