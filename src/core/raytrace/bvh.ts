@@ -1,4 +1,4 @@
-// Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays (pbrt LinearBVHNode style), traversed near child first.
+// Bounding volume hierarchy over a triangle soup: SAH or median build, flattened depth-first into typed arrays (pbrt LinearBVHNode style), collapsed into a 4-wide tree for single rays (near child first), walked binary by packets.
 import type { Vec3 } from './vec';
 import {
   type Hit,
@@ -141,7 +141,7 @@ const BOX_PAD = 2 ** -16;
 /**
  * The traversal stack, shared (single-threaded) and grown by a deeper build: per entry a child reference
  * (link, count as in the wide layout) and the ray's entry distance into its box, so that an entry farther
- * than the nearest hit found meanwhile is dropped without touching its node. One entry per level at most.
+ * than the nearest hit found meanwhile is dropped without touching its node. At most one entry per level in the binary walk, three in the 4-wide one.
  */
 let stackLink = new Int32Array(64);
 let stackCount = new Int32Array(64);
