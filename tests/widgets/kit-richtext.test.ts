@@ -1,6 +1,7 @@
 // The label mark-up of kit/richtext: what a screen reader gets (plain), and that a bare "_" stays text.
 import { describe, expect, it } from 'vitest';
-import { plain } from '../../src/widgets/kit/richtext';
+import { plain, spoken } from '../../src/widgets/kit/richtext';
+import { braced } from '../../src/widgets/kit/dom';
 
 describe('kit/richtext plain', () => {
   it('drops the _{…} and ^{…} marks and keeps their text, nested too', () => {
@@ -12,5 +13,19 @@ describe('kit/richtext plain', () => {
   it('leaves text without marks alone, a bare _ included', () => {
     expect(plain('x_inters {y}')).toBe('x_inters {y}');
     expect(plain('')).toBe('');
+  });
+});
+
+describe('kit/richtext spoken and kit/dom braced', () => {
+  it('reads a subscript after a space (live regions, aria-labels, select options)', () => {
+    expect(spoken('Probe: E_{AB} = 20, E_{BC} = 20')).toBe('Probe: E AB = 20, E BC = 20');
+    expect(spoken('L_{d} = 0.5; k = 2^{EV}')).toBe('L d = 0.5; k = 2EV');
+    expect(spoken('Reinhard extended (L_{white})')).toBe('Reinhard extended (L white)');
+  });
+
+  it('braces bare subscripts and leaves braced ones alone', () => {
+    expect(braced('Axis n_y')).toBe('Axis n_{y}');
+    expect(braced('k_{ambient} (colour), n_s')).toBe('k_{ambient} (colour), n_{s}');
+    expect(braced('a _ b, GL_LESS')).toBe('a _ b, GL_{LESS}');
   });
 });

@@ -2,6 +2,7 @@
 // plane with one unit): axes with ticks and titles, series, bands, markers, and draggable handles.
 import { canvasFont, FigureSurface, inkOf, type Frame, type Ink } from '../../render/surface';
 import { superscript } from '../../services/tex';
+import { drawLabel, labelWidth } from '../../render/labels';
 
 export interface ChartHandle {
   id: string;
@@ -194,16 +195,22 @@ export class Chart {
       g.stroke();
       g.fillText(yl ? logTickText(y) : tickText(y), this.px(this.x0) - 4, this.py(y));
     }
-    g.fillStyle = f.palette.fg;
-    g.textAlign = 'center';
-    g.textBaseline = 'bottom';
-    g.fillText(this.opts.xTitle, (M.left + this.w - M.right) / 2, this.h - 2);
+    // The axis titles with real subscripts ("D_{object}" as D with a lowered "object"), centred on their axis.
+    const px = 12 * sc;
+    const font = canvasFont(f.palette, 12);
+    const sub = canvasFont(f.palette, 12 * 0.72);
+    const title = (t: string, x: number, y: number): void => {
+      drawLabel(g, t, x - labelWidth(g, t, font, sub) / 2, y, px, font, sub, f.palette.fg, f.palette.bg);
+    };
+    title(this.opts.xTitle, (M.left + this.w - M.right) / 2, this.h - 2 - px * 1.1);
     g.save();
     g.translate(12 * sc, (M.top + this.h - M.bottom) / 2);
     g.rotate(-Math.PI / 2);
-    g.textBaseline = 'middle';
-    g.fillText(this.opts.yTitle, 0, 0);
+    title(this.opts.yTitle, 0, -px / 2);
     g.restore();
+    g.font = font;
+    g.fillStyle = f.palette.fg;
+    g.textBaseline = 'bottom';
     g.textAlign = 'left';
     g.save();
     g.beginPath();

@@ -1,5 +1,6 @@
 // Controls made from a parameter table: a slider paired with a number field, checkboxes and selects.
-import { h, subscripted, subscriptText, uid } from './dom';
+import { braced, h, uid } from './dom';
+import { plain, rich, spoken } from './richtext';
 import type { ParamTable, ParamValues, Spec } from '../../services/params';
 import { checkTyped, rangeSpec } from './fieldcheck';
 
@@ -28,7 +29,7 @@ export class SliderField {
     this.spec = spec ?? rangeSpec(min, max, step);
     this.log = this.spec.scale === 'log';
     const id = uid('f');
-    this.labelEl = h('label', { for: id }, ...subscripted(label));
+    this.labelEl = h('label', { for: id }, ...rich(braced(label)));
     // A logarithmic slider runs over log10 of the value in thousandths of a decade.
     this.range = h('input', {
       type: 'range',
@@ -36,7 +37,7 @@ export class SliderField {
       max: this.log ? Math.log10(max) : max,
       step: this.log ? 0.001 : step,
       value: this.toRange(value),
-      'aria-label': subscriptText(label),
+      'aria-label': plain(braced(label)),
       'aria-valuetext': this.log ? String(value) : undefined,
       tabindex: -1,
     });
@@ -139,20 +140,20 @@ export class ParamControls<T extends ParamTable> {
         const box = h('input', { type: 'checkbox', checked: vals[key] === true });
         box.addEventListener('change', () => emit(box.checked));
         this.setters.set(key, (v) => (box.checked = v === true));
-        this.el.append(h('label', { class: 'check' }, box, ' ', ...subscripted(label)));
+        this.el.append(h('label', { class: 'check' }, box, ' ', ...rich(braced(label))));
       } else {
         const id = uid('c');
         const sel = h(
           'select',
           { id },
           ...(spec.choices ?? []).map((c) =>
-            h('option', { value: c, selected: c === vals[key] }, choiceLabel(key, c)),
+            h('option', { value: c, selected: c === vals[key] }, spoken(braced(choiceLabel(key, c)))),
           ),
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));
         this.el.append(
-          h('div', { class: 'select-field' }, h('label', { for: id }, ...subscripted(label)), sel),
+          h('div', { class: 'select-field' }, h('label', { for: id }, ...rich(braced(label))), sel),
         );
       }
     }

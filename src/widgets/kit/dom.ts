@@ -58,6 +58,13 @@ export function subscripted(text: string): Child[] {
   return out.filter((c) => c !== '');
 }
 
+/** The label with every bare subscript braced ("Axis n_y" → "Axis n_{y}"), for kit/richtext's rich() and plain(). */
+export function braced(text: string): string {
+  return text.replace(SUBSCRIPT, (whole, base: string, _braced?: string, run?: string) =>
+    run === undefined ? whole : `${base}_{${run}}`,
+  );
+}
+
 /** The text a subscripted label reads as (for an aria-label): "Axis n_y" → "Axis ny". */
 export function subscriptText(text: string): string {
   return text.replace(

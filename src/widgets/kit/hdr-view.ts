@@ -5,7 +5,8 @@ import { present } from '../../render/present';
 import { FigureSurface, type Palette } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { shellMsg } from '../../services/messages';
-import { h, uid } from './dom';
+import { h, replace, uid } from './dom';
+import { rich, spoken } from './richtext';
 import { Plane2D } from './plane2d';
 import { hdrMsg } from './hdr-messages';
 import { fileAction, isExrFile, type SourceAction, type SourceState } from './hdr';
@@ -29,6 +30,7 @@ export class PictureFigure {
   private size: [number, number] = [1, 1];
   private marker = true;
   private readonly caption: HTMLElement;
+  private title: string;
 
   constructor(title: string, png: string, onProbe: ((pu: number, pv: number) => void) | null) {
     this.plane = new Plane2D({ x0: 0, x1: 1, y0: 0, y1: 1 }, title, 1, { png: () => png, bigStep: 8 });
@@ -40,14 +42,17 @@ export class PictureFigure {
       g.imageSmoothingEnabled = p.pxPerUnit < 1;
       g.drawImage(this.image, p.toX(0), p.toY(hh), p.toX(w) - p.toX(0), p.toY(0) - p.toY(hh));
     };
-    this.caption = h('figcaption', {}, title);
+    this.caption = h('figcaption', {}, ...rich(title));
+    this.title = title;
     this.el = h('figure', { class: 'hdr-figure' }, this.caption, this.plane.el);
     this.marker = onProbe !== null;
   }
 
   /** A new caption (a widget whose figures change their role). */
   setTitle(title: string): void {
-    if (this.caption.textContent !== title) this.caption.textContent = title;
+    if (this.title === title) return;
+    this.title = title;
+    replace(this.caption, ...rich(title));
   }
 
   /** Shows the picture; the probe at (u, v) (fractions of the width and height, v up) with its label. */
@@ -63,7 +68,7 @@ export class PictureFigure {
     this.fb.bytes.set(pic.bytes.subarray(0, w * hh * 4));
     const ctx = this.image.getContext('2d');
     if (ctx !== null) present(ctx, this.fb);
-    this.plane.canvas.setAttribute('aria-label', label);
+    this.plane.canvas.setAttribute('aria-label', spoken(label));
     if (this.marker) {
       this.plane.setHandles([{ id: 'probe', x: pu * w, y: pv * hh, label: probeLabel }]);
     }

@@ -1,5 +1,6 @@
 // An ARIA live region that says in words what the canvas shows; updates are coalesced so a drag is not read per pixel.
 import { h } from './dom';
+import { spoken } from './richtext';
 
 export class LiveRegion {
   readonly el: HTMLElement;
@@ -17,9 +18,9 @@ export class LiveRegion {
     });
   }
 
-  /** Says `text` (after a short pause, so only the last of a quick series is read). */
+  /** Says `text` (marks such as E_{AB} in their spoken form, after a short pause, so only the last of a quick series is read). */
   say(text: string): void {
-    this.pending = text;
+    this.pending = spoken(text);
     if (this.timer !== null) return;
     this.timer = setTimeout(() => {
       this.timer = null;
@@ -31,7 +32,7 @@ export class LiveRegion {
   /** Says it now (tests and first render). */
   sayNow(text: string): void {
     this.pending = null;
-    this.el.textContent = text;
+    this.el.textContent = spoken(text);
   }
 
   destroy(): void {

@@ -37,3 +37,14 @@ export function plain(text: string): string {
   while (MARK.test(s)) s = s.replace(MARK, '$2');
   return s;
 }
+
+/**
+ * The spoken form of a marked-up sentence (for live regions): a subscript is read after a space ("E_{AB} = 3" →
+ * "E AB = 3", "L_{d}" → "L d"), a superscript's text is kept as plain() keeps it.
+ */
+export function spoken(text: string): string {
+  let s = text;
+  while (MARK.test(s))
+    s = s.replace(MARK, (_m, mark: string, inner: string) => (mark === '_' ? ` ${inner}` : inner));
+  return s;
+}

@@ -1,7 +1,8 @@
 // A captioned canvas showing one framebuffer at a fixed size, with an SVG overlay for markers and room for handles.
 import { Framebuffer } from '../../render/framebuffer';
 import { present } from '../../render/present';
-import { h } from './dom';
+import { h, replace } from './dom';
+import { rich, spoken } from './richtext';
 import { savePngButton } from './savepng';
 import { svg } from './svg';
 import './shading.css';
@@ -23,12 +24,12 @@ export class SphereFigure {
       height: size,
       class: 'sf-canvas',
       role: 'img',
-      'aria-label': label,
+      'aria-label': spoken(label),
     });
     this.overlay = svg('svg', { viewBox: `0 0 ${size} ${size}`, class: 'sf-overlay', 'aria-hidden': 'true' });
     this.stage = h('div', { class: 'sf-stage' }, this.canvas);
     this.stage.append(this.overlay);
-    this.caption = h('figcaption', {}, caption);
+    this.caption = h('figcaption', {}, ...rich(caption));
     this.el = h(
       'figure',
       { class: `sf-figure ${className}`.trim() },
@@ -49,11 +50,12 @@ export class SphereFigure {
   }
 
   setLabel(label: string): void {
-    if (this.canvas.getAttribute('aria-label') !== label) this.canvas.setAttribute('aria-label', label);
+    const said = spoken(label);
+    if (this.canvas.getAttribute('aria-label') !== said) this.canvas.setAttribute('aria-label', said);
   }
 
   setCaption(text: string): void {
-    this.caption.textContent = text;
+    replace(this.caption, ...rich(text));
   }
 }
 

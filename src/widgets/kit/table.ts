@@ -1,5 +1,6 @@
 // A data table for traces (Bresenham steps, ET/AET rows): header cells, typed rows, one highlighted row.
 import { h, replace } from './dom';
+import { plain, rich } from './richtext';
 
 interface Column<R> {
   header: () => string;
@@ -11,10 +12,15 @@ interface Column<R> {
    * "\n"), in tabular figures, so that a 4-vector is never broken after a comma.
    */
   vector?: boolean;
+  /** Header and cells carry _{…}/^{…} marks (kit/richtext): shown as real sub- and superscripts. */
+  rich?: boolean;
 }
 
 const cellClass = (c: { numeric?: boolean; vector?: boolean }): string | undefined =>
   c.vector === true ? 'vec' : c.numeric === true ? 'num' : undefined;
+
+const text = (c: { rich?: boolean }, s: string): (string | HTMLElement)[] =>
+  c.rich === true ? rich(s) : [s];
 
 export class DataTable<R> {
   readonly el: HTMLElement;
@@ -27,31 +33,35 @@ export class DataTable<R> {
     private readonly columns: ReadonlyArray<Column<R>>,
     caption: string,
   ) {
-    this.caption = h('caption', {}, caption);
+    this.caption = h('caption', {}, ...rich(caption));
     this.head = h('thead');
     this.body = h('tbody');
     this.table = h('table', { class: 'data' }, this.caption, this.head, this.body);
     // The wrapper scrolls long traces; it is focusable so keyboard users can scroll it too.
     this.el = h(
       'div',
-      { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': caption },
+      { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': plain(caption) },
       this.table,
     );
   }
 
-  setCaption(text: string): void {
-    this.caption.textContent = text;
-    this.el.setAttribute('aria-label', text);
+  /** The caption, its _{…}/^{…} marks as real sub- and superscripts (the region's name reads them plainly). */
+  setCaption(caption: string): void {
+    replace(this.caption, ...rich(caption));
+    this.el.setAttribute('aria-label', plain(caption));
   }
 
   /** Rebuilds the rows; `current` marks one row (aria-current) and scrolls it into view. */
   render(rows: readonly R[], current = -1): void {
-    replace(this.head, h('tr', {}, ...this.columns.map((c) => h('th', { scope: 'col' }, c.header()))));
+    replace(
+      this.head,
+      h('tr', {}, ...this.columns.map((c) => h('th', { scope: 'col' }, ...text(c, c.header())))),
+    );
     const trs = rows.map((r, i) =>
       h(
         'tr',
         { class: i === current ? 'current' : undefined, 'aria-current': i === current ? 'step' : undefined },
-        ...this.columns.map((c) => h('td', { class: cellClass(c) }, c.cell(r, i))),
+        ...this.columns.map((c) => h('td', { class: cellClass(c) }, ...text(c, c.cell(r, i)))),
       ),
     );
     replace(this.body, ...trs);
