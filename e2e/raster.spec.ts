@@ -371,7 +371,7 @@ test.describe('Triangles with edge functions', () => {
     await expect(page.locator('.current-pixel')).toContainText(
       'in triangle 1: inside; in triangle 2: outside',
     );
-    await expect(page.locator('.live')).toContainText('E_AB = 20');
+    await expect(page.locator('.live')).toContainText('E AB = 20');
   });
 
   test('a collinear triangle says it covers nothing', async ({ page }) => {

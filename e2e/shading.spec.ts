@@ -204,8 +204,8 @@ test.describe('Torrance-Sparrow', () => {
     const rough = await canvasStats(page, '.ts-ct canvas');
     expect(rough.luma).toBeLessThan(smooth.luma);
     expect(rough.half).toBeGreaterThan(smooth.half);
-    // The matched Phong sphere's caption names n_s = (2/m² − 2)/4 = 1.5.
-    await expect(page.locator('.ts-phong figcaption')).toContainText('n_s = 1.5');
+    // The matched Phong sphere's caption names n<sub>s</sub> = (2/m² − 2)/4 = 1.5 (its text: "ns = 1.5").
+    await expect(page.locator('.ts-phong figcaption')).toContainText('ns = 1.5');
   });
 });
 

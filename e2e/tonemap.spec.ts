@@ -50,7 +50,7 @@ test.describe('The problem: dynamic range', () => {
   }) => {
     await english(page, '/#/tonemap/problem?source=ramp');
     await expect(clippedShare(page)).toHaveText('50 %');
-    const ev = page.getByRole('spinbutton', { name: 'Exposure EV (factor k = 2^EV)' });
+    const ev = page.getByRole('spinbutton', { name: 'Exposure EV (factor k = 2EV)' });
     await ev.fill('5');
     // The ramp's columns with 2^5 · L ≥ 1, counted here.
     let cols = 0;
@@ -148,7 +148,7 @@ test.describe('Local operators', () => {
     const gau = await canvasRGB(page, 1, 0.66, 0.42);
     expect((gau[0] ?? 0) + 8).toBeLessThan(bil[0] ?? 0);
     await page.getByRole('combobox', { name: 'Method' }).selectOption('dodge');
-    await expect(page.getByText('Chosen scale s_m per pixel (dark: small, bright: large)')).toBeVisible();
+    await expect(page.getByText('Chosen scale sm per pixel (dark: small, bright: large)')).toBeVisible();
     await expect(page).toHaveURL(/method=dodge/);
   });
 });

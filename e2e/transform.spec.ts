@@ -441,7 +441,7 @@ test.describe('transformation hierarchy', () => {
     await expect(page).toHaveURL(/sel=hand/);
     // Straight arm: the wrist at (3 + 2.4, 0.6).
     await expect(page.locator('.live')).toContainText(
-      'Hand: its origin is at (5.4, 0.6) in world coordinates. W = M_Base·M_Upper arm·M_Forearm·M_Hand. Moves with it: Left finger, Right finger.',
+      'Hand: its origin is at (5.4, 0.6) in world coordinates. W = M Base·M Upper arm·M Forearm·M Hand. Moves with it: Left finger, Right finger.',
     );
     const accent = await cssRGBA(page, '--accent');
     expect(await worldRGBA(page, 5.7, 0.85)).toEqual(accent);

@@ -77,7 +77,8 @@ describe('raster-triangles reducer and derive', () => {
 
   it('derive at the worked probe (7, 6): E = (20, 20, 28), 2F = 68, inside triangle 1 only', () => {
     const v = derive({ ...start, px: 7, py: 6 });
-    expect(v.probeText).toMatch(/^E_AB = 20, E_BC = 20, E_CA = 28: /);
+    // Subscripts marked _{…} (shown as <sub>, #21.6), never a bare E_AB.
+    expect(v.probeText).toMatch(/^E_\{AB\} = 20, E_\{BC\} = 20, E_\{CA\} = 28: /);
     expect(v.texBary).toContain('\\tfrac{{20}}{{68}}');
     expect(v.degenerate).toBe(false);
     expect(v.chosen?.name).toBe('AB');

@@ -1,6 +1,7 @@
 // The global-operators widget's model: Reinhard at the probe by hand, the curve through the probe, luminance mode
 // keeping the hue where per channel shifts it, the link and the presenter's operator steps.
 import { describe, expect, it } from 'vitest';
+import { setLang } from '../../src/services/i18n';
 import { logAverageLuminance, srgbEncode } from '../../src/core';
 import { rampImage } from '../../src/render/hdrsources';
 import { decodeParams, defaults, encodeParams } from '../../src/services/params';
@@ -46,6 +47,12 @@ describe('tonemap-global model', () => {
     expect(lum!.hue).toBeCloseTo(input!.hue, 1);
     expect(chan!.hue).toBeGreaterThan(input!.hue + 5);
     expect(chan!.sat).toBeLessThan(input!.sat);
+    // The probe sentence marks L_{d} (shown as <sub>, spoken "L d"; #21.6).
+    setLang('en');
+    const said = derive(
+      reduce(ramp, { type: 'set', values: { op: 'reinhard', pu: 0.62, pv: 0.2, key: 0.18 } }),
+    ).say;
+    expect(said).toMatch(/ becomes L_\{d\} = [\d.]+, /);
   });
 
   it('round-trips its link, clamps, and the presenter steps through the operators', () => {

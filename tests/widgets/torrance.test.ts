@@ -1,5 +1,6 @@
 // The Torrance-Sparrow model: the factor curves at their known limits (F(0°) = ((n−1)/(n+1))², F(90°) = 1, G <= 1, D peaks at α = 0) and the probe's values.
 import { describe, expect, it } from 'vitest';
+import { setLang } from '../../src/services/i18n';
 import { defaults } from '../../src/services/params';
 import { cookTorrance, f0FromIor } from '../../src/core';
 import {
@@ -88,5 +89,12 @@ describe('torrance model', () => {
     // The sphere's centre faces the viewer: lit mostly diffusely there, so red dominates.
     const [r, g] = unpackRGBA(v.ct.color[(v.ct.height >> 1) * v.ct.width + (v.ct.width >> 1)] ?? 0);
     expect(r).toBeGreaterThan(g);
+  });
+
+  it('the matched Phong caption marks its subscripts _{…} (shown as <sub>, #21.6)', () => {
+    setLang('en');
+    expect(derive(defaults(params)).phCaption).toMatch(
+      /^Phong, matched: n_\{s\} = [\d.]+, k_\{s\} = [\d.]+$/,
+    );
   });
 });

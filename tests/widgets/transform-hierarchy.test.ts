@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { setLang } from '../../src/services/i18n';
 import { applyMat3ToPoint } from '../../src/core';
 import { decodeParams, encodeParams } from '../../src/services/params';
 import {
@@ -78,6 +79,9 @@ describe('hierarchy model', () => {
     expect(Math.round((hand?.xs[2] ?? 0) * 1e9) / 1e9).toBe(6.1);
     expect(Math.round((hand?.ys[2] ?? 0) * 1e9) / 1e9).toBe(0.98);
     expect(v.texChain.split('\\begin{bmatrix}')).toHaveLength(4 + 1 + 1);
+    // The chain in words, its subscripts marked _{…} (the live region reads them as "M Base", #21.6).
+    setLang('en');
+    expect(derive(s).say).toContain('W = M_{Base}·M_{Upper arm}·M_{Forearm}·M_{Hand}.');
   });
 
   it('the link round-trips through init', () => {

@@ -57,7 +57,7 @@ export const msg = defineMessages(
     watchDelta:
       'Die Zusammenfassung schreibt „dx = x1 x0 und dy = |y1 y0|“: die Minuszeichen fehlen. Richtig ist dx = x1 − x0 und dy = |y1 − y0|; dy braucht den Betrag, weil step das Vorzeichen übernimmt.',
     midNote:
-      'D ist 2·dx mal der senkrechte Abstand y_M − y_Linie des Mittelpunkts M zwischen E und NE von der idealen Linie (in normierten Koordinaten). D < 0 heißt: die Linie läuft über M, also NE; bei D = 0 wählt der Code E.',
+      'D ist 2·dx mal der senkrechte Abstand y_{M} − y_{Linie} des Mittelpunkts M zwischen E und NE von der idealen Linie (in normierten Koordinaten). D < 0 heißt: die Linie läuft über M, also NE; bei D = 0 wählt der Code E.',
   },
   {
     x0: 'Start x0',
@@ -113,6 +113,6 @@ export const msg = defineMessages(
     watchDelta:
       'The summary writes “dx = x1 x0 and dy = |y1 y0|”: the minus signs were lost. Correct is dx = x1 − x0 and dy = |y1 − y0|; dy needs the absolute value because step carries the sign.',
     midNote:
-      'D is 2·dx times the vertical distance y_M − y_line of the midpoint M between E and NE from the ideal line (in normalised coordinates). D < 0 means the line passes above M, so NE; at D = 0 the code picks E.',
+      'D is 2·dx times the vertical distance y_{M} − y_{line} of the midpoint M between E and NE from the ideal line (in normalised coordinates). D < 0 means the line passes above M, so NE; at D = 0 the code picks E.',
   },
 );

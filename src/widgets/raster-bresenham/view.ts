@@ -7,6 +7,7 @@ import { packRGBA } from '../../render/framebuffer';
 import { canvasFont, fitCanvas, readPalette } from '../../render/surface';
 import { PixelGrid, type Highlight } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
@@ -212,7 +213,7 @@ function side(io: ViewIO<State, Action>) {
       h('h3', {}, msg.t('formulas')),
       fSetup.el,
       fStep.el,
-      h('p', { class: 'hint' }, msg.t('midNote')),
+      h('p', { class: 'hint' }, ...rich(msg.t('midNote'))),
     ),
     h('section', { class: 'panel', 'aria-label': msg.t('code') }, h('h3', {}, msg.t('code')), code),
     watchOut(msg.t('watchSwap')),

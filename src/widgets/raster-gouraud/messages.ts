@@ -34,7 +34,7 @@ export const msg = defineMessages(
       'Die Ecken liegen auf einer Geraden: das Dreieck hat keine Fläche, es gibt keinen Pixel zu schattieren.',
     none: 'Das Dreieck überdeckt keine Pixelmitte.',
     explain:
-      'Gouraud: die Farben der Ecken werden zuerst entlang der Kanten linear interpoliert (auf der Scanline y mit s = (y − y_a)/(y_b − y_a)), dann entlang der Spanne zwischen den beiden Schnittpunkten (mit u = (x − x_links)/(x_rechts − x_links)). Die Scanline liefert die Schnittpunkte; zusätzlich werden die Farben mitgeführt.',
+      'Gouraud: die Farben der Ecken werden zuerst entlang der Kanten linear interpoliert (auf der Scanline y mit s = (y − y_{a})/(y_{b} − y_{a})), dann entlang der Spanne zwischen den beiden Schnittpunkten (mit u = (x − x_{links})/(x_{rechts} − x_{links})). Die Scanline liefert die Schnittpunkte; zusätzlich werden die Farben mitgeführt.',
     legend:
       'Rote Rahmen: aktueller Pixel; gestrichelt: seine Scanline; Punkte: die Schnittpunkte mit den Kanten, deren Farben interpoliert werden.',
   },
@@ -69,7 +69,7 @@ export const msg = defineMessages(
     degenerate: 'The vertices lie on one line: the triangle has no area, there is no pixel to shade.',
     none: 'The triangle covers no pixel centre.',
     explain:
-      'Gouraud: the vertex colours are first interpolated linearly down the edges (on scanline y with s = (y − y_a)/(y_b − y_a)), then across the span between the two intersections (with u = (x − x_left)/(x_right − x_left)). The scanline gives the intersections; the colours are carried along.',
+      'Gouraud: the vertex colours are first interpolated linearly down the edges (on scanline y with s = (y − y_{a})/(y_{b} − y_{a})), then across the span between the two intersections (with u = (x − x_{left})/(x_{right} − x_{left})). The scanline gives the intersections; the colours are carried along.',
     legend:
       'Red frame: the current pixel; dashed: its scanline; dots: the intersections with the edges whose colours are interpolated.',
   },

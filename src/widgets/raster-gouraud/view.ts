@@ -4,6 +4,7 @@ import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Overlay } from '../../render/pixelgrid';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { Stepper } from '../kit/stepper';
@@ -136,7 +137,12 @@ function side(io: ViewIO<State, Action>) {
     },
     (_k, c) => msg.t(`c_${c as ColourName}`),
   );
-  const el = h('div', { class: 'widget-side' }, controls.el, h('p', { class: 'note' }, msg.t('explain')));
+  const el = h(
+    'div',
+    { class: 'widget-side' },
+    controls.el,
+    h('p', { class: 'note' }, ...rich(msg.t('explain'))),
+  );
   const set = (_v: View, s: State): void => controls.set(s);
   return { el, render: set, fail: (s: State) => controls.set(s) };
 }

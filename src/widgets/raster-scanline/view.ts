@@ -6,6 +6,7 @@ import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { h, replace, uid } from '../kit/dom';
 import { Formula } from '../kit/formula';
+import { plain, rich } from '../kit/richtext';
 import { watchOut } from '../kit/message';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
@@ -104,9 +105,9 @@ function edgeTable(): { el: HTMLElement; show(v: View | null): void } {
   const table = new DataTable<EtRowView>(
     [
       { header: () => msg.t('colEdge'), cell: (r) => r.e.name },
-      { header: () => msg.t('colYLower'), cell: (r) => fmt(r.e.y_lower), numeric: true },
-      { header: () => msg.t('colXLower'), cell: (r) => fmt(r.e.x_lower), numeric: true },
-      { header: () => msg.t('colYUpper'), cell: (r) => fmt(r.e.y_upper), numeric: true },
+      { header: () => msg.t('colYLower'), cell: (r) => fmt(r.e.y_lower), numeric: true, rich: true },
+      { header: () => msg.t('colXLower'), cell: (r) => fmt(r.e.x_lower), numeric: true, rich: true },
+      { header: () => msg.t('colYUpper'), cell: (r) => fmt(r.e.y_upper), numeric: true, rich: true },
       { header: () => msg.t('colInvM'), cell: (r) => numText(r.e.invM, r.e.invMExact), numeric: true },
       { header: () => msg.t('colNext'), cell: (r) => r.next },
       { header: () => status, cell: (r) => r.status },
@@ -135,8 +136,8 @@ function figure(io: ViewIO<State, Action>) {
   const horizontalText = h('p', { class: 'et-horizontal' });
   const current = h('p', { class: 'current-pixel' });
   const hints = [msg.t('legend'), msg.t('editHelp')].map((t) => h('p', { class: 'hint' }, t));
-  const etPanel = h('section', { class: 'panel', 'aria-label': msg.t('et') }, et.el, horizontalText);
-  etPanel.append(h('p', { class: 'hint' }, msg.t('vertical')));
+  const etPanel = h('section', { class: 'panel', 'aria-label': plain(msg.t('et')) }, et.el, horizontalText);
+  etPanel.append(h('p', { class: 'hint' }, ...rich(msg.t('vertical'))));
   const edit = h('div', { class: 'button-row' }, addBtn, delBtn);
   // The grid and its stepper first, then how to edit, then the edge table.
   const el = h('div', { class: 'widget-figure' }, grid.el, stepper.el, current);
@@ -230,8 +231,8 @@ function activeTable(): DataTable<AetRowView> {
   return new DataTable<AetRowView>(
     [
       { header: () => msg.t('colEdge'), cell: (r) => r.r.name },
-      { header: () => msg.t('colXInters'), cell: (r) => fmt(r.r.x_inters), numeric: true },
-      { header: () => msg.t('colYUpper'), cell: (r) => fmt(r.r.y_upper), numeric: true },
+      { header: () => msg.t('colXInters'), cell: (r) => fmt(r.r.x_inters), numeric: true, rich: true },
+      { header: () => msg.t('colYUpper'), cell: (r) => fmt(r.r.y_upper), numeric: true, rich: true },
       { header: () => msg.t('colInvM'), cell: (r) => fmt(r.r.invM), numeric: true },
       { header: () => msg.t('colNext'), cell: (r) => r.next },
     ],
@@ -247,7 +248,7 @@ function side(io: ViewIO<State, Action>) {
   const spansTitle = h('h3', {});
   const spansList = h('ul', { class: 'scan-spans' });
   const driftText = h('p', { class: 'note', hidden: true });
-  const fInters = new Formula('', true, msg.t('colXInters'));
+  const fInters = new Formula('', true, plain(msg.t('colXInters')));
   const fRule = new Formula('', true, msg.t('rule'));
   const aetWatch = watchOut(msg.t('watchAet'));
   const el = h(
@@ -273,7 +274,7 @@ function side(io: ViewIO<State, Action>) {
     tools.render(v.editor);
     aet.setCaption(v.aetCaption);
     aet.render(v.aet);
-    changeText.textContent = v.change;
+    replace(changeText, ...rich(v.change));
     // The summary's AET stands at y = 3 of its polygon: the watch-out is marked while that frame shows.
     aetWatch.classList.toggle('current', v.aetOrderHere);
     spansTitle.textContent = v.spansTitle;
@@ -281,7 +282,7 @@ function side(io: ViewIO<State, Action>) {
     fInters.set(v.texInters);
     fRule.set(v.texRule);
     driftText.hidden = v.drift === '';
-    driftText.textContent = v.drift;
+    replace(driftText, ...rich(v.drift));
   }
 
   function fail(s: State): void {

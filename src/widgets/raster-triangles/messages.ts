@@ -52,7 +52,7 @@ export const msg = defineMessages(
     baryNone: 'keine baryzentrischen Koordinaten (entartetes Dreieck)',
     legend:
       'Blau: Dreieck 1 (A B C), orange: Dreieck 2 (B A D); grün getönt: E > 0 der gewählten Kante; grüne Rahmen: Pixelmitten genau auf AB; rot gekreuzt: doppelt gesetzt.',
-    say: 'Probe ({x}, {y}): E_AB = {e0}, E_BC = {e1}, E_CA = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
+    say: 'Probe ({x}, {y}): E_{AB} = {e0}, E_{BC} = {e1}, E_{CA} = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
   },
   {
     ax: 'A x',
@@ -103,6 +103,6 @@ export const msg = defineMessages(
     baryNone: 'no barycentric coordinates (degenerate triangle)',
     legend:
       'Blue: triangle 1 (A B C), orange: triangle 2 (B A D); green tint: E > 0 of the chosen edge; green frames: pixel centres exactly on AB; red cross: set twice.',
-    say: 'Probe ({x}, {y}): E_AB = {e0}, E_BC = {e1}, E_CA = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
+    say: 'Probe ({x}, {y}): E_{AB} = {e0}, E_{BC} = {e1}, E_{CA} = {e2}; {verdict}. α = {a}, β = {b}, γ = {c}.',
   },
 );

@@ -144,7 +144,7 @@ function probeTexts(m: TriangleModel, p: State): Pick<View, 'probeTitle' | 'prob
   const a2 = texNum(Math.abs(t.area2));
   return {
     probeTitle: msg.t('probe', { x: p.px, y: p.py }),
-    probeText: `E_AB = ${fmt(pr.e[0])}, E_BC = ${fmt(pr.e[1])}, E_CA = ${fmt(pr.e[2])}: ${verdict}`,
+    probeText: `E_{AB} = ${fmt(pr.e[0])}, E_{BC} = ${fmt(pr.e[1])}, E_{CA} = ${fmt(pr.e[2])}: ${verdict}`,
     texBary:
       b === null
         ? `\\text{${msg.t('baryNone')}}`

@@ -4,6 +4,7 @@ import { shellMsg } from '../../services/messages';
 import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { h, replace } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { ParamControls } from '../kit/controls';
 import { twoColumns } from '../kit/columns';
 import { Formula } from '../kit/formula';
@@ -134,7 +135,7 @@ function figure(io: ViewIO<State, Action>) {
     sharedText.textContent = v.shared;
     countText.textContent = v.counts;
     probeTitle.textContent = v.probeTitle;
-    probeText.textContent = v.probeText;
+    replace(probeText, ...rich(v.probeText));
     fBary.set(v.texBary);
   }
 

@@ -1,7 +1,8 @@
 // The "global operators" widget: the chosen operator's curve beside the image mapped on luminance and per channel,
 // the probe pixel walked through the formula and the encoding, and the hue and saturation each way gives.
 import { fmt } from '../../services/i18n';
-import { h } from '../kit/dom';
+import { h, replace } from '../kit/dom';
+import { plain, rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { sig } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -24,13 +25,13 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   );
   const fOp = new Formula('', true, msg.t('walk'));
   const fEnc = new Formula('', true, msg.t('encodeStep'));
-  const fLum = new Formula('', true, msg.t('rowLum'));
+  const fLum = new Formula('', true, plain(msg.t('rowLum')));
   const reinhardNote = h('p', { class: 'note' }, msg.t('reinhardNote'));
   const modeName = (r: ModeRow): string =>
     r.mode === 'input' ? msg.t('rowInput') : r.mode === 'lum' ? msg.t('rowLum') : msg.t('rowChan');
   const table = new DataTable<ModeRow>(
     [
-      { header: () => msg.t('colMode'), cell: modeName },
+      { header: () => msg.t('colMode'), cell: modeName, rich: true },
       { header: () => msg.t('colRgb'), cell: (r) => r.rgb.map((c) => sig(c)).join(', ') },
       { header: () => msg.t('colBytes'), cell: (r) => (r.bytes === null ? '' : r.bytes.join(', ')) },
       { header: () => msg.t('colHue'), cell: (r) => `${fmt(r.hue, 1)}°`, numeric: true },
@@ -80,7 +81,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
       fLum.set(v.texLum);
       reinhardNote.hidden = !v.isReinhard;
       table.render(v.rows);
-      say.textContent = v.say;
+      replace(say, ...rich(v.say));
     },
     announce: (v) => v.say,
     destroy() {

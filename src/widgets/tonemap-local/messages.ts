@@ -18,18 +18,18 @@ export const msg = defineMessages(
     baseTitle: 'Basisschicht (bilateral, log₁₀ L)',
     detailTitle: 'Detailschicht log₁₀ L − Basis',
     dodgeResult: 'Ergebnis: Abwedeln und Nachbelichten',
-    scaleTitle: 'Gewählte Skala s_m je Pixel (dunkel: klein, hell: groß)',
+    scaleTitle: 'Gewählte Skala s_{m} je Pixel (dunkel: klein, hell: groß)',
     globalTitle: 'Zum Vergleich: Reinhard global',
     pictureLabel: '{title}, {w} × {h} Pixel; Sonde bei Pixel ({x}, {y}).',
     walk: 'An der Sonde',
     bilSay:
       'Basis/Detail: an der Sonde ({x}, {y}) log₁₀ L = {l}, Basis {b}, Detail {d}; Anzeige-Leuchtdichte {Ld}. Mit Gauß-Basis: Detail {dg}.',
     dodgeSay:
-      'Abwedeln und Nachbelichten: an der Sonde ({x}, {y}) Skala s = {s} Pixel gewählt, L_d = {Ld} (global: {Lg}).',
+      'Abwedeln und Nachbelichten: an der Sonde ({x}, {y}) Skala s = {s} Pixel gewählt, L_{d} = {Ld} (global: {Lg}).',
     haloNote:
       'Der Gauß-Filter mittelt über Kanten hinweg: neben einer hellen Fläche ist die Basis zu hell, das Detail stark negativ – nach der Kompression ein dunkler Saum (Halo), neben dunklen Flächen ein heller. Der bilaterale Filter mittelt nur über ähnliche Werte (σ_r), darum bleibt die Kante in der Basis und das Detail klein.',
     dodgeNote:
-      'Für jede Skala s_i = 1,6^i vergleicht V = (V₁ − V₂)/(2^φ a/s² + V₁) zwei Gauß-Mittel; die größte Skala, bei der |V| < ε bleibt, ist eine Umgebung ohne starke Kante. Durch sie wird geteilt: L_d = L_m / (1 + V₁(s_m)).',
+      'Für jede Skala s_{i} = 1,6^{i} vergleicht V = (V₁ − V₂)/(2^{φ} a/s² + V₁) zwei Gauß-Mittel; die größte Skala, bei der |V| < ε bleibt, ist eine Umgebung ohne starke Kante. Durch sie wird geteilt: L_{d} = L_{m} / (1 + V₁(s_{m})).',
     working: 'Gerechnet auf {w} × {h} Pixeln.',
   },
   {
@@ -48,18 +48,18 @@ export const msg = defineMessages(
     baseTitle: 'Base layer (bilateral, log₁₀ L)',
     detailTitle: 'Detail layer log₁₀ L − base',
     dodgeResult: 'Result: dodging and burning',
-    scaleTitle: 'Chosen scale s_m per pixel (dark: small, bright: large)',
+    scaleTitle: 'Chosen scale s_{m} per pixel (dark: small, bright: large)',
     globalTitle: 'For comparison: Reinhard global',
     pictureLabel: '{title}, {w} × {h} pixels; probe at pixel ({x}, {y}).',
     walk: 'At the probe',
     bilSay:
       'Base/detail: at the probe ({x}, {y}) log₁₀ L = {l}, base {b}, detail {d}; display luminance {Ld}. With a Gaussian base: detail {dg}.',
     dodgeSay:
-      'Dodging and burning: at the probe ({x}, {y}) the scale s = {s} pixels is chosen, L_d = {Ld} (global: {Lg}).',
+      'Dodging and burning: at the probe ({x}, {y}) the scale s = {s} pixels is chosen, L_{d} = {Ld} (global: {Lg}).',
     haloNote:
       'The Gaussian averages across edges: beside a bright area the base is too bright and the detail strongly negative – after compression a dark rim (halo), and a bright one beside dark areas. The bilateral filter averages only over similar values (σ_r), so the edge stays in the base and the detail stays small.',
     dodgeNote:
-      'For each scale s_i = 1.6^i, V = (V₁ − V₂)/(2^φ a/s² + V₁) compares two Gaussian means; the largest scale where |V| < ε holds is a neighbourhood without a strong edge. It divides: L_d = L_m / (1 + V₁(s_m)).',
+      'For each scale s_{i} = 1.6^{i}, V = (V₁ − V₂)/(2^{φ} a/s² + V₁) compares two Gaussian means; the largest scale where |V| < ε holds is a neighbourhood without a strong edge. It divides: L_{d} = L_{m} / (1 + V₁(s_{m})).',
     working: 'Computed on {w} × {h} pixels.',
   },
 );

@@ -1,6 +1,7 @@
 // The "local operators" widget: the base/detail result with a bilateral and a Gaussian base (the halos) and both
 // layers, or dodging and burning with the chosen scale as an image; the probe worked through with numbers.
-import { h } from '../kit/dom';
+import { h, replace } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { hdrControls, PictureFigure, probeHint } from '../kit/hdr-view';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -20,7 +21,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   );
   const formula = new Formula('', true, msg.t('walk'));
   const haloNote = h('p', { class: 'note' }, msg.t('haloNote'));
-  const dodgeNote = h('p', { class: 'note' }, msg.t('dodgeNote'));
+  const dodgeNote = h('p', { class: 'note' }, ...rich(msg.t('dodgeNote')));
   const workingNote = h('p', { class: 'hint' });
   const say = h('p', { class: 'current-pixel' });
   host.append(
@@ -61,7 +62,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
       haloNote.hidden = v.method !== 'bilateral';
       dodgeNote.hidden = v.method !== 'dodge';
       workingNote.textContent = v.working;
-      say.textContent = v.say;
+      replace(say, ...rich(v.say));
     },
     announce: (v) => v.say,
     destroy() {

@@ -3,7 +3,7 @@ import { defineMessages } from '../../services/i18n';
 
 export const msg = defineMessages(
   {
-    ev: 'Belichtung EV (Faktor k = 2^EV)',
+    ev: 'Belichtung EV (Faktor k = 2^{EV})',
     pu: 'Sonde x (Anteil der Breite)',
     pv: 'Sonde y (Anteil der Höhe, nach oben)',
     pictureTitle: 'Lineare Skalierung mit k, bei 1 abgeschnitten, sRGB-kodiert',
@@ -22,7 +22,7 @@ export const msg = defineMessages(
     unit: 'Die Werte sind lineare Strahldichten in relativen Einheiten; nur Verhältnisse zählen.',
   },
   {
-    ev: 'Exposure EV (factor k = 2^EV)',
+    ev: 'Exposure EV (factor k = 2^{EV})',
     pu: 'Probe x (share of the width)',
     pv: 'Probe y (share of the height, upwards)',
     pictureTitle: 'Linear scaling by k, clipped at 1, sRGB-encoded',

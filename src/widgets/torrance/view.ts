@@ -5,6 +5,7 @@ import { present } from '../../render/present';
 import { ColourField } from '../kit/colourfield';
 import { ParamControls } from '../kit/controls';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
 import { SphereFigure } from '../kit/spherefigure';
@@ -118,7 +119,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
         'div',
         { class: 'widget-figure' },
         h('div', { class: 'sf-row ts-spheres' }, ct.el, ph.el),
-        h('p', { class: 'note' }, msg.t('matched')),
+        h('p', { class: 'note' }, ...rich(msg.t('matched'))),
         h('div', { class: 'ts-plots' }, plotD.el, plotF.el, plotG.el),
       ),
       h(

@@ -7,6 +7,7 @@ import { projectPoint, render, type Camera } from '../../render/pipeline';
 import { drawLineDepth } from '../../render/lines';
 import { packColor, type Framebuffer } from '../../render/framebuffer';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { SliderField } from '../kit/controls';
 import { coordSliders, defineComposeWidget, type ComposeFigure, type FieldIO } from '../kit/compose-view';
 import { watchOut, type MessageArea } from '../kit/message';
@@ -254,6 +255,6 @@ export const transformCompose3d = defineComposeWidget({
   shell,
   bodyClass: 'widget-body tf-widget tf3d',
   fields,
-  stackNotes: () => [h('p', { class: 'hint' }, msg.t('shearHint')), watchOut(msg.t('watchRy'))],
+  stackNotes: () => [h('p', { class: 'hint' }, ...rich(msg.t('shearHint'))), watchOut(msg.t('watchRy'))],
   figure,
 });

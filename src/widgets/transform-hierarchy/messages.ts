@@ -21,7 +21,7 @@ export const msg = defineMessages(
     local: 'Lokale Matrix des Knotens (relativ zum Elternknoten)',
     chain: 'Weltmatrix: Produkt entlang der Kette von der Wurzel',
     say: '{node}: sein Ursprung liegt bei ({x}, {y}) in Weltkoordinaten. W = {chain}. Bewegt sich mit: {moves}.',
-    note: 'Jeder Knoten speichert nur seine lokale Matrix. Die Weltmatrix ist das Produkt der lokalen Matrizen von der Wurzel bis zum Knoten: W = M_Sockel·M_Oberarm·…·M_Knoten. Ändert man einen Elternknoten (etwa die Schulter), ändert sich W für alle Kinder mit, ihre lokalen Matrizen bleiben gleich.',
+    note: 'Jeder Knoten speichert nur seine lokale Matrix. Die Weltmatrix ist das Produkt der lokalen Matrizen von der Wurzel bis zum Knoten: W = M_{Sockel}·M_{Oberarm}·…·M_{Knoten}. Ändert man einen Elternknoten (etwa die Schulter), ändert sich W für alle Kinder mit, ihre lokalen Matrizen bleiben gleich.',
     order:
       'Spaltenvektoren: Auf einen Punkt des Knotens wirkt zuerst seine eigene Matrix, zuletzt die der Wurzel.',
     select: '{node} auswählen',
@@ -45,7 +45,7 @@ export const msg = defineMessages(
     local: 'The node’s local matrix (relative to its parent)',
     chain: 'World matrix: the product along the chain from the root',
     say: '{node}: its origin is at ({x}, {y}) in world coordinates. W = {chain}. Moves with it: {moves}.',
-    note: 'Each node stores only its local matrix. The world matrix is the product of the local matrices from the root down to the node: W = M_base·M_upper·…·M_node. Change a parent (the shoulder, say) and W changes for all its children, while their local matrices stay the same.',
+    note: 'Each node stores only its local matrix. The world matrix is the product of the local matrices from the root down to the node: W = M_{base}·M_{upper}·…·M_{node}. Change a parent (the shoulder, say) and W changes for all its children, while their local matrices stay the same.',
     order: 'Column vectors: a point of the node meets its own matrix first and the root’s last.',
     select: 'Select {node}',
   },

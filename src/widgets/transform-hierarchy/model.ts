@@ -228,7 +228,7 @@ export function derive(s: State): View {
       node: nodeName(node.id),
       x: fmt(w[6] ?? 0, 2),
       y: fmt(w[7] ?? 0, 2),
-      chain: chain.map((k) => `M_${nodeName(nodes[k]?.id ?? 'base')}`).join('·'),
+      chain: chain.map((k) => `M_{${nodeName(nodes[k]?.id ?? 'base')}}`).join('·'),
       moves: moves.length === 0 ? '—' : moves.join(', '),
     }),
   };

@@ -4,6 +4,7 @@ import '../kit/transform.css';
 import './style.css';
 import { withAlpha, type View2D } from '../../render/scene2d';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { ParamControls } from '../kit/controls';
 import { Formula } from '../kit/formula';
 import { twoColumns } from '../kit/columns';
@@ -124,7 +125,7 @@ function side(io: IO) {
     panel('tree', nodes.el),
     panel('local', fLocal.el),
     panel('chain', fChain.el),
-    h('p', { class: 'note' }, msg.t('note')),
+    h('p', { class: 'note' }, ...rich(msg.t('note'))),
     h('p', { class: 'note' }, msg.t('order')),
   );
   return {

@@ -26,7 +26,7 @@ export const msg = defineMessages(
     convention:
       'Spaltenvektoren, p′ = V·p. Die Kamera blickt entlang −w, d. h. im Kamerasystem entlang −z (OpenGL). Die Zeilen der Matrix sind u, v, w.',
     watch:
-      'Die Zusammenfassung schreibt die letzte Spalte als −uᵀe_x, −vᵀe_y, −wᵀe_z. Richtig sind Skalarprodukte mit dem ganzen Augpunkt: −u·e, −v·e, −w·e.',
+      'Die Zusammenfassung schreibt die letzte Spalte als −uᵀe_{x}, −vᵀe_{y}, −wᵀe_{z}. Richtig sind Skalarprodukte mit dem ganzen Augpunkt: −u·e, −v·e, −w·e.',
     degenerate: 'Keine Kamera möglich: {why}',
     degEye: 'Auge und Ziel fallen zusammen, die Blickrichtung g ist null.',
     degUp: 'Der Oben-Vektor t ist null oder parallel zu g; dann ist t × w = 0 und u nicht definiert.',
@@ -58,7 +58,7 @@ export const msg = defineMessages(
     convention:
       'Column vectors, p′ = V·p. The camera looks along −w, i.e. down −z in camera space (OpenGL). The rows of the matrix are u, v, w.',
     watch:
-      'The summary writes the last column as −uᵀe_x, −vᵀe_y, −wᵀe_z. Correct are dot products with the whole eye point: −u·e, −v·e, −w·e.',
+      'The summary writes the last column as −uᵀe_{x}, −vᵀe_{y}, −wᵀe_{z}. Correct are dot products with the whole eye point: −u·e, −v·e, −w·e.',
     degenerate: 'No camera possible: {why}',
     degEye: 'Eye and target coincide, so the gaze g is zero.',
     degUp: 'The up vector t is zero or parallel to g; then t × w = 0 and u is undefined.',

@@ -36,7 +36,7 @@ export const msg = defineMessages(
       'Hier liegt höchstens eine Schicht: jede Reihenfolge gibt dieselbe Farbe. Die Sonde in eine Überlappung ziehen.',
     premulTitle: 'Vormultipliziertes Alpha: „over“ ist assoziativ',
     premulText:
-      'Vormultipliziert (C′ = α·C) gilt C = C_src + (1 − α_src)·C_dst. Beide Klammerungen geben dasselbe ({l} und {r}); die Reihenfolge der Schichten darf man nicht tauschen, die Klammern schon. Das erlaubt, vordere Schichten zuerst zusammenzufassen.',
+      'Vormultipliziert (C′ = α·C) gilt C = C_{src} + (1 − α_{src})·C_{dst}. Beide Klammerungen geben dasselbe ({l} und {r}); die Reihenfolge der Schichten darf man nicht tauschen, die Klammern schon. Das erlaubt, vordere Schichten zuerst zusammenzufassen.',
     straightNote: 'Gleich der geraden Mischung oben: ({c}).',
     say: 'Sonde ({x}, {y}) unter den Schichten {layers}: Farbe ({c}). Die sechs Reihenfolgen geben {d} verschiedene Farben.',
     none: 'keinen',
@@ -76,7 +76,7 @@ export const msg = defineMessages(
       'At most one layer lies here: every order gives the same colour. Drag the probe into an overlap.',
     premulTitle: 'Premultiplied alpha: “over” is associative',
     premulText:
-      'Premultiplied (C′ = α·C), C = C_src + (1 − α_src)·C_dst. Both groupings give the same ({l} and {r}); the layers’ order must not be swapped, the brackets may. That lets one combine the front layers first.',
+      'Premultiplied (C′ = α·C), C = C_{src} + (1 − α_{src})·C_{dst}. Both groupings give the same ({l} and {r}); the layers’ order must not be swapped, the brackets may. That lets one combine the front layers first.',
     straightNote: 'Equal to the straight blend above: ({c}).',
     say: 'Probe ({x}, {y}) under the layers {layers}: colour ({c}). The six orders give {d} different colours.',
     none: 'none',

@@ -9,6 +9,7 @@ import { shellMsg } from '../../services/messages';
 import { twoColumns } from '../kit/columns';
 import { setControls } from '../kit/controls';
 import { h, replace } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -268,7 +269,7 @@ function side(io: ViewIO<State, Action>) {
       controls.set(s);
       fSteps.set(v.texSteps);
       fPre.set(v.texPremul);
-      preText.textContent = msg.t('premulText', { l: rgba(v.premul.left), r: rgba(v.premul.right) });
+      replace(preText, ...rich(msg.t('premulText', { l: rgba(v.premul.left), r: rgba(v.premul.right) })));
       preCheck.textContent = msg.t('straightNote', { c: rgbText(v.premul.straight) });
     },
     fail: (s: State) => controls.set(s),

@@ -44,7 +44,7 @@ export const msg = defineMessages(
     storedTitle: 'Der gespeicherte Wert',
     stepTitle: 'Der kleinste auflösbare Abstand',
     formulaNote:
-      'd ist der Abstand entlang der Blickrichtung (−z im Kamerasystem), Tiefe wie OpenGL mit glDepthRange(0, 1): 0 an der Near-, 1 an der Far-Ebene. Reversed-Z speichert 1 − z_w und testet „größer“. Die Tiefe wird hier exakt berechnet und erst beim Speichern gerundet.',
+      'd ist der Abstand entlang der Blickrichtung (−z im Kamerasystem), Tiefe wie OpenGL mit glDepthRange(0, 1): 0 an der Near-, 1 an der Far-Ebene. Reversed-Z speichert 1 − z_{w} und testet „größer“. Die Tiefe wird hier exakt berechnet und erst beim Speichern gerundet.',
     outside: 'Der Abstand d = {d} liegt außerhalb von [n, f] = [{n}, {f}]: dort wird geclippt.',
     resolved:
       'Bei d = {d} löst das Format {step} auf; Plakat und Wand liegen {gap} auseinander: unterscheidbar.',
@@ -96,7 +96,7 @@ export const msg = defineMessages(
     storedTitle: 'The stored value',
     stepTitle: 'The smallest resolvable distance',
     formulaNote:
-      'd is the distance along the viewing direction (−z in camera space), depth as in OpenGL with glDepthRange(0, 1): 0 at the near plane, 1 at the far plane. Reversed-Z stores 1 − z_w and tests “greater”. The depth is computed exactly here and rounded only when stored.',
+      'd is the distance along the viewing direction (−z in camera space), depth as in OpenGL with glDepthRange(0, 1): 0 at the near plane, 1 at the far plane. Reversed-Z stores 1 − z_{w} and tests “greater”. The depth is computed exactly here and rounded only when stored.',
     outside: 'The distance d = {d} lies outside [n, f] = [{n}, {f}]: it is clipped there.',
     resolved:
       'At d = {d} the format resolves {step}; poster and wall are {gap} apart: they can be told apart.',

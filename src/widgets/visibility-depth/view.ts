@@ -10,6 +10,7 @@ import { Chart } from '../kit/chart';
 import { twoColumns } from '../kit/columns';
 import { setControls } from '../kit/controls';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -238,7 +239,7 @@ function side(io: IO) {
       fStored.el,
       fStep.el,
       verdict,
-      h('p', { class: 'hint' }, msg.t('formulaNote')),
+      h('p', { class: 'hint' }, ...rich(msg.t('formulaNote'))),
     ),
     watchOut(msg.t('watch')),
   );

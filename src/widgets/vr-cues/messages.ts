@@ -12,7 +12,7 @@ export const msg = defineMessages(
     focus: 'Fokus: Tiefenschärfe (kann ein HMD nicht)',
     head: 'Kopf seitlich h (cm)',
     beta: 'Dunst β (1/m)',
-    fd: 'Fokusabstand d_f (m)',
+    fd: 'Fokusabstand d_{f} (m)',
     aperture: 'Blende A (mm)',
     reset: 'Zurücksetzen',
     cuesTitle: 'Tiefenhinweise',
@@ -46,7 +46,7 @@ export const msg = defineMessages(
       'Die Luft streut Licht aus der Sichtlinie heraus und Himmelslicht hinein: ferne Objekte werden blasser und blauer. Der Dunst ist hier stark übertrieben (klare Luft: β ≈ 0,0001/m).',
     shadingTitle: 'Schattierung, Größe, Schatten',
     shadingNote:
-      'Schattierung zeigt die Form (Lambert, Licht von links oben). Ohne Größenhinweis ist jede Kugel um ihren Abstand vergrößert, alle erscheinen gleich groß: dann sagt nur noch die Lage auf dem Boden, wie weit sie ist. Die Schatten sind planare Projektionen auf den Boden (p′ = p − (p_y − y₀)/l_y · l) und zeigen, wo eine Kugel den Boden berührt.',
+      'Schattierung zeigt die Form (Lambert, Licht von links oben). Ohne Größenhinweis ist jede Kugel um ihren Abstand vergrößert, alle erscheinen gleich groß: dann sagt nur noch die Lage auf dem Boden, wie weit sie ist. Die Schatten sind planare Projektionen auf den Boden (p′ = p − (p_{y} − y₀)/l_{y} · l) und zeigen, wo eine Kugel den Boden berührt.',
     focusTitle: 'Fokus: Tiefenschärfe',
     focusNote:
       'Hier wird jedes Pixel so stark weichgezeichnet, wie sein Zerstreuungskreis breit ist (aus dem Tiefenpuffer). Im HMD fokussiert das Auge aber auf das Display (eine feste Bildebene), nicht auf die dargestellten Objekte: alles ist gleich scharf, und gerenderte Unschärfe folgt nicht dem Blick (dazu bräuchte es Eye-Tracking). Das ist der Vergenz-Akkommodations-Konflikt (siehe „Parallaxe und Bildschirm“).',
@@ -79,7 +79,7 @@ export const msg = defineMessages(
     focus: 'Focus: depth of field (an HMD cannot)',
     head: 'Head sideways h (cm)',
     beta: 'Haze β (1/m)',
-    fd: 'Focus distance d_f (m)',
+    fd: 'Focus distance d_{f} (m)',
     aperture: 'Aperture A (mm)',
     reset: 'Reset',
     cuesTitle: 'Depth cues',
@@ -113,7 +113,7 @@ export const msg = defineMessages(
       'The air scatters light out of the line of sight and skylight into it: far objects turn paler and bluer. The haze here is greatly exaggerated (clear air: β ≈ 0.0001/m).',
     shadingTitle: 'Shading, size, shadows',
     shadingNote:
-      'Shading shows the shape (Lambert, light from the upper left). Without the size cue each ball is enlarged by its distance, so all look equally big: then only where it stands on the ground tells how far it is. The shadows are planar projections onto the ground (p′ = p − (p_y − y₀)/l_y · l) and show where a ball touches the ground.',
+      'Shading shows the shape (Lambert, light from the upper left). Without the size cue each ball is enlarged by its distance, so all look equally big: then only where it stands on the ground tells how far it is. The shadows are planar projections onto the ground (p′ = p − (p_{y} − y₀)/l_{y} · l) and show where a ball touches the ground.',
     focusTitle: 'Focus: depth of field',
     focusNote:
       'Here each pixel is blurred as wide as its circle of confusion (from the depth buffer). In an HMD the eye focuses on the display (one fixed image plane), not on the objects shown: everything is equally sharp, and a rendered blur does not follow the gaze (that would need eye tracking). This is the vergence–accommodation conflict (see "Parallax and the screen").',

@@ -10,6 +10,7 @@ import { FigureSurface, SOFTWARE_FRAME } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { twoColumns } from '../kit/columns';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { watchOut } from '../kit/message';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -161,7 +162,7 @@ function side(io: IO) {
     panel(msg.t('tableTitle'), table.el),
     panel(msg.t('motionTitle'), motion.el, motionState, h('p', { class: 'hint' }, msg.t('motionNote'))),
     panel(msg.t('aerialTitle'), aerial.el, h('p', { class: 'hint' }, msg.t('aerialNote'))),
-    panel(msg.t('shadingTitle'), h('p', { class: 'hint' }, msg.t('shadingNote'))),
+    panel(msg.t('shadingTitle'), h('p', { class: 'hint' }, ...rich(msg.t('shadingNote')))),
     panel(
       msg.t('focusTitle'),
       coc.el,

@@ -45,7 +45,7 @@ export const msg = defineMessages(
     far: 'Torus (fern)',
     farthest: 'Würfel (sehr fern)',
     parallaxNote:
-      'Off-axis stimmt die gemessene Parallaxe mit p = IPD · (1 − D_Bildschirm / D_Objekt) überein; toe-in weicht ab, weil die Bildebenen gedreht sind.',
+      'Off-axis stimmt die gemessene Parallaxe mit p = IPD · (1 − D_{Bildschirm} / D_{Objekt}) überein; toe-in weicht ab, weil die Bildebenen gedreht sind.',
     matricesTitle: 'Die Matrizen beider Augen',
     convention: 'Spaltenvektoren, p′ = P · V · p; das Auge blickt entlang −z, NDC in [−1, 1].',
     note: 'Richtig ist off-axis: parallele Kameras mit asymmetrischen Frusta, die sich in der Bildschirmebene treffen. Toe-in erzeugt vertikale Parallaxe, die das Auge nicht verschmelzen kann.',
@@ -96,7 +96,7 @@ export const msg = defineMessages(
     far: 'torus (far)',
     farthest: 'cube (farthest)',
     parallaxNote:
-      'Off-axis, the measured parallax equals p = IPD · (1 − D_screen / D_object); toe-in differs because the image planes are turned.',
+      'Off-axis, the measured parallax equals p = IPD · (1 − D_{screen} / D_{object}); toe-in differs because the image planes are turned.',
     matricesTitle: "Both eyes' matrices",
     convention: 'Column vectors, p′ = P · V · p; the eye looks down −z, NDC in [−1, 1].',
     note: 'Off-axis is right: parallel cameras with asymmetric frusta that meet at the screen plane. Toe-in causes vertical parallax, which the eyes cannot fuse.',

@@ -8,6 +8,7 @@ import { SOFTWARE_FRAME, type Palette } from '../../render/surface';
 import { fmt } from '../../services/i18n';
 import { resizingColumn, twoColumns } from '../kit/columns';
 import { h } from '../kit/dom';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { Plot2D } from '../kit/plot2d';
 import { defineModelWidget, type ViewIO, type WidgetView } from '../kit/runtime';
@@ -217,7 +218,7 @@ function side(io: IO) {
     { class: 'widget-side' },
     controlsEl,
     panel(msg.t('cornersTitle'), corners.el, maxText, modeText),
-    panel(msg.t('objectsTitle'), objects.el, h('p', { class: 'hint' }, msg.t('parallaxNote'))),
+    panel(msg.t('objectsTitle'), objects.el, h('p', { class: 'hint' }, ...rich(msg.t('parallaxNote')))),
     panel(msg.t('matricesTitle'), pL.el, pR.el, vL.el, vR.el, h('p', { class: 'note' }, msg.t('convention'))),
     h('p', { class: 'note' }, msg.t('note')),
   );
