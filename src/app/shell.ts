@@ -9,6 +9,7 @@ import {
 } from '../chapters/catalog';
 import type { catalogText as CatalogText } from '../chapters/catalog-texts';
 import { h, replace, type Attrs } from '../widgets/kit/dom';
+import { rich } from '../widgets/kit/richtext';
 import type { WidgetInstance } from '../widgets/types';
 import { getLang, LANGS, onLangChange, setLang } from '../services/i18n';
 import { shellMsg as m } from '../services/messages';
@@ -452,7 +453,8 @@ export class Shell {
   ): HTMLElementTagNameMap[K] {
     const el = h(tag, attrs);
     const fill = (t: typeof CatalogText): void => {
-      el.textContent = `${prefix}${t.t(key)}`;
+      // Marked sub- and superscripts ("L_{white}") as real ones, never a raw "_" (#21.6).
+      replace(el, prefix, ...rich(t.t(key)));
     };
     if (this.texts !== null) fill(this.texts);
     else {

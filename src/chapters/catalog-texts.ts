@@ -96,7 +96,7 @@ export const catalogText = defineMessages(
     'tonemap.problem.summary':
       'Das Histogramm der Leuchtdichte auf log₁₀-Achse mit dem darstellbaren Bereich, Belichtung und Abschneiden bei 1, die Anteile abgeschnittener und schwarzer Pixel und die Zahlen an einer Sonde.',
     'tonemap.global.summary':
-      'Belichtung, Gamma und sRGB, Drago (logarithmisch), Reinhard mit Schlüssel a und L_white, eine Filmkurve (ACES): jede Kurve neben ihrem Bild, die Sonde durch die Formel gerechnet, auf Leuchtdichte gegen je Kanal.',
+      'Belichtung, Gamma und sRGB, Drago (logarithmisch), Reinhard mit Schlüssel a und L_{white}, eine Filmkurve (ACES): jede Kurve neben ihrem Bild, die Sonde durch die Formel gerechnet, auf Leuchtdichte gegen je Kanal.',
     'tonemap.local.summary':
       'Reinhards Abwedeln und Nachbelichten (die gewählte Skala als Bild) und Durand und Dorseys Basis/Detail-Zerlegung mit bilateralem Filter, daneben eine Gauß-Basis mit Halos.',
     'tonemap.compare.summary':
@@ -106,7 +106,7 @@ export const catalogText = defineMessages(
     'vr.stereo.summary':
       'Toe-in gegen parallele Kameras mit asymmetrischen Frusta: von oben gezeichnet, beide Bilder nebeneinander, die vertikale Parallaxe an den Ecken in Pixeln und die Matrizen beider Augen.',
     'vr.parallax.summary':
-      'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_Bildschirm / D_Objekt) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
+      'Positive, null und negative Parallaxe für ein gezogenes Objekt, p = IPD · (1 − D_{Bildschirm} / D_{Objekt}) mit Zahlen, der Komfortbereich und Vergenz gegen Akkommodation.',
     'vr.cues.summary':
       'Jeder Tiefenhinweis der Zusammenfassung ein- und ausschaltbar: Stereo-Parallaxe (Anaglyph), Bewegungsparallaxe (nahe Kugeln wandern mehr, in Pixeln), Luftperspektive, Schattierung, Größe, Schatten; und Fokus (Tiefenschärfe nach dem Zerstreuungskreis), den ein HMD nicht geben kann.',
     'vr.latency.summary':
@@ -138,7 +138,7 @@ export const catalogText = defineMessages(
     'raster.antialias.summary':
       'Dieselbe Linie ohne und mit Antialiasing (Xiaolin Wu): die Intensität jedes Pixels, vergrößert und in echter Größe, und warum jede Spalte zusammen so stark ist wie ein Pixel.',
     'raster.scanline.summary':
-      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_inters += 1/m und die Füllregel.',
+      'Ein Polygon bearbeiten (auch konkav oder selbstüberschneidend) und Scanline für Scanline verfolgen: Kantentabelle, aktive Kantentabelle, x_{inters} += 1/m und die Füllregel.',
   },
   {
     'colour.intro':
@@ -233,7 +233,7 @@ export const catalogText = defineMessages(
     'tonemap.problem.summary':
       'The luminance histogram on a log₁₀ axis with the display’s range, exposure and clipping at 1, the shares of clipped and crushed pixels, and the numbers at a probe.',
     'tonemap.global.summary':
-      'Exposure, gamma and sRGB, Drago (logarithmic), Reinhard with the key a and L_white, a filmic curve (ACES): each curve beside its image, the probe worked through the formula, on luminance against per channel.',
+      'Exposure, gamma and sRGB, Drago (logarithmic), Reinhard with the key a and L_{white}, a filmic curve (ACES): each curve beside its image, the probe worked through the formula, on luminance against per channel.',
     'tonemap.local.summary':
       'Reinhard’s dodging and burning (the chosen scale as an image) and Durand and Dorsey’s base/detail split with a bilateral filter, beside a Gaussian base with its halos.',
     'tonemap.compare.summary':
@@ -243,7 +243,7 @@ export const catalogText = defineMessages(
     'vr.stereo.summary':
       "Toe-in against parallel cameras with asymmetric frusta: drawn from above, both images side by side, the vertical parallax at the corners in pixels and both eyes' matrices.",
     'vr.parallax.summary':
-      'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_screen / D_object) with numbers, the comfort range and vergence against accommodation.',
+      'Positive, zero and negative parallax for a dragged object, p = IPD · (1 − D_{screen} / D_{object}) with numbers, the comfort range and vergence against accommodation.',
     'vr.cues.summary':
       'Each depth cue of the summary switched on and off: stereo parallax (anaglyph), motion parallax (near balls shift more, in pixels), aerial perspective, shading, size, shadows; and focus (depth of field by the circle of confusion), the one an HMD cannot give.',
     'vr.latency.summary':
@@ -275,6 +275,6 @@ export const catalogText = defineMessages(
     'raster.antialias.summary':
       'The same line aliased and antialiased (Xiaolin Wu): every pixel’s intensity, zoomed and at real size, and why each column together is as strong as one pixel.',
     'raster.scanline.summary':
-      'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_inters += 1/m and the pixel rule.',
+      'Edit a polygon (concave or self-intersecting too) and follow it scanline by scanline: edge table, active edge table, x_{inters} += 1/m and the pixel rule.',
   },
 );

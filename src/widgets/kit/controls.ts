@@ -146,9 +146,11 @@ export class ParamControls<T extends ParamTable> {
         const sel = h(
           'select',
           { id },
-          ...(spec.choices ?? []).map((c) =>
-            h('option', { value: c, selected: c === vals[key] }, spoken(braced(choiceLabel(key, c)))),
-          ),
+          ...(spec.choices ?? []).map((c) => {
+            // A catalogue without a name for the choice (a size "16") shows the choice itself.
+            const name: string | undefined = choiceLabel(key, c);
+            return h('option', { value: c, selected: c === vals[key] }, spoken(braced(name ?? c)));
+          }),
         );
         sel.addEventListener('change', () => emit(sel.value));
         this.setters.set(key, (v) => (sel.value = String(v)));

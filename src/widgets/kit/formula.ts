@@ -2,7 +2,8 @@
 // are set through the DOM, never from an HTML string).
 import katex from 'katex';
 import 'katex/dist/katex.min.css';
-import { h } from './dom';
+import { braced, h } from './dom';
+import { spoken } from './richtext';
 
 /** One observer for every formula on the page: a box that changes width fits its formula again. */
 let observer: ResizeObserver | null = null;
@@ -27,14 +28,14 @@ export class Formula {
 
   /**
    * KaTeX also emits MathML for screen readers. The box scrolls sideways on narrow screens, so it is
-   * focusable (keyboard users can scroll it) and named by `label`.
+   * focusable (keyboard users can scroll it) and named by `label` (its subscripts read after a space: "P_L" → "P L").
    */
   constructor(tex = '', display = true, label = 'Formel / formula') {
     this.el = h('div', {
       class: display ? 'formula display' : 'formula',
       tabindex: 0,
       role: 'group',
-      'aria-label': label,
+      'aria-label': spoken(braced(label)),
     });
     this.display = display;
     if (tex !== '') this.set(tex);

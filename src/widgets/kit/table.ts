@@ -1,6 +1,6 @@
 // A data table for traces (Bresenham steps, ET/AET rows): header cells, typed rows, one highlighted row.
 import { h, replace } from './dom';
-import { plain, rich } from './richtext';
+import { rich, spoken } from './richtext';
 
 interface Column<R> {
   header: () => string;
@@ -40,15 +40,15 @@ export class DataTable<R> {
     // The wrapper scrolls long traces; it is focusable so keyboard users can scroll it too.
     this.el = h(
       'div',
-      { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': plain(caption) },
+      { class: 'table-wrap', tabindex: 0, role: 'region', 'aria-label': spoken(caption) },
       this.table,
     );
   }
 
-  /** The caption, its _{…}/^{…} marks as real sub- and superscripts (the region's name reads them plainly). */
+  /** The caption, its _{…}/^{…} marks as real sub- and superscripts (the region's name reads them spoken). */
   setCaption(caption: string): void {
     replace(this.caption, ...rich(caption));
-    this.el.setAttribute('aria-label', plain(caption));
+    this.el.setAttribute('aria-label', spoken(caption));
   }
 
   /** Rebuilds the rows; `current` marks one row (aria-current) and scrolls it into view. */

@@ -6,7 +6,7 @@ import { packRGBA } from '../../render/framebuffer';
 import { PixelGrid, type Highlight, type Overlay } from '../../render/pixelgrid';
 import { h, replace, uid } from '../kit/dom';
 import { Formula } from '../kit/formula';
-import { plain, rich } from '../kit/richtext';
+import { rich, spoken } from '../kit/richtext';
 import { watchOut } from '../kit/message';
 import { Stepper } from '../kit/stepper';
 import { DataTable } from '../kit/table';
@@ -136,7 +136,7 @@ function figure(io: ViewIO<State, Action>) {
   const horizontalText = h('p', { class: 'et-horizontal' });
   const current = h('p', { class: 'current-pixel' });
   const hints = [msg.t('legend'), msg.t('editHelp')].map((t) => h('p', { class: 'hint' }, t));
-  const etPanel = h('section', { class: 'panel', 'aria-label': plain(msg.t('et')) }, et.el, horizontalText);
+  const etPanel = h('section', { class: 'panel', 'aria-label': spoken(msg.t('et')) }, et.el, horizontalText);
   etPanel.append(h('p', { class: 'hint' }, ...rich(msg.t('vertical'))));
   const edit = h('div', { class: 'button-row' }, addBtn, delBtn);
   // The grid and its stepper first, then how to edit, then the edge table.
@@ -248,7 +248,7 @@ function side(io: ViewIO<State, Action>) {
   const spansTitle = h('h3', {});
   const spansList = h('ul', { class: 'scan-spans' });
   const driftText = h('p', { class: 'note', hidden: true });
-  const fInters = new Formula('', true, plain(msg.t('colXInters')));
+  const fInters = new Formula('', true, msg.t('colXInters'));
   const fRule = new Formula('', true, msg.t('rule'));
   const aetWatch = watchOut(msg.t('watchAet'));
   const el = h(

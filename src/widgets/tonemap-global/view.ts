@@ -2,7 +2,7 @@
 // the probe pixel walked through the formula and the encoding, and the hue and saturation each way gives.
 import { fmt } from '../../services/i18n';
 import { h, replace } from '../kit/dom';
-import { plain, rich } from '../kit/richtext';
+import { rich } from '../kit/richtext';
 import { Formula } from '../kit/formula';
 import { sig } from '../kit/hdr';
 import { hdrMsg } from '../kit/hdr-messages';
@@ -25,7 +25,7 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
   );
   const fOp = new Formula('', true, msg.t('walk'));
   const fEnc = new Formula('', true, msg.t('encodeStep'));
-  const fLum = new Formula('', true, plain(msg.t('rowLum')));
+  const fLum = new Formula('', true, msg.t('rowLum'));
   const reinhardNote = h('p', { class: 'note' }, msg.t('reinhardNote'));
   const modeName = (r: ModeRow): string =>
     r.mode === 'input' ? msg.t('rowInput') : r.mode === 'lum' ? msg.t('rowLum') : msg.t('rowChan');
