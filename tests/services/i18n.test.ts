@@ -32,8 +32,9 @@ describe('message catalogues', () => {
   });
 
   it.each(catalogues())('%s: both languages use the same placeholders', (_name, m) => {
+    // A brace after "_" or "^" is a sub/superscript mark (kit/richtext: "y_{Linie}" / "y_{line}"), not a hole.
     const holes = (s: string): string[] =>
-      [...s.matchAll(/\{(\w+)(?:\|[^|{}]*\|[^|{}]*)?\}/g)].map((x) => x[1] ?? '').sort();
+      [...s.matchAll(/(?<![_^])\{(\w+)(?:\|[^|{}]*\|[^|{}]*)?\}/g)].map((x) => x[1] ?? '').sort();
     for (const k of Object.keys(m.de)) expect(holes(m.en[k] ?? ''), k).toEqual(holes(m.de[k] ?? ''));
   });
 });
