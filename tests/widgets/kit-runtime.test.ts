@@ -1,7 +1,7 @@
 // The runtime's loop without a DOM: link sync only on parameter changes, a guarded derive, queued re-entrant actions.
 import { describe, expect, it } from 'vitest';
 import { int } from '../../src/services/params';
-import { coerceParams, Store, type Derived, type WidgetModel } from '../../src/widgets/kit/runtime';
+import { cycle, coerceParams, Store, type Derived, type WidgetModel } from '../../src/widgets/kit/runtime';
 
 const params = { n: int(2, 0, 10, 'n') } as const;
 interface S {
@@ -86,5 +86,17 @@ describe('widget runtime store', () => {
     store.update();
     expect(seen).toEqual([4, 25]);
     expect(store.state.n).toBe(5);
+  });
+});
+
+describe('cycle', () => {
+  it('steps through a list and wraps at both ends; an entry not in it stands before the first', () => {
+    const L = ['a', 'b', 'c'] as const;
+    expect(cycle(L, 'a', 1)).toBe('b');
+    expect(cycle(L, 'c', 1)).toBe('a');
+    expect(cycle(L, 'a', -1)).toBe('c');
+    expect(cycle(L, 'b', 7)).toBe('c');
+    expect(cycle(L, null, 1)).toBe('a');
+    expect(cycle(L, null, -1)).toBe('b');
   });
 });

@@ -90,6 +90,16 @@ export function settleParams<T extends ParamTable>(
   return sameParams(table, out, prev) ? prev : out;
 }
 
+/**
+ * The entry `delta` steps from `current` in `list`, wrapping round at both ends (a presenter's → and ←
+ * through a choice). A `current` not in the list counts as standing just before the first entry.
+ */
+export function cycle<C>(list: readonly [C, ...C[]], current: C | null, delta: number): C {
+  const n = list.length;
+  const i = current === null ? -1 : list.indexOf(current);
+  return list[(((i + delta) % n) + n) % n] ?? list[0];
+}
+
 /** The outcome of deriving a view model: the model, or the problem to show instead. */
 export type Derived<V> = { ok: true; vm: V } | { ok: false; problem: unknown };
 

@@ -4,7 +4,7 @@ import { choice, int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { brdfValue, degToRad, type BrdfKind } from '../../core';
-import { settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const KINDS = ['lambert', 'phong', 'mphong', 'torrance'] as const satisfies readonly BrdfKind[];
@@ -38,11 +38,9 @@ export function reduce(p: Params, a: Action): Params {
     case 'drag':
       next = { ...p, [a.id]: Math.round((Math.atan2(a.x, Math.max(0, a.y)) * 180) / Math.PI) };
       break;
-    case 'cycle': {
-      const k = KINDS.indexOf(p.kind);
-      next = { ...p, kind: KINDS[(k + a.delta + KINDS.length) % KINDS.length] ?? 'lambert' };
+    case 'cycle':
+      next = { ...p, kind: cycle(KINDS, p.kind, a.delta) };
       break;
-    }
   }
   return settleParams(params, next, p);
 }

@@ -4,7 +4,7 @@ import { int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { degToRad, diffuseFactor, matterShares, refract } from '../../core';
-import { settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -28,7 +28,7 @@ export const PRESETS = {
   velvet: [0.01, 0.03, 0],
 } as const;
 export type Preset = keyof typeof PRESETS;
-export const PRESET_NAMES = Object.keys(PRESETS) as Preset[];
+export const PRESET_NAMES = Object.keys(PRESETS) as [Preset, ...Preset[]];
 
 export type Action =
   | { type: 'set'; key: keyof Params; value: number }
@@ -61,11 +61,9 @@ export function reduce(p: Params, a: Action): Params {
       next = { ...p, refl, scat, trans };
       break;
     }
-    case 'cycle': {
-      const k = PRESET_NAMES.indexOf(presetOf(p) ?? 'velvet');
-      const name = PRESET_NAMES[(k + a.delta + PRESET_NAMES.length) % PRESET_NAMES.length] ?? 'mirror';
-      return reduce(p, { type: 'preset', name });
-    }
+    case 'cycle':
+      // From shares that are no preset, → starts at the first preset and ← at the last but one.
+      return reduce(p, { type: 'preset', name: cycle(PRESET_NAMES, presetOf(p), a.delta) });
   }
   return settleParams(params, next, p);
 }

@@ -24,7 +24,7 @@ import { PATTERNS } from '../../render/textures';
 import { fmt } from '../../services/i18n';
 import { bool, choice, defaults, int, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { cycle, type WidgetModel } from '../kit/runtime';
 import {
   coerceWithImage,
   reduceTex,
@@ -125,11 +125,7 @@ export function reduce(s: State, a: Action): State {
       break;
     }
     case 'nextmap': {
-      const k = MAPPINGS.indexOf(s.map);
-      next = coerce({
-        ...s,
-        map: MAPPINGS[(k + a.delta + MAPPINGS.length) % MAPPINGS.length] ?? 'spherical',
-      });
+      next = coerce({ ...s, map: cycle(MAPPINGS, s.map, a.delta) });
       break;
     }
   }

@@ -4,7 +4,7 @@ import { choice, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
 import { projectOntoPlane, simpleProjectionMatrix, type SimplePlane } from '../../core';
-import { settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const SHOWS = ['both', 'z0', 'z1'] as const;
@@ -37,11 +37,9 @@ export function reduce(p: Params, a: Action): Params {
     case 'move':
       next = { ...p, pz: Math.round(a.z * 100) / 100, py: Math.round(a.y * 100) / 100 };
       break;
-    case 'cycle': {
-      const k = SHOWS.indexOf(p.show);
-      next = { ...p, show: SHOWS[(k + a.delta + SHOWS.length) % SHOWS.length] ?? 'both' };
+    case 'cycle':
+      next = { ...p, show: cycle(SHOWS, p.show, a.delta) };
       break;
-    }
   }
   return settleParams(params, next, p);
 }

@@ -15,7 +15,7 @@ import { fmt } from '../../services/i18n';
 import { choice, num, type ParamValues } from '../../services/params';
 import { texNum } from '../../services/tex';
 import { ORDERS_ABC } from '../kit/orders';
-import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, cycle, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 /** The orders, back (first letter) to front (last). */
@@ -205,7 +205,7 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   presenter: {
     step: (s, d) => ({
       type: 'set',
-      values: { order: ORDERS[(ORDERS.indexOf(s.order) + d + ORDERS.length) % ORDERS.length] ?? 'ABC' },
+      values: { order: cycle(ORDERS, s.order, d) },
     }),
     reset: () => ({ type: 'set', values: { order: 'ABC' } }),
   },

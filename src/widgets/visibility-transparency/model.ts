@@ -12,7 +12,7 @@ import {
   type ViewPreset,
 } from '../../render/transparency';
 import { ORDERS_ABC } from '../kit/orders';
-import { coerceParams, sameParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, cycle, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -77,9 +77,7 @@ export const model: WidgetModel<typeof params, State, Action, View> = {
   derive,
   presenter: {
     step: (s, d) => {
-      const i = STRATEGIES.indexOf(s.strategy);
-      const strategy = STRATEGIES[(i + d + STRATEGIES.length) % STRATEGIES.length] ?? 'sorted';
-      return { type: 'set', values: { strategy } };
+      return { type: 'set', values: { strategy: cycle(STRATEGIES, s.strategy, d) } };
     },
     reset: () => ({
       type: 'set',

@@ -13,7 +13,7 @@ import {
 import { fmt } from '../../services/i18n';
 import { choice, custom, int, num, type ParamValues } from '../../services/params';
 import { texMatrix, texNum } from '../../services/tex';
-import { paramsModel } from '../kit/runtime';
+import { cycle, paramsModel } from '../kit/runtime';
 import { reduceStepped, type StepAction } from '../kit/stepmodel';
 import { msg } from './messages';
 
@@ -181,9 +181,7 @@ export const model = paramsModel<typeof params, Action, View>({
     // → and ← go through the methods (in the shutter view they step through its frames first).
     step: (s, d) => {
       if (s.method === 'shutter' && s.f + d >= 0 && s.f + d < FRAMES) return { type: 'seek', to: s.f + d };
-      const i = METHODS.indexOf(s.method);
-      const next = METHODS[(i + d + METHODS.length) % METHODS.length] ?? 'anaglyph';
-      return { type: 'set', values: { method: next, f: 0 } };
+      return { type: 'set', values: { method: cycle(METHODS, s.method, d), f: 0 } };
     },
     reset: () => ({ type: 'reset' }),
   },
