@@ -22,6 +22,10 @@ export interface TexLevel {
   packed: Uint32Array | null;
   /** Per texel (i, j): 1 where the 2×2 block from it (repeat) is uniform and safely rounded (uniformBlocks). */
   uniform: Uint8Array | null;
+  /** Every red, green and blue value lies in [0, 1] (then a bilinear sum needs no clamp before its byte). */
+  readonly unit: boolean;
+  /** Per texel, the bilinear polynomial of its 2×2 block (blockTable); made on first use, null until then. */
+  blocks: Float64Array | null;
 }
 
 const levels = new WeakMap<Texture, TexLevel>();
@@ -44,10 +48,22 @@ export function texLevel(tex: Texture): TexLevel {
       blue: rgb ? 2 : 0,
       packed: null,
       uniform: null,
+      unit: inUnitRange(tex.data, tex.channels, rgb),
+      blocks: null,
     };
     levels.set(tex, l);
   }
   return l;
+}
+
+function inUnitRange(d: Float32Array, c: number, rgb: boolean): boolean {
+  for (let o = 0; o < d.length; o += c) {
+    for (let k = 0; k < (rgb ? 3 : 1); k++) {
+      const v = d[o + k] as number;
+      if (!(v >= 0 && v <= 1)) return false;
+    }
+  }
+  return true;
 }
 
 /** A channel in [0, 1] as the framebuffer's byte, rounded (NaN and below 0 give 0, 1 and above 255). */
@@ -55,10 +71,13 @@ export function to8(v: number): number {
   return v > 0 ? (v < 1 ? (v * 255 + 0.5) | 0 : 255) : 0;
 }
 
-/** The framebuffer's packed opaque colour of three bytes. */
-export function pack8(r: number, g: number, b: number): number {
-  return LITTLE_ENDIAN ? 0xff000000 | r | (g << 8) | (b << 16) : (r << 24) | (g << 16) | (b << 8) | 0xff;
-}
+/**
+ * The framebuffer's packed opaque colour of three bytes. One function per byte order, chosen once: the hot
+ * loops inline it without testing the order per pixel.
+ */
+export const pack8: (r: number, g: number, b: number) => number = LITTLE_ENDIAN
+  ? (r, g, b) => 0xff000000 | r | (g << 8) | (b << 16)
+  : (r, g, b) => (r << 24) | (g << 16) | (b << 8) | 0xff;
 
 /** The level's texels packed (to8 of each channel), made once. */
 export function packedTexels(l: TexLevel): Uint32Array {
@@ -130,4 +149,45 @@ export function oneColour(l: TexLevel): number {
     if (d[o] !== d[0] || d[o + l.green] !== d[l.green] || d[o + l.blue] !== d[l.blue]) return -1;
   }
   return pack8(to8(d[0] ?? 0), to8(d[l.green] ?? 0), to8(d[l.blue] ?? 0)) >>> 0;
+}
+
+/** The largest level (in texels) that gets a block table: 256 × 256, 6.3 MB of doubles. */
+export const BLOCK_TABLE_TEXELS = 256 * 256;
+
+/**
+ * Per texel (i, j) of a power-of-two level of at most BLOCK_TABLE_TEXELS texels, its 2×2 block's bilinear sum
+ * (repeat) as a polynomial in the fractions fx, fy, for red, green and blue, each scaled to bytes:
+ *   255 · Σ w·t + ½ = c0 + fx·cx + fy·cy + fx·fy·cxy,
+ *   c0 = 255·t00 + ½, cx = 255·(t10 − t00), cy = 255·(t01 − t00), cxy = 255·((t11 − t01) − (t10 − t00)),
+ * twelve doubles from (j·width + i)·12. The byte of the sum is then the polynomial's integer part (clamped
+ * to 0…255). Null for a level that is larger or not a power of two. Made once per level.
+ */
+export function blockTable(l: TexLevel): Float64Array | null {
+  if (l.blocks !== null) return l.blocks;
+  const { width: w, height: h, data: d, channels: c } = l;
+  if (l.wmask < 0 || l.hmask < 0 || w * h > BLOCK_TABLE_TEXELS) return null;
+  const out = new Float64Array(w * h * 12);
+  for (let j = 0; j < h; j++) {
+    for (let i = 0; i < w; i++) {
+      const a = (j * w + i) * c;
+      const b = (j * w + ((i + 1) & (w - 1))) * c;
+      const j1 = ((j + 1) & (h - 1)) * w;
+      const e = (j1 + i) * c;
+      const f = (j1 + ((i + 1) & (w - 1))) * c;
+      for (let k = 0; k < 3; k++) {
+        const ch = k === 0 ? 0 : k === 1 ? l.green : l.blue;
+        const t00 = d[a + ch] as number;
+        const t10 = d[b + ch] as number;
+        const t01 = d[e + ch] as number;
+        const t11 = d[f + ch] as number;
+        const o = (j * w + i) * 12 + 4 * k;
+        out[o] = t00 * 255 + 0.5;
+        out[o + 1] = (t10 - t00) * 255;
+        out[o + 2] = (t01 - t00) * 255;
+        out[o + 3] = (t11 - t01 - (t10 - t00)) * 255;
+      }
+    }
+  }
+  l.blocks = out;
+  return out;
 }

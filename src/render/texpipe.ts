@@ -24,17 +24,22 @@
 // clip space), the same viewport mapping, setupTriangle (snapped edge functions, the fill rule) and its exact
 // row spans (rowSpan), so no pixel tests an edge. Depth is linear in screen space, smaller is nearer.
 //
-// Speed without changing a byte: the planes are evaluated per pixel as a·i + (b·j + c), as before (stepping
-// them along the span changes their last bits, and V8 then boxed the stepped doubles around the sampler call);
-// λ is computed once per quad and kept for the quad's second row, Math.log2 only where it decides the level;
-// nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts);
-// a bilinear lookup in a uniform block of safely rounded texels takes the texel (texlevels.ts uniformBlocks;
-// trilinear checks its blend and falls back to the exact sums where a byte could depend on the last bits).
-// Repeat on power-of-two sides without vertex colours has one loop per filter family (spanNearest,
-// spanFiltered: the same operations in the same order, written out so that V8 neither calls nor boxes per
-// pixel; a magnified pixel reuses its 2×2 block's texels); a mip chain whose levels k…top are one colour (a
-// checkerboard of single texels from level 1 on) draws every quad with ρ >= 2^k as that colour (TAIL).
-// What is left per magnified pixel is the exact bilinear sum itself, about 5× the Gouraud fill's work.
+// Speed. The planes are evaluated per pixel as a·i + (b·j + c) (stepping them along the span changes their
+// last bits). Nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour
+// (texlevels.ts). The filtered filters under the same conditions (sampler.masked) take spanFiltered:
+// - λ per quad in closed form (quadPlanes: the quad's differences of (u, v) as a numerator over
+//   Q·(Q + a_q), so level 0 (ρ² <= 1) and the solid tail are decided without a division, log2 only in
+//   between), computed for a quad row once and reused by its second pixel row;
+// - the span as runs of quads that read the same level(s): the solid tail (a chain whose levels k…top are
+//   one colour, as a checkerboard of single texels is from level 1 on, draws every quad with ρ >= 2^k as
+//   that colour: TAIL), one level (bilinearRun) or a blend (blendRun);
+// - a bilinear lookup as its block's polynomial in the fractions, scaled to bytes (texlevels blockTable,
+//   per texel of a level up to 256 × 256): twelve loads and nine products and sums, no branch on the data.
+//   This rearranges core sampleBilinear's sum, so the value differs from the core's in its last bits (about
+//   10⁻¹³ of a byte step): a byte can differ only where the exact value lies that close to a rounding
+//   boundary (the tests compare every pixel with the core's samplers at independently computed (u, v)).
+// What is left per magnified pixel is the division, the two floors and that sum: about 3.5× the Gouraud
+// fill's work per pixel (bench: texture).
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { wrapIndex, type Texture, type Wrap } from '../core';
@@ -50,16 +55,7 @@ import {
 } from './clipstage';
 import type { Framebuffer } from './framebuffer';
 import type { Camera, RenderStats } from './pipeline';
-import {
-  oneColour,
-  pack8,
-  packedTexels,
-  safelyRounded,
-  texLevel,
-  to8,
-  uniformBlocks,
-  type TexLevel,
-} from './texlevels';
+import { oneColour, pack8, packedTexels, texLevel, to8, blockTable, type TexLevel } from './texlevels';
 import {
   rowSpan,
   setupTriangle,
@@ -272,12 +268,6 @@ const sampler: {
   mask: boolean;
   /** Nearest, mask, no vertex colours: the pixel is the packed texel. */
   packed: Uint32Array | null;
-  /**
-   * Bilinear lookups in a uniform block take its texel (mip filters, mask, no vertex colours; see
-   * uniformBlocks). Not for plain bilinear: level 0 of a magnified texture rarely has uniform blocks, and
-   * the test cost more than it saved in the texture benchmark.
-   */
-  uniform: boolean;
   /** Bilinear, mipmap or trilinear, mask, no vertex colours: spanFiltered's loop. */
   masked: boolean;
 } = {
@@ -286,7 +276,6 @@ const sampler: {
   modulate: false,
   mask: false,
   packed: null,
-  uniform: false,
   masked: false,
 };
 
@@ -301,11 +290,15 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   sampler.mask = wrap === 'repeat' && levels.every((l) => l.wmask >= 0 && l.hmask >= 0);
   const base = levels[0] as TexLevel;
   sampler.packed = sampler.filter === NEAREST && sampler.mask && !modulate ? packedTexels(base) : null;
-  sampler.uniform = sampler.filter >= MIPMAP && sampler.mask && !modulate;
   sampler.masked = sampler.filter !== NEAREST && sampler.mask && !modulate;
-  if (sampler.uniform) levels.forEach(uniformBlocks);
+  // Block tables for the levels the filter reads (plain bilinear: level 0 only).
+  if (sampler.masked) {
+    const n = sampler.filter === BILINEAR ? 1 : levels.length;
+    for (let k = 0; k < n; k++) blockTable(levels[k] as TexLevel);
+  }
   growQuads(W);
   TOP_RHO[0] = 2 ** (levels.length - 1);
+  TOP_RHO2[0] = 4 ** (levels.length - 1);
   solidTail();
 }
 
@@ -344,11 +337,8 @@ function nearestPacked(packed: Uint32Array, L: TexLevel): number {
   return packed[(y & L.hmask) * L.width + (x & L.wmask)] as number;
 }
 
-/**
- * core sampleBilinear at UVL's (u, v) into S[o..o+2]: the same weights, the same order of the products.
- * With `shortcut`, a uniform block (sampler.uniform) gives its texel instead; returns 1 when it did.
- */
-function bilinearInto(o: number, L: TexLevel, shortcut: boolean): number {
+/** core sampleBilinear at UVL's (u, v) into S[o..o+2]: the same weights, the same order of the products. */
+function bilinearInto(o: number, L: TexLevel): void {
   const w = L.width;
   const h = L.height;
   const x = (UVL[0] as number) * w - 0.5;
@@ -360,12 +350,6 @@ function bilinearInto(o: number, L: TexLevel, shortcut: boolean): number {
   const i0 = wrapped(x0, w, L.wmask);
   const j0 = wrapped(y0, h, L.hmask) * w;
   const a = (j0 + i0) * c;
-  if (shortcut && (L.uniform as Uint8Array)[j0 + i0] === 1) {
-    S[o] = t[a] as number;
-    S[o + 1] = t[a + L.green] as number;
-    S[o + 2] = t[a + L.blue] as number;
-    return 1;
-  }
   const fx = x - x0;
   const fy = y - y0;
   const i1 = wrapped(x0 + 1, w, L.wmask);
@@ -390,39 +374,21 @@ function bilinearInto(o: number, L: TexLevel, shortcut: boolean): number {
     w10 * (t[bb + bl] as number) +
     w01 * (t[d + bl] as number) +
     w11 * (t[e + bl] as number);
-  return 0;
 }
 
 /** The sample at UVL's (u, v) with the quad's level UVL[2] (clamped λ) by the current filter, into S[0..2]. */
 function sampleInto(): void {
   const f = sampler.filter;
-  const shortcut = sampler.uniform;
   if (f === NEAREST) return nearestInto(levels[0] as TexLevel);
-  if (f === BILINEAR) {
-    bilinearInto(0, levels[0] as TexLevel, shortcut);
-    return;
-  }
+  if (f === BILINEAR) return bilinearInto(0, levels[0] as TexLevel);
   const l = UVL[2] as number;
-  if (f === MIPMAP) {
-    bilinearInto(0, levels[Math.round(l)] as TexLevel, shortcut);
-    return;
-  }
+  if (f === MIPMAP) return bilinearInto(0, levels[Math.round(l)] as TexLevel);
   const l0 = Math.floor(l);
   const fr = l - l0;
-  if (fr === 0 || l0 + 1 >= levels.length) {
-    bilinearInto(0, levels[l0] as TexLevel, shortcut);
-    return;
-  }
-  const took =
-    bilinearInto(0, levels[l0] as TexLevel, shortcut) | bilinearInto(3, levels[l0 + 1] as TexLevel, shortcut);
+  if (fr === 0 || l0 + 1 >= levels.length) return bilinearInto(0, levels[l0] as TexLevel);
+  bilinearInto(0, levels[l0] as TexLevel);
+  bilinearInto(3, levels[l0 + 1] as TexLevel);
   blendLevels();
-  // A uniform block's texel differs from the exact sum by a few ulps, and so does the blend: where that
-  // could change a byte, the exact sums decide.
-  if (took === 1 && !(safelyRounded(S, 0) && safelyRounded(S, 1) && safelyRounded(S, 2))) {
-    bilinearInto(0, levels[l0] as TexLevel, false);
-    bilinearInto(3, levels[l0 + 1] as TexLevel, false);
-    blendLevels();
-  }
 }
 
 /** Trilinear's linear step between the two levels' samples (S[0..2], S[3..5]) by UVL[2]'s fraction, into S[0..2]. */
@@ -468,25 +434,34 @@ function fillTextured(fb: Framebuffer, ia: number, ib: number, ic: number): numb
       T[k * 3 + m] = m < 2 ? edges * SUBPIXEL * inv : edges * inv;
     }
   }
+  if (sampler.masked && sampler.filter >= MIPMAP) quadPlanes();
   return texturedRows(fb);
 }
 
 // λ once per 2×2 quad, kept for the quad's second row: QUAD_LEVEL[qx >> 1] is valid where QUAD_STAMP holds
 // the current stamp (one per triangle and quad row).
 let QUAD_LEVEL = new Float64Array(0);
+/**
+ * The masked path's class of each quad (quadLevels): −1 the solid tail, 2·l one level l (λ = l, or the
+ * top), 2·l + 1 a blend of levels l and l + 1 (l < λ < l + 1). A span is drawn as runs of one class.
+ */
+let QUAD_CLASS = new Int32Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
 const TOP_RHO = new Float64Array(1);
 /**
  * The solid tail of the chain (set per render for spanFiltered): levels k…top all one and the same colour
- * (oneColour, equal floats). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1] the packed colour. A quad with
+ * (oneColour, equal floats). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1] the packed colour, TAIL[2] = k. A quad with
  * ρ² >= 4^k has λ >= k (log2 is monotone and exact at 2^k), so it reads only tail levels: each lookup is a
  * uniform block's texel a (the shortcut), the blend a + f·(a − a) is a, and the pixel is the colour.
  */
-const TAIL = new Float64Array(2);
+const TAIL = new Float64Array(3);
+/** The tail's texel in the byte scale (255·t + ½ for red, green, blue): a blend's second level in the tail. */
+const TAILV = new Float64Array(3);
 
 function solidTail(): void {
   TAIL[0] = Infinity;
-  if (!sampler.masked || !sampler.uniform) return;
+  TAIL[2] = Infinity;
+  if (!sampler.masked || sampler.filter < MIPMAP) return;
   const top = levels.length - 1;
   const last = levels[top] as TexLevel;
   const colour = oneColour(last);
@@ -501,6 +476,10 @@ function solidTail(): void {
   }
   TAIL[0] = 4 ** k;
   TAIL[1] = colour;
+  TAIL[2] = k;
+  TAILV[0] = (d[0] as number) * 255 + 0.5;
+  TAILV[1] = (d[last.green] as number) * 255 + 0.5;
+  TAILV[2] = (d[last.blue] as number) * 255 + 0.5;
 }
 let QUAD_STAMP = new Int32Array(0);
 let stamp = 0;
@@ -509,10 +488,13 @@ function growQuads(W: number): void {
   const n = (W >> 1) + 1;
   if (QUAD_LEVEL.length >= n) return;
   QUAD_LEVEL = new Float64Array(n);
+  QUAD_CLASS = new Int32Array(n);
   QUAD_STAMP = new Int32Array(n).fill(-1);
 }
 
 function nextStamp(): void {
+  QRANGE[0] = 1;
+  QRANGE[1] = 0;
   stamp = (stamp + 1) | 0;
   if (stamp === 0x7fffffff) {
     QUAD_STAMP.fill(-1);
@@ -581,17 +563,18 @@ function texturedRows(fb: Framebuffer): number {
   let quadRow = -1;
   for (let j = (TRI[TRI_ROW0] as number) | 0; j <= last; j++) {
     if (rowSpan(j) === 0) continue;
-    const l = SPAN[0] as number;
-    const n = SPAN[1] as number;
+    // Int32s: a double handed to the span loops makes their pixel index a double.
+    const l = (SPAN[0] as number) | 0;
+    const n = (SPAN[1] as number) | 0;
     covered += n - l + 1;
     if ((y0 + j) >> 1 !== quadRow) {
       quadRow = (y0 + j) >> 1;
       nextStamp();
     }
     const p0 = (y0 + j) * fb.width + x0;
-    if (sampler.packed !== null) spanNearest(fb.color, fb.depth, sampler.packed, p0, l, n, j);
-    else if (sampler.masked) spanFiltered(fb.color, fb.depth, p0, l, n, j);
-    else spanPixels(fb.color, fb.depth, p0, l, n, j);
+    if (sampler.packed !== null) spanNearest(fb, sampler.packed, p0, l, n, j);
+    else if (sampler.masked) spanFiltered(fb, p0, l, n, j);
+    else spanPixels(fb, p0, l, n, j);
   }
   return covered;
 }
@@ -601,14 +584,15 @@ function texturedRows(fb: Framebuffer): number {
  * (u, v) and the texel index by the same operations in the same order, written out in one loop.
  */
 function spanNearest(
-  color: Uint32Array,
-  depth: Float32Array,
+  fb: Framebuffer,
   packed: Uint32Array,
   p0: number,
   l: number,
   n: number,
   j: number,
 ): void {
+  const color = fb.color;
+  const depth = fb.depth;
   const dz = T[PZ] as number;
   const dq = T[PQ] as number;
   const du = T[PU] as number;
@@ -637,225 +621,449 @@ function spanNearest(
 }
 
 /**
- * Bilinear, mip-mapped and trilinear under sampler.masked: the covered pixels l..n of row j as spanPixels
- * draws them (the same (u, v), the same quad levels, the same sums in the same order), in one loop. The quad's
- * levels are looked up when the quad changes. A pixel that reads one level computes bilinearInto's sums here,
- * with the 2×2 block's twelve texel values kept while consecutive pixels read the same block (magnified, they
- * do for several pixels); a pixel between two levels takes bilinearMasked twice and the blend.
+ * Per triangle, for the masked path's λ: the differences of (u, v) across a 2×2 quad in closed form. With
+ * Q = q and U = u·q at the quad's first pixel (i, j) (the planes of T), u(i + 1, j) − u(i, j) =
+ * (a_u·Q − a_q·U) / (Q·(Q + a_q)), whose numerator is X_u − K_u·j (the i terms cancel), and u(i, j + 1) −
+ * u(i, j) = (b_u·Q − b_q·U) / (Q·(Q + b_q)), numerator K_u·i + Y_u (the j terms cancel); the same for v.
+ * QK holds K_u, X_u, Y_u, K_v, X_v, Y_v. These are the differences core mipLevel takes (the reference's
+ * u1 − u0), without a division per quad pixel and without subtracting two nearby quotients.
  */
-function spanFiltered(
-  color: Uint32Array,
-  depth: Float32Array,
-  p0: number,
-  l: number,
-  n: number,
-  j: number,
-): void {
-  const dz = T[PZ] as number;
-  const dq = T[PQ] as number;
-  const du = T[PU] as number;
-  const dv = T[PV] as number;
-  const z0 = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
-  const q0 = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
-  const uq0 = (T[PU + 1] as number) * j + (T[PU + 2] as number);
-  const vq0 = (T[PV + 1] as number) * j + (T[PV + 2] as number);
-  const filter = sampler.filter;
-  const shortcut = sampler.uniform;
+const QK = new Float64Array(6);
+
+function quadPlanes(): void {
+  const aq = T[PQ] as number;
+  const bq = T[PQ + 1] as number;
+  const cq = T[PQ + 2] as number;
+  for (let k = 0; k < 2; k++) {
+    const o = k === 0 ? PU : PV;
+    const a = T[o] as number;
+    const b = T[o + 1] as number;
+    const c = T[o + 2] as number;
+    QK[3 * k] = b * aq - bq * a;
+    QK[3 * k + 1] = a * cq - aq * c;
+    QK[3 * k + 2] = b * cq - bq * c;
+  }
+}
+
+/**
+ * The quads of the current quad row whose levels QUAD_LEVEL holds (QRANGE[0] > QRANGE[1]: none yet; reset by
+ * nextStamp): the masked path fills it for each span's quads and the row's second pixel row reuses them.
+ */
+const QRANGE = new Int32Array(2);
+
+/** Fills QUAD_LEVEL for the quads qa…qb of row j's quad row that it does not hold yet. */
+function quadPass(qa: number, qb: number, j: number): void {
+  const lo = QRANGE[0] as number;
+  const hi = QRANGE[1] as number;
+  if (lo > hi) {
+    quadLevels(qa, qb, j);
+    QRANGE[0] = qa;
+    QRANGE[1] = qb;
+    return;
+  }
+  if (qa < lo) {
+    quadLevels(qa, lo - 1, j);
+    QRANGE[0] = qa;
+  }
+  if (qb > hi) {
+    quadLevels(hi + 1, qb, j);
+    QRANGE[1] = qb;
+  }
+}
+
+/**
+ * QUAD_LEVEL[q] for the quads qa…qb (first pixel (2q, the quad row's first row)): the clamped λ from the
+ * quad's ρ² along x and y (quadPlanes: a numerator over a denominator, compared without dividing), for
+ * mipmap rounded to the level it reads, −1 for the solid tail. Level 0 (ρ² <= 1) and the tail need no
+ * division; a λ in between takes blendLevel's two and its log2.
+ */
+function quadLevels(qa: number, qb: number, j: number): void {
   const x0 = (TRI[TRI_X0] as number) | 0;
-  const qy = (((TRI[TRI_Y0] as number) | 0) + j) & ~1;
+  const y0 = (TRI[TRI_Y0] as number) | 0;
+  const jq = ((y0 + j) & ~1) - y0;
+  const aq = T[PQ] as number;
+  const bq = T[PQ + 1] as number;
+  const qRow = bq * jq + (T[PQ + 2] as number);
+  const W0 = (levels[0] as TexLevel).width;
+  const H0 = (levels[0] as TexLevel).height;
+  // The x-differences' numerators are the same along the row.
+  const nxu = ((QK[1] as number) - (QK[0] as number) * jq) * W0;
+  const nxv = ((QK[4] as number) - (QK[3] as number) * jq) * H0;
+  const NX = nxu * nxu + nxv * nxv;
+  const ku = (QK[0] as number) * W0;
+  const yu = (QK[2] as number) * W0;
+  const kv = (QK[3] as number) * H0;
+  const yv = (QK[5] as number) * H0;
+  const tail = TAIL[0] as number;
   const top = levels.length - 1;
+  for (let q = qa; q <= qb; q++) {
+    const iq = 2 * q - x0;
+    const Q = aq * iq + qRow;
+    const ex = Q * (Q + aq);
+    const ey = Q * (Q + bq);
+    const DX = ex * ex;
+    const DY = ey * ey;
+    const nyu = ku * iq + yu;
+    const nyv = kv * iq + yv;
+    const NY = nyu * nyu + nyv * nyv;
+    // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it.
+    let lev = 0;
+    if (NX >= tail * DX || NY >= tail * DY) lev = -1;
+    else if (NX > DX || NY > DY) {
+      QL[0] = NX / DX;
+      QL[1] = NY / DY;
+      blendLevel();
+      lev = QL[0];
+    }
+    QUAD_LEVEL[q] = lev;
+    const l0 = Math.floor(lev) | 0;
+    QUAD_CLASS[q] = lev < 0 ? -1 : l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+  }
+}
+
+/** In: ρ² along x and y at QL[0], QL[1] (the larger > 1); out: QL[0] = the quad's clamped λ (rounded for mipmap). */
+const QL = new Float64Array(2);
+
+function blendLevel(): void {
+  const ax = QL[0] as number;
+  const ay = QL[1] as number;
+  const m = ax > ay ? ax : ay;
+  const top = levels.length - 1;
+  // λ = log2 ρ = ½·log2 ρ², log2 only where it decides: at or beyond the top level's ρ² the top.
+  let lev = top;
+  if (m < (TOP_RHO2[0] as number)) {
+    const lambda = 0.5 * Math.log2(m);
+    lev = lambda > 0 ? (lambda < top ? lambda : top) : 0;
+  }
+  // Math.round, ties up (lev − floor(lev) is exact).
+  if (sampler.filter === MIPMAP) lev = lev - Math.floor(lev) >= 0.5 ? Math.floor(lev) + 1 : Math.floor(lev);
+  QL[0] = lev;
+}
+
+/** 4^top: the ρ² from which on the top level is read. */
+const TOP_RHO2 = new Float64Array(1);
+
+/** The current row's planes at column 0 and their steps per pixel: z, dz, q, dq, u·q, du, v·q, dv. */
+const ROW = new Float64Array(8);
+
+/**
+ * Bilinear, mip-mapped and trilinear under sampler.masked: the covered pixels l..n of row j, as runs of
+ * pixels whose quads read the same level(s) (quadPass): the solid tail, one level (bilinearRun), or two
+ * levels and their blend (blendRun: each quad by its own fraction).
+ */
+function spanFiltered(fb: Framebuffer, p0: number, l: number, n: number, j: number): void {
+  ROW[0] = (T[PZ + 1] as number) * j + (T[PZ + 2] as number);
+  ROW[1] = T[PZ] as number;
+  ROW[2] = (T[PQ + 1] as number) * j + (T[PQ + 2] as number);
+  ROW[3] = T[PQ] as number;
+  ROW[4] = (T[PU + 1] as number) * j + (T[PU + 2] as number);
+  ROW[5] = T[PU] as number;
+  ROW[6] = (T[PV + 1] as number) * j + (T[PV + 2] as number);
+  ROW[7] = T[PV] as number;
+  if (sampler.filter === BILINEAR) {
+    bilinearRun(fb, p0, l, n, levels[0] as TexLevel);
+    return;
+  }
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const qb = (x0 + n) >> 1;
+  quadPass((x0 + l) >> 1, qb, j);
+  for (let i = l; i <= n;) {
+    const q = (x0 + i) >> 1;
+    const c = QUAD_CLASS[q] as number;
+    let e = q;
+    while (e < qb && QUAD_CLASS[e + 1] === c) e++;
+    const b = Math.min(n, 2 * e + 1 - x0);
+    if (c < 0) solidRun(fb, p0, i, b);
+    else if ((c & 1) === 0) bilinearRun(fb, p0, i, b, levels[c >> 1] as TexLevel);
+    else blendRun(fb, p0, i, b, c >> 1);
+    i = b + 1;
+  }
+}
+
+/** The solid tail's colour (TAIL[1]) at the pixels l..n of the row that pass the depth test. */
+function solidRun(fb: Framebuffer, p0: number, l: number, n: number): void {
+  const color = fb.color;
+  const depth = fb.depth;
+  const z0 = ROW[0] as number;
+  const dz = ROW[1] as number;
   const tail = (TAIL[1] as number) | 0;
-  let solid = false;
-  let quad = -1;
-  let A = levels[0] as TexLevel;
-  let B = A;
-  // The blend between A and B by UVL[2] (trilinear across two levels), else A alone.
-  let two = false;
-  // A's sides and masks, and the cached block: its first texel's index `key` in A (−1: none), whether it is
-  // uniform (then the pixel is flatColour, the shortcut's texel), the red, green, blue of its texels (i0, j0),
-  // (i1, j0), (i0, j1), (i1, j1).
-  let w = 0;
-  let h = 0;
-  let wm = 0;
-  let hm = 0;
-  let key = -1;
-  let flat = false;
-  let flatColour = 0;
-  let r0 = 0, r1 = 0, r2 = 0, r3 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, b0 = 0, b1 = 0, b2 = 0, b3 = 0; // prettier-ignore
-  let level: TexLevel | null = null;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (z < (depth[p] as number)) {
+      depth[p] = z;
+      color[p] = tail;
+    }
+  }
+}
+
+/**
+ * Level L, bilinear, at the pixels l..n of the row that pass the depth test. With L's block table
+ * (texlevels blockTable: the block's polynomial in the fractions, scaled to bytes), a pixel is twelve loads,
+ * nine products and sums and the integer parts, with no branch on the data; without one (a larger level),
+ * the four texels and their weights from the level's own data.
+ *
+ * Either way this is core sampleBilinear's sum rearranged: the value differs from it in the last bits (about
+ * 10⁻¹³ of a byte step), so a byte can differ only where the exact value lies that close to a rounding
+ * boundary; the reference's own (u, v) differ from the pipeline's by more.
+ */
+function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLevel): void {
+  const color = fb.color;
+  const depth = fb.depth;
+  const z0 = ROW[0] as number;
+  const dz = ROW[1] as number;
+  const q0 = ROW[2] as number;
+  const dq = ROW[3] as number;
+  const uq0 = ROW[4] as number;
+  const du = ROW[5] as number;
+  const vq0 = ROW[6] as number;
+  const dv = ROW[7] as number;
+  const w = L.width;
+  const h = L.height;
+  const wm = L.wmask;
+  const hm = L.hmask;
+  const tb = blockTable(L);
+  if (tb !== null) {
+    for (let i = l; i <= n; i++) {
+      const p = p0 + i;
+      const z = dz * i + z0;
+      if (!(z < (depth[p] as number))) continue;
+      depth[p] = z;
+      const r = 1 / (dq * i + q0);
+      const x = (du * i + uq0) * r * w - 0.5;
+      const y = (dv * i + vq0) * r * h - 0.5;
+      const xi = Math.floor(x) | 0;
+      const yi = Math.floor(y) | 0;
+      // & 0xfffff: the table's index range (at most BLOCK_TABLE_TEXELS entries) known to the JIT, so o + k
+      // needs no overflow check.
+      const o = (((yi & hm) * w + (xi & wm)) * 12) & 0xfffff;
+      const fx = x - xi;
+      const fy = y - yi;
+      const fxy = fx * fy;
+      const sr =
+        (tb[o] as number) +
+        fx * (tb[o + 1] as number) +
+        fy * (tb[o + 2] as number) +
+        fxy * (tb[o + 3] as number);
+      const sg =
+        (tb[o + 4] as number) +
+        fx * (tb[o + 5] as number) +
+        fy * (tb[o + 6] as number) +
+        fxy * (tb[o + 7] as number);
+      const sb =
+        (tb[o + 8] as number) +
+        fx * (tb[o + 9] as number) +
+        fy * (tb[o + 10] as number) +
+        fxy * (tb[o + 11] as number);
+      // byteOf of each, written out (V8 left the call apart here).
+      color[p] = pack8(
+        sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
+        sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
+        sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
+      );
+    }
+    return;
+  }
   for (let i = l; i <= n; i++) {
     const p = p0 + i;
     const z = dz * i + z0;
     if (!(z < (depth[p] as number))) continue;
     depth[p] = z;
-    if (filter !== BILINEAR) {
-      const qx = (x0 + i) & ~1;
-      if (qx !== quad) {
-        quad = qx;
-        if (QUAD_STAMP[qx >> 1] !== stamp) quadLevel(qx, qy);
-        const lev = QUAD_LEVEL[qx >> 1] as number;
-        solid = lev < 0;
-        if (solid) two = false;
-        else {
-          // | 0: an int32 index (a double key would make the lookup generic, a heap number per quad).
-          const l0 = Math.floor(lev) | 0;
-          const fr = lev - l0;
-          if (filter === MIPMAP) {
-            // Math.round(lev), ties up: lev − l0 is exact.
-            A = levels[fr >= 0.5 ? l0 + 1 : l0] as TexLevel;
-          } else {
-            two = fr !== 0 && l0 + 1 <= top;
-            UVL[2] = fr;
-            A = levels[l0] as TexLevel;
-            B = levels[two ? l0 + 1 : l0] as TexLevel;
-          }
-        }
-      }
-    }
-    if (solid) {
-      color[p] = tail;
-      continue;
-    }
+    const r = 1 / (dq * i + q0);
+    UVL[0] = (du * i + uq0) * r;
+    UVL[1] = (dv * i + vq0) * r;
+    bilinearScaled(L, 0);
+    color[p] = pack8(byteOf(S[0] as number), byteOf(S[1] as number), byteOf(S[2] as number));
+  }
+}
+
+/**
+ * Trilinear between levels l0 and l0 + 1, each quad by its own fraction (its λ − l0, QUAD_LEVEL), at the
+ * pixels l..n of the row that pass the depth test. Both levels' samples in the byte scale (both carry the rounding's ½, and so does
+ * their blend); a second level in the solid tail is its one texel (TAILV). With block tables (texlevels
+ * blockTable) the lookups are written out here, as in bilinearRun; else bilinearScaled takes them.
+ */
+function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number): void {
+  const color = fb.color;
+  const depth = fb.depth;
+  const z0 = ROW[0] as number;
+  const dz = ROW[1] as number;
+  const q0 = ROW[2] as number;
+  const dq = ROW[3] as number;
+  const uq0 = ROW[4] as number;
+  const du = ROW[5] as number;
+  const vq0 = ROW[6] as number;
+  const dv = ROW[7] as number;
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const A = levels[l0] as TexLevel;
+  const B = levels[l0 + 1] as TexLevel;
+  const ta = A.blocks;
+  const tb = B.blocks;
+  if (ta === null || tb === null) {
+    blendPixels(fb, p0, l, n, A, B, l0);
+    return;
+  }
+  // The second level: its sides, masks and table, or (solid) the tail's one texel.
+  const solid = l0 + 1 >= (TAIL[2] as number);
+  const tr = TAILV[0] as number;
+  const tg = TAILV[1] as number;
+  const tbl = TAILV[2] as number;
+  const wa = A.width;
+  const ha = A.height;
+  const wb = B.width;
+  const hb = B.height;
+  const ma = A.wmask;
+  const na = A.hmask;
+  const mb = B.wmask;
+  const nb = B.hmask;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (!(z < (depth[p] as number))) continue;
+    depth[p] = z;
     const r = 1 / (dq * i + q0);
     const u = (du * i + uq0) * r;
     const v = (dv * i + vq0) * r;
-    if (two) {
-      UVL[0] = u;
-      UVL[1] = v;
-      color[p] = trilinearPixel(A, B, shortcut);
-      continue;
-    }
-    if (A !== level) {
-      level = A;
-      w = A.width;
-      h = A.height;
-      wm = A.wmask;
-      hm = A.hmask;
-      key = -1;
-    }
-    // bilinearInto's arithmetic, in its order.
-    const x = u * w - 0.5;
-    const y = v * h - 0.5;
+    const x = u * wa - 0.5;
+    const y = v * ha - 0.5;
     const xi = Math.floor(x) | 0;
     const yi = Math.floor(y) | 0;
-    const i0 = xi & wm;
-    const j0 = (yi & hm) * w;
-    if (j0 + i0 !== key) {
-      key = j0 + i0;
-      const c = A.channels;
-      const t = A.data;
-      const a = key * c;
-      const bb = (j0 + ((xi + 1) & wm)) * c;
-      const j1 = ((yi + 1) & hm) * w;
-      const d = (j1 + i0) * c;
-      const e = (j1 + ((xi + 1) & wm)) * c;
-      const gr = A.green;
-      const bl = A.blue;
-      flat = shortcut && (A.uniform as Uint8Array)[key] === 1;
-      r0 = t[a] as number;
-      r1 = t[bb] as number;
-      r2 = t[d] as number;
-      r3 = t[e] as number;
-      g0 = t[a + gr] as number;
-      g1 = t[bb + gr] as number;
-      g2 = t[d + gr] as number;
-      g3 = t[e + gr] as number;
-      b0 = t[a + bl] as number;
-      b1 = t[bb + bl] as number;
-      b2 = t[d + bl] as number;
-      b3 = t[e + bl] as number;
-      if (flat) {
-        S[0] = r0;
-        S[1] = g0;
-        S[2] = b0;
-        flatColour = packS();
-      }
-    }
-    if (flat) {
-      color[p] = flatColour;
-      continue;
-    }
+    const o = (((yi & na) * wa + (xi & ma)) * 12) & 0xfffff;
     const fx = x - xi;
     const fy = y - yi;
-    const w00 = (1 - fx) * (1 - fy);
-    const w10 = fx * (1 - fy);
-    const w01 = (1 - fx) * fy;
-    const w11 = fx * fy;
-    // The sums, then to8 of each (packS written out: a call per pixel that V8 left apart).
-    const sr = w00 * r0 + w10 * r1 + w01 * r2 + w11 * r3;
-    const sg = w00 * g0 + w10 * g1 + w01 * g2 + w11 * g3;
-    const sb = w00 * b0 + w10 * b1 + w01 * b2 + w11 * b3;
+    const fxy = fx * fy;
+    const ar =
+      (ta[o] as number) +
+      fx * (ta[o + 1] as number) +
+      fy * (ta[o + 2] as number) +
+      fxy * (ta[o + 3] as number);
+    const ag =
+      (ta[o + 4] as number) +
+      fx * (ta[o + 5] as number) +
+      fy * (ta[o + 6] as number) +
+      fxy * (ta[o + 7] as number);
+    const ab =
+      (ta[o + 8] as number) +
+      fx * (ta[o + 9] as number) +
+      fy * (ta[o + 10] as number) +
+      fxy * (ta[o + 11] as number);
+    // The second level at (u, v), or the tail's texel.
+    let br = tr;
+    let bg = tg;
+    let bb = tbl;
+    if (!solid) {
+      const xb = u * wb - 0.5;
+      const yb = v * hb - 0.5;
+      const xbi = Math.floor(xb) | 0;
+      const ybi = Math.floor(yb) | 0;
+      const ob = (((ybi & nb) * wb + (xbi & mb)) * 12) & 0xfffff;
+      const gx = xb - xbi;
+      const gy = yb - ybi;
+      const gxy = gx * gy;
+      br =
+        (tb[ob] as number) +
+        gx * (tb[ob + 1] as number) +
+        gy * (tb[ob + 2] as number) +
+        gxy * (tb[ob + 3] as number);
+      bg =
+        (tb[ob + 4] as number) +
+        gx * (tb[ob + 5] as number) +
+        gy * (tb[ob + 6] as number) +
+        gxy * (tb[ob + 7] as number);
+      bb =
+        (tb[ob + 8] as number) +
+        gx * (tb[ob + 9] as number) +
+        gy * (tb[ob + 10] as number) +
+        gxy * (tb[ob + 11] as number);
+    }
+    const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
+    const sr = ar + fr * (br - ar);
+    const sg = ag + fr * (bg - ag);
+    const sb = ab + fr * (bb - ab);
     color[p] = pack8(
-      sr > 0 ? (sr < 1 ? (sr * 255 + 0.5) | 0 : 255) : 0,
-      sg > 0 ? (sg < 1 ? (sg * 255 + 0.5) | 0 : 255) : 0,
-      sb > 0 ? (sb < 1 ? (sb * 255 + 0.5) | 0 : 255) : 0,
+      sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
+      sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
+      sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
+    );
+  }
+}
+
+/** blendRun's pixels for levels without block tables: each lookup by bilinearScaled. */
+function blendPixels(
+  fb: Framebuffer,
+  p0: number,
+  l: number,
+  n: number,
+  A: TexLevel,
+  B: TexLevel,
+  l0: number,
+): void {
+  const color = fb.color;
+  const depth = fb.depth;
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const z0 = ROW[0] as number;
+  const dz = ROW[1] as number;
+  const q0 = ROW[2] as number;
+  const dq = ROW[3] as number;
+  const uq0 = ROW[4] as number;
+  const du = ROW[5] as number;
+  const vq0 = ROW[6] as number;
+  const dv = ROW[7] as number;
+  for (let i = l; i <= n; i++) {
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (!(z < (depth[p] as number))) continue;
+    depth[p] = z;
+    const r = 1 / (dq * i + q0);
+    UVL[0] = (du * i + uq0) * r;
+    UVL[1] = (dv * i + vq0) * r;
+    bilinearScaled(A, 0);
+    bilinearScaled(B, 3);
+    const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
+    const sr = S[0] as number;
+    const sg = S[1] as number;
+    const sb = S[2] as number;
+    color[p] = pack8(
+      byteOf(sr + fr * ((S[3] as number) - sr)),
+      byteOf(sg + fr * ((S[4] as number) - sg)),
+      byteOf(sb + fr * ((S[5] as number) - sb)),
     );
   }
 }
 
 /**
- * sampleInto's trilinear branch at UVL's (u, v) between levels A and B by the fraction UVL[2], packed: the uniform-block
- * shortcut's blend only where no byte can depend on it, else the exact sums.
+ * Level L's bilinear sample at UVL's (u, v) (repeat by the masks) in the byte scale, 255·Σ w·t + ½, into
+ * S[o..o+2]: from L's block table where it has one, else from its four texels.
  */
-function trilinearPixel(A: TexLevel, B: TexLevel, shortcut: boolean): number {
-  const fr = UVL[2] as number;
-  const took = bilinearMasked(0, A, shortcut) | bilinearMasked(3, B, shortcut);
-  for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
-  if (took === 1 && !(safeByte(0) && safeByte(1) && safeByte(2))) {
-    bilinearMasked(0, A, false);
-    bilinearMasked(3, B, false);
-    for (let k = 0; k < 3; k++) S[k] = (S[k] as number) + fr * ((S[k + 3] as number) - (S[k] as number));
-  }
-  return packS();
-}
-
-/**
- * The framebuffer colour of the sample S[0..2]: pack8 of each channel's to8, written out (to8 of a double,
- * where V8 does not inline it, boxes the double: a heap number per call).
- */
-function packS(): number {
-  const r = S[0] as number;
-  const g = S[1] as number;
-  const b = S[2] as number;
-  return pack8(
-    r > 0 ? (r < 1 ? (r * 255 + 0.5) | 0 : 255) : 0,
-    g > 0 ? (g < 1 ? (g * 255 + 0.5) | 0 : 255) : 0,
-    b > 0 ? (b < 1 ? (b * 255 + 0.5) | 0 : 255) : 0,
-  );
-}
-
-/** texlevels safelyRounded for S[k] (a copy that only ever sees S, so V8 keeps it monomorphic). */
-function safeByte(k: number): boolean {
-  const s = (S[k] as number) * 255 + 0.5;
-  return !(s > 0.5 && s < 255.5 && Math.abs(s - Math.round(s)) <= 1e-9);
-}
-
-/** bilinearInto under sampler.masked (repeat by the masks): the same weights, the same sums, into S[o..o+2]. */
-function bilinearMasked(o: number, L: TexLevel, shortcut: boolean): number {
+function bilinearScaled(L: TexLevel, o: number): void {
   const w = L.width;
   const x = (UVL[0] as number) * w - 0.5;
   const y = (UVL[1] as number) * L.height - 0.5;
-  const x0 = Math.floor(x) | 0;
-  const y0 = Math.floor(y) | 0;
-  const wm = L.wmask;
-  const hm = L.hmask;
+  const xi = Math.floor(x) | 0;
+  const yi = Math.floor(y) | 0;
+  const fx = x - xi;
+  const fy = y - yi;
+  const i0 = xi & L.wmask;
+  const j0 = (yi & L.hmask) * w;
+  const tb = L.blocks;
+  if (tb !== null) {
+    const fxy = fx * fy;
+    const b = (j0 + i0) * 12;
+    for (let k = 0; k < 3; k++) {
+      const c = b + 4 * k;
+      S[o + k] =
+        (tb[c] as number) +
+        fx * (tb[c + 1] as number) +
+        fy * (tb[c + 2] as number) +
+        fxy * (tb[c + 3] as number);
+    }
+    return;
+  }
   const c = L.channels;
   const t = L.data;
-  const i0 = x0 & wm;
-  const j0 = (y0 & hm) * w;
+  const i1 = (xi + 1) & L.wmask;
+  const j1 = ((yi + 1) & L.hmask) * w;
   const a = (j0 + i0) * c;
-  const g = L.green;
-  const bl = L.blue;
-  if (shortcut && (L.uniform as Uint8Array)[j0 + i0] === 1) {
-    S[o] = t[a] as number;
-    S[o + 1] = t[a + g] as number;
-    S[o + 2] = t[a + bl] as number;
-    return 1;
-  }
-  const fx = x - x0;
-  const fy = y - y0;
-  const i1 = (x0 + 1) & wm;
-  const j1 = ((y0 + 1) & hm) * w;
   const bb = (j0 + i1) * c;
   const d = (j1 + i0) * c;
   const e = (j1 + i1) * c;
@@ -863,32 +1071,29 @@ function bilinearMasked(o: number, L: TexLevel, shortcut: boolean): number {
   const w10 = fx * (1 - fy);
   const w01 = (1 - fx) * fy;
   const w11 = fx * fy;
-  S[o] = w00 * (t[a] as number) + w10 * (t[bb] as number) + w01 * (t[d] as number) + w11 * (t[e] as number);
-  S[o + 1] =
-    w00 * (t[a + g] as number) +
-    w10 * (t[bb + g] as number) +
-    w01 * (t[d + g] as number) +
-    w11 * (t[e + g] as number);
-  S[o + 2] =
-    w00 * (t[a + bl] as number) +
-    w10 * (t[bb + bl] as number) +
-    w01 * (t[d + bl] as number) +
-    w11 * (t[e + bl] as number);
-  return 0;
+  for (let k = 0; k < 3; k++) {
+    const ch = k === 0 ? 0 : k === 1 ? L.green : L.blue;
+    const s =
+      w00 * (t[a + ch] as number) +
+      w10 * (t[bb + ch] as number) +
+      w01 * (t[d + ch] as number) +
+      w11 * (t[e + ch] as number);
+    S[o + k] = s * 255 + 0.5;
+  }
+}
+
+/** to8 of a channel given in the byte scale, value·255 + ½ (NaN and below ½ give 0, 255.5 and above 255). */
+function byteOf(s: number): number {
+  return s > 0.5 ? (s < 255.5 ? s | 0 : 255) : 0;
 }
 
 /**
  * The covered pixels l..n of row j (counted from the triangle's x0, y0; p0 the framebuffer index of column
  * 0): the depth test, then (u, v) from u·q, v·q and q stepped along the span, and the sample.
  */
-function spanPixels(
-  color: Uint32Array,
-  depth: Float32Array,
-  p0: number,
-  l: number,
-  n: number,
-  j: number,
-): void {
+function spanPixels(fb: Framebuffer, p0: number, l: number, n: number, j: number): void {
+  const color = fb.color;
+  const depth = fb.depth;
   const dz = T[PZ] as number;
   const dq = T[PQ] as number;
   const du = T[PU] as number;

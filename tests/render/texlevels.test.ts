@@ -1,10 +1,12 @@
-// The textured pipeline's prepared levels: packed texels as the framebuffer rounds them, and the uniform blocks
-// whose bilinear lookups may take the texel itself (only where no byte can depend on the last bits).
+// The textured pipeline's prepared levels: packed texels as the framebuffer rounds them, the uniform blocks
+// whose bilinear lookups may take the texel itself (only where no byte can depend on the last bits), and the
+// block tables (each 2×2 block's bilinear sum as a polynomial in the fractions).
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createTexture, sampleBilinear } from '../../src/core';
 import { unpackRGBA } from '../../src/render/framebuffer';
 import {
+  blockTable,
   oneColour,
   packedTexels,
   safelyRounded,
@@ -78,5 +80,54 @@ describe('prepared texture levels', () => {
     expect(oneColour(texLevel(two))).toBe(-1);
     // 127.5 / 255 sits on a rounding boundary: not safely rounded, so not a solid level.
     expect(oneColour(texLevel(createTexture(1, 1, 1, [0.5])))).toBe(-1);
+  });
+
+  it('blockTable: the polynomial of each block is the four-weight sum of the core, scaled to bytes', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(1, 2, 4, 8),
+        fc.constantFrom(1, 2, 4),
+        fc.constantFrom(1, 3, 4),
+        fc.array(fc.double({ min: -1, max: 2, noNaN: true }), { minLength: 8 * 4 * 4, maxLength: 8 * 4 * 4 }),
+        fc.double({ min: 0, max: 0.999999, noNaN: true }),
+        fc.double({ min: 0, max: 0.999999, noNaN: true }),
+        (w, h, c, values, fx, fy) => {
+          const tex = createTexture(w, h, c, values.slice(0, w * h * c));
+          const L = texLevel(tex);
+          const tb = blockTable(L);
+          if (tb === null) return false;
+          for (let j = 0; j < h; j++) {
+            for (let i = 0; i < w; i++) {
+              // The lookup at texel (i, j) plus the fractions: u·W − ½ = i + fx.
+              const u = (i + fx + 0.5) / w;
+              const v = (j + fy + 0.5) / h;
+              const want = sampleBilinear(tex, u, v, 'repeat');
+              for (let k = 0; k < 3; k++) {
+                const o = (j * w + i) * 12 + 4 * k;
+                const got =
+                  (tb[o] ?? NaN) +
+                  fx * (tb[o + 1] ?? NaN) +
+                  fy * (tb[o + 2] ?? NaN) +
+                  fx * fy * (tb[o + 3] ?? NaN);
+                // A grey texture: its one channel is red, green and blue.
+                const ref = (want[c === 1 ? 0 : k] ?? NaN) * 255 + 0.5;
+                if (!(Math.abs(got - ref) <= 1e-11)) return false;
+              }
+            }
+          }
+          return true;
+        },
+      ),
+      { seed: 7, numRuns: 200 },
+    );
+  });
+
+  it('blockTable: none for a level that is not a power of two or larger than 256 × 256; unit flags [0, 1]', () => {
+    expect(blockTable(texLevel(createTexture(3, 2, 3, new Array<number>(18).fill(0.5))))).toBeNull();
+    expect(blockTable(texLevel(createTexture(512, 256, 1, new Float32Array(512 * 256))))).toBeNull();
+    const t = blockTable(texLevel(createTexture(256, 256, 1, new Float32Array(256 * 256))));
+    expect(t?.length).toBe(256 * 256 * 12);
+    expect(texLevel(createTexture(2, 1, 3, [0, 0.5, 1, 1, 1, 1])).unit).toBe(true);
+    expect(texLevel(createTexture(2, 1, 3, [0, 0.5, 1, 1, 1.01, 1])).unit).toBe(false);
   });
 });

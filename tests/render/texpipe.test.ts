@@ -19,8 +19,9 @@ import {
 import { Framebuffer, unpackRGBA } from '../../src/render/framebuffer';
 import { makeCamera, type Camera } from '../../src/render/pipeline';
 import { renderTextured, type TexFilter, type TexMesh } from '../../src/render/texpipe';
-import { oneColour, texLevel, uniformBlocks } from '../../src/render/texlevels';
+import { blockTable, oneColour, texLevel, uniformBlocks } from '../../src/render/texlevels';
 import { makePattern } from '../../src/render/textures';
+import { texturedFloor } from '../../src/render/texmeshes';
 
 /** A floor quad y = 0 over [-s, s] × [-s, s] with (u, v) running 0…rep across it. */
 function floor(s: number, rep: number): TexMesh {
@@ -142,12 +143,13 @@ function compare(
     n?: number;
     size?: number;
     tex?: Texture;
+    mesh?: TexMesh;
   },
 ): { covered: number; off: number; worst: number } {
   const { W, H, wrap } = opts;
   const fb = new Framebuffer(W, H);
   const chain = buildMipChain(opts.tex ?? makePattern('noise', opts.n ?? 16));
-  const mesh = floor(opts.size ?? 2, 3);
+  const mesh = opts.mesh ?? floor(opts.size ?? 2, 3);
   const cam = makeCamera(opts.eye, [0, 0, -1], [0, 1, 0], perspective(Math.PI / 3, W / H, 0.1, 50));
   renderTextured(fb, mesh, I4, cam, {
     chain,
@@ -217,6 +219,45 @@ describe('renderTextured against the core samplers, pixel for pixel', () => {
     const cam = makeCamera(view.eye, [0, 0, -1], [0, 1, 0], perspective(Math.PI / 3, 1.5, 0.1, 50));
     renderTextured(fb, floor(2, 3), I4, cam, { chain, filter: 'trilinear' });
     expect(fb.color.filter((c) => c >>> 0 === grey).length).toBeGreaterThan(200);
+  });
+
+  it("the benchmark's floor (an 8 × 8 grid, a checker of single texels): every filter, every pixel", () => {
+    // Magnified level-0 runs, blends into the grey tail, the tail itself, and runs across the grid's
+    // triangles; the floor lies wholly in front of the eye (a clipped vertex re-snaps, see below).
+    const mesh = texturedFloor(20, 20, 8);
+    for (let k = 2; k < mesh.positions.length; k += 3) mesh.positions[k] = (mesh.positions[k] ?? 0) - 20.4;
+    const tex = makePattern('checker', 64);
+    for (const filter of ['nearest', 'bilinear', 'mipmap', 'trilinear'] as const) {
+      const r = compare(filter, { W: 240, H: 135, eye: [0, 1.6, 0], wrap: 'repeat', tex, mesh });
+      expect(r.covered).toBeGreaterThan(12000);
+      expect(r.off).toBe(0);
+    }
+  });
+
+  it('a level larger than a block table (512 × 512) and texels outside [0, 1] too', () => {
+    // Level 0 has no block table (texlevels BLOCK_TABLE_TEXELS): its lookups take the four texels.
+    const big = makePattern('noise', 512);
+    expect(blockTable(texLevel(big))).toBeNull();
+    const eye: [number, number, number] = [0, 0.3, 2.3];
+    // 0.3 repeats: about a texel per pixel, so trilinear blends level 0 (no table) with level 1.
+    const mesh = floor(2, 0.3);
+    for (const filter of ['bilinear', 'trilinear'] as const) {
+      const r = compare(filter, { W: 96, H: 64, eye, wrap: 'repeat', tex: big, mesh });
+      expect(r.covered).toBeGreaterThan(2000);
+      expect(r.off).toBe(0);
+    }
+    // Values from −0.5 to 1.5: the sums are clamped before their bytes, as to8 clamps the core's sample.
+    const n = 16;
+    const wide = createTexture(
+      n,
+      n,
+      3,
+      Array.from({ length: n * n * 3 }, (_, i) => ((i * 7919) % 101) / 50 - 0.5),
+    );
+    expect(texLevel(wide).unit).toBe(false);
+    for (const filter of ['bilinear', 'mipmap', 'trilinear'] as const) {
+      expect(compare(filter, { ...view, wrap: 'repeat', tex: wide }).off).toBe(0);
+    }
   });
 
   it('wrap modes clamp and mirror too (bilinear, trilinear)', () => {
