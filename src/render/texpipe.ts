@@ -823,6 +823,8 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
   const wm = L.wmask;
   const hm = L.hmask;
   const tb = blockTable(L);
+  const unit = L.unit;
+  const ws = 31 - Math.clz32(w);
   if (tb !== null) {
     for (let i = l; i <= n; i++) {
       const p = p0 + i;
@@ -834,9 +836,9 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
       const y = (dv * i + vq0) * r * h - 0.5;
       const xi = Math.floor(x) | 0;
       const yi = Math.floor(y) | 0;
-      // & 0xfffff: the table's index range (at most BLOCK_TABLE_TEXELS entries) known to the JIT, so o + k
-      // needs no overflow check.
-      const o = (((yi & hm) * w + (xi & wm)) * 12) & 0xfffff;
+      // The texel index by shift and mask (w = 2^ws), and & 0xffff (at most BLOCK_TABLE_TEXELS entries):
+      // its range known to the JIT, so neither o nor o + k needs an overflow check.
+      const o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
       const fx = x - xi;
       const fy = y - yi;
       const fxy = fx * fy;
@@ -855,12 +857,15 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
         fx * (tb[o + 9] as number) +
         fy * (tb[o + 10] as number) +
         fxy * (tb[o + 11] as number);
+      // Texels in [0, 1]: the value lies in [½, 255.5] up to rounding, its integer part is the byte; else
       // byteOf of each, written out (V8 left the call apart here).
-      color[p] = pack8(
-        sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
-        sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
-        sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
-      );
+      if (unit) color[p] = pack8(sr | 0, sg | 0, sb | 0);
+      else
+        color[p] = pack8(
+          sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
+          sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
+          sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
+        );
     }
     return;
   }
@@ -912,6 +917,9 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
   const ha = A.height;
   const wb = B.width;
   const hb = B.height;
+  // The texel indices by shift and mask, as in bilinearRun.
+  const sa = 31 - Math.clz32(wa);
+  const sb2 = 31 - Math.clz32(wb);
   const ma = A.wmask;
   const na = A.hmask;
   const mb = B.wmask;
@@ -928,7 +936,7 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
     const y = v * ha - 0.5;
     const xi = Math.floor(x) | 0;
     const yi = Math.floor(y) | 0;
-    const o = (((yi & na) * wa + (xi & ma)) * 12) & 0xfffff;
+    const o = ((((yi & na) << sa) | (xi & ma)) & 0xffff) * 12;
     const fx = x - xi;
     const fy = y - yi;
     const fxy = fx * fy;
@@ -956,7 +964,7 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
       const yb = v * hb - 0.5;
       const xbi = Math.floor(xb) | 0;
       const ybi = Math.floor(yb) | 0;
-      const ob = (((ybi & nb) * wb + (xbi & mb)) * 12) & 0xfffff;
+      const ob = ((((ybi & nb) << sb2) | (xbi & mb)) & 0xffff) * 12;
       const gx = xb - xbi;
       const gy = yb - ybi;
       const gxy = gx * gy;
