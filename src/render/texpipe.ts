@@ -24,9 +24,10 @@
 // clip space), the same viewport mapping, setupTriangle (snapped edge functions, the fill rule) and its exact
 // row spans (rowSpan), so no pixel tests an edge. Depth is linear in screen space, smaller is nearer.
 //
-// Speed. The planes are evaluated per pixel as a·i + (b·j + c) (stepping them along the span changes their
-// last bits). Nearest with repeat on power-of-two sides and no vertex colours reads the texel's packed colour
-// (texlevels.ts). The filtered filters under the same conditions (sampler.masked) take spanFiltered:
+// Speed. The general loop (spanPixels) evaluates the planes per pixel as a·i + (b·j + c); the fast loops
+// below keep depth so and step q, u·q and v·q along the span (a few ulps of drift across a span: a texel
+// index can change only where u·W lies within about 10⁻¹³ of an integer). Nearest with repeat on
+// power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts). The filtered filters under the same conditions (sampler.masked) take spanFiltered:
 // - λ per quad in closed form (quadPlanes: the quad's differences of (u, v) as a numerator over
 //   Q·(Q + a_q), so level 0 (ρ² <= 1) and the solid tail are decided without a division, log2 only in
 //   between), computed for a quad row once and reused by its second pixel row;
@@ -606,17 +607,29 @@ function spanNearest(
   const h = L.height;
   const wm = L.wmask;
   const hm = L.hmask;
+  // The texel index by shift and or (w = 2^ws): no overflow checks.
+  const ws = 31 - Math.clz32(w);
+  // q, u·q and v·q (scaled to texels) stepped along the span from the planes at pixel l: their last bits
+  // drift by a few ulps over a span, far below a texel index's rounding; depth stays a·i + (b·j + c).
+  let q = dq * l + q0;
+  let uq = (du * l + uq0) * w;
+  let vq = (dv * l + vq0) * h;
+  const duw = du * w;
+  const dvh = dv * h;
   for (let i = l; i <= n; i++) {
     const p = p0 + i;
     const z = dz * i + z0;
     if (z < (depth[p] as number)) {
       depth[p] = z;
-      const r = 1 / (dq * i + q0);
+      const r = 1 / q;
       // nearestPacked's index: Math.floor(0 + u·W) | 0 (0 +: Math.floor(−0) is −0, see nearestInto).
-      const x = Math.floor(0 + (du * i + uq0) * r * w) | 0;
-      const y = Math.floor(0 + (dv * i + vq0) * r * h) | 0;
-      color[p] = packed[(y & hm) * w + (x & wm)] as number;
+      const x = Math.floor(0 + uq * r) | 0;
+      const y = Math.floor(0 + vq * r) | 0;
+      color[p] = packed[((y & hm) << ws) | (x & wm)] as number;
     }
+    q += dq;
+    uq += duw;
+    vq += dvh;
   }
 }
 
@@ -826,14 +839,21 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
   const unit = L.unit;
   const ws = 31 - Math.clz32(w);
   if (tb !== null) {
-    for (let i = l; i <= n; i++) {
+    // q, u·q and v·q (scaled to texels) stepped along the run, as in spanNearest: the drift of their last
+    // bits moves the sample continuously (across a texel edge too), by about 10⁻¹³ of a byte step.
+    let q = dq * l + q0;
+    let uq = (du * l + uq0) * w;
+    let vq = (dv * l + vq0) * h;
+    const duw = du * w;
+    const dvh = dv * h;
+    for (let i = l; i <= n; i++, q += dq, uq += duw, vq += dvh) {
       const p = p0 + i;
       const z = dz * i + z0;
       if (!(z < (depth[p] as number))) continue;
       depth[p] = z;
-      const r = 1 / (dq * i + q0);
-      const x = (du * i + uq0) * r * w - 0.5;
-      const y = (dv * i + vq0) * r * h - 0.5;
+      const r = 1 / q;
+      const x = uq * r - 0.5;
+      const y = vq * r - 0.5;
       const xi = Math.floor(x) | 0;
       const yi = Math.floor(y) | 0;
       // The texel index by shift and mask (w = 2^ws), and & 0xffff (at most BLOCK_TABLE_TEXELS entries):
@@ -924,14 +944,18 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
   const na = A.hmask;
   const mb = B.wmask;
   const nb = B.hmask;
-  for (let i = l; i <= n; i++) {
+  // q, u·q and v·q stepped along the run, as in bilinearRun.
+  let q = dq * l + q0;
+  let uq = du * l + uq0;
+  let vq = dv * l + vq0;
+  for (let i = l; i <= n; i++, q += dq, uq += du, vq += dv) {
     const p = p0 + i;
     const z = dz * i + z0;
     if (!(z < (depth[p] as number))) continue;
     depth[p] = z;
-    const r = 1 / (dq * i + q0);
-    const u = (du * i + uq0) * r;
-    const v = (dv * i + vq0) * r;
+    const r = 1 / q;
+    const u = uq * r;
+    const v = vq * r;
     const x = u * wa - 0.5;
     const y = v * ha - 0.5;
     const xi = Math.floor(x) | 0;
