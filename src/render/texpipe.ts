@@ -862,30 +862,12 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
       const fx = x - xi;
       const fy = y - yi;
       const fxy = fx * fy;
-      const sr =
-        (tb[o] as number) +
-        fx * (tb[o + 1] as number) +
-        fy * (tb[o + 2] as number) +
-        fxy * (tb[o + 3] as number);
-      const sg =
-        (tb[o + 4] as number) +
-        fx * (tb[o + 5] as number) +
-        fy * (tb[o + 6] as number) +
-        fxy * (tb[o + 7] as number);
-      const sb =
-        (tb[o + 8] as number) +
-        fx * (tb[o + 9] as number) +
-        fy * (tb[o + 10] as number) +
-        fxy * (tb[o + 11] as number);
-      // Texels in [0, 1]: the value lies in [½, 255.5] up to rounding, its integer part is the byte; else
-      // byteOf of each, written out (V8 left the call apart here).
+      const sr = poly(tb, o, fx, fy, fxy);
+      const sg = poly(tb, o + 4, fx, fy, fxy);
+      const sb = poly(tb, o + 8, fx, fy, fxy);
+      // Texels in [0, 1]: the value lies in [½, 255.5] up to rounding, its integer part is the byte.
       if (unit) color[p] = pack8(sr | 0, sg | 0, sb | 0);
-      else
-        color[p] = pack8(
-          sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
-          sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
-          sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
-        );
+      else color[p] = pack8(byteOf(sr), byteOf(sg), byteOf(sb));
     }
     return;
   }
@@ -964,21 +946,9 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
     const fx = x - xi;
     const fy = y - yi;
     const fxy = fx * fy;
-    const ar =
-      (ta[o] as number) +
-      fx * (ta[o + 1] as number) +
-      fy * (ta[o + 2] as number) +
-      fxy * (ta[o + 3] as number);
-    const ag =
-      (ta[o + 4] as number) +
-      fx * (ta[o + 5] as number) +
-      fy * (ta[o + 6] as number) +
-      fxy * (ta[o + 7] as number);
-    const ab =
-      (ta[o + 8] as number) +
-      fx * (ta[o + 9] as number) +
-      fy * (ta[o + 10] as number) +
-      fxy * (ta[o + 11] as number);
+    const ar = poly(ta, o, fx, fy, fxy);
+    const ag = poly(ta, o + 4, fx, fy, fxy);
+    const ab = poly(ta, o + 8, fx, fy, fxy);
     // The second level at (u, v), or the tail's texel.
     let br = tr;
     let bg = tg;
@@ -992,31 +962,15 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
       const gx = xb - xbi;
       const gy = yb - ybi;
       const gxy = gx * gy;
-      br =
-        (tb[ob] as number) +
-        gx * (tb[ob + 1] as number) +
-        gy * (tb[ob + 2] as number) +
-        gxy * (tb[ob + 3] as number);
-      bg =
-        (tb[ob + 4] as number) +
-        gx * (tb[ob + 5] as number) +
-        gy * (tb[ob + 6] as number) +
-        gxy * (tb[ob + 7] as number);
-      bb =
-        (tb[ob + 8] as number) +
-        gx * (tb[ob + 9] as number) +
-        gy * (tb[ob + 10] as number) +
-        gxy * (tb[ob + 11] as number);
+      br = poly(tb, ob, gx, gy, gxy);
+      bg = poly(tb, ob + 4, gx, gy, gxy);
+      bb = poly(tb, ob + 8, gx, gy, gxy);
     }
     const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
     const sr = ar + fr * (br - ar);
     const sg = ag + fr * (bg - ag);
     const sb = ab + fr * (bb - ab);
-    color[p] = pack8(
-      sr > 0.5 ? (sr < 255.5 ? sr | 0 : 255) : 0,
-      sg > 0.5 ? (sg < 255.5 ? sg | 0 : 255) : 0,
-      sb > 0.5 ? (sb < 255.5 ? sb | 0 : 255) : 0,
-    );
+    color[p] = pack8(byteOf(sr), byteOf(sg), byteOf(sb));
   }
 }
 
@@ -1112,6 +1066,16 @@ function bilinearScaled(L: TexLevel, o: number): void {
       w11 * (t[e + ch] as number);
     S[o + k] = s * 255 + 0.5;
   }
+}
+
+/**
+ * A block table's polynomial at offset o (texlevels blockTable) for the fractions fx, fy (fxy = fx·fy): the
+ * bilinear sum in the byte scale. Small enough for V8 to inline into the run loops.
+ */
+function poly(t: Float64Array, o: number, fx: number, fy: number, fxy: number): number {
+  return (
+    (t[o] as number) + fx * (t[o + 1] as number) + fy * (t[o + 2] as number) + fxy * (t[o + 3] as number)
+  );
 }
 
 /** to8 of a channel given in the byte scale, value·255 + ½ (NaN and below ½ give 0, 255.5 and above 255). */
