@@ -719,18 +719,18 @@ function quadLevels(qa: number, qb: number, j: number): void {
     const nyu = ku * iq + yu;
     const nyv = kv * iq + yv;
     const NY = nyu * nyu + nyv * nyv;
-    // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it.
-    let lev = 0;
-    if (NX >= tail * DX || NY >= tail * DY) lev = -1;
+    // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it. QUAD_LEVEL only where a
+    // blend reads it.
+    if (NX >= tail * DX || NY >= tail * DY) QUAD_CLASS[q] = -1;
     else if (NX > DX || NY > DY) {
       QL[0] = NX / DX;
       QL[1] = NY / DY;
       blendLevel();
-      lev = QL[0];
-    }
-    QUAD_LEVEL[q] = lev;
-    const l0 = Math.floor(lev) | 0;
-    QUAD_CLASS[q] = lev < 0 ? -1 : l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+      const lev = QL[0];
+      const l0 = Math.floor(lev) | 0;
+      QUAD_LEVEL[q] = lev;
+      QUAD_CLASS[q] = l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+    } else QUAD_CLASS[q] = 0;
   }
 }
 
