@@ -1,4 +1,5 @@
 // Benchmark helpers: time a function over repeated runs and print rates and ratios measured in this same run.
+import { PerformanceObserver } from 'node:perf_hooks';
 import type { ShadeHook } from '../src/render/pipeline';
 
 export interface Timing {
@@ -36,6 +37,26 @@ export function timeInterleaved(fns: ReadonlyArray<() => void>, runs = 7): Timin
     m.sort((a, b) => a - b);
     return { bestMs: m[0] ?? NaN, medianMs: m[Math.floor(m.length / 2)] ?? NaN };
   });
+}
+
+/**
+ * The garbage collections (minor and major) V8 reports while `fn` runs `runs` times, after one warm-up run.
+ * A frame that allocates per pixel (a heap number is 16 bytes; a 1920×1080 frame at least 16 MB) fills the
+ * young generation at least once per frame; an allocation-free frame causes none, or one now and then from
+ * the bench's own small per-call objects.
+ */
+export async function collections(fn: () => void, runs: number): Promise<number> {
+  fn();
+  let n = 0;
+  const observer = new PerformanceObserver((list) => {
+    n += list.getEntries().length;
+  });
+  observer.observe({ entryTypes: ['gc'] });
+  for (let i = 0; i < runs; i++) fn();
+  // The entries arrive asynchronously: let them in before counting.
+  await new Promise((resolve) => setTimeout(resolve, 100));
+  observer.disconnect();
+  return n;
 }
 
 /** "12.3 M/s" style rate of `count` items per `ms` milliseconds. */

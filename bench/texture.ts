@@ -1,6 +1,6 @@
 // Texture benchmark: the floor receding to the horizon at 1920×1080, textured with nearest, bilinear and
 // trilinear sampling (render/texpipe.ts), against the same frame with Gouraud colours only (pipeline.ts's fill).
-import { report, timeInterleaved } from './harness';
+import { collections, report, timeInterleaved } from './harness';
 import { buildMipChain, perspective } from '../src/core';
 import { Framebuffer } from '../src/render/framebuffer';
 import { makeCamera, render, type Mesh } from '../src/render/pipeline';
@@ -12,7 +12,7 @@ import { mat4 } from 'gl-matrix';
 const W = 1920;
 const H = 1080;
 
-export function run(): void {
+export async function run(): Promise<void> {
   const floor = texturedFloor(60, 60, 8);
   // The untextured reference: the same triangles with a colour per vertex (Gouraud, the span fill).
   const colors = new Float32Array(floor.positions.length);
@@ -53,4 +53,14 @@ export function run(): void {
       target === undefined ? undefined : { ok: ratio >= target, text: `>= ${target}×` },
     );
   });
+  // Allocation-free per pixel: garbage collections over 20 frames of each (none expected; a frame that
+  // allocated per pixel would cause at least one per frame).
+  const frames = 20;
+  const gcs: string[] = [];
+  for (const [name, fn] of [
+    ['Gouraud', untextured],
+    ...filters.map((f) => [f, textured(f)] as const),
+  ] as const)
+    gcs.push(`${name} ${await collections(fn, frames)}`);
+  report(`garbage collections in ${frames} frames`, gcs.join(', '));
 }
