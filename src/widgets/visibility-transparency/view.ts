@@ -28,6 +28,8 @@ import { model, params, type Action, type State, type View } from './model';
 export const IMG_W = 240;
 export const IMG_H = 180;
 const BACKGROUND: readonly [number, number, number] = [0.95, 0.95, 0.97];
+/** How long the controls stay still before the times are measured again with repeated runs. */
+const REFINE_MS = 250;
 
 interface Row {
   strategy: Strategy;
@@ -43,7 +45,10 @@ interface Result {
   peeled: number;
 }
 
-/** Every strategy's picture, error and time (the median of repeated runs) for one setup; `out` gets the chosen one's. */
+/**
+ * Every strategy's picture, error and time for one setup; `out` gets the chosen one's. The time is the median
+ * of repeated runs, or with `quick` (while a control is being moved) the one run that drew the picture.
+ */
 function measure(
   tr: TransparencyRenderer,
   v: View,
@@ -52,6 +57,7 @@ function measure(
   out: Framebuffer,
   scratch: Framebuffer,
   diff: Framebuffer,
+  quick: boolean,
 ): Result {
   const { camera, eye } = transparencyCamera(v.view, IMG_W, IMG_H);
   const opts: StrategyOptions = {
@@ -62,11 +68,13 @@ function measure(
     shade: sceneShade,
   };
   const needed = tr.reference(ref, objects, camera, opts);
-  // One run for the picture (and the JIT), then repeated while 4 ms pass (3 to 16 runs): the median run,
-  // which a pause of the collector or of another tab does not move.
+  // One run for the picture (quick: its time is the figure), then repeated while 4 ms pass (3 to 16 runs):
+  // the median run, which a pause of the collector or of another tab does not move.
   const times = new Float64Array(16);
   const timed = (f: () => void): number => {
+    const t = performance.now();
     f();
+    if (quick) return performance.now() - t;
     let n = 0;
     const start = performance.now();
     while (n < 16 && (n < 3 || performance.now() - start < 4)) {
@@ -108,6 +116,9 @@ function figure() {
   const diff = new FramebufferFigure(IMG_W, IMG_H, msg.t('labelDiff'), () => 'transparency-difference.png');
   let scene: { key: string; objects: SceneObject[] } | null = null;
   let last: Result | null = null;
+  // Each change draws every strategy once (a drag stays smooth); the repeated timing follows once the
+  // controls have been still for REFINE_MS.
+  let refine = 0;
   const result = h('p', { class: 'current-pixel transp-result' });
   const needed = h('p', { class: 'hint' });
   const table = new DataTable<Row>(
@@ -125,6 +136,21 @@ function figure() {
   );
   const panel = (title: string, f: FramebufferFigure): HTMLElement =>
     h('figure', { class: 'transp-panel' }, h('figcaption', {}, title), f.el);
+  /** The result line, the layers note and the table from `last`. */
+  const texts = (v: View): void => {
+    if (last === null) return;
+    const row = last.rows.find((r) => r.strategy === v.strategy) ?? last.rows[0];
+    result.textContent =
+      row === undefined
+        ? ''
+        : msg.t('result', { s: msg.t(v.strategy), e: fmt(row.rms, 2), t: fmt(row.ms, 1) });
+    result.dataset['rms'] = String(row?.rms ?? '');
+    needed.textContent =
+      v.strategy === 'peeling'
+        ? msg.t('peeled', { k: last.peeled, m: last.needed })
+        : msg.t('needed', { m: last.needed });
+    table.render(last.rows, STRATEGIES.indexOf(v.strategy));
+  };
   const el = h(
     'div',
     { class: 'widget-figure transp-figure' },
@@ -145,24 +171,22 @@ function figure() {
     render(v: View) {
       const key = `${v.layout}:${v.alpha}`;
       if (scene === null || scene.key !== key) scene = { key, objects: transparencyScene(v.layout, v.alpha) };
-      last = measure(tr, v, scene.objects, ref.fb, main.fb, scratch, diff.fb);
-      const row = last.rows.find((r) => r.strategy === v.strategy) ?? last.rows[0];
+      const objects = scene.objects;
+      last = measure(tr, v, objects, ref.fb, main.fb, scratch, diff.fb, true);
       main.setLabel(msg.t('labelStrategy', { s: msg.t(v.strategy) }));
       main.show();
       ref.show();
       diff.show();
-      result.textContent =
-        row === undefined
-          ? ''
-          : msg.t('result', { s: msg.t(v.strategy), e: fmt(row.rms, 2), t: fmt(row.ms, 1) });
-      result.dataset['rms'] = String(row?.rms ?? '');
-      needed.textContent =
-        v.strategy === 'peeling'
-          ? msg.t('peeled', { k: last.peeled, m: last.needed })
-          : msg.t('needed', { m: last.needed });
-      table.render(last.rows, STRATEGIES.indexOf(v.strategy));
+      texts(v);
+      window.clearTimeout(refine);
+      refine = window.setTimeout(() => {
+        // The same pictures again, now with the median times.
+        last = measure(tr, v, objects, ref.fb, main.fb, scratch, diff.fb, false);
+        texts(v);
+      }, REFINE_MS);
     },
     fail() {
+      window.clearTimeout(refine);
       last = null;
       main.show(false);
       ref.show(false);
@@ -170,6 +194,7 @@ function figure() {
       result.textContent = '';
     },
     destroy() {
+      window.clearTimeout(refine);
       main.destroy();
       ref.destroy();
       diff.destroy();
