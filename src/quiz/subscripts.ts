@@ -1,6 +1,7 @@
-// Sub- and superscripts in exercise texts: "k_a", "x_inters", "max(0, r·v)^n_s" are written as the symbols
-// they stand for (HTML <sub>/<sup>) instead of showing the raw "_" and "^". Pure: the views and the Moodle
-// export turn the parts into DOM nodes or HTML.
+// Sub- and superscripts in texts: "k_a", "x_inters", "max(0, r·v)^n_s" are written as the symbols they stand
+// for (HTML <sub>/<sup>) instead of showing the raw "_" and "^". Two readings: richText for exercise texts
+// (a bare mark after a symbol counts), bracedText for the message catalogues (only `_{…}`, `^{…}`). Pure: the
+// views (kit/rich) and the Moodle export turn the parts into DOM nodes or HTML.
 
 /** A piece of text: plain, or a subscript/superscript holding pieces of its own. */
 export type Rich = string | { sub: Rich[] } | { sup: Rich[] };
@@ -26,6 +27,36 @@ export function richText(text: string): Rich[] {
   }
   if (rest !== '') out.push(rest);
   return merge(out);
+}
+
+/**
+ * The strict form the message catalogues use: only `_{…}` and `^{…}` are marks (nested ones too), so a bare
+ * "_" (a constant like GL_LESS, a file name) stays text. Text without a mark comes back as one string.
+ */
+export function bracedText(text: string): Rich[] {
+  const out: Rich[] = [];
+  let rest = text;
+  for (;;) {
+    const i = rest.search(/[_^]\{/);
+    if (i < 0) break;
+    // The matching closing brace of the mark starting at i.
+    let depth = 0;
+    let end = -1;
+    for (let k = i + 1; k < rest.length; k++) {
+      if (rest[k] === '{') depth++;
+      else if (rest[k] === '}' && --depth === 0) {
+        end = k;
+        break;
+      }
+    }
+    if (end < 0) break;
+    if (i > 0) out.push(rest.slice(0, i));
+    const parts = bracedText(rest.slice(i + 2, end));
+    out.push(rest[i] === '_' ? { sub: parts } : { sup: parts });
+    rest = rest.slice(end + 1);
+  }
+  if (rest !== '') out.push(rest);
+  return out;
 }
 
 function merge(parts: Rich[]): Rich[] {

@@ -1,6 +1,7 @@
 // The label mark-up of kit/richtext: what a screen reader gets (plain), and that a bare "_" stays text.
 import { describe, expect, it } from 'vitest';
 import { plain, spoken } from '../../src/widgets/kit/richtext';
+import { bracedText } from '../../src/quiz/subscripts';
 import { braced } from '../../src/widgets/kit/dom';
 
 describe('kit/richtext plain', () => {
@@ -27,5 +28,15 @@ describe('kit/richtext spoken and kit/dom braced', () => {
     expect(braced('Axis n_y')).toBe('Axis n_{y}');
     expect(braced('k_{ambient} (colour), n_s')).toBe('k_{ambient} (colour), n_{s}');
     expect(braced('a _ b, GL_LESS')).toBe('a _ b, GL_{LESS}');
+  });
+});
+
+describe('quiz/subscripts bracedText (the parts kit/richtext draws)', () => {
+  it('reads only braced marks, nested ones from the outside in; a bare mark or an open brace stays text', () => {
+    expect(bracedText('k_{ambient} · I')).toEqual(['k', { sub: ['ambient'] }, ' · I']);
+    expect(bracedText('max(0, r·v)^{n_{s}}')).toEqual(['max(0, r·v)', { sup: ['n', { sub: ['s'] }] }]);
+    expect(bracedText('GL_LESS, x_inters')).toEqual(['GL_LESS, x_inters']);
+    expect(bracedText('a_{b')).toEqual(['a_{b']);
+    expect(bracedText('')).toEqual([]);
   });
 });

@@ -1,34 +1,14 @@
 // Plain-text labels with real subscripts and superscripts: "k_{ambient}" and "x^{n_{s}}" become <sub>/<sup>
 // elements instead of a raw "_" or "^" on screen (labels that are whole formulas use KaTeX instead).
-import { h } from './dom';
+import { bracedText } from '../../quiz/subscripts';
+import { nodes } from './rich';
 
 /** `_{…}` or `^{…}` with no braces inside, innermost first (so nested marks work from the inside out). */
 const MARK = /([_^])\{([^{}]*)\}/;
 
 /** The nodes of `text` with every `_{…}` as <sub> and every `^{…}` as <sup> (nesting allowed). */
-export function rich(text: string): (string | HTMLElement)[] {
-  const out: (string | HTMLElement)[] = [];
-  let rest = text;
-  for (;;) {
-    const i = rest.search(/[_^]\{/);
-    if (i < 0) break;
-    // The matching closing brace of the mark starting at i.
-    let depth = 0;
-    let end = -1;
-    for (let k = i + 1; k < rest.length; k++) {
-      if (rest[k] === '{') depth++;
-      else if (rest[k] === '}' && --depth === 0) {
-        end = k;
-        break;
-      }
-    }
-    if (end < 0) break;
-    if (i > 0) out.push(rest.slice(0, i));
-    out.push(h(rest[i] === '_' ? 'sub' : 'sup', {}, ...rich(rest.slice(i + 2, end))));
-    rest = rest.slice(end + 1);
-  }
-  if (rest !== '') out.push(rest);
-  return out;
+export function rich(text: string): Node[] {
+  return nodes(bracedText(text));
 }
 
 /** The text a screen reader gets for a marked-up label (for aria-label): the marks dropped, their text kept. */

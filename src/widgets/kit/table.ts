@@ -19,8 +19,7 @@ interface Column<R> {
 const cellClass = (c: { numeric?: boolean; vector?: boolean }): string | undefined =>
   c.vector === true ? 'vec' : c.numeric === true ? 'num' : undefined;
 
-const text = (c: { rich?: boolean }, s: string): (string | HTMLElement)[] =>
-  c.rich === true ? rich(s) : [s];
+const text = (c: { rich?: boolean }, s: string): (string | Node)[] => (c.rich === true ? rich(s) : [s]);
 
 export class DataTable<R> {
   readonly el: HTMLElement;
