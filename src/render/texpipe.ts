@@ -39,7 +39,7 @@
 //   This rearranges core sampleBilinear's sum, so the value differs from the core's in its last bits (about
 //   10⁻¹³ of a byte step): a byte can differ only where the exact value lies that close to a rounding
 //   boundary (the tests compare every pixel with the core's samplers at independently computed (u, v)).
-// What is left per magnified pixel is the division, the two floors and that sum: about 3.5× the Gouraud
+// What is left per magnified pixel is the division, the two floors and that sum: about 4× the Gouraud
 // fill's work per pixel (bench: texture).
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
