@@ -25,9 +25,11 @@
 // row spans (rowSpan), so no pixel tests an edge. Depth is linear in screen space, smaller is nearer.
 //
 // Speed. The general loop (spanPixels) evaluates the planes per pixel as a·i + (b·j + c); the fast loops
-// below keep depth so and step q, u·q and v·q along the span (a few ulps of drift across a span: a texel
-// index can change only where u·W lies within about 10⁻¹³ of an integer). Nearest with repeat on
-// power-of-two sides and no vertex colours reads the texel's packed colour (texlevels.ts). The filtered filters under the same conditions (sampler.masked) take spanFiltered:
+// below keep depth so and step q, u·q and v·q along the span (each step rounds: over a span of n pixels
+// u·W drifts by at most n ulps, about n·10⁻¹⁶ of its value, so a texel index can change only where u·W lies
+// that close to an integer). Nearest with repeat on power-of-two sides and no vertex colours reads the
+// texel's packed colour (texlevels.ts). The filtered filters under the same conditions (sampler.masked) take
+// spanFiltered:
 // - λ per quad in closed form (quadPlanes: the quad's differences of (u, v) as a numerator over
 //   Q·(Q + a_q), so level 0 (ρ² <= 1) and the solid tail are decided without a division, log2 only in
 //   between), computed for a quad row once and reused by its second pixel row;
@@ -36,9 +38,10 @@
 //   that colour: TAIL), one level (bilinearRun) or a blend (blendRun);
 // - a bilinear lookup as its block's polynomial in the fractions, scaled to bytes (texlevels blockTable,
 //   per texel of a level up to 256 × 256): twelve loads and nine products and sums, no branch on the data.
-//   This rearranges core sampleBilinear's sum, so the value differs from the core's in its last bits (about
-//   10⁻¹³ of a byte step): a byte can differ only where the exact value lies that close to a rounding
-//   boundary (the tests compare every pixel with the core's samplers at independently computed (u, v)).
+//   This rearranges core sampleBilinear's sum (a few ulps of the byte-scaled value) at the stepped (u, v):
+//   the value differs from the core's by far less than 10⁻⁶ of a byte step (2048 ulps of a u·W below 4096,
+//   times 255), so a byte can differ only where the exact value lies that close to a rounding boundary
+//   (the tests compare every pixel with the core's samplers at independently computed (u, v)).
 // What is left per magnified pixel is the division, the two floors and that sum: about 4× the Gouraud
 // fill's work per pixel (bench: texture).
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
@@ -269,7 +272,7 @@ const sampler: {
   mask: boolean;
   /** Nearest, mask, no vertex colours: the pixel is the packed texel. */
   packed: Uint32Array | null;
-  /** Bilinear, mipmap or trilinear, mask, no vertex colours: spanFiltered's loop. */
+  /** Bilinear, mipmap or trilinear, mask, no vertex colours: spanFiltered's runs. */
   masked: boolean;
 } = {
   wrap: 'repeat',
@@ -451,9 +454,10 @@ let QUAD_CLASS = new Int32Array(0);
 const TOP_RHO = new Float64Array(1);
 /**
  * The solid tail of the chain (set per render for spanFiltered): levels k…top all one and the same colour
- * (oneColour, equal floats). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1] the packed colour, TAIL[2] = k. A quad with
- * ρ² >= 4^k has λ >= k (log2 is monotone and exact at 2^k), so it reads only tail levels: each lookup is a
- * uniform block's texel a (the shortcut), the blend a + f·(a − a) is a, and the pixel is the colour.
+ * (oneColour: equal floats, each channel safely rounded). TAIL[0] = 4^k (+∞ without such a tail), TAIL[1]
+ * the packed colour, TAIL[2] = k. A quad with ρ² >= 4^k has λ >= k (log2 is monotone and exact at 2^k), so it
+ * reads only tail levels: each lookup there is the texel a (four equal texels), the blend a + f·(a − a) is a,
+ * and the pixel is the colour.
  */
 const TAIL = new Float64Array(3);
 /** The tail's texel in the byte scale (255·t + ½ for red, green, blue): a blend's second level in the tail. */
@@ -816,9 +820,9 @@ function solidRun(fb: Framebuffer, p0: number, l: number, n: number): void {
  * nine products and sums and the integer parts, with no branch on the data; without one (a larger level),
  * the four texels and their weights from the level's own data.
  *
- * Either way this is core sampleBilinear's sum rearranged: the value differs from it in the last bits (about
- * 10⁻¹³ of a byte step), so a byte can differ only where the exact value lies that close to a rounding
- * boundary; the reference's own (u, v) differ from the pipeline's by more.
+ * Either way this is core sampleBilinear's sum rearranged, at the stepped (u, v) with the table: the value
+ * differs from the core's by far less than 10⁻⁶ of a byte step (see the head of this file), so a byte can
+ * differ only where the exact value lies that close to a rounding boundary.
  */
 function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLevel): void {
   const color = fb.color;
@@ -840,7 +844,7 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
   const ws = 31 - Math.clz32(w);
   if (tb !== null) {
     // q, u·q and v·q (scaled to texels) stepped along the run, as in spanNearest: the drift of their last
-    // bits moves the sample continuously (across a texel edge too), by about 10⁻¹³ of a byte step.
+    // bits moves the sample continuously (across a texel edge too), by far less than 10⁻⁶ of a byte step.
     let q = dq * l + q0;
     let uq = (du * l + uq0) * w;
     let vq = (dv * l + vq0) * h;
