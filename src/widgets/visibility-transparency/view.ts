@@ -98,7 +98,8 @@ function measure(
   return { rows, opaqueMs, needed, peeled };
 }
 
-function figure() {
+/** The figure; `refined` is told when the repeated timing has replaced a change's quick figures. */
+function figure(refined: (v: View) => void) {
   const tr = new TransparencyRenderer(IMG_W, IMG_H);
   const scratch = new Framebuffer(IMG_W, IMG_H);
   const main = new FramebufferFigure(
@@ -183,6 +184,7 @@ function figure() {
         // The same pictures again, now with the median times.
         last = measure(tr, v, objects, ref.fb, main.fb, scratch, diff.fb, false);
         texts(v);
+        refined(v);
       }, REFINE_MS);
     },
     fail() {
@@ -230,8 +232,7 @@ function side(io: ViewIO<State, Action>) {
 }
 
 function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, View> {
-  const fig = figure();
-  return twoColumns(host, fig, side(io), (v) => {
+  const say = (v: View): string => {
     const r = fig.last();
     if (r === null) return '';
     const e = (s: Strategy): string => fmt(r.rows.find((x) => x.strategy === s)?.rms ?? NaN, 1);
@@ -246,7 +247,10 @@ function view(host: HTMLElement, io: ViewIO<State, Action>): WidgetView<State, V
       w: e('wboit'),
       m: e('painter'),
     });
-  });
+  };
+  // The live region says the change at once (its quick time) and again with the repeated timing's median.
+  const fig = figure((v) => io.live.say(say(v)));
+  return twoColumns(host, fig, side(io), say);
 }
 
 export const visibilityTransparency = defineModelWidget({
