@@ -5,7 +5,7 @@ import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { lerpColor, parseHex, rgbToHsv, toHex, type ColorSpace, type HSV, type RGB } from '../../core';
 import { rgbParam } from '../kit/colourfield';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 /** Column x of a strip is t = x / (W − 1): W odd puts t = 0.5 exactly on a column. */
@@ -219,11 +219,9 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, Params, Action, View> = {
+export const model: WidgetModel<typeof params, Params, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce: (s, a) => reduce(s, a),
-  toParams: (s) => ({ ...s }),
   derive,
   // Presenter keys walk t in twentieths, like the stepper; Home goes back to t = 0.
   presenter: {
@@ -234,4 +232,4 @@ export const model: WidgetModel<typeof params, Params, Action, View> = {
     reset: () => ({ type: 't', t: 0 }),
     start: () => ({ type: 't', t: 0 }),
   },
-};
+});

@@ -3,7 +3,7 @@
 import { num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { cmyToRgb, toHex, type RGB } from '../../core';
-import type { WidgetModel } from '../kit/runtime';
+import { paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 /** The pictures' side in pixels (both are SIZE × SIZE). */
@@ -236,15 +236,13 @@ export function probe(p: Params, mode: Mode, x: number, y: number): string {
   });
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   // Presenter steps: the discs move apart and together in tenths.
   presenter: {
     step: (s, d) => ({ type: 'set', patch: { spread: Math.round((s.spread + d * 0.1) * 100) / 100 } }),
     reset: () => ({ type: 'set', patch: { spread: params.spread.default } }),
   },
-};
+});

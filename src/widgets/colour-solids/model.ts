@@ -6,7 +6,7 @@ import { texNum } from '../../services/tex';
 import { parseHex, rgbToHsv, toHex, type HSV, type RGB } from '../../core';
 import { hsvToConePoint } from '../../render/solids';
 import { rgbParam } from '../kit/colourfield';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -142,11 +142,9 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, Params, Action, View> = {
+export const model: WidgetModel<typeof params, Params, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     // Presenter steps turn the solids by 15°; Home goes back to the first view and colour.
@@ -156,4 +154,4 @@ export const model: WidgetModel<typeof params, Params, Action, View> = {
       patch: { yaw: params.yaw.default, pitch: params.pitch.default, c: parseHex('#e07b39') },
     }),
   },
-};
+});

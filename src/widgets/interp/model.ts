@@ -13,7 +13,7 @@ import {
   type ShadingMode,
 } from '../../render/shaded';
 import { brightestPixel } from '../kit/spherefigure';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const MESHES = ['sphere', 'torus', 'ico'] as const;
@@ -230,14 +230,12 @@ export function derive(p: State): View {
   return { views, diff, say };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (_s, d) => ({ type: 'orbit', dyaw: 15 * d, dpitch: 0 }),
     reset: () => ({ type: 'reset' }),
   },
-};
+});

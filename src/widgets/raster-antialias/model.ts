@@ -4,7 +4,7 @@ import { num, type ParamValues } from '../../services/params';
 import { bresenhamLine, wuLine, type Pixel, type WuPixel } from '../../core';
 import { fmt } from '../../services/i18n';
 import { moveEnds, type EndsAction } from '../kit/ends';
-import type { WidgetModel } from '../kit/runtime';
+import { paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const W = 16;
@@ -92,10 +92,8 @@ export function derive(p: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
-};
+});

@@ -5,7 +5,7 @@ import { bresenhamLine, lineColumns, type LineColumn, type Pixel } from '../../c
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { moveEnds, type EndsAction } from '../kit/ends';
-import type { WidgetModel } from '../kit/runtime';
+import { paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const R = 9;
@@ -156,10 +156,8 @@ export function derive(p: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
-};
+});

@@ -11,7 +11,7 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const W = 16;
@@ -204,10 +204,8 @@ export function derive(p: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
-};
+});

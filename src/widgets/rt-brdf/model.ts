@@ -4,7 +4,7 @@ import { choice, int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { brdfValue, degToRad, type BrdfKind } from '../../core';
-import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, paramsModel, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const KINDS = ['lambert', 'phong', 'mphong', 'torrance'] as const satisfies readonly BrdfKind[];
@@ -116,14 +116,12 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (_s, d) => ({ type: 'cycle', delta: d }),
     reset: () => ({ type: 'set', key: 'kind', value: 'lambert' }),
   },
-};
+});

@@ -15,7 +15,7 @@ import {
 } from '../../core';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
-import type { WidgetModel } from '../kit/runtime';
+import { paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const SHAPES = ['sphere', 'triangle', 'disc', 'square', 'line'] as const;
@@ -371,10 +371,8 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => s,
   derive,
-};
+});

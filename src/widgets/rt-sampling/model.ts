@@ -2,7 +2,7 @@
 // from a sampling pattern, the reducer and derive (every number and mask the view draws).
 import { choice, int, num, type ParamValues } from '../../services/params';
 import { degToRad, type Sample2, samplePattern, type SamplePatternKind } from '../../core';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, paramsModel, type WidgetModel } from '../kit/runtime';
 
 export const KINDS = [
   'regular',
@@ -165,10 +165,8 @@ export function derive(s: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
-};
+});

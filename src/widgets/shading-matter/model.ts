@@ -4,7 +4,7 @@ import { int, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texNum } from '../../services/tex';
 import { degToRad, diffuseFactor, matterShares, refract } from '../../core';
-import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, paramsModel, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -148,14 +148,12 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (_s, d) => ({ type: 'cycle', delta: d }),
     reset: () => ({ type: 'preset', name: 'mirror' }),
   },
-};
+});

@@ -20,7 +20,7 @@ import {
   sphereToPixel,
 } from '../../render/spheres';
 import { rgbParam } from '../kit/colourfield';
-import { coerceParams, type WidgetModel } from '../kit/runtime';
+import { coerceParams, paramsModel, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -218,14 +218,12 @@ export function derive(p: State): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (_s, d) => ({ type: 'light', delta: 5 * d }),
     reset: () => ({ type: 'reset' }),
   },
-};
+});

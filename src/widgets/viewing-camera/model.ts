@@ -4,7 +4,7 @@ import { defaults, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
 import { lookAt, perspective, degToRad } from '../../core';
-import { sameParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel, sameParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const params = {
@@ -192,15 +192,13 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, Params, Action, View> = {
+export const model: WidgetModel<typeof params, Params, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   // The camera has no steps (→/← change nothing: the same value again); the presenter's Home puts it back.
   presenter: {
     step: (s) => ({ type: 'set', key: 'ex', value: s.ex }),
     reset: () => ({ type: 'reset' }),
   },
-};
+});

@@ -13,7 +13,7 @@ import {
   transformPoint4,
   degToRad,
 } from '../../core';
-import { settleParams, type WidgetModel } from '../kit/runtime';
+import { paramsModel, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const PROJECTIONS = ['perspective', 'orthographic'] as const;
@@ -202,15 +202,13 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   // Presenter: → and ← switch between the two projections, Home goes back to the perspective one.
   presenter: {
     step: () => ({ type: 'toggle' }),
     reset: () => ({ type: 'set', key: 'proj', value: 'perspective' }),
   },
-};
+});

@@ -4,7 +4,7 @@ import { choice, num, type ParamValues } from '../../services/params';
 import { fmt } from '../../services/i18n';
 import { texMatrix, texNum } from '../../services/tex';
 import { projectOntoPlane, simpleProjectionMatrix, type SimplePlane } from '../../core';
-import { cycle, settleParams, type WidgetModel } from '../kit/runtime';
+import { cycle, paramsModel, settleParams, type WidgetModel } from '../kit/runtime';
 import { msg } from './messages';
 
 export const SHOWS = ['both', 'z0', 'z1'] as const;
@@ -134,14 +134,12 @@ export function derive(p: Params): View {
   };
 }
 
-export const model: WidgetModel<typeof params, State, Action, View> = {
+export const model: WidgetModel<typeof params, State, Action, View> = paramsModel({
   params,
-  init: (values) => ({ ...values }),
   reduce,
-  toParams: (s) => ({ ...s }),
   derive,
   presenter: {
     step: (_s, d) => ({ type: 'cycle', delta: d }),
     reset: () => ({ type: 'set', key: 'show', value: 'both' }),
   },
-};
+});
