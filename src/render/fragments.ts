@@ -141,25 +141,32 @@ let lists: FragmentLists | null = null;
 let weighted: WeightedBuffers | null = null;
 let objectId = 0;
 
-/** What the general stage does with the fragments of the next triangles (see the file's head; defaults in brackets). */
+/**
+ * What the general stage does with the fragments of the next triangles (see the file's head): the fragment
+ * part of pipeline.ts's RenderOptions.
+ */
 export interface FragmentStage {
-  /** ['opaque'] */
+  /** 'opaque' (default) replaces the pixel's colour; 'over' blends with straight alpha `alpha`. */
   blend?: BlendMode;
-  /** [1] */
+  /** The mesh's opacity in [0, 1] (default 1): the blend factor of 'over', stored with collected fragments. */
   alpha?: number;
-  /** [true] */
+  /** Default true; false draws every covered fragment (the painter's algorithm). */
   depthTest?: boolean;
-  /** [true] */
+  /** Default true; false keeps fb.depth as it is (transparent surfaces over an opaque z-buffer). */
   depthWrite?: boolean;
   /**
-   * ['opengl']: fb.depth holds the NDC depth in [0, 1], cleared to +∞ (or 1), smaller is nearer. 'summary': the
-   * lecture summary's form, fb.depth holds −depth, cleared to −∞, and the larger value wins. The same picture.
+   * 'opengl' (default): fb.depth holds the NDC depth in [0, 1], cleared to +∞ (or 1), smaller wins.
+   * 'summary': the lecture summary's z-buffer, fb.depth holds −depth, cleared to −∞, larger wins (the same
+   * picture).
    */
   depthConvention?: 'opengl' | 'summary';
+  /** Depth peeling: a fragment passes only strictly behind this buffer's depth (one value per pixel). */
   peel?: Float32Array;
+  /** Collects the fragments that pass the tests into per-pixel lists; colour and depth stay untouched. */
   fragments?: FragmentLists;
+  /** Accumulates the fragments for weighted blended OIT; colour and depth stay untouched. */
   weighted?: WeightedBuffers;
-  /** [0] */
+  /** The object index stored with collected fragments (default 0). */
   object?: number;
 }
 

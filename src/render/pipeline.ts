@@ -47,13 +47,7 @@ import {
   triangleCodes,
   type Cull,
 } from './clipstage';
-import {
-  fillFragments,
-  setFragmentStage,
-  type BlendMode,
-  type FragmentLists,
-  type WeightedBuffers,
-} from './fragments';
+import { fillFragments, setFragmentStage, type FragmentStage } from './fragments';
 import { LITTLE_ENDIAN, type Framebuffer } from './framebuffer';
 import {
   fillTriangle,
@@ -85,32 +79,11 @@ export interface Camera {
 /** A shading hook: world position, world unit normal, and the colour to overwrite (all scratch arrays). */
 export type ShadeHook = (position: Float32Array, normal: Float32Array, color: Float32Array) => void;
 
-export interface RenderOptions {
+export interface RenderOptions extends FragmentStage {
   cull?: Cull;
   color?: readonly [number, number, number];
   shade?: ShadeHook;
   shadePixel?: ShadeHook;
-  /** 'opaque' (default) replaces the pixel's colour; 'over' blends with straight alpha `alpha`. */
-  blend?: BlendMode;
-  /** The mesh's opacity in [0, 1] (default 1): the blend factor of 'over', stored with collected fragments. */
-  alpha?: number;
-  /** Default true; false draws every covered fragment (the painter's algorithm). */
-  depthTest?: boolean;
-  /** Default true; false keeps fb.depth as it is (transparent surfaces over an opaque z-buffer). */
-  depthWrite?: boolean;
-  /**
-   * 'opengl' (default): fb.depth holds the NDC depth in [0, 1], cleared to +∞, smaller wins. 'summary': the
-   * lecture summary's z-buffer, fb.depth holds −depth, cleared to −∞, larger wins (the same picture).
-   */
-  depthConvention?: 'opengl' | 'summary';
-  /** Depth peeling: a fragment passes only strictly behind this buffer's depth (one value per pixel). */
-  peel?: Float32Array;
-  /** Collects the fragments that pass the tests into per-pixel lists; colour and depth stay untouched. */
-  fragments?: FragmentLists;
-  /** Accumulates the fragments for weighted blended OIT; colour and depth stay untouched. */
-  weighted?: WeightedBuffers;
-  /** The object index stored with collected fragments (default 0). */
-  object?: number;
 }
 
 /** What one render call did (one object reused by every call: copy what you keep). */
