@@ -19,12 +19,19 @@ for (const [w, h] of [
       await page.goto(`/${route}`);
       await expect(page.locator('.widget[data-ready="true"]')).toBeVisible();
       await page.waitForTimeout(200);
-      const found = await page.evaluate(() => {
+      const found = await page.evaluate(async () => {
         const out: string[] = [];
-        document.querySelectorAll<HTMLElement>('.formula').forEach((f) => {
-          if (f.offsetParent !== null && f.scrollWidth > f.clientWidth + 1)
-            out.push(`formula "${(f.textContent ?? '').slice(0, 40)}" ${f.scrollWidth} > ${f.clientWidth}`);
-        });
+        const wide = (f: HTMLElement): boolean =>
+          f.offsetParent !== null && f.scrollWidth > f.clientWidth + 1;
+        // A formula set just now (a widget finishing its first picture) is fitted by its ResizeObserver in
+        // the next frame, before that frame is painted: look again after a frame before calling it cut.
+        let cut = [...document.querySelectorAll<HTMLElement>('.formula')].filter(wide);
+        if (cut.length > 0) {
+          await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+          cut = cut.filter(wide);
+        }
+        for (const f of cut)
+          out.push(`formula "${(f.textContent ?? '').slice(0, 40)}" ${f.scrollWidth} > ${f.clientWidth}`);
         const widget = document.querySelector<HTMLElement>('.widget');
         if (widget !== null) {
           const copy = widget.cloneNode(true) as HTMLElement;
