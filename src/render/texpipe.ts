@@ -450,6 +450,11 @@ let QUAD_LEVEL = new Float64Array(0);
  * top), 2·l + 1 a blend of levels l and l + 1 (l < λ < l + 1). A span is drawn as runs of one class.
  */
 let QUAD_CLASS = new Int32Array(0);
+/**
+ * QUAD_END[q]: the last quad of the run of q's class that quadLevels found with it (q's run may go on beyond
+ * that call's quads: a run is then drawn in two parts).
+ */
+let QUAD_END = new Int32Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
 const TOP_RHO = new Float64Array(1);
 /**
@@ -494,6 +499,7 @@ function growQuads(W: number): void {
   if (QUAD_LEVEL.length >= n) return;
   QUAD_LEVEL = new Float64Array(n);
   QUAD_CLASS = new Int32Array(n);
+  QUAD_END = new Int32Array(n);
   QUAD_STAMP = new Int32Array(n).fill(-1);
 }
 
@@ -713,7 +719,10 @@ function quadLevels(qa: number, qb: number, j: number): void {
   const yv = (QK[5] as number) * H0;
   const tail = TAIL[0] as number;
   const top = levels.length - 1;
-  for (let q = qa; q <= qb; q++) {
+  // From qb down: each quad's class, and the end of its run (QUAD_END).
+  let end = qb;
+  let last = -2;
+  for (let q = qb; q >= qa; q--) {
     const iq = 2 * q - x0;
     const Q = aq * iq + qRow;
     const ex = Q * (Q + aq);
@@ -725,7 +734,8 @@ function quadLevels(qa: number, qb: number, j: number): void {
     const NY = nyu * nyu + nyv * nyv;
     // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it. QUAD_LEVEL only where a
     // blend reads it.
-    if (NX >= tail * DX || NY >= tail * DY) QUAD_CLASS[q] = -1;
+    let c = 0;
+    if (NX >= tail * DX || NY >= tail * DY) c = -1;
     else if (NX > DX || NY > DY) {
       QL[0] = NX / DX;
       QL[1] = NY / DY;
@@ -733,8 +743,12 @@ function quadLevels(qa: number, qb: number, j: number): void {
       const lev = QL[0];
       const l0 = Math.floor(lev) | 0;
       QUAD_LEVEL[q] = lev;
-      QUAD_CLASS[q] = l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
-    } else QUAD_CLASS[q] = 0;
+      c = l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+    }
+    if (c !== last) end = q;
+    last = c;
+    QUAD_CLASS[q] = c;
+    QUAD_END[q] = end;
   }
 }
 
@@ -787,8 +801,8 @@ function spanFiltered(fb: Framebuffer, p0: number, l: number, n: number, j: numb
   for (let i = l; i <= n;) {
     const q = (x0 + i) >> 1;
     const c = QUAD_CLASS[q] as number;
-    let e = q;
-    while (e < qb && QUAD_CLASS[e + 1] === c) e++;
+    const r = QUAD_END[q] as number;
+    const e = r < qb ? r : qb;
     const b = Math.min(n, 2 * e + 1 - x0);
     if (c < 0) solidRun(fb, p0, i, b);
     else if ((c & 1) === 0) bilinearRun(fb, p0, i, b, levels[c >> 1] as TexLevel);
@@ -840,35 +854,64 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
   const wm = L.wmask;
   const hm = L.hmask;
   const tb = blockTable(L);
-  const unit = L.unit;
+  const unit = L.unit === true;
   const ws = 31 - Math.clz32(w);
   if (tb !== null) {
     // q, u·q and v·q (scaled to texels) stepped along the run, as in spanNearest: the drift of their last
     // bits moves the sample continuously (across a texel edge too), by far less than 10⁻⁶ of a byte step.
+    //
+    // Software-pipelined in three stages, each pixel's arithmetic unchanged: while pixel i's block is read
+    // and summed, pixel i + 1's integer parts and fractions and pixel i + 2's division are computed. One
+    // pixel's chain (division, floors, index, loads, sums) is far longer than its instructions take to
+    // issue, and V8's loop body is too long for the processor to overlap successive pixels by itself: the
+    // overlap written out makes the run about a quarter faster (bench/texture.ts). The stages run two
+    // pixels past n; their results are unused (a masked index stays in the table, a division by a q near 0
+    // gives a harmless infinity).
+    const duw = du * w;
+    const dvh = dv * h;
     let q = dq * l + q0;
     let uq = (du * l + uq0) * w;
     let vq = (dv * l + vq0) * h;
-    const duw = du * w;
-    const dvh = dv * h;
-    for (let i = l; i <= n; i++, q += dq, uq += duw, vq += dvh) {
+    // Pixel l's index and fractions, pixel l + 1's texel coordinates.
+    let r = 1 / q;
+    let x = uq * r - 0.5;
+    let y = vq * r - 0.5;
+    let xi = Math.floor(x) | 0;
+    let yi = Math.floor(y) | 0;
+    let o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
+    let fx = x - xi;
+    let fy = y - yi;
+    q += dq;
+    uq += duw;
+    vq += dvh;
+    r = 1 / q;
+    x = uq * r - 0.5;
+    y = vq * r - 0.5;
+    for (let i = l; i <= n; i++) {
+      const oc = o;
+      const fxc = fx;
+      const fyc = fy;
+      // The texel index by shift and mask (w = 2^ws), and & 0xffff (at most BLOCK_TABLE_TEXELS entries):
+      // its range known to the JIT, so neither o nor o + k needs an overflow check.
+      xi = Math.floor(x) | 0;
+      yi = Math.floor(y) | 0;
+      o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
+      fx = x - xi;
+      fy = y - yi;
+      q += dq;
+      uq += duw;
+      vq += dvh;
+      r = 1 / q;
+      x = uq * r - 0.5;
+      y = vq * r - 0.5;
       const p = p0 + i;
       const z = dz * i + z0;
       if (!(z < (depth[p] as number))) continue;
       depth[p] = z;
-      const r = 1 / q;
-      const x = uq * r - 0.5;
-      const y = vq * r - 0.5;
-      const xi = Math.floor(x) | 0;
-      const yi = Math.floor(y) | 0;
-      // The texel index by shift and mask (w = 2^ws), and & 0xffff (at most BLOCK_TABLE_TEXELS entries):
-      // its range known to the JIT, so neither o nor o + k needs an overflow check.
-      const o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
-      const fx = x - xi;
-      const fy = y - yi;
-      const fxy = fx * fy;
-      const sr = poly(tb, o, fx, fy, fxy);
-      const sg = poly(tb, o + 4, fx, fy, fxy);
-      const sb = poly(tb, o + 8, fx, fy, fxy);
+      const fxy = fxc * fyc;
+      const sr = poly(tb, oc, fxc, fyc, fxy);
+      const sg = poly(tb, oc + 4, fxc, fyc, fxy);
+      const sb = poly(tb, oc + 8, fxc, fyc, fxy);
       // Texels in [0, 1]: the value lies in [½, 255.5] up to rounding, its integer part is the byte.
       if (unit) color[p] = pack8(sr | 0, sg | 0, sb | 0);
       else color[p] = pack8(byteOf(sr), byteOf(sg), byteOf(sb));
@@ -930,45 +973,78 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
   const na = A.hmask;
   const mb = B.wmask;
   const nb = B.hmask;
-  // q, u·q and v·q stepped along the run, as in bilinearRun.
+  // q, u·q and v·q stepped along the run and software-pipelined, as in bilinearRun: pixel i + 2's (u, v),
+  // pixel i + 1's indices and fractions at both levels, pixel i's lookups and blend.
   let q = dq * l + q0;
   let uq = du * l + uq0;
   let vq = dv * l + vq0;
-  for (let i = l; i <= n; i++, q += dq, uq += du, vq += dv) {
+  let r = 1 / q;
+  let u = uq * r;
+  let v = vq * r;
+  let x = u * wa - 0.5;
+  let y = v * ha - 0.5;
+  let xi = Math.floor(x) | 0;
+  let yi = Math.floor(y) | 0;
+  let o = ((((yi & na) << sa) | (xi & ma)) & 0xffff) * 12;
+  let fx = x - xi;
+  let fy = y - yi;
+  let xb = u * wb - 0.5;
+  let yb = v * hb - 0.5;
+  let xbi = Math.floor(xb) | 0;
+  let ybi = Math.floor(yb) | 0;
+  let ob = ((((ybi & nb) << sb2) | (xbi & mb)) & 0xffff) * 12;
+  let gx = xb - xbi;
+  let gy = yb - ybi;
+  q += dq;
+  uq += du;
+  vq += dv;
+  r = 1 / q;
+  u = uq * r;
+  v = vq * r;
+  for (let i = l; i <= n; i++) {
+    const oc = o;
+    const fxc = fx;
+    const fyc = fy;
+    const obc = ob;
+    const gxc = gx;
+    const gyc = gy;
+    x = u * wa - 0.5;
+    y = v * ha - 0.5;
+    xi = Math.floor(x) | 0;
+    yi = Math.floor(y) | 0;
+    o = ((((yi & na) << sa) | (xi & ma)) & 0xffff) * 12;
+    fx = x - xi;
+    fy = y - yi;
+    xb = u * wb - 0.5;
+    yb = v * hb - 0.5;
+    xbi = Math.floor(xb) | 0;
+    ybi = Math.floor(yb) | 0;
+    ob = ((((ybi & nb) << sb2) | (xbi & mb)) & 0xffff) * 12;
+    gx = xb - xbi;
+    gy = yb - ybi;
+    q += dq;
+    uq += du;
+    vq += dv;
+    r = 1 / q;
+    u = uq * r;
+    v = vq * r;
     const p = p0 + i;
     const z = dz * i + z0;
     if (!(z < (depth[p] as number))) continue;
     depth[p] = z;
-    const r = 1 / q;
-    const u = uq * r;
-    const v = vq * r;
-    const x = u * wa - 0.5;
-    const y = v * ha - 0.5;
-    const xi = Math.floor(x) | 0;
-    const yi = Math.floor(y) | 0;
-    const o = ((((yi & na) << sa) | (xi & ma)) & 0xffff) * 12;
-    const fx = x - xi;
-    const fy = y - yi;
-    const fxy = fx * fy;
-    const ar = poly(ta, o, fx, fy, fxy);
-    const ag = poly(ta, o + 4, fx, fy, fxy);
-    const ab = poly(ta, o + 8, fx, fy, fxy);
+    const fxy = fxc * fyc;
+    const ar = poly(ta, oc, fxc, fyc, fxy);
+    const ag = poly(ta, oc + 4, fxc, fyc, fxy);
+    const ab = poly(ta, oc + 8, fxc, fyc, fxy);
     // The second level at (u, v), or the tail's texel.
     let br = tr;
     let bg = tg;
     let bb = tbl;
     if (!solid) {
-      const xb = u * wb - 0.5;
-      const yb = v * hb - 0.5;
-      const xbi = Math.floor(xb) | 0;
-      const ybi = Math.floor(yb) | 0;
-      const ob = ((((ybi & nb) << sb2) | (xbi & mb)) & 0xffff) * 12;
-      const gx = xb - xbi;
-      const gy = yb - ybi;
-      const gxy = gx * gy;
-      br = poly(tb, ob, gx, gy, gxy);
-      bg = poly(tb, ob + 4, gx, gy, gxy);
-      bb = poly(tb, ob + 8, gx, gy, gxy);
+      const gxy = gxc * gyc;
+      br = poly(tb, obc, gxc, gyc, gxy);
+      bg = poly(tb, obc + 4, gxc, gyc, gxy);
+      bb = poly(tb, obc + 8, gxc, gyc, gxy);
     }
     const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
     const sr = ar + fr * (br - ar);
