@@ -294,7 +294,8 @@ function prepareSampler(o: TexOptions, modulate: boolean, W: number): void {
   sampler.mask = wrap === 'repeat' && levels.every((l) => l.wmask >= 0 && l.hmask >= 0);
   const base = levels[0] as TexLevel;
   sampler.packed = sampler.filter === NEAREST && sampler.mask && !modulate ? packedTexels(base) : null;
-  sampler.masked = sampler.filter !== NEAREST && sampler.mask && !modulate;
+  // At most 31 levels (QUAD_RUN's six bits of class), which any texture that fits in memory has.
+  sampler.masked = sampler.filter !== NEAREST && sampler.mask && !modulate && levels.length <= 31;
   // Block tables for the levels the filter reads (plain bilinear: level 0 only).
   if (sampler.masked) {
     const n = sampler.filter === BILINEAR ? 1 : levels.length;
@@ -446,15 +447,13 @@ function fillTextured(fb: Framebuffer, ia: number, ib: number, ic: number): numb
 // the current stamp (one per triangle and quad row).
 let QUAD_LEVEL = new Float64Array(0);
 /**
- * The masked path's class of each quad (quadLevels): −1 the solid tail, 2·l one level l (λ = l, or the
- * top), 2·l + 1 a blend of levels l and l + 1 (l < λ < l + 1). A span is drawn as runs of one class.
+ * The masked path's class of each quad and the end of its run (quadLevels), as end · 64 + class + 1. The
+ * class: −1 the solid tail, 2·l one level l (λ = l, or the top), 2·l + 1 a blend of levels l and l + 1
+ * (l < λ < l + 1); at most 2·30 (prepareSampler: at most 31 levels, top <= 30). The end: the last quad of q's class
+ * that the same quadLevels call found after q (the run may go on beyond that call's quads: it is then
+ * drawn in two parts). A span is drawn as runs of one class.
  */
-let QUAD_CLASS = new Int32Array(0);
-/**
- * QUAD_END[q]: the last quad of the run of q's class that quadLevels found with it (q's run may go on beyond
- * that call's quads: a run is then drawn in two parts).
- */
-let QUAD_END = new Int32Array(0);
+let QUAD_RUN = new Int32Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
 const TOP_RHO = new Float64Array(1);
 /**
@@ -498,8 +497,7 @@ function growQuads(W: number): void {
   const n = (W >> 1) + 1;
   if (QUAD_LEVEL.length >= n) return;
   QUAD_LEVEL = new Float64Array(n);
-  QUAD_CLASS = new Int32Array(n);
-  QUAD_END = new Int32Array(n);
+  QUAD_RUN = new Int32Array(n);
   QUAD_STAMP = new Int32Array(n).fill(-1);
 }
 
@@ -719,7 +717,7 @@ function quadLevels(qa: number, qb: number, j: number): void {
   const yv = (QK[5] as number) * H0;
   const tail = TAIL[0] as number;
   const top = levels.length - 1;
-  // From qb down: each quad's class, and the end of its run (QUAD_END).
+  // From qb down: each quad's class, and the end of its run (QUAD_RUN).
   let end = qb;
   let last = -2;
   for (let q = qb; q >= qa; q--) {
@@ -734,21 +732,24 @@ function quadLevels(qa: number, qb: number, j: number): void {
     const NY = nyu * nyu + nyv * nyv;
     // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it. QUAD_LEVEL only where a
     // blend reads it.
+    // ρ² below 1 both ways is level 0 (and outside the tail, as tail >= 1): tested first, as most quads of a
+    // magnified texture are; the rest as before.
     let c = 0;
-    if (NX >= tail * DX || NY >= tail * DY) c = -1;
-    else if (NX > DX || NY > DY) {
-      QL[0] = NX / DX;
-      QL[1] = NY / DY;
-      blendLevel();
-      const lev = QL[0];
-      const l0 = Math.floor(lev) | 0;
-      QUAD_LEVEL[q] = lev;
-      c = l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+    if (!(NX < DX && NY < DY)) {
+      if (NX >= tail * DX || NY >= tail * DY) c = -1;
+      else if (NX > DX || NY > DY) {
+        QL[0] = NX / DX;
+        QL[1] = NY / DY;
+        blendLevel();
+        const lev = QL[0];
+        const l0 = Math.floor(lev) | 0;
+        QUAD_LEVEL[q] = lev;
+        c = l0 === lev || l0 >= top ? 2 * l0 : 2 * l0 + 1;
+      }
     }
     if (c !== last) end = q;
     last = c;
-    QUAD_CLASS[q] = c;
-    QUAD_END[q] = end;
+    QUAD_RUN[q] = (end << 6) | (c + 1);
   }
 }
 
@@ -800,8 +801,9 @@ function spanFiltered(fb: Framebuffer, p0: number, l: number, n: number, j: numb
   quadPass((x0 + l) >> 1, qb, j);
   for (let i = l; i <= n;) {
     const q = (x0 + i) >> 1;
-    const c = QUAD_CLASS[q] as number;
-    const r = QUAD_END[q] as number;
+    const run = QUAD_RUN[q] as number;
+    const c = (run & 63) - 1;
+    const r = run >> 6;
     const e = r < qb ? r : qb;
     const b = Math.min(n, 2 * e + 1 - x0);
     if (c < 0) solidRun(fb, p0, i, b);
@@ -853,8 +855,9 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
   const h = L.height;
   const wm = L.wmask;
   const hm = L.hmask;
-  const tb = blockTable(L);
-  const unit = L.unit === true;
+  // The table where every texel lies in [0, 1]: a sum is then in [½, 255.5] up to rounding, and its
+  // integer part is the byte (no clamp per pixel).
+  const tb = L.unit ? blockTable(L) : null;
   const ws = 31 - Math.clz32(w);
   if (tb !== null) {
     // q, u·q and v·q (scaled to texels) stepped along the run, as in spanNearest: the drift of their last
@@ -912,9 +915,7 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
       const sr = poly(tb, oc, fxc, fyc, fxy);
       const sg = poly(tb, oc + 4, fxc, fyc, fxy);
       const sb = poly(tb, oc + 8, fxc, fyc, fxy);
-      // Texels in [0, 1]: the value lies in [½, 255.5] up to rounding, its integer part is the byte.
-      if (unit) color[p] = pack8(sr | 0, sg | 0, sb | 0);
-      else color[p] = pack8(byteOf(sr), byteOf(sg), byteOf(sb));
+      color[p] = pack8(sr | 0, sg | 0, sb | 0);
     }
     return;
   }
@@ -953,15 +954,16 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
   const B = levels[l0 + 1] as TexLevel;
   const ta = A.blocks;
   const tb = B.blocks;
-  if (ta === null || tb === null) {
+  // As in bilinearRun, the tables only where the texels lie in [0, 1] (then so does the tail's texel).
+  if (ta === null || tb === null || !A.unit || !B.unit) {
     blendPixels(fb, p0, l, n, A, B, l0);
     return;
   }
-  // The second level: its sides, masks and table, or (solid) the tail's one texel.
-  const solid = l0 + 1 >= (TAIL[2] as number);
-  const tr = TAILV[0] as number;
-  const tg = TAILV[1] as number;
-  const tbl = TAILV[2] as number;
+  // A second level in the solid tail is its one texel: one lookup a pixel.
+  if (l0 + 1 >= (TAIL[2] as number)) {
+    blendTailRun(fb, p0, l, n, A, l0);
+    return;
+  }
   const wa = A.width;
   const ha = A.height;
   const wb = B.width;
@@ -1036,21 +1038,85 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
     const ar = poly(ta, oc, fxc, fyc, fxy);
     const ag = poly(ta, oc + 4, fxc, fyc, fxy);
     const ab = poly(ta, oc + 8, fxc, fyc, fxy);
-    // The second level at (u, v), or the tail's texel.
-    let br = tr;
-    let bg = tg;
-    let bb = tbl;
-    if (!solid) {
-      const gxy = gxc * gyc;
-      br = poly(tb, obc, gxc, gyc, gxy);
-      bg = poly(tb, obc + 4, gxc, gyc, gxy);
-      bb = poly(tb, obc + 8, gxc, gyc, gxy);
-    }
+    const gxy = gxc * gyc;
+    const br = poly(tb, obc, gxc, gyc, gxy);
+    const bg = poly(tb, obc + 4, gxc, gyc, gxy);
+    const bb = poly(tb, obc + 8, gxc, gyc, gxy);
     const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
-    const sr = ar + fr * (br - ar);
-    const sg = ag + fr * (bg - ag);
-    const sb = ab + fr * (bb - ab);
-    color[p] = pack8(byteOf(sr), byteOf(sg), byteOf(sb));
+    // Between two values in [½, 255.5]: the integer part is the byte.
+    color[p] = pack8((ar + fr * (br - ar)) | 0, (ag + fr * (bg - ag)) | 0, (ab + fr * (bb - ab)) | 0);
+  }
+}
+
+/**
+ * blendRun where the second level lies in the solid tail: level A (its block table, texels in [0, 1]) at the
+ * pixels l..n, each blended towards the tail's texel (TAILV) by its quad's fraction. Pipelined as bilinearRun.
+ */
+function blendTailRun(fb: Framebuffer, p0: number, l: number, n: number, A: TexLevel, l0: number): void {
+  const color = fb.color;
+  const depth = fb.depth;
+  const z0 = ROW[0] as number;
+  const dz = ROW[1] as number;
+  const q0 = ROW[2] as number;
+  const dq = ROW[3] as number;
+  const uq0 = ROW[4] as number;
+  const du = ROW[5] as number;
+  const vq0 = ROW[6] as number;
+  const dv = ROW[7] as number;
+  const x0 = (TRI[TRI_X0] as number) | 0;
+  const ta = A.blocks as Float64Array;
+  const tr = TAILV[0] as number;
+  const tg = TAILV[1] as number;
+  const tbl = TAILV[2] as number;
+  const w = A.width;
+  const h = A.height;
+  const wm = A.wmask;
+  const hm = A.hmask;
+  const ws = 31 - Math.clz32(w);
+  const duw = du * w;
+  const dvh = dv * h;
+  let q = dq * l + q0;
+  let uq = (du * l + uq0) * w;
+  let vq = (dv * l + vq0) * h;
+  let r = 1 / q;
+  let x = uq * r - 0.5;
+  let y = vq * r - 0.5;
+  let xi = Math.floor(x) | 0;
+  let yi = Math.floor(y) | 0;
+  let o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
+  let fx = x - xi;
+  let fy = y - yi;
+  q += dq;
+  uq += duw;
+  vq += dvh;
+  r = 1 / q;
+  x = uq * r - 0.5;
+  y = vq * r - 0.5;
+  for (let i = l; i <= n; i++) {
+    const oc = o;
+    const fxc = fx;
+    const fyc = fy;
+    xi = Math.floor(x) | 0;
+    yi = Math.floor(y) | 0;
+    o = ((((yi & hm) << ws) | (xi & wm)) & 0xffff) * 12;
+    fx = x - xi;
+    fy = y - yi;
+    q += dq;
+    uq += duw;
+    vq += dvh;
+    r = 1 / q;
+    x = uq * r - 0.5;
+    y = vq * r - 0.5;
+    const p = p0 + i;
+    const z = dz * i + z0;
+    if (!(z < (depth[p] as number))) continue;
+    depth[p] = z;
+    const fxy = fxc * fyc;
+    const ar = poly(ta, oc, fxc, fyc, fxy);
+    const ag = poly(ta, oc + 4, fxc, fyc, fxy);
+    const ab = poly(ta, oc + 8, fxc, fyc, fxy);
+    const fr = (QUAD_LEVEL[(x0 + i) >> 1] as number) - l0;
+    color[p] = pack8((ar + fr * (tr - ar)) | 0, (ag + fr * (tg - ag)) | 0, (ab + fr * (tbl - ab)) | 0);
   }
 }
 
