@@ -720,15 +720,19 @@ function quadLevels(qa: number, qb: number, j: number): void {
   // From qb down: each quad's class, and the end of its run (QUAD_RUN).
   let end = qb;
   let last = -2;
-  for (let q = qb; q >= qa; q--) {
-    const iq = 2 * q - x0;
-    const Q = aq * iq + qRow;
+  // Q and the y-differences' numerators at quad qb, then stepped by a quad (two pixels) leftwards.
+  const ib = 2 * qb - x0;
+  let Q = aq * ib + qRow;
+  let nyu = ku * ib + yu;
+  let nyv = kv * ib + yv;
+  const dQ = 2 * aq;
+  const dU = 2 * ku;
+  const dV = 2 * kv;
+  for (let q = qb; q >= qa; q--, Q -= dQ, nyu -= dU, nyv -= dV) {
     const ex = Q * (Q + aq);
     const ey = Q * (Q + bq);
     const DX = ex * ex;
     const DY = ey * ey;
-    const nyu = ku * iq + yu;
-    const nyv = kv * iq + yv;
     const NY = nyu * nyu + nyv * nyv;
     // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it. QUAD_LEVEL only where a
     // blend reads it.
