@@ -35,15 +35,20 @@
 //   between), computed for a quad row once and reused by its second pixel row;
 // - the span as runs of quads that read the same level(s): the solid tail (a chain whose levels k…top are
 //   one colour, as a checkerboard of single texels is from level 1 on, draws every quad with ρ >= 2^k as
-//   that colour: TAIL), one level (bilinearRun) or a blend (blendRun);
+//   that colour: TAIL), one level (bilinearRun) or a blend (blendRun; blendTailRun where the second level is
+//   in the tail: one lookup); a quad's class and the end of its run are found together (QUAD_RUN);
 // - a bilinear lookup as its block's polynomial in the fractions, scaled to bytes (texlevels blockTable,
-//   per texel of a level up to 256 × 256): twelve loads and nine products and sums, no branch on the data.
+//   per texel of a level up to 256 × 256 whose texels lie in [0, 1]): twelve loads and nine products and
+//   sums, and the byte is the integer part, no branch on the data.
 //   This rearranges core sampleBilinear's sum (a few ulps of the byte-scaled value) at the stepped (u, v):
 //   the value differs from the core's by far less than 10⁻⁶ of a byte step (2048 ulps of a u·W below 4096,
 //   times 255), so a byte can differ only where the exact value lies that close to a rounding boundary
 //   (the tests compare every pixel with the core's samplers at independently computed (u, v)).
-// What is left per magnified pixel is the division, the two floors and that sum: about 4× the Gouraud
-// fill's work per pixel (bench: texture).
+// - the run loops software-pipelined: pixel i's lookup and sum, i + 1's integer parts and fractions and
+//   i + 2's division in one iteration (each pixel's arithmetic unchanged). One pixel's chain is long and V8's
+//   loop body too long for the processor to overlap successive pixels by itself.
+// What is left per magnified pixel is the division, the two floors and that sum: about 3× the Gouraud
+// fill's time per pixel (bench: texture).
 // Allocation-free per frame: scratch lives at module scope; prepared levels are kept per texture object.
 import { mat4, vec4, type ReadonlyMat4 } from 'gl-matrix';
 import { wrapIndex, type Texture, type Wrap } from '../core';
@@ -837,8 +842,8 @@ function solidRun(fb: Framebuffer, p0: number, l: number, n: number): void {
 /**
  * Level L, bilinear, at the pixels l..n of the row that pass the depth test. With L's block table
  * (texlevels blockTable: the block's polynomial in the fractions, scaled to bytes), a pixel is twelve loads,
- * nine products and sums and the integer parts, with no branch on the data; without one (a larger level),
- * the four texels and their weights from the level's own data.
+ * nine products and sums and the integer parts, with no branch on the data; without one (a larger level,
+ * or texels outside [0, 1]), the four texels and their weights from the level's own data, clamped.
  *
  * Either way this is core sampleBilinear's sum rearranged, at the stepped (u, v) with the table: the value
  * differs from the core's by far less than 10⁻⁶ of a byte step (see the head of this file), so a byte can
