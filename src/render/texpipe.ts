@@ -1059,7 +1059,8 @@ function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number)
 
 /**
  * blendRun where the second level lies in the solid tail: level A (its block table, texels in [0, 1]) at the
- * pixels l..n, each blended towards the tail's texel (TAILV) by its quad's fraction. Pipelined as bilinearRun.
+ * pixels l..n, each blended towards the tail's texel (TAILV) by its quad's fraction. bilinearRun's loop with
+ * the blend: one loop with a branch between the two made the bench floor's bilinear frame 8% slower.
  */
 function blendTailRun(fb: Framebuffer, p0: number, l: number, n: number, A: TexLevel, l0: number): void {
   const color = fb.color;
