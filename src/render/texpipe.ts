@@ -454,9 +454,9 @@ let QUAD_LEVEL = new Float64Array(0);
 /**
  * The masked path's class of each quad and the end of its run (quadLevels), as end · 64 + class + 1. The
  * class: −1 the solid tail, 2·l one level l (λ = l, or the top), 2·l + 1 a blend of levels l and l + 1
- * (l < λ < l + 1); at most 2·30 (prepareSampler: at most 31 levels, top <= 30). The end: the last quad of q's class
- * that the same quadLevels call found after q (the run may go on beyond that call's quads: it is then
- * drawn in two parts). A span is drawn as runs of one class.
+ * (l < λ < l + 1); at most 2·30 (prepareSampler: at most 31 levels, top <= 30). The end: the last quad
+ * of q's class that the same quadLevels call found after q (the run may go on beyond that call's quads:
+ * it is then drawn in two parts). A span is drawn as runs of one class.
  */
 let QUAD_RUN = new Int32Array(0);
 /** 2^top, the footprint from which on the top level is read (set per render). */
@@ -739,10 +739,9 @@ function quadLevels(qa: number, qb: number, j: number): void {
     const DX = ex * ex;
     const DY = ey * ey;
     const NY = nyu * nyu + nyv * nyv;
-    // NaN (a degenerate quad) fails every test: level 0, as core's clamp takes it. QUAD_LEVEL only where a
-    // blend reads it.
     // ρ² below 1 both ways is level 0 (and outside the tail, as tail >= 1): tested first, as most quads of a
-    // magnified texture are; the rest as before.
+    // magnified texture are. NaN (a degenerate quad) fails every other test too: level 0, as core's clamp
+    // takes it. QUAD_LEVEL only where a blend reads it.
     let c = 0;
     if (!(NX < DX && NY < DY)) {
       if (NX >= tail * DX || NY >= tail * DY) c = -1;
@@ -943,9 +942,10 @@ function bilinearRun(fb: Framebuffer, p0: number, l: number, n: number, L: TexLe
 
 /**
  * Trilinear between levels l0 and l0 + 1, each quad by its own fraction (its λ − l0, QUAD_LEVEL), at the
- * pixels l..n of the row that pass the depth test. Both levels' samples in the byte scale (both carry the rounding's ½, and so does
- * their blend); a second level in the solid tail is its one texel (TAILV). With block tables (texlevels
- * blockTable) the lookups are written out here, as in bilinearRun; else bilinearScaled takes them.
+ * pixels l..n of the row that pass the depth test. Both levels' samples in the byte scale (both carry the
+ * rounding's ½, and so does their blend). A second level in the solid tail goes to blendTailRun. With block
+ * tables of levels in [0, 1] (texlevels blockTable) the lookups are written out here, as in bilinearRun;
+ * else blendPixels takes them by bilinearScaled.
  */
 function blendRun(fb: Framebuffer, p0: number, l: number, n: number, l0: number): void {
   const color = fb.color;
